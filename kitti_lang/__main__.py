@@ -1,0 +1,3 @@
+from kitti_lang.cli import main
+
+main()

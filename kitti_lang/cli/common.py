@@ -1,0 +1,53 @@
+"""Shared CLI helpers: progress bars, frame ranges, console output."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+from kitti_lang.errors import KittiLangError
+
+console = Console(soft_wrap=True)
+err_console = Console(stderr=True, soft_wrap=True)
+
+
+@contextmanager
+def progress_bar():
+    """Yields a callback ``(done, total, what)`` that drives a rich progress bar (one task per ``what``)."""
+    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TimeRemainingColumn(), console=err_console, transient=False) as prog:
+        tasks: dict[str, int] = {}
+
+        def update(done: int, total: int, what: str) -> None:
+            if what not in tasks:
+                tasks[what] = prog.add_task(what, total=total)
+            prog.update(tasks[what], completed=done, total=total)
+
+        yield update
+
+
+def parse_frames(spec: str | None) -> slice | None:
+    """``A:B[:STEP]`` (B exclusive, either end may be empty) -> slice; None -> None."""
+    if spec is None:
+        return None
+    parts = spec.split(":")
+    if len(parts) not in (2, 3):
+        raise KittiLangError(f"--frames {spec!r}: expected A:B or A:B:STEP, like 0:500:10")
+    try:
+        vals = [int(p) if p.strip() else None for p in parts]
+    except ValueError:
+        raise KittiLangError(f"--frames {spec!r}: A, B and STEP must be integers") from None
+    if len(vals) == 3 and vals[2] is not None and vals[2] <= 0:
+        raise KittiLangError(f"--frames {spec!r}: STEP must be positive")
+    return slice(*vals)
+
+
+def seq_option(help: str = "KITTI sequence id (00-21) or a town name from sequences.yaml.") -> typer.Option:
+    return typer.Option(..., "--seq", "-s", help=help)
+
+
+def root_option() -> typer.Option:
+    return typer.Option(None, "--root", help="KITTI data root (overrides $KITTI_ROOT and sequences.yaml).")

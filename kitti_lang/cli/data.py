@@ -1,0 +1,83 @@
+"""`kitti-lang check` and `kitti-lang poses`: validate a sequence, run and evaluate pose sources."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
+
+
+def register(app: typer.Typer) -> None:
+    @app.command()
+    def check(
+        seq: str = seq_option(),
+        root: Path = root_option(),
+        as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON."),
+    ) -> None:
+        """Validate a sequence (scans, labels, calib, times, poses) and print a summary.
+
+        Exits 1 with one line naming the file and the problem on bad data. A partial sequence (fewer
+        scans than frames in times.txt) is reported and usable.
+
+        Example: kitti-lang check --seq 00 --root ../shared/kitti/scans
+        """
+        from kitti_lang.data.check import check_sequence
+        from kitti_lang.sources import open_sequence
+
+        with progress_bar() as prog:
+            sequence, info = open_sequence(seq, root, progress=prog)
+        s = check_sequence(sequence)
+        if as_json:
+            console.print_json(json.dumps({"source": info.as_dict(), **s.as_dict()}))
+            return
+        console.print(f"[bold]{info.describe()}[/bold]")
+        part = f" (partial: {s.n_scans} of {s.n_frames} frames have scans)" if s.partial else ""
+        console.print(f"frames        {s.n_frames} in times.txt, {s.n_scans} scans present{part}, {s.n_labels} with labels")
+        console.print(f"points/scan   min {s.points_min:,}  median {s.points_median:,}  max {s.points_max:,}")
+        console.print(f"calib         {s.calib_file}" + (" (bundled KITTI copy; none under the root)" if s.calib_bundled else "") + ", Tr present")
+        console.print(f"time span     {s.time_span_s:.1f} s")
+        for name, p in s.poses.items():
+            console.print(f"poses {name:<14s}{p['count']} poses, trajectory {p['length_m']:.1f} m "
+                          f"({p['length_present_m']:.1f} m over present scans) from {p['file']}" + (" (bundled)" if p["bundled"] else ""))
+        if not s.poses:
+            console.print("poses         none (use --poses kiss-icp where a pose source is needed)")
+        if s.class_mix:
+            top = ", ".join(f"{k} {v:.1%}" for k, v in list(s.class_mix.items())[:8])
+            console.print(f"labels        frame {s.class_mix_frame}: {top}")
+
+    @app.command()
+    def poses(
+        seq: str = seq_option(),
+        root: Path = root_option(),
+        source: str = typer.Option("kiss-icp", "--poses", help="Pose source: gt, semantickitti or kiss-icp."),
+        out: Path = typer.Option(None, "--out", help="Write the velodyne poses (KITTI 12-float format, velo2world) here."),
+    ) -> None:
+        """Compute a pose source for a sequence and, when ground truth exists, report its drift
+        (KITTI devkit segment metric over 100-800 m, and ATE).
+
+        Example: kitti-lang poses --seq 00 --root ../shared/kitti/scans --poses kiss-icp
+        """
+        import numpy as np
+
+        from kitti_lang.data.poses import kiss_icp_poses, velo2world_from_source
+        from kitti_lang.sources import open_sequence
+
+        with progress_bar() as prog:
+            sequence, info = open_sequence(seq, root, progress=prog)
+            console.print(info.describe())
+            report = None
+            if source == "kiss-icp":
+                T, report = kiss_icp_poses(sequence, progress=prog)
+            else:
+                T = velo2world_from_source(sequence, source)
+        frames = sequence.frames
+        console.print(f"{source}: {len(frames)} poses over present scans, path {sequence.trajectory_length(T[frames]):.1f} m")
+        if report is not None:
+            console.print(f"drift vs ground truth: {report.describe()}")
+        if out:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            np.savetxt(out, T[frames][:, :3, :].reshape(len(frames), 12), fmt="%.6e")
+            console.print(f"wrote {out}")

@@ -1,0 +1,129 @@
+"""Settings: ``sequences.yaml`` (validated with pydantic), data-root resolution and the cache folder.
+
+Every result kitti-lang writes records the resolved settings it was made with (see ``dump_settings``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from kitti_lang.errors import ConfigError
+
+SEQUENCES_ENV = "KITTI_LANG_SEQUENCES"
+ROOT_ENV = "KITTI_ROOT"
+CACHE_ENV = "KITTI_LANG_CACHE"
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class KittiEntry(Strict):
+    frames: int = Field(gt=0)
+    role: Literal["test", "finetune", "train", "available"]
+
+
+class TownEntry(Strict):
+    """A named procedural town (added by the synthetic-worlds stage)."""
+
+    seed: int
+    size_m: float = Field(gt=50)
+    role: Literal["train", "test", "available"] = "available"
+    traffic_light_share: float = Field(default=0.5, ge=0, le=1)
+
+
+class SequencesFile(Strict):
+    data_root: str = "~/data/kitti"
+    kitti: dict[str, KittiEntry]
+    towns: dict[str, TownEntry] = {}
+
+    @field_validator("kitti")
+    @classmethod
+    def _two_digit_ids(cls, v):
+        for k in v:
+            if not (len(k) == 2 and k.isdigit()):
+                raise ValueError(f"sequence id {k!r} must be two digits, like '00'")
+        return v
+
+
+def sequences_path() -> Path:
+    """The sequences.yaml in use: $KITTI_LANG_SEQUENCES, else the checkout's top-level file, else the packaged copy."""
+    env = os.environ.get(SEQUENCES_ENV)
+    if env:
+        return Path(env).expanduser()
+    here = Path(__file__).resolve().parent
+    top = here.parent / "sequences.yaml"
+    if top.is_file():
+        return top
+    return Path(str(resources.files("kitti_lang") / "resources" / "sequences.yaml"))
+
+
+def load_sequences(path: str | Path | None = None) -> SequencesFile:
+    """Load and validate sequences.yaml; any unknown key or bad value is a ConfigError naming the file."""
+    path = Path(path) if path is not None else sequences_path()
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot read ({e.strerror or e})") from None
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{path}: expected a mapping at the top level")
+    try:
+        return SequencesFile.model_validate(raw)
+    except ValidationError as e:
+        err = e.errors()[0]
+        where = ".".join(str(p) for p in err["loc"])
+        raise ConfigError(f"{path}: {where}: {err['msg']}") from None
+
+
+def resolve_root(root: str | Path | None = None, sequences: SequencesFile | None = None) -> tuple[Path, str]:
+    """The KITTI data root and where it came from: --root > $KITTI_ROOT > sequences.yaml data_root."""
+    if root:
+        return Path(root).expanduser().resolve(), "--root"
+    env = os.environ.get(ROOT_ENV)
+    if env:
+        return Path(env).expanduser().resolve(), ROOT_ENV
+    seqs = sequences or load_sequences()
+    return Path(seqs.data_root).expanduser().resolve(), "sequences.yaml"
+
+
+def cache_dir() -> Path:
+    """Per-user cache: $KITTI_LANG_CACHE, else $XDG_CACHE_HOME/kitti-lang, else ~/.cache/kitti-lang."""
+    env = os.environ.get(CACHE_ENV)
+    if env:
+        base = Path(env).expanduser()
+    else:
+        base = Path(os.environ.get("XDG_CACHE_HOME", "~/.cache")).expanduser() / "kitti-lang"
+    base.mkdir(parents=True, exist_ok=True)
+    return base
+
+
+def bundled_kitti_dir() -> Path:
+    """KITTI files shipped in the package: poses 00-10, calib/times/SemanticKITTI poses 00-10 (see NOTICE)."""
+    return Path(str(resources.files("kitti_lang") / "resources" / "kitti"))
+
+
+def stable_hash(obj, n: int = 16) -> str:
+    """Short hex digest of a JSON-serialisable object (sorted keys), for cache keys."""
+    blob = json.dumps(obj, sort_keys=True, default=str).encode()
+    return hashlib.sha256(blob).hexdigest()[:n]
+
+
+def dump_settings(obj) -> dict:
+    """A JSON-ready dict of a pydantic model or dataclass, for writing next to results."""
+    if isinstance(obj, BaseModel):
+        return obj.model_dump(mode="json")
+    if hasattr(obj, "__dataclass_fields__"):
+        import dataclasses
+
+        return json.loads(json.dumps(dataclasses.asdict(obj), default=str))
+    return dict(obj)
