@@ -57,7 +57,7 @@ def cam2world_to_velo2world(cam2world: np.ndarray, velo2cam: np.ndarray) -> np.n
     """KITTI camera poses to velodyne poses: ``velo2world = inv(velo2cam) @ cam2world @ velo2cam``."""
     cam2world = check_transforms(cam2world, "cam2world poses")
     velo2cam = check_transform(velo2cam, "velo2cam (calib Tr)")
-    return invert(velo2cam) @ cam2world @ velo2cam
+    return np.linalg.inv(velo2cam) @ cam2world @ velo2cam  # true inverse: KITTI Tr is only rigid to ~1e-7
 
 
 def transform_points(A2B: np.ndarray, points_A: np.ndarray) -> np.ndarray:

@@ -17,16 +17,22 @@ err_console = Console(stderr=True, soft_wrap=True)
 @contextmanager
 def progress_bar():
     """Yields a callback ``(done, total, what)`` that drives a rich progress bar (one task per ``what``)."""
-    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  TimeRemainingColumn(), console=err_console, transient=False) as prog:
-        tasks: dict[str, int] = {}
+    prog = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                    TimeRemainingColumn(), console=err_console, transient=False)
+    tasks: dict[str, int] = {}
 
-        def update(done: int, total: int, what: str) -> None:
-            if what not in tasks:
-                tasks[what] = prog.add_task(what, total=total)
-            prog.update(tasks[what], completed=done, total=total)
+    def update(done: int, total: int, what: str) -> None:
+        if not tasks:
+            prog.start()  # started on first use: commands that need no bar print nothing extra
+        if what not in tasks:
+            tasks[what] = prog.add_task(what, total=total)
+        prog.update(tasks[what], completed=done, total=total)
 
+    try:
         yield update
+    finally:
+        if tasks:
+            prog.stop()
 
 
 def parse_frames(spec: str | None) -> slice | None:

@@ -36,8 +36,11 @@ class DriftReport:
 
 
 def _rotation_angle(R: np.ndarray) -> np.ndarray:
+    """Rotation angle (rad); atan2 of the skew and trace parts, which stays exact near 0 where the devkit's
+    arccos((trace - 1) / 2) loses precision for not-quite-orthonormal matrices."""
     c = (np.trace(R, axis1=-2, axis2=-1) - 1.0) / 2.0
-    return np.arccos(np.clip(c, -1.0, 1.0))
+    w = np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]], -1)
+    return np.arctan2(np.linalg.norm(w, axis=-1) / 2.0, c)
 
 
 def path_distances(poses: np.ndarray) -> np.ndarray:

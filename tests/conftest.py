@@ -1,0 +1,47 @@
+"""Shared fixtures. Real KITTI test data lives in ../shared/kitti beside the repository (as in CI)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED_KITTI = REPO.parent / "shared" / "kitti"
+SCANS_ROOT = SHARED_KITTI / "scans"
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _isolated_cache(tmp_path_factory):
+    """Tests never touch the user's cache unless KITTI_LANG_TEST_CACHE says where to put it
+    (CI sets nothing: a fresh cache per run)."""
+    cache = os.environ.get("KITTI_LANG_TEST_CACHE") or str(tmp_path_factory.mktemp("cache"))
+    old = os.environ.get("KITTI_LANG_CACHE")
+    os.environ["KITTI_LANG_CACHE"] = cache
+    os.environ.pop("KITTI_ROOT", None)
+    yield Path(cache)
+    if old is None:
+        os.environ.pop("KITTI_LANG_CACHE", None)
+    else:
+        os.environ["KITTI_LANG_CACHE"] = old
+
+
+@pytest.fixture(scope="session")
+def real_root() -> Path:
+    if not (SCANS_ROOT / "sequences" / "00" / "velodyne").is_dir():
+        pytest.fail(f"real KITTI test data not found at {SCANS_ROOT} (expected ../shared/kitti beside the repo)")
+    return SCANS_ROOT
+
+
+@pytest.fixture
+def full_root(tmp_path, real_root) -> Path:
+    """A complete KITTI-layout root (scans, labels, calib, times, ground-truth poses) in tmp_path."""
+    seq = tmp_path / "sequences" / "00"
+    shutil.copytree(real_root / "sequences" / "00", seq)
+    shutil.copy(SHARED_KITTI / "sequences" / "00" / "calib.txt", seq / "calib.txt")
+    shutil.copy(SHARED_KITTI / "sequences" / "00" / "times.txt", seq / "times.txt")
+    (tmp_path / "poses").mkdir()
+    shutil.copy(SHARED_KITTI / "poses" / "00.txt", tmp_path / "poses" / "00.txt")
+    return tmp_path
