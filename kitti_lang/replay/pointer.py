@@ -1,0 +1,157 @@
+"""The token pointer: which Table I token the waypoint network is conditioned on, advanced by what the car
+does and sees, never by the road graph.
+
+"The pointer will be at L until a left turn is executed and will move to NR once the turn is complete."
+
+The pointer watches two signals each step:
+
+- **perception** of the scene from the BEV (through the waypoint network's scene head): is a junction
+  ahead and how far, which branches (left / straight / right) it offers, is there a traffic light;
+- **motion**: the ego heading, integrated over the passage through a junction.
+
+A *junction passage* opens when a junction is perceived within ``enter_m`` ahead, collects the strongest
+evidence of each branch and of a signal while it is open, and closes once the car has driven
+``exit_m`` past the point where the junction was last seen close (or no junction is perceived for
+``exit_steps`` steps and the heading has settled). The manoeuvre of the passage is the heading change
+from opening to closing: ``left`` above ``+turn_deg``, ``right`` below ``-turn_deg``, else ``straight``.
+
+Consumption of the current token at a closed passage:
+
+======  =====================================================================
+L / R   a left / right turn was executed (TL / TR likewise: the network turns only at a signal it sees)
+NL      went straight through a junction that offered a left (TNL: with a signal)
+NR      went straight through a junction that offered a right (TNR: with a signal)
+======  =====================================================================
+
+A passage that does not match the current token consumes nothing (for instance going straight through a
+junction with no left while the token is NL). A turn that contradicts the token is recorded as an event;
+whether it left the route is judged by the episode against the ground truth, not here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class PointerSettings(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    junction_prob: float = Field(0.5, description="perceived junction probability that counts as a junction")
+    branch_prob: float = Field(0.5, description="branch / signal probability that counts as available")
+    enter_m: float = Field(14.0, description="open a passage when a junction is perceived this close ahead")
+    exit_m: float = Field(12.0, description="close it this far past the last close sighting")
+    exit_steps: int = Field(4, description="... or after this many steps without a junction in view")
+    turn_deg: float = Field(45.0, description="heading change that makes a passage a turn")
+
+
+@dataclass(frozen=True)
+class Perception:
+    """What the scene head says about the BEV at one step (probabilities in [0, 1])."""
+
+    junction: float
+    junction_dist_m: float  # along ego x; may be negative once the junction is behind the ego
+    left: float
+    straight: float
+    right: float
+    light: float
+
+
+@dataclass
+class Passage:
+    start_xy: tuple[float, float]
+    start_yaw: float
+    last_close_xy: tuple[float, float]
+    left: float = 0.0
+    straight: float = 0.0
+    right: float = 0.0
+    light: float = 0.0
+    unseen_steps: int = 0
+
+
+@dataclass(frozen=True)
+class PointerEvent:
+    step: int
+    manoeuvre: str  # left | straight | right
+    offered: tuple[str, ...]  # branches the car perceived during the passage
+    signal: bool
+    token: str | None  # the token current during the passage
+    consumed: bool
+    heading_change_deg: float
+
+
+def _angle_diff(a: float, b: float) -> float:
+    return (a - b + math.pi) % (2 * math.pi) - math.pi
+
+
+@dataclass
+class TokenPointer:
+    tokens: list[str]
+    settings: PointerSettings = field(default_factory=PointerSettings)
+    index: int = 0
+    passage: Passage | None = None
+    events: list[PointerEvent] = field(default_factory=list)
+
+    @property
+    def current(self) -> str | None:
+        return self.tokens[self.index] if self.index < len(self.tokens) else None
+
+    @property
+    def done(self) -> bool:
+        return self.index >= len(self.tokens)
+
+    def update(self, step: int, x: float, y: float, yaw: float, seen: Perception) -> PointerEvent | None:
+        """Feed one step (pose after the step, perception at that pose); returns the closed passage, if any."""
+        s = self.settings
+        close = seen.junction >= s.junction_prob and -4.0 <= seen.junction_dist_m <= s.enter_m
+        if self.passage is None:
+            if close:
+                self.passage = Passage((x, y), yaw, (x, y))
+                self._collect(seen)
+            return None
+        p = self.passage
+        if close:
+            p.last_close_xy = (x, y)
+            p.unseen_steps = 0
+            self._collect(seen)
+        else:
+            p.unseen_steps += 1
+        past = math.hypot(x - p.last_close_xy[0], y - p.last_close_xy[1])
+        turned = abs(math.degrees(_angle_diff(yaw, p.start_yaw)))
+        settled = turned < 10 or turned > s.turn_deg
+        if past >= s.exit_m or (p.unseen_steps >= s.exit_steps and settled):
+            return self._close(step, yaw)
+        return None
+
+    def _collect(self, seen: Perception) -> None:
+        p = self.passage
+        p.left, p.straight, p.right = max(p.left, seen.left), max(p.straight, seen.straight), max(p.right, seen.right)
+        p.light = max(p.light, seen.light)
+
+    def _close(self, step: int, yaw: float) -> PointerEvent:
+        s, p = self.settings, self.passage
+        dyaw = math.degrees(_angle_diff(yaw, p.start_yaw))
+        manoeuvre = "left" if dyaw > s.turn_deg else "right" if dyaw < -s.turn_deg else "straight"
+        offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob)
+        signal = p.light >= s.branch_prob
+        token = self.current
+        consumed = token is not None and self._matches(token, manoeuvre, offered, signal)
+        if consumed:
+            self.index += 1
+        ev = PointerEvent(step, manoeuvre, offered, signal, token, consumed, round(dyaw, 1))
+        self.events.append(ev)
+        self.passage = None
+        return ev
+
+    @staticmethod
+    def _matches(token: str, manoeuvre: str, offered: tuple[str, ...], signal: bool) -> bool:
+        at_signal = token.startswith("T")
+        core = token[1:] if at_signal else token
+        side = {"L": "left", "R": "right", "NL": "left", "NR": "right"}[core]
+        if core in ("L", "R"):
+            # An executed turn consumes TL/TR too: the network only turns under TL at a signal it sees,
+            # and a missed signal sighting must not leave the pointer behind the car.
+            return manoeuvre == side
+        return manoeuvre == "straight" and side in offered and (signal or not at_signal)
