@@ -1,0 +1,254 @@
+"""Route annotations: ``annotations/NN.yaml``, one file per KITTI sequence.
+
+A route is a stretch of the real drive (start and end frame) with the instruction a person would give
+for it, its token encoding, and the ground-truth waypoints the car must pass: one per junction where a
+token applies (where the drive turned, or went straight past the side it is told to skip) and the
+destination. Schema (validated with pydantic; an unknown key or a bad value is a one-line error)::
+
+    schema: kitti-lang/annotations-1
+    seq: "00"
+    made_by: {command: ..., twin: {...}, generator: ...}
+    routes:
+      - id: 00-r01
+        start_frame: 120
+        end_frame: 480
+        instruction: Take the second right, then turn left at the lights.
+        encoding: [NR, R, TL]
+        waypoints:
+          - {frame: 210, x: 12.3, y: -40.1, token: NR, junction: 12}
+          - {frame: 480, x: 80.5, y: -95.0, token: null}    # destination
+
+``generate_routes`` makes them from the ground-truth trajectory and the twin's road graph (the road
+graph is an answer key: annotation and metrics only, never the replay loop).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from kitti_lang.errors import ConfigError
+
+SCHEMA = "kitti-lang/annotations-1"
+TOKENS = ("L", "R", "NL", "NR", "TL", "TR", "TNL", "TNR")
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Waypoint(_Strict):
+    frame: int = Field(ge=0)
+    x: float
+    y: float
+    token: str | None = None
+    junction: int | None = None
+
+    @field_validator("token")
+    @classmethod
+    def _token(cls, v):
+        if v is not None and v not in TOKENS:
+            raise ValueError(f"unknown token {v!r}; tokens are {' '.join(TOKENS)}")
+        return v
+
+
+class Route(_Strict):
+    id: str
+    start_frame: int = Field(ge=0)
+    end_frame: int = Field(ge=0)
+    instruction: str = Field(min_length=2)
+    encoding: list[str] = Field(min_length=1, max_length=15)
+    waypoints: list[Waypoint] = Field(min_length=1)
+    turns: int = Field(ge=1, le=3)
+    length_m: float = Field(gt=0)
+
+    @field_validator("encoding")
+    @classmethod
+    def _encoding(cls, v):
+        bad = [t for t in v if t not in TOKENS]
+        if bad:
+            raise ValueError(f"unknown token(s) {bad}; tokens are {' '.join(TOKENS)}")
+        return v
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        if self.end_frame <= self.start_frame:
+            raise ValueError(f"route {self.id}: end_frame {self.end_frame} is not after start_frame {self.start_frame}")
+        if self.waypoints[-1].token is not None:
+            raise ValueError(f"route {self.id}: the last waypoint is the destination and carries no token")
+        toks = [w.token for w in self.waypoints[:-1]]
+        if toks != self.encoding:
+            raise ValueError(f"route {self.id}: waypoint tokens {toks} differ from the encoding {self.encoding}")
+        return self
+
+
+class Annotations(_Strict):
+    schema_: str = Field(SCHEMA, alias="schema")
+    seq: str
+    made_by: dict = {}
+    routes: list[Route]
+
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+    def route(self, route_id: str) -> Route:
+        for r in self.routes:
+            if r.id == route_id:
+                return r
+        raise ConfigError(f"no route {route_id!r} in annotations of sequence {self.seq}; routes: {', '.join(r.id for r in self.routes)}")
+
+
+def annotations_dir() -> Path:
+    return Path(__file__).resolve().parents[2] / "annotations"
+
+
+def load_annotations(seq: str, path: str | Path | None = None) -> Annotations:
+    path = Path(path) if path else annotations_dir() / f"{seq}.yaml"
+    if not path.is_file():
+        raise ConfigError(f"{path}: no annotations for sequence {seq} (make them with: kitti-lang annotate --seq {seq})")
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
+    try:
+        return Annotations.model_validate(raw)
+    except ValidationError as e:
+        err = e.errors()[0]
+        where = ".".join(str(p) for p in err["loc"])
+        raise ConfigError(f"{path}: {where}: {err['msg']}") from None
+
+
+def save_annotations(ann: Annotations, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = ann.model_dump(mode="json", by_alias=True)
+    header = ("# Route annotations for KITTI sequence %s: made by `kitti-lang annotate`, then reviewed.\n"
+              "# Frames index the KITTI sequence; x, y are world coordinates (velodyne frame of frame 0).\n" % ann.seq)
+    path.write_text(header + yaml.safe_dump(data, sort_keys=False, width=120))
+    return path
+
+
+# ---- generation ------------------------------------------------------------------------------------------
+
+SIDE = {"left": "L", "right": "R"}
+_ORD = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth"}
+
+
+def _phrase_turn(side: str, n: int, signal: bool, r: random.Random) -> str:
+    word = {"L": "left", "R": "right"}[side]
+    if signal:
+        if n == 1:
+            opts = [f"turn {word} at the traffic lights", f"take a {word} at the signal", f"go {word} at the lights"]
+        else:
+            many = {2: "one set of lights", 3: "two sets of lights", 4: "three sets of lights", 5: "four sets of lights"}[n]
+            opts = [f"turn {word} at the {_ORD[n]} set of lights", f"take a {word} at the {_ORD[n]} traffic light",
+                    f"go straight through {many} and turn {word} at the next signal"]
+    else:
+        if n == 1:
+            opts = [f"take the first {word}", f"turn {word} at the next junction", f"hang a {word} at the first opportunity",
+                    f"take a {word} at the next intersection"]
+        else:
+            many = {2: "", 3: "two ", 4: "three ", 5: "four "}[n]
+            opts = [f"take the {_ORD[n]} {word}", f"turn {word} at the {_ORD[n]} opportunity",
+                    f"skip the first {many}{word}{'s' if n > 2 else ''} and take the next one"]
+    return r.choice(opts)
+
+
+def render_instruction(groups: list[tuple[str, int, bool]], r: random.Random) -> str:
+    """Words for turn groups ``(side, n, signal)``: 'take the second right, then turn left at the lights'."""
+    parts = [_phrase_turn(side, n, sig, r) for side, n, sig in groups]
+    joiners = [", then ", " and then ", ", after that ", ". Then "]
+    text = parts[0]
+    for p in parts[1:]:
+        text += r.choice(joiners) + p
+    opener = r.choice(["", "", "Please ", "Okay, ", "Go down this road and "])
+    closer = r.choice(["", ".", ". That's it.", ", and you're there.", ". Stop after the turn."])
+    text = opener + text + closer
+    return text[0].upper() + text[1:]
+
+
+def _arc(xy: np.ndarray) -> np.ndarray:
+    return np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))]
+
+
+def generate_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: float = 30.0, tail_m: float = 25.0,
+                    max_turns: int = 3, min_gap_m: float = 10.0) -> list[Route]:
+    """Routes of 1-3 turns along the drive ``xy`` (N, 2; one row per frame) through ``graph``.
+
+    Each turn group is: the junctions passed straight that offer the side of the coming turn (skips), then
+    the turn. With probability 1/2, when the turn junction has a traffic light, the group is told by signals
+    (only signalled junctions count). Routes do not overlap and end ``tail_m`` after their last turn, before
+    the next junction."""
+    r = random.Random(seed)
+    s = _arc(xy)
+    passages = [p for p in graph.junctions_passed(xy) if p.turn in ("left", "right", "straight")]
+    if not passages:
+        return []
+    info = []
+    for p in passages:
+        a = max(0, int(np.searchsorted(s, s[p.index_in] - 12.0)))
+        h = math.atan2(*(xy[p.index_in] - xy[a])[::-1]) if p.index_in > a else 0.0
+        offered = set(graph.classify_branches(p.node, h, arrived_by=p.road_in))
+        info.append((p, offered, graph.nodes[p.node].traffic_light))
+    routes: list[Route] = []
+    i = 0
+    rid = 1
+    while i < len(info):
+        # pick how many turns this route should have (1-3), then collect groups greedily
+        want = r.choice([1, 1, 2, 2, 3]) if max_turns >= 3 else r.randint(1, max_turns)
+        groups, tokens, wps = [], [], []
+        j = i
+        start_idx = info[i][0].index_in
+        while j < len(info) and len(groups) < want:
+            # find next turn from j
+            k = j
+            while k < len(info) and info[k][0].turn == "straight":
+                k += 1
+            if k >= len(info):
+                break
+            p_turn, off_turn, light_turn = info[k]
+            side = SIDE[p_turn.turn]
+            word = p_turn.turn
+            by_signal = light_turn and r.random() < 0.5
+            skips = [(pp, of, lt) for pp, of, lt in info[j:k] if word in of and (lt or not by_signal)]
+            if len(skips) > 4:
+                break  # nobody says "take the sixth right"
+            for pp, of, lt in skips:
+                tok = ("TN" if by_signal else "N") + side
+                tokens.append(tok)
+                wps.append((pp, tok))
+            tok = ("T" if by_signal else "") + side
+            tokens.append(tok)
+            wps.append((p_turn, tok))
+            groups.append((side, len(skips) + 1, by_signal))
+            j = k + 1
+        if not groups or len(tokens) > 15:
+            i = max(j, i + 1)
+            continue
+        last = wps[-1][0]
+        end_s = s[last.index_out] + tail_m
+        if j < len(info):
+            end_s = min(end_s, s[info[j][0].index_in] - min_gap_m)
+        end = int(min(len(xy) - 1, np.searchsorted(s, end_s)))
+        start = int(max(0, np.searchsorted(s, s[start_idx] - lead_m)))
+        if routes:
+            prev_end = routes[-1].end_frame
+            start = max(start, prev_end + 1)
+        if s[end] - s[last.index_out] < 8.0 or start >= start_idx:
+            i = j
+            continue
+        waypoints = []
+        for pp, tok in wps:
+            f = int(min(len(xy) - 1, np.searchsorted(s, s[pp.index_out] + 3.0)))
+            waypoints.append(Waypoint(frame=f, x=round(float(xy[f, 0]), 2), y=round(float(xy[f, 1]), 2), token=tok, junction=pp.node))
+        waypoints.append(Waypoint(frame=end, x=round(float(xy[end, 0]), 2), y=round(float(xy[end, 1]), 2)))
+        routes.append(Route(id=f"{seq}-r{rid:02d}", start_frame=start, end_frame=end,
+                            instruction=render_instruction(groups, r), encoding=tokens, waypoints=waypoints,
+                            turns=len(groups), length_m=round(float(s[end] - s[start]), 1)))
+        rid += 1
+        i = j
+    return routes

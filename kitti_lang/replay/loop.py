@@ -1,0 +1,176 @@
+"""The closed loop of the paper, one route at a time.
+
+Per step: query the map database at the virtual pose -> 9-channel BEV -> the waypoint network predicts a
+local waypoint for the current token -> OMPL RRT* plans to it on the BEV -> the pose advances
+``step_m`` along the plan -> the token pointer sees the new pose and the scene -> repeat.
+
+The loop sees only the map database (scans + labels + poses) and the instruction's tokens. The ground
+truth (route polyline and waypoints from the annotation) is used only by the judge, to end an episode:
+success when every ground-truth waypoint has been passed in order (the last one is the destination);
+failures ``wrong turn`` (further than ``off_route_m`` from the ground-truth route), ``off map`` (no
+observed map around the ego), ``no plan`` (the planner failed ``max_plan_failures`` steps in a row),
+``stuck`` (no progress for ``stuck_steps`` steps) and ``step limit``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from kitti_lang.planning import PlannerSettings, advance_along, plan
+from kitti_lang.replay.pointer import Perception, PointerSettings, TokenPointer
+
+FINAL_TOKEN = "NL"  # after the last token: keep going straight to the destination
+
+
+class ReplaySettings(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    step_m: float = Field(2.0, gt=0, description="arc length executed per step (m)")
+    waypoint_radius_m: float = Field(6.0, gt=0, description="a ground-truth waypoint counts as passed within this distance")
+    off_route_m: float = Field(8.0, gt=0, description="further than this from the ground-truth route is a wrong turn")
+    stuck_steps: int = Field(6, ge=1)
+    max_plan_failures: int = Field(3, ge=1)
+    step_budget_factor: float = Field(2.0, gt=1, description="step limit = factor x route length / step_m + 20")
+    seed: int = 0
+    planner: PlannerSettings = Field(default_factory=PlannerSettings)
+    pointer: PointerSettings = Field(default_factory=PointerSettings)
+
+
+@dataclass(frozen=True)
+class RouteTask:
+    """What one episode needs: the instruction's tokens, a start pose, and (for the judge only) the ground truth."""
+
+    route_id: str
+    instruction: str
+    tokens: list[str]
+    start: tuple[float, float, float]  # world x, y, yaw
+    gt_route_xy: np.ndarray  # (M, 2) world polyline of the reference drive
+    gt_waypoints_xy: np.ndarray  # (K, 2), the last is the destination
+    gt_tokens: list[str | None]
+
+
+@dataclass
+class EpisodeResult:
+    route_id: str
+    instruction: str
+    tokens: list[str]
+    success: bool
+    failure: str
+    steps: int
+    distance_m: float
+    waypoints_passed: int
+    waypoints_total: int
+    tokens_consumed: int
+    trajectory: np.ndarray  # (S+1, 3) world x, y, yaw
+    records: list[dict] = field(default_factory=list)
+    pointer_events: list[dict] = field(default_factory=list)
+
+    def row(self) -> dict:
+        return {"route": self.route_id, "instruction": self.instruction, "tokens": " ".join(self.tokens),
+                "success": self.success, "failure": self.failure, "steps": self.steps,
+                "distance_m": round(self.distance_m, 1), "waypoints": f"{self.waypoints_passed}/{self.waypoints_total}",
+                "tokens_consumed": f"{self.tokens_consumed}/{len(self.tokens)}"}
+
+
+def _perception(scene) -> Perception:
+    return Perception(junction=float(scene.junction), junction_dist_m=float(scene.junction_dist_m),
+                      left=float(scene.left), straight=float(scene.straight), right=float(scene.right),
+                      light=float(scene.light))
+
+
+def _dist_to_polyline(p: np.ndarray, P: np.ndarray) -> float:
+    a, b = P[:-1], P[1:]
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
+    d = np.linalg.norm(a + t[:, None] * ab - p, axis=1)
+    return float(d.min())
+
+
+def _ego2world(x, y, yaw, dx, dy, dyaw):
+    c, s = math.cos(yaw), math.sin(yaw)
+    return x + c * dx - s * dy, y + s * dx + c * dy, (yaw + dyaw + math.pi) % (2 * math.pi) - math.pi
+
+
+def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, spec, logger=None) -> EpisodeResult:
+    """Drive one route closed-loop. ``db.bev(x, y, yaw, spec)`` is the only view of the world."""
+    from kitti_lang.viz import NullLogger
+
+    logger = logger or NullLogger()
+    s = settings
+    pointer = TokenPointer(list(task.tokens), s.pointer)
+    x, y, yaw = task.start
+    traj = [(x, y, yaw)]
+    length = float(np.linalg.norm(np.diff(task.gt_route_xy, axis=0), axis=1).sum())
+    max_steps = int(s.step_budget_factor * length / s.step_m) + 20
+    k = 0  # next ground-truth waypoint
+    fails = stuck = 0
+    failure, records, dist = "step limit", [], 0.0
+    step = 0
+    for step in range(1, max_steps + 1):
+        t0 = time.perf_counter()
+        bev = db.bev(x, y, yaw, spec)
+        t1 = time.perf_counter()
+        token = pointer.current or FINAL_TOKEN
+        pred = predictor.predict(bev, token)
+        # the pointer sees where the car is and what the scene head says here; a consumed token means the
+        # waypoint is predicted again for the next one (rare: once per junction)
+        ev = pointer.update(step, x, y, yaw, _perception(pred.scene))
+        if ev is not None and (pointer.current or FINAL_TOKEN) != token:
+            token = pointer.current or FINAL_TOKEN
+            pred = predictor.predict(bev, token)
+        t2 = time.perf_counter()
+        res = plan(bev, pred.waypoint_ego, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step)
+        t3 = time.perf_counter()
+        rec = {"step": step, "x": x, "y": y, "yaw": yaw, "token": token, "wp_x": float(pred.waypoint_ego[0]),
+               "wp_y": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
+               "plan_len_m": res.length_m, "ms_bev": 1e3 * (t1 - t0), "ms_wgn": 1e3 * (t2 - t1),
+               "ms_plan": 1e3 * (t3 - t2), "junction": float(pred.scene.junction), "light": float(pred.scene.light)}
+        if ev is not None:
+            rec["pointer_event"] = f"{ev.manoeuvre} ({'consumed ' + ev.token if ev.consumed else 'kept ' + str(ev.token)})"
+        logger.log_step(step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
+        if res.status == "failed":
+            fails += 1
+            records.append(rec)
+            if fails >= s.max_plan_failures:
+                failure = "no plan"
+                break
+            continue
+        fails = 0
+        adv = min(s.step_m, res.length_m)
+        dx, dy, dyaw = advance_along(res.path, adv)
+        nx, ny, nyaw = _ego2world(x, y, yaw, dx, dy, dyaw)
+        moved = math.hypot(nx - x, ny - y)
+        dist += moved
+        x, y, yaw = nx, ny, nyaw
+        traj.append((x, y, yaw))
+        stuck = stuck + 1 if moved < 0.2 * s.step_m else 0
+        p = np.array([x, y])
+        while k < len(task.gt_waypoints_xy) and np.linalg.norm(p - task.gt_waypoints_xy[k]) <= s.waypoint_radius_m:
+            k += 1
+        rec["gt_waypoints_passed"] = k
+        off = _dist_to_polyline(p, task.gt_route_xy)
+        rec["dist_to_route_m"] = off
+        records.append(rec)
+        if k == len(task.gt_waypoints_xy):
+            failure = ""
+            break
+        if off > s.off_route_m:
+            failure = "wrong turn"
+            break
+        if not getattr(db, "observed_near", lambda *a: True)(x, y):
+            failure = "off map"
+            break
+        if stuck >= s.stuck_steps:
+            failure = "stuck"
+            break
+    logger.log_trajectory(np.array(traj)[:, :2])
+    return EpisodeResult(
+        route_id=task.route_id, instruction=task.instruction, tokens=list(task.tokens), success=failure == "",
+        failure=failure, steps=step, distance_m=dist, waypoints_passed=k, waypoints_total=len(task.gt_waypoints_xy),
+        tokens_consumed=pointer.index, trajectory=np.array(traj), records=records,
+        pointer_events=[ev.__dict__ for ev in pointer.events])
