@@ -1,0 +1,157 @@
+"""`kitti-lang replay`: set up a sequence (real KITTI or its twin), its map database, the networks, and run
+routes closed-loop; write results that record how they were made."""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from kitti_lang.errors import KittiLangError
+from kitti_lang.replay.annotations import Route, load_annotations
+from kitti_lang.replay.loop import EpisodeResult, ReplaySettings, RouteTask, run_episode
+
+
+@dataclass(frozen=True)
+class ReplayRequest:
+    seq: str
+    root: str | None = None
+    route: str | None = None
+    all_routes: bool = False
+    instruction: str | None = None
+    start_frame: int | None = None
+    end_frame: int | None = None
+    model: str = "cnn-d"
+    poses: str = "gt"
+    rerun: str | None = None
+    out: str | None = None
+
+
+def git_commit() -> str | None:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              cwd=Path(__file__).resolve().parent, timeout=5).stdout.strip() or None
+    except Exception:
+        return None
+
+
+def versions() -> dict:
+    import importlib.metadata as md
+
+    out = {"python": platform.python_version(), "kitti-lang": md.version("kitti-lang")}
+    for pkg in ("numpy", "torch", "open3d", "ompl", "rerun-sdk"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            pass
+    return out
+
+
+def task_from_route(route: Route, velo2world: np.ndarray) -> RouteTask:
+    """Ground truth from the pose source the map was built with (frames index the sequence)."""
+    P = velo2world[:, :2, 3]
+    T0 = velo2world[route.start_frame]
+    start = (float(T0[0, 3]), float(T0[1, 3]), float(np.arctan2(T0[1, 0], T0[0, 0])))
+    wps = np.array([P[w.frame] for w in route.waypoints])
+    return RouteTask(route.id, route.instruction, list(route.encoding), start, P[route.start_frame:route.end_frame + 1],
+                     wps, [w.token for w in route.waypoints])
+
+
+def out_dir(base: str | None, seq: str) -> Path:
+    root = Path(base) if base else Path("outputs") / "replay"
+    d = root / f"{seq}-{time.strftime('%Y%m%d-%H%M%S')}"
+    i = 1
+    while d.exists():
+        d = root / f"{seq}-{time.strftime('%Y%m%d-%H%M%S')}-{i}"
+        i += 1
+    d.mkdir(parents=True)
+    latest = root / "latest"
+    try:
+        if latest.is_symlink() or latest.exists():
+            latest.unlink()
+        latest.symlink_to(d.name)
+    except OSError:
+        pass
+    return d
+
+
+def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=None, say=print) -> tuple[Path, list[EpisodeResult]]:
+    from kitti_lang.bev import BevSpec
+    from kitti_lang.mapdb import MapDB
+    from kitti_lang.sources import open_sequence
+    from kitti_lang.waypoint import WaypointPredictor
+
+    settings = settings or ReplaySettings()
+    seq, info = open_sequence(req.seq, req.root, progress=progress)
+    say(info.describe())
+    v2w = seq.velo2world(req.poses)
+    spec = BevSpec()
+    db = MapDB.for_sequence(seq, info, poses=req.poses, progress=progress)
+    predictor = WaypointPredictor.load(req.model)
+
+    if req.instruction is not None:
+        if req.start_frame is None or req.end_frame is None:
+            raise KittiLangError("--instruction needs --start-frame and --end-frame (the drive it should follow, for judging)")
+        from kitti_lang.language import NaturalLanguageEncoder
+
+        enc = NaturalLanguageEncoder.load()
+        tokens = enc.encode(req.instruction)
+        P = v2w[:, :2, 3]
+        T0 = v2w[req.start_frame]
+        task = RouteTask("custom", req.instruction, tokens, (float(T0[0, 3]), float(T0[1, 3]), float(np.arctan2(T0[1, 0], T0[0, 0]))),
+                         P[req.start_frame:req.end_frame + 1], P[[req.end_frame]], [None])
+        tasks = [task]
+    else:
+        ann = load_annotations(seq.seq)
+        routes = [ann.route(req.route)] if req.route and not req.all_routes else ann.routes
+        tasks = [task_from_route(r, v2w) for r in routes]
+
+    out = out_dir(req.out, seq.seq)
+    logger = None
+    if req.rerun:
+        from kitti_lang.viz import RerunLogger
+
+        logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq.seq}")
+        pts, cls = db.sample_points(max_points=300_000) if hasattr(db, "sample_points") else (None, None)
+        if pts is not None:
+            logger.log_map(pts, cls)
+    results = []
+    for i, task in enumerate(tasks):
+        if logger is not None:
+            logger.log_route(task.gt_route_xy, task.route_id)
+        res = run_episode(db, predictor, task, settings, spec, logger=logger)
+        results.append(res)
+        if progress:
+            progress(i + 1, len(tasks), "routes")
+    if logger is not None:
+        logger.close()
+    write_outputs(out, req, settings, info, results)
+    return out, results
+
+
+def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult]) -> None:
+    import pandas as pd
+
+    pd.DataFrame([r.row() for r in results]).to_csv(out / "results.csv", index=False)
+    recs = []
+    for r in results:
+        for rec in r.records:
+            recs.append({"route": r.route_id, **rec})
+    pd.DataFrame(recs).to_csv(out / "steps.csv", index=False)
+    for r in results:
+        np.savetxt(out / f"trajectory_{r.route_id}.csv", r.trajectory, delimiter=",", header="x,y,yaw", comments="", fmt="%.4f")
+    summary = {
+        "command": "kitti-lang replay " + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in req.__dict__.items() if v not in (None, False)),
+        "request": req.__dict__, "settings": settings.model_dump(mode="json"), "seed": settings.seed,
+        "data_source": info.as_dict(), "versions": versions(), "git": git_commit(),
+        "results": [r.row() for r in results],
+        "success_rate": (sum(r.success for r in results) / len(results)) if results else None,
+        "pointer_events": {r.route_id: r.pointer_events for r in results},
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
