@@ -176,13 +176,13 @@ def _arc(xy: np.ndarray) -> np.ndarray:
 
 
 def generate_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: float = 30.0, tail_m: float = 25.0,
-                    max_turns: int = 3, min_gap_m: float = 10.0) -> list[Route]:
+                    max_turns: int = 3, min_gap_m: float = 10.0, turns: int | None = None) -> list[Route]:
     """Routes of 1-3 turns along the drive ``xy`` (N, 2; one row per frame) through ``graph``.
 
     Each turn group is: the junctions passed straight that offer the side of the coming turn (skips), then
     the turn. With probability 1/2, when the turn junction has a traffic light, the group is told by signals
     (only signalled junctions count). Routes do not overlap and end ``tail_m`` after their last turn, before
-    the next junction."""
+    the next junction. ``turns`` fixes the number of turns per route (default: 1-3 at random)."""
     r = random.Random(seed)
     s = _arc(xy)
     passages = [p for p in graph.junctions_passed(xy) if p.turn in ("left", "right", "straight")]
@@ -199,7 +199,7 @@ def generate_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: floa
     rid = 1
     while i < len(info):
         # pick how many turns this route should have (1-3), then collect groups greedily
-        want = r.choice([1, 1, 2, 2, 3]) if max_turns >= 3 else r.randint(1, max_turns)
+        want = turns or (r.choice([1, 1, 2, 2, 3]) if max_turns >= 3 else r.randint(1, max_turns))
         groups, tokens, wps = [], [], []
         j = i
         start_idx = info[i][0].index_in
@@ -226,7 +226,7 @@ def generate_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: floa
             wps.append((p_turn, tok))
             groups.append((side, len(skips) + 1, by_signal))
             j = k + 1
-        if not groups or len(tokens) > 15:
+        if not groups or len(tokens) > 15 or (turns and len(groups) != turns):
             i = max(j, i + 1)
             continue
         last = wps[-1][0]
