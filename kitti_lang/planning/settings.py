@@ -1,0 +1,95 @@
+"""Planner settings (pydantic, ``extra="forbid"``) and the BEV grid geometry the planner works on."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+
+class PlannerSettings(BaseModel):
+    """Everything :func:`kitti_lang.planning.plan` needs besides the BEV and the goal.
+
+    The search is bounded by ``max_iterations`` (deterministic); ``max_wall_ms`` is only a safety cap for
+    pathological inputs. A result cut by the wall cap is not reproducible and says so in its ``notes``.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    state_space: Literal["reeds-shepp", "dubins", "se2"] = "reeds-shepp"
+    turning_radius_m: float = Field(5.0, gt=0, description="minimum turning radius (reeds-shepp, dubins)")
+    planner: Literal["rrtstar", "informed-rrtstar"] = "rrtstar"
+    try_direct: bool = Field(
+        True, description="first try the single steering curve start->goal (optimal when collision-free)")
+    max_iterations: int = Field(150, gt=0, description="RRT* iteration budget per attempt (deterministic)")
+    restarts: int = Field(4, ge=1, description="RRT* attempts, each a fresh tree with a derived seed")
+    repair_approximate: bool = Field(
+        True, description="join an approximate RRT* path to the goal with one steering curve when one is free")
+    stop: Literal["first-solution", "cost", "budget"] = Field(
+        "first-solution", description="when RRT* stops before its budget: at its first exact solution (then the "
+        "path is shortcut; fastest), once its cost <= stop_cost_factor x the start-goal steering distance, or never")
+    stop_cost_factor: float = Field(1.25, gt=1)
+    max_wall_ms: float = Field(500.0, gt=0, description="wall-time safety cap for one solve (not reproducible)")
+    range_m: float = Field(9.0, gt=0, description="RRT* extension range")
+    goal_bias: float = Field(0.3, ge=0, le=1)
+    rewire_factor: float = Field(1.1, gt=0, description="RRT* k-nearest rewiring factor (OMPL default 1.1)")
+    goal_tolerance_m: float = Field(0.5, gt=0, description="goal threshold in the state space's distance")
+    goal_yaw_tolerance_deg: float = Field(
+        30.0, ge=0, le=90, description="goal headings within +- this of the nominal one are accepted")
+    goal_yaw_samples: int = Field(5, ge=1, description="goal headings tried (nominal first), spread over the tolerance")
+    shortcut_spacing_m: float = Field(2.0, gt=0, description="vertex spacing for the second shortcut pass")
+    car_width_m: float = Field(1.8, gt=0)
+    car_length_m: float = Field(4.5, gt=0)
+    inflation_margin_m: float = Field(0.1, ge=0, description="clearance added to half the car width")
+    plan_resolution_m: float = Field(0.5, gt=0, description="cell size of the planning grid (a multiple of the BEV's)")
+    check_step_m: float | None = Field(None, gt=0, description="collision-check step along motions; default half a planning cell")
+    path_step_m: float = Field(0.1, gt=0, description="spacing of the returned path's points")
+    min_fallback_m: float = Field(1.0, gt=0, description="shortest fallback worth returning; shorter -> failed")
+    creep_m: float = Field(3.0, gt=0, description="length of the straight in-lane creep fallback")
+    seed: int = Field(1, ge=0, description="RNG seed; each plan() call reseeds OMPL with it (see planning docs)")
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.check_step_m is not None and self.check_step_m > self.plan_resolution_m:
+            raise ValueError(
+                f"check_step_m={self.check_step_m} exceeds plan_resolution_m={self.plan_resolution_m}; "
+                "motions would skip cells")
+        return self
+
+    @property
+    def inflation_radius_m(self) -> float:
+        return 0.5 * self.car_width_m + self.inflation_margin_m
+
+    @property
+    def step_m(self) -> float:
+        return self.check_step_m if self.check_step_m is not None else 0.5 * self.plan_resolution_m
+
+
+@dataclass(frozen=True)
+class GridGeometry:
+    """Where the ego sits in the BEV image and the cell size (the BEV convention of docs/ARCHITECTURE.md).
+
+    Cell ``(r, c)`` has its centre at ego ``x = (ego_row - r) * resolution_m`` (ahead), ``y = (ego_col - c) *
+    resolution_m`` (left); the ego (0, 0) is the centre of cell ``(ego_row, ego_col)``. Any object with these
+    three attributes (e.g. a ``bev.BevSpec``) can be passed where a ``GridGeometry`` is expected.
+    """
+
+    resolution_m: float = 0.25
+    ego_row: int = 104
+    ego_col: int = 64
+
+    @classmethod
+    def of(cls, spec) -> "GridGeometry":
+        if spec is None:
+            return cls()
+        if isinstance(spec, cls):
+            return spec
+        try:
+            return cls(float(spec.resolution_m), int(spec.ego_row), int(spec.ego_col))
+        except AttributeError as e:
+            from kitti_lang.planning.errors import PlanningError
+
+            raise PlanningError(
+                f"grid spec {type(spec).__name__} lacks {e.name!r}; pass an object with resolution_m, ego_row, "
+                "ego_col (e.g. kitti_lang.planning.GridGeometry)") from None
