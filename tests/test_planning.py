@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from kitti_lang.bev import BevSpec
 from kitti_lang.data.labels import CHANNEL_INDEX
 from kitti_lang.planning import (
-    GridGeometry, PlannerSettings, PlanningError, advance_along, default_goal_yaw, free_space, path_length,
+    PlannerSettings, PlanningError, advance_along, default_goal_yaw, free_space, path_length,
     plan, reverse_length,
 )
 from kitti_lang.planning import scenarios as S
@@ -29,17 +30,17 @@ def dense_xy(path: np.ndarray, step: float = 0.05) -> np.ndarray:
     return np.concatenate(pts)
 
 
-def clearance(xy: np.ndarray, bev: np.ndarray, geometry=GridGeometry()) -> np.ndarray:
+def clearance(xy: np.ndarray, bev: np.ndarray, spec: BevSpec = BevSpec()) -> np.ndarray:
     """Exact distance (m) from each point to the nearest non-drivable cell (as a square)."""
-    rows, cols = np.nonzero(~np.isin(bev, [CHANNEL_INDEX["road"], CHANNEL_INDEX["lane_marking"]]))
-    cx = (geometry.ego_row - rows) * geometry.resolution_m
-    cy = (geometry.ego_col - cols) * geometry.resolution_m
-    h = 0.5 * geometry.resolution_m
-    out = np.empty(len(xy))
+    blocked = ~np.isin(bev, [CHANNEL_INDEX["road"], CHANNEL_INDEX["lane_marking"]])
+    centres = spec.cell_centres_ego()[blocked]
+    h = 0.5 * spec.resolution
+    out = np.full(len(xy), np.inf)
     for i, (x, y) in enumerate(xy):
-        dx = np.maximum(np.abs(cx - x) - h, 0.0)
-        dy = np.maximum(np.abs(cy - y) - h, 0.0)
-        out[i] = np.sqrt(dx * dx + dy * dy).min() if len(cx) else np.inf
+        if len(centres):
+            dx = np.maximum(np.abs(centres[:, 0] - x) - h, 0.0)
+            dy = np.maximum(np.abs(centres[:, 1] - y) - h, 0.0)
+            out[i] = np.sqrt(dx * dx + dy * dy).min()
     return out
 
 
@@ -246,13 +247,30 @@ def test_zero_distance_goal():
     assert r.status == "exact" and r.method == "start" and r.path.shape == (1, 3)
 
 
-def test_custom_geometry():
-    g = GridGeometry(resolution_m=0.5, ego_row=52, ego_col=32)
-    bev = S.straight((64, 64), g)
-    r = plan(bev, (18.0, 0.0), spec=g)
+def test_custom_spec():
+    spec = BevSpec(resolution=0.5, rows=64, cols=64, ego_row=52, ego_col=32)
+    bev = S.straight(spec)
+    r = plan(bev, (18.0, 0.0), spec=spec)
     assert r.status == "exact"
-    fs = free_space(bev, PlannerSettings(), g)
+    fs = free_space(bev, PlannerSettings(), spec)
+    assert fs.factor == 1
     assert fs.is_free(r.path[:, :2]).all()
+    with pytest.raises(PlanningError, match=r"BEV shape \(64, 64\) does not match its BevSpec \(128, 128\)"):
+        plan(bev, (18.0, 0.0))
+
+
+def test_free_space_uses_bevspec_cells():
+    spec = BevSpec()
+    fs = free_space(S.straight(), SETTINGS, spec)
+    pts = np.array([[0.01, 0.01], [-0.01, -0.01], [10.3, -2.2], [25.9, 15.9]])
+    r, c = fs.xy_to_rowcol(pts)
+    np.testing.assert_array_equal(np.stack([r, c], 1), spec.ego_xy_to_rowcol(pts))
+    np.testing.assert_allclose(fs.rowcol_to_xy(r, c), spec.rowcol_to_ego_xy(np.stack([r, c], 1)))
+    # coarse cell centres are the centres of their 2 x 2 blocks
+    rr, cc = np.array([52, 0]), np.array([32, 63])
+    blocks = [spec.rowcol_to_ego_xy(np.array([[2 * a + i, 2 * b + j] for i in (0, 1) for j in (0, 1)])).mean(0)
+              for a, b in zip(rr, cc)]
+    np.testing.assert_allclose(fs.rowcol_to_xy(rr, cc, coarse=True), blocks)
 
 
 # ---- advance_along ----
@@ -312,9 +330,9 @@ def test_bad_goal_and_grid_are_rejected():
         plan(bev, (math.nan, 0.0))
     with pytest.raises(PlanningError, match="whole multiple"):
         plan(bev, (10.0, 0.0), settings=PlannerSettings(plan_resolution_m=0.6))
-    with pytest.raises(PlanningError, match="outside the BEV"):
-        plan(bev, (10.0, 0.0), spec=GridGeometry(ego_row=200))
-    with pytest.raises(PlanningError, match="lacks 'resolution_m'"):
+    with pytest.raises(PlanningError, match="not inside the BEV"):
+        plan(bev, (10.0, 0.0), spec=BevSpec(ego_row=128))
+    with pytest.raises(PlanningError, match="must be a kitti_lang.bev.BevSpec"):
         plan(bev, (10.0, 0.0), spec=object())
     with pytest.raises(PlanningError, match="arc_length_m"):
         advance_along(np.zeros((2, 3)), -1.0)

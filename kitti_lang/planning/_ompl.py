@@ -76,17 +76,17 @@ def solve(free: FreeSpace, goal: tuple[float, float, float], settings: PlannerSe
 
 
 def _solve(ob, og, ou, free: FreeSpace, goal_pose, s: PlannerSettings, seed: int) -> Outcome:
-    g = free.geometry
     k = free.factor
     hp, wp = free.coarse.shape
     flat = free.coarse.ravel().tolist()  # python list lookups beat numpy scalar indexing in callbacks
-    a = (g.ego_row + 0.5) / k
-    b = (g.ego_col + 0.5) / k
-    inv = 1.0 / (g.resolution_m * k)
+    # BevSpec's own affine map at the ego pose: row_f = o[0] + M[0, 0] * x, col_f = o[1] + M[1, 1] * y
+    M, o = free.spec.world_to_rowcol_affine(0.0, 0.0, 0.0)
+    a, b = float(o[0]) / k, float(o[1]) / k
+    ax, by = float(M[0, 0]) / k, float(M[1, 1]) / k
 
     def is_valid(st) -> bool:
-        u = a - st.getX() * inv
-        v = b - st.getY() * inv
+        u = a + st.getX() * ax
+        v = b + st.getY() * by
         if u < 0.0 or v < 0.0 or u >= hp or v >= wp:
             return False
         return flat[int(u) * wp + int(v)]
@@ -97,7 +97,7 @@ def _solve(ob, og, ou, free: FreeSpace, goal_pose, s: PlannerSettings, seed: int
         space = ob.DubinsStateSpace(s.turning_radius_m)
     else:
         space = ob.SE2StateSpace()
-    x0, x1, y0, y1 = free.extent()
+    x0, x1, y0, y1 = free.spec.extent()
     bounds = ob.RealVectorBounds(2)
     bounds.low = [x0, y0]
     bounds.high = [x1, y1]
@@ -107,7 +107,7 @@ def _solve(ob, og, ou, free: FreeSpace, goal_pose, s: PlannerSettings, seed: int
     si.setStateValidityCheckingResolution(s.step_m / si.getMaximumExtent())
     keep = []  # python references the C++ side must not outlive
     if s.state_space == "se2":
-        mv = _grid_motion_validator(ob, si, free.coarse, a, b, inv, s.step_m)
+        mv = _grid_motion_validator(ob, si, free.coarse, a, b, ax, by, s.step_m)
         si.setMotionValidator(mv)
         keep.append(mv)
     si.setup()
@@ -322,7 +322,7 @@ def _travel_heading(xy: np.ndarray, yaw0: float) -> np.ndarray:
     return yaw
 
 
-def _grid_motion_validator(ob, si, coarse: np.ndarray, a: float, b: float, inv: float, step: float):
+def _grid_motion_validator(ob, si, coarse: np.ndarray, a: float, b: float, ax: float, by: float, step: float):
     """Straight-edge motion check with numpy (SE(2) only: its motions are straight lines in xy)."""
     hp, wp = coarse.shape
 
@@ -330,8 +330,8 @@ def _grid_motion_validator(ob, si, coarse: np.ndarray, a: float, b: float, inv: 
         def checkMotion(self, s1, s2, *rest):
             xa, ya, xb, yb = s1.getX(), s1.getY(), s2.getX(), s2.getY()
             t = np.linspace(0.0, 1.0, max(2, int(math.hypot(xb - xa, yb - ya) / step) + 2))
-            u = a - (xa + (xb - xa) * t) * inv
-            v = b - (ya + (yb - ya) * t) * inv
+            u = a + (xa + (xb - xa) * t) * ax
+            v = b + (ya + (yb - ya) * t) * by
             if u.min() < 0 or v.min() < 0 or u.max() >= hp or v.max() >= wp:
                 return False
             return bool(coarse[u.astype(np.intp), v.astype(np.intp)].all())

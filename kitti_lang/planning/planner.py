@@ -34,11 +34,12 @@ from typing import Literal
 import numpy as np
 from scipy import ndimage
 
+from kitti_lang.bev.spec import BevSpec
 from kitti_lang.planning import _ompl
 from kitti_lang.planning.errors import PlanningError
 from kitti_lang.planning.grid import FreeSpace, free_space
 from kitti_lang.planning.path import first_blocked, path_length
-from kitti_lang.planning.settings import GridGeometry, PlannerSettings
+from kitti_lang.planning.settings import PlannerSettings
 
 Status = Literal["exact", "fallback", "failed"]
 
@@ -79,9 +80,11 @@ def default_goal_yaw(goal_xy) -> float:
 def reachable_goal(free: FreeSpace, goal_xy: np.ndarray) -> tuple[np.ndarray, float] | None:
     """``(goal, 0.0)`` if the goal's planning cell is free and connected to the start, else the nearest such
     cell's centre and the distance moved; ``None`` when the start cannot move at all."""
-    g = free.geometry
     labels, _ = ndimage.label(free.coarse, structure=np.ones((3, 3), bool))
-    start_label = labels[g.ego_row // free.factor, g.ego_col // free.factor]
+    sr, sc = free.xy_to_rowcol(np.zeros((1, 2)), coarse=True)
+    start_label = labels[int(sr[0]), int(sc[0])]
+    if start_label == 0:
+        return None
     r, c = free.xy_to_rowcol(goal_xy[None], coarse=True)
     r, c = int(r[0]), int(c[0])
     if 0 <= r < labels.shape[0] and 0 <= c < labels.shape[1] and labels[r, c] == start_label:
@@ -109,14 +112,14 @@ def plan(
     goal_xy_ego,
     goal_yaw: float | None = None,
     settings: PlannerSettings | None = None,
-    spec: GridGeometry | None = None,
+    spec: BevSpec | None = None,
     *,
     seed: int | None = None,
 ) -> PlanResult:
     """Plan from the ego (0, 0, yaw 0) to ``goal_xy_ego`` on ``bev`` ((H, W) uint8 channel indices).
 
-    ``spec``: grid geometry (``GridGeometry`` or any object with ``resolution_m``, ``ego_row``, ``ego_col``);
-    default 0.25 m, ego at (104, 64). ``seed`` overrides ``settings.seed`` for this call.
+    ``spec``: the BEV's :class:`kitti_lang.bev.BevSpec` (default ``BevSpec()``: 128 x 128 at 0.25 m, ego at
+    row 104, column 64); the BEV's shape must match it. ``seed`` overrides ``settings.seed`` for this call.
     """
     t0 = time.perf_counter()
     settings = settings or PlannerSettings()

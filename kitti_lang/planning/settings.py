@@ -1,8 +1,7 @@
-"""Planner settings (pydantic, ``extra="forbid"``) and the BEV grid geometry the planner works on."""
+"""Planner settings (pydantic, ``extra="forbid"``)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
@@ -64,32 +63,3 @@ class PlannerSettings(BaseModel):
     @property
     def step_m(self) -> float:
         return self.check_step_m if self.check_step_m is not None else 0.5 * self.plan_resolution_m
-
-
-@dataclass(frozen=True)
-class GridGeometry:
-    """Where the ego sits in the BEV image and the cell size (the BEV convention of docs/ARCHITECTURE.md).
-
-    Cell ``(r, c)`` has its centre at ego ``x = (ego_row - r) * resolution_m`` (ahead), ``y = (ego_col - c) *
-    resolution_m`` (left); the ego (0, 0) is the centre of cell ``(ego_row, ego_col)``. Any object with these
-    three attributes (e.g. a ``bev.BevSpec``) can be passed where a ``GridGeometry`` is expected.
-    """
-
-    resolution_m: float = 0.25
-    ego_row: int = 104
-    ego_col: int = 64
-
-    @classmethod
-    def of(cls, spec) -> "GridGeometry":
-        if spec is None:
-            return cls()
-        if isinstance(spec, cls):
-            return spec
-        try:
-            return cls(float(spec.resolution_m), int(spec.ego_row), int(spec.ego_col))
-        except AttributeError as e:
-            from kitti_lang.planning.errors import PlanningError
-
-            raise PlanningError(
-                f"grid spec {type(spec).__name__} lacks {e.name!r}; pass an object with resolution_m, ego_row, "
-                "ego_col (e.g. kitti_lang.planning.GridGeometry)") from None
