@@ -20,3 +20,10 @@ kitti:
   "08": {frames: 4071, role: available}
   "09": {frames: 1591, role: available}
   "10": {frames: 1201, role: available}
+
+# Procedural towns (kitti-lang's stand-in for CARLA, whose Town1 trained the paper's waypoint network and
+# whose Town2 was held out). Each is a seed and a size; `kitti-lang town --seed S` builds any other seed.
+# traffic_light_share: the share of junctions with traffic lights.
+towns:
+  town1: {seed: 1, size_m: 320, role: train, traffic_light_share: 0.5}
+  town2: {seed: 2, size_m: 220, role: test, traffic_light_share: 0.5}

@@ -1,0 +1,263 @@
+"""Build synthetic sequences in KITTI layout: digital twins of KITTI 00-10 and procedural towns.
+
+``ensure_twin(seq)`` / ``ensure_town(name)`` return a data ROOT (``ROOT/sequences/<seq>/...``,
+``ROOT/poses/<seq>.txt``), built on first use into ``cache_dir()/twins/<seq>-<hash>/`` or
+``cache_dir()/towns/<name>-<hash>/``; the hash covers every setting, the input files and
+``GENERATOR_VERSION``. A build is written to a temporary folder and renamed into place, so a cache
+entry is either complete or absent (two processes building the same entry both succeed).
+
+A twin replays the real drive: ``poses/NN.txt``, ``times.txt`` and ``calib.txt`` are byte copies of the
+KITTI files bundled with kitti-lang, and scans are simulated at the real poses with the real ``Tr``.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from kitti_lang.config import bundled_kitti_dir, cache_dir, load_sequences, stable_hash
+from kitti_lang.errors import ConfigError, DataError
+
+GENERATOR_VERSION = "synth-1"
+TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
+TWIN_SEQUENCES = tuple(f"{i:02d}" for i in range(11))
+
+Progress = Callable[[int, int, str], None]
+
+
+@dataclass
+class BuildReport:
+    root: Path
+    seq: str
+    kind: str
+    n_frames: int
+    frames_written: list[int]
+    points_per_scan: tuple[int, int, int]  # min, median, max
+    graph: dict
+    seconds: dict = field(default_factory=dict)
+    files: list[str] = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        d = dict(self.__dict__)
+        d["root"] = str(self.root)
+        d["frames_written"] = {"count": len(self.frames_written), "first": self.frames_written[0] if self.frames_written else None,
+                               "last": self.frames_written[-1] if self.frames_written else None}
+        return d
+
+
+def _settings_dump(**models) -> dict:
+    return {k: v.model_dump(mode="json") for k, v in models.items()}
+
+
+def _frame_list(n: int, frames: slice | None, default_step: int) -> list[int]:
+    sl = frames if frames is not None else slice(0, None, default_step)
+    out = list(range(n))[sl]
+    if not out:
+        raise ConfigError(f"frame selection {sl.start}:{sl.stop}:{sl.step} selects no frame of {n}")
+    return out
+
+
+def _simulate(world, poses: np.ndarray, frames: list[int], writer, progress: Progress | None, what: str, lidar=None):
+    from kitti_lang.synth.lidar import LidarSimulator, LidarSpec
+
+    sim = LidarSimulator(world, lidar or LidarSpec())
+    t_cast = 0.0
+    for k, f in enumerate(frames):
+        t0 = time.perf_counter()
+        pts, lab = sim.scan(poses[f], f)
+        t_cast += time.perf_counter() - t0
+        writer.add_scan(f, pts, lab)
+        if progress:
+            progress(k + 1, len(frames), what)
+    writer.close()
+    return t_cast
+
+
+def _bundled(seq: str) -> dict[str, Path]:
+    b = bundled_kitti_dir()
+    files = {"poses": b / "poses" / f"{seq}.txt", "calib": b / "sequences" / seq / "calib.txt",
+             "times": b / "sequences" / seq / "times.txt"}
+    for p in files.values():
+        if not p.is_file():
+            raise DataError(p, f"bundled KITTI file missing; kitti-lang ships poses, calib and times for {', '.join(TWIN_SEQUENCES)}")
+    return files
+
+
+def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed: int = 0,
+               progress: Progress | None = None, settings=None, scenery=None, lidar=None) -> BuildReport:
+    """Write the digital twin of KITTI ``seq`` (00-10) under ``out_root`` (KITTI layout)."""
+    from kitti_lang.data.kitti import read_calib, read_poses
+    from kitti_lang.frames import cam2world_to_velo2world
+    from kitti_lang.synth.scenery import GroundModel, ScenerySettings, build_world
+    from kitti_lang.synth.twin import TwinSettings, twin_road_graph
+    from kitti_lang.synth.writer import SequenceWriter
+
+    seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
+    if seq not in TWIN_SEQUENCES:
+        raise ConfigError(f"--seq {seq}: digital twins exist for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} (they need ground-truth poses)")
+    st, sc = settings or TwinSettings(), scenery or ScenerySettings()
+    files = _bundled(seq)
+    t0 = time.perf_counter()
+    cam2world = read_poses(files["poses"], "ground-truth poses")
+    velo2cam = read_calib(files["calib"])["Tr"]
+    velo2world = cam2world_to_velo2world(cam2world, velo2cam)
+    meta = {"kind": "twin", "seq": seq, "seed": seed, "generator": GENERATOR_VERSION,
+            "note": "digital twin of KITTI %s: roads follow the real ground-truth trajectory" % seq}
+    graph = twin_road_graph(velo2world, st, seed, meta)
+    t1 = time.perf_counter()
+    ground = GroundModel.from_poses(velo2world, graph.bounds(margin=sc.ground_reach + 20))
+    world = build_world(graph, ground, sc, seed, keep_xy=velo2world[:, :2, 3])
+    t2 = time.perf_counter()
+    sel = _frame_list(len(cam2world), frames, 10)
+    w = SequenceWriter(out_root, seq)
+    w.copy_calib(files["calib"])
+    w.copy_times(files["times"])
+    w.copy_poses(files["poses"])
+    graph.save(w.seq_dir / "roadgraph.json")
+    t_cast = _simulate(world, velo2world, sel, w, progress, f"twin {seq}: simulating scans", lidar)
+    t3 = time.perf_counter()
+    return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "raycast": t_cast},
+                   {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel)
+
+
+def build_town(name: str, out_root: str | Path, town=None, frames: slice | None = None,
+               progress: Progress | None = None, scenery=None, lidar=None) -> BuildReport:
+    """Write procedural town ``name`` (settings ``town``: a TownSettings) under ``out_root``."""
+    from kitti_lang.synth.scenery import ScenerySettings, build_world
+    from kitti_lang.synth.town import TownSettings, make_town
+    from kitti_lang.synth.writer import SequenceWriter, format_poses, parse_poses
+
+    st, sc = town or TownSettings(), scenery or ScenerySettings()
+    t0 = time.perf_counter()
+    graph, ground, velo2world, poly = make_town(st, name)
+    graph.meta.update({"kind": "town", "seq": name, "generator": GENERATOR_VERSION})
+    t1 = time.perf_counter()
+    world = build_world(graph, ground, sc, st.seed, keep_xy=poly)
+    t2 = time.perf_counter()
+    files = _bundled("00")  # towns use KITTI 00's calibration (the same car and sensor rig)
+    from kitti_lang.data.kitti import read_calib
+
+    velo2cam = read_calib(files["calib"])["Tr"]
+    cam2world = velo2cam @ velo2world @ np.linalg.inv(velo2cam)
+    text = format_poses(cam2world)
+    # simulate at the poses exactly as a reader will parse them from the file
+    from kitti_lang.frames import cam2world_to_velo2world
+
+    velo2world = cam2world_to_velo2world(parse_poses(text), velo2cam)
+    sel = _frame_list(len(cam2world), frames, TOWN_FRAMES_STEP)
+    w = SequenceWriter(out_root, name)
+    w.copy_calib(files["calib"])
+    w.write_times(np.arange(len(cam2world)) / st.rate_hz)
+    (w.root / "poses" / f"{name}.txt").write_text(text)
+    graph.save(w.seq_dir / "roadgraph.json")
+    t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar)
+    t3 = time.perf_counter()
+    return _finish(w, "town", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "raycast": t_cast},
+                   {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel)
+
+
+def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel) -> BuildReport:
+    from kitti_lang.synth.lidar import LidarSpec
+
+    if "lidar" not in models:
+        models["lidar"] = LidarSpec()
+    pts = np.array(w.points)
+    rep = BuildReport(w.root, w.seq, kind, n_frames, sel, (int(pts.min()), int(np.median(pts)), int(pts.max())),
+                      graph.summary(), {k: round(v, 2) for k, v in seconds.items()})
+    info = {"generator": GENERATOR_VERSION, "kind": kind, "seq": w.seq, "seed": seed, "settings": _settings_dump(**models),
+            "frames": {"total": n_frames, "with_scans": len(sel), "first": sel[0], "last": sel[-1],
+                       "step": (sel[1] - sel[0]) if len(sel) > 1 else 1},
+            "points_per_scan": {"min": rep.points_per_scan[0], "median": rep.points_per_scan[1], "max": rep.points_per_scan[2]},
+            "road_graph": rep.graph, "world": world.stats,
+            "note": "ground truth road graph in roadgraph.json: for labels, annotations and metrics only; the replay loop must not read it"}
+    w.write_json("synth.json", info)
+    rep.files = [str(p) for p in (w.seq_dir / "velodyne", w.seq_dir / "labels", w.seq_dir / "calib.txt", w.seq_dir / "times.txt",
+                                  w.root / "poses" / f"{w.seq}.txt", w.seq_dir / "roadgraph.json", w.seq_dir / "synth.json")]
+    return rep
+
+
+# ---------------------------------------------------------------------------------------------------------
+# cache
+
+
+def _file_digest(p: Path) -> str:
+    import hashlib
+
+    return hashlib.sha256(p.read_bytes()).hexdigest()[:16]
+
+
+def twin_key(seq: str, frames_step: int, seed: int) -> str:
+    from kitti_lang.synth.lidar import LidarSpec
+    from kitti_lang.synth.scenery import ScenerySettings
+    from kitti_lang.synth.twin import TwinSettings
+
+    files = _bundled(seq)
+    return stable_hash({"kind": "twin", "seq": seq, "frames_step": frames_step, "seed": seed, "version": GENERATOR_VERSION,
+                        "settings": _settings_dump(twin=TwinSettings(), scenery=ScenerySettings(), lidar=LidarSpec()),
+                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}})
+
+
+def _town_settings(name: str):
+    from kitti_lang.synth.town import TownSettings
+
+    seqs = load_sequences()
+    if name not in seqs.towns:
+        known = ", ".join(seqs.towns) or "none"
+        raise ConfigError(f"no town {name!r} in sequences.yaml (towns: {known}); use `kitti-lang town --seed S` for others")
+    e = seqs.towns[name]
+    return TownSettings(seed=e.seed, size_m=e.size_m, traffic_light_share=e.traffic_light_share)
+
+
+def town_key(name: str, town) -> str:
+    from kitti_lang.synth.lidar import LidarSpec
+    from kitti_lang.synth.scenery import ScenerySettings
+
+    return stable_hash({"kind": "town", "name": name, "frames_step": TOWN_FRAMES_STEP, "version": GENERATOR_VERSION,
+                        "settings": _settings_dump(town=town, scenery=ScenerySettings(), lidar=LidarSpec()),
+                        "calib": _file_digest(_bundled("00")["calib"])})
+
+
+def _cached_build(final: Path, build: Callable[[Path], object]) -> Path:
+    if (final / "sequences").is_dir() and any(final.glob("sequences/*/synth.json")):
+        return final
+    final.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{final.name}-", dir=final.parent))
+    try:
+        build(tmp)
+        try:
+            os.replace(tmp, final)
+        except OSError:
+            if any(final.glob("sequences/*/synth.json")):  # another process finished the same entry first
+                shutil.rmtree(tmp, ignore_errors=True)
+            else:
+                shutil.rmtree(final, ignore_errors=True)
+                os.replace(tmp, final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return final
+
+
+def ensure_twin(seq: str, progress: Progress | None = None, frames_step: int = 10, seed: int = 0) -> Path:
+    """The data root of KITTI ``seq``'s digital twin (scans every ``frames_step``-th frame), built on first use."""
+    seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
+    if seq not in TWIN_SEQUENCES:
+        raise ConfigError(f"sequence {seq!r}: digital twins exist for KITTI 00-10 only")
+    if frames_step < 1:
+        raise ConfigError(f"frames_step must be >= 1, got {frames_step}")
+    final = cache_dir() / "twins" / f"{seq}-{twin_key(seq, frames_step, seed)}"
+    return _cached_build(final, lambda tmp: build_twin(seq, tmp, slice(0, None, frames_step), seed, progress))
+
+
+def ensure_town(name: str, progress: Progress | None = None) -> Path:
+    """The data root of the town ``name`` from sequences.yaml (sequence folder = the town's name), built on first use."""
+    town = _town_settings(name)
+    final = cache_dir() / "towns" / f"{name}-{town_key(name, town)}"
+    return _cached_build(final, lambda tmp: build_town(name, tmp, town, None, progress))

@@ -1,0 +1,284 @@
+"""Digital twin of a KITTI sequence: a road graph that follows the real ground-truth trajectory.
+
+Recipe (all in the velodyne frame of frame 0, the sequence's world):
+
+1. Resample the trajectory every metre; the road centreline lies half a lane to the *left* of the car
+   (right-hand traffic), smoothed over a few metres.
+2. Turns (heading change of 55-150 degrees within about 30 m) become corners: the arc is replaced by its two
+   straight legs meeting at a corner point, which becomes a node. The real trajectory cuts the corner
+   like a real driver; the junction area covers it.
+3. Revisits: a stretch that runs within ``merge_radius`` of an earlier stretch, parallel or antiparallel,
+   is the same road driven again; only new stretches add roads. Where a new stretch leaves or rejoins a
+   known road, that road is split and a junction made.
+4. Wherever roads cross (the trajectory crosses itself), a 4-way junction.
+5. Every corner gets one or two stubs (a T or a 4-way junction), and straight stretches get seeded side
+   streets every ``side_street_spacing`` metres, so "take the second right" has something to count.
+6. Traffic lights at a seeded share of the junctions.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+from scipy.ndimage import gaussian_filter1d
+
+from kitti_lang.synth.graphbuild import GraphBuilder, _project
+from kitti_lang.synth.roadgraph import RoadGraph, resample_polyline
+
+
+class TwinSettings(BaseModel):
+    """How a twin's road graph is derived from a trajectory (all lengths in metres)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    lane_width: float = 3.25
+    merge_radius: float = 6.5
+    merge_angle_deg: float = 30.0
+    turn_min_deg: float = 55.0
+    turn_window: float = 15.0
+    side_street_spacing: tuple[float, float] = (55.0, 110.0)
+    side_street_length: tuple[float, float] = (40.0, 90.0)
+    side_street_clearance: float = 22.0
+    four_way_share: float = 0.4
+    parking_share: float = 0.6
+    sidewalk: tuple[float, float] = (2.5, 4.0)
+    traffic_light_share: float = 0.3
+    keep_out: float = Field(default=2.4, description="no scenery closer than this to the real trajectory")
+
+
+def resample_trajectory(xy: np.ndarray, step: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Trajectory points every ``step`` m (stationary stretches collapse) and the fractional frame index of each."""
+    d = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+    s = np.r_[0.0, np.cumsum(d)]
+    t = np.arange(0.0, s[-1] + 1e-9, step)
+    P = np.stack([np.interp(t, s, xy[:, 0]), np.interp(t, s, xy[:, 1])], axis=1)
+    return P, np.interp(t, s, np.arange(len(xy), dtype=np.float64))
+
+
+def _headings(P: np.ndarray) -> np.ndarray:
+    g = np.gradient(P, axis=0)
+    return np.unwrap(np.arctan2(g[:, 1], g[:, 0]))
+
+
+def centreline_passes(xy: np.ndarray, st: TwinSettings) -> tuple[np.ndarray, list[int]]:
+    """The trajectory turned into a road-centre polyline (1 m steps) with turns replaced by corners;
+    returns the polyline and the indices of its corner points."""
+    P, _ = resample_trajectory(xy, 1.0)
+    if len(P) < 10:
+        return P, []
+    h = _headings(gaussian_filter1d(P, 2.0, axis=0, mode="nearest"))
+    n_left = np.stack([-np.sin(h), np.cos(h)], axis=1)
+    C = gaussian_filter1d(P + n_left * (st.lane_width / 2), 2.0, axis=0, mode="nearest")
+    hc = _headings(C)
+    w = int(st.turn_window)
+    N = len(C)
+    idx = np.arange(N)
+    dh = hc[np.minimum(idx + w, N - 1)] - hc[np.maximum(idx - w, 0)]
+    cand = np.abs(dh) > math.radians(st.turn_min_deg)
+    out, corners = [], []
+    last = 0
+    i = 0
+    while i < N:
+        if not cand[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < N and cand[j + 1] and np.sign(dh[j + 1]) == np.sign(dh[i]):
+            j += 1
+        apex = i + int(np.argmax(np.abs(dh[i:j + 1])))
+        a, b = max(apex - w, last), min(apex + w, N - 1)
+        turn = hc[b] - hc[a]
+        ok = math.radians(st.turn_min_deg) <= abs(turn) <= math.radians(150) and b - a >= 6
+        if ok:
+            d0 = np.array([math.cos(hc[a]), math.sin(hc[a])])
+            d1 = np.array([math.cos(hc[b]), math.sin(hc[b])])
+            den = d0[0] * d1[1] - d0[1] * d1[0]
+            if abs(den) > 1e-3:
+                q = C[b] - C[a]
+                ta = (q[0] * d1[1] - q[1] * d1[0]) / den
+                corner = C[a] + ta * d0
+                if np.hypot(*(corner - C[apex])) < 15.0 and ta > 0:
+                    out.append(C[last:a + 1])
+                    leg_in = resample_polyline(np.vstack([C[a], corner]), 1.0)[1:]
+                    leg_out = resample_polyline(np.vstack([corner, C[b]]), 1.0)[1:-1]
+                    corners.append(sum(len(o) for o in out) + len(leg_in) - 1)
+                    out.extend([leg_in, leg_out])
+                    last = b
+        i = max(j + 1, b + 1 if ok else j + 1)
+    out.append(C[last:])
+    Q = np.concatenate([o for o in out if len(o)])
+    return Q, corners
+
+
+def _coverage(Q: np.ndarray, st: TwinSettings, min_run: int = 6) -> np.ndarray:
+    """covered[i]: Q[i] revisits a road already driven (an earlier sample > 40 m back, close and parallel)."""
+    from scipy.spatial import cKDTree
+
+    h = _headings(Q)
+    tree = cKDTree(Q)
+    pairs = tree.query_ball_point(Q, st.merge_radius)
+    cos_tol = math.cos(math.radians(st.merge_angle_deg))
+    cov = np.zeros(len(Q), bool)
+    for i, js in enumerate(pairs):
+        js = np.asarray(js)
+        js = js[js < i - 40]
+        if len(js):
+            c = np.abs(np.cos(h[i] - h[js]))
+            cov[i] = bool((c > cos_tol).any())
+    # hysteresis: runs shorter than min_run flip to their neighbours' state
+    for _ in range(3):
+        edges = np.flatnonzero(np.diff(cov.astype(np.int8))) + 1
+        starts = np.r_[0, edges]
+        ends = np.r_[edges, len(cov)]
+        changed = False
+        for a, b in zip(starts, ends):
+            if b - a < min_run and a > 0 and b < len(cov):
+                cov[a:b] = ~cov[a]
+                changed = True
+        if not changed:
+            break
+    return cov
+
+
+def _attach(gb: GraphBuilder, p: np.ndarray, exclude_tail_of: int | None = None, max_d: float = 12.0,
+            snap: float = 12.0) -> int | None:
+    """A node on the nearest existing road to ``p`` (splitting it), or None if no road is near."""
+    best = None
+    for k, r in gb.roads.items():
+        P = r["pts"]
+        if k == exclude_tail_of:
+            s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
+            keep = s < s[-1] - 40.0
+            if keep.sum() < 2:
+                continue
+            P = P[keep]
+        i, t, foot, d = _project(P, p)
+        if d < max_d and (best is None or d < best[0]):
+            best = (d, k, foot)
+    if best is None:
+        return None
+    _, k, foot = best
+    n = gb.nearest_node(foot, snap)
+    if n is not None:
+        if gb.degree(n) and n not in (gb.roads[k]["u"], gb.roads[k]["v"]) and _project(gb.roads[k]["pts"], gb.nodes[n])[3] < snap:
+            gb.split(k, gb.nodes[n], node=n)
+        return n
+    return gb.split(k, foot, snap=snap)
+
+
+def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: dict) -> RoadGraph:
+    """The road graph of a twin from its (N, 4, 4) velodyne poses in the world (velo0) frame."""
+    rng = np.random.default_rng([seed, 7001])
+    Q, corners = centreline_passes(velo2world[:, :2, 3], st)
+    cov = _coverage(Q, st)
+    cornerset = set(corners)
+
+    def attrs(kind: str) -> dict:
+        sw = float(rng.uniform(*st.sidewalk))
+        park = (bool(rng.random() < st.parking_share), bool(rng.random() < st.parking_share))
+        return {"width": 2 * st.lane_width, "lanes": 2, "lane_width": st.lane_width, "sidewalk": sw,
+                "parking": park, "kind": kind}
+
+    gb = GraphBuilder()
+    edges = np.flatnonzero(np.diff(cov.astype(np.int8))) + 1
+    starts, ends = np.r_[0, edges], np.r_[edges, len(Q)]
+    for a, b in zip(starts, ends):
+        if cov[a]:
+            continue
+        seg = Q[a:b]
+        if len(seg) < 2:
+            continue
+        # start: attach to the road we come from, if any
+        u = _attach(gb, seg[0]) if a > 0 else None
+        if u is None:
+            u = gb.add_node(seg[0], "end")
+        # split the run at its corners
+        cut = [c - a for c in corners if a < c < b - 1]
+        pieces = np.split(np.arange(len(seg)), cut)
+        cur = u
+        for pi, ix in enumerate(pieces):
+            last_piece = pi == len(pieces) - 1
+            if last_piece:
+                v = gb.add_node(seg[ix[-1]], "end")
+            else:
+                v = gb.add_node(seg[ix[-1] + 1], "corner")
+            inner = seg[ix[1:-1]] if len(ix) > 2 else np.zeros((0, 2))
+            k = gb.add_road(cur, v, inner, **attrs("trajectory"))
+            cur = v
+        # end: rejoin the road we drive onto next (possibly this run's own start)
+        if b < len(Q):
+            n = _attach(gb, seg[-1], exclude_tail_of=k)
+            if n is not None and n != cur:
+                gb.merge_node_into(cur, n)
+    gb.add_crossings(snap=10.0)
+    gb.collapse_short_roads(12.0)
+
+    # stubs at corners: a T (one stub) or a 4-way (two)
+    for n, kind in sorted(gb.node_kind.items()):
+        if kind != "corner" or n not in gb.nodes or gb.degree(n) != 2:
+            continue
+        p = gb.nodes[n]
+        dirs = []
+        for k in gb.incident(n):
+            r = gb.roads[k]
+            P = r["pts"] if r["u"] == n else r["pts"][::-1]
+            q = P[min(len(P) - 1, 5)]
+            dirs.append(math.atan2(*(p - q)[::-1]))  # direction pointing *out of* the node, opposite the road
+        order = list(rng.permutation(len(dirs)))
+        want = 2 if rng.random() < st.four_way_share else 1
+        made = 0
+        for o in order:
+            if made >= want:
+                break
+            L = float(rng.uniform(*st.side_street_length))
+            tip = gb.try_branch(p, dirs[o], L, st.side_street_clearance, 25.0, exclude_near=st.side_street_clearance)
+            if tip is not None:
+                e = gb.add_node(tip[-1], "end")
+                gb.add_road(n, e, tip[1:-1], **attrs("stub"))
+                made += 1
+
+    # side streets along straight stretches of trajectory roads
+    for k in sorted(list(gb.roads)):
+        if k not in gb.roads or gb.roads[k]["kind"] != "trajectory":
+            continue
+        P = gb.roads[k]["pts"]
+        s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
+        pos = float(rng.uniform(*st.side_street_spacing)) * 0.6
+        bases = []
+        while pos < s[-1] - 30.0:
+            if pos > 30.0:
+                bases.append(pos)
+            pos += float(rng.uniform(*st.side_street_spacing))
+        rid, consumed = k, 0.0
+        for sb in bases:
+            if rid not in gb.roads:
+                break
+            P = gb.roads[rid]["pts"]
+            s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
+            i = int(np.clip(np.searchsorted(s, sb - consumed), 1, len(P) - 2))
+            base = P[i]
+            tdir = P[min(i + 2, len(P) - 1)] - P[max(i - 2, 0)]
+            ang = math.atan2(tdir[1], tdir[0])
+            sides = {0: [1], 1: [-1], 2: [1, -1]}[int(rng.choice(3, p=[0.4, 0.4, 0.2]))]
+            tips = []
+            for sd in sides:
+                dev = math.radians(float(rng.uniform(-12, 12)))
+                L = float(rng.uniform(*st.side_street_length))
+                tip = gb.try_branch(base, ang + sd * math.pi / 2 + dev, L, st.side_street_clearance, 30.0,
+                                    exclude_near=st.side_street_clearance, extra_keep=None)
+                if tip is not None and gb.nearest_node(base, 30.0) is None:
+                    tips.append(tip)
+            if not tips:
+                continue
+            v = gb.roads[rid]["v"]
+            n = gb.split(rid, base)
+            consumed += float(s[i])
+            for tip in tips:
+                e = gb.add_node(tip[-1], "end")
+                gb.add_road(n, e, tip[1:-1], **attrs("side"))
+            # continue along the second half of the split road
+            nxt = [q for q in gb.incident(n) if gb.roads[q]["u"] == n and gb.roads[q]["v"] == v]
+            rid = nxt[0] if nxt else -1
+    return gb.finish(rng, st.traffic_light_share, meta)
