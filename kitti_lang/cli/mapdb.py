@@ -1,0 +1,152 @@
+"""`kitti-lang build-db` and `kitti-lang bev`: the registered semantic map of a sequence and its BEV."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import typer
+
+from kitti_lang.cli.common import console, parse_frames, progress_bar, root_option, seq_option
+
+POSES_HELP = "Pose source: gt (KITTI ground truth), semantickitti (SuMa) or kiss-icp (odometry, cached)."
+FRAMES_HELP = "Frames to register, A:B[:STEP] (B exclusive), e.g. 0:1000:2. Default: every frame with a scan."
+CACHE_HELP = "Database folder root (default: the per-user cache, $KITTI_LANG_CACHE/mapdb or ~/.cache/kitti-lang/mapdb)."
+
+
+def _settings(voxel: float, max_range: float):
+    from kitti_lang.mapdb import MapDBSettings
+
+    try:
+        return MapDBSettings(voxel_size=voxel, max_range=max_range)
+    except ValueError as e:  # pydantic ValidationError is a ValueError
+        from kitti_lang.errors import ConfigError
+
+        raise ConfigError(f"map settings: {str(e).splitlines()[-1].strip()}") from None
+
+
+def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force=False):
+    """Open the sequence and its database (building it if needed); prints the data source."""
+    from kitti_lang.mapdb import MapDB
+    from kitti_lang.mapdb.build import build, db_path, is_built, plan_for_sequence
+    from kitti_lang.sources import open_sequence
+
+    settings = _settings(voxel, max_range)
+    with progress_bar() as prog:
+        sequence, info = open_sequence(seq, root, progress=prog)
+        console.print(f"[bold]{info.describe()}[/bold]")
+        plan = plan_for_sequence(sequence, poses, parse_frames(frames), settings, source_info=info)
+        hit = is_built(db_path(plan, settings, cache_dir)) and not force
+        path = build(plan, settings, db_root=cache_dir, force=force, workers=workers, progress=prog)
+    return MapDB.open(path), hit, info
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("build-db")
+    def build_db_cmd(
+        seq: str = seq_option(),
+        root: Path = root_option(),
+        poses: str = typer.Option("gt", "--poses", help=POSES_HELP),
+        frames: str = typer.Option(None, "--frames", help=FRAMES_HELP),
+        cache_dir: Path = typer.Option(None, "--cache-dir", help=CACHE_HELP),
+        voxel: float = typer.Option(0.2, "--voxel", help="Voxel size (m); one point per voxel, majority class."),
+        max_range: float = typer.Option(40.0, "--max-range", help="Drop returns farther than this from the LiDAR (m)."),
+        workers: int = typer.Option(2, "--workers", help="Threads reading and voxelising scans."),
+        force: bool = typer.Option(False, "--force", help="Rebuild even if the cache holds this database."),
+        as_json: bool = typer.Option(False, "--json", help="Print the database's meta.json."),
+    ) -> None:
+        """Build the registered semantic point database of a sequence (cached; a rebuild with the same inputs
+        and settings is a cache hit).
+
+        Scans are range-filtered, moving objects and outliers dropped, registered with the pose source, and
+        voxelised with the majority class per voxel; the result is tiled for fast queries at any pose.
+
+        Example: kitti-lang build-db --seq 00 --root ../shared/kitti/scans
+        """
+        db, hit, _ = _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force)
+        m = db.meta
+        if as_json:
+            console.print_json(json.dumps(m))
+            return
+        st, fr = m["stats"], m["frames"]
+        skipped = ", ".join(f"{v} {k.replace('_', ' ')}" for k, v in fr.items()
+                            if k in ("missing_scan", "no_pose", "unlabelled") and v)
+        console.print(("cache hit: " if hit else "built: ") + str(db.path))
+        console.print(f"frames        {fr['used']} registered ({fr['first']}..{fr['last']}) with {m['poses']} poses"
+                      + (f"; skipped: {skipped}" if skipped else ""))
+        console.print(f"points        {st['points_in']:,} read, {st['points_kept']:,} kept "
+                      f"({st['points_range']:,} out of range, {st['points_dropped_class']:,} moving/outlier)")
+        console.print(f"map           {st['voxels']:,} voxels of {m['settings']['voxel_size']} m in {st['tiles']:,} tiles "
+                      f"of {m['tile_size_m']:.1f} m; bounds x {m['bounds']['min'][0]:.0f}..{m['bounds']['max'][0]:.0f} "
+                      f"y {m['bounds']['min'][1]:.0f}..{m['bounds']['max'][1]:.0f} m")
+        if not hit:
+            console.print(f"time          {st['build_s']:.1f} s ({st['scans_per_s']:.0f} scans/s)")
+
+    @app.command("bev")
+    def bev_cmd(
+        seq: str = seq_option(),
+        frame: int = typer.Option(..., "--frame", "-f", help="Frame whose recorded pose is the query pose."),
+        root: Path = root_option(),
+        yaw_offset: float = typer.Option(0.0, "--yaw-offset", help="Turn the query pose by this many degrees (left +)."),
+        dx: float = typer.Option(0.0, "--dx", help="Move the query pose forward by this many metres (frame's ego frame)."),
+        dy: float = typer.Option(0.0, "--dy", help="Move the query pose left by this many metres (frame's ego frame)."),
+        png: Path = typer.Option(None, "--png", help="Write the BEV picture here (legend, ego marked)."),
+        npy: Path = typer.Option(None, "--npy", help="Write the (9, H, W) uint8 one-hot BEV here (or (2, H, W) with --occupancy)."),
+        occupancy: bool = typer.Option(False, "--occupancy", help="The occupancy variant (Baseline 1): [free, occupied]."),
+        poses: str = typer.Option("gt", "--poses", help=POSES_HELP),
+        frames: str = typer.Option(None, "--frames", help="Frames of the database to use. " + FRAMES_HELP),
+        cache_dir: Path = typer.Option(None, "--cache-dir", help=CACHE_HELP),
+        resolution: float = typer.Option(0.25, "--resolution", help="BEV cell size (m)."),
+        size: int = typer.Option(128, "--size", help="BEV cells on a side; the ego stays at 13/16 of the height, centred."),
+    ) -> None:
+        """Write the BEV at the pose of a frame, optionally perturbed: the map database is queried at that
+        (virtual) pose and projected to the paper's 9 channels.
+
+        Example: kitti-lang bev --seq 00 --root ../shared/kitti/scans --frame 0 --png bev.png
+        """
+        import numpy as np
+
+        from kitti_lang.bev import BevSpec, one_hot
+        from kitti_lang.data.labels import BEV_CHANNELS
+        from kitti_lang.errors import ConfigError
+        from kitti_lang.mapdb import perturb
+
+        if size < 8:
+            raise ConfigError(f"--size {size}: the BEV needs at least 8 cells on a side")
+        spec = BevSpec(resolution=resolution, rows=size, cols=size, ego_row=round(size * 13 / 16), ego_col=size // 2)
+        db, _, info = _open_db(seq, root, poses, frames, cache_dir, 0.2, 40.0, 2)
+        pose = perturb(db.frame_pose2d(frame), dx, dy, math.radians(yaw_offset))
+        if not (db.frames.min() <= frame <= db.frames.max()):
+            console.print(f"[yellow]note: frame {frame} is outside the registered frames {db.frames.min()}..{db.frames.max()}; "
+                          "the map may not cover its pose[/yellow]")
+        where = f"pose x {pose[0]:.2f} m, y {pose[1]:.2f} m, yaw {math.degrees(pose[2]):.1f} deg"
+        title = (f"{info.kind} {db.seq} frame {frame} ({db.poses} poses)"
+                 + (f", perturbed dx {dx:+.1f} dy {dy:+.1f} m yaw {yaw_offset:+.0f} deg" if (dx or dy or yaw_offset) else ""))
+        if png is None and npy is None:
+            png = Path("outputs") / "bev" / f"{db.seq}-{frame:06d}{'-occ' if occupancy else ''}.png"
+        if occupancy:
+            from kitti_lang.bev.render import render_occupancy_png
+
+            occ = db.occupancy(*pose, spec)
+            console.print(f"{where}; free {occ[0].mean():.1%}, occupied {occ[1].mean():.1%}, "
+                          f"unobserved {1 - occ.sum(0).mean():.1%} of {size}x{size} cells at {resolution} m")
+            if npy:
+                npy.parent.mkdir(parents=True, exist_ok=True)
+                np.save(npy, occ)
+            if png:
+                render_occupancy_png(occ, png, spec, title + ", occupancy")
+        else:
+            from kitti_lang.bev.render import render_bev_png
+
+            img = db.bev(*pose, spec)
+            frac = np.bincount(img.ravel(), minlength=len(BEV_CHANNELS)) / img.size
+            console.print(f"{where}; " + ", ".join(f"{n} {f:.1%}" for n, f in zip(BEV_CHANNELS, frac) if f > 0))
+            if npy:
+                npy.parent.mkdir(parents=True, exist_ok=True)
+                np.save(npy, one_hot(img))
+            if png:
+                render_bev_png(img, png, spec, title)
+        for p in (png, npy):
+            if p:
+                console.print(f"wrote {p}")
