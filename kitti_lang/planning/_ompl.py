@@ -7,9 +7,19 @@ path simplifier) draws its seed from one process-global seed generator when it i
 ``ou.RNG.setSeed(s)`` called after RNGs exist logs "Random number generation already started. Changing seed
 now will not lead to deterministic sampling." but still **re-seeds that generator**, so every RNG created
 afterwards gets the same seed sequence. :func:`solve` therefore calls ``setSeed`` (logging muted) before it
-builds anything, and builds its objects in a fixed order: a solve depends only on its inputs and seed, not on
-what ran earlier in the process (tested in-process and across subprocesses). Seed 0 is special in OMPL
-(rejected once RNGs exist, so silently non-deterministic); :func:`ompl_seed` maps every seed to 1..2**31-1.
+builds anything and again before each RRT* attempt (seed :func:`attempt_seed`), and builds its objects in a
+fixed order: a solve depends only on its inputs and seed, not on what ran earlier in the process (tested
+in-process and across subprocesses), so episodes can run in any process and any order. Seed 0 is special in
+OMPL (ignored once RNGs exist, so silently non-deterministic): :func:`ompl_seed` maps every seed to
+1..2**31-1. The generator is process-global: two threads planning at once would interleave their seeds, so
+parallelise with processes (a Python validity callback holds the GIL anyway).
+
+**Search.** (1) The single steering curve to the goal (Reeds-Shepp/Dubins optimal when collision-free).
+(2) Else up to ``restarts`` RRT* attempts of ``max_iterations`` each (stopping at the first exact solution by
+default); an approximate result is repaired by one steering curve from its path to a goal state when one is
+free. (3) Deterministic shortcutting (:func:`_shortcut`). Goal headings: :func:`goal_yaws`. Collision
+checks: a Python callback on the coarse grid as a flat Python list (Reeds-Shepp/Dubins, with OMPL's own
+curve motion validators), or a numpy straight-edge ``MotionValidator`` (SE(2)).
 """
 
 from __future__ import annotations

@@ -29,7 +29,9 @@ class PlannerSettings(BaseModel):
         "first-solution", description="when RRT* stops before its budget: at its first exact solution (then the "
         "path is shortcut; fastest), once its cost <= stop_cost_factor x the start-goal steering distance, or never")
     stop_cost_factor: float = Field(1.25, gt=1)
-    max_wall_ms: float = Field(500.0, gt=0, description="wall-time safety cap for one solve (not reproducible)")
+    max_wall_ms: float = Field(
+        2000.0, gt=0, description="wall-time safety cap for the RRT* attempts of one call; when it fires the "
+        "result is not reproducible (recorded in notes). The iteration budget is the real bound")
     range_m: float = Field(9.0, gt=0, description="RRT* extension range")
     goal_bias: float = Field(0.3, ge=0, le=1)
     rewire_factor: float = Field(1.1, gt=0, description="RRT* k-nearest rewiring factor (OMPL default 1.1)")
