@@ -18,12 +18,17 @@ CACHE_HELP = "Database folder root (default: the per-user cache, $KITTI_LANG_CAC
 def _settings(voxel: float, max_range: float):
     from kitti_lang.mapdb import MapDBSettings
 
+    from pydantic import ValidationError
+
+    from kitti_lang.errors import ConfigError
+
     try:
         return MapDBSettings(voxel_size=voxel, max_range=max_range)
-    except ValueError as e:  # pydantic ValidationError is a ValueError
-        from kitti_lang.errors import ConfigError
-
-        raise ConfigError(f"map settings: {str(e).splitlines()[-1].strip()}") from None
+    except ValidationError as e:
+        err = e.errors()[0]
+        where = ".".join(str(p) for p in err["loc"]) or "settings"
+        opt = {"voxel_size": "--voxel", "max_range": "--max-range"}.get(where, where)
+        raise ConfigError(f"map settings: {opt} ({where}): {err['msg']}") from None
 
 
 def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force=False):

@@ -89,11 +89,18 @@ class _ScanKeyer:
             st.points_dropped_class += int(np.count_nonzero(dropc & keep))
             keep &= ~dropc
         P = P[keep]
+        # world = R p + t, written out per axis: BLAS is slow and erratic for (N, 3) x (3, 3) on busy cores
         R = velo2world[:3, :3].astype(np.float32)
         t = velo2world[:3, 3].astype(np.float32)
-        Pw = P @ R.T
-        Pw += t
-        ix, iy, iz, ok = self.vk.voxel_index(Pw)
+        x, y, z = P[:, 0], P[:, 1], P[:, 2]
+        W = []
+        for i in range(3):
+            w = x * R[i, 0]
+            w += y * R[i, 1]
+            w += z * R[i, 2]
+            w += t[i]
+            W.append(w)
+        ix, iy, iz, ok = self.vk.voxel_index_xyz(*W)
         if sem is None:
             cls = np.full(len(P), self.compact[0], np.uint8)
         else:

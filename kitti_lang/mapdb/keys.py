@@ -85,8 +85,18 @@ class VoxelKeys:
 
     def voxel_index(self, P: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(ix, iy, iz) int64 offset voxel indices of world points (N, 3), and a mask of those in range."""
-        q = np.floor(P * np.float32(1.0 / self.voxel_size)).astype(np.int64)
-        ix, iy, iz = q[:, 0] + XY_OFFSET, q[:, 1] + XY_OFFSET, q[:, 2] + Z_OFFSET
+        return self.voxel_index_xyz(P[:, 0], P[:, 1], P[:, 2])
+
+    def voxel_index_xyz(self, x: np.ndarray, y: np.ndarray, z: np.ndarray):
+        inv = np.float32(1.0 / self.voxel_size)
+        out = []
+        for a, off in ((x, XY_OFFSET), (y, XY_OFFSET), (z, Z_OFFSET)):
+            q = a * inv
+            np.floor(q, out=q)
+            qi = q.astype(np.int64)
+            qi += off
+            out.append(qi)
+        ix, iy, iz = out
         ok = ((ix >= 0) & (ix < 1 << XY_BITS) & (iy >= 0) & (iy < 1 << XY_BITS) & (iz >= 0) & (iz < 1 << Z_BITS))
         return ix, iy, iz, ok
 

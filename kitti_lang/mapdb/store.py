@@ -47,7 +47,8 @@ MMAP_ARRAYS = ("xyz", "cls", "hits", "zrel", "col_start", "col_xy")
 class _ColumnIndex:
     """Columns that can change a BEV, for one (taxonomy, height rule): float64 x, y, score, per-tile offsets."""
 
-    xy: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
     score: np.ndarray
     tile_off: np.ndarray
     back: np.ndarray  # score -> output value
@@ -64,8 +65,7 @@ class MapDB:
         self._a = arrays
         self._vk = VoxelKeys(self.settings.voxel_size, self.settings.tile_bits)
         self._columns: dict[tuple, _ColumnIndex] = {}
-        self._buf = np.empty((0, 2), np.float64)
-        self._sbuf = np.empty(0, np.uint8)
+        self._bufs: tuple[np.ndarray, ...] = ()
 
     # ---- opening -----------------------------------------------------------------------------------------
     @classmethod
@@ -97,9 +97,21 @@ class MapDB:
     def for_sequence(cls, seq, source_info=None, poses: str = "gt", frames=None,
                      settings: MapDBSettings | None = None, *, db_root=None, workers: int = 2,
                      progress=None) -> "MapDB":
-        """The database of a sequence, built into the cache on first use."""
+        """The database of a sequence, built into the cache on first use.
+
+        ``seq`` is a :class:`~kitti_lang.data.kitti.KittiSequence`, or a sequence id: then it is opened under
+        ``source_info.root`` when given, else with :func:`kitti_lang.sources.open_sequence`."""
         from kitti_lang.mapdb.build import build_db
 
+        if isinstance(seq, (str, int)):
+            if source_info is not None:
+                from kitti_lang.data.kitti import KittiSequence
+
+                seq = KittiSequence(source_info.root, source_info.seq if source_info.seq else seq)
+            else:
+                from kitti_lang.sources import open_sequence
+
+                seq, source_info = open_sequence(str(seq), progress=progress)
         return cls.open(build_db(seq, poses, frames, settings, source_info=source_info, db_root=db_root,
                                  workers=workers, progress=progress))
 
@@ -220,7 +232,9 @@ class MapDB:
         col = np.maximum.reduceat(score, np.asarray(cs[:-1])) if len(score) else np.zeros(0, np.uint8)
         keep = col > drop_upto
         tile_off = np.r_[0, np.cumsum(keep)][self._a["tile_col"]]
-        ci = _ColumnIndex(np.asarray(self._a["col_xy"])[keep].astype(np.float64), col[keep], tile_off, back)
+        xy = np.asarray(self._a["col_xy"])[keep]
+        ci = _ColumnIndex(np.ascontiguousarray(xy[:, 0], np.float64), np.ascontiguousarray(xy[:, 1], np.float64),
+                          col[keep], tile_off, back)
         self._columns[(kind, key)] = ci
         return ci
 
@@ -250,27 +264,34 @@ class MapDB:
         lo, hi = self.tile_ranges(x, y, yaw, spec)
         a, b = ci.tile_off[lo], ci.tile_off[hi]
         n = int((b - a).sum())
-        if len(self._buf) < n:
-            self._buf = np.empty((int(n * 1.5) + 1024, 2), np.float64)
-            self._sbuf = np.empty(len(self._buf), np.uint8)
-        M, o = spec.world_to_rowcol_affine(x, y, yaw)
-        buf, sbuf, pos = self._buf, self._sbuf, 0
-        for ai, bi in zip(a.tolist(), b.tolist()):
+        if not self._bufs or len(self._bufs[0]) < n:
+            cap = int(n * 1.5) + 1024
+            self._bufs = (*(np.empty(cap, np.float64) for _ in range(5)), np.empty(cap, np.uint8))
+        xb, yb, rb, cb, tb, sb = (buf[:n] for buf in self._bufs)
+        pos = 0
+        for ai, bi in zip(a.tolist(), b.tolist()):  # one contiguous run per tile row
             k = bi - ai
             if k:
-                np.matmul(ci.xy[ai:bi], M, out=buf[pos:pos + k])
-                sbuf[pos:pos + k] = ci.score[ai:bi]
+                xb[pos:pos + k] = ci.x[ai:bi]
+                yb[pos:pos + k] = ci.y[ai:bi]
+                sb[pos:pos + k] = ci.score[ai:bi]
                 pos += k
         H, W = spec.rows, spec.cols
         img = np.zeros((H + 2) * (W + 2), np.uint8)
         if n:
-            v = buf[:n]
-            v += o + 1.0  # one cell of padding on every side collects the points outside the grid
-            np.clip(v, 0.0, np.array([H + 1.0, W + 1.0]), out=v)
-            rc = v.astype(np.int32)  # truncation == floor: all values are >= 0 here
-            flat = rc[:, 0] * (W + 2)
-            flat += rc[:, 1]
-            np.maximum.at(img, flat, sbuf[:n])
+            # (row_f, col_f) = (x, y) @ M + o, written out (BLAS is slow and erratic for skinny arrays), plus one
+            # cell of padding on every side that collects the points outside the grid after clipping
+            M, o = spec.world_to_rowcol_affine(x, y, yaw)
+            for out, j, hi in ((rb, 0, H + 1.0), (cb, 1, W + 1.0)):
+                np.multiply(xb, M[0, j], out=out)
+                np.multiply(yb, M[1, j], out=tb)
+                out += tb
+                out += o[j] + 1.0
+                np.clip(out, 0.0, hi, out=out)
+            flat = rb.astype(np.int32)  # truncation == floor: all values are >= 0 here
+            flat *= W + 2
+            flat += cb.astype(np.int32)
+            np.maximum.at(img, flat, sb)
         return img.reshape(H + 2, W + 2)[1:H + 1, 1:W + 1]
 
     def bev(self, x: float, y: float, yaw: float, spec: BevSpec | None = None,
