@@ -1,0 +1,90 @@
+"""Checkpoints: one folder per network, ``model.pt`` (state dict), ``config.json`` (the full
+:class:`WgnSettings` plus the BEV spec) and ``record.json`` (the data it was trained on: worlds, sample
+counts, dataset keys, seeds, git commit, timings, training history, the command).
+
+The three default checkpoints ship in ``kitti_lang/resources/models/wgn/<model>/``."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+from importlib import resources
+from pathlib import Path
+
+from kitti_lang.errors import ModelError
+from kitti_lang.waypoint.settings import MODEL_NAMES, WgnSettings
+
+FILES = ("model.pt", "config.json", "record.json")
+
+
+def default_dir(model: str) -> Path:
+    if model not in MODEL_NAMES:
+        raise ModelError(f"unknown waypoint model {model!r}; expected one of {', '.join(MODEL_NAMES)}")
+    return Path(str(resources.files("kitti_lang") / "resources" / "models" / "wgn" / model))
+
+
+def git_commit() -> str | None:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent, capture_output=True,
+                             text=True, timeout=5)
+        return out.stdout.strip() or None if out.returncode == 0 else None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def save(path: str | Path, model, settings: WgnSettings, spec, record: dict) -> Path:
+    """Write a checkpoint folder atomically (temp folder, then rename over any old one)."""
+    import torch
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}-", dir=path.parent))
+    try:
+        state = {k: v.detach().cpu() for k, v in model.state_dict().items()}
+        torch.save(state, tmp / "model.pt")
+        cfg = {"settings": settings.model_dump(mode="json"), "bev_spec": spec.as_dict()}
+        (tmp / "config.json").write_text(json.dumps(cfg, indent=2) + "\n")
+        (tmp / "record.json").write_text(json.dumps(record, indent=2, default=str) + "\n")
+        if path.exists():
+            old = path.with_name(f".{path.name}-old-{os.getpid()}")
+            path.rename(old)
+            tmp.rename(path)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            tmp.rename(path)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return path
+
+
+def load(path: str | Path):
+    """(state_dict, WgnSettings, BevSpec, record) of a checkpoint folder; ModelError naming what is wrong."""
+    import torch
+    from pydantic import ValidationError
+
+    from kitti_lang.bev import BevSpec, HeightRule
+
+    path = Path(path)
+    missing = [f for f in FILES if not (path / f).is_file()]
+    if missing:
+        raise ModelError(f"{path}: not a waypoint checkpoint (missing {', '.join(missing)}); "
+                         "make one with: kitti-lang train wgn --model cnn-d")
+    try:
+        cfg = json.loads((path / "config.json").read_text())
+        record = json.loads((path / "record.json").read_text())
+        settings = WgnSettings.model_validate(cfg["settings"])
+        sd = dict(cfg["bev_spec"])
+        sd["height"] = HeightRule(**{k: tuple(v) if isinstance(v, list) else v for k, v in sd["height"].items()})
+        spec = BevSpec(**sd)
+    except (OSError, json.JSONDecodeError, KeyError, TypeError, ValidationError) as e:
+        raise ModelError(f"{path}/config.json: does not fit this version of kitti-lang ({e.__class__.__name__}: "
+                         f"{str(e).splitlines()[0]})") from None
+    try:
+        state = torch.load(path / "model.pt", map_location="cpu", weights_only=True)
+    except Exception as e:  # torch raises many kinds here
+        raise ModelError(f"{path}/model.pt: cannot read the weights ({e.__class__.__name__}: {e})") from None
+    return state, settings, spec, record

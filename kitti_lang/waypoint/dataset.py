@@ -1,0 +1,320 @@
+"""Training and evaluation data of the waypoint networks: poses sampled on a world's lanes, the BEV queried
+there exactly as the replay queries it (``MapDB.bev`` / ``MapDB.occupancy``), and labels from the road graph.
+
+One sample = one pose and its BEV (semantic and occupancy), with for each of the 8 tokens the ground-truth
+waypoint (ego frame), whether it is defined, its label and whether it is a branch decision
+(:mod:`kitti_lang.waypoint.roads`); the goal point of every option (the encoder-decoder's "all plausible
+goals"); and the scene labels. Pose sampling (:class:`SamplingSettings`): a lane of the road graph
+(weighted by length, both directions), a position on it (a share ``junction_share`` within
+``junction_zone_m`` before a junction), a lateral offset and a yaw perturbation. A pose whose BEV shows
+little road around the ego (the map database never saw that street) is redrawn.
+
+Datasets are cached in ``cache_dir()/datasets/<key>/`` (``data.npz`` + ``meta.json``) keyed by
+``stable_hash`` of the worlds, settings, BEV spec, seed and each world's map-database key.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from kitti_lang.config import cache_dir, stable_hash
+from kitti_lang.data.labels import CHANNEL_INDEX
+from kitti_lang.errors import DataError, KittiLangError
+from kitti_lang.waypoint.inputs import occupancy_code
+from kitti_lang.waypoint.roads import OPTIONS, TOKENS, RoadsError, goal_of, local_roads, resolve_option, scene_of
+from kitti_lang.waypoint.goalmap import dedupe
+from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
+
+DATASET_VERSION = 1
+ARRAYS = ("bev", "occ", "pose", "heading", "road", "dyaw", "lateral", "world", "base", "wp", "wp_valid", "wp_label",
+          "wp_decision", "goals", "goals_valid", "scene")
+MIN_ROAD_SHARE = 0.25  # of the 8 m x 8 m box around the ego, for a pose to count as observed
+
+
+# ---- worlds ------------------------------------------------------------------------------------------------
+
+@dataclass
+class World:
+    """A world to sample: its road graph (labels only) and the BEV queries of its map database."""
+
+    name: str
+    graph: object
+    bev: callable  # (x, y, yaw, spec) -> (H, W) uint8
+    occupancy: callable  # (x, y, yaw, spec) -> (2, H, W) uint8
+    source: dict = field(default_factory=dict)  # SourceInfo.as_dict() and the map database key
+    key: str = ""  # what identifies the world's content, for cache keys
+
+    def describe(self) -> str:
+        return f"{self.name} ({self.source.get('kind', '?')})"
+
+
+def open_world(name: str, progress=None) -> World:
+    """A town or the twin of a KITTI sequence: road graph + map database (built into the cache on first use)."""
+    from kitti_lang.mapdb import MapDB
+    from kitti_lang.sources import open_sequence
+    from kitti_lang.synth.roadgraph import RoadGraph
+
+    seq, info = open_sequence(name, progress=progress)
+    if info.kind == "kitti":
+        raise DataError(info.root / "sequences" / info.seq, "real KITTI has no road graph to label waypoints with; "
+                        "the waypoint datasets use the synthetic towns and twins (unset KITTI_ROOT or --root)")
+    graph = RoadGraph.load(info.root / "sequences" / info.seq / "roadgraph.json")
+    db = MapDB.for_sequence(info.seq, info, poses="gt", progress=progress)
+    meta = getattr(db, "meta", {}) or {}
+    key = stable_hash({"db": str(getattr(db, "path", "")), "graph": graph.summary(), "meta": meta.get("key", "")})
+    src = {**info.as_dict(), "mapdb": str(getattr(db, "path", ""))}
+    return World(info.seq, graph, db.bev, db.occupancy, src, key)
+
+
+def toy_world(seed: int = 0, **kw) -> World:
+    """A hand-made grid town rasterised directly (tests, benchmarks)."""
+    from kitti_lang.waypoint.toy import ToyRenderer, grid_town
+
+    g = grid_town(seed=seed, **kw)
+    r = ToyRenderer(g, seed=seed)
+    return World(f"toy{seed}", g, r.bev, r.occupancy, {"kind": "toy", "seed": seed}, f"toy-{seed}-{stable_hash(kw)}")
+
+
+# ---- the data --------------------------------------------------------------------------------------------
+
+@dataclass
+class WgnData:
+    """Arrays of N samples (see the module docstring); ``worlds[world[i]]`` names sample i's world."""
+
+    bev: np.ndarray  # (N, H, W) uint8 channel index
+    occ: np.ndarray  # (N, H, W) uint8 occupancy code (0 unseen, 1 free, 2 occupied)
+    pose: np.ndarray  # (N, 3) float64 ego pose (x, y, yaw) incl. perturbation
+    heading: np.ndarray  # (N,) travel heading of the lane
+    road: np.ndarray  # (N,) int32 road id
+    dyaw: np.ndarray  # (N,) yaw perturbation (rad)
+    lateral: np.ndarray  # (N,) lateral offset (m, + left)
+    world: np.ndarray  # (N,) int16 index into worlds
+    base: np.ndarray  # (N,) int32 base pose index (eval sets: one base pose at several yaws)
+    wp: np.ndarray  # (N, 8, 2) float32 GT waypoint per token (ego)
+    wp_valid: np.ndarray  # (N, 8) bool
+    wp_label: np.ndarray  # (N, 8) int8 index into OPTIONS
+    wp_decision: np.ndarray  # (N, 8) bool
+    goals: np.ndarray  # (N, 4, 2) float32 GT point per option (OPTIONS order), ego
+    goals_valid: np.ndarray  # (N, 4) bool (deduplicated)
+    scene: np.ndarray  # (N, 6) float32 SceneLabels.as_array()
+    worlds: list[str] = field(default_factory=list)
+    meta: dict = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return len(self.bev)
+
+    def subset(self, idx) -> "WgnData":
+        idx = np.asarray(idx)
+        return WgnData(**{a: getattr(self, a)[idx] for a in ARRAYS}, worlds=list(self.worlds), meta=dict(self.meta))
+
+    @staticmethod
+    def concat(parts: list["WgnData"]) -> "WgnData":
+        worlds: list[str] = []
+        arrays = {a: [] for a in ARRAYS}
+        base_off = 0
+        for p in parts:
+            remap = np.array([worlds.index(w) if w in worlds else (worlds.append(w) or len(worlds) - 1) for w in p.worlds],
+                             dtype=np.int16)
+            for a in ARRAYS:
+                v = getattr(p, a)
+                if a == "world":
+                    v = remap[v] if len(v) else v
+                elif a == "base":
+                    v = v + base_off
+                arrays[a].append(v)
+            base_off += int(p.base.max()) + 1 if len(p) else 0
+        meta = {"parts": [p.meta for p in parts]}
+        return WgnData(**{a: np.concatenate(v) for a, v in arrays.items()}, worlds=worlds, meta=meta)
+
+    def save(self, folder: Path) -> None:
+        np.savez_compressed(folder / "data.npz", **{a: getattr(self, a) for a in ARRAYS})
+        (folder / "meta.json").write_text(json.dumps({**self.meta, "worlds": self.worlds}, indent=2, default=str) + "\n")
+
+    @classmethod
+    def load(cls, folder: Path) -> "WgnData":
+        try:
+            z = np.load(folder / "data.npz")
+            meta = json.loads((folder / "meta.json").read_text())
+            arrays = {a: z[a] for a in ARRAYS}
+        except (OSError, KeyError, ValueError, json.JSONDecodeError) as e:
+            raise DataError(folder, f"unreadable waypoint dataset ({e}); delete the folder to rebuild it") from None
+        return cls(**arrays, worlds=list(meta.pop("worlds", [])), meta=meta)
+
+    def summary(self) -> dict:
+        dec = self.wp_decision & self.wp_valid
+        return {"samples": len(self), "worlds": {w: int((self.world == i).sum()) for i, w in enumerate(self.worlds)},
+                "junction_in_view": int(self.scene[:, 0].sum()), "labels_valid": int(self.wp_valid.sum()),
+                "labels_decision": int(dec.sum()),
+                "labels_by_option": {o: int(((self.wp_label == k) & self.wp_valid).sum()) for k, o in enumerate(OPTIONS)}}
+
+
+# ---- sampling ---------------------------------------------------------------------------------------------
+
+def _lanes(graph) -> tuple[list[tuple[int, int]], np.ndarray]:
+    lanes, lengths = [], []
+    for r in sorted(graph.roads.values(), key=lambda r: r.id):
+        for a in (r.u, r.v):
+            lanes.append((r.id, a))
+            lengths.append(r.length)
+    return lanes, np.asarray(lengths)
+
+
+def _lane_pose(graph, road: int, from_node: int, s: float, lateral: float) -> tuple[np.ndarray, float]:
+    """World point at arc ``s`` along the right lane of ``road`` driven from ``from_node`` (+ lateral, left)."""
+    from kitti_lang.waypoint.roads import arc_lengths, point_at
+
+    r = graph.roads[road]
+    P = r.oriented(from_node)
+    S = arc_lengths(P)
+    p = point_at(P, S, s)
+    q = point_at(P, S, min(s + 0.5, S[-1])) - point_at(P, S, max(s - 0.5, 0.0))
+    h = math.atan2(q[1], q[0])
+    left = np.array([-math.sin(h), math.cos(h)])
+    return p + left * (lateral - r.drive_offset), h
+
+
+def observed(bev: np.ndarray, spec) -> bool:
+    """Enough road or lane marking in the 8 m x 8 m box around the ego (the map database saw this street)."""
+    r0, c0 = spec.ego_row, spec.ego_col
+    h = int(round(4.0 / spec.resolution))
+    box = bev[max(0, r0 - h):r0 + h, max(0, c0 - h):c0 + h]
+    road = (box == CHANNEL_INDEX["road"]) | (box == CHANNEL_INDEX["lane_marking"])
+    return bool(box.size) and road.mean() >= MIN_ROAD_SHARE
+
+
+def label_pose(graph, road: int, xy: np.ndarray, heading: float, pose, spec, labels: LabelSettings):
+    """(LocalRoads, wp (8,2), valid (8,), label (8,), decision (8,), goals (4,2), goals_valid (4,), scene (6,))."""
+    roads = local_roads(graph, xy, heading, labels, road=road)
+    wp = np.zeros((len(TOKENS), 2), np.float32)
+    valid = np.zeros(len(TOKENS), bool)
+    lab = np.zeros(len(TOKENS), np.int8)
+    dec = np.zeros(len(TOKENS), bool)
+    per_opt = {}
+    for o in roads.routes:
+        per_opt[o] = goal_of(roads, o, pose, spec, labels)
+    for k, t in enumerate(TOKENS):
+        o = resolve_option(t, roads)
+        if o is None:
+            continue
+        g = per_opt[o]
+        wp[k], valid[k], lab[k], dec[k] = g.ego, True, OPTIONS.index(g.label), g.decision
+    goals = np.zeros((len(OPTIONS), 2), np.float32)
+    gv = np.zeros(len(OPTIONS), bool)
+    for o, g in per_opt.items():
+        goals[OPTIONS.index(o)], gv[OPTIONS.index(o)] = g.ego, True
+    gv = dedupe(goals, gv)
+    return roads, wp, valid, lab, dec, goals, gv, scene_of(roads, pose, spec).as_array()
+
+
+def sample_world(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+                 yaws_deg: tuple[float, ...] | None = None, lateral: bool = True, progress=None) -> WgnData:
+    """``n`` base poses of ``world``. With ``yaws_deg`` (evaluation), each base pose is rendered at every
+    |perturbation| in the list (random sign); otherwise once with a uniform perturbation in +-max_yaw_deg."""
+    rng = np.random.default_rng(seed)
+    g = world.graph
+    lanes, lengths = _lanes(g)
+    if not lanes:
+        raise DataError(world.name, "road graph has no roads to sample")
+    prob = lengths / lengths.sum()
+    rows: dict[str, list] = {a: [] for a in ARRAYS}
+    n_near = int(round(n * sampling.junction_share))
+    want = {"near": n_near, "far": n - n_near}
+    have = {"near": 0, "far": 0}
+    tries, base = 0, 0
+    t0 = time.time()
+    max_tries = 60 * n + 1000
+    while base < n:
+        tries += 1
+        if tries > max_tries:
+            raise DataError(world.name, f"could only sample {base} of {n} observed poses in {tries} tries "
+                                        "(is the map database empty or the road graph off the map?)")
+        li = int(rng.choice(len(lanes), p=prob))
+        rid, a = lanes[li]
+        s = float(rng.uniform(0.0, lengths[li]))
+        lat = float(rng.uniform(-sampling.max_lateral_m, sampling.max_lateral_m)) if lateral else 0.0
+        xy, heading = _lane_pose(g, rid, a, s, lat)
+        try:
+            roads0 = local_roads(g, xy, heading, labels, road=rid)
+        except (RoadsError, KittiLangError):
+            continue
+        j = roads0.junction
+        if j is not None and j.distance_m < sampling.min_before_junction_m:
+            continue
+        bucket = "near" if (j is not None and j.distance_m <= sampling.junction_zone_m) else "far"
+        if have[bucket] >= want[bucket]:
+            continue
+        yaws = [math.radians(y) * rng.choice([-1, 1]) for y in yaws_deg] if yaws_deg else \
+            [math.radians(rng.uniform(-sampling.max_yaw_deg, sampling.max_yaw_deg))]
+        first = True
+        for dyaw in yaws:
+            pose = (float(xy[0]), float(xy[1]), float(heading + dyaw))
+            bev = world.bev(*pose, spec)
+            if first and not observed(bev, spec):
+                break
+            first = False
+            _, wp, valid, lab, dec, goals, gv, scene = label_pose(g, rid, xy, heading, pose, spec, labels)
+            occ = occupancy_code(world.occupancy(*pose, spec))
+            for k, v in (("bev", bev), ("occ", occ), ("pose", np.array(pose)), ("heading", heading), ("road", rid),
+                         ("dyaw", dyaw), ("lateral", lat), ("world", 0), ("base", base), ("wp", wp),
+                         ("wp_valid", valid), ("wp_label", lab), ("wp_decision", dec), ("goals", goals),
+                         ("goals_valid", gv), ("scene", scene)):
+                rows[k].append(v)
+        if first:
+            continue
+        have[bucket] += 1
+        base += 1
+        if progress is not None and (base % 50 == 0 or base == n):
+            progress(base, n, f"sampling {world.name}")
+    dtypes = {"bev": np.uint8, "occ": np.uint8, "pose": np.float64, "heading": np.float64, "road": np.int32,
+              "dyaw": np.float32, "lateral": np.float32, "world": np.int16, "base": np.int32, "wp": np.float32,
+              "wp_valid": bool, "wp_label": np.int8, "wp_decision": bool, "goals": np.float32, "goals_valid": bool,
+              "scene": np.float32}
+    arrays = {k: np.asarray(v, dtype=dtypes[k]) for k, v in rows.items()}
+    meta = {"world": world.name, "source": world.source, "base_poses": n, "samples": int(len(arrays["bev"])),
+            "tries": tries, "seconds": round(time.time() - t0, 1), "seed": seed,
+            "yaws_deg": list(yaws_deg) if yaws_deg else None}
+    return WgnData(**arrays, worlds=[world.name], meta=meta)
+
+
+# ---- cache ------------------------------------------------------------------------------------------------
+
+def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+                yaws_deg, lateral: bool) -> str:
+    return stable_hash({"v": DATASET_VERSION, "world": world.name, "world_key": world.key, "n": n,
+                        "sampling": sampling.model_dump(mode="json"), "labels": labels.model_dump(mode="json"),
+                        "spec": spec.as_dict(), "seed": seed, "yaws": list(yaws_deg) if yaws_deg else None,
+                        "lateral": lateral})
+
+
+def cached_world_data(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+                      yaws_deg=None, lateral: bool = True, progress=None, use_cache: bool = True) -> tuple[WgnData, str]:
+    """:func:`sample_world` through the cache. Returns (data, key)."""
+    key = dataset_key(world, n, sampling, labels, spec, seed, yaws_deg, lateral)
+    folder = cache_dir() / "datasets" / f"{world.name}-{key}"
+    if use_cache and (folder / "data.npz").is_file():
+        d = WgnData.load(folder)
+        d.meta["cache"] = str(folder)
+        return d, key
+    d = sample_world(world, n, sampling, labels, spec, seed, yaws_deg, lateral, progress)
+    d.meta["key"] = key
+    if use_cache:
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{folder.name}-", dir=folder.parent))
+        try:
+            d.save(tmp)
+            if folder.exists():
+                shutil.rmtree(folder)
+            tmp.rename(folder)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        d.meta["cache"] = str(folder)
+    return d, key

@@ -1,0 +1,81 @@
+"""BEV arrays -> network input tensors, with the shape checks every entry point shares.
+
+- ``semantic``: an (H, W) uint8 channel-index image (``MapDB.bev``), or its (9, H, W) one-hot stack
+  (``bev.project``) -> (B, 9, H, W) float one-hot.
+- ``occupancy`` (Baseline 1): the (2, H, W) ``[free, occupied]`` masks of ``MapDB.occupancy``, or the
+  compact (H, W) code image the datasets store (0 not observed, 1 free, 2 occupied) -> (B, 2, H, W).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kitti_lang.data.labels import BEV_CHANNELS
+from kitti_lang.errors import KittiLangError
+
+N_SEMANTIC = len(BEV_CHANNELS)
+
+
+class InputError(KittiLangError):
+    """A BEV given to a waypoint network has the wrong shape, dtype or values."""
+
+
+def occupancy_code(occ: np.ndarray) -> np.ndarray:
+    """(…, 2, H, W) [free, occupied] masks -> (…, H, W) uint8 code (0 not observed, 1 free, 2 occupied)."""
+    occ = np.asarray(occ)
+    return (occ[..., 0, :, :] > 0).astype(np.uint8) + 2 * (occ[..., 1, :, :] > 0).astype(np.uint8)
+
+
+def as_index_batch(bev, kind: str, shape: tuple[int, int]) -> np.ndarray:
+    """Validate one BEV or a batch and return (B, H, W) uint8 indices (semantic channel or occupancy code)."""
+    a = np.asarray(bev)
+    H, W = shape
+    if kind == "semantic":
+        if a.ndim >= 3 and a.shape[-3] == N_SEMANTIC and a.shape[-2:] == (H, W) and a.ndim in (3, 4):
+            a = np.argmax(a, axis=-3).astype(np.uint8)
+        if a.ndim == 2:
+            a = a[None]
+        if a.ndim != 3 or a.shape[1:] != (H, W):
+            raise InputError(f"Expected semantic BEV with shape ({H}, {W}) (channel indices) or ({N_SEMANTIC}, {H}, {W}) "
+                             f"(one-hot), or a batch of them; got array of shape {np.asarray(bev).shape}")
+        if not np.issubdtype(a.dtype, np.integer):
+            raise InputError(f"Expected semantic BEV of integer channel indices (uint8), got dtype {a.dtype}")
+        if a.size and (a.min() < 0 or a.max() >= N_SEMANTIC):
+            raise InputError(f"semantic BEV values must be channel indices 0..{N_SEMANTIC - 1}, got {a.min()}..{a.max()}")
+        return a.astype(np.uint8, copy=False)
+    if a.ndim in (3, 4) and a.shape[-3] == 2 and a.shape[-2:] == (H, W):
+        a = occupancy_code(a)
+    if a.ndim == 2:
+        a = a[None]
+    if a.ndim != 3 or a.shape[1:] != (H, W):
+        raise InputError(f"Expected occupancy BEV with shape (2, {H}, {W}) ([free, occupied] masks) or ({H}, {W}) "
+                         f"(code 0/1/2), or a batch of them; got array of shape {np.asarray(bev).shape}")
+    if a.size and (a.min() < 0 or a.max() > 2):
+        raise InputError(f"occupancy code values must be 0 (unseen), 1 (free) or 2 (occupied), got {a.min()}..{a.max()}")
+    return a.astype(np.uint8, copy=False)
+
+
+def pooled(index_batch: np.ndarray, kind: str, factor: int) -> np.ndarray:
+    """(B, H, W) uint8 indices -> (B, C, H/f, W/f) float32: the one-hot masks average-pooled by ``factor``
+    (exactly ``AvgPool2d(factor)`` of :func:`to_tensor`'s output, computed in numpy: the fast path every
+    network call takes, training and inference)."""
+    B, H, W = index_batch.shape
+    f = factor
+    if kind == "semantic":
+        eye = np.eye(N_SEMANTIC, dtype=np.uint8)
+    else:
+        eye = np.array([[0, 0], [1, 0], [0, 1]], dtype=np.uint8)
+    oh = eye[index_batch]  # (B, H, W, C)
+    if f > 1:
+        oh = oh.reshape(B, H // f, f, W // f, f, -1).sum((2, 4), dtype=np.uint8)
+    return np.ascontiguousarray(oh.transpose(0, 3, 1, 2), dtype=np.float32) * np.float32(1.0 / (f * f))
+
+
+def to_tensor(index_batch: np.ndarray, kind: str):
+    """(B, H, W) uint8 indices -> (B, C, H, W) float32 torch tensor (C = 9 semantic, 2 occupancy)."""
+    import torch
+
+    t = torch.from_numpy(np.ascontiguousarray(index_batch)).long()
+    if kind == "semantic":
+        return torch.nn.functional.one_hot(t, N_SEMANTIC).permute(0, 3, 1, 2).float()
+    return torch.stack([t == 1, t == 2], 1).float()

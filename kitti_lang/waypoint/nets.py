@@ -1,0 +1,157 @@
+"""The three networks (torch). Shapes: ``B`` BEVs, ``T`` tokens per BEV, ``C`` input channels.
+
+- :class:`CnnD` (WGN CNN-Dense, paper Fig. 4, Sec. III-D): a residual CNN encodes the BEV to a feature
+  vector; per token, the feature is concatenated with the token's embedding and passed through
+  ``dense_layers`` dense layers of ``dense_width`` to ``z_mu`` and ``z_sigma``: ``mu = z_mu`` (eq. 3,
+  in units of ``waypoint_scale_m``) and ``sigma = ELU(z_sigma) + 1`` (eq. 4 shifted by one so that sigma > 0,
+  as in mixture density networks).
+- :class:`EncoderDecoder` (paper Fig. 3, Sec. III-C; Baselines 1 and 2): the same kind of residual encoder,
+  a decoder of upsampling conv stages with skip connections (U-Net style), and a 2-channel sigmoid goal map
+  ``[goal, background]`` at the stem's resolution (1 m cells by default). No token input.
+- Both carry a :class:`SceneHead` on the encoder feature: logits of junction ahead, left / straight / right
+  offered, traffic light, and the junction's ego-x distance (in units of ``waypoint_scale_m``).
+
+The input is average-pooled by ``downsample`` first (0.25 m -> 0.5 m by default), which keeps thin classes
+(lane markings, poles, signal heads) as fractional activations, then a 5x5 stem of stride ``stem_stride``:
+cheap enough for a few milliseconds per BEV on one CPU core.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+from kitti_lang.waypoint.settings import ModelSettings
+
+N_TOKENS = 8
+SCENE_LOGITS = ("junction", "left", "straight", "right", "traffic_light")
+
+
+def input_channels(settings: ModelSettings) -> int:
+    return 9 if settings.input == "semantic" else 2
+
+
+class ResBlock(nn.Module):
+    """Two 3x3 convs with batch norm; stride 2 and a 1x1 projection on the shortcut when the shape changes."""
+
+    def __init__(self, c_in: int, c_out: int, stride: int = 1):
+        super().__init__()
+        self.conv1 = nn.Conv2d(c_in, c_out, 3, stride, 1, bias=False)
+        self.bn1 = nn.BatchNorm2d(c_out)
+        self.conv2 = nn.Conv2d(c_out, c_out, 3, 1, 1, bias=False)
+        self.bn2 = nn.BatchNorm2d(c_out)
+        self.short = None
+        if stride != 1 or c_in != c_out:
+            self.short = nn.Sequential(nn.Conv2d(c_in, c_out, 1, stride, bias=False), nn.BatchNorm2d(c_out))
+
+    def forward(self, x):
+        y = F.relu(self.bn1(self.conv1(x)))
+        y = self.bn2(self.conv2(y))
+        return F.relu(y + (x if self.short is None else self.short(x)))
+
+
+class Encoder(nn.Module):
+    """pool -> 3x3 stem -> strided residual stages. Returns the list of stage outputs (finest first)."""
+
+    def __init__(self, c_in: int, channels: tuple[int, ...], downsample: int, stem_stride: int):
+        super().__init__()
+        self.pool = nn.AvgPool2d(downsample) if downsample > 1 else nn.Identity()
+        self.stem = nn.Sequential(nn.Conv2d(c_in, channels[0], 5, stem_stride, 2, bias=False),
+                                  nn.BatchNorm2d(channels[0]), nn.ReLU())
+        self.stages = nn.ModuleList(ResBlock(a, b, 2) for a, b in zip(channels[:-1], channels[1:]))
+
+    def forward(self, x, pooled: bool = False):
+        """x: (B, C, H, W) one-hot, or with ``pooled`` already average-pooled by ``downsample``
+        (:func:`kitti_lang.waypoint.inputs.pooled`, numerically the same)."""
+        x = self.stem(x if pooled else self.pool(x))
+        outs = [x]
+        for s in self.stages:
+            x = s(x)
+            outs.append(x)
+        return outs
+
+
+class SceneHead(nn.Module):
+    def __init__(self, feature_dim: int):
+        super().__init__()
+        self.net = nn.Sequential(nn.Linear(feature_dim, 128), nn.ReLU(), nn.Linear(128, len(SCENE_LOGITS) + 1))
+
+    def forward(self, f) -> torch.Tensor:
+        """(B, 6): 5 logits (SCENE_LOGITS) and the junction distance."""
+        return self.net(f)
+
+
+def _flat_dim(settings: ModelSettings, shape: tuple[int, int]) -> int:
+    h, w = shape[0] // settings.downsample, shape[1] // settings.downsample
+    h, w = (h - 1) // settings.stem_stride + 1, (w - 1) // settings.stem_stride + 1
+    for _ in settings.channels[1:]:
+        h, w = (h + 1) // 2, (w + 1) // 2
+    return settings.channels[-1] * h * w
+
+
+class CnnD(nn.Module):
+    def __init__(self, settings: ModelSettings, shape: tuple[int, int] = (128, 128)):
+        super().__init__()
+        self.settings = settings
+        self.encoder = Encoder(input_channels(settings), settings.channels, settings.downsample, settings.stem_stride)
+        self.feature = nn.Sequential(nn.Flatten(), nn.Linear(_flat_dim(settings, shape), settings.feature_dim), nn.ReLU())
+        self.token = nn.Embedding(N_TOKENS, settings.token_dim)
+        layers, d = [], settings.feature_dim + settings.token_dim
+        for _ in range(settings.dense_layers):
+            layers += [nn.Linear(d, settings.dense_width), nn.ReLU()]
+            d = settings.dense_width
+        self.dense = nn.Sequential(*layers)
+        self.out = nn.Linear(d, 2 + (1 if settings.isotropic_sigma else 2))
+        self.scene = SceneHead(settings.feature_dim)
+
+    def encode(self, x, pooled: bool = False):
+        """(B, C, H, W) -> (B, feature_dim)."""
+        return self.feature(self.encoder(x, pooled)[-1])
+
+    def head(self, f, tokens):
+        """f (B, F), tokens (B, T) long -> mu (B, T, 2) in scale units, sigma (B, T, 2)."""
+        B, T = tokens.shape
+        z = torch.cat([f[:, None].expand(B, T, f.shape[-1]), self.token(tokens)], -1)
+        o = self.out(self.dense(z))
+        mu, zs = o[..., :2], o[..., 2:]
+        sigma = F.elu(zs) + 1.0 + 1e-3
+        if sigma.shape[-1] == 1:
+            sigma = sigma.expand(B, T, 2)
+        return mu, sigma
+
+    def forward(self, x, tokens, pooled: bool = False):
+        f = self.encode(x, pooled)
+        mu, sigma = self.head(f, tokens)
+        return mu, sigma, self.scene(f)
+
+
+class EncoderDecoder(nn.Module):
+    def __init__(self, settings: ModelSettings, shape: tuple[int, int] = (128, 128)):
+        super().__init__()
+        self.settings = settings
+        ch = settings.channels
+        self.encoder = Encoder(input_channels(settings), ch, settings.downsample, settings.stem_stride)
+        self.feature = nn.Sequential(nn.Flatten(), nn.Linear(_flat_dim(settings, shape), settings.feature_dim), nn.ReLU())
+        self.scene = SceneHead(settings.feature_dim)
+        self.ups = nn.ModuleList()
+        dec = list(ch[::-1][1:-1]) + [max(8, ch[0] * 2 // 3)]
+        deep = ch[-1]
+        for skip, out in zip(ch[::-1][1:], dec):
+            self.ups.append(nn.Sequential(nn.Conv2d(deep + skip, out, 3, 1, 1, bias=False), nn.BatchNorm2d(out), nn.ReLU()))
+            deep = out
+        self.logits = nn.Conv2d(deep, 2, 1)
+
+    def forward(self, x, pooled: bool = False):
+        """-> goal-map logits (B, 2, h, w) ([goal, background]) and scene output (B, 6)."""
+        outs = self.encoder(x, pooled)
+        scene = self.scene(self.feature(outs[-1]))
+        y = outs[-1]
+        for up, skip in zip(self.ups, outs[::-1][1:]):
+            y = F.interpolate(y, size=skip.shape[-2:], mode="nearest")
+            y = up(torch.cat([y, skip], 1))
+        return self.logits(y), scene
+
+
+def build(settings: ModelSettings, shape: tuple[int, int] = (128, 128)) -> nn.Module:
+    return CnnD(settings, shape) if settings.architecture == "cnn-d" else EncoderDecoder(settings, shape)

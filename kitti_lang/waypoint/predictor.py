@@ -1,0 +1,196 @@
+"""Run a trained waypoint network on BEVs: the replay's entry point.
+
+    from kitti_lang.waypoint import WaypointPredictor
+    wgn = WaypointPredictor.load("cnn-d")          # shipped checkpoint; or .load(path=...)
+    bev = db.bev(x, y, yaw, wgn.spec)              # ed-nosem wants db.occupancy(...): see wgn.input_kind
+    p = wgn.predict(bev, "L")                      # Prediction(waypoint_ego, sigma, scene, ...)
+
+``Prediction.scene`` (:class:`SceneInfo`) is what the token pointer needs, read from the BEV by the
+network's scene head (never from the road graph): junction ahead, its ego-x distance, left / straight /
+right offered, traffic light.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from kitti_lang.errors import ModelError
+from kitti_lang.waypoint import checkpoint, goalmap
+from kitti_lang.waypoint.inputs import InputError, as_index_batch, pooled
+from kitti_lang.waypoint.roads import TOKENS, token_parts
+
+TOKEN_INDEX = {t: i for i, t in enumerate(TOKENS)}
+
+
+@dataclass(frozen=True)
+class SceneInfo:
+    """The scene head's reading of one BEV (probabilities in [0, 1])."""
+
+    junction_ahead: float
+    junction_dist_m: float  # ego-frame x of the junction centre (meaningful when junction_ahead is high)
+    left: float
+    straight: float
+    right: float
+    traffic_light: float
+
+    def as_dict(self) -> dict:
+        return {k: round(float(getattr(self, k)), 4) for k in
+                ("junction_ahead", "junction_dist_m", "left", "straight", "right", "traffic_light")}
+
+
+@dataclass(frozen=True)
+class Prediction:
+    waypoint_ego: np.ndarray  # (2,) metres, ego frame (x forward, y left)
+    sigma: np.ndarray  # (2,) metres (CNN-D's Gaussian; for ED the goal region's spread)
+    scene: SceneInfo
+    token: str
+    model: str
+    candidates: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # ED: all goals found (K, 2)
+
+
+def _check_token(token: str) -> str:
+    try:
+        token_parts(token)
+    except Exception:
+        raise InputError(f"unknown behaviour token {token!r}; expected one of {' '.join(TOKENS)}") from None
+    return token
+
+
+def _sigmoid(x):
+    return 1.0 / (1.0 + np.exp(-x))
+
+
+class WaypointPredictor:
+    """A loaded network. ``input_kind`` says which BEV it reads: ``semantic`` ((H, W) channel image) or
+    ``occupancy`` ((2, H, W) masks, Baseline 1)."""
+
+    def __init__(self, net, settings, spec, record: dict | None = None, path: Path | None = None, threads: int = 1):
+        import torch
+
+        self.net = net.eval()
+        self.settings = settings
+        self.spec = spec
+        self.record = record or {}
+        self.path = path
+        self.threads = threads
+        self._torch = torch
+        m = settings.model
+        self.name = m.name
+        self.input_kind = m.input
+        self.scale = m.waypoint_scale_m
+        self._factor = m.downsample * m.stem_stride
+        self._centres = goalmap.cell_centres(spec, self._factor) if m.architecture == "ed" else None
+
+    @classmethod
+    def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
+        """Load a checkpoint folder (default: the shipped one of ``model``). ``threads`` sets torch's intra-op
+        threads for this process (1-2 keeps a BEV within a few milliseconds on a CPU)."""
+        import torch
+
+        from kitti_lang.waypoint.nets import build
+
+        folder = Path(path) if path is not None else checkpoint.default_dir(model)
+        state, settings, spec, record = checkpoint.load(folder)
+        if path is None and settings.model.name != model:
+            raise ModelError(f"{folder}: holds model {settings.model.name!r}, not {model!r}")
+        net = build(settings.model, spec.shape)
+        try:
+            net.load_state_dict(state)
+        except RuntimeError as e:
+            raise ModelError(f"{folder}/model.pt: weights do not fit the {settings.model.name} network in config.json "
+                             f"({str(e).splitlines()[0]})") from None
+        torch.set_num_threads(max(1, int(threads)))
+        return cls(net, settings, spec, record, folder, threads)
+
+    # ---- inference ---------------------------------------------------------------------------------------
+    def predict(self, bev: np.ndarray, token: str) -> Prediction:
+        """One BEV, one token."""
+        return self.predict_batch(bev, [token])[0]
+
+    def predict_batch(self, bevs: np.ndarray, tokens) -> list[Prediction]:
+        """A batch: ``bevs`` one BEV or (B, ...) BEVs and ``tokens`` a list of B tokens (one BEV may be paired
+        with any number of tokens)."""
+        tokens = [_check_token(t) for t in ([tokens] if isinstance(tokens, str) else list(tokens))]
+        idx = as_index_batch(bevs, self.input_kind, self.spec.shape)
+        if len(idx) == 1 and len(tokens) > 1:
+            return self.predict_tokens(idx[0], tokens)
+        if len(idx) != len(tokens):
+            raise InputError(f"predict_batch: {len(idx)} BEVs but {len(tokens)} tokens")
+        torch = self._torch
+        x = self._input(idx)
+        with torch.inference_mode():
+            if self.settings.model.architecture == "cnn-d":
+                tok = torch.tensor([[TOKEN_INDEX[t]] for t in tokens])
+                mu, sigma, scene = self.net(x, tok, pooled=True)
+                mu, sigma = mu[:, 0].numpy() * self.scale, sigma[:, 0].numpy() * self.scale
+                scene = scene.numpy()
+                return [Prediction(mu[b].astype(np.float64), sigma[b].astype(np.float64), self._scene(scene[b]),
+                                   tokens[b], self.name) for b in range(len(tokens))]
+            logits, scene = self.net(x, pooled=True)
+            prob = _sigmoid(logits[:, 0].numpy())
+            scene = scene.numpy()
+        return [self._from_map(prob[b], scene[b], tokens[b]) for b in range(len(tokens))]
+
+    def predict_tokens(self, bev: np.ndarray, tokens) -> list[Prediction]:
+        """One BEV, several tokens: the map is encoded once."""
+        torch = self._torch
+        tokens = [_check_token(t) for t in tokens]
+        idx = as_index_batch(bev, self.input_kind, self.spec.shape)[:1]
+        x = self._input(idx)
+        with torch.inference_mode():
+            if self.settings.model.architecture == "cnn-d":
+                f = self.net.encode(x, pooled=True)
+                mu, sigma = self.net.head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
+                scene = self._scene(self.net.scene(f)[0].numpy())
+                mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
+                return [Prediction(mu[k].astype(np.float64), sigma[k].astype(np.float64), scene, t, self.name)
+                        for k, t in enumerate(tokens)]
+            logits, sc = self.net(x, pooled=True)
+            prob = _sigmoid(logits[0, 0].numpy())
+            sc = sc[0].numpy()
+        return [self._from_map(prob, sc, t) for t in tokens]
+
+    def predict_grid(self, bevs: np.ndarray, tokens=TOKENS, batch: int = 64) -> dict[str, np.ndarray]:
+        """Every BEV of a batch with every token (evaluation): ``waypoint`` (B, T, 2) and ``sigma`` (B, T, 2) in
+        metres, ``scene`` (B, 6) = [junction_ahead, junction_dist_m, left, straight, right, traffic_light]."""
+        torch = self._torch
+        tokens = [_check_token(t) for t in tokens]
+        idx_all = as_index_batch(bevs, self.input_kind, self.spec.shape)
+        B, T = len(idx_all), len(tokens)
+        wp, sg, sc = np.zeros((B, T, 2)), np.zeros((B, T, 2)), np.zeros((B, 6))
+        tok = torch.tensor([TOKEN_INDEX[t] for t in tokens])
+        for k in range(0, B, batch):
+            x = self._input(idx_all[k:k + batch])
+            n = x.shape[0]
+            with torch.inference_mode():
+                if self.settings.model.architecture == "cnn-d":
+                    mu, sigma, scene = self.net(x, tok.expand(n, T), pooled=True)
+                    wp[k:k + n], sg[k:k + n] = mu.numpy() * self.scale, sigma.numpy() * self.scale
+                    scene = scene.numpy()
+                else:
+                    logits, scene = self.net(x, pooled=True)
+                    prob, scene = _sigmoid(logits[:, 0].numpy()), scene.numpy()
+                    for b in range(n):
+                        for j, t in enumerate(tokens):
+                            p = self._from_map(prob[b], scene[b], t)
+                            wp[k + b, j], sg[k + b, j] = p.waypoint_ego, p.sigma
+            for b in range(n):
+                sc[k + b] = list(self._scene(scene[b]).as_dict().values())
+        return {"waypoint": wp, "sigma": sg, "scene": sc}
+
+    def _input(self, idx: np.ndarray):
+        return self._torch.from_numpy(pooled(idx, self.input_kind, self.settings.model.downsample))
+
+    def _scene(self, out: np.ndarray) -> SceneInfo:
+        p = _sigmoid(out[:5])
+        return SceneInfo(float(p[0]), float(out[5] * self.scale), float(p[1]), float(p[2]), float(p[3]), float(p[4]))
+
+    def _from_map(self, prob: np.ndarray, scene_out: np.ndarray, token: str) -> Prediction:
+        scene = self._scene(scene_out)
+        cands, mass = goalmap.extract_goals(prob, self._centres)
+        k = goalmap.select_goal(cands, token, scene.traffic_light)
+        spread = np.full(2, 0.5 * self._factor * self.spec.resolution)
+        return Prediction(cands[k], spread, scene, token, self.name, cands)
