@@ -78,9 +78,10 @@ class EpisodeResult:
 
 
 def _perception(scene) -> Perception:
-    return Perception(junction=float(scene.junction), junction_dist_m=float(scene.junction_dist_m),
+    """The waypoint network's scene head (:class:`kitti_lang.waypoint.SceneInfo`) as the pointer reads it."""
+    return Perception(junction=float(scene.junction_ahead), junction_dist_m=float(scene.junction_dist_m),
                       left=float(scene.left), straight=float(scene.straight), right=float(scene.right),
-                      light=float(scene.light))
+                      light=float(scene.traffic_light))
 
 
 def _dist_to_polyline(p: np.ndarray, P: np.ndarray) -> float:
@@ -96,11 +97,16 @@ def _ego2world(x, y, yaw, dx, dy, dyaw):
     return x + c * dx - s * dy, y + s * dx + c * dy, (yaw + dyaw + math.pi) % (2 * math.pi) - math.pi
 
 
-def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, spec, logger=None) -> EpisodeResult:
-    """Drive one route closed-loop. ``db.bev(x, y, yaw, spec)`` is the only view of the world."""
+def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger=None, step_offset: int = 0) -> EpisodeResult:
+    """Drive one route closed-loop. The map database (``db.bev`` / ``db.occupancy`` at the virtual pose) is
+    the only view of the world. The planner always plans on the semantic BEV (drivable = road + lane
+    marking); a network without semantics (``ed-nosem``) reads the occupancy BEV. ``step_offset`` shifts the
+    recording's step timeline so several routes can share one recording."""
     from kitti_lang.viz import NullLogger
 
     logger = logger or NullLogger()
+    spec = predictor.spec
+    occupancy_input = predictor.input_kind != "semantic"
     s = settings
     pointer = TokenPointer(list(task.tokens), s.pointer)
     x, y, yaw = task.start
@@ -114,25 +120,26 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, spec, 
     for step in range(1, max_steps + 1):
         t0 = time.perf_counter()
         bev = db.bev(x, y, yaw, spec)
+        net_in = db.occupancy(x, y, yaw, spec) if occupancy_input else bev
         t1 = time.perf_counter()
         token = pointer.current or FINAL_TOKEN
-        pred = predictor.predict(bev, token)
+        pred = predictor.predict(net_in, token)
         # the pointer sees where the car is and what the scene head says here; a consumed token means the
         # waypoint is predicted again for the next one (rare: once per junction)
         ev = pointer.update(step, x, y, yaw, _perception(pred.scene))
         if ev is not None and (pointer.current or FINAL_TOKEN) != token:
             token = pointer.current or FINAL_TOKEN
-            pred = predictor.predict(bev, token)
+            pred = predictor.predict(net_in, token)
         t2 = time.perf_counter()
         res = plan(bev, pred.waypoint_ego, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step)
         t3 = time.perf_counter()
         rec = {"step": step, "x": x, "y": y, "yaw": yaw, "token": token, "wp_x": float(pred.waypoint_ego[0]),
                "wp_y": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
                "plan_len_m": res.length_m, "ms_bev": 1e3 * (t1 - t0), "ms_wgn": 1e3 * (t2 - t1),
-               "ms_plan": 1e3 * (t3 - t2), "junction": float(pred.scene.junction), "light": float(pred.scene.light)}
+               "ms_plan": 1e3 * (t3 - t2), "plan_notes": "; ".join(res.notes), **{f"scene_{k}": v for k, v in pred.scene.as_dict().items()}}
         if ev is not None:
             rec["pointer_event"] = f"{ev.manoeuvre} ({'consumed ' + ev.token if ev.consumed else 'kept ' + str(ev.token)})"
-        logger.log_step(step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
+        logger.log_step(step_offset + step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
         if res.status == "failed":
             fails += 1
             records.append(rec)

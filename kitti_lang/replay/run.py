@@ -82,7 +82,6 @@ def out_dir(base: str | None, seq: str) -> Path:
 
 
 def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=None, say=print) -> tuple[Path, list[EpisodeResult]]:
-    from kitti_lang.bev import BevSpec
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
     from kitti_lang.waypoint import WaypointPredictor
@@ -91,7 +90,6 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     seq, info = open_sequence(req.seq, req.root, progress=progress)
     say(info.describe())
     v2w = seq.velo2world(req.poses)
-    spec = BevSpec()
     db = MapDB.for_sequence(seq, info, poses=req.poses, progress=progress)
     predictor = WaypointPredictor.load(req.model)
 
@@ -117,15 +115,17 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     if req.rerun:
         from kitti_lang.viz import RerunLogger
 
-        logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq.seq}")
-        pts, cls = db.sample_points(max_points=300_000) if hasattr(db, "sample_points") else (None, None)
-        if pts is not None:
-            logger.log_map(pts, cls)
+        logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq.seq}",
+                             spec=predictor.spec)
+        xyz, cls, _ = db.points_world()
+        logger.log_map(np.asarray(xyz), np.asarray(cls))
     results = []
+    offset = 0
     for i, task in enumerate(tasks):
         if logger is not None:
             logger.log_route(task.gt_route_xy, task.route_id)
-        res = run_episode(db, predictor, task, settings, spec, logger=logger)
+        res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
+        offset += res.steps + 10
         results.append(res)
         if progress:
             progress(i + 1, len(tasks), "routes")

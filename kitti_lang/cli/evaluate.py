@@ -1,0 +1,87 @@
+"""`kitti-lang sweep` (Table VI) and `kitti-lang benchmark` (Tables IV/V)."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+import typer
+
+from kitti_lang.cli.common import console, progress_bar, root_option
+
+
+def _csv_list(s: str) -> list[str]:
+    return [x.strip() for x in s.split(",") if x.strip()]
+
+
+def _command() -> str:
+    return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+
+
+def register(app: typer.Typer) -> None:
+    @app.command()
+    def sweep(
+        seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins)."),
+        angles: str = typer.Option("0,10,20,30,40,50,60", help="Heading perturbations (deg); each as +θ and −θ."),
+        lateral: str = typer.Option("0,-1.5,1.5", help="Lateral offsets (m, + = left), a second axis."),
+        models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
+        seeds: int = typer.Option(2, help="Placements of each decision point before its junction."),
+        seed: int = typer.Option(0, help="Base seed of the placements."),
+        jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
+        root: Path = root_option(),
+        out: Path = typer.Option(Path("reports"), help="Folder for table6.md, table6.csv, table6.png."),
+    ) -> None:
+        """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
+        waypoint and judge it (correct branch). Writes CSV, a Markdown table with the paper's row beside
+        ours and 95 % confidence intervals, and a PNG plot.
+
+        Example: kitti-lang sweep --seqs 00,01,02,03 --jobs 2
+        """
+        from kitti_lang.eval.report import sweep_markdown, sweep_plot
+        from kitti_lang.eval.sweep import SweepSettings, run_sweep, summarise
+
+        st = SweepSettings(seqs=_csv_list(seqs), angles=[float(a) for a in _csv_list(angles)],
+                           lateral=[float(a) for a in _csv_list(lateral)], models=_csv_list(models), seeds=seeds, seed=seed)
+        with progress_bar() as prog:
+            df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog)
+        for k, v in sources.items():
+            console.print(f"sequence {k}: {v['kind']} at {v['root']}")
+        out.mkdir(parents=True, exist_ok=True)
+        df.to_csv(out / "table6.csv", index=False)
+        summ = summarise(df)
+        n_points = {s: int(df[(df["seq"] == s) & (df["model"] == st.models[0])].groupby(["route", "waypoint"]).ngroups) for s in st.seqs}
+        (out / "table6.md").write_text(sweep_markdown(summ, _command(), st.model_dump(mode="json"), sources, n_points))
+        sweep_plot(summ, out / "table6.png")
+        allrows = summ[summ["lateral_m"].isna()]
+        for model in st.models:
+            g = allrows[allrows["model"] == model].sort_values("angle")
+            console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+        console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}")
+
+    @app.command()
+    def benchmark(
+        towns: str = typer.Option("town1,town2", help="Towns from sequences.yaml."),
+        models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
+        town_seed: int = typer.Option(None, help="Generate the towns from this seed instead (unseen towns)."),
+        route_seed: int = typer.Option(0, help="Seed of the route generator."),
+        jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
+        out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
+    ) -> None:
+        """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
+        language instruction, driven by the full loop (NLE -> WGN -> RRT*) for every model.
+
+        Example: kitti-lang benchmark --towns town1,town2 --jobs 2
+        """
+        from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmark, table
+        from kitti_lang.eval.report import benchmark_markdown
+
+        st = BenchmarkSettings(towns=_csv_list(towns), models=_csv_list(models), town_seed=town_seed, route_seed=route_seed)
+        with progress_bar() as prog:
+            df, sources = run_benchmark(st, jobs=jobs, progress=prog)
+        out.mkdir(parents=True, exist_ok=True)
+        name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
+        df.to_csv(out / f"{name}.csv", index=False)
+        (out / f"{name}.md").write_text(benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources))
+        console.print(table(df).to_string(index=False))
+        console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}")

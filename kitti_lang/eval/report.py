@@ -1,0 +1,101 @@
+"""Markdown reports and plots that record how they were made (command, config, seeds, versions, data)."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+from kitti_lang.eval.benchmark import PAPER_NAMES, PAPER_TABLES_IV_V
+from kitti_lang.eval.sweep import PAPER_TABLE_VI
+
+
+def provenance(command: str, settings: dict, sources: dict) -> str:
+    from kitti_lang.replay.run import git_commit, versions
+
+    kinds = sorted({s["kind"] for s in sources.values()})
+    lines = ["## How this was made", "", f"- command: `{command}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",
+             f"- git commit: {git_commit() or 'unknown'}",
+             f"- data: {', '.join(kinds)} — " + "; ".join(f"{k}: {v['kind']} ({v['root']})" for k, v in sources.items()),
+             f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
+             "- settings (seeds included):", "", "```json", json.dumps(settings, indent=1, default=str), "```", ""]
+    return "\n".join(lines)
+
+
+def sweep_markdown(summary, command: str, settings: dict, sources: dict, n_points: dict) -> str:
+    angles = sorted({int(a) for a in summary["angle"]})
+    allrows = summary[summary["lateral_m"].isna()] if "lateral_m" in summary else summary
+    head = "| | " + " | ".join(f"{a}°" for a in angles) + " |"
+    sep = "|---|" + "---|" * len(angles)
+    lines = ["# Table VI: correct waypoints (%) under heading perturbation", "",
+             f"Decision points: {', '.join(f'{k}: {v}' for k, v in n_points.items())} (annotated junctions of "
+             "annotations/NN.yaml, each placed several times before the junction). Each angle is applied as +θ "
+             "and −θ, at every lateral offset; a cell is the share of judged waypoints on the correct branch "
+             "with its Wilson 95 % interval.", "", head, sep,
+             "| paper (KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles) + " |"]
+    for model in sorted(allrows["model"].unique(), key=["cnn-d", "ed", "ed-nosem"].index):
+        g = allrows[allrows["model"] == model].set_index("angle")
+        cells = [f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}] (n={int(g.loc[a, 'n'])})" for a in angles]
+        lines.append(f"| {model} ({PAPER_NAMES.get(model, model)}) | " + " | ".join(cells) + " |")
+    lines += ["", "## By lateral offset (CNN-D)", "", "| offset | " + " | ".join(f"{a}°" for a in angles) + " |",
+              "|---|" + "---|" * len(angles)]
+    if "lateral_m" in summary:
+        lat = summary[(summary["model"] == "cnn-d") & summary["lateral_m"].notna()]
+        for off in sorted(lat["lateral_m"].unique()):
+            g = lat[lat["lateral_m"] == off].set_index("angle")
+            lines.append(f"| {off:+.1f} m | " + " | ".join(f"{g.loc[a, 'acc']:.1f}" for a in angles if a in g.index) + " |")
+    lines += ["", "![Table VI plot](table6.png)", "", provenance(command, settings, sources)]
+    return "\n".join(lines)
+
+
+def sweep_plot(summary, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    allrows = summary[summary["lateral_m"].isna()] if "lateral_m" in summary else summary
+    fig, ax = plt.subplots(figsize=(6, 4))
+    a = sorted(PAPER_TABLE_VI)
+    ax.plot(a, [PAPER_TABLE_VI[k] for k in a], "k--o", label="paper (KITTI)")
+    for model in sorted(allrows["model"].unique()):
+        g = allrows[allrows["model"] == model].sort_values("angle")
+        ax.errorbar(g["angle"], g["acc"], yerr=[g["acc"] - g["lo"], g["hi"] - g["acc"]], marker="o", capsize=3,
+                    label=f"{model} ({PAPER_NAMES.get(model, model)})")
+    ax.set_xlabel("heading perturbation (deg)")
+    ax.set_ylabel("correct waypoints (%)")
+    ax.set_ylim(0, 102)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def benchmark_markdown(df, command: str, settings: dict, sources: dict) -> str:
+    lines = ["# Tables IV/V: route benchmark in procedural towns", "",
+             "Successes out of the routes with 1 / 2 / 3 turns (the paper: 40 / 20 / 10 per town). Every episode "
+             "runs the full loop: NLE on the natural-language instruction, then the waypoint network and RRT* "
+             "closed-loop on the town's map database. Paper numbers (CARLA Town1 / Town2) beside ours.", ""]
+    for town in sorted(df["town"].unique()):
+        base = town.split("-seed")[0]
+        lines += [f"## {town}", "", "| model | 1 turn | 2 turns | 3 turns | all | paper (1/2/3) |", "|---|---|---|---|---|---|"]
+        g = df[df["town"] == town]
+        for model in ["cnn-d", "ed", "ed-nosem"]:
+            gm = g[g["model"] == model]
+            if gm.empty:
+                continue
+            cells = []
+            for t in (1, 2, 3):
+                gt = gm[gm["turns"] == t]
+                cells.append(f"{int(gt['success'].sum())}/{len(gt)}")
+            paper = PAPER_TABLES_IV_V.get(base, {}).get(model)
+            lines.append(f"| {model} ({PAPER_NAMES[model]}) | " + " | ".join(cells) +
+                         f" | {int(gm['success'].sum())}/{len(gm)} | {'/'.join(map(str, paper)) if paper else '-'} |")
+        fails = g[~g["success"]].groupby(["model", "failure"]).size()
+        if len(fails):
+            lines += ["", "Failure reasons: " + "; ".join(f"{m}: {f} ×{n}" for (m, f), n in fails.items())]
+        nle = g.drop_duplicates("route")
+        lines += [f"", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
+    lines += [provenance(command, settings, sources)]
+    return "\n".join(lines)
