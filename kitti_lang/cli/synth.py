@@ -20,7 +20,7 @@ def _summary(rep) -> None:
     console.print(f"road graph    {g['junctions']} junctions ({g['junctions_4way']} 4-way, {g['junctions_T']} T), "
                   f"{g['traffic_lights']} with traffic lights, {g['roads']} roads, {g['road_length_m']:.0f} m of road")
     console.print(f"time          graph {sec['graph']:.1f} s, world {sec['world']:.1f} s, scans {sec['scans']:.1f} s "
-                  f"({len(rep.frames_written) / max(sec['raycast'], 1e-9):.0f} scans/s simulated)")
+                  f"({len(rep.frames_written) / max(sec['simulate'], 1e-9):.0f} scans/s)")
     console.print("files:")
     for f in rep.files:
         console.print(f"  {f}")

@@ -64,20 +64,85 @@ def _frame_list(n: int, frames: slice | None, default_step: int) -> list[int]:
     return out
 
 
-def _simulate(world, poses: np.ndarray, frames: list[int], writer, progress: Progress | None, what: str, lidar=None):
+_FORK_WORLD = None  # the world handed to forked scan workers (inherited, not pickled)
+
+
+def _scan_worker(k: int, workers: int, frames: list[int], poses: np.ndarray, seq_dir: str, lidar, queue, world=None):
     from kitti_lang.synth.lidar import LidarSimulator, LidarSpec
 
-    sim = LidarSimulator(world, lidar or LidarSpec())
-    t_cast = 0.0
-    for k, f in enumerate(frames):
-        t0 = time.perf_counter()
-        pts, lab = sim.scan(poses[f], f)
-        t_cast += time.perf_counter() - t0
-        writer.add_scan(f, pts, lab)
-        if progress:
-            progress(k + 1, len(frames), what)
+    try:
+        sim = LidarSimulator(world if world is not None else _FORK_WORLD, lidar or LidarSpec(), nthreads=1)
+        vel, lab = Path(seq_dir) / "velodyne", Path(seq_dir) / "labels"
+        for f in frames[k::workers]:
+            pts, lbl = sim.scan(poses[f], f)
+            pts.tofile(vel / f"{f:06d}.bin")
+            lbl.tofile(lab / f"{f:06d}.label")
+            queue.put((f, len(pts)))
+    except BaseException as e:  # report, never hang the parent
+        queue.put(("error", f"{e.__class__.__name__}: {e}"))
+
+
+def _simulate(world, poses: np.ndarray, frames: list[int], writer, progress: Progress | None, what: str, lidar=None,
+              workers: int | None = None) -> float:
+    """Simulate and write the scans of ``frames``; returns the seconds spent simulating.
+
+    With ``workers`` > 1 (default: one per CPU, at most 4) the frames are shared among processes, each
+    casting with one thread: open3d holds the GIL while casting, so processes, not threads, use the cores.
+    Every scan depends only on (world, frame), so the bytes do not depend on the number of workers."""
+    import multiprocessing as mp
+    import sys
+
+    global _FORK_WORLD
+    workers = workers or min(4, os.cpu_count() or 1)
+    workers = max(1, min(workers, len(frames) // 4 or 1))
+    t0 = time.perf_counter()
+    if workers == 1:
+        from kitti_lang.synth.lidar import LidarSimulator, LidarSpec
+
+        sim = LidarSimulator(world, lidar or LidarSpec())
+        for k, f in enumerate(frames):
+            pts, lab = sim.scan(poses[f], f)
+            writer.add_scan(f, pts, lab)
+            if progress:
+                progress(k + 1, len(frames), what)
+        writer.close()
+        return time.perf_counter() - t0
+    # fork shares the world for free, but is unsafe once open3d's thread pool exists in this process
+    method = "fork" if "open3d" not in sys.modules and "fork" in mp.get_all_start_methods() else "spawn"
+    ctx = mp.get_context(method)
+    queue = ctx.Queue()
+    _FORK_WORLD = world
+    procs = [ctx.Process(target=_scan_worker, args=(k, workers, frames, poses, str(writer.seq_dir), lidar, queue,
+                                                     None if method == "fork" else world), daemon=True)
+             for k in range(workers)]
+    try:
+        for p in procs:
+            p.start()
+        counts: dict[int, int] = {}
+        while len(counts) < len(frames):
+            try:
+                f, n = queue.get(timeout=60)
+            except Exception:
+                dead = [p for p in procs if not p.is_alive() and p.exitcode not in (0, None)]
+                if dead:
+                    raise RuntimeError(f"scan worker exited with code {dead[0].exitcode}") from None
+                continue
+            if f == "error":
+                raise RuntimeError(f"scan worker failed: {n}")
+            counts[f] = n
+            if progress:
+                progress(len(counts), len(frames), what)
+        for p in procs:
+            p.join()
+    finally:
+        _FORK_WORLD = None
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
     writer.close()
-    return t_cast
+    writer.written = list(frames)
+    writer.points = [counts[f] for f in frames]
+    return time.perf_counter() - t0
 
 
 def _bundled(seq: str) -> dict[str, Path]:
@@ -91,7 +156,8 @@ def _bundled(seq: str) -> dict[str, Path]:
 
 
 def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed: int = 0,
-               progress: Progress | None = None, settings=None, scenery=None, lidar=None) -> BuildReport:
+               progress: Progress | None = None, settings=None, scenery=None, lidar=None,
+               workers: int | None = None) -> BuildReport:
     """Write the digital twin of KITTI ``seq`` (00-10) under ``out_root`` (KITTI layout)."""
     from kitti_lang.data.kitti import read_calib, read_poses
     from kitti_lang.frames import cam2world_to_velo2world
@@ -121,14 +187,14 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
     w.copy_times(files["times"])
     w.copy_poses(files["poses"])
     graph.save(w.seq_dir / "roadgraph.json")
-    t_cast = _simulate(world, velo2world, sel, w, progress, f"twin {seq}: simulating scans", lidar)
+    t_cast = _simulate(world, velo2world, sel, w, progress, f"twin {seq}: simulating scans", lidar, workers)
     t3 = time.perf_counter()
-    return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "raycast": t_cast},
+    return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
                    {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel)
 
 
 def build_town(name: str, out_root: str | Path, town=None, frames: slice | None = None,
-               progress: Progress | None = None, scenery=None, lidar=None) -> BuildReport:
+               progress: Progress | None = None, scenery=None, lidar=None, workers: int | None = None) -> BuildReport:
     """Write procedural town ``name`` (settings ``town``: a TownSettings) under ``out_root``."""
     from kitti_lang.synth.scenery import ScenerySettings, build_world
     from kitti_lang.synth.town import TownSettings, make_town
@@ -157,9 +223,9 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
     w.write_times(np.arange(len(cam2world)) / st.rate_hz)
     (w.root / "poses" / f"{name}.txt").write_text(text)
     graph.save(w.seq_dir / "roadgraph.json")
-    t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar)
+    t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar, workers)
     t3 = time.perf_counter()
-    return _finish(w, "town", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "raycast": t_cast},
+    return _finish(w, "town", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
                    {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel)
 
 

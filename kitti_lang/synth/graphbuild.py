@@ -266,6 +266,27 @@ class GraphBuilder:
             return None
         return base + np.array([0.0, s[-1]])[:, None] * d
 
+    def extend_end(self, node: int, length: float, clearance: float) -> bool:
+        """Prolong the road ending at dead-end ``node`` straight ahead by up to ``length`` m (clearance kept)."""
+        inc = self.incident(node)
+        if len(inc) != 1:
+            return False
+        r = self.roads[inc[0]]
+        P = r["pts"] if r["u"] == node else r["pts"][::-1]
+        q = P[min(len(P) - 1, 4)]
+        d = self.nodes[node] - q
+        if np.hypot(*d) < 1e-6:
+            return False
+        ang = math.atan2(d[1], d[0])
+        tip = self.try_branch(self.nodes[node], ang, length, clearance, 10.0, exclude_near=clearance)
+        if tip is None:
+            return False
+        ext = resample_polyline(tip, 2.0)[1:]
+        P = np.vstack([ext[::-1], P])
+        r["pts"] = P if r["u"] == node else P[::-1]
+        self.nodes[node] = ext[-1].copy()
+        return True
+
     # ---- freeze ------------------------------------------------------------------------------------------------
     def finish(self, rng: np.random.Generator, traffic_light_share: float, meta: dict, min_road: float = 1.0) -> RoadGraph:
         # drop degenerate roads by merging their end nodes

@@ -1,7 +1,7 @@
 """Simulated Velodyne HDL-64E on open3d's RaycastingScene (the only module of kitti-lang importing open3d).
 
 Geometry as on the KITTI car: 64 lasers in two blocks (upper 32 from +2.0 to -8.33 deg, lower 32 from
--8.87 to -24.8 deg), ``columns`` azimuth steps per turn (2048: 0.176 deg), 120 m range. Each laser has a
+-8.87 to -24.8 deg), ``columns`` azimuth steps per turn (2000: 0.18 deg, as measured on KITTI 00), 120 m range. Each laser has a
 small fixed azimuth and elevation calibration offset, and every sweep starts at a random azimuth phase,
 so rings do not repeat exactly from frame to frame (a LiDAR whose rings sit still on the ground can fool
 ICP into standing still). Per point: Gaussian range noise, random dropout (more at long range and low
@@ -34,12 +34,12 @@ class LidarSpec(BaseModel):
     upper: tuple[float, float] = (2.0, -8.33)
     lower: tuple[float, float] = (-8.87, -24.8)
     beams_per_block: int = 32
-    columns: int = 2048
+    columns: int = 2000  # 0.18 deg: the median azimuth step of KITTI 00's scans
     max_range: float = 120.0
     min_range: float = 2.5
     range_noise: float = 0.02
     dropout: float = 0.02
-    far_dropout: float = 0.25  # extra dropout probability at max_range (linear in range)
+    far_dropout: float = 0.15  # extra dropout probability at max_range (linear in range)
     laser_az_jitter: float = 0.05
     laser_el_jitter: float = 0.03
     seed: int = 64
@@ -97,6 +97,15 @@ class LidarSimulator:
         for c, (mu, sd) in REFLECTANCE.items():
             self.refl_mean[c], self.refl_std[c] = mu, sd
         self.refl_mean[0], self.refl_std[0] = 0.3, 0.1
+        # noise pools (drawn once from the spec seed); each sweep reads them at offsets drawn from its own key.
+        # Drawing 2 x 130k normals per sweep would cost more than a quarter of the numpy time.
+        n = self._d0.shape[1]
+        self._pool_n = 4 * n
+        self._normal = rng.standard_normal(self._pool_n + n, dtype=np.float32)
+        self._uniform = rng.random(self._pool_n + n, dtype=np.float32)
+        g0 = world.raster_origin
+        self._r_origin = np.array(g0, np.float32)
+        self._r_inv = np.float32(1.0 / world.raster_res)
 
     def directions(self, phase: float = 0.0) -> np.ndarray:
         """Unit ray directions (64*columns, 3) in the sensor frame for a sweep starting at azimuth ``phase``."""
@@ -108,6 +117,7 @@ class LidarSimulator:
         sp = self.spec
         rng = np.random.default_rng([sp.seed, int(key)])
         Rz = _rot_z(rng.uniform(0, 2 * np.pi / sp.columns))
+        o1, o2, o3 = (int(v) for v in rng.integers(0, self._pool_n, 3))
         M = (np.asarray(velo2world[:3, :3], np.float64) @ Rz).astype(np.float32)
         o = np.asarray(velo2world[:3, 3], np.float32)
         d0, dw, tmp = self._d0, self._dw, self._tmp
@@ -121,34 +131,39 @@ class LidarSimulator:
             self._rays[:, r_] = o[r_]
         ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(self._rays), nthreads=self.nthreads)
         t = ans["t_hit"].numpy()
-        idx = np.flatnonzero((t < sp.max_range) & (t > sp.min_range))
-        th = t[idx]
-        u = rng.random(len(idx), dtype=np.float32)
-        keep = u > sp.dropout + (sp.far_dropout / sp.max_range) * th
-        idx, th = idx[keep], th[keep]
-        th = th + rng.standard_normal(len(idx), dtype=np.float32) * np.float32(sp.range_noise)
+        n = len(t)
+        # dropout grows linearly with range: keep if u > dropout + far_dropout * t / max_range
+        keep = (t < sp.max_range) & (t > sp.min_range)
+        keep &= self._uniform[o1:o1 + n] > np.float32(sp.dropout) + np.float32(sp.far_dropout / sp.max_range) * t
+        idx = np.flatnonzero(keep)
+        m = len(idx)
+        th = t[idx] + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
         gid = ans["geometry_ids"].numpy()[idx]
         cls = self.cls_lut[gid]
         ground = np.flatnonzero(gid == 0)
         if len(ground):
             gi = idx[ground]
             tg = th[ground]
-            xy = np.stack([o[0] + dw[0, gi] * tg, o[1] + dw[1, gi] * tg], axis=1)
-            cls[ground] = self.world.ground_class(xy)
-        label = cls
+            ix = ((o[0] - self._r_origin[0] + dw[0, gi] * tg) * self._r_inv).astype(np.int32)
+            iy = ((o[1] - self._r_origin[1] + dw[1, gi] * tg) * self._r_inv).astype(np.int32)
+            H, W = self.world.raster.shape
+            np.clip(ix, 0, W - 1, out=ix)
+            np.clip(iy, 0, H - 1, out=iy)
+            cls[ground] = self.world.raster[iy, ix]
+        label = cls.copy()
         prim = None
         for g_id, lut in enumerate(self.inst_luts):
             if lut is None:
                 continue
-            m = np.flatnonzero(gid == g_id)
-            if len(m):
+            sel = np.flatnonzero(gid == g_id)
+            if len(sel):
                 if prim is None:
                     prim = ans["primitive_ids"].numpy()
-                label[m] |= lut[prim[idx[m]]] << 16
-        cls16 = cls & 0xFFFF
-        r = self.refl_mean[cls16] + self.refl_std[cls16] * rng.standard_normal(len(idx), dtype=np.float32)
-        r *= 1.0 - (0.25 / sp.max_range) * th
-        out = np.empty((len(idx), 4), np.float32)
+                label[sel] |= lut[prim[idx[sel]]] << 16
+        # reflectance: the class's mean and spread, dimmed a little with range
+        r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
+        r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
+        out = np.empty((m, 4), np.float32)
         x, y = d0[0, idx] * th, d0[1, idx] * th
         c, s_ = np.float32(Rz[0, 0]), np.float32(Rz[1, 0])
         out[:, 0] = c * x - s_ * y

@@ -49,14 +49,19 @@ class ScenerySettings(BaseModel):
     building_height: tuple[float, float] = (7.0, 20.0)
     building_depth: tuple[float, float] = (10.0, 18.0)
     lot_width: tuple[float, float] = (9.0, 26.0)
-    setback: tuple[float, float] = (0.5, 7.0)
+    setback: tuple[float, float] = (1.0, 7.0)
     park_lot_share: float = 0.15
-    tree_lined_share: float = 0.6
-    tree_spacing: tuple[float, float] = (7.0, 13.0)
+    tree_lined_share: float = 0.85
+    yard_tree_share: float = 0.5
+    tree_spacing: tuple[float, float] = (6.0, 11.0)
     lamp_spacing: tuple[float, float] = (22.0, 38.0)
     parking_occupancy: float = 0.65
     pedestrians_per_100m: float = 1.5
-    hedge_share: float = 0.35
+    hedge_share: float = 0.6
+    bush_share: float = 0.32
+    back_row_share: float = 0.35
+    filler_spacing: float = 9.0
+    filler_clearance: float = 14.0
     fence_share: float = 0.3
     keep_out: float = 2.4
     marking_share: float = 0.75
@@ -476,32 +481,69 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
                 i = int(np.clip(round(mid_s), 0, L))
                 front = walk + setback
                 if rng.random() < st.park_lot_share:
-                    for _ in range(rng.integers(3, 9)):
-                        q = P[i] + sgn * n[i] * (front + rng.uniform(0, depth)) + t[i] * rng.uniform(-wl / 2, wl / 2)
+                    for _ in range(rng.integers(4, 11)):
+                        q = P[i] + sgn * n[i] * (front + rng.uniform(0, depth + 8)) + t[i] * rng.uniform(-wl / 2, wl / 2)
                         if rng.random() < 0.6:
-                            _tree(col, rng, q, zbase(q)[0], big=True)
+                            _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
                         else:
-                            col.ellipsoid(VEGETATION, q[0], q[1], zbase(q)[0] + 0.3, *rng.uniform(0.8, 1.8, 2), rng.uniform(0.5, 1.0))
+                            _bush(col, rng, q, zbase(q)[0], 1.8)
                 else:
-                    _building(col, rng, P[i], t[i], sgn * n[i], yaw[i], front, walk, wl, depth,
-                              float(np.clip(road_height * rng.uniform(0.7, 1.3), *st.building_height)), zbase(P[i])[0])
-                # verge in front of the lot
-                if setback > 1.8 and rng.random() < st.hedge_share:
-                    q = P[i] + sgn * n[i] * (walk + setback - 0.6)
-                    col.box(VEGETATION, q[0], q[1], zbase(q)[0] - 0.2, wl * 0.9, 0.7, rng.uniform(1.0, 1.8), yaw[i])
-                elif setback > 1.0 and rng.random() < 0.4:
-                    for _ in range(rng.integers(1, 4)):
-                        q = P[i] + sgn * n[i] * (walk + rng.uniform(0.6, setback)) + t[i] * rng.uniform(-wl / 2, wl / 2)
-                        col.ellipsoid(VEGETATION, q[0], q[1], zbase(q)[0] + 0.2, *rng.uniform(0.5, 1.3, 2), rng.uniform(0.4, 0.9))
+                    h = float(np.clip(road_height * rng.uniform(0.7, 1.3), *st.building_height))
+                    _building(col, rng, P[i], t[i], sgn * n[i], yaw[i], front, walk, wl, depth, h, zbase(P[i])[0])
+                    back = front + depth + rng.uniform(4.0, 12.0)
+                    if rng.random() < st.back_row_share:  # a second row behind (courtyards, the next street)
+                        _building(col, rng, P[i], t[i], sgn * n[i], yaw[i], back, back, wl * rng.uniform(0.7, 1.1),
+                                  rng.uniform(8.0, 16.0), float(np.clip(h * rng.uniform(0.8, 1.4), *st.building_height)), zbase(P[i])[0])
+                    elif rng.random() < 0.6:
+                        for _ in range(rng.integers(1, 4)):
+                            q = P[i] + sgn * n[i] * (back + rng.uniform(0, 6)) + t[i] * rng.uniform(-wl / 2, wl / 2)
+                            _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
+                if setback > 3.0 and rng.random() < st.yard_tree_share:  # a front-yard tree
+                    q = P[i] + sgn * n[i] * (walk + setback / 2) + t[i] * rng.uniform(-wl / 3, wl / 3)
+                    _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
+                # verge in front of the lot: hedge, bushes or grass
+                u_ = rng.random()
+                if setback > 0.7 and u_ < st.hedge_share:
+                    hd = min(setback - 0.2, rng.uniform(0.6, 1.4))
+                    q = P[i] + sgn * n[i] * (walk + hd / 2 + 0.15)  # hedges line the sidewalk
+                    col.box(VEGETATION, q[0], q[1], zbase(q)[0] - 0.2, (wl + gap) * rng.uniform(0.7, 1.0), hd,
+                            rng.uniform(1.0, 2.6), yaw[i])
+                elif setback > 0.7 and u_ < st.hedge_share + st.bush_share:
+                    for _ in range(rng.integers(3, 8)):
+                        rb = rng.uniform(0.5, 1.4)
+                        q = P[i] + sgn * n[i] * (walk + 0.15 + rb * rng.uniform(0.7, 1.5)) + t[i] * rng.uniform(-wl / 2, wl / 2)
+                        _bush(col, rng, q, zbase(q)[0], rb)
                 if gap > 0:
                     j = int(np.clip(round(sv + wl + gap / 2), 0, L))
                     if rng.random() < st.fence_share:
                         q = P[j] + sgn * n[j] * (walk + 0.4)
                         col.box(FENCE, q[0], q[1], zbase(q)[0] - 0.2, gap, 0.08, rng.uniform(1.2, 2.0), yaw[j])
-                    elif rng.random() < 0.5:
-                        q = P[j] + sgn * n[j] * (walk + setback + rng.uniform(1, depth))
-                        _tree(col, rng, q, zbase(q)[0], big=True)
+                    if rng.random() < 0.75:
+                        for _ in range(rng.integers(1, 3)):
+                            q = P[j] + sgn * n[j] * (walk + setback + rng.uniform(1, depth)) + t[j] * rng.uniform(-gap / 2, gap / 2)
+                            _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
+                    for _ in range(rng.integers(0, 4)):
+                        q = P[j] + sgn * n[j] * (walk + rng.uniform(0.8, setback + depth)) + t[j] * rng.uniform(-gap / 2, gap / 2)
+                        _bush(col, rng, q, zbase(q)[0], 1.5)
                 sv += wl + gap
+
+    # filler: trees, bushes and small buildings on open ground away from the streets (the blocks' insides)
+    step = st.filler_spacing
+    fx, fy = np.meshgrid(np.arange(bx0, bx1, step), np.arange(by0, by1, step))
+    cand = np.stack([fx.ravel(), fy.ravel()], 1) + rng.uniform(-step / 2, step / 2, (fx.size, 2))
+    ci = np.clip(((cand[:, 1] - by0) / gres).astype(int), 0, dist.shape[0] - 1)
+    cj = np.clip(((cand[:, 0] - bx0) / gres).astype(int), 0, dist.shape[1] - 1)
+    dc = dist[ci, cj]
+    cand = cand[(dc > st.filler_clearance) & (dc < st.ground_reach - 5)]
+    kinds = rng.random(len(cand))
+    for q, u_ in zip(cand, kinds):
+        z = zbase(q)[0]
+        if u_ < 0.55:
+            _tree(col, rng, q, z, big=True, low_crown=True)
+        elif u_ < 0.8:
+            _bush(col, rng, q, z, 2.0)
+        else:
+            col.box(BUILDING, q[0], q[1], z - 0.5, rng.uniform(6, 16), rng.uniform(6, 12), rng.uniform(4, 14), rng.uniform(0, np.pi))
 
     # traffic lights: a pole with a head on the right of every approach to a signalled junction
     for nd in sorted(graph.nodes.values(), key=lambda n: n.id):
@@ -537,12 +579,20 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     return World(ground_mesh, objects, raster, (float(origin[0]), float(origin[1])), res, ground, stats)
 
 
-def _tree(col: _Collector, rng, p, z, big: bool = False):
-    rc = rng.uniform(2.0, 4.0) if big else rng.uniform(1.5, 3.0)
+def _tree(col: _Collector, rng, p, z, big: bool = False, low_crown: bool = False):
+    """A trunk and an irregular crown. Street trees (``low_crown`` False) keep their crown above 2.8 m so a
+    car passes under; trees in yards and parks may carry their crown down to 1 m."""
+    rc = rng.uniform(2.2, 4.2) if big else rng.uniform(1.8, 3.4)
     rz = rc * rng.uniform(0.8, 1.3)
-    trunk_h = rng.uniform(2.8, 3.8) + 0.5 * rz  # crown bottom >= 2.8 m: a car drives under it
-    col.prism(TRUNK, p[0], p[1], z - 0.3, rng.uniform(0.14, 0.3), trunk_h + 0.3 + 0.3 * rz)
-    col.ellipsoid(VEGETATION, p[0], p[1], z + trunk_h + 0.5 * rz, rc, rc * rng.uniform(0.85, 1.15), rz, low=False)
+    bottom = rng.uniform(0.8, 2.2) if low_crown else rng.uniform(2.8, 3.8)
+    trunk_h = bottom + 0.5 * rz
+    col.prism(TRUNK, p[0], p[1], z - 0.3, rng.uniform(0.11, 0.22), trunk_h + 0.3 + 0.3 * rz)
+    col.ellipsoid(VEGETATION, p[0], p[1], z + trunk_h + 0.5 * rz, rc, rc * rng.uniform(0.85, 1.15), rz, low=low_crown)
+
+
+def _bush(col: _Collector, rng, p, z, rmax: float):
+    r = rng.uniform(0.6 * rmax, rmax)
+    col.ellipsoid(VEGETATION, p[0], p[1], z + 0.15, r, r * rng.uniform(0.7, 1.3), r * rng.uniform(0.6, 1.0))
 
 
 def _car(col: _Collector, rng, p, z, yaw, inst):

@@ -41,10 +41,12 @@ class TwinSettings(BaseModel):
     side_street_spacing: tuple[float, float] = (55.0, 110.0)
     side_street_length: tuple[float, float] = (40.0, 90.0)
     side_street_clearance: float = 22.0
+    stub_clearance: float = 13.0
     four_way_share: float = 0.4
-    parking_share: float = 0.6
+    parking_share: float = 0.45
     sidewalk: tuple[float, float] = (2.5, 4.0)
     traffic_light_share: float = 0.3
+    lead_in: float = 70.0
     keep_out: float = Field(default=2.4, description="no scenery closer than this to the real trajectory")
 
 
@@ -214,10 +216,15 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
                 gb.merge_node_into(cur, n)
     gb.add_crossings(snap=10.0)
     gb.collapse_short_roads(12.0)
+    # the drive's first and last roads go on beyond the recording (no dead end right behind the car)
+    for n in sorted(gb.nodes):
+        if gb.node_kind.get(n) == "end" and gb.degree(n) == 1:
+            gb.extend_end(n, st.lead_in, st.side_street_clearance)
 
     # stubs at corners: a T (one stub) or a 4-way (two)
-    for n, kind in sorted(gb.node_kind.items()):
-        if kind != "corner" or n not in gb.nodes or gb.degree(n) != 2:
+    # (every node where two roads meet at an angle: trajectory corners and places where runs joined)
+    for n in sorted(gb.nodes):
+        if gb.degree(n) != 2:
             continue
         p = gb.nodes[n]
         dirs = []
@@ -226,6 +233,8 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
             P = r["pts"] if r["u"] == n else r["pts"][::-1]
             q = P[min(len(P) - 1, 5)]
             dirs.append(math.atan2(*(p - q)[::-1]))  # direction pointing *out of* the node, opposite the road
+        if len(dirs) != 2 or abs(math.remainder(dirs[0] - dirs[1], 2 * math.pi)) < math.radians(40):
+            continue  # the two roads continue each other: a straight or gently bending road, not a corner
         order = list(rng.permutation(len(dirs)))
         want = 2 if rng.random() < st.four_way_share else 1
         made = 0
@@ -233,7 +242,7 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
             if made >= want:
                 break
             L = float(rng.uniform(*st.side_street_length))
-            tip = gb.try_branch(p, dirs[o], L, st.side_street_clearance, 25.0, exclude_near=st.side_street_clearance)
+            tip = gb.try_branch(p, dirs[o], L, st.stub_clearance, 25.0, exclude_near=st.stub_clearance)
             if tip is not None:
                 e = gb.add_node(tip[-1], "end")
                 gb.add_road(n, e, tip[1:-1], **attrs("stub"))
