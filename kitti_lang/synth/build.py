@@ -7,7 +7,11 @@
 entry is either complete or absent (two processes building the same entry both succeed).
 
 A twin replays the real drive: ``poses/NN.txt``, ``times.txt`` and ``calib.txt`` are byte copies of the
-KITTI files bundled with kitti-lang, and scans are simulated at the real poses with the real ``Tr``.
+KITTI files bundled with kitti-lang, and scans are simulated at the real poses with the real ``Tr``, with
+one correction: KITTI's ground-truth height disagrees between passes over the same street (by up to
+0.7 m on 00 and 3 m on 08), and a world has one ground, so each scan is cast with the sensor moved
+vertically to sit ``SENSOR_HEIGHT`` above that ground (see ``sensor_height_shift_m`` in synth.json). Scans
+registered with the ground-truth poses then disagree in height between passes, as real KITTI scans do.
 """
 
 from __future__ import annotations
@@ -181,16 +185,23 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
     ground = GroundModel.from_poses(velo2world, graph.bounds(margin=sc.ground_reach + 20))
     world = build_world(graph, ground, sc, seed, keep_xy=velo2world[:, :2, 3])
     t2 = time.perf_counter()
+    sim_poses, shift = sensor_on_ground(velo2world, ground)
     sel = _frame_list(len(cam2world), frames, 10)
     w = SequenceWriter(out_root, seq)
     w.copy_calib(files["calib"])
     w.copy_times(files["times"])
     w.copy_poses(files["poses"])
     graph.save(w.seq_dir / "roadgraph.json")
-    t_cast = _simulate(world, velo2world, sel, w, progress, f"twin {seq}: simulating scans", lidar, workers)
+    t_cast = _simulate(world, sim_poses, sel, w, progress, f"twin {seq}: simulating scans", lidar, workers)
     t3 = time.perf_counter()
+    a = np.abs(shift)
+    extra = {"sensor_height_shift_m": {"median": round(float(np.median(a)), 3), "p99": round(float(np.percentile(a, 99)), 3),
+                                       "max": round(float(a.max()), 3),
+                                       "note": "scans are cast with the sensor moved vertically by this much so that it sits "
+                                               "SENSOR_HEIGHT above the one ground all passes share; KITTI ground truth z "
+                                               "disagrees between passes over the same street. poses/NN.txt is unchanged."}}
     return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
-                   {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel)
+                   {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel, extra)
 
 
 def build_town(name: str, out_root: str | Path, town=None, frames: slice | None = None,
@@ -226,10 +237,21 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
     t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar, workers)
     t3 = time.perf_counter()
     return _finish(w, "town", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
-                   {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel)
+                   {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel, {})
 
 
-def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel) -> BuildReport:
+def sensor_on_ground(velo2world: np.ndarray, ground) -> tuple[np.ndarray, np.ndarray]:
+    """Poses moved vertically so the sensor is SENSOR_HEIGHT above ``ground`` along the car's up axis; and the shift."""
+    from kitti_lang.synth.scenery import SENSOR_HEIGHT
+
+    contact = velo2world[:, :3, 3] - SENSOR_HEIGHT * velo2world[:, :3, 2]
+    shift = ground.height(contact[:, :2]) - contact[:, 2]
+    out = velo2world.copy()
+    out[:, 2, 3] += shift
+    return out, shift
+
+
+def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra) -> BuildReport:
     from kitti_lang.synth.lidar import LidarSpec
 
     if "lidar" not in models:
@@ -241,7 +263,7 @@ def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel) -> Buil
             "frames": {"total": n_frames, "with_scans": len(sel), "first": sel[0], "last": sel[-1],
                        "step": (sel[1] - sel[0]) if len(sel) > 1 else 1},
             "points_per_scan": {"min": rep.points_per_scan[0], "median": rep.points_per_scan[1], "max": rep.points_per_scan[2]},
-            "road_graph": rep.graph, "world": world.stats,
+            "road_graph": rep.graph, "world": world.stats, **extra,
             "note": "ground truth road graph in roadgraph.json: for labels, annotations and metrics only; the replay loop must not read it"}
     w.write_json("synth.json", info)
     rep.files = [str(p) for p in (w.seq_dir / "velodyne", w.seq_dir / "labels", w.seq_dir / "calib.txt", w.seq_dir / "times.txt",
