@@ -7,7 +7,8 @@ waypoint (ego frame), whether it is defined, its label and whether it is a branc
 goals"); and the scene labels. Pose sampling (:class:`SamplingSettings`): a lane of the road graph
 (weighted by length, both directions), a position on it (a share ``junction_share`` within
 ``junction_zone_m`` before a junction), a lateral offset and a yaw perturbation. A pose whose BEV shows
-little road around the ego (the map database never saw that street) is redrawn.
+little road around the ego (the map database never saw that street), or within ``MIN_ROAD_AHEAD_M`` of the
+end of a dead end, is redrawn.
 
 Datasets are cached in ``cache_dir()/datasets/<key>/`` (``data.npz`` + ``meta.json``) keyed by
 ``stable_hash`` of the worlds, settings, BEV spec, seed and each world's map-database key.
@@ -37,6 +38,7 @@ DATASET_VERSION = 1
 ARRAYS = ("bev", "occ", "pose", "heading", "road", "dyaw", "lateral", "world", "base", "wp", "wp_valid", "wp_label",
           "wp_decision", "goals", "goals_valid", "scene")
 MIN_ROAD_SHARE = 0.25  # of the 8 m x 8 m box around the ego, for a pose to count as observed
+MIN_ROAD_AHEAD_M = 8.0  # no poses at the very end of a dead end
 
 
 # ---- worlds ------------------------------------------------------------------------------------------------
@@ -248,6 +250,8 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
         j = roads0.junction
         if j is not None and j.distance_m < sampling.min_before_junction_m:
             continue
+        if j is None and float(roads0.routes["ahead"].s[-1]) < MIN_ROAD_AHEAD_M:
+            continue  # the end of a dead end: nothing to drive to
         bucket = "near" if (j is not None and j.distance_m <= sampling.junction_zone_m) else "far"
         if have[bucket] >= want[bucket]:
             continue

@@ -26,33 +26,37 @@ def occupancy_code(occ: np.ndarray) -> np.ndarray:
     return (occ[..., 0, :, :] > 0).astype(np.uint8) + 2 * (occ[..., 1, :, :] > 0).astype(np.uint8)
 
 
-def as_index_batch(bev, kind: str, shape: tuple[int, int]) -> np.ndarray:
-    """Validate one BEV or a batch and return (B, H, W) uint8 indices (semantic channel or occupancy code)."""
+def as_index_batch(bev, kind: str, shape: tuple[int, int], batch: bool = False) -> np.ndarray:
+    """Validate one BEV (``batch=False``) or a batch with a leading B axis (``batch=True``) and return
+    (B, H, W) uint8 indices (semantic channel or occupancy code).
+
+    One BEV: semantic (H, W) or (9, H, W); occupancy (2, H, W) masks or (H, W) code. A batch: the same with a
+    leading B axis."""
     a = np.asarray(bev)
     H, W = shape
+    lead = 1 if batch else 0
+    what = "a batch of " if batch else ""
     if kind == "semantic":
-        if a.ndim >= 3 and a.shape[-3] == N_SEMANTIC and a.shape[-2:] == (H, W) and a.ndim in (3, 4):
-            a = np.argmax(a, axis=-3).astype(np.uint8)
-        if a.ndim == 2:
-            a = a[None]
-        if a.ndim != 3 or a.shape[1:] != (H, W):
-            raise InputError(f"Expected semantic BEV with shape ({H}, {W}) (channel indices) or ({N_SEMANTIC}, {H}, {W}) "
-                             f"(one-hot), or a batch of them; got array of shape {np.asarray(bev).shape}")
+        if a.ndim == 3 + lead and a.shape[lead] == N_SEMANTIC and a.shape[-2:] == (H, W):
+            a = np.argmax(a, axis=lead).astype(np.uint8)
+        if a.ndim != 2 + lead or a.shape[-2:] != (H, W):
+            lead_s = "B, " if batch else ""
+            raise InputError(f"Expected {what}semantic BEV with shape ({lead_s}{H}, {W}) (channel indices) or "
+                             f"({lead_s}{N_SEMANTIC}, {H}, {W}) (one-hot); got array of shape {np.asarray(bev).shape}")
         if not np.issubdtype(a.dtype, np.integer):
             raise InputError(f"Expected semantic BEV of integer channel indices (uint8), got dtype {a.dtype}")
         if a.size and (a.min() < 0 or a.max() >= N_SEMANTIC):
             raise InputError(f"semantic BEV values must be channel indices 0..{N_SEMANTIC - 1}, got {a.min()}..{a.max()}")
-        return a.astype(np.uint8, copy=False)
-    if a.ndim in (3, 4) and a.shape[-3] == 2 and a.shape[-2:] == (H, W):
+        return (a if batch else a[None]).astype(np.uint8, copy=False)
+    if a.ndim == 3 + lead and a.shape[lead] == 2 and a.shape[-2:] == (H, W):
         a = occupancy_code(a)
-    if a.ndim == 2:
-        a = a[None]
-    if a.ndim != 3 or a.shape[1:] != (H, W):
-        raise InputError(f"Expected occupancy BEV with shape (2, {H}, {W}) ([free, occupied] masks) or ({H}, {W}) "
-                         f"(code 0/1/2), or a batch of them; got array of shape {np.asarray(bev).shape}")
+    if a.ndim != 2 + lead or a.shape[-2:] != (H, W):
+        lead_s = "B, " if batch else ""
+        raise InputError(f"Expected {what}occupancy BEV with shape ({lead_s}2, {H}, {W}) ([free, occupied] masks) or "
+                         f"({lead_s}{H}, {W}) (code 0/1/2); got array of shape {np.asarray(bev).shape}")
     if a.size and (a.min() < 0 or a.max() > 2):
         raise InputError(f"occupancy code values must be 0 (unseen), 1 (free) or 2 (occupied), got {a.min()}..{a.max()}")
-    return a.astype(np.uint8, copy=False)
+    return (a if batch else a[None]).astype(np.uint8, copy=False)
 
 
 def pooled(index_batch: np.ndarray, kind: str, factor: int) -> np.ndarray:

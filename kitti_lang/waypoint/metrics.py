@@ -14,7 +14,7 @@ point lies on the road ahead, or inside the junction on the way into the option)
   when there is no junction) and each option's route from the entry through the junction onto its branch.
   **Correct** when the waypoint lies within ``on_branch_tol_m`` of the GT polyline and no other polyline is
   nearer by more than ``TIE_M`` (routes share their first metres in the junction), and, on ``ahead``, at
-  least ``MIN_AHEAD_M`` ahead of the ego along the lane.
+  least ``MIN_AHEAD_M`` (or, near a dead end, nearly as far as the GT) ahead of the ego along the lane.
 
 Tokens whose option is undefined here (going straight at the stem of a T) are not judged (``None``).
 """
@@ -82,7 +82,7 @@ def judge_roads(roads: LocalRoads, pose, token: str, waypoint_ego, spec,
         if ok and goal.label == "ahead":
             route = roads.routes[option]
             arc, _ = project(route.points, route.s, pw[0])
-            ok = arc >= MIN_AHEAD_M
+            ok = arc >= min(MIN_AHEAD_M, goal.arc - 0.5)
         if ok:
             pred_label = goal.label
     return Judgement(token, option, goal.label, goal.decision, pred_label, bool(ok),

@@ -107,16 +107,15 @@ class WaypointPredictor:
 
     # ---- inference ---------------------------------------------------------------------------------------
     def predict(self, bev: np.ndarray, token: str) -> Prediction:
-        """One BEV, one token."""
-        return self.predict_batch(bev, [token])[0]
+        """One BEV ((H, W) channel image; ``occupancy`` models: (2, H, W) masks), one token."""
+        return self._predict(as_index_batch(bev, self.input_kind, self.spec.shape), [token])[0]
 
     def predict_batch(self, bevs: np.ndarray, tokens) -> list[Prediction]:
-        """A batch: ``bevs`` one BEV or (B, ...) BEVs and ``tokens`` a list of B tokens (one BEV may be paired
-        with any number of tokens)."""
+        """B BEVs (a leading batch axis: (B, H, W), or (B, 2, H, W) for ``occupancy``) with B tokens."""
+        return self._predict(as_index_batch(bevs, self.input_kind, self.spec.shape, batch=True), tokens)
+
+    def _predict(self, idx: np.ndarray, tokens) -> list[Prediction]:
         tokens = [_check_token(t) for t in ([tokens] if isinstance(tokens, str) else list(tokens))]
-        idx = as_index_batch(bevs, self.input_kind, self.spec.shape)
-        if len(idx) == 1 and len(tokens) > 1:
-            return self.predict_tokens(idx[0], tokens)
         if len(idx) != len(tokens):
             raise InputError(f"predict_batch: {len(idx)} BEVs but {len(tokens)} tokens")
         torch = self._torch
@@ -138,7 +137,7 @@ class WaypointPredictor:
         """One BEV, several tokens: the map is encoded once."""
         torch = self._torch
         tokens = [_check_token(t) for t in tokens]
-        idx = as_index_batch(bev, self.input_kind, self.spec.shape)[:1]
+        idx = as_index_batch(bev, self.input_kind, self.spec.shape)
         x = self._input(idx)
         with torch.inference_mode():
             if self.settings.model.architecture == "cnn-d":
@@ -154,11 +153,12 @@ class WaypointPredictor:
         return [self._from_map(prob, sc, t) for t in tokens]
 
     def predict_grid(self, bevs: np.ndarray, tokens=TOKENS, batch: int = 64) -> dict[str, np.ndarray]:
-        """Every BEV of a batch with every token (evaluation): ``waypoint`` (B, T, 2) and ``sigma`` (B, T, 2) in
-        metres, ``scene`` (B, 6) = [junction_ahead, junction_dist_m, left, straight, right, traffic_light]."""
+        """Every BEV of a batch (leading B axis) with every token (evaluation): ``waypoint`` (B, T, 2) and
+        ``sigma`` (B, T, 2) in metres, ``scene`` (B, 6) = [junction_ahead, junction_dist_m, left, straight,
+        right, traffic_light]."""
         torch = self._torch
         tokens = [_check_token(t) for t in tokens]
-        idx_all = as_index_batch(bevs, self.input_kind, self.spec.shape)
+        idx_all = as_index_batch(bevs, self.input_kind, self.spec.shape, batch=True)
         B, T = len(idx_all), len(tokens)
         wp, sg, sc = np.zeros((B, T, 2)), np.zeros((B, T, 2)), np.zeros((B, 6))
         tok = torch.tensor([TOKEN_INDEX[t] for t in tokens])

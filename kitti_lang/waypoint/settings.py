@@ -37,10 +37,10 @@ class LabelSettings(Strict):
 class SamplingSettings(Strict):
     """Where poses are drawn on a world's lanes, and how they are perturbed."""
 
-    poses: int = Field(4000, gt=0, description="base poses per world (the paper: 4000 in CARLA Town1)")
+    poses: int = Field(6000, gt=0, description="base poses per world (the paper: 4000 in CARLA Town1)")
     junction_share: float = Field(0.6, ge=0, le=1, description="share of poses drawn within junction_zone_m before a junction")
     junction_zone_m: float = Field(28.0, gt=0)
-    max_yaw_deg: float = Field(70.0, ge=0, description="yaw perturbation drawn uniformly in +-this")
+    max_yaw_deg: float = Field(75.0, ge=0, description="yaw perturbation drawn uniformly in +-this")
     max_lateral_m: float = Field(1.5, ge=0, description="lateral offset from the lane centre drawn in +-this")
     min_before_junction_m: float = Field(1.0, ge=0, description="no poses closer than this before a junction centre")
 

@@ -1,0 +1,230 @@
+"""CLI of the waypoint stage: ``kitti-lang train wgn``, ``kitti-lang wgn dataset|eval|report|predict``.
+
+torch is imported inside the command bodies only, so ``--help`` stays instant.
+"""
+
+from __future__ import annotations
+
+import json
+import shlex
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from kitti_lang.cli.common import console, err_console, progress_bar
+from kitti_lang.cli.train_group import get_train_app
+from kitti_lang.errors import ConfigError, KittiLangError
+
+DEFAULT_EVAL_WORLDS = "town2,00,01,02,03"
+
+
+def _split(spec: str | None) -> list[str]:
+    return [s.strip() for s in (spec or "").split(",") if s.strip()]
+
+
+def _load_config(path: Path):
+    import yaml
+    from pydantic import ValidationError
+
+    from kitti_lang.waypoint.settings import WgnSettings
+
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot read ({e.strerror or e})") from None
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{path}: not valid YAML/JSON ({str(e).splitlines()[0]})") from None
+    if isinstance(raw, dict) and "settings" in raw:  # a checkpoint's config.json
+        raw = raw["settings"]
+    try:
+        return WgnSettings.model_validate(raw or {})
+    except ValidationError as e:
+        err = e.errors()[0]
+        raise ConfigError(f"{path}: {'.'.join(str(p) for p in err['loc'])}: {err['msg']}") from None
+
+
+def _settings(model: str, config: Path | None, poses: int | None, epochs: int | None, seed: int | None,
+              dense_width: int | None, worlds: str | None, finetune: str | None, threads: int | None):
+    from kitti_lang.waypoint.settings import FinetuneSettings, preset
+
+    s = _load_config(config) if config else preset(model)
+    if config and s.model.name != model:
+        raise ConfigError(f"{config}: configures model {s.model.name!r}, but --model is {model!r}")
+    upd = {}
+    data = s.data
+    if poses is not None:
+        data = data.model_copy(update={"sampling": data.sampling.model_copy(update={"poses": poses})})
+    if worlds is not None:
+        data = data.model_copy(update={"worlds": tuple(_split(worlds))})
+    upd["data"] = data
+    tr = s.train
+    if epochs is not None:
+        tr = tr.model_copy(update={"epochs": epochs})
+    if seed is not None:
+        tr = tr.model_copy(update={"seed": seed})
+        upd["data"] = upd["data"].model_copy(update={"seed": seed})
+    if threads is not None:
+        tr = tr.model_copy(update={"threads": threads})
+    upd["train"] = tr
+    if dense_width is not None:
+        upd["model"] = s.model.model_copy(update={"dense_width": dense_width})
+    if finetune is not None:
+        upd["finetune"] = (s.finetune or FinetuneSettings()).model_copy(update={"worlds": tuple(_split(finetune))})
+    out = s.model_copy(update=upd)
+    from kitti_lang.waypoint.settings import WgnSettings
+
+    return WgnSettings.model_validate(out.model_dump())  # re-validate the edited settings
+
+
+def train_wgn(
+    model: str = typer.Option("cnn-d", "--model", "-m", help="cnn-d (WGN CNN-Dense), ed (Baseline 2), ed-nosem (Baseline 1)."),
+    finetune: Optional[str] = typer.Option(None, "--finetune", help="Fine-tune on these worlds after training, e.g. 05,06,07 (their twins)."),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", help="Checkpoint folder (default: outputs/wgn/<model>)."),
+    config: Optional[Path] = typer.Option(None, "--config", "-c", help="Settings (YAML/JSON WgnSettings, or a checkpoint's config.json)."),
+    init: Optional[Path] = typer.Option(None, "--init", help="Start from this checkpoint instead of training on the base worlds."),
+    worlds: Optional[str] = typer.Option(None, "--worlds", help="Base training worlds (default: town1)."),
+    poses: Optional[int] = typer.Option(None, "--poses", min=10, help="Base poses per world (default 6000; the paper used 4000)."),
+    epochs: Optional[int] = typer.Option(None, "--epochs", min=1),
+    seed: Optional[int] = typer.Option(None, "--seed", help="Seed of sampling, initialisation and batch order (default 0)."),
+    dense_width: Optional[int] = typer.Option(None, "--dense-width", min=8, help="CNN-D dense width (the paper: 1024)."),
+    threads: Optional[int] = typer.Option(None, "--threads", min=1, max=2, help="torch threads (default 1)."),
+) -> None:
+    """Train a waypoint network on the towns' BEVs (and fine-tune it on KITTI twins) into a checkpoint folder
+    (model.pt, config.json, record.json).
+
+    Example: kitti-lang train wgn --model cnn-d --finetune 05,06,07 --out kitti_lang/resources/models/wgn/cnn-d
+    """
+    try:
+        from kitti_lang.waypoint.settings import MODEL_NAMES
+
+        if model not in MODEL_NAMES:
+            raise ConfigError(f"--model {model!r}: expected one of {', '.join(MODEL_NAMES)}")
+        settings = _settings(model, config, poses, epochs, seed, dense_width, worlds, finetune, threads)
+        out = out or Path("outputs/wgn") / model
+        from kitti_lang.waypoint.pipeline import train
+
+        command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+        with progress_bar() as prog:
+            path = train(settings, out, init=init, progress=prog, log=lambda s: err_console.print(s), command=command)
+    except KittiLangError as e:
+        typer.secho(f"error: {e}", err=True, fg="red")
+        raise typer.Exit(1)
+    rec = json.loads((path / "record.json").read_text())
+    console.print(f"[bold]checkpoint[/bold] {path} ({rec['total_seconds']:.0f} s; "
+                  f"{sum(d['samples'] for d in rec['data'])} base samples from {', '.join(d['world'] for d in rec['data'])})")
+
+
+def register(app: typer.Typer) -> None:
+    get_train_app(app).command("wgn")(train_wgn)
+    wgn = typer.Typer(help="Waypoint networks: datasets, evaluation, report, single predictions.", no_args_is_help=True)
+    app.add_typer(wgn, name="wgn")
+
+    @wgn.command("dataset")
+    def dataset(
+        worlds: str = typer.Option("town1", "--worlds", help="Comma-separated towns / KITTI ids (their twins)."),
+        poses: int = typer.Option(6000, "--poses", min=1, help="Base poses per world."),
+        seed: int = typer.Option(0, "--seed"),
+        yaws: Optional[str] = typer.Option(None, "--yaws", help="Evaluation layout: every base pose at each |yaw| (deg), e.g. 0,30,60."),
+    ) -> None:
+        """Build (or load from the cache) a waypoint dataset and print its summary."""
+        try:
+            from kitti_lang.bev import BevSpec
+            from kitti_lang.waypoint.dataset import cached_world_data, open_world
+            from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
+
+            st = SamplingSettings(poses=poses)
+            yy = tuple(float(v) for v in _split(yaws)) if yaws else None
+            with progress_bar() as prog:
+                for k, name in enumerate(_split(worlds)):
+                    w = open_world(name, progress=prog)
+                    d, key = cached_world_data(w, poses, st, LabelSettings(), BevSpec(), seed + k, yy, yy is None, prog)
+                    console.print(f"[bold]{w.describe()}[/bold] {key}: {json.dumps(d.summary())} "
+                                  f"(built in {d.meta.get('seconds')} s; {d.meta.get('cache')})")
+        except (KittiLangError, ValueError) as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+
+    @wgn.command("eval")
+    def evaluate(
+        models: str = typer.Option("cnn-d,ed,ed-nosem", "--models", help="Shipped models to evaluate (comma-separated)."),
+        checkpoint: Optional[list[Path]] = typer.Option(None, "--checkpoint", help="Evaluate these checkpoint folders instead (repeatable)."),
+        worlds: str = typer.Option(DEFAULT_EVAL_WORLDS, "--worlds", help="Held-out worlds (never trained on)."),
+        poses: int = typer.Option(300, "--poses", min=1, help="Base poses per world (each at every yaw)."),
+        yaws: str = typer.Option("0,10,20,30,40,50,60", "--yaws", help="|Yaw perturbations| in degrees."),
+        out: Path = typer.Option(Path("outputs/wgn/eval.json"), "--out", "-o", help="Results JSON."),
+        report: Optional[Path] = typer.Option(None, "--report", help="Also write the markdown report here (e.g. reports/wgn.md)."),
+    ) -> None:
+        """Branch accuracy and waypoint distance per model, world, token and yaw perturbation."""
+        try:
+            from kitti_lang.waypoint.pipeline import evaluate as run_eval, save_results
+            from kitti_lang.waypoint.predictor import WaypointPredictor
+
+            if checkpoint:
+                preds = {}
+                for p in checkpoint:
+                    wp = WaypointPredictor.load(path=p)
+                    preds[f"{wp.name}@{p}"] = wp
+            else:
+                preds = {m: WaypointPredictor.load(m) for m in _split(models)}
+            yy = tuple(int(float(v)) for v in _split(yaws))
+            with progress_bar() as prog:
+                res = run_eval(preds, _split(worlds), poses, yy, prog, log=lambda s: err_console.print(s))
+            res["command"] = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+            save_results(res, out)
+            if report:
+                from kitti_lang.waypoint.report import write_report
+
+                write_report([res], report)
+        except (KittiLangError, ValueError) as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        console.print(f"results: {out}" + (f"; report: {report}" if report else ""))
+
+    @wgn.command("report")
+    def report_cmd(
+        results: list[Path] = typer.Argument(..., help="Results JSON files of `kitti-lang wgn eval`."),
+        out: Path = typer.Option(Path("reports/wgn.md"), "--out", "-o"),
+        bench: Optional[Path] = typer.Option(None, "--bench", help="JSON of benchmarks/bench_wgn.py --json to include."),
+    ) -> None:
+        """Write the markdown report from evaluation results."""
+        try:
+            from kitti_lang.waypoint.report import write_report
+
+            res = [json.loads(p.read_text()) for p in results]
+            write_report(res, out, bench=json.loads(bench.read_text()) if bench else None)
+        except OSError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        console.print(f"report: {out}")
+
+    @wgn.command("predict")
+    def predict(
+        seq: str = typer.Option(..., "--seq", "-s", help="KITTI id (its twin when no scans) or a town."),
+        frame: int = typer.Option(..., "--frame", "-f", min=0, help="Recorded frame whose pose to use."),
+        token: str = typer.Option(..., "--token", "-t", help="L R NL NR TL TR TNL TNR."),
+        model: str = typer.Option("cnn-d", "--model", "-m"),
+        dyaw: float = typer.Option(0.0, "--dyaw", help="Yaw perturbation (degrees, + = left)."),
+    ) -> None:
+        """Predict one waypoint at a recorded pose (JSON)."""
+        try:
+            import math
+
+            from kitti_lang.mapdb import MapDB, perturb
+            from kitti_lang.sources import open_sequence
+            from kitti_lang.waypoint.predictor import WaypointPredictor
+
+            wgn = WaypointPredictor.load(model)
+            with progress_bar() as prog:
+                _, info = open_sequence(seq, progress=prog)
+                db = MapDB.for_sequence(info.seq, info, poses="gt", progress=prog)
+            pose = perturb(db.frame_pose2d(frame), dyaw=math.radians(dyaw))
+            bev = db.bev(*pose, wgn.spec) if wgn.input_kind == "semantic" else db.occupancy(*pose, wgn.spec)
+            p = wgn.predict(bev, token)
+        except KittiLangError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        console.print_json(json.dumps({"source": info.as_dict(), "pose": pose, "token": token, "model": model,
+                                       "waypoint_ego": p.waypoint_ego.round(3).tolist(), "sigma": p.sigma.round(3).tolist(),
+                                       "scene": p.scene.as_dict()}))

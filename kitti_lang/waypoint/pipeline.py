@@ -1,0 +1,145 @@
+"""What the CLI runs: train (and fine-tune) a network into a checkpoint, evaluate checkpoints on held-out
+worlds at yaw perturbations, write ``reports/wgn.md``.
+
+    train(settings, out)        -> _base_data(); _train or init; _finetune(); checkpoint.save()
+    evaluate(predictor, worlds) -> eval sets (cached, shared by every model) -> predict -> judge -> tables
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from kitti_lang.errors import ConfigError
+from kitti_lang.waypoint import checkpoint
+from kitti_lang.waypoint.dataset import WgnData, cached_world_data, open_world
+from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings, WgnSettings
+
+EVAL_YAWS = (0, 10, 20, 30, 40, 50, 60)
+EVAL_SEED = 1000
+FINETUNE_SEED = 500
+
+
+def _world_data(names, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int, progress, log,
+                yaws=None, lateral=True, worlds_out: dict | None = None) -> tuple[WgnData, list[dict]]:
+    parts, record = [], []
+    for k, name in enumerate(names):
+        w = open_world(name, progress=progress)
+        if worlds_out is not None:
+            worlds_out[w.name] = w
+        t0 = time.time()
+        d, key = cached_world_data(w, n, sampling, labels, spec, seed + k, yaws, lateral, progress)
+        record.append({"world": w.name, "source": w.source.get("kind"), "samples": len(d), "base_poses": n,
+                       "seed": seed + k, "dataset_key": key, "cache": d.meta.get("cache"),
+                       "build_s": d.meta.get("seconds"), "load_s": round(time.time() - t0, 1)})
+        if log:
+            log(f"data {w.describe()}: {len(d)} samples ({key}) {d.summary()['labels_by_option']}")
+        parts.append(d)
+    return (WgnData.concat(parts) if len(parts) > 1 else parts[0]), record
+
+
+def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = None, spec=None, progress=None,
+          log=None, command: str = "") -> Path:
+    """Train ``settings.model`` on ``settings.data.worlds`` (or start from the checkpoint ``init``), then
+    fine-tune on ``settings.finetune.worlds`` if set; write the checkpoint folder ``out``."""
+    import torch
+
+    from kitti_lang.bev import BevSpec
+    from kitti_lang.waypoint.nets import build
+    from kitti_lang.waypoint.train import train_net
+
+    spec = spec or BevSpec()
+    t0 = time.time()
+    d = settings.data
+    base, base_rec = _world_data(d.worlds, d.sampling.poses, d.sampling, d.labels, spec, d.seed, progress, log)
+    record: dict = {"model": settings.model.name, "command": command, "git_commit": checkpoint.git_commit(),
+                    "torch": torch.__version__, "threads": settings.train.threads, "data": base_rec,
+                    "bev_spec": spec.as_dict()}
+    if init is not None:
+        state, s0, _, rec0 = checkpoint.load(init)
+        if s0.model != settings.model:
+            raise ConfigError(f"--init {init}: holds a {s0.model.name} network with other settings than --model "
+                              f"{settings.model.name}")
+        net = build(settings.model, spec.shape)
+        net.load_state_dict(state)
+        record["init"] = {"path": str(init), "record": rec0}
+        if log:
+            log(f"base weights from {init}")
+    else:
+        res = train_net(settings, base, spec, progress=progress, log=log)
+        net = res.net
+        record["train"] = {"seconds": round(res.seconds, 1), "train_samples": res.n_train, "val_samples": res.n_val,
+                           "history": res.history}
+    if settings.finetune is not None and settings.finetune.worlds:
+        ft = settings.finetune
+        fdata, frec = _world_data(ft.worlds, ft.poses, d.sampling, d.labels, spec, FINETUNE_SEED, progress, log)
+        res = train_net(settings, fdata, spec, net=net, epochs=ft.epochs, lr=ft.lr, mix=base,
+                        mix_share=ft.mix_base_share, progress=progress, log=log)
+        net = res.net
+        record["finetune"] = {"data": frec, "seconds": round(res.seconds, 1), "history": res.history}
+    record["total_seconds"] = round(time.time() - t0, 1)
+    return checkpoint.save(out, net, settings, spec, record)
+
+
+def eval_data(worlds, n: int, labels: LabelSettings, spec, yaws=EVAL_YAWS, progress=None, log=None,
+              worlds_out: dict | None = None) -> tuple[WgnData, list[dict]]:
+    """The evaluation set: ``n`` base poses per world, each at every |yaw| in ``yaws`` (cached)."""
+    return _world_data(worlds, n, SamplingSettings(), labels, spec, EVAL_SEED, progress, log, yaws=tuple(yaws),
+                       lateral=False, worlds_out=worlds_out)
+
+
+def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, log=None) -> dict:
+    """Evaluate each predictor (name -> WaypointPredictor) on the same evaluation sets; JSON-ready results."""
+    from kitti_lang.waypoint import evaluate as ev
+
+    first = next(iter(predictors.values()))
+    labels = first.settings.data.labels
+    results = {"worlds": list(worlds), "base_poses_per_world": n, "yaws_deg": list(yaws), "seed": EVAL_SEED,
+               "labels": labels.model_dump(mode="json"), "models": {}}
+    opened: dict = {}
+    per_world = {}
+    for wname in worlds:
+        data, rec = eval_data([wname], n, labels, first.spec, yaws, progress, log, worlds_out=opened)
+        per_world[wname] = (data, rec)
+    results["data"] = [r for _, (_, recs) in per_world.items() for r in recs]
+    graphs = {w.name: w.graph for w in opened.values()}
+    for name, p in predictors.items():
+        rows = {}
+        for wname, (data, _) in per_world.items():
+            t0 = time.time()
+            out = p.predict_grid(data.bev if p.input_kind == "semantic" else data.occ)
+            rec = ev.judge_dataset(data, out["waypoint"], graphs, p.spec, labels)
+            rows[wname] = {"summary": ev.summary(rec),
+                           "by_yaw_decision": ev.table(rec, "yaw_deg", rec.decision),
+                           "by_yaw_all": ev.table(rec, "yaw_deg"),
+                           "by_token_decision_0": ev.table(rec, "token", rec.decision & (rec.yaw_deg == 0)),
+                           "by_token_decision_60": ev.table(rec, "token", rec.decision & (rec.yaw_deg == max(yaws))),
+                           "by_token_all": ev.table(rec, "token"),
+                           "scene": ev.scene_accuracy(data, out["scene"]),
+                           "seconds": round(time.time() - t0, 1)}
+            if log:
+                s = rows[wname]["summary"]
+                log(f"{name} on {wname}: decision {s['decision']:.1f}% ({s['n_decision']}), all {s['all']:.1f}% "
+                    f"({s['n_all']}), median dist {s['dist_m']:.2f} m")
+        results["models"][name] = {"checkpoint": str(p.path), "record": _brief_record(p.record), "worlds": rows}
+    return results
+
+
+def _brief_record(r: dict) -> dict:
+    out = {k: r.get(k) for k in ("model", "command", "git_commit", "total_seconds")}
+    out["data"] = r.get("data")
+    if "train" in r:
+        out["train_seconds"] = r["train"].get("seconds")
+    if "finetune" in r:
+        out["finetune"] = {"worlds": [d["world"] for d in r["finetune"]["data"]], "seconds": r["finetune"]["seconds"]}
+    return out
+
+
+def save_results(results: dict, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(results, indent=1, default=lambda o: o.item() if isinstance(o, np.generic) else str(o)) + "\n")
+    return path
