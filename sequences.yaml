@@ -26,4 +26,4 @@ kitti:
 # traffic_light_share: the share of junctions with traffic lights.
 towns:
   town1: {seed: 1, size_m: 320, role: train, traffic_light_share: 0.5}
-  town2: {seed: 2, size_m: 220, role: test, traffic_light_share: 0.5}
+  town2: {seed: 2, size_m: 260, role: test, traffic_light_share: 0.5}

@@ -46,11 +46,11 @@ class ScenerySettings(BaseModel):
     road_roughness: float = 0.015
     verge_roughness: float = 0.05
     kerb_height: float = 0.12
-    building_height: tuple[float, float] = (7.0, 20.0)
+    building_height: tuple[float, float] = (6.0, 17.0)
     building_depth: tuple[float, float] = (10.0, 18.0)
     lot_width: tuple[float, float] = (9.0, 26.0)
     setback: tuple[float, float] = (1.0, 7.0)
-    park_lot_share: float = 0.15
+    park_lot_share: float = 0.22
     tree_lined_share: float = 0.85
     yard_tree_share: float = 0.5
     tree_spacing: tuple[float, float] = (6.0, 11.0)
@@ -59,9 +59,10 @@ class ScenerySettings(BaseModel):
     pedestrians_per_100m: float = 1.5
     hedge_share: float = 0.6
     bush_share: float = 0.32
-    back_row_share: float = 0.35
+    back_row_share: float = 0.25
+    parking_bay_share: float = 0.3
     filler_spacing: float = 9.0
-    filler_clearance: float = 14.0
+    filler_clearance: float = 12.0
     fence_share: float = 0.3
     keep_out: float = 2.4
     marking_share: float = 0.75
@@ -295,7 +296,8 @@ def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettin
                 else:
                     if not r.parking[side]:
                         continue
-                    d1, d2, c = r.width / 2 - 0.2, kerb, PARKING
+                    # SemanticKITTI labels most kerbside parking lanes road; marked bays are parking
+                    d1, d2, c = r.width / 2 - 0.2, kerb, PARKING if rng.random() < st.parking_bay_share else ROAD
                 poly = np.vstack([P + sgn * d1 * n, (P + sgn * d2 * n)[::-1]])
                 cv2.fillPoly(img, [px(poly)], int(c), lineType=cv2.LINE_8, shift=SH)
         if cls_pass == "sidewalk":
@@ -494,8 +496,8 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
                     if rng.random() < st.back_row_share:  # a second row behind (courtyards, the next street)
                         _building(col, rng, P[i], t[i], sgn * n[i], yaw[i], back, back, wl * rng.uniform(0.7, 1.1),
                                   rng.uniform(8.0, 16.0), float(np.clip(h * rng.uniform(0.8, 1.4), *st.building_height)), zbase(P[i])[0])
-                    elif rng.random() < 0.6:
-                        for _ in range(rng.integers(1, 4)):
+                    elif rng.random() < 0.8:
+                        for _ in range(rng.integers(2, 5)):
                             q = P[i] + sgn * n[i] * (back + rng.uniform(0, 6)) + t[i] * rng.uniform(-wl / 2, wl / 2)
                             _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
                 if setback > 3.0 and rng.random() < st.yard_tree_share:  # a front-yard tree
@@ -538,9 +540,9 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     kinds = rng.random(len(cand))
     for q, u_ in zip(cand, kinds):
         z = zbase(q)[0]
-        if u_ < 0.55:
+        if u_ < 0.65:
             _tree(col, rng, q, z, big=True, low_crown=True)
-        elif u_ < 0.8:
+        elif u_ < 0.9:
             _bush(col, rng, q, z, 2.0)
         else:
             col.box(BUILDING, q[0], q[1], z - 0.5, rng.uniform(6, 16), rng.uniform(6, 12), rng.uniform(4, 14), rng.uniform(0, np.pi))
