@@ -214,7 +214,7 @@ def main() -> None:
         return
 
     from kitti_lang.mapdb import MapDBSettings, build_db
-    from kitti_lang.mapdb.build import BuildPlan, build
+    from kitti_lang.mapdb.build import BuildPlan, build_from_plan
 
     load = os.getloadavg()
     print(f"machine: {os.cpu_count()} CPUs, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} "
@@ -251,16 +251,27 @@ def main() -> None:
 
         # 2. 00-size database in memory
         frames = np.arange(min(args.frames, len(T)))
-        plan = BuildPlan(seq="00", poses="gt", frames=frames, velo2world=T, loader=synth.scan,
+        synth_s = [0.0]
+
+        def timed_scan(f):
+            a = time.perf_counter()
+            r = synth.scan(f)
+            synth_s[0] += time.perf_counter() - a
+            return r
+
+        plan = BuildPlan(seq="00", poses="gt", frames=frames, velo2world=T, loader=timed_scan,
                          inputs={"bench": "synthetic-00", "seed": args.seed, "frames": len(frames)},
                          source={"kind": "synthetic-bench"})
         t = time.perf_counter()
-        dbp = build(plan, MapDBSettings(), db_root=args.keep or tmp / "db-00", workers=args.workers)
+        dbp = build_from_plan(plan, MapDBSettings(), db_root=args.keep or tmp / "db-00", workers=args.workers)
         dt = time.perf_counter() - t
         m = json.loads((dbp / "meta.json").read_text())
         size = sum(f.stat().st_size for f in dbp.iterdir()) / 1e6
         rows.append((f"build 00-size DB in memory ({len(frames)} scans incl. synthesis)", f"{len(frames) / dt:.0f} scans/s",
-                     f"{dt:.1f} s, {m['stats']['voxels']:,} voxels, {m['stats']['tiles']:,} tiles, {size:.0f} MB"))
+                     f"{dt:.1f} s, of which scan synthesis {synth_s[0]:.1f} s (thread time); {m['stats']['voxels']:,} voxels, "
+                     f"{m['stats']['tiles']:,} tiles, {size:.0f} MB on disk"))
+        rows.append(("peak RSS of the build process", f"{_vm('VmHWM'):.0f} MB",
+                     f"includes the {synth.W.nbytes / 1e6 + synth.C.nbytes / 1e6:.0f} MB synthetic world"))
         del synth
 
         # 3. queries in a fresh process

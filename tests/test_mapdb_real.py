@@ -14,7 +14,7 @@ from kitti_lang.data.kitti import KittiSequence
 from kitti_lang.data.labels import CHANNEL_INDEX, MOVING_CLASSES
 from kitti_lang.errors import DataError
 from kitti_lang.frames import cam2world_to_velo2world, world2ego_points_2d
-from kitti_lang.mapdb import MapDB, MapDBSettings, build, build_db, perturb, plan_for_sequence
+from kitti_lang.mapdb import MapDB, MapDBSettings, build_db, build_from_plan, perturb, plan_for_sequence
 
 CH = CHANNEL_INDEX
 
@@ -200,7 +200,7 @@ def test_interrupted_build_leaves_nothing_that_is_read(seq, tmp_path):
 
     plan.loader = flaky
     with pytest.raises(KeyboardInterrupt):
-        build(plan, db_root=tmp_path, chunk_scans=1, workers=1)
+        build_from_plan(plan, db_root=tmp_path, chunk_scans=1, workers=1)
     assert list(tmp_path.iterdir()) == []
     # a half-written folder from a killed process (no meta.json) is refused, and cleaned by the next build
     plan.loader = real
@@ -209,7 +209,7 @@ def test_interrupted_build_leaves_nothing_that_is_read(seq, tmp_path):
     (dead / "xyz.npy").write_bytes(b"junk")
     with pytest.raises(DataError, match="no meta.json"):
         MapDB.open(dead)
-    p = build(plan, db_root=tmp_path)
+    p = build_from_plan(plan, db_root=tmp_path)
     assert [d.name for d in tmp_path.iterdir()] == [p.name]
 
 

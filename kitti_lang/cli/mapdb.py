@@ -34,7 +34,7 @@ def _settings(voxel: float, max_range: float):
 def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force=False):
     """Open the sequence and its database (building it if needed); prints the data source."""
     from kitti_lang.mapdb import MapDB
-    from kitti_lang.mapdb.build import build, db_path, is_built, plan_for_sequence
+    from kitti_lang.mapdb.build import build_from_plan, db_path, is_built, plan_for_sequence
     from kitti_lang.sources import open_sequence
 
     settings = _settings(voxel, max_range)
@@ -43,7 +43,7 @@ def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, for
         console.print(f"[bold]{info.describe()}[/bold]")
         plan = plan_for_sequence(sequence, poses, parse_frames(frames), settings, source_info=info)
         hit = is_built(db_path(plan, settings, cache_dir)) and not force
-        path = build(plan, settings, db_root=cache_dir, force=force, workers=workers, progress=prog)
+        path = build_from_plan(plan, settings, db_root=cache_dir, force=force, workers=workers, progress=prog)
     return MapDB.open(path), hit, info
 
 

@@ -8,9 +8,9 @@
 Layering: ``bev`` (grid, projection) < ``mapdb`` (uses BevSpec for its windows) < replay.
 """
 
-from kitti_lang.mapdb.build import BuildPlan, build, build_db, default_db_root, plan_for_sequence
+from kitti_lang.mapdb.build import BuildPlan, build_db, build_from_plan, default_db_root, plan_for_sequence
 from kitti_lang.mapdb.settings import MapDBSettings
 from kitti_lang.mapdb.store import MapDB, perturb
 
-__all__ = ["BuildPlan", "MapDB", "MapDBSettings", "build", "build_db", "default_db_root", "perturb",
+__all__ = ["BuildPlan", "MapDB", "MapDBSettings", "build_db", "build_from_plan", "default_db_root", "perturb",
            "plan_for_sequence"]

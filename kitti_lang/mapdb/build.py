@@ -147,7 +147,7 @@ def _merge(parts: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray, np.n
 class _TileAccumulator:
     """(voxel, class) -> count, kept per tile as a short list of sorted runs, merged when it grows."""
 
-    MAX_PARTS = 8
+    MAX_PARTS = 4
 
     def __init__(self, tile_shift: int):
         self.shift = tile_shift
@@ -251,7 +251,7 @@ def zref_lookup(zref: np.ndarray, origin: np.ndarray, res: float, xy: np.ndarray
     return zref[r, c]
 
 
-def build(plan: BuildPlan, settings: MapDBSettings | None = None, *, db_root: str | Path | None = None,
+def build_from_plan(plan: BuildPlan, settings: MapDBSettings | None = None, *, db_root: str | Path | None = None,
           force: bool = False, workers: int = 2, chunk_scans: int = 32, progress: Progress | None = None) -> Path:
     """Build (or find in the cache) the database for a plan; returns its folder."""
     settings = settings or MapDBSettings()
@@ -302,7 +302,7 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
         pending = []  # (future, number of frames), in submission order
         for c in it:
             pending.append((ex.submit(_chunk, keyer, plan.loader, c, plan.velo2world), len(c)))
-            if len(pending) >= 2 * max(1, workers):  # bounded look-ahead keeps memory flat
+            if len(pending) >= max(1, workers) + 1:  # bounded look-ahead keeps memory flat
                 break
         while pending:
             fut, nf = pending.pop(0)
@@ -319,21 +319,30 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
 
     # majority vote per voxel, tile by tile
     keys_out, hits_out = [], []
+    n_entries, voted = max(acc.entries, 1), 0
     for k, c in acc.drain():
+        voted += len(k)
+        if progress:
+            progress(min(voted, n_entries), n_entries, "majority vote per voxel")
         wk, h = majority_vote(k, c, 6)
         if settings.min_hits > 1:
             m = h >= settings.min_hits
             wk, h = wk[m], h[m]
         keys_out.append(wk)
         hits_out.append(np.minimum(h, 65535).astype(np.uint16))
+    if progress:
+        progress(n_entries, n_entries, "majority vote per voxel")
     keys = np.concatenate(keys_out) if keys_out else np.zeros(0, np.int64)
     if len(keys) == 0:
         raise DataError(plan.inputs.get("velodyne", plan.seq), "no points left after the range and class filters")
     hits = np.concatenate(hits_out)
     del keys_out, hits_out
-    ix, iy, iz, ccls = vk.unpack(keys)
-    xyz = vk.centres(ix, iy, iz)
-    cls = COMPACT_CLASS_IDS[ccls]
+    xyz = np.empty((len(keys), 3), np.float32)
+    cls = np.empty(len(keys), np.uint16)
+    for a in range(0, len(keys), 1 << 22):  # in slices: bounded temporaries
+        ix, iy, iz, ccls = vk.unpack(keys[a:a + (1 << 22)])
+        xyz[a:a + len(ix)] = vk.centres(ix, iy, iz)
+        cls[a:a + len(ix)] = COMPACT_CLASS_IDS[ccls]
     del ix, iy, iz, ccls
 
     # terrain-following height: z relative to the LiDAR of the nearest recorded pose
@@ -490,4 +499,4 @@ def build_db(seq, poses: str = "gt", frames: slice | Sequence[int] | None = None
     slice over frame numbers (e.g. ``slice(0, 500, 2)``) or a list; ``source_info``: the
     :class:`~kitti_lang.sources.SourceInfo` of ``open_sequence``, recorded in ``meta.json``."""
     plan = plan_for_sequence(seq, poses, frames, settings, source_info)
-    return build(plan, settings, db_root=db_root, force=force, workers=workers, progress=progress)
+    return build_from_plan(plan, settings, db_root=db_root, force=force, workers=workers, progress=progress)

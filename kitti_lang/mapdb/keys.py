@@ -125,5 +125,7 @@ class VoxelKeys:
     def centres(self, ix: np.ndarray, iy: np.ndarray, iz: np.ndarray) -> np.ndarray:
         """(N, 3) float32 world voxel centres of offset voxel indices."""
         vs = self.voxel_size
-        return np.stack([(ix - XY_OFFSET + 0.5) * vs, (iy - XY_OFFSET + 0.5) * vs, (iz - Z_OFFSET + 0.5) * vs],
-                        1).astype(np.float32)
+        out = np.empty((len(ix), 3), np.float32)
+        for j, (a, off) in enumerate(((ix, XY_OFFSET), (iy, XY_OFFSET), (iz, Z_OFFSET))):
+            out[:, j] = (a - off + 0.5) * vs
+        return out
