@@ -106,3 +106,18 @@ def test_twin_sensor_sits_on_the_ground(seq):
     assert np.median(np.abs(shift)) < 0.03
     if seq == "04":  # a single straight pass
         assert np.abs(shift).max() < 0.15
+
+
+def test_kiss_icp_tracks_a_twin(tmp_path):
+    """KISS-ICP on consecutive simulated scans follows the twin's ground truth (the full >300 m check,
+    0.1 % drift, is in benchmarks/bench_synth.py). A flat or featureless world makes ICP stand still."""
+    from kitti_lang.data.poses import kiss_icp_poses
+
+    build_twin("00", tmp_path, slice(0, 40), workers=1)
+    seq = KittiSequence(tmp_path, "00")
+    est, rep = kiss_icp_poses(seq, use_cache=False)
+    gt = seq.velo2world("gt")[:40]
+    travelled = np.linalg.norm(gt[-1, :3, 3] - gt[0, :3, 3])
+    assert travelled > 25
+    assert np.linalg.norm(est[39, :3, 3] - gt[39, :3, 3]) < 0.03 * travelled
+    assert rep.ate_rmse_m < 0.2

@@ -180,10 +180,14 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
     velo2world = cam2world_to_velo2world(cam2world, velo2cam)
     meta = {"kind": "twin", "seq": seq, "seed": seed, "generator": GENERATOR_VERSION,
             "note": "digital twin of KITTI %s: roads follow the real ground-truth trajectory" % seq}
+    if progress:
+        progress(0, 2, f"twin {seq}: building the world")
     graph = twin_road_graph(velo2world, st, seed, meta)
     t1 = time.perf_counter()
     ground = GroundModel.from_poses(velo2world, graph.bounds(margin=sc.ground_reach + 20))
     world = build_world(graph, ground, sc, seed, keep_xy=velo2world[:, :2, 3])
+    if progress:
+        progress(2, 2, f"twin {seq}: building the world")
     t2 = time.perf_counter()
     sim_poses, shift = sensor_on_ground(velo2world, ground)
     sel = _frame_list(len(cam2world), frames, 10)
@@ -213,10 +217,14 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
 
     st, sc = town or TownSettings(), scenery or ScenerySettings()
     t0 = time.perf_counter()
+    if progress:
+        progress(0, 2, f"town {name}: building the world")
     graph, ground, velo2world, poly = make_town(st, name)
     graph.meta.update({"kind": "town", "seq": name, "generator": GENERATOR_VERSION})
     t1 = time.perf_counter()
     world = build_world(graph, ground, sc, st.seed, keep_xy=poly)
+    if progress:
+        progress(2, 2, f"town {name}: building the world")
     t2 = time.perf_counter()
     files = _bundled("00")  # towns use KITTI 00's calibration (the same car and sensor rig)
     from kitti_lang.data.kitti import read_calib

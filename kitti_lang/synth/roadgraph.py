@@ -52,6 +52,7 @@ from kitti_lang.errors import DataError, KittiLangError
 
 SCHEMA = "kitti-lang/roadgraph-1"
 PARKING_WIDTH = 2.2
+JUNCTION_DISC = 1.4  # paved disc at a node, in widest half-widths of its roads
 TURN_LABELS = ("left", "straight", "right")
 
 
@@ -393,15 +394,14 @@ class RoadGraph:
         along = v[:, 0] * c + v[:, 1] * s_
         off = -v[:, 0] * s_ + v[:, 1] * c
         foot = X[i] + along[:, None] * np.stack([c, s_], 1)
-        dist = np.hypot(along, off)
         return NearestRoad(np.where(ok, ids[i], -1), np.where(ok, np.abs(off), np.inf), ss[i] + along, off, foot)
 
     def road_mask(self, x_grid: np.ndarray, y_grid: np.ndarray, with_parking: bool = False,
                   margin: float = 0.0) -> np.ndarray:
         """True where (x, y) lies on a carriageway (optionally including parking strips), grids of any shape.
 
-        Junction areas are covered because every road runs to its node's centre; within ``sqrt(2)``
-        half-widths of a junction node, the area is drivable too (corners are rounded like real kerbs)."""
+        Junction areas are covered because every road runs to its node's centre; within
+        ``junction_radius(node)`` of a node where roads meet, the area is drivable too (rounded kerbs)."""
         x_grid, y_grid = np.asarray(x_grid, np.float64), np.asarray(y_grid, np.float64)
         q = np.stack([x_grid.ravel(), y_grid.ravel()], 1)
         X, ids, ss, angs, tree = self._samples
@@ -420,10 +420,14 @@ class RoadGraph:
         lim = np.where(off >= 0, lut_l[rid], lut_r[rid]) + margin
         m = ok & (np.abs(off) <= lim) & (d <= lim + 0.5)
         for n in self.nodes.values():
-            if n.is_junction:
-                rr = max(self.roads[k].width for k in self._incident[n.id]) / 2 * 1.2 + margin
+            if self.degree(n.id) >= 2:
+                rr = self.junction_radius(n.id) + margin
                 m |= (q[:, 0] - n.x) ** 2 + (q[:, 1] - n.y) ** 2 <= rr * rr
         return m.reshape(x_grid.shape)
+
+    def junction_radius(self, node_id: int) -> float:
+        """Radius (m) of the paved disc at a node where roads meet (rounded kerbs): 1.4 widest half-widths."""
+        return max(self.roads[k].width for k in self._incident[node_id]) / 2 * JUNCTION_DISC
 
     def bounds(self, margin: float = 0.0) -> tuple[float, float, float, float]:
         X = self._samples[0]

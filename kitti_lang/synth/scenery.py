@@ -261,8 +261,8 @@ class World:
 
 
 def junction_disc_radius(graph: RoadGraph, node: int) -> float:
-    """Radius of the paved disc drawn at a node (rounded junction corners); also used by ``road_mask``."""
-    return max(graph.roads[k].width for k in graph._incident[node]) / 2 * 1.4
+    """Radius of the paved disc drawn at a node (rounded junction corners), as ``road_mask`` uses it."""
+    return graph.junction_radius(node)
 
 
 def _side_frames(P: np.ndarray):
@@ -361,7 +361,6 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
                 keep_xy: np.ndarray | None = None) -> World:
     """The labelled geometry of a world. ``keep_xy`` (N, 2): the ego path, kept clear of objects."""
     import cv2
-    from scipy.spatial import cKDTree
 
     rng = np.random.default_rng([seed, 9001])
     res = st.raster_res

@@ -20,7 +20,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from kitti_lang.synth.graphbuild import GraphBuilder
-from kitti_lang.synth.roadgraph import RoadGraph, polyline_length, resample_polyline
+from kitti_lang.synth.roadgraph import RoadGraph
 from kitti_lang.synth.scenery import SENSOR_HEIGHT, GroundModel
 
 
