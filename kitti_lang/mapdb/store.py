@@ -212,15 +212,27 @@ class MapDB:
             return np.concatenate([a[i:j] for i, j in ranges]) if ranges else a[:0]
 
         pw = gather(self._a["xyz"])
-        exy = world2ego_points_2d(pw[:, :2].astype(np.float64), x, y, yaw)
+        X, Y = pw[:, 0].astype(np.float64), pw[:, 1].astype(np.float64)
+        # cheap superset first (the affine grid map, a hair of tolerance), then the exact window test
+        M, o = spec.world_to_rowcol_affine(x, y, yaw)
+        tol = 1e-6
+        r = X * M[0, 0]
+        r += Y * M[1, 0]
+        r += o[0]
+        c = X * M[0, 1]
+        c += Y * M[1, 1]
+        c += o[1]
+        sel = np.flatnonzero((r > -tol) & (r < spec.rows + tol) & (c > -tol) & (c < spec.cols + tol))
+        exy = world2ego_points_2d(np.stack([X[sel], Y[sel]], 1), x, y, yaw)
         m = spec.in_window(exy)
-        pts = np.empty((int(np.count_nonzero(m)), 3), np.float32)
+        sel = sel[m]
+        pts = np.empty((len(sel), 3), np.float32)
         pts[:, :2] = exy[m]
-        pts[:, 2] = gather(self._a["zrel"])[m]
-        cl = gather(self._a["cls"])[m]
+        pts[:, 2] = gather(self._a["zrel"])[sel]
+        cl = gather(self._a["cls"])[sel]
         if return_index:
             idx = np.concatenate([np.arange(i, j) for i, j in ranges]) if ranges else np.zeros(0, np.int64)
-            return pts, cl, idx[m]
+            return pts, cl, idx[sel]
         return pts, cl
 
     def _column_index(self, kind: str, key: tuple, score_pts) -> _ColumnIndex:
