@@ -235,42 +235,47 @@ class MapDB:
             return pts, cl, idx[sel]
         return pts, cl
 
-    def _column_index(self, kind: str, key: tuple, score_pts) -> _ColumnIndex:
+    def _column_index(self, kind: str, key: tuple, score_fn, back: np.ndarray, drop_upto: int) -> _ColumnIndex:
+        """Per column, the max over its points of ``score_fn(slice) -> uint8`` (computed in blocks of columns
+        so that temporaries stay small); columns scoring ``<= drop_upto`` cannot change an image and go."""
         ci = self._columns.get((kind, key))
         if ci is not None:
             return ci
-        score, back, drop_upto = score_pts()
-        cs = self._a["col_start"]
-        col = np.maximum.reduceat(score, np.asarray(cs[:-1])) if len(score) else np.zeros(0, np.uint8)
+        cs = np.asarray(self._a["col_start"])
+        n_col = len(cs) - 1
+        col = np.zeros(n_col, np.uint8)
+        step = 1 << 20
+        for c0 in range(0, n_col, step):
+            c1 = min(n_col, c0 + step)
+            a, b = int(cs[c0]), int(cs[c1])
+            col[c0:c1] = np.maximum.reduceat(score_fn(slice(a, b)), cs[c0:c1] - a)
         keep = col > drop_upto
         tile_off = np.r_[0, np.cumsum(keep)][self._a["tile_col"]]
-        xy = np.asarray(self._a["col_xy"])[keep]
-        ci = _ColumnIndex(np.ascontiguousarray(xy[:, 0], np.float64), np.ascontiguousarray(xy[:, 1], np.float64),
+        xy = self._a["col_xy"]
+        ci = _ColumnIndex(np.ascontiguousarray(xy[keep, 0], np.float64), np.ascontiguousarray(xy[keep, 1], np.float64),
                           col[keep], tile_off, back)
         self._columns[(kind, key)] = ci
         return ci
 
     def _semantic_columns(self, taxonomy: Taxonomy, height: HeightRule) -> _ColumnIndex:
         key = (taxonomy.priority, tuple(sorted(taxonomy.channel_of.items())), height)
+        lut = taxonomy.class_to_channel_lut
+        s_of, back = channel_scores(taxonomy)
+        zmin, zmax = height.z_min, height.z_max_per_channel()  # float64 bounds: same test as HeightRule.keep
 
-        def score_pts():
-            ch = taxonomy.class_to_channel_lut[np.asarray(self._a["cls"])]
-            s_of, back = channel_scores(taxonomy)
-            s = np.where(height.keep(self._a["zrel"], ch), s_of[ch], 0).astype(np.uint8)
-            un = CHANNEL_INDEX["unlabelled"]
-            # columns that can only make a cell "unlabelled" change nothing when unlabelled ranks last
-            drop = int(s_of[un]) if taxonomy.priority[-1] == "unlabelled" else 0
-            return s, back, drop
+        def score(sl):
+            ch = lut[self._a["cls"][sl]]
+            z = self._a["zrel"][sl]
+            return np.where((z >= zmin) & (z <= zmax[ch]), s_of[ch], 0).astype(np.uint8)
 
-        return self._column_index("semantic", key, score_pts)
+        # columns that can only make a cell "unlabelled" change nothing when unlabelled ranks last
+        drop = int(s_of[CHANNEL_INDEX["unlabelled"]]) if taxonomy.priority[-1] == "unlabelled" else 0
+        return self._column_index("semantic", key, score, back, drop)
 
     def _occupancy_columns(self, spec: BevSpec) -> _ColumnIndex:
         key = (spec.height.z_min, spec.height.z_max, spec.ground_z, spec.obstacle_height)
-
-        def score_pts():
-            return occupancy_scores(self._a["zrel"], spec), np.arange(3, dtype=np.uint8), 0
-
-        return self._column_index("occupancy", key, score_pts)
+        return self._column_index("occupancy", key, lambda sl: occupancy_scores(self._a["zrel"][sl], spec),
+                                  np.arange(3, dtype=np.uint8), 0)
 
     def _scatter(self, ci: _ColumnIndex, x: float, y: float, yaw: float, spec: BevSpec) -> np.ndarray:
         lo, hi = self.tile_ranges(x, y, yaw, spec)
