@@ -111,8 +111,11 @@ def test_query_equals_brute_force_crop_of_all_points(db):
         assert np.allclose(pts[:, :2], exy[ref], atol=1e-4) and np.array_equal(pts[:, 2], zrel[ref])
         assert np.array_equal(c, cls[ref])
         assert pts.dtype == np.float32 and c.dtype == np.uint16
-    far = db.query(5000.0, 5000.0, 0.0, spec)
-    assert far[0].shape == (0, 3) and far[1].shape == (0,)
+    for far in ((5000.0, 5000.0, 0.0), (-3e7, 2e9, 1.0)):
+        pts, c = db.query(*far, spec)
+        assert pts.shape == (0, 3) and c.shape == (0,) and (db.bev(*far, spec) == 0).all()
+    with pytest.raises(Exception, match="finite"):
+        db.bev(float("nan"), 0.0, 0.0, spec)
 
 
 def test_fused_bev_equals_projection_of_all_points(db):

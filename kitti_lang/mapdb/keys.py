@@ -80,8 +80,9 @@ class VoxelKeys:
         return self.voxel_size * (1 << self.tile_bits)
 
     def tile_key(self, tx: np.ndarray, ty: np.ndarray) -> np.ndarray:
-        """int64 tile key (row-major: ty, then tx) as stored in the database's tile index."""
-        return (np.asarray(ty, np.int64) << (XY_BITS - self.tile_bits)) | np.asarray(tx, np.int64)
+        """int64 tile key (row-major: ty, then tx) as stored in the database's tile index. ``tx`` may be one past
+        the last tile of a row: the key is then the first of the next row (an exclusive upper bound)."""
+        return (np.asarray(ty, np.int64) << (XY_BITS - self.tile_bits)) + np.asarray(tx, np.int64)
 
     def voxel_index(self, P: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(ix, iy, iz) int64 offset voxel indices of world points (N, 3), and a mask of those in range."""

@@ -37,7 +37,7 @@ from kitti_lang.data.labels import CHANNEL_INDEX, Taxonomy, default_taxonomy
 from kitti_lang.errors import DataError, KittiLangError
 from kitti_lang.frames import se3_to_se2, world2ego_points_2d
 from kitti_lang.mapdb.build import ARRAYS, DB_FORMAT
-from kitti_lang.mapdb.keys import VoxelKeys
+from kitti_lang.mapdb.keys import XY_BITS, VoxelKeys
 from kitti_lang.mapdb.settings import MapDBSettings
 
 MMAP_ARRAYS = ("xyz", "cls", "hits", "zrel", "col_start", "col_xy")
@@ -166,6 +166,8 @@ class MapDB:
     # ---- spatial index -----------------------------------------------------------------------------------
     def tile_ranges(self, x: float, y: float, yaw: float, spec: BevSpec) -> tuple[np.ndarray, np.ndarray]:
         """Tile index ranges ``[lo, hi)`` (one per tile row) whose tiles cover the grid at pose (x, y, yaw)."""
+        if not all(np.isfinite(v) for v in (x, y, yaw)):
+            raise KittiLangError(f"query pose must be finite numbers, got x={x}, y={y}, yaw={yaw}")
         C = spec.window_world(x, y, yaw)
         ts, off = self._vk.tile_size, self._vk.tile_offset
         eps = 1e-6
@@ -186,10 +188,13 @@ class MapDB:
         xa, xb = P0[None, :, 0] + t0 * dx, P0[None, :, 0] + t1 * dx
         xmin = np.where(valid, np.minimum(xa, xb), np.inf).min(1) - eps
         xmax = np.where(valid, np.maximum(xa, xb), -np.inf).max(1) + eps
+        n_t = 1 << (XY_BITS - self.settings.tile_bits)  # tiles per axis: poses far off the map find nothing
+        ty = rows.astype(np.int64) + off
         ok = np.isfinite(xmin)
-        ty = rows[ok].astype(np.int64) + off
-        tx0 = np.floor(xmin[ok] / ts).astype(np.int64) + off
-        tx1 = np.floor(xmax[ok] / ts).astype(np.int64) + off
+        tx0 = np.floor(np.where(ok, xmin, 0.0) / ts).astype(np.int64) + off
+        tx1 = np.floor(np.where(ok, xmax, 0.0) / ts).astype(np.int64) + off
+        ok &= (ty >= 0) & (ty < n_t) & (tx1 >= 0) & (tx0 < n_t)
+        ty, tx0, tx1 = ty[ok], np.maximum(tx0[ok], 0), np.minimum(tx1[ok], n_t - 1)
         keys = self._a["tile_keys"]
         lo = np.searchsorted(keys, self._vk.tile_key(tx0, ty))
         hi = np.searchsorted(keys, self._vk.tile_key(tx1 + 1, ty))
