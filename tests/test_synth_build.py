@@ -99,6 +99,15 @@ def test_same_seed_same_bytes_and_worker_count_does_not_matter(tmp_path):
     assert dc["sequences/04/roadgraph.json"] != da["sequences/04/roadgraph.json"]
 
 
+def test_town_same_seed_same_bytes(town_root, tmp_path):
+    again = tmp_path / "again"
+    build_town("small", again, SMALL_TOWN, slice(0, 160, 40), workers=1)
+    assert _digest(again) == _digest(town_root)
+    other = tmp_path / "other"
+    build_town("small", other, TownSettings(seed=12, size_m=160), slice(0, 1), workers=1)
+    assert (other / "poses/small.txt").read_bytes() != (town_root / "poses/small.txt").read_bytes()
+
+
 def test_ensure_twin_builds_once_into_the_cache(_isolated_cache):
     root = ensure_twin("04", frames_step=100)
     assert root.parent == _isolated_cache / "twins" and root.name.startswith("04-")

@@ -89,7 +89,6 @@ class LidarSimulator:
         # sensor-frame directions as three contiguous rows (BLAS-free per-frame rotation: a threaded BLAS call
         # on a (N, 3) x (3, 3) product is 100x slower than plain arithmetic on a busy machine)
         self._d0 = np.ascontiguousarray(np.stack([ce * np.cos(A), ce * np.sin(A), np.sin(E)]), np.float32)
-        self._dw = np.empty_like(self._d0)
         self._tmp = np.empty(self._d0.shape[1], np.float32)
         self._rays = np.empty((self._d0.shape[1], 6), np.float32)
         self.refl_mean = np.zeros(256, np.float32)
@@ -120,16 +119,16 @@ class LidarSimulator:
         o1, o2, o3 = (int(v) for v in rng.integers(0, self._pool_n, 3))
         M = (np.asarray(velo2world[:3, :3], np.float64) @ Rz).astype(np.float32)
         o = np.asarray(velo2world[:3, 3], np.float32)
-        d0, dw, tmp = self._d0, self._dw, self._tmp
+        d0, tmp, rays = self._d0, self._tmp, self._rays
         for r_ in range(3):
-            np.multiply(d0[0], M[r_, 0], out=dw[r_])
+            col = rays[:, 3 + r_]  # world direction component r_, written in place
+            np.multiply(d0[0], M[r_, 0], out=col)
             np.multiply(d0[1], M[r_, 1], out=tmp)
-            dw[r_] += tmp
+            col += tmp
             np.multiply(d0[2], M[r_, 2], out=tmp)
-            dw[r_] += tmp
-            self._rays[:, 3 + r_] = dw[r_]
-            self._rays[:, r_] = o[r_]
-        ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(self._rays), nthreads=self.nthreads)
+            col += tmp
+            rays[:, r_] = o[r_]
+        ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(rays), nthreads=self.nthreads)
         t = ans["t_hit"].numpy()
         n = len(t)
         # dropout grows linearly with range: keep if u > dropout + far_dropout * t / max_range
@@ -144,8 +143,8 @@ class LidarSimulator:
         if len(ground):
             gi = idx[ground]
             tg = th[ground]
-            ix = ((o[0] - self._r_origin[0] + dw[0, gi] * tg) * self._r_inv).astype(np.int32)
-            iy = ((o[1] - self._r_origin[1] + dw[1, gi] * tg) * self._r_inv).astype(np.int32)
+            ix = ((o[0] - self._r_origin[0] + rays[gi, 3] * tg) * self._r_inv).astype(np.int32)
+            iy = ((o[1] - self._r_origin[1] + rays[gi, 4] * tg) * self._r_inv).astype(np.int32)
             H, W = self.world.raster.shape
             np.clip(ix, 0, W - 1, out=ix)
             np.clip(iy, 0, H - 1, out=iy)
