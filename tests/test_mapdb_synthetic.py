@@ -1,4 +1,5 @@
-"""The map database on a digital twin: BEV road cells agree with the twin's road graph (its answer key)."""
+"""The map database on synthetic worlds (a digital twin of KITTI 00 and a procedural town): BEV road cells
+agree with the world's road graph (its answer key)."""
 
 from __future__ import annotations
 
@@ -12,21 +13,26 @@ from kitti_lang.frames import ego2world_points_2d
 from kitti_lang.mapdb import MapDB, perturb
 
 CH = CHANNEL_INDEX
-TWIN_FRAMES = slice(0, 200, 10)  # 20 simulated scans along the first ~170 m of KITTI 00
+FRAMES = slice(0, 120, 10)  # 12 simulated scans: the first ~100 m of the drive
+WORLDS = {"twin": "00", "town": "town2"}
 
 
-@pytest.fixture(scope="module")
-def twin(tmp_path_factory):
+@pytest.fixture(scope="module", params=list(WORLDS))
+def twin(request, tmp_path_factory):
     build = pytest.importorskip("kitti_lang.synth.build", reason="the synthetic worlds (kitti_lang.synth) are not built yet")
     from kitti_lang.sources import SourceInfo
     from kitti_lang.synth.roadgraph import RoadGraph
 
-    root = tmp_path_factory.mktemp("twin")
-    build.build_twin("00", root, TWIN_FRAMES, seed=0)
-    seq = KittiSequence(root, "00")
-    info = SourceInfo("twin", "00", root, "cache", "test twin")
+    kind, name = request.param, WORLDS[request.param]
+    root = tmp_path_factory.mktemp(kind)
+    if kind == "twin":
+        build.build_twin(name, root, FRAMES, seed=0)
+    else:
+        build.build_town(name, root, frames=FRAMES)
+    seq = KittiSequence(root, name)
+    info = SourceInfo(kind, name, root, "cache", f"test {kind}")
     db = MapDB.for_sequence(seq, info, poses="gt", db_root=tmp_path_factory.mktemp("mapdb"))
-    graph = RoadGraph.load(root / "sequences" / "00" / "roadgraph.json")
+    graph = RoadGraph.load(root / "sequences" / name / "roadgraph.json")
     return db, graph
 
 
@@ -42,15 +48,15 @@ def _agreement(db, graph, pose, spec):
 
 def test_twin_database_records_its_source(twin):
     db, _ = twin
-    assert db.source_kind == "twin" and db.meta["source"]["kind"] == "twin"
-    assert db.frames.tolist() == list(range(0, 200, 10))
+    assert db.source_kind in WORLDS and db.meta["source"]["kind"] == db.source_kind
+    assert db.frames.tolist() == list(range(0, 120, 10))
 
 
 def test_bev_road_agrees_with_the_road_graph_at_recorded_and_virtual_poses(twin):
     db, graph = twin
     spec = BevSpec()
     rng = np.random.default_rng(0)
-    for f in (0, 40, 80, 120, 160, 190):
+    for f in (0, 20, 40, 60, 80, 110):
         base = db.frame_pose2d(f)
         for pose in (base, perturb(base, rng.uniform(-3, 3), rng.uniform(-1.5, 1.5), np.deg2rad(rng.uniform(-20, 20)))):
             frac, n_seen, n_road = _agreement(db, graph, pose, spec)
@@ -61,7 +67,7 @@ def test_bev_road_agrees_with_the_road_graph_at_recorded_and_virtual_poses(twin)
 def test_unseen_world_stays_unlabelled(twin):
     db, _ = twin
     spec = BevSpec()
-    x, y, yaw = db.frame_pose2d(190)
+    x, y, yaw = db.frame_pose2d(110)
     ahead = perturb((x, y, yaw), 60.0, 0.0, 0.0)  # 60 m past the last registered scan: never seen
     img = db.bev(*ahead, spec)
     assert (img == 0).mean() > 0.9
