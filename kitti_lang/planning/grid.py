@@ -5,6 +5,10 @@ corner shared by four cells); this module only uses its conversions.
 
 - **Drivable** cells are the BEV channels ``road`` and ``lane_marking``. Everything else, including
   ``unlabelled`` (never observed, or sidewalk/other-ground), is non-drivable.
+- **Holes**: a registered map leaves unobserved specks inside the road where no beam hit (far from the
+  drive, between scan rings). Inflated, each would block a car-wide disc, so ``unlabelled`` cells that a
+  morphological closing of the drivable mask with a disc of ``fill_holes_m`` fills are drivable. Observed
+  obstacles (poles, vehicles, buildings, ...) are never filled; wide unlabelled areas stay non-drivable.
 - **Inflation**: the planner moves the car's reference point (the ego origin, taken as the car's centre), so a
   cell is free only if *every point* of it is at least ``car_width/2 + margin`` from *every point* of every
   non-drivable cell (centre distance >= radius + one cell diagonal). The car's length is not inflated: it is a
@@ -118,9 +122,15 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
         spec = BevSpec()
     elif not isinstance(spec, BevSpec):
         raise PlanningError(f"spec must be a kitti_lang.bev.BevSpec, got {type(spec).__name__}")
-    drive = drivable_mask(check_bev(bev, spec))
+    bev = check_bev(bev, spec)
+    drive = drivable_mask(bev)
     h, w = drive.shape
     res = spec.resolution
+    k = int(round(settings.fill_holes_m / res))
+    if k > 0 and drive.any():
+        yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
+        closed = ndimage.binary_closing(drive, structure=(xx * xx + yy * yy) <= k * k)
+        drive = drive | (closed & (bev == CHANNEL_INDEX["unlabelled"]))
     if not (0 < spec.ego_row < h and 0 < spec.ego_col < w):
         raise PlanningError(f"ego corner ({spec.ego_row}, {spec.ego_col}) is not inside the BEV of shape {drive.shape}")
     ratio = settings.plan_resolution_m / res

@@ -43,6 +43,8 @@ class PlannerSettings(BaseModel):
     car_width_m: float = Field(1.8, gt=0)
     car_length_m: float = Field(4.5, gt=0)
     inflation_margin_m: float = Field(0.1, ge=0, description="clearance added to half the car width")
+    fill_holes_m: float = Field(0.75, ge=0, description="unlabelled gaps in the road narrower than about twice this "
+                                "(sparse map coverage) count as drivable; observed obstacles never do")
     plan_resolution_m: float = Field(0.5, gt=0, description="cell size of the planning grid (a multiple of the BEV's)")
     check_step_m: float | None = Field(None, gt=0, description="collision-check step along motions; default half a planning cell")
     path_step_m: float = Field(0.1, gt=0, description="spacing of the returned path's points")
