@@ -33,38 +33,12 @@ routes:
   turns: 2
   length_m: 155.6
 - id: 00-r02
-  start_frame: 246
-  end_frame: 614
-  instruction: Go down this road and hang a left at the first opportunity, after that take a right at the next intersection.
-  encoding:
-  - L
-  - R
-  waypoints:
-  - frame: 445
-    x: 245.17
-    y: -56.24
-    token: L
-    junction: 3
-  - frame: 603
-    x: 253.44
-    y: 14.31
-    token: R
-    junction: 4
-  - frame: 614
-    x: 261.98
-    y: 14.58
-    token: null
-    junction: null
-  turns: 2
-  length_m: 229.6
-- id: 00-r03
-  start_frame: 615
-  end_frame: 1174
-  instruction: Please turn left at the next junction, after that take the first left and then go left at the lights
+  start_frame: 606
+  end_frame: 996
+  instruction: Go down this road and take a left at the next intersection and then hang a left at the first opportunity.
   encoding:
   - L
   - L
-  - TL
   waypoints:
   - frame: 760
     x: 375.01
@@ -76,101 +50,46 @@ routes:
     y: 187.29
     token: L
     junction: 6
-  - frame: 1148
-    x: 215.83
-    y: 166.1
-    token: TL
-    junction: 7
-  - frame: 1174
-    x: 216.02
-    y: 144.33
-    token: null
-    junction: null
-  turns: 3
-  length_m: 455.6
-- id: 00-r04
-  start_frame: 1202
-  end_frame: 1450
-  instruction: Okay, take a right at the next intersection, after that take the first right. That's it.
-  encoding:
-  - R
-  - R
-  waypoints:
-  - frame: 1290
-    x: 238.65
-    y: 88.76
-    token: R
-    junction: 9
-  - frame: 1427
-    x: 230.53
-    y: 14.96
-    token: R
-    junction: 4
-  - frame: 1450
-    x: 208.7
-    y: 14.36
+  - frame: 996
+    x: 331.82
+    y: 185.18
     token: null
     junction: null
   turns: 2
-  length_m: 148.3
-- id: 00-r05
-  start_frame: 1451
-  end_frame: 2151
-  instruction: Take the second left. Then skip the first two lefts and take the next one, after that take a left at the next
-    intersection. Stop after the turn.
+  length_m: 315.8
+- id: 00-r03
+  start_frame: 2066
+  end_frame: 2723
+  instruction: Okay, turn left at the next junction, then turn right at the third opportunity, after that take the second
+    right. Stop after the turn.
   encoding:
-  - NL
   - L
-  - NL
-  - NL
-  - L
-  - L
+  - NR
+  - NR
+  - R
+  - NR
+  - R
   waypoints:
-  - frame: 1480
-    x: 173.05
-    y: 12.33
-    token: NL
-    junction: 51
-  - frame: 1574
-    x: 91.14
-    y: -3.55
-    token: L
-    junction: 1
-  - frame: 1650
-    x: 85.51
-    y: -65.57
-    token: NL
-    junction: 2
-  - frame: 1900
-    x: 10.23
-    y: -250.11
-    token: NL
-    junction: 55
-  - frame: 1976
-    x: 19.14
-    y: -278.85
-    token: L
-    junction: 10
   - frame: 2137
     x: 151.52
     y: -282.23
     token: L
     junction: 11
-  - frame: 2151
-    x: 156.88
-    y: -271.72
-    token: null
-    junction: null
-  turns: 3
-  length_m: 580.4
-- id: 00-r06
-  start_frame: 2411
-  end_frame: 2723
-  instruction: Okay, skip the first right and take the next one
-  encoding:
-  - NR
-  - R
-  waypoints:
+  - frame: 2265
+    x: 200.04
+    y: -199.31
+    token: NR
+    junction: 73
+  - frame: 2354
+    x: 222.81
+    y: -141.11
+    token: NR
+    junction: 17
+  - frame: 2445
+    x: 227.65
+    y: -70.48
+    token: R
+    junction: 12
   - frame: 2542
     x: 320.04
     y: -63.92
@@ -186,31 +105,19 @@ routes:
     y: -70.5
     token: null
     junction: null
-  turns: 1
-  length_m: 259.4
-- id: 00-r07
-  start_frame: 2724
+  turns: 3
+  length_m: 523.7
+- id: 00-r04
+  start_frame: 2888
   end_frame: 3320
-  instruction: Turn right at the second opportunity, after that turn left at the second opportunity, then take the second
-    right. Stop after the turn.
+  instruction: Go down this road and turn left at the second opportunity and then turn right at the second opportunity, and
+    you're there.
   encoding:
-  - NR
-  - R
   - NL
   - L
   - NR
   - R
   waypoints:
-  - frame: 2756
-    x: 456.62
-    y: -99.85
-    token: NR
-    junction: 61
-  - frame: 2885
-    x: 474.74
-    y: -187.77
-    token: R
-    junction: 14
   - frame: 3065
     x: 385.27
     y: -176.26
@@ -236,15 +143,21 @@ routes:
     y: -119.95
     token: null
     junction: null
-  turns: 3
-  length_m: 507.0
-- id: 00-r08
-  start_frame: 3354
+  turns: 2
+  length_m: 381.9
+- id: 00-r05
+  start_frame: 3335
   end_frame: 3473
-  instruction: Go down this road and turn left at the next junction, and you're there.
+  instruction: Hang a right at the first opportunity, then take the first left, and you're there.
   encoding:
+  - R
   - L
   waypoints:
+  - frame: 3394
+    x: 227.35
+    y: -70.46
+    token: R
+    junction: 12
   - frame: 3448
     x: 245.72
     y: -56.17
@@ -255,12 +168,12 @@ routes:
     y: -34.17
     token: null
     junction: null
-  turns: 1
-  length_m: 70.7
-- id: 00-r09
+  turns: 2
+  length_m: 88.1
+- id: 00-r06
   start_frame: 3483
   end_frame: 3571
-  instruction: Please take the first right. Stop after the turn.
+  instruction: Please take a right at the next intersection.
   encoding:
   - R
   waypoints:
@@ -276,41 +189,10 @@ routes:
     junction: null
   turns: 1
   length_m: 54.1
-- id: 00-r10
-  start_frame: 3572
-  end_frame: 4004
-  instruction: Take the first left, after that turn left at the second opportunity. Stop after the turn.
-  encoding:
-  - L
-  - NL
-  - L
-  waypoints:
-  - frame: 3700
-    x: 376.14
-    y: 32.44
-    token: L
-    junction: 5
-  - frame: 3859
-    x: 366.4
-    y: 197.69
-    token: NL
-    junction: 6
-  - frame: 3983
-    x: 359.33
-    y: 268.9
-    token: L
-    junction: 18
-  - frame: 4004
-    x: 337.51
-    y: 270.8
-    token: null
-    junction: null
-  turns: 2
-  length_m: 390.9
-- id: 00-r11
+- id: 00-r07
   start_frame: 4155
   end_frame: 4442
-  instruction: Skip the first left and take the next one. Stop after the turn.
+  instruction: Go down this road and take the second left.
   encoding:
   - NL
   - L

@@ -176,7 +176,8 @@ def _arc(xy: np.ndarray) -> np.ndarray:
 
 
 def generate_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: float = 30.0, tail_m: float = 25.0,
-                    max_turns: int = 3, min_gap_m: float = 10.0, turns: int | None = None) -> list[Route]:
+                    max_turns: int = 3, min_gap_m: float = 10.0, turns: int | None = None,
+                    min_lead_m: float = 15.0) -> list[Route]:
     """Routes of 1-3 turns along the drive ``xy`` (N, 2; one row per frame) through ``graph``.
 
     Each turn group is: the junctions passed straight that offer the side of the coming turn (skips), then
@@ -236,10 +237,11 @@ def generate_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: floa
         end = int(min(len(xy) - 1, np.searchsorted(s, end_s)))
         start = int(max(0, np.searchsorted(s, s[start_idx] - lead_m)))
         if routes:
-            prev_end = routes[-1].end_frame
-            start = max(start, prev_end + 1)
-        if s[end] - s[last.index_out] < 8.0 or start >= start_idx:
-            i = j
+            start = max(start, routes[-1].end_frame + 1)
+        if i > 0:  # the lead-in must not pass the previous junction: its decision is not in the instruction
+            start = max(start, int(np.searchsorted(s, s[info[i - 1][0].index_out] + 5.0)))
+        if s[end] - s[last.index_out] < 8.0 or s[start_idx] - s[min(start, start_idx)] < min_lead_m:
+            i = j  # groups is non-empty here, so j > i
             continue
         waypoints = []
         for pp, tok in wps:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from kitti_lang.planning import PlannerSettings, advance_along, plan
+from kitti_lang.planning import PlannerSettings, advance_along, free_space, plan
 from kitti_lang.replay.pointer import Perception, PointerSettings, TokenPointer
 
 FINAL_TOKEN = "NL"  # after the last token: keep going straight to the destination
@@ -33,6 +33,7 @@ class ReplaySettings(BaseModel):
     step_m: float = Field(2.0, gt=0, description="arc length executed per step (m)")
     waypoint_radius_m: float = Field(6.0, gt=0, description="a ground-truth waypoint counts as passed within this distance")
     off_route_m: float = Field(8.0, gt=0, description="further than this from the ground-truth route is a wrong turn")
+    lookahead_m: float = Field(6.0, gt=0, description="pure-pursuit look-ahead along the planned path (the low-level controller)")
     stuck_steps: int = Field(6, ge=1)
     max_plan_failures: int = Field(3, ge=1)
     step_budget_factor: float = Field(2.0, gt=1, description="step limit = factor x route length / step_m + 20")
@@ -92,6 +93,41 @@ def _dist_to_polyline(p: np.ndarray, P: np.ndarray) -> float:
     return float(d.min())
 
 
+def pure_pursuit(path: np.ndarray, step_m: float, lookahead_m: float, free=None) -> tuple[float, float, float]:
+    """The low-level controller: drive ``step_m`` along the circular arc through the ego and the point
+    ``lookahead_m`` along the planned path (pure pursuit). It turns in where a shortest path would go
+    straight to the last moment and then turn at the minimum radius. Returns the ego-frame (dx, dy, dyaw).
+    Falls back to the path itself when the look-ahead point lies behind the car (a reversing plan) or the
+    arc leaves the planner's free space."""
+    p = np.asarray(path)[:, :2]
+    seg = np.linalg.norm(np.diff(p, axis=0), axis=1)
+    s = np.r_[0.0, np.cumsum(seg)]
+    if s[-1] < 1e-6:
+        return 0.0, 0.0, 0.0
+    la = min(lookahead_m, s[-1])
+    gx, gy = np.interp(la, s, p[:, 0]), np.interp(la, s, p[:, 1])
+    d2 = gx * gx + gy * gy
+    step = min(step_m, s[-1])
+    if gx <= 0.1 or d2 < 1e-6:
+        return advance_along(path, step)
+    k = 2.0 * gy / d2  # curvature of the arc through (0, 0) tangent to x, and (gx, gy)
+    if abs(k) < 1e-9:
+        out = (step, 0.0, 0.0)
+    else:
+        th = k * step
+        out = (math.sin(th) / k, (1.0 - math.cos(th)) / k, th)
+    if free is not None:
+        t = np.linspace(0.0, 1.0, 8)[1:]
+        if abs(k) < 1e-9:
+            pts = np.stack([t * step, 0 * t], 1)
+        else:
+            th = k * step * t
+            pts = np.stack([np.sin(th) / k, (1 - np.cos(th)) / k], 1)
+        if not free.is_free(pts).all():
+            return advance_along(path, step)
+    return out
+
+
 def _ego2world(x, y, yaw, dx, dy, dyaw):
     c, s = math.cos(yaw), math.sin(yaw)
     return x + c * dx - s * dy, y + s * dx + c * dy, (yaw + dyaw + math.pi) % (2 * math.pi) - math.pi
@@ -148,8 +184,7 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
                 break
             continue
         fails = 0
-        adv = min(s.step_m, res.length_m)
-        dx, dy, dyaw = advance_along(res.path, adv)
+        dx, dy, dyaw = pure_pursuit(res.path, s.step_m, s.lookahead_m, free_space(bev, s.planner, spec))
         nx, ny, nyaw = _ego2world(x, y, yaw, dx, dy, dyaw)
         moved = math.hypot(nx - x, ny - y)
         dist += moved

@@ -10,7 +10,8 @@ The pointer watches two signals each step:
 - **motion**: the ego heading, integrated over the passage through a junction.
 
 A *junction passage* opens when a junction is perceived within ``enter_m`` ahead, collects the strongest
-evidence of each branch and of a signal while it is open, and closes once the car has driven
+evidence of each branch and of a signal while it is open, and closes as soon as a turn is complete
+(heading changed by more than ``turn_deg`` and settled), or once the car has driven
 ``exit_m`` past the point where the junction was last seen close (or no junction is perceived for
 ``exit_steps`` steps and the heading has settled). The manoeuvre of the passage is the heading change
 from opening to closing: ``left`` above ``+turn_deg``, ``right`` below ``-turn_deg``, else ``straight``.
@@ -41,10 +42,11 @@ class PointerSettings(BaseModel):
 
     junction_prob: float = Field(0.5, description="perceived junction probability that counts as a junction")
     branch_prob: float = Field(0.5, description="branch / signal probability that counts as available")
-    enter_m: float = Field(14.0, description="open a passage when a junction is perceived this close ahead")
+    enter_m: float = Field(20.0, description="open a passage when a junction is perceived this close ahead")
     exit_m: float = Field(12.0, description="close it this far past the last close sighting")
     exit_steps: int = Field(4, description="... or after this many steps without a junction in view")
     turn_deg: float = Field(45.0, description="heading change that makes a passage a turn")
+    settled_deg: float = Field(4.0, description="heading change per step below which a turn is complete")
 
 
 @dataclass(frozen=True)
@@ -69,6 +71,7 @@ class Passage:
     right: float = 0.0
     light: float = 0.0
     unseen_steps: int = 0
+    last_yaw: float | None = None
 
 
 @dataclass(frozen=True)
@@ -120,7 +123,12 @@ class TokenPointer:
             p.unseen_steps += 1
         past = math.hypot(x - p.last_close_xy[0], y - p.last_close_xy[1])
         turned = abs(math.degrees(_angle_diff(yaw, p.start_yaw)))
+        rate = abs(math.degrees(_angle_diff(yaw, p.last_yaw))) if p.last_yaw is not None else 180.0
+        p.last_yaw = yaw
         settled = turned < 10 or turned > s.turn_deg
+        # a completed turn closes at once (the next junction may already be in view)
+        if turned > s.turn_deg and rate < s.settled_deg:
+            return self._close(step, yaw)
         if past >= s.exit_m or (p.unseen_steps >= s.exit_steps and settled):
             return self._close(step, yaw)
         return None
