@@ -300,9 +300,9 @@ def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettin
                     d1, d2, c = r.width / 2 - 0.2, kerb, PARKING if rng.random() < st.parking_bay_share else ROAD
                 poly = np.vstack([P + sgn * d1 * n, (P + sgn * d2 * n)[::-1]])
                 cv2.fillPoly(img, [px(poly)], int(c), lineType=cv2.LINE_8, shift=SH)
-        if cls_pass == "sidewalk":
+        if cls_pass == "sidewalk":  # fill the outer corner where a road bends at a node
             for nd in graph.nodes.values():
-                if graph.degree(nd.id) >= 2:
+                if graph.degree(nd.id) == 2:
                     rr = max(graph.roads[k].width / 2 + max(graph.roads[k].parking) * PARKING_WIDTH + graph.roads[k].sidewalk
                              for k in graph._incident[nd.id])
                     cv2.circle(img, tuple(px(nd.xy).ravel()), int(rr / res * (1 << SH)), SIDEWALK, -1, cv2.LINE_8, SH)
