@@ -68,11 +68,13 @@ class EpisodeResult:
     waypoints_total: int
     tokens_consumed: int
     trajectory: np.ndarray  # (S+1, 3) world x, y, yaw
+    gt_tokens: list[str] = field(default_factory=list)  # the annotation's encoding (tokens are the NLE's)
     records: list[dict] = field(default_factory=list)
     pointer_events: list[dict] = field(default_factory=list)
 
     def row(self) -> dict:
         return {"route": self.route_id, "instruction": self.instruction, "tokens": " ".join(self.tokens),
+                "gt_tokens": " ".join(self.gt_tokens),
                 "success": self.success, "failure": self.failure, "steps": self.steps,
                 "distance_m": round(self.distance_m, 1), "waypoints": f"{self.waypoints_passed}/{self.waypoints_total}",
                 "tokens_consumed": f"{self.tokens_consumed}/{len(self.tokens)}"}
@@ -215,4 +217,5 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         route_id=task.route_id, instruction=task.instruction, tokens=list(task.tokens), success=failure == "",
         failure=failure, steps=step, distance_m=dist, waypoints_passed=k, waypoints_total=len(task.gt_waypoints_xy),
         tokens_consumed=pointer.index, trajectory=np.array(traj), records=records,
+        gt_tokens=[t for t in task.gt_tokens if t],
         pointer_events=[ev.__dict__ for ev in pointer.events])

@@ -92,14 +92,14 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     v2w = seq.velo2world(req.poses)
     db = MapDB.for_sequence(seq, info, poses=req.poses, progress=progress)
     predictor = WaypointPredictor.load(req.model)
+    from kitti_lang.language.encode import NaturalLanguageEncoder
+
+    enc = NaturalLanguageEncoder.load()  # the loop starts from words: the NLE gives the tokens
 
     if req.instruction is not None:
         if req.start_frame is None or req.end_frame is None:
             raise KittiLangError("--instruction needs --start-frame and --end-frame (the drive it should follow, for judging)")
-        from kitti_lang.language import NaturalLanguageEncoder
-
-        enc = NaturalLanguageEncoder.load()
-        tokens = enc.encode(req.instruction)
+        tokens = list(enc.encode(req.instruction))
         P = v2w[:, :2, 3]
         T0 = v2w[req.start_frame]
         task = RouteTask("custom", req.instruction, tokens, (float(T0[0, 3]), float(T0[1, 3]), float(np.arctan2(T0[1, 0], T0[0, 0]))),
@@ -108,7 +108,11 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     else:
         ann = load_annotations(seq.seq)
         routes = [ann.route(req.route)] if req.route and not req.all_routes else ann.routes
-        tasks = [task_from_route(r, v2w) for r in routes]
+        tasks = []
+        for r in routes:
+            t = task_from_route(r, v2w)
+            tasks.append(RouteTask(t.route_id, t.instruction, list(enc.encode(r.instruction)), t.start, t.gt_route_xy,
+                                   t.gt_waypoints_xy, t.gt_tokens))
 
     out = out_dir(req.out, seq.seq)
     logger = None
@@ -138,7 +142,7 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
 def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult]) -> None:
     import pandas as pd
 
-    pd.DataFrame([r.row() for r in results]).to_csv(out / "results.csv", index=False)
+    pd.DataFrame([r.row() for r in results]).to_csv(out / "results.csv", index=False)  # tokens = NLE output
     recs = []
     for r in results:
         for rec in r.records:
