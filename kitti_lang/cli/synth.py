@@ -19,8 +19,8 @@ def _summary(rep) -> None:
     console.print(f"points/scan   min {mn:,}  median {med:,}  max {mx:,}")
     console.print(f"road graph    {g['junctions']} junctions ({g['junctions_4way']} 4-way, {g['junctions_T']} T), "
                   f"{g['traffic_lights']} with traffic lights, {g['roads']} roads, {g['road_length_m']:.0f} m of road")
-    console.print(f"time          graph {sec['graph']:.1f} s, world {sec['world']:.1f} s, scans {sec['scans']:.1f} s "
-                  f"({len(rep.frames_written) / max(sec['simulate'], 1e-9):.0f} scans/s)")
+    rate = f" ({len(rep.frames_written) / max(sec['simulate'], 1e-9):.0f} scans/s)" if len(rep.frames_written) >= 20 else ""
+    console.print(f"time          graph {sec['graph']:.1f} s, world {sec['world']:.1f} s, scans {sec['scans']:.1f} s{rate}")
     console.print("files:")
     for f in rep.files:
         console.print(f"  {f}")
