@@ -103,6 +103,10 @@ def test_judge_accepts_the_branch_and_rejects_others():
     assert not judge_roads(roads, pose, "L", goal_of(roads, "right", pose, SPEC).ego, SPEC).correct
     assert not judge_roads(roads, pose, "L", (6.0, 0.0), SPEC).correct  # stops before the junction
     assert not judge_roads(roads, pose, "NL", gt, SPEC).correct
+    # any lane of the branch road counts as on it; off the carriageway does not
+    opposite = gt + (-3.25, 0.0)  # the other lane of the west arm (lanes 3.25 m; the west arm runs along x)
+    assert judge_roads(roads, pose, "L", opposite, SPEC).correct
+    assert not judge_roads(roads, pose, "L", gt + (4.5, 0.0), SPEC).correct  # beyond the kerb
     j = judge(g, pose, "NR", goal_of(roads, "straight", pose, SPEC).ego)
     assert j.correct and j.gt_label == "straight" and j.decision
 
@@ -119,7 +123,7 @@ def test_labels_follow_the_road_not_the_car_under_yaw_perturbation():
             assert np.allclose(gl.world, base.world, atol=0.3)
         assert judge_roads(roads, pose, "R", gl.ego, SPEC).correct
         # the unperturbed-ego waypoint is now in the wrong place
-        assert not judge_roads(roads, pose, "R", base.ego, SPEC).correct or abs(d) < 10
+        assert not judge_roads(roads, pose, "R", base.ego, SPEC).correct or abs(d) < 30
 
 
 def test_scene_labels():

@@ -40,15 +40,22 @@ class EvalRecords:
         return len(self.correct)
 
 
+def sample_roads(data: WgnData, graphs: dict, labels: LabelSettings | None = None) -> list:
+    """The :class:`LocalRoads` of every sample (computed once, shared by every model judged)."""
+    labels = labels or LabelSettings()
+    return [local_roads(graphs[data.worlds[data.world[i]]], data.pose[i, :2], float(data.heading[i]), labels,
+                        road=int(data.road[i])) for i in range(len(data))]
+
+
 def judge_dataset(data: WgnData, waypoints: np.ndarray, graphs: dict, spec,
-                  labels: LabelSettings | None = None) -> EvalRecords:
+                  labels: LabelSettings | None = None, roads_list: list | None = None) -> EvalRecords:
     """Judge predicted waypoints (N, 8, 2) of every sample and token against the road graphs by world name."""
     labels = labels or LabelSettings()
+    roads_list = roads_list or sample_roads(data, graphs, labels)
     rows = {k: [] for k in EvalRecords.__dataclass_fields__}
     for i in range(len(data)):
-        g = graphs[data.worlds[data.world[i]]]
         pose = tuple(float(v) for v in data.pose[i])
-        roads = local_roads(g, pose[:2], float(data.heading[i]), labels, road=int(data.road[i]))
+        roads = roads_list[i]
         yaw = int(round(abs(math.degrees(float(data.dyaw[i])))))
         for k, t in enumerate(TOKENS):
             j = judge_roads(roads, pose, t, waypoints[i, k], spec, labels)

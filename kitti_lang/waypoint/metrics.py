@@ -8,13 +8,16 @@ point lies on the road ahead, or inside the junction on the way into the option)
 
 - Decision: the predicted waypoint is assigned to the nearest of ``ahead`` (the ego's lane up to the junction
   entry) and each offered option's branch lane (from its exit, 25 m). **Correct** when that is the GT
-  option and the waypoint lies within ``on_branch_tol_m`` of it. A waypoint that stops before the junction,
-  or turns the wrong way, is wrong.
+  option and the waypoint lies on the carriageway of the branch road (kerb to kerb with parking strips, plus
+  ``CARRIAGEWAY_MARGIN_M``;
+  any lane: "on the correct branch"). A waypoint that stops before the junction, or turns the wrong way,
+  is wrong.
 - Not a decision: the candidate polylines are ``ahead`` (the lane up to the entry, or the whole road ahead
   when there is no junction) and each option's route from the entry through the junction onto its branch.
-  **Correct** when the waypoint lies within ``on_branch_tol_m`` of the GT polyline and no other polyline is
-  nearer by more than ``TIE_M`` (routes share their first metres in the junction), and, on ``ahead``, at
-  least ``MIN_AHEAD_M`` (or, near a dead end, nearly as far as the GT) ahead of the ego along the lane.
+  **Correct** when the waypoint lies within ``on_branch_tol_m`` of the GT polyline, or on the carriageway of
+  the GT's roads, and no other polyline is nearer by more than ``TIE_M`` (routes share their first metres in
+  the junction), and, on ``ahead``, at least ``MIN_AHEAD_M`` (or, near a dead end, nearly as far as the GT)
+  ahead of the ego along the lane.
 
 Tokens whose option is undefined here (going straight at the stem of a T) are not judged (``None``).
 """
@@ -31,6 +34,7 @@ from kitti_lang.waypoint.settings import LabelSettings
 
 MIN_AHEAD_M = 2.0
 TIE_M = 0.75
+CARRIAGEWAY_MARGIN_M = 0.5
 
 
 @dataclass(frozen=True)
@@ -75,10 +79,11 @@ def judge_roads(roads: LocalRoads, pose, token: str, waypoint_ego, spec,
     dists = {k: float(distance_to(P, pw)[0]) for k, P in polys.items()}
     pred_label = min(dists, key=dists.get)
     off = dists[goal.label]
+    on_road = roads.on_carriageway(goal.label, pw, CARRIAGEWAY_MARGIN_M) <= 0.0
     if goal.decision:
-        ok = pred_label == goal.label and off <= st.on_branch_tol_m
+        ok = pred_label == goal.label and on_road
     else:
-        ok = off <= st.on_branch_tol_m and off <= dists[pred_label] + TIE_M
+        ok = (off <= st.on_branch_tol_m or on_road) and off <= dists[pred_label] + TIE_M
         if ok and goal.label == "ahead":
             route = roads.routes[option]
             arc, _ = project(route.points, route.s, pw[0])

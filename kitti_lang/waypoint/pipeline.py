@@ -106,12 +106,13 @@ def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, lo
         per_world[wname] = (data, rec)
     results["data"] = [r for _, (_, recs) in per_world.items() for r in recs]
     graphs = {w.name: w.graph for w in opened.values()}
+    roads = {wname: ev.sample_roads(data, graphs, labels) for wname, (data, _) in per_world.items()}
     for name, p in predictors.items():
         rows = {}
         for wname, (data, _) in per_world.items():
             t0 = time.time()
             out = p.predict_grid(data.bev if p.input_kind == "semantic" else data.occ)
-            rec = ev.judge_dataset(data, out["waypoint"], graphs, p.spec, labels)
+            rec = ev.judge_dataset(data, out["waypoint"], graphs, p.spec, labels, roads[wname])
             rows[wname] = {"summary": ev.summary(rec),
                            "by_yaw_decision": ev.table(rec, "yaw_deg", rec.decision),
                            "by_yaw_all": ev.table(rec, "yaw_deg"),

@@ -132,11 +132,20 @@ class JunctionAhead:
 
 @dataclass(frozen=True)
 class LocalRoads:
-    """The road graph around one pose: the lane, the next junction (or None) and a route per option."""
+    """The road graph around one pose: the lane, the next junction (or None) and a route per option.
+
+    ``carriageways[k]`` lists (centreline (M, 2), half width) of the roads of ``k``: ``'ahead'`` the roads up
+    to the junction, an option the roads of its branch."""
 
     lane: LanePosition
     junction: JunctionAhead | None
     routes: dict[str, Route] = field(default_factory=dict)  # 'ahead' when no junction, else its options
+    carriageways: dict[str, tuple] = field(default_factory=dict)
+
+    def on_carriageway(self, key: str, xy_world: np.ndarray, margin_m: float = 0.5) -> float:
+        """How far (m) a world point lies outside the carriageway of ``key``'s roads (<= 0: on it)."""
+        q = np.atleast_2d(xy_world)
+        return float(min(distance_to(P, q)[0] - hw for P, hw in self.carriageways[key]) - margin_m)
 
     def approach(self) -> np.ndarray:
         """Lane ahead of the ego up to the junction entry (or the whole road ahead when there is none)."""
@@ -250,16 +259,19 @@ def local_roads(graph, xy, heading: float, settings: LabelSettings | None = None
         path.append(nxt[0].other(node.id))
         dist += nxt[0].length
     routes: dict[str, Route] = {}
+    cw = {"ahead": tuple(_carriageway(graph, r) for r in roads_in)}
     if junction is None:
         pts = graph.route_polyline(path, step=STEP_M) if len(path) >= 2 else None
         routes["ahead"] = _cut(pts, q, lane, first, math.inf, math.inf, "ahead")
-        return LocalRoads(lane, None, routes)
+        return LocalRoads(lane, None, routes, cw)
     jn = graph.nodes[junction]
     h_in = _arrival_heading(graph, roads_in[-1], junction)
     branches = graph.classify_branches(junction, h_in, arrived_by=roads_in[-1])
     for opt, br in branches.items():
         tail = [br.other] + _continue_through_bends(graph, br.other, br.road, br.length, 40.0)
         node_path = path + tail
+        cw[opt] = (_carriageway(graph, br.road),) + tuple(
+            _carriageway(graph, graph.edge_between(a, b).id) for a, b in zip(tail[:-1], tail[1:]))
         try:
             pts = graph.route_polyline(node_path, step=STEP_M)
         except KittiLangError:
@@ -276,7 +288,13 @@ def local_roads(graph, xy, heading: float, settings: LabelSettings | None = None
     any_route = next(iter(routes.values()))
     d_node = _arc_near_route(any_route, jn.xy)
     j = JunctionAhead(junction, jn.xy.copy(), d_node, bool(jn.traffic_light), tuple(o for o in BRANCHES if o in routes))
-    return LocalRoads(lane, j, routes)
+    return LocalRoads(lane, j, routes, {k: v for k, v in cw.items() if k == "ahead" or k in routes})
+
+
+def _carriageway(graph, road_id: int) -> tuple[np.ndarray, float]:
+    """(centreline, half width): kerb to kerb including parking strips (the BEV shows them as road)."""
+    r = graph.roads[road_id]
+    return r.centreline, max(r.half_width(with_parking=True))
 
 
 def _lane_point(graph, road_id: int, node: int, dist: float, arriving: bool) -> np.ndarray:
