@@ -85,7 +85,7 @@ def train_wgn(
     config: Optional[Path] = typer.Option(None, "--config", "-c", help="Settings (YAML/JSON WgnSettings, or a checkpoint's config.json)."),
     init: Optional[Path] = typer.Option(None, "--init", help="Start from this checkpoint instead of training on the base worlds."),
     worlds: Optional[str] = typer.Option(None, "--worlds", help="Base training worlds (default: town1)."),
-    poses: Optional[int] = typer.Option(None, "--poses", min=10, help="Base poses per world (default 6000; the paper used 4000)."),
+    poses: Optional[int] = typer.Option(None, "--poses", min=10, help="Base poses per world (default 8000; the paper used 4000)."),
     epochs: Optional[int] = typer.Option(None, "--epochs", min=1),
     seed: Optional[int] = typer.Option(None, "--seed", help="Seed of sampling, initialisation and batch order (default 0)."),
     dense_width: Optional[int] = typer.Option(None, "--dense-width", min=8, help="CNN-D dense width (the paper: 1024)."),
@@ -124,7 +124,7 @@ def register(app: typer.Typer) -> None:
     @wgn.command("dataset")
     def dataset(
         worlds: str = typer.Option("town1", "--worlds", help="Comma-separated towns / KITTI ids (their twins)."),
-        poses: int = typer.Option(6000, "--poses", min=1, help="Base poses per world."),
+        poses: int = typer.Option(8000, "--poses", min=1, help="Base poses per world."),
         seed: int = typer.Option(0, "--seed"),
         yaws: Optional[str] = typer.Option(None, "--yaws", help="Evaluation layout: every base pose at each |yaw| (deg), e.g. 0,30,60."),
     ) -> None:

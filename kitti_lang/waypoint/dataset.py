@@ -293,7 +293,7 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
 def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                 yaws_deg, lateral: bool) -> str:
     return stable_hash({"v": DATASET_VERSION, "world": world.name, "world_key": world.key, "n": n,
-                        "sampling": sampling.model_dump(mode="json"), "labels": labels.model_dump(mode="json"),
+                        "sampling": sampling.model_dump(mode="json", exclude={"poses"}), "labels": labels.model_dump(mode="json"),
                         "spec": spec.as_dict(), "seed": seed, "yaws": list(yaws_deg) if yaws_deg else None,
                         "lateral": lateral})
 

@@ -29,7 +29,11 @@ SCENE_LOGITS = ("junction", "left", "straight", "right", "traffic_light")
 
 
 def input_channels(settings: ModelSettings) -> int:
-    return 9 if settings.input == "semantic" else 2
+    return (9 if settings.input == "semantic" else 2) + (2 if settings.coords else 0)
+
+
+def _strides(settings: ModelSettings) -> tuple[int, ...]:
+    return tuple(settings.strides) if settings.strides is not None else (2,) * (len(settings.channels) - 1)
 
 
 class ResBlock(nn.Module):
@@ -52,19 +56,29 @@ class ResBlock(nn.Module):
 
 
 class Encoder(nn.Module):
-    """pool -> 3x3 stem -> strided residual stages. Returns the list of stage outputs (finest first)."""
+    """pool -> [coordinate channels] -> 5x5 stem -> strided residual stages. Returns the stage outputs
+    (finest first)."""
 
-    def __init__(self, c_in: int, channels: tuple[int, ...], downsample: int, stem_stride: int):
+    def __init__(self, c_in: int, channels: tuple[int, ...], downsample: int, stem_stride: int,
+                 strides: tuple[int, ...] | None = None, coords: bool = False):
         super().__init__()
         self.pool = nn.AvgPool2d(downsample) if downsample > 1 else nn.Identity()
+        self.coords = coords
         self.stem = nn.Sequential(nn.Conv2d(c_in, channels[0], 5, stem_stride, 2, bias=False),
                                   nn.BatchNorm2d(channels[0]), nn.ReLU())
-        self.stages = nn.ModuleList(ResBlock(a, b, 2) for a, b in zip(channels[:-1], channels[1:]))
+        strides = strides or (2,) * (len(channels) - 1)
+        self.stages = nn.ModuleList(ResBlock(a, b, s) for a, b, s in zip(channels[:-1], channels[1:], strides))
 
     def forward(self, x, pooled: bool = False):
         """x: (B, C, H, W) one-hot, or with ``pooled`` already average-pooled by ``downsample``
         (:func:`kitti_lang.waypoint.inputs.pooled`, numerically the same)."""
-        x = self.stem(x if pooled else self.pool(x))
+        x = x if pooled else self.pool(x)
+        if self.coords:
+            B, _, h, w = x.shape
+            r = torch.linspace(-1.0, 1.0, h, dtype=x.dtype).view(1, 1, h, 1).expand(B, 1, h, w)
+            c = torch.linspace(-1.0, 1.0, w, dtype=x.dtype).view(1, 1, 1, w).expand(B, 1, h, w)
+            x = torch.cat([x, r, c], 1)
+        x = self.stem(x)
         outs = [x]
         for s in self.stages:
             x = s(x)
@@ -85,8 +99,8 @@ class SceneHead(nn.Module):
 def _flat_dim(settings: ModelSettings, shape: tuple[int, int]) -> int:
     h, w = shape[0] // settings.downsample, shape[1] // settings.downsample
     h, w = (h - 1) // settings.stem_stride + 1, (w - 1) // settings.stem_stride + 1
-    for _ in settings.channels[1:]:
-        h, w = (h + 1) // 2, (w + 1) // 2
+    for s in _strides(settings):
+        h, w = (h - 1) // s + 1, (w - 1) // s + 1
     return settings.channels[-1] * h * w
 
 
@@ -94,12 +108,15 @@ class CnnD(nn.Module):
     def __init__(self, settings: ModelSettings, shape: tuple[int, int] = (128, 128)):
         super().__init__()
         self.settings = settings
-        self.encoder = Encoder(input_channels(settings), settings.channels, settings.downsample, settings.stem_stride)
+        self.encoder = Encoder(input_channels(settings), settings.channels, settings.downsample, settings.stem_stride,
+                               _strides(settings), settings.coords)
         self.feature = nn.Sequential(nn.Flatten(), nn.Linear(_flat_dim(settings, shape), settings.feature_dim), nn.ReLU())
         self.token = nn.Embedding(N_TOKENS, settings.token_dim)
         layers, d = [], settings.feature_dim + settings.token_dim
         for _ in range(settings.dense_layers):
             layers += [nn.Linear(d, settings.dense_width), nn.ReLU()]
+            if settings.dropout > 0:
+                layers.append(nn.Dropout(settings.dropout))
             d = settings.dense_width
         self.dense = nn.Sequential(*layers)
         self.out = nn.Linear(d, 2 + (1 if settings.isotropic_sigma else 2))
@@ -131,7 +148,8 @@ class EncoderDecoder(nn.Module):
         super().__init__()
         self.settings = settings
         ch = settings.channels
-        self.encoder = Encoder(input_channels(settings), ch, settings.downsample, settings.stem_stride)
+        self.encoder = Encoder(input_channels(settings), ch, settings.downsample, settings.stem_stride, _strides(settings),
+                               settings.coords)
         self.feature = nn.Sequential(nn.Flatten(), nn.Linear(_flat_dim(settings, shape), settings.feature_dim), nn.ReLU())
         self.scene = SceneHead(settings.feature_dim)
         self.ups = nn.ModuleList()

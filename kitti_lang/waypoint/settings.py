@@ -37,7 +37,7 @@ class LabelSettings(Strict):
 class SamplingSettings(Strict):
     """Where poses are drawn on a world's lanes, and how they are perturbed."""
 
-    poses: int = Field(6000, gt=0, description="base poses per world (the paper: 4000 in CARLA Town1)")
+    poses: int = Field(8000, gt=0, description="base poses per world (the paper: 4000 in CARLA Town1)")
     junction_share: float = Field(0.6, ge=0, le=1, description="share of poses drawn within junction_zone_m before a junction")
     junction_zone_m: float = Field(28.0, gt=0)
     max_yaw_deg: float = Field(75.0, ge=0, description="yaw perturbation drawn uniformly in +-this")
@@ -63,6 +63,9 @@ class ModelSettings(Strict):
     downsample: int = Field(2, ge=1, description="average-pool the one-hot input by this first")
     stem_stride: int = Field(2, ge=1, description="stride of the 5x5 stem conv (after the pooling)")
     channels: tuple[int, ...] = (24, 32, 48, 64)
+    strides: tuple[int, ...] | None = Field(None, description="stride of each residual stage (None: 2 each)")
+    coords: bool = Field(False, description="append normalised row/column channels to the input (CoordConv)")
+    dropout: float = Field(0.0, ge=0, lt=1, description="dropout after each dense layer (CNN-D)")
     feature_dim: int = Field(256, gt=0)
     token_dim: int = Field(32, gt=0)
     dense_width: int = Field(256, gt=0, description="the paper uses 1024")
@@ -81,6 +84,9 @@ class TrainSettings(Strict):
     aux_weight: float = Field(1.0, ge=0, description="weight of the scene-head loss")
     mse_weight: float = Field(0.1, ge=0, description="CNN-D: small squared-error term beside the NLL (stabilises early epochs)")
     val_fraction: float = Field(0.1, ge=0, lt=1)
+    augment: bool = Field(False, description="random cell dropout and occlusion of training BEVs (partial maps)")
+    drop_max: float = Field(0.3, ge=0, le=1, description="augment: cells set to unlabelled with p ~ U(0, drop_max) x range")
+    occlude_p: float = Field(0.3, ge=0, le=1, description="augment: chance of one occluded rectangle per BEV")
     threads: int = Field(1, ge=1, le=2, description="torch threads; 1 by default: on the shared 2-core machine two "
                          "threads ran 12x slower per batch than one (oversubscription)")
     seed: int = 0
@@ -102,10 +108,12 @@ class WgnSettings(Strict):
 
 
 MODEL_PRESETS: dict[str, ModelSettings] = {
-    "cnn-d": ModelSettings(name="cnn-d", architecture="cnn-d", input="semantic"),
-    "ed": ModelSettings(name="ed", architecture="ed", input="semantic"),
-    "ed-nosem": ModelSettings(name="ed-nosem", architecture="ed", input="occupancy"),
+    "cnn-d": ModelSettings(name="cnn-d", architecture="cnn-d", input="semantic", strides=(2, 2, 1), coords=True,
+                           dropout=0.1),
+    "ed": ModelSettings(name="ed", architecture="ed", input="semantic", coords=True),
+    "ed-nosem": ModelSettings(name="ed-nosem", architecture="ed", input="occupancy", coords=True),
 }
+TRAIN_PRESET = TrainSettings(augment=True, epochs=16)
 
 
 def preset(name: str) -> WgnSettings:
@@ -114,4 +122,4 @@ def preset(name: str) -> WgnSettings:
 
     if name not in MODEL_PRESETS:
         raise ConfigError(f"--model {name!r}: expected one of {', '.join(MODEL_NAMES)}")
-    return WgnSettings(model=MODEL_PRESETS[name])
+    return WgnSettings(model=MODEL_PRESETS[name], train=TRAIN_PRESET)

@@ -77,6 +77,38 @@ class _Batcher:
         return out
 
 
+def augment(x, kind: str, spec, factor: int, settings, gen):
+    """Train-time corruption of pooled BEVs (B, C, h, w), in place, mimicking partial maps: cells set to
+    "not observed" with a per-BEV rate ~ U(0, drop_max) growing with range, and with ``occlude_p`` one
+    rectangle of 3-12 m a side at least 6 m from the ego. Not observed = ``unlabelled`` (semantic) or neither
+    free nor occupied (occupancy)."""
+    import torch
+
+    B, C, h, w = x.shape
+    er, ec = spec.ego_row / factor, spec.ego_col / factor
+    rr = torch.arange(h, dtype=x.dtype).view(h, 1) - er
+    cc = torch.arange(w, dtype=x.dtype).view(1, w) - ec
+    rng = torch.sqrt(rr ** 2 + cc ** 2) / math.hypot(max(er, h - er), max(ec, w - ec))
+    rate = torch.rand(B, 1, 1, generator=gen) * settings.drop_max
+    mask = torch.rand(B, h, w, generator=gen) < rate * rng
+    cell_m = spec.resolution * factor
+    for b in range(B):
+        if float(torch.rand(1, generator=gen)) >= settings.occlude_p:
+            continue
+        sz = (3.0 + 9.0 * torch.rand(2, generator=gen)) / cell_m
+        for _ in range(10):
+            r0 = float(torch.rand(1, generator=gen)) * h
+            c0 = float(torch.rand(1, generator=gen)) * w
+            if math.hypot(r0 - er, c0 - ec) * cell_m >= 6.0:
+                break
+        mask[b, int(max(0, r0 - sz[0] / 2)):int(r0 + sz[0] / 2) + 1, int(max(0, c0 - sz[1] / 2)):int(c0 + sz[1] / 2) + 1] = True
+    m = mask[:, None].to(x.dtype)
+    x.mul_(1.0 - m)
+    if kind == "semantic":
+        x[:, 0:1].add_(m)
+    return x
+
+
 def _loss(net, b: dict, settings: WgnSettings, torch) -> tuple:
     from kitti_lang.waypoint.losses import gaussian_nll, goal_map_loss, masked_mse, scene_loss
 
@@ -116,6 +148,8 @@ def train_net(settings: WgnSettings, data: WgnData, spec, *, net=None, epochs: i
     lr = lr or t.lr
     tr, va = split(data, t.val_fraction, t.seed)
     batcher = _Batcher(settings, spec)
+    gen = torch.Generator().manual_seed(t.seed)
+    factor = m.downsample
     n_mix = int(round(t.batch_size * mix_share)) if mix is not None and len(mix) else 0
     per = t.batch_size - n_mix
     steps_per_epoch = max(1, math.ceil(len(tr) / per))
@@ -135,6 +169,8 @@ def train_net(settings: WgnSettings, data: WgnData, spec, *, net=None, epochs: i
             if n_mix:
                 bm = batcher(mix, rng.choice(len(mix), n_mix, replace=False))
                 b = {key: torch.cat([b[key], bm[key]]) for key in b}
+            if t.augment:
+                augment(b["x"], m.input, spec, factor, t, gen)
             loss, main, aux, _ = _loss(net, b, settings, torch)
             opt.zero_grad(set_to_none=True)
             loss.backward()
