@@ -34,8 +34,11 @@ $(STAMP): pyproject.toml
 	@rm -f $(VENV)/.installed-*
 	@touch $@
 
+# The main job: every annotated route of KITTI 00, closed-loop, on the built-in digital twin (built into the
+# cache on first use), with a rerun recording. Uses real KITTI instead when KITTI_ROOT holds sequence 00.
 demo: setup
-	$(BIN)/kitti-lang check --seq 00 --root ../shared/kitti/scans 2>/dev/null || $(BIN)/kitti-lang check --seq 00
+	$(BIN)/kitti-lang replay --seq 00 --out $(DEMO_OUT) --rerun $(DEMO_OUT)/replay-00.rrd
+	@echo "outputs: $(DEMO_OUT)/latest (results.csv, steps.csv, trajectories, summary.json); recording: $(DEMO_OUT)/replay-00.rrd (open with: $(BIN)/rerun $(DEMO_OUT)/replay-00.rrd)"
 
 test: setup
 	$(BIN)/python -m pytest tests
