@@ -78,40 +78,45 @@ class _ScanKeyer:
 
     def keys(self, points: np.ndarray, sem: np.ndarray | None, velo2world: np.ndarray,
              st: _ChunkStats) -> np.ndarray:
+        """int64 voxel keys of the points that pass the filters (see :mod:`kitti_lang.mapdb.keys`)."""
         P = points[:, :3]
         n = len(P)
         st.points_in += n
-        r2 = np.einsum("ij,ij->i", P, P)
+        x, y, z = P[:, 0], P[:, 1], P[:, 2]
+        r2 = x * x
+        r2 += y * y
+        r2 += z * z
         keep = (r2 >= np.float32(self.s.min_range ** 2)) & (r2 <= np.float32(self.s.max_range ** 2))
         st.points_range += n - int(np.count_nonzero(keep))
         if sem is not None:
             dropc = self.drop[sem]
             st.points_dropped_class += int(np.count_nonzero(dropc & keep))
             keep &= ~dropc
-        P = P[keep]
-        # world = R p + t, written out per axis: BLAS is slow and erratic for (N, 3) x (3, 3) on busy cores
+        # every point is transformed and keyed, the filters apply once at the end: cheaper than compressing
+        # the strided scan columns. world = R p + t per axis (BLAS is slow and erratic for (N, 3) x (3, 3)).
         R = velo2world[:3, :3].astype(np.float32)
         t = velo2world[:3, 3].astype(np.float32)
-        x, y, z = P[:, 0], P[:, 1], P[:, 2]
-        W = []
+        inv = np.float32(1.0 / self.s.voxel_size)
+        q = []
         for i in range(3):
-            w = x * R[i, 0]
-            w += y * R[i, 1]
-            w += z * R[i, 2]
-            w += t[i]
-            W.append(w)
-        ix, iy, iz, ok = self.vk.voxel_index_xyz(*W)
+            w = x * (R[i, 0] * inv)
+            w += y * (R[i, 1] * inv)
+            w += z * (R[i, 2] * inv)
+            w += t[i] * inv
+            np.floor(w, out=w)
+            q.append(w)
+        ix, iy, iz, ok = self.vk.offset_index(*q)
+        if not ok[keep].all():
+            st.points_out_of_bounds += int(np.count_nonzero(keep & ~ok))
+            keep &= ok
         if sem is None:
-            cls = np.full(len(P), self.compact[0], np.uint8)
+            cls = np.full(n, self.compact[0], np.uint8)
         else:
-            s = sem[keep]
-            st.points_unknown_class += int(len(s) - np.count_nonzero(self.known[s]))
-            cls = self.compact[s]
-        if not ok.all():
-            st.points_out_of_bounds += int(len(ok) - np.count_nonzero(ok))
-            ix, iy, iz, cls = ix[ok], iy[ok], iz[ok], cls[ok]
-        st.points_kept += len(ix)
-        return self.vk.pack(ix, iy, iz, cls)
+            st.points_unknown_class += int(np.count_nonzero(keep & ~self.known[sem]))
+            cls = self.compact[sem]
+        key = self.vk.pack(ix, iy, iz, cls)[keep]
+        st.points_kept += len(key)
+        return key
 
 
 def _chunk(keyer: _ScanKeyer, loader: Loader, frames: Sequence[int], velo2world: np.ndarray):

@@ -85,31 +85,34 @@ class VoxelKeys:
         return (np.asarray(ty, np.int64) << (XY_BITS - self.tile_bits)) + np.asarray(tx, np.int64)
 
     def voxel_index(self, P: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(ix, iy, iz) int64 offset voxel indices of world points (N, 3), and a mask of those in range."""
-        return self.voxel_index_xyz(P[:, 0], P[:, 1], P[:, 2])
-
-    def voxel_index_xyz(self, x: np.ndarray, y: np.ndarray, z: np.ndarray):
+        """(ix, iy, iz) int32 offset voxel indices of world points (N, 3), and a mask of those in range."""
         inv = np.float32(1.0 / self.voxel_size)
+        return self.offset_index(*(np.floor(P[:, j] * inv) for j in range(3)))
+
+    @staticmethod
+    def offset_index(fx: np.ndarray, fy: np.ndarray, fz: np.ndarray):
+        """Offset int32 indices and in-range mask from floored coordinates in voxel units (float arrays)."""
+        lim = float(XY_OFFSET)
+        ok = (fx >= -lim) & (fx < lim) & (fy >= -lim) & (fy < lim) & (fz >= -Z_OFFSET) & (fz < Z_OFFSET)
         out = []
-        for a, off in ((x, XY_OFFSET), (y, XY_OFFSET), (z, Z_OFFSET)):
-            q = a * inv
-            np.floor(q, out=q)
-            qi = q.astype(np.int64)
-            qi += off
-            out.append(qi)
-        ix, iy, iz = out
-        ok = ((ix >= 0) & (ix < 1 << XY_BITS) & (iy >= 0) & (iy < 1 << XY_BITS) & (iz >= 0) & (iz < 1 << Z_BITS))
-        return ix, iy, iz, ok
+        for a, off in ((fx, XY_OFFSET), (fy, XY_OFFSET), (fz, Z_OFFSET)):
+            q = np.clip(a, -off, off - 1).astype(np.int32)  # clipped: out-of-range points are masked, not wrapped
+            q += off
+            out.append(q)
+        return out[0], out[1], out[2], ok
 
     def pack(self, ix: np.ndarray, iy: np.ndarray, iz: np.ndarray, cls: np.ndarray) -> np.ndarray:
+        """int64 keys of int32 offset indices and compact classes."""
         k = self.tile_bits
-        m = (1 << k) - 1
-        key = (iy >> k) << self.s_ty
-        key |= (ix >> k) << self.s_tx
-        key |= (iy & m) << self.s_ly
-        key |= (ix & m) << self.s_lx
-        key |= iz << self.s_z
-        key |= cls.astype(np.int64)
+        m = np.int32((1 << k) - 1)
+        local = (iy & m) << k
+        local |= ix & m
+        low = iz << CLASS_BITS
+        low |= cls
+        key = (iy >> k).astype(np.int64) << self.s_ty
+        key |= (ix >> k).astype(np.int64) << self.s_tx
+        key |= local.astype(np.int64) << self.s_lx
+        key |= low
         return key
 
     def unpack(self, key: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
