@@ -238,12 +238,12 @@ def main() -> None:
               f"{time.perf_counter() - t:.1f} s")
         seq = KittiSequence(root, "00")
         for w in sorted({1, args.workers}):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             p = build_db(seq, "gt", slice(0, args.disk_scans), db_root=tmp / f"db-disk-{w}", workers=w)
-            dt = time.perf_counter() - t
+            dt, dc = time.perf_counter() - t, time.process_time() - c
             m = json.loads((p / "meta.json").read_text())
             rows.append((f"build from disk, {w} thread(s), {args.disk_scans} scans", f"{args.disk_scans / dt:.0f} scans/s",
-                         f"{dt:.2f} s total, {m['stats']['voxels']:,} voxels"))
+                         f"{dt:.2f} s wall, {dc / args.disk_scans * 1e3:.1f} ms CPU per scan, {m['stats']['voxels']:,} voxels"))
         t = time.perf_counter()
         build_db(seq, "gt", slice(0, args.disk_scans), db_root=tmp / f"db-disk-{args.workers}")
         rows.append(("rebuild, same inputs (cache hit)", f"{(time.perf_counter() - t) * 1e3:.0f} ms", ""))
@@ -268,7 +268,7 @@ def main() -> None:
         m = json.loads((dbp / "meta.json").read_text())
         size = sum(f.stat().st_size for f in dbp.iterdir()) / 1e6
         rows.append((f"build 00-size DB in memory ({len(frames)} scans incl. synthesis)", f"{len(frames) / dt:.0f} scans/s",
-                     f"{dt:.1f} s, of which scan synthesis {synth_s[0]:.1f} s (thread time); {m['stats']['voxels']:,} voxels, "
+                     f"{dt:.1f} s; scan synthesis {synth_s[0]:.0f} s summed over threads; {m['stats']['voxels']:,} voxels, "
                      f"{m['stats']['tiles']:,} tiles, {size:.0f} MB on disk"))
         rows.append(("peak RSS of the build process", f"{_vm('VmHWM'):.0f} MB",
                      f"includes the {synth.W.nbytes / 1e6 + synth.C.nbytes / 1e6:.0f} MB synthetic world"))
