@@ -2,7 +2,7 @@
 
 Geometry as on the KITTI car: 64 lasers in two blocks (upper 32 from +2.0 to -8.33 deg, lower 32 from
 -8.87 to -24.8 deg), ``columns`` azimuth steps per turn (2000: 0.18 deg, as measured on KITTI 00), 120 m range. Each laser has a
-small fixed azimuth and elevation calibration offset, and every sweep starts at a random azimuth phase,
+small fixed azimuth and elevation calibration offset, and every sweep starts at one of 8 azimuth phases,
 so rings do not repeat exactly from frame to frame (a LiDAR whose rings sit still on the ground can fool
 ICP into standing still). Per point: Gaussian range noise, random dropout (more at long range and low
 reflectance), a reflectance drawn per class around values measured on real SemanticKITTI scans and
@@ -43,6 +43,7 @@ class LidarSpec(BaseModel):
     laser_az_jitter: float = 0.05
     laser_el_jitter: float = 0.03
     seed: int = 64
+    phases: int = 8  # sweep start angles (fractions of an azimuth step) drawn per frame
 
     def elevations(self) -> np.ndarray:
         return np.r_[np.linspace(*self.upper, self.beams_per_block), np.linspace(*self.lower, self.beams_per_block)]
@@ -87,8 +88,11 @@ class LidarSimulator:
         E = np.broadcast_to(el[:, None], (len(el), spec.columns)).ravel()
         ce = np.cos(E)
         # sensor-frame directions as three contiguous rows (BLAS-free per-frame rotation: a threaded BLAS call
-        # on a (N, 3) x (3, 3) product is 100x slower than plain arithmetic on a busy machine)
-        self._d0 = np.ascontiguousarray(np.stack([ce * np.cos(A), ce * np.sin(A), np.sin(E)]), np.float32)
+        # on a (N, 3) x (3, 3) product is 100x slower than plain arithmetic on a busy machine), for
+        # ``phases`` sweep start angles spread over one azimuth step
+        self._dirs = [np.ascontiguousarray(np.stack([ce * np.cos(A + ph), ce * np.sin(A + ph), np.sin(E)]), np.float32)
+                      for ph in (np.arange(spec.phases) + 0.5) * (2 * np.pi / spec.columns / spec.phases)]
+        self._d0 = self._dirs[0]
         self._tmp = np.empty(self._d0.shape[1], np.float32)
         self._rays = np.empty((self._d0.shape[1], 6), np.float32)
         self.refl_mean = np.zeros(256, np.float32)
@@ -106,20 +110,20 @@ class LidarSimulator:
         self._r_origin = np.array(g0, np.float32)
         self._r_inv = np.float32(1.0 / world.raster_res)
 
-    def directions(self, phase: float = 0.0) -> np.ndarray:
-        """Unit ray directions (64*columns, 3) in the sensor frame for a sweep starting at azimuth ``phase``."""
-        return (_rot_z(phase) @ self._d0).T
+    def directions(self, phase: int = 0) -> np.ndarray:
+        """Unit ray directions (64*columns, 3) in the sensor frame for sweep start angle number ``phase``."""
+        return self._dirs[phase].T.copy()
 
     def scan(self, velo2world: np.ndarray, key: int) -> tuple[np.ndarray, np.ndarray]:
         """One sweep at pose ``velo2world`` (4x4). Returns (N, 4) float32 x, y, z, reflectance in the sensor
         frame and (N,) uint32 SemanticKITTI labels. ``key`` (e.g. the frame index) seeds the noise."""
         sp = self.spec
         rng = np.random.default_rng([sp.seed, int(key)])
-        Rz = _rot_z(rng.uniform(0, 2 * np.pi / sp.columns))
+        ph = int(rng.integers(sp.phases))
         o1, o2, o3 = (int(v) for v in rng.integers(0, self._pool_n, 3))
-        M = (np.asarray(velo2world[:3, :3], np.float64) @ Rz).astype(np.float32)
+        M = np.asarray(velo2world[:3, :3], np.float32)
         o = np.asarray(velo2world[:3, 3], np.float32)
-        d0, tmp, rays = self._d0, self._tmp, self._rays
+        d0, tmp, rays = self._dirs[ph], self._tmp, self._rays
         for r_ in range(3):
             col = rays[:, 3 + r_]  # world direction component r_, written in place
             np.multiply(d0[0], M[r_, 0], out=col)
@@ -163,15 +167,7 @@ class LidarSimulator:
         r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
         out = np.empty((m, 4), np.float32)
-        x, y = d0[0, idx] * th, d0[1, idx] * th
-        c, s_ = np.float32(Rz[0, 0]), np.float32(Rz[1, 0])
-        out[:, 0] = c * x - s_ * y
-        out[:, 1] = s_ * x + c * y
-        out[:, 2] = d0[2, idx] * th
+        for r_ in range(3):
+            np.multiply(d0[r_, idx], th, out=out[:, r_])
         np.clip(r, 0.0, 0.99, out=out[:, 3])
         return out, label
-
-
-def _rot_z(a: float) -> np.ndarray:
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
