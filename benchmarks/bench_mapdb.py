@@ -11,7 +11,8 @@ with LiDAR-like density (~1/r^2) and 2 cm noise, in the velodyne frame of that p
 3. queries at random virtual poses near the trajectory (+-2 m, +-20 deg): ``query``, ``bev``, ``occupancy``;
    median of many, in a fresh process whose peak RSS is reported.
 
-Usage: python benchmarks/bench_mapdb.py [--disk-scans 300] [--frames 4541] [--queries 2000] [--workers 2]
+Usage: python benchmarks/bench_mapdb.py [--disk-scans 300] [--frames 4541] [--queries 2000] [--workers 2] [--quick]
+(the full run synthesises all 4541 scans of 00: minutes; --quick builds a 1000-frame database)
 """
 
 from __future__ import annotations
@@ -207,8 +208,11 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--keep", type=Path, default=None, help="keep the 00-size database in this folder")
+    ap.add_argument("--quick", action="store_true", help="100 disk scans, a 1000-frame database, 500 queries")
     ap.add_argument("--_query", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.quick:
+        args.disk_scans, args.frames, args.queries = 100, 1000, 500
     if args._query:
         print(json.dumps(query_bench(args._query, args.queries, args.seed)))
         return
