@@ -39,6 +39,21 @@ def has_real_scans(root: Path, seq: str) -> bool:
     return d.is_dir() and any(d.glob("*.bin"))
 
 
+def synthetic_kind(root: Path, seq: str) -> str | None:
+    """"twin" or "town" when the sequence under ``root`` was written by kitti-lang's synthetic worlds
+    (they leave ``synth.json`` beside the scans), else None."""
+    meta = root / "sequences" / seq / "synth.json"
+    if not meta.is_file():
+        return None
+    import json
+
+    try:
+        kind = json.loads(meta.read_text()).get("kind", "twin")
+    except (OSError, ValueError):
+        return "twin"
+    return "town" if kind == "town" else "twin"
+
+
 def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: bool = True,
                   progress=None) -> tuple[KittiSequence, SourceInfo]:
     """Open ``seq`` (``"00"``.. or a town name) from real data if present, else its synthetic world.
@@ -46,6 +61,11 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
     ``root`` given explicitly must hold the sequence: an explicit root never silently falls back."""
     seqs = load_sequences()
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
+    if root is not None and has_real_scans(Path(root).expanduser().resolve(), seq):
+        r = Path(root).expanduser().resolve()
+        kind = synthetic_kind(r, seq)
+        return KittiSequence(r, seq), SourceInfo(kind or "kitti", seq, r, "--root",
+                                                 "written by kitti-lang's synthetic worlds" if kind else "")
     if seq in seqs.towns:
         from kitti_lang.synth.build import ensure_town
 
@@ -53,7 +73,8 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
         return KittiSequence(town_root, seq), SourceInfo("town", seq, town_root, "cache")
     data_root, root_from = resolve_root(root, seqs)
     if has_real_scans(data_root, seq):
-        return KittiSequence(data_root, seq), SourceInfo("kitti", seq, data_root, root_from)
+        kind = synthetic_kind(data_root, seq) or "kitti"
+        return KittiSequence(data_root, seq), SourceInfo(kind, seq, data_root, root_from)
     if root_from == "--root" or not synthetic_ok:
         raise DataError(data_root / "sequences" / seq / "velodyne", "no scans for this sequence under the given root")
     if seq not in seqs.kitti:
