@@ -56,7 +56,10 @@ class _ColumnIndex:
 
 class MapDB:
     """A registered semantic point database (see module docstring). Open with :meth:`open` or
-    :meth:`for_sequence`; query with :meth:`query`, :meth:`bev`, :meth:`occupancy`."""
+    :meth:`for_sequence`; query with :meth:`query`, :meth:`bev`, :meth:`occupancy`.
+
+    Queries reuse scratch buffers: use one ``MapDB`` per thread (opening is cheap; the arrays are shared
+    through the page cache). Separate processes may open the same database."""
 
     def __init__(self, path: Path, meta: dict, arrays: dict[str, np.ndarray]):
         self.path = Path(path)
