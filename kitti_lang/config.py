@@ -54,6 +54,18 @@ class SequencesFile(Strict):
         return v
 
 
+def town_entry(name: str, sequences: "SequencesFile | None" = None) -> "TownEntry | None":
+    """A named town, or ``<town>-seed<S>``: that town's size and settings generated from seed S (an unseen
+    town of the same kind). None when ``name`` is neither."""
+    seqs = sequences or load_sequences()
+    if name in seqs.towns:
+        return seqs.towns[name]
+    base, sep, seed = name.rpartition("-seed")
+    if sep and base in seqs.towns and seed.isdigit():
+        return seqs.towns[base].model_copy(update={"seed": int(seed)})
+    return None
+
+
 def sequences_path() -> Path:
     """The sequences.yaml in use: $KITTI_LANG_SEQUENCES, else the checkout's top-level file, else the packaged copy."""
     env = os.environ.get(SEQUENCES_ENV)

@@ -66,7 +66,9 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
         kind = synthetic_kind(r, seq)
         return KittiSequence(r, seq), SourceInfo(kind or "kitti", seq, r, "--root",
                                                  "written by kitti-lang's synthetic worlds" if kind else "")
-    if seq in seqs.towns:
+    from kitti_lang.config import town_entry
+
+    if town_entry(seq, seqs) is not None:
         from kitti_lang.synth.build import ensure_town
 
         town_root = ensure_town(seq, progress=progress)

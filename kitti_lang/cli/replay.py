@@ -17,11 +17,13 @@ def register(app: typer.Typer) -> None:
         out: Path = typer.Option(None, help="Output file (default: annotations/NN.yaml in the checkout)."),
     ) -> None:
         """Make route annotations (start/end frames, instruction, encoding, ground-truth waypoints) from
-        the ground-truth trajectory and the twin's road graph. Review the file before committing it.
+        the ground-truth trajectory and the twin's road graph: routes of 1-3 turns, plus straight routes past
+        junctions where the drive hardly turns. Review the file before committing it.
 
         Example: kitti-lang annotate --seq 00
         """
-        from kitti_lang.replay.annotations import Annotations, annotations_dir, generate_routes, save_annotations
+        from kitti_lang.replay.annotations import (Annotations, annotations_dir, generate_routes, generate_skip_routes,
+                                                   save_annotations)
         from kitti_lang.sources import open_sequence
         from kitti_lang.synth.roadgraph import RoadGraph
 
@@ -36,6 +38,11 @@ def register(app: typer.Typer) -> None:
         graph = RoadGraph.load(twin_root / "sequences" / twin.seq / "roadgraph.json")
         xy = twin.velo2world("gt")[:, :2, 3]
         routes = generate_routes(twin.seq, xy, graph, seed=seed)
+        if len(routes) < 3:  # a drive that hardly turns (01 is a motorway): add straight routes past junctions
+            skips = generate_skip_routes(twin.seq, xy, graph, seed=seed)
+            used = [(r.start_frame, r.end_frame) for r in routes]
+            routes += [r for r in skips if all(r.end_frame < a or r.start_frame > b for a, b in used)][: 6]
+            routes.sort(key=lambda r: r.start_frame)
         ann = Annotations(seq=twin.seq, made_by={"command": f"kitti-lang annotate --seq {twin.seq} --seed {seed}",
                                                   "road_graph": str(twin_root), "poses": "gt"}, routes=routes)
         path = save_annotations(ann, out or annotations_dir() / f"{twin.seq}.yaml")

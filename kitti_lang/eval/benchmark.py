@@ -116,7 +116,7 @@ def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None):
     work = []
     sources = {}
     for town in settings.towns:
-        name = town if settings.town_seed is None else _seeded_town(town, settings.town_seed)
+        name = town_name(settings, town)
         _, _, info = _world(name)
         sources[town] = info.as_dict()
         for route, xy in make_routes(name, settings):
@@ -124,13 +124,6 @@ def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None):
                 work.append((name, model, route.model_dump(mode="json"), xy, settings.replay.model_dump(mode="json")))
     rows = run_jobs(episode_job, work, n_jobs=jobs, progress=progress, what="episodes")
     return pd.DataFrame(rows), sources
-
-
-def _seeded_town(town: str, seed: int) -> str:
-    """A town from another seed, registered under a derived name (built into the cache like the named ones)."""
-    from kitti_lang.synth.build import register_town
-
-    return register_town(f"{town}-seed{seed}", like=town, seed=seed)
 
 
 def table(df) -> "pd.DataFrame":

@@ -64,7 +64,7 @@ class Route(_Strict):
     instruction: str = Field(min_length=2)
     encoding: list[str] = Field(min_length=1, max_length=15)
     waypoints: list[Waypoint] = Field(min_length=1)
-    turns: int = Field(ge=1, le=3)
+    turns: int = Field(ge=0, le=3)  # 0: a straight drive past junctions (KITTI 01 has almost no turns)
     length_m: float = Field(gt=0)
 
     @field_validator("encoding")
@@ -169,6 +169,69 @@ def render_instruction(groups: list[tuple[str, int, bool]], r: random.Random) ->
     closer = r.choice(["", ".", ". That's it.", ", and you're there.", ". Stop after the turn."])
     text = opener + text + closer
     return text[0].upper() + text[1:]
+
+
+def render_skips(side: str, n: int, r: random.Random) -> str:
+    """Words for a straight drive past ``n`` junctions offering ``side``: 'don't take the next two rights'."""
+    word = {"L": "left", "R": "right"}[side]
+    many = {1: "the next", 2: "the next two", 3: "the next three", 4: "the next four"}[n]
+    plural = "s" if n > 1 else ""
+    opts = [f"Keep going straight and don't take {many} {word}{plural}.", f"Stay on this road, ignore {many} {word} turn{plural}.",
+            f"Go straight on, skip {many} {word}{plural}.", f"Just keep straight past {many} {word}{plural}."]
+    return r.choice(opts)
+
+
+def generate_skip_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m: float = 30.0, tail_m: float = 20.0,
+                         min_lead_m: float = 15.0, first_id: int = 1) -> list[Route]:
+    """Routes without a turn, for drives that hardly turn: pass 1-3 junctions offering one side, straight
+    through. Tokens N? for each such junction (TN? is not used: the instruction names no signal)."""
+    r = random.Random(seed + 7919)
+    s = _arc(xy)
+    passages = [p for p in graph.junctions_passed(xy) if p.turn in ("left", "right", "straight")]
+    routes, i, rid = [], 0, first_id
+    while i < len(passages):
+        if passages[i].turn != "straight":
+            i += 1
+            continue
+        side = r.choice(["L", "R"])
+        word = {"L": "left", "R": "right"}[side]
+        want = r.randint(1, 3)
+        picked, j = [], i
+        while j < len(passages) and passages[j].turn == "straight" and len(picked) < want:
+            p = passages[j]
+            a = max(0, int(np.searchsorted(s, s[p.index_in] - 12.0)))
+            h = math.atan2(*(xy[p.index_in] - xy[a])[::-1]) if p.index_in > a else 0.0
+            if word in graph.classify_branches(p.node, h, arrived_by=p.road_in):
+                picked.append(p)
+            j += 1
+        if not picked:
+            i = j
+            continue
+        first, last = picked[0], picked[-1]
+        start = int(max(0, np.searchsorted(s, s[first.index_in] - lead_m)))
+        if routes:
+            start = max(start, routes[-1].end_frame + 1)
+        k = passages.index(first)
+        if k > 0:
+            start = max(start, int(np.searchsorted(s, s[passages[k - 1].index_out] + 5.0)))
+        nxt = passages.index(last) + 1
+        end_s = s[last.index_out] + tail_m
+        if nxt < len(passages):
+            end_s = min(end_s, s[passages[nxt].index_in] - 10.0)
+        end = int(min(len(xy) - 1, np.searchsorted(s, end_s)))
+        if s[first.index_in] - s[min(start, first.index_in)] < min_lead_m or s[end] - s[last.index_out] < 8.0:
+            i = j
+            continue
+        tok = "N" + side
+        wps = [Waypoint(frame=int(min(len(xy) - 1, np.searchsorted(s, s[p.index_out] + 3.0))), x=0, y=0, token=tok,
+                        junction=p.node) for p in picked]
+        wps = [w.model_copy(update={"x": round(float(xy[w.frame, 0]), 2), "y": round(float(xy[w.frame, 1]), 2)}) for w in wps]
+        wps.append(Waypoint(frame=end, x=round(float(xy[end, 0]), 2), y=round(float(xy[end, 1]), 2)))
+        routes.append(Route(id=f"{seq}-s{rid:02d}", start_frame=start, end_frame=end, instruction=render_skips(side, len(picked), r),
+                            encoding=[tok] * len(picked), waypoints=wps, turns=0, length_m=round(float(s[end] - s[start]), 1)))
+        rid += 1
+        i = passages.index(last) + 1
+    return routes
 
 
 def _arc(xy: np.ndarray) -> np.ndarray:

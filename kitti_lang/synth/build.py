@@ -303,11 +303,14 @@ def twin_key(seq: str, frames_step: int, seed: int) -> str:
 def _town_settings(name: str):
     from kitti_lang.synth.town import TownSettings
 
+    from kitti_lang.config import town_entry
+
     seqs = load_sequences()
-    if name not in seqs.towns:
+    e = town_entry(name, seqs)
+    if e is None:
         known = ", ".join(seqs.towns) or "none"
-        raise ConfigError(f"no town {name!r} in sequences.yaml (towns: {known}); use `kitti-lang town --seed S` for others")
-    e = seqs.towns[name]
+        raise ConfigError(f"no town {name!r} in sequences.yaml (towns: {known}; or NAME-seedS for another seed); "
+                          "use `kitti-lang town --seed S` for others")
     return TownSettings(seed=e.seed, size_m=e.size_m, traffic_light_share=e.traffic_light_share)
 
 

@@ -1,0 +1,69 @@
+"""The closed loop on a small procedural town with the shipped CNN-D: routes succeed, the same seed gives
+the same trajectory, and the token pointer consumes the route's tokens."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kitti_lang.data.kitti import KittiSequence
+from kitti_lang.eval.benchmark import route_task
+from kitti_lang.eval.routes import town_routes
+from kitti_lang.replay.loop import ReplaySettings, pure_pursuit, run_episode
+from kitti_lang.sources import SourceInfo
+
+
+@pytest.fixture(scope="module")
+def small_town(tmp_path_factory):
+    from kitti_lang.mapdb import MapDB
+    from kitti_lang.synth.build import build_town
+    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.synth.town import TownSettings
+
+    root = tmp_path_factory.mktemp("town")
+    build_town("small", root, TownSettings(seed=11, size_m=200), slice(0, None, 10), workers=1)
+    seq = KittiSequence(root, "small")
+    db = MapDB.for_sequence(seq, SourceInfo("town", "small", root, "--root"), poses="gt", workers=1)
+    graph = RoadGraph.load(root / "sequences" / "small" / "roadgraph.json")
+    return db, graph
+
+
+@pytest.fixture(scope="module")
+def wgn():
+    from kitti_lang.waypoint import WaypointPredictor
+
+    return WaypointPredictor.load("cnn-d")
+
+
+def test_routes_succeed_and_replay_is_deterministic(small_town, wgn):
+    db, graph = small_town
+    routes = town_routes("small", graph, seed=3, counts={1: 4, 2: 2})
+    ok = 0
+    for route, xy in routes:
+        task = route_task(route, xy, list(route.encoding))
+        res = run_episode(db, wgn, task, ReplaySettings(seed=5))
+        ok += res.success
+        if res.success:
+            assert res.tokens_consumed == len(route.encoding), res.pointer_events
+    assert ok >= len(routes) // 2 + 1, f"the shipped CNN-D drove only {ok} of {len(routes)} small-town routes"
+    route, xy = routes[0]
+    a = run_episode(db, wgn, route_task(route, xy, list(route.encoding)), ReplaySettings(seed=5))
+    b = run_episode(db, wgn, route_task(route, xy, list(route.encoding)), ReplaySettings(seed=5))
+    assert np.array_equal(a.trajectory, b.trajectory)
+
+
+def test_wrong_instruction_is_a_wrong_turn(small_town, wgn):
+    db, graph = small_town
+    route, xy = town_routes("small", graph, seed=3, counts={1: 1})[0]
+    flipped = ["L" if t == "R" else "R" if t == "L" else t for t in route.encoding]
+    res = run_episode(db, wgn, route_task(route, xy, flipped), ReplaySettings(seed=5))
+    assert not res.success and res.failure in ("wrong turn", "no plan", "off map", "stuck")
+
+
+def test_pure_pursuit_turns_in_early():
+    # an L-shaped plan: 8 m straight, then a right-angle turn to the left
+    path = np.array([[x, 0.0, 0.0] for x in np.arange(0, 8, 0.1)] + [[8.0, y, np.pi / 2] for y in np.arange(0, 8, 0.1)])
+    dx, dy, dyaw = pure_pursuit(path, 2.0, 10.0)
+    assert dy > 0 and dyaw > 0  # already turning towards the corner
+    dx, dy, dyaw = pure_pursuit(path, 2.0, 3.0)
+    assert abs(dy) < 1e-9 and abs(dyaw) < 1e-9  # look-ahead still on the straight
