@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '00'
 made_by:
   command: kitti-lang annotate --seq 00 --seed 0
-  road_graph: /tmp/klcache-lead/twins/00-12a0427a2afedb83
+  road_graph: /tmp/klcache-lead/twins/00-a33c12a74b7c0b1a
   poses: gt
 routes:
 - id: 00-r01

@@ -193,16 +193,22 @@ def generate_skip_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m:
         if passages[i].turn != "straight":
             i += 1
             continue
-        side = r.choice(["L", "R"])
+        def offered(p):
+            a = max(0, int(np.searchsorted(s, s[p.index_in] - 12.0)))
+            h = math.atan2(*(xy[p.index_in] - xy[a])[::-1]) if p.index_in > a else 0.0
+            return set(graph.classify_branches(p.node, h, arrived_by=p.road_in))
+
+        sides = [sd for sd, w in (("L", "left"), ("R", "right")) if w in offered(passages[i])]
+        if not sides:
+            i += 1
+            continue
+        side = r.choice(sides)  # the first junction of the route offers the side it names
         word = {"L": "left", "R": "right"}[side]
         want = r.randint(1, 3)
         picked, j = [], i
         while j < len(passages) and passages[j].turn == "straight" and len(picked) < want:
-            p = passages[j]
-            a = max(0, int(np.searchsorted(s, s[p.index_in] - 12.0)))
-            h = math.atan2(*(xy[p.index_in] - xy[a])[::-1]) if p.index_in > a else 0.0
-            if word in graph.classify_branches(p.node, h, arrived_by=p.road_in):
-                picked.append(p)
+            if word in offered(passages[j]):
+                picked.append(passages[j])
             j += 1
         if not picked:
             i = j
