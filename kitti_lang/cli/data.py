@@ -11,6 +11,8 @@ from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
 
 
 def register(app: typer.Typer) -> None:
+    register_cache(app)
+
     @app.command()
     def check(
         seq: str = seq_option(),
@@ -81,3 +83,39 @@ def register(app: typer.Typer) -> None:
             out.parent.mkdir(parents=True, exist_ok=True)
             np.savetxt(out, T[frames][:, :3, :].reshape(len(frames), 12), fmt="%.6e")
             console.print(f"wrote {out}")
+
+
+def register_cache(app: typer.Typer) -> None:
+    @app.command()
+    def cache(
+        clean: bool = typer.Option(False, "--clean", help="Remove the entries listed (see --older-than)."),
+        older_than: float = typer.Option(0.0, "--older-than", help="Only entries not modified for this many days."),
+    ) -> None:
+        """List the cache (twins, towns, map databases, KISS-ICP poses, datasets) with sizes; --clean removes
+        entries, e.g. the stale ones left by older generator versions.
+
+        Example: kitti-lang cache --clean --older-than 7
+        """
+        import shutil
+        import time
+
+        from kitti_lang.config import cache_dir
+
+        root = cache_dir()
+        now = time.time()
+        total = freed = 0
+        for kind in sorted(p for p in root.iterdir() if p.is_dir()):
+            for entry in sorted(kind.iterdir()):
+                if entry.name.startswith(".tmp-"):
+                    age_ok = True
+                else:
+                    age_ok = (now - entry.stat().st_mtime) / 86400 >= older_than
+                size = sum(f.stat().st_size for f in entry.rglob("*") if f.is_file()) if entry.is_dir() else entry.stat().st_size
+                total += size
+                mark = ""
+                if clean and age_ok:
+                    shutil.rmtree(entry, ignore_errors=True) if entry.is_dir() else entry.unlink()
+                    freed += size
+                    mark = "  removed"
+                console.print(f"{kind.name + '/' + entry.name:<60s} {size / 2**20:10.1f} MiB{mark}")
+        console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else ""))
