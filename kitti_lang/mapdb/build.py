@@ -68,32 +68,36 @@ class _ChunkStats:
 class _ScanKeyer:
     """Turns one scan into voxel keys; shared read-only by the worker threads."""
 
+    DROPPED = 255  # compact class marking a dropped class in the combined lookup table
+
     def __init__(self, settings: MapDBSettings):
         self.s = settings
         self.vk = VoxelKeys(settings.voxel_size, settings.tile_bits)
-        self.drop = np.zeros(1 << 16, bool)
-        self.drop[list(settings.drop_classes)] = True
-        self.compact = compact_class_lut()
+        self.lut = compact_class_lut()  # SemanticKITTI id -> compact class, or DROPPED
+        self.lut[list(settings.drop_classes)] = self.DROPPED
         self.known = known_class_mask()
 
     def keys(self, points: np.ndarray, sem: np.ndarray | None, velo2world: np.ndarray,
              st: _ChunkStats) -> np.ndarray:
         """int64 voxel keys of the points that pass the filters (see :mod:`kitti_lang.mapdb.keys`)."""
-        P = points[:, :3]
-        n = len(P)
+        n = len(points)
         st.points_in += n
-        x, y, z = P[:, 0], P[:, 1], P[:, 2]
+        x, y, z = np.ascontiguousarray(points[:, :3].T, dtype=np.float32)  # strided columns are ~10x slower
         r2 = x * x
         r2 += y * y
         r2 += z * z
         keep = (r2 >= np.float32(self.s.min_range ** 2)) & (r2 <= np.float32(self.s.max_range ** 2))
         st.points_range += n - int(np.count_nonzero(keep))
-        if sem is not None:
-            dropc = self.drop[sem]
+        if sem is None:
+            cls = np.full(n, self.lut[0], np.uint8)
+        else:
+            cls = self.lut[sem]
+            dropc = cls == self.DROPPED
             st.points_dropped_class += int(np.count_nonzero(dropc & keep))
             keep &= ~dropc
-        # every point is transformed and keyed, the filters apply once at the end: cheaper than compressing
-        # the strided scan columns. world = R p + t per axis (BLAS is slow and erratic for (N, 3) x (3, 3)).
+            st.points_unknown_class += int(np.count_nonzero(keep & ~self.known[sem]))
+        # every point is transformed and keyed, the filters apply once at the end (one compress of the keys).
+        # world = R p + t per axis, in voxel units (BLAS is slow and erratic for (N, 3) x (3, 3)).
         R = velo2world[:3, :3].astype(np.float32)
         t = velo2world[:3, 3].astype(np.float32)
         inv = np.float32(1.0 / self.s.voxel_size)
@@ -109,11 +113,6 @@ class _ScanKeyer:
         if not ok[keep].all():
             st.points_out_of_bounds += int(np.count_nonzero(keep & ~ok))
             keep &= ok
-        if sem is None:
-            cls = np.full(n, self.compact[0], np.uint8)
-        else:
-            st.points_unknown_class += int(np.count_nonzero(keep & ~self.known[sem]))
-            cls = self.compact[sem]
         key = self.vk.pack(ix, iy, iz, cls)[keep]
         st.points_kept += len(key)
         return key

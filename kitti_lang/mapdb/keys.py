@@ -105,14 +105,24 @@ class VoxelKeys:
         """int64 keys of int32 offset indices and compact classes."""
         k = self.tile_bits
         m = np.int32((1 << k) - 1)
+        tile = (iy >> k).astype(np.uint32)  # the tile key ty << (XY - k) | tx, in 32 bits when it fits
+        if 2 * (XY_BITS - k) <= 32:
+            tile <<= XY_BITS - k
+            tile |= (ix >> k).astype(np.uint32)
+            key = tile.astype(np.int64)
+        else:
+            key = tile.astype(np.int64)
+            key <<= XY_BITS - k
+            key |= ix >> k
+        key <<= self.s_tx
         local = (iy & m) << k
         local |= ix & m
-        low = iz << CLASS_BITS
-        low |= cls
-        key = (iy >> k).astype(np.int64) << self.s_ty
-        key |= (ix >> k).astype(np.int64) << self.s_tx
-        key |= local.astype(np.int64) << self.s_lx
+        low = local.astype(np.int64)
+        low <<= self.s_lx
         key |= low
+        zc = iz << CLASS_BITS
+        zc |= cls
+        key |= zc
         return key
 
     def unpack(self, key: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
