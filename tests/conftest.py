@@ -45,3 +45,14 @@ def full_root(tmp_path, real_root) -> Path:
     (tmp_path / "poses").mkdir()
     shutil.copy(SHARED_KITTI / "poses" / "00.txt", tmp_path / "poses" / "00.txt")
     return tmp_path
+
+
+@pytest.fixture(scope="session")
+def small_town_root(tmp_path_factory) -> Path:
+    """A small procedural town (200 m, seed 11) with scans every 10th frame, built once per test run."""
+    from kitti_lang.synth.build import build_town
+    from kitti_lang.synth.town import TownSettings
+
+    root = tmp_path_factory.mktemp("small-town")
+    build_town("small", root, TownSettings(seed=11, size_m=200), slice(0, None, 10), workers=2)
+    return root

@@ -14,14 +14,11 @@ from kitti_lang.sources import SourceInfo
 
 
 @pytest.fixture(scope="module")
-def small_town(tmp_path_factory):
+def small_town(small_town_root):
     from kitti_lang.mapdb import MapDB
-    from kitti_lang.synth.build import build_town
     from kitti_lang.synth.roadgraph import RoadGraph
-    from kitti_lang.synth.town import TownSettings
 
-    root = tmp_path_factory.mktemp("town")
-    build_town("small", root, TownSettings(seed=11, size_m=200), slice(0, None, 10), workers=1)
+    root = small_town_root
     seq = KittiSequence(root, "small")
     db = MapDB.for_sequence(seq, SourceInfo("town", "small", root, "--root"), poses="gt", workers=1)
     graph = RoadGraph.load(root / "sequences" / "small" / "roadgraph.json")
@@ -67,3 +64,31 @@ def test_pure_pursuit_turns_in_early():
     assert dy > 0 and dyaw > 0  # already turning towards the corner
     dx, dy, dyaw = pure_pursuit(path, 2.0, 3.0)
     assert abs(dy) < 1e-9 and abs(dyaw) < 1e-9  # look-ahead still on the straight
+
+
+def test_replay_cli_with_own_instruction_writes_outputs_and_recording(small_town_root, tmp_path, capsys):
+    """`kitti-lang replay --instruction ...` on a town under --root: NLE -> WGN -> RRT*, a verified .rrd,
+    results that say which data was used."""
+    import json
+
+    from kitti_lang.cli import main
+    from kitti_lang.synth.roadgraph import RoadGraph
+
+    seq = KittiSequence(small_town_root, "small")
+    xy = seq.velo2world("gt")[:, :2, 3]
+    graph = RoadGraph.load(small_town_root / "sequences" / "small" / "roadgraph.json")
+    p = next(p for p in graph.junctions_passed(xy) if p.turn == "right" and p.index_in > 40)
+    prev = [q for q in graph.junctions_passed(xy) if q.index_out < p.index_in]
+    start = max(prev[-1].index_out + 8 if prev else 0, p.index_in - 30)
+    end = min(len(xy) - 1, p.index_out + 25)
+    with pytest.raises(SystemExit) as e:
+        main(["replay", "--seq", "small", "--root", str(small_town_root), "--instruction", "Turn right at the next junction.",
+              "--start-frame", str(start), "--end-frame", str(end), "--rerun", str(tmp_path / "r.rrd"),
+              "--out", str(tmp_path / "out")])
+    out = capsys.readouterr()
+    assert e.value.code in (0, None), out.err
+    assert "procedural town" in out.out and "1/1 routes succeeded" in out.out
+    run = (tmp_path / "out" / "latest").resolve()
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["data_source"]["kind"] == "town" and summary["results"][0]["tokens"] == "R"
+    assert (run / "steps.csv").stat().st_size > 0 and (tmp_path / "r.rrd").stat().st_size > 10_000

@@ -89,6 +89,6 @@ def register(app: typer.Typer) -> None:
             row = r.row()
             t.add_row(row["route"], row["instruction"], row["tokens"], "yes" if r.success else "no", row["failure"],
                       str(row["steps"]), f"{row['distance_m']:.0f}")
-        console.print(t)
+        console.print(t, width=max(console.width, 180))
         ok = sum(r.success for r in results)
         console.print(f"{ok}/{len(results)} routes succeeded; outputs in {out_path}" + (f"; recording {rerun}" if rerun else ""))

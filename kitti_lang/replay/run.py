@@ -134,7 +134,10 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
         if progress:
             progress(i + 1, len(tasks), "routes")
     if logger is not None:
+        from kitti_lang.viz import verify_recording
+
         logger.close()
+        verify_recording(Path(req.rerun))  # `rerun rrd verify`; raises with its output on failure
     write_outputs(out, req, settings, info, results)
     return out, results
 
