@@ -57,7 +57,9 @@ def register(app: typer.Typer) -> None:
         for model in st.models:
             g = allrows[allrows["model"] == model].sort_values("angle")
             console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
-        console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}")
+        from kitti_lang.eval.report import write_summary
+
+        console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}, {write_summary(out)}")
 
     @app.command()
     def benchmark(
@@ -84,4 +86,6 @@ def register(app: typer.Typer) -> None:
         df.to_csv(out / f"{name}.csv", index=False)
         (out / f"{name}.md").write_text(benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources))
         console.print(table(df).to_string(index=False))
-        console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}")
+        from kitti_lang.eval.report import write_summary
+
+        console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}, {write_summary(out)}")

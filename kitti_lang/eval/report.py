@@ -99,3 +99,41 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict) -> str:
         lines += [f"", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
     lines += [provenance(command, settings, sources)]
     return "\n".join(lines)
+
+
+def write_summary(reports: Path) -> Path:
+    """reports/summary.md from whatever reproduced tables exist there (rewritten by sweep and benchmark)."""
+    import pandas as pd
+
+    lines = ["# kitti-lang: reproduced results", "",
+             "Each table is written by a command that records how it was made (command, settings and seeds, "
+             "versions, data source) at the bottom of its page. This page is rewritten by `kitti-lang sweep` "
+             "and `kitti-lang benchmark` from their CSV files.", ""]
+    t6 = reports / "table6.csv"
+    if t6.is_file():
+        df = pd.read_csv(t6)
+        lines += ["## Table VI (heading perturbation) — [table6.md](table6.md)", "",
+                  "| model | " + " | ".join(f"{int(a)}°" for a in sorted(df['angle'].unique())) + " |",
+                  "|---|" + "---|" * df["angle"].nunique(),
+                  "| paper | " + " | ".join(f"{PAPER_TABLE_VI.get(int(a), float('nan')):.1f}" for a in sorted(df['angle'].unique())) + " |"]
+        for model, g in df.groupby("model"):
+            cells = [f"{100 * ga['correct'].mean():.1f}" for _, ga in g.groupby("angle")]
+            lines.append(f"| {model} | " + " | ".join(cells) + " |")
+        lines += ["", f"Sequences: {', '.join(sorted(map(lambda s: f'{int(s):02d}', df['seq'].unique())))}; "
+                  f"{len(df)} judged waypoints.", ""]
+    t45 = reports / "tables4-5.csv"
+    if t45.is_file():
+        df = pd.read_csv(t45)
+        lines += ["## Tables IV/V (route benchmark) — [tables4-5.md](tables4-5.md)", "",
+                  "| town | model | 1 turn | 2 turns | 3 turns | paper |", "|---|---|---|---|---|---|"]
+        for (town, model), g in df.groupby(["town", "model"]):
+            cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
+            paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
+            lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
+        lines.append("")
+    for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks")):
+        if (reports / name).is_file():
+            lines += [f"## {title} — [{name}]({name})", ""]
+    path = reports / "summary.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
