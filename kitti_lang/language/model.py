@@ -1,0 +1,255 @@
+"""The NLE seq2seq model (torch): a two-layer LSTM encoder-decoder with Luong local attention.
+
+This is the only module of :mod:`kitti_lang.language` that imports torch.
+
+Architecture (Luong et al. 2015, as used by the paper through OpenNMT):
+
+* encoder: word embedding -> ``num_layers`` LSTM, bidirectional by default (OpenNMT's ``brnn``; the
+  directions' states are concatenated); ``bidirectional_encoder=False`` gives OpenNMT's plain ``rnn``;
+* decoder: ``num_layers`` LSTM initialised from the encoder's final state, with *input feeding* (the
+  previous attentional state is fed with the next input) when ``input_feeding`` (then training steps
+  through the target one word at a time; without it the whole target is one LSTM call);
+* attention ``local-p``: an aligned source position p_t = S * sigmoid(v_p . tanh(W_p h_t)) is predicted
+  for each target step; "general" scores h_t W_a h_s are soft-maxed inside the window [p_t - D, p_t + D]
+  and weighted by a Gaussian exp(-(s - p_t)^2 / (2 (D/2)^2)). ``local-m`` uses p_t = t, ``global`` the
+  whole source;
+* h~_t = tanh(W_c [c_t; h_t]) -> linear -> softmax over the 8 behaviour tokens plus <eos>.
+
+Shapes: B batch, S source length, T target length, E embedding, H hidden, V vocabulary.
+"""
+
+from __future__ import annotations
+
+import math
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Literal
+
+import torch
+from pydantic import BaseModel, ConfigDict, Field
+from torch import Tensor, nn
+
+from kitti_lang.language.tokens import TOKENS
+
+PAD, UNK = 0, 1  # source specials
+TGT_PAD, BOS, EOS = 0, 1, 2  # target specials
+TGT_ITOS: tuple[str, ...] = ("<pad>", "<bos>", "<eos>") + TOKENS
+
+
+class NLEModelConfig(BaseModel):
+    """Model sizes. The paper: embedding 500, hidden 1024, two layers (``NLEModelConfig.paper()``)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    embedding_dim: int = Field(96, ge=8)
+    hidden_size: int = Field(128, ge=8)
+    num_layers: int = Field(2, ge=1)
+    dropout: float = Field(0.2, ge=0, lt=1)
+    attention: Literal["local-p", "local-m", "global"] = "local-p"
+    window: int = Field(8, ge=1, description="D: half width of the local attention window, in words")
+    input_feeding: bool = True
+    #: OpenNMT's "brnn": each direction has hidden_size / 2 units, concatenated; learns markedly faster here
+    bidirectional_encoder: bool = True
+
+    @classmethod
+    def paper(cls) -> "NLEModelConfig":
+        return cls(embedding_dim=500, hidden_size=1024, num_layers=2, dropout=0.3, bidirectional_encoder=False)
+
+
+@contextmanager
+def _native_lstm():
+    """oneDNN's LSTM is ~7x slower than the native kernel for one-step calls on small batches (decoding),
+    but faster for training; switch it off while decoding."""
+    prev = torch.backends.mkldnn.enabled
+    torch.backends.mkldnn.enabled = False
+    try:
+        yield
+    finally:
+        torch.backends.mkldnn.enabled = prev
+
+
+@dataclass
+class Decoded:
+    ids: list[int]  # target ids without <bos>/<eos>
+    prob: float  # probability of the whole sequence (incl. <eos>)
+    min_token_prob: float
+
+
+class LocalAttention(nn.Module):
+    def __init__(self, hidden: int, mode: str, window: int):
+        super().__init__()
+        self.mode, self.D = mode, window
+        self.W_a = nn.Linear(hidden, hidden, bias=False)
+        self.W_p = nn.Linear(hidden, hidden, bias=False)
+        self.v_p = nn.Linear(hidden, 1, bias=False)
+        self.W_c = nn.Linear(2 * hidden, hidden, bias=False)
+
+    def forward(self, h: Tensor, enc: Tensor, mask: Tensor, src_len: Tensor, t0: int = 0) -> tuple[Tensor, Tensor]:
+        """h (B,T,H) decoder states of steps t0..t0+T-1, enc (B,S,H), mask (B,S) True on real words,
+        src_len (B,) -> h~ (B,T,H), a (B,T,S)."""
+        scores = torch.bmm(self.W_a(h), enc.transpose(1, 2))  # (B,T,S)
+        scores = scores.masked_fill(~mask.unsqueeze(1), -1e9)
+        if self.mode == "global":
+            a = torch.softmax(scores, dim=2)
+        else:
+            S, T = enc.shape[1], h.shape[1]
+            pos = torch.arange(S, device=enc.device, dtype=h.dtype).view(1, 1, S)
+            last = (src_len - 1).clamp(min=0).to(h.dtype).view(-1, 1, 1)  # (B,1,1)
+            if self.mode == "local-p":
+                p = last * torch.sigmoid(self.v_p(torch.tanh(self.W_p(h))))  # (B,T,1)
+            else:  # local-m: monotonic, p_t = t
+                steps = torch.arange(t0, t0 + T, device=enc.device, dtype=h.dtype).view(1, T, 1)
+                p = torch.minimum(steps, last)
+            inside = (pos - p).abs() <= self.D
+            a = torch.softmax(scores.masked_fill(~inside, -1e9), dim=2)
+            sigma = self.D / 2.0
+            a = a * torch.exp(-((pos - p) ** 2) / (2 * sigma * sigma))
+        ctx = torch.bmm(a, enc)  # (B,T,H)
+        return torch.tanh(self.W_c(torch.cat([ctx, h], dim=2))), a
+
+
+class Seq2Seq(nn.Module):
+    def __init__(self, cfg: NLEModelConfig, src_vocab_size: int, tgt_vocab_size: int = len(TGT_ITOS)):
+        super().__init__()
+        self.cfg = cfg
+        E, H, L = cfg.embedding_dim, cfg.hidden_size, cfg.num_layers
+        self.src_emb = nn.Embedding(src_vocab_size, E, padding_idx=PAD)
+        enc_h = H // 2 if cfg.bidirectional_encoder else H
+        self.encoder = nn.LSTM(E, enc_h, num_layers=L, batch_first=True, dropout=cfg.dropout if L > 1 else 0.0,
+                               bidirectional=cfg.bidirectional_encoder)
+        self.tgt_emb = nn.Embedding(tgt_vocab_size, E, padding_idx=TGT_PAD)
+        in0 = E + (H if cfg.input_feeding else 0)
+        self.decoder = nn.LSTM(in0, H, num_layers=L, batch_first=True, dropout=cfg.dropout if L > 1 else 0.0)
+        self.attn = LocalAttention(H, cfg.attention, cfg.window)
+        self.drop = nn.Dropout(cfg.dropout)
+        self.out = nn.Linear(H, tgt_vocab_size)
+
+    # ---------------------------------------------------------------- encoder / decoder steps
+    def encode(self, src: Tensor, lengths: Tensor):
+        """src (B,S) ids, lengths (B,) -> enc (B,S,H), state (h, c) each (L,B,H), mask (B,S)."""
+        emb = self.drop(self.src_emb(src))
+        packed = nn.utils.rnn.pack_padded_sequence(emb, lengths.cpu(), batch_first=True, enforce_sorted=False)
+        out, (h, c) = self.encoder(packed)
+        enc, _ = nn.utils.rnn.pad_packed_sequence(out, batch_first=True, total_length=src.shape[1])
+        if self.cfg.bidirectional_encoder:  # (2L,B,H/2) -> (L,B,H)
+            h = torch.cat([h[0::2], h[1::2]], dim=2)
+            c = torch.cat([c[0::2], c[1::2]], dim=2)
+        return enc, (h.contiguous(), c.contiguous()), src != PAD
+
+    def decode(self, y: Tensor, state, feed: Tensor | None, enc: Tensor, mask: Tensor, src_len: Tensor, t0: int):
+        """y (B,T) target ids of steps t0.. -> logits (B,T,V), new state, last h~ (B,H).
+        With input feeding T must be 1 (h~ of a step is an input of the next)."""
+        x = self.tgt_emb(y)
+        if self.cfg.input_feeding:
+            x = torch.cat([x, feed.unsqueeze(1)], dim=2)
+        h, state = self.decoder(x, state)
+        h_tilde, _ = self.attn(h, enc, mask, src_len, t0)
+        h_tilde = self.drop(h_tilde)
+        return self.out(h_tilde), state, h_tilde[:, -1]
+
+    def forward(self, src: Tensor, lengths: Tensor, tgt_in: Tensor) -> Tensor:
+        """Teacher forcing: tgt_in (B,T) starting with <bos> -> logits (B,T,V)."""
+        enc, state, mask = self.encode(src, lengths)
+        if not self.cfg.input_feeding:  # the whole target in one LSTM call
+            return self.decode(tgt_in, state, None, enc, mask, lengths, 0)[0]
+        B, T = tgt_in.shape
+        feed = enc.new_zeros(B, self.cfg.hidden_size)
+        logits = []
+        for t in range(T):
+            lo, state, feed = self.decode(tgt_in[:, t : t + 1], state, feed, enc, mask, lengths, t)
+            logits.append(lo)
+        return torch.cat(logits, dim=1)
+
+    def step(self, y: Tensor, state, feed: Tensor, enc: Tensor, mask: Tensor, src_len: Tensor, t: int):
+        """One decoding step: y (B,) -> logits (B,V), state, feed (B,H)."""
+        lo, state, feed = self.decode(y.unsqueeze(1), state, feed, enc, mask, src_len, t)
+        return lo[:, 0], state, feed
+
+    # ---------------------------------------------------------------- decoding
+    @torch.inference_mode()
+    def greedy(self, src: Tensor, lengths: Tensor, max_len: int = 16) -> list[Decoded]:
+        with _native_lstm():
+            return self._greedy(src, lengths, max_len)
+
+    def _greedy(self, src: Tensor, lengths: Tensor, max_len: int) -> list[Decoded]:
+        enc, state, mask = self.encode(src, lengths)
+        B = src.shape[0]
+        feed = enc.new_zeros(B, self.cfg.hidden_size)
+        y = torch.full((B,), BOS, dtype=torch.long)
+        done = torch.zeros(B, dtype=torch.bool)
+        ys, lps = [], []
+        for t in range(max_len):
+            lo, state, feed = self.step(y, state, feed, enc, mask, lengths, t)
+            lp = torch.log_softmax(lo, dim=1)
+            lp[:, TGT_PAD] = -1e9
+            lp[:, BOS] = -1e9
+            best, y = lp.max(dim=1)
+            ys.append(torch.where(done, torch.full_like(y, TGT_PAD), y))
+            lps.append(torch.where(done, torch.zeros_like(best), best))
+            done = done | (y == EOS)
+            if bool(done.all()):
+                break
+        Y = torch.stack(ys, 1).tolist()
+        LP = torch.stack(lps, 1)
+        total = LP.sum(1).exp().tolist()
+        minp = LP.exp().masked_fill(torch.stack(ys, 1) == TGT_PAD, 1.0).min(1).values.tolist()
+        out = []
+        for b in range(B):
+            ids = [i for i in Y[b] if i not in (TGT_PAD, EOS)]
+            out.append(Decoded(ids, total[b], minp[b]))
+        return out
+
+    @torch.inference_mode()
+    def beam(self, src: Tensor, lengths: Tensor, beam_size: int = 4, max_len: int = 16) -> list[Decoded]:
+        """Beam search, one instruction at a time (its beams form the batch)."""
+        results = []
+        with _native_lstm():
+            for b in range(src.shape[0]):
+                n = int(lengths[b])
+                results.append(self._beam_one(src[b : b + 1, :n], lengths[b : b + 1], beam_size, max_len))
+        return results
+
+    def _beam_one(self, src: Tensor, lengths: Tensor, K: int, max_len: int) -> Decoded:
+        enc, (h0, c0), mask = self.encode(src, lengths)
+        hyps: list[tuple[float, list[int], float]] = [(0.0, [], 1.0)]  # (logp, ids, min token prob)
+        state = (h0, c0)
+        feed = enc.new_zeros(1, self.cfg.hidden_size)
+        finished: list[tuple[float, list[int], float]] = []
+        for t in range(max_len):
+            k = len(hyps)
+            y = torch.tensor([h[1][-1] if h[1] else BOS for h in hyps], dtype=torch.long)
+            lo, state, feed = self.step(y, state, feed, enc.expand(k, -1, -1), mask.expand(k, -1), lengths.expand(k), t)
+            lp = torch.log_softmax(lo, dim=1)
+            lp[:, TGT_PAD] = -1e9
+            lp[:, BOS] = -1e9
+            base = torch.tensor([h[0] for h in hyps]).unsqueeze(1)
+            total = (base + lp).flatten()
+            top = torch.topk(total, min(2 * K, total.numel()))
+            V = lp.shape[1]
+            lp_list = lp.tolist()
+            new, idx = [], []
+            for score, flat in zip(top.values.tolist(), top.indices.tolist()):
+                i, w = divmod(flat, V)
+                cand = (score, hyps[i][1] + ([] if w == EOS else [w]), min(hyps[i][2], math.exp(lp_list[i][w])))
+                if w == EOS:
+                    finished.append(cand)
+                else:
+                    new.append(cand)
+                    idx.append(i)
+                if len(new) == K:
+                    break
+            if len(finished) >= K or not new:
+                break
+            sel = torch.tensor(idx, dtype=torch.long)
+            state = (state[0][:, sel], state[1][:, sel])
+            feed = feed[sel]
+            hyps = new
+        pool = finished or hyps
+        # plain sequence log-probability (OpenNMT's default, no length penalty): a per-token normalised
+        # score prefers long encodings that pad a count ("NR NR NR R" for "the third right")
+        best = max(pool, key=lambda h: h[0])
+        return Decoded(best[1], math.exp(best[0]), best[2])
+
+
+def count_parameters(model: nn.Module) -> int:
+    return sum(p.numel() for p in model.parameters())

@@ -1,0 +1,188 @@
+"""Instruction text -> normalised word list, shared by the rule parser and the model.
+
+Steps: lower-case, split words and punctuation, canonicalise numerals ("2nd" -> "second", "3" ->
+"three", other numbers -> "<num>"), expand a few spelling variants ("dont" -> "don't"), and, when a
+vocabulary is given, map an unknown word to the closest known word within a small edit distance
+(typos such as "rigth", "secnod", "intersecton"); what stays unknown becomes ``<unk>``.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+
+UNK = "<unk>"
+NUM = "<num>"
+
+_WORD_RE = re.compile(r"[a-z]+(?:'[a-z]+)?|\d+(?:st|nd|rd|th)?|[.,;:!?]")
+
+ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
+COUNT_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+_NUMERAL = {str(i + 1): w for i, w in enumerate(COUNT_WORDS)}
+_NUMERAL_ORD = {f"{i + 1}{s}": w for i, w in enumerate(ORDINAL_WORDS) for s in ("st", "nd", "rd", "th")}
+_VARIANTS = {
+    "dont": "don't", "donot": "don't", "doesnt": "doesn't", "youll": "you'll", "youre": "you're",
+    "its": "it's", "thats": "that's", "lets": "let's", "isnt": "isn't", "ur": "your", "u": "you",
+    "thru": "through", "til": "till", "until": "until", "nxt": "next", "rt": "right", "lft": "left",
+    "straigt": "straight", "strait": "straight", "stright": "straight", "streight": "straight",
+    "centre": "center", "metres": "meters", "metre": "meter", "signalised": "signalized",
+    "crossroads": "crossroads", "trafficlight": "traffic light", "trafficlights": "traffic lights",
+    "stoplights": "stoplights", "2x": "twice",
+}
+
+
+# frequent English words that must never be "repaired" into a keyword (when -> then, stop -> shop)
+COMMON_WORDS = frozenset("""
+a about above across after again against ahead all almost along already also always am an and another any
+anything are area around as ask at away back bank be because been before behind being below best better
+between big bit block blocks both bridge building bus but by call came can car care center church city
+close come coming could court day did do does doing done down drive driving during each east else end
+enough even ever every exit far fast feet few find fine first five for forward four from front gas get
+give go going gone good got great green half hand has have he her here high highway hill his home hospital
+hotel house how i if in into is it its just keep kind know lane last later left less let like line little
+long look lot main make mall many market may me mile miles minute minutes more most much must my near
+need never new next nice night no north not now number of off office ok on once one only onto open or
+other our out over own park parking part pass past people place please point police post pull put quick
+quickly ramp red right road roads round school second see set shall she shop should side sight sign
+signs since slow small so some soon south speed square station stay still stop store street streets such
+sure take tell than thank thanks that the their them then there these they thing think third this those
+though three through till time to today too top toward towards town traffic tunnel turn two under until
+up us use very wait walk want was water way we well went were west what when where which while white
+who why will with within without would yard yards yes yet you your
+""".split())
+
+
+def split_words(text: str) -> list[str]:
+    """Lower-cased words and punctuation marks, numerals canonicalised."""
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    out: list[str] = []
+    for w in _WORD_RE.findall(text):
+        if w in _NUMERAL_ORD:
+            out.append(_NUMERAL_ORD[w])
+        elif w.isdigit():
+            out.append(_NUMERAL.get(w, NUM))
+        elif w[0].isdigit():
+            out.append(NUM)
+        elif w in _VARIANTS:
+            out.extend(_VARIANTS[w].split())
+        else:
+            out.append(w)
+    return out
+
+
+def _damerau_at_most(a: str, b: str, k: int) -> bool:
+    """True when the optimal-string-alignment distance between a and b is <= k (k in {1, 2})."""
+    if abs(len(a) - len(b)) > k:
+        return False
+    n, m = len(a), len(b)
+    prev2: list[int] | None = None
+    prev = list(range(m + 1))
+    for i in range(1, n + 1):
+        cur = [i] + [0] * m
+        for j in range(1, m + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            v = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if prev2 is not None and i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                v = min(v, prev2[j - 2] + 1)
+            cur[j] = v
+        if min(cur) > k:
+            return False
+        prev2, prev = prev, cur
+    return prev[m] <= k
+
+
+class SpellFixer:
+    """Maps unknown words to the most frequent known word within edit distance 1 (2 for long words).
+
+    Only words of 4+ letters are corrected, and only towards words seen at least ``min_count`` times,
+    so short function words and rare words are never "corrected" into something else."""
+
+    def __init__(self, counts: Mapping[str, int], min_count: int = 3, known: Iterable[str] = ()):
+        self.known = set(counts) | set(known)
+        cands = [(w, c) for w, c in counts.items() if c >= min_count and w.isalpha() and len(w) >= 3]
+        self._by_len: dict[int, list[tuple[str, int]]] = {}
+        for w, c in sorted(cands, key=lambda x: (-x[1], x[0])):
+            self._by_len.setdefault(len(w), []).append((w, c))
+        self._cache: dict[str, str | None] = {}
+
+    def fix(self, word: str) -> str | None:
+        if word in self.known:
+            return word
+        if word in self._cache:
+            return self._cache[word]
+        best = None
+        if word.isalpha() and len(word) >= 4:
+            k = 2 if len(word) >= 8 else 1
+            for d in range(1, k + 1):
+                for L in range(len(word) - d, len(word) + d + 1):
+                    for w, _ in self._by_len.get(L, ()):
+                        if _damerau_at_most(word, w, d):
+                            best = w
+                            break
+                    if best:
+                        break
+                if best:
+                    break
+        self._cache[word] = best
+        return best
+
+
+def normalise(text: str, fixer: SpellFixer | None = None) -> list[str]:
+    """The word list a parser/model sees: :func:`split_words`, then typo repair against ``fixer``."""
+    words = split_words(text)
+    if fixer is None:
+        return words
+    out = []
+    for w in words:
+        f = fixer.fix(w)
+        out.append(f if f is not None else UNK)
+    return out
+
+
+# noun phrases with one meaning for the encodings: every junction word is "junction", every traffic
+# signal phrase "signal" (number is carried by the count and ordinal words, not by the noun)
+_CANON_PHRASES: tuple[tuple[tuple[str, ...], str], ...] = tuple(sorted((
+    (("sets", "of", "traffic", "lights"), "signal"), (("set", "of", "traffic", "lights"), "signal"),
+    (("sets", "of", "lights"), "signal"), (("set", "of", "lights"), "signal"),
+    (("traffic", "lights"), "signal"), (("traffic", "light"), "signal"), (("traffic", "signals"), "signal"),
+    (("traffic", "signal"), "signal"), (("signal", "lights"), "signal"), (("signal", "light"), "signal"),
+    (("stop", "lights"), "signal"), (("stop", "light"), "signal"), (("red", "lights"), "signal"),
+    (("red", "light"), "signal"), (("stoplights",), "signal"), (("stoplight",), "signal"),
+    (("lights",), "signal"), (("light",), "signal"), (("signals",), "signal"), (("signal",), "signal"),
+    (("cross", "streets"), "junction"), (("cross", "street"), "junction"), (("four", "way"), "junction"),
+    (("four", "ways"), "junction"), (("t", "junction"), "junction"), (("t", "junctions"), "junction"),
+    (("intersections",), "junction"), (("intersection",), "junction"), (("crossroads",), "junction"),
+    (("crossroad",), "junction"), (("crossings",), "junction"), (("crossing",), "junction"),
+    (("junctions",), "junction"), (("corners",), "junction"), (("corner",), "junction"),
+), key=lambda x: -len(x[0])))
+
+
+_CANON_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+for _phrase, _canon in _CANON_PHRASES:
+    _CANON_BY_FIRST.setdefault(_phrase[0], []).append((_phrase, _canon))
+
+
+def canonicalise(words: list[str]) -> list[str]:
+    """Replace junction and signal noun phrases by "junction" / "signal" (longest match first)."""
+    out: list[str] = []
+    i = 0
+    n = len(words)
+    while i < n:
+        for phrase, canon in _CANON_BY_FIRST.get(words[i], ()):
+            k = len(phrase)
+            if k == 1 or tuple(words[i : i + k]) == phrase:
+                out.append(canon)
+                i += k
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def count_words(sentences: Iterable[list[str]]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for s in sentences:
+        for w in s:
+            counts[w] = counts.get(w, 0) + 1
+    return counts

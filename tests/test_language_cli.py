@@ -1,0 +1,88 @@
+"""`kitti-lang encode` and `kitti-lang train nle` through the typer app."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+from typer.testing import CliRunner
+
+from kitti_lang import cli
+
+cli._register()
+runner = CliRunner()
+
+
+def _run(*args, input=None):
+    return runner.invoke(cli.app, list(args), input=input)
+
+
+def test_encode_prints_one_line_per_instruction():
+    r = _run("encode", "Take the first left at the crossroad followed by the third right",
+             "take second right and then third left")
+    assert r.exit_code == 0, r.output
+    assert r.stdout.splitlines() == ["L NR NR R", "NR R NL NL L"]
+
+
+def test_encode_json_and_file(tmp_path):
+    f = tmp_path / "instr.txt"
+    f.write_text("skip the first right and take the next one, take a right at the traffic signal\n\nturn left\n")
+    r = _run("encode", "--file", str(f), "--json")
+    assert r.exit_code == 0, r.output
+    lines = [json.loads(x) for x in r.stdout.splitlines()]
+    assert lines == [
+        {"instruction": "skip the first right and take the next one, take a right at the traffic signal",
+         "encoding": ["NR", "R", "TR"]},
+        {"instruction": "turn left", "encoding": ["L"]},
+    ]
+
+
+def test_encode_error_lines_and_exit_code():
+    r = _run("encode", "turn left", "asdfgh qwerty", "")
+    assert r.exit_code == 1
+    out = r.stdout.splitlines()
+    assert out[0] == "L"
+    assert out[1].startswith("error: no driving behaviour found in 'asdfgh qwerty'")
+    assert out[2].startswith("error:")
+    assert "Traceback" not in r.output
+    rj = _run("encode", "--json", "turn left", "hello")
+    assert rj.exit_code == 1
+    second = json.loads(rj.stdout.splitlines()[1])
+    assert second["instruction"] == "hello" and "error" in second and "encoding" not in second
+
+
+def test_encode_rules_engine_and_bad_inputs(tmp_path):
+    r = _run("encode", "--engine", "rules", "take the third left")
+    assert r.exit_code == 0 and r.stdout.strip() == "NL NL L"
+    r = _run("encode", "--file", str(tmp_path / "missing.txt"))
+    assert r.exit_code == 1 and "missing.txt: cannot read" in r.output and "Traceback" not in r.output
+    r = _run("encode")
+    assert r.exit_code == 1 and "no instruction given" in r.output
+
+
+def test_train_group_has_nle():
+    r = _run("train", "--help")
+    assert r.exit_code == 0 and "nle" in r.stdout
+    r = _run("train", "nle", "--help")
+    assert r.exit_code == 0 and "--seed" in r.stdout
+
+
+def test_module_entry_point_encodes():
+    p = subprocess.run([sys.executable, "-m", "kitti_lang", "encode", "take the second left at the traffic lights"],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.strip() == "TNL TL"
+
+
+@pytest.mark.slow
+def test_train_nle_smoke(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text("corpus: {n_train: 64, n_val: 16, n_test: 16, n_heldout: 16, n_null_train: 8, n_null_eval: 8}\n"
+                   "model: {embedding_dim: 16, hidden_size: 16, window: 3}\nbatch_size: 16\nthreads: 1\n")
+    r = _run("train", "nle", "--config", str(cfg), "--out", str(tmp_path / "m"), "--epochs", "1",
+             "--max-steps", "2", "--no-eval", "--seed", "5")
+    assert r.exit_code == 0, r.output
+    meta = json.loads((tmp_path / "m" / "config.json").read_text())
+    assert meta["config"]["seed"] == 5 and meta["config"]["corpus"]["seed"] == 5

@@ -1,0 +1,81 @@
+"""Token conventions, corpus generator (determinism, sizes, held-out template split)."""
+
+from __future__ import annotations
+
+import pytest
+
+from kitti_lang.language.corpus import CorpusConfig, FAMILIES, generate, heldout_templates, split_templates
+from kitti_lang.language.text import normalise, split_words, SpellFixer
+from kitti_lang.language.tokens import MAX_ENCODING_LEN, TOKENS, Step, check_encoding, steps_to_tokens
+
+SMALL = CorpusConfig(seed=3, n_train=400, n_val=50, n_test=50, n_heldout=150, n_null_train=20, n_null_eval=20)
+
+
+def test_nth_turn_is_skips_then_turn():
+    assert steps_to_tokens([Step("turn", "L", 2)]) == ("NL", "NL", "L")
+    assert steps_to_tokens([Step("turn", "R", 1, signal=True)]) == ("TNR", "TR")
+
+
+def test_straight_side_comes_from_next_turn_then_previous_then_left():
+    assert steps_to_tokens([Step("straight", None, 1), Step("turn", "R")]) == ("NR", "R")  # paper: NR R
+    assert steps_to_tokens([Step("turn", "R"), Step("straight", None, 2)]) == ("R", "NR", "NR")
+    assert steps_to_tokens([Step("straight", None, 1, signal=True)]) == ("TNL",)
+
+
+def test_check_encoding_names_bad_token():
+    assert check_encoding(["L", "TNR"]) == ("L", "TNR")
+    with pytest.raises(ValueError, match="'X'"):
+        check_encoding(["L", "X"])
+
+
+def test_normalise_numerals_and_typos():
+    assert split_words("Take the 2nd RIGHT, then 3 lefts!") == [
+        "take", "the", "second", "right", ",", "then", "three", "lefts", "!"]
+    fixer = SpellFixer({"right": 50, "second": 50, "intersection": 50, "the": 50})
+    assert normalise("the secnod rigth intersecton", fixer) == ["the", "second", "right", "intersection"]
+    assert normalise("the zebra", fixer) == ["the", "<unk>"]
+
+
+def test_corpus_is_deterministic_for_a_seed():
+    a, b = generate(SMALL), generate(SMALL)
+    assert [(e.text, e.tokens) for e in a["train"]] == [(e.text, e.tokens) for e in b["train"]]
+    assert [(e.text, e.tokens) for e in a["heldout"]] == [(e.text, e.tokens) for e in b["heldout"]]
+    c = generate(SMALL.model_copy(update={"seed": 4}))
+    assert [e.text for e in c["train"]][:20] != [e.text for e in a["train"]][:20]
+
+
+def test_corpus_sizes_lengths_and_vocabulary():
+    c = generate(SMALL)
+    assert [len(c[s]) for s in ("train", "val", "test", "heldout")] == [400, 50, 50, 150]
+    for split in ("train", "val", "test", "heldout"):
+        for e in c[split]:
+            assert 1 <= len(e.tokens) <= MAX_ENCODING_LEN
+            assert set(e.tokens) <= set(TOKENS)
+            assert len(e.text.split()) <= 50
+    assert all(e.tokens == () for e in c["null_train"] + c["null_eval"])
+    # real variety: numerals, skipping, signal words, sequencing words all occur
+    text = " ".join(e.text.lower() for e in c["train"])
+    for w in ("2nd", "skip", "ignore", "followed by", "traffic light", "intersection", "then"):
+        assert w in text, w
+
+
+def test_texts_are_unique_across_splits():
+    c = generate(SMALL)
+    keys = [" ".join(w for w in split_words(e.text) if w.isalpha()) for s in ("train", "val", "test", "heldout")
+            for e in c[s]]
+    assert len(keys) == len(set(keys))
+
+
+def test_heldout_templates_never_reach_training_splits():
+    c = generate(SMALL)
+    held = heldout_templates(SMALL.heldout_every)
+    assert held
+    for split in ("train", "val", "test"):
+        for e in c[split]:
+            assert not set(e.templates) & held, (split, e.text)
+    for e in c["heldout"]:
+        assert set(e.templates) & held, e.text
+    # every family keeps training templates and has held-out ones
+    for name, ts in FAMILIES.items():
+        tr, ho = split_templates(ts, SMALL.heldout_every)
+        assert tr and ho and not set(tr) & set(ho), name

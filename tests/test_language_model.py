@@ -1,0 +1,99 @@
+"""The shipped NLE checkpoint and the encoder facade (greedy and beam), plus a tiny training smoke run."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from kitti_lang.errors import ModelError  # noqa: E402
+from kitti_lang.language.corpus import CorpusConfig  # noqa: E402
+from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError, default_checkpoint_dir  # noqa: E402
+from kitti_lang.language.model import NLEModelConfig  # noqa: E402
+from kitti_lang.language.train import NLETrainConfig, load_checkpoint, score, train  # noqa: E402
+
+from tests.test_language_rules import PAPER  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def nle():
+    return NaturalLanguageEncoder.load()
+
+
+@pytest.fixture(scope="module")
+def nle_beam():
+    return NaturalLanguageEncoder.load(beam=4)
+
+
+def test_shipped_checkpoint_is_small_and_documented():
+    d = default_checkpoint_dir()
+    assert (d / "nle.pt").stat().st_size < 5_000_000
+    meta = json.loads((d / "config.json").read_text())
+    assert meta["config"]["seed"] == 0
+    assert "kitti-lang train nle" in meta["provenance"]["command"]
+    # a regression floor, not the target (reports/nle.md has the measured numbers)
+    assert meta["metrics"]["splits"]["test"]["model"]["exact_match"] >= 0.97
+
+
+@pytest.mark.parametrize("text,gold", PAPER)
+def test_paper_examples_greedy(nle, text, gold):
+    assert " ".join(nle.encode(text)) == gold
+
+
+@pytest.mark.parametrize("text,gold", PAPER[:5])
+def test_paper_examples_beam(nle_beam, text, gold):
+    assert " ".join(nle_beam.encode(text)) == gold
+
+
+def test_unknown_words_and_typos_do_not_derail(nle):
+    assert nle.encode("take the secnod rigth") == ("NR", "R")
+    assert nle.encode("take the second right by the xylophone shop") == ("NR", "R")
+    assert nle.encode("zorblax, take the first left at the crossroad followed by the third right") == (
+        "L", "NR", "NR", "R")
+
+
+@pytest.mark.parametrize("text", ["", "asdf qwer zxcv", "hello there", "your destination is on the left",
+                                  "what time is it?"])
+def test_no_behaviour_is_an_error(nle, text):
+    with pytest.raises(NoBehaviourError, match="no driving behaviour"):
+        nle.encode(text)
+    [r] = nle.encode_many([text])
+    assert r.encoding is None and r.error
+
+
+def test_encode_many_keeps_order_and_marks_errors(nle):
+    rs = nle.encode_many(["take the third left", "blah blah", "turn right at the lights"])
+    assert [r.encoding for r in rs] == [("NL", "NL", "L"), None, ("TR",)]
+    assert rs[1].as_json() == {"instruction": "blah blah", "error": rs[1].error}
+
+
+def test_missing_checkpoint_is_a_model_error(tmp_path):
+    with pytest.raises(ModelError, match="kitti-lang train nle"):
+        load_checkpoint(tmp_path / "nope")
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    (bad / "nle.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(ModelError, match="not a usable NLE checkpoint"):
+        load_checkpoint(bad)
+
+
+def test_score_counts_rejections_as_empty():
+    s = score([("L",), ("NR", "R")], [None, ("NR", "L")])
+    assert s["exact_match"] == 0.0
+    assert s["token_accuracy"] == pytest.approx(1 / 3)
+
+
+def test_tiny_training_smoke_run_roundtrips(tmp_path):
+    cfg = NLETrainConfig(
+        corpus=CorpusConfig(n_train=64, n_val=16, n_test=16, n_heldout=16, n_null_train=8, n_null_eval=8),
+        model=NLEModelConfig(embedding_dim=16, hidden_size=16, window=3), epochs=1, batch_size=16, max_steps=3,
+        threads=1)
+    summary = train(cfg, tmp_path)
+    assert summary["stopped"] == "max_steps"
+    model, vocab, meta = load_checkpoint(tmp_path)
+    assert meta["config"]["model"]["hidden_size"] == 16
+    enc = NaturalLanguageEncoder(model, vocab, meta)
+    [r] = enc.encode_many(["take the second left"])  # untrained: any output or a refusal, never a crash
+    assert r.encoding is None or set(r.encoding) <= {"L", "R", "NL", "NR", "TL", "TR", "TNL", "TNR"}
