@@ -7,7 +7,10 @@ by :func:`kitti_lang.waypoint.metrics.judge_roads`.
 
 - ``correct`` (branch accuracy): share of judged (sample, token) pairs that are correct;
 - ``decision`` rows: only the pairs whose GT branch is in view (the hard ones: a turn or a straight through
-  a visible junction); ``all`` rows add the road-ahead cases;
+  a visible junction), split by where the ego is: *approaching* (at least ``APPROACH_M`` before the junction
+  centre along the lane: the decision points of Table VI) or *in the junction* (closer: there a large yaw
+  offset from the approach road is a small one from the crossing road, so the travel direction, and with it
+  the label, cannot be read off the static map; reported apart); ``all`` rows add the road-ahead cases;
 - ``dist_m``: median distance from the predicted to the GT waypoint.
 """
 
@@ -23,6 +26,8 @@ from kitti_lang.waypoint.metrics import judge_roads
 from kitti_lang.waypoint.roads import TOKENS, local_roads
 from kitti_lang.waypoint.settings import LabelSettings
 
+APPROACH_M = 6.0
+
 
 @dataclass
 class EvalRecords:
@@ -35,6 +40,16 @@ class EvalRecords:
     gt_label: np.ndarray  # (M,) str
     correct: np.ndarray  # (M,) bool
     dist_m: np.ndarray  # (M,)
+    jdist_m: np.ndarray  # (M,) along the lane to the next junction centre (inf: none)
+
+    @property
+    def approach(self) -> np.ndarray:
+        """Decision pairs with the ego at least APPROACH_M before the junction centre."""
+        return self.decision & (self.jdist_m >= APPROACH_M)
+
+    @property
+    def in_junction(self) -> np.ndarray:
+        return self.decision & (self.jdist_m < APPROACH_M)
 
     def __len__(self) -> int:
         return len(self.correct)
@@ -68,6 +83,7 @@ def judge_dataset(data: WgnData, waypoints: np.ndarray, graphs: dict, spec,
             rows["gt_label"].append(j.gt_label)
             rows["correct"].append(j.correct)
             rows["dist_m"].append(j.distance_m)
+            rows["jdist_m"].append(roads.junction.distance_m if roads.junction is not None else np.inf)
     return EvalRecords(**{k: np.asarray(v) for k, v in rows.items()})
 
 
@@ -97,8 +113,9 @@ def table(rec: EvalRecords, by: str, mask: np.ndarray | None = None) -> dict:
 
 
 def summary(rec: EvalRecords) -> dict:
-    dec = rec.decision
-    return {"all": 100.0 * float(rec.correct.mean()) if len(rec) else float("nan"),
-            "decision": 100.0 * float(rec.correct[dec].mean()) if dec.any() else float("nan"),
-            "n_all": int(len(rec)), "n_decision": int(dec.sum()),
+    def pct(m):
+        return 100.0 * float(rec.correct[m].mean()) if m.any() else float("nan")
+
+    return {"all": pct(np.ones(len(rec), bool)), "decision": pct(rec.approach), "in_junction": pct(rec.in_junction),
+            "n_all": int(len(rec)), "n_decision": int(rec.approach.sum()), "n_in_junction": int(rec.in_junction.sum()),
             "dist_m": float(np.median(rec.dist_m)) if len(rec) else float("nan")}

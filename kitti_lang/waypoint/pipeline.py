@@ -114,17 +114,19 @@ def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, lo
             out = p.predict_grid(data.bev if p.input_kind == "semantic" else data.occ)
             rec = ev.judge_dataset(data, out["waypoint"], graphs, p.spec, labels, roads[wname])
             rows[wname] = {"summary": ev.summary(rec),
-                           "by_yaw_decision": ev.table(rec, "yaw_deg", rec.decision),
+                           "by_yaw_decision": ev.table(rec, "yaw_deg", rec.approach),
+                           "by_yaw_in_junction": ev.table(rec, "yaw_deg", rec.in_junction),
                            "by_yaw_all": ev.table(rec, "yaw_deg"),
-                           "by_token_decision_0": ev.table(rec, "token", rec.decision & (rec.yaw_deg == 0)),
-                           "by_token_decision_60": ev.table(rec, "token", rec.decision & (rec.yaw_deg == max(yaws))),
+                           "by_token_decision_0": ev.table(rec, "token", rec.approach & (rec.yaw_deg == 0)),
+                           "by_token_decision_60": ev.table(rec, "token", rec.approach & (rec.yaw_deg == max(yaws))),
                            "by_token_all": ev.table(rec, "token"),
                            "scene": ev.scene_accuracy(data, out["scene"]),
                            "seconds": round(time.time() - t0, 1)}
             if log:
                 s = rows[wname]["summary"]
-                log(f"{name} on {wname}: decision {s['decision']:.1f}% ({s['n_decision']}), all {s['all']:.1f}% "
-                    f"({s['n_all']}), median dist {s['dist_m']:.2f} m")
+                log(f"{name} on {wname}: decision {s['decision']:.1f}% ({s['n_decision']}), in junction "
+                    f"{s['in_junction']:.1f}% ({s['n_in_junction']}), all {s['all']:.1f}% ({s['n_all']}), "
+                    f"median dist {s['dist_m']:.2f} m")
         results["models"][name] = {"checkpoint": str(p.path), "record": _brief_record(p.record), "worlds": rows}
     return results
 

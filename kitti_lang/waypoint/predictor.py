@@ -40,6 +40,11 @@ class SceneInfo:
         return {k: round(float(getattr(self, k)), 4) for k in
                 ("junction_ahead", "junction_dist_m", "left", "straight", "right", "traffic_light")}
 
+    def as_perception(self) -> dict:
+        """Keyword arguments of the replay pointer's ``Perception`` (``Perception(**scene.as_perception())``)."""
+        return {"junction": self.junction_ahead, "junction_dist_m": self.junction_dist_m, "left": self.left,
+                "straight": self.straight, "right": self.right, "light": self.traffic_light}
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -173,10 +178,13 @@ class WaypointPredictor:
                 else:
                     logits, scene = self.net(x, pooled=True)
                     prob, scene = _sigmoid(logits[:, 0].numpy()), scene.numpy()
+                    spread = 0.5 * self._factor * self.spec.resolution
                     for b in range(n):
+                        cands, _ = goalmap.extract_goals(prob[b], self._centres)
+                        light = float(_sigmoid(scene[b, 4]))
                         for j, t in enumerate(tokens):
-                            p = self._from_map(prob[b], scene[b], t)
-                            wp[k + b, j], sg[k + b, j] = p.waypoint_ego, p.sigma
+                            wp[k + b, j] = cands[goalmap.select_goal(cands, t, light)]
+                        sg[k + b] = spread
             for b in range(n):
                 sc[k + b] = list(self._scene(scene[b]).as_dict().values())
         return {"waypoint": wp, "sigma": sg, "scene": sc}

@@ -77,9 +77,13 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
             L.append(f"- {LABEL.get(n.split('@')[0], n)}: `{r.get('command')}` — trained on {data}; "
                      f"training {_fmt(r.get('train_seconds'), 0)} s CPU (1 thread){ftxt}; commit `{(r.get('git_commit') or '?')[:10]}`")
         L.append("")
-        L.append("Correct = the waypoint lies on the right branch (see `kitti_lang/waypoint/metrics.py`). **Decision** rows "
-                 "count only (pose, token) pairs whose ground-truth branch is in view (a turn, or straight through a "
-                 "visible junction); **all** rows add the road-ahead cases.")
+        L.append("Correct = the waypoint lies on the right branch, on that road's carriageway (see "
+                 "`kitti_lang/waypoint/metrics.py`). **Decision** rows count only (pose, token) pairs whose ground-truth "
+                 "branch is in view (a turn, or straight through a visible junction) with the ego approaching the "
+                 "junction (at least 6 m before its centre: Table VI's decision points); **in junction** rows are the "
+                 "decision pairs closer than that, where a yaw offset from the approach road is a smaller offset from the "
+                 "crossing road and the travel direction is not recoverable from the map; **all** rows add the "
+                 "road-ahead cases.")
         L.append("")
         for gname, ws in _groups(res):
             L.append(f"## Branch accuracy vs yaw perturbation: {gname} (decision cases, %)")
@@ -93,6 +97,17 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
             L.append("| paper CNN-D, KITTI (Table VI) | " + " | ".join(_fmt(PAPER_TABLE_VI.get(y)) for y in yaws) + " |")
             n0 = _pooled(models[names[0]]["worlds"], ws, "by_yaw_decision")
             L.append("| _pairs per column_ | " + " | ".join(str(n0.get(str(y), n0.get(y, (0, 0, 0)))[2]) for y in yaws) + " |")
+            L.append("")
+            L.append("In the junction (ego < 6 m before the centre), decision cases, %:")
+            L.append("")
+            L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
+            L.append("|---|" + "---|" * len(yaws))
+            for n in names:
+                if "by_yaw_in_junction" not in models[n]["worlds"][ws[0]]:
+                    continue
+                t = _pooled(models[n]["worlds"], ws, "by_yaw_in_junction")
+                L.append(f"| {LABEL.get(n.split('@')[0], n)} | " + " | ".join(
+                    _fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
             L.append("")
             L.append(f"All cases (incl. road ahead), % / median distance to the GT waypoint (m):")
             L.append("")
