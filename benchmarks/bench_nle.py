@@ -3,7 +3,8 @@
     python benchmarks/bench_nle.py [--n 300] [--threads 1] [--checkpoint DIR]
 
 Instructions are the first N of the test split regenerated from the checkpoint's config; the full
-encoder path is timed (normalisation, no-behaviour check, model), after a warm-up.
+encoder path is timed (normalisation, no-behaviour check, model), after a warm-up. Both wall time and
+the process's CPU time are printed: on a shared machine the CPU time is the better estimate.
 """
 
 from __future__ import annotations
@@ -36,15 +37,15 @@ def main() -> None:
     words = statistics.mean(len(t.split()) for t in texts)
 
     def one_by_one(enc, items):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for t in items:
             enc.encode_many([t])
-        return 1000 * (time.perf_counter() - t0) / len(items)
+        return 1000 * (time.perf_counter() - t0) / len(items), 1000 * (time.process_time() - c0) / len(items)
 
     def batched(enc, items):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         enc.encode_many(items)
-        return 1000 * (time.perf_counter() - t0) / len(items)
+        return 1000 * (time.perf_counter() - t0) / len(items), 1000 * (time.process_time() - c0) / len(items)
 
     for enc in (greedy, beam):  # warm-up
         enc.encode_many(texts[:10])
@@ -57,9 +58,10 @@ def main() -> None:
     ]
     print(f"NLE inference, {len(texts)} test instructions (mean {words:.1f} words), torch {torch.__version__}, "
           f"{args.threads} thread(s), {platform.processor() or platform.machine()}")
-    print(f"{'decoder':<14} {'batch':>6} {'ms/instruction':>15}")
-    for name, b, ms in rows:
-        print(f"{name:<14} {b:>6} {ms:>15.3f}")
+    print("wall = elapsed time; cpu = this process's CPU time (close to wall on an idle machine)")
+    print(f"{'decoder':<14} {'batch':>6} {'wall ms/instr':>14} {'cpu ms/instr':>13}")
+    for name, b, (ms, cpu) in rows:
+        print(f"{name:<14} {b:>6} {ms:>14.3f} {cpu:>13.3f}")
 
 
 if __name__ == "__main__":

@@ -128,9 +128,12 @@ class Seq2Seq(nn.Module):
     def encode(self, src: Tensor, lengths: Tensor):
         """src (B,S) ids, lengths (B,) -> enc (B,S,H), state (h, c) each (L,B,H), mask (B,S)."""
         emb = self.drop(self.src_emb(src))
-        packed = nn.utils.rnn.pack_padded_sequence(emb, lengths.cpu(), batch_first=True, enforce_sorted=False)
-        out, (h, c) = self.encoder(packed)
-        enc, _ = nn.utils.rnn.pad_packed_sequence(out, batch_first=True, total_length=src.shape[1])
+        if bool((lengths == src.shape[1]).all()):  # no padding (e.g. one instruction): skip packing
+            enc, (h, c) = self.encoder(emb)
+        else:
+            packed = nn.utils.rnn.pack_padded_sequence(emb, lengths.cpu(), batch_first=True, enforce_sorted=False)
+            out, (h, c) = self.encoder(packed)
+            enc, _ = nn.utils.rnn.pad_packed_sequence(out, batch_first=True, total_length=src.shape[1])
         if self.cfg.bidirectional_encoder:  # (2L,B,H/2) -> (L,B,H)
             h = torch.cat([h[0::2], h[1::2]], dim=2)
             c = torch.cat([c[0::2], c[1::2]], dim=2)
@@ -238,7 +241,8 @@ class Seq2Seq(nn.Module):
                     idx.append(i)
                 if len(new) == K:
                     break
-            if len(finished) >= K or not new:
+            # log-probabilities only fall: once no live hypothesis beats the best finished one, stop
+            if not new or (finished and max(f[0] for f in finished) >= new[0][0]):
                 break
             sel = torch.tensor(idx, dtype=torch.long)
             state = (state[0][:, sel], state[1][:, sel])
