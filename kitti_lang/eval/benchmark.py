@@ -95,7 +95,7 @@ def episode_job(job) -> dict:
     settings = settings.model_copy(update={"seed": zlib.crc32(route.id.encode()) % 100_000 + settings.seed})
     db, _, _ = _world(town)
     try:
-        tokens = _encoder().encode(route.instruction)
+        tokens = list(_encoder().encode(route.instruction))
         nle_error = ""
     except KittiLangError as e:
         tokens, nle_error = [], str(e)
