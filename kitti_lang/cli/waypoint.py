@@ -155,6 +155,7 @@ def register(app: typer.Typer) -> None:
         yaws: str = typer.Option("0,10,20,30,40,50,60", "--yaws", help="|Yaw perturbations| in degrees."),
         out: Path = typer.Option(Path("outputs/wgn/eval.json"), "--out", "-o", help="Results JSON."),
         report: Optional[Path] = typer.Option(None, "--report", help="Also write the markdown report here (e.g. reports/wgn.md)."),
+        title: Optional[str] = typer.Option(None, "--title", help="Heading of these results in the report."),
     ) -> None:
         """Branch accuracy and waypoint distance per model, world, token and yaw perturbation."""
         try:
@@ -172,6 +173,7 @@ def register(app: typer.Typer) -> None:
             with progress_bar() as prog:
                 res = run_eval(preds, _split(worlds), poses, yy, prog, log=lambda s: err_console.print(s))
             res["command"] = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+            res["title"] = title
             save_results(res, out)
             if report:
                 from kitti_lang.waypoint.report import write_report

@@ -134,8 +134,10 @@ def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, lo
 def _brief_record(r: dict) -> dict:
     out = {k: r.get(k) for k in ("model", "command", "git_commit", "total_seconds")}
     out["data"] = r.get("data")
-    if "train" in r:
-        out["train_seconds"] = r["train"].get("seconds")
+    base = r.get("init", {}).get("record", r)
+    if "train" in base:
+        out["train_seconds"] = base["train"].get("seconds")
+        out["base_command"] = base.get("command")
     if "finetune" in r:
         out["finetune"] = {"worlds": [d["world"] for d in r["finetune"]["data"]], "seconds": r["finetune"]["seconds"]}
     return out

@@ -34,6 +34,11 @@ def _pooled(models_worlds: dict, worlds: list[str], key: str) -> dict:
     return out
 
 
+def _label(name: str) -> str:
+    base, _, path = name.partition("@")
+    return LABEL.get(base, base) + (f" [{path}]" if path else "")
+
+
 def _fmt(x, nd=1):
     return "–" if x is None or (isinstance(x, float) and np.isnan(x)) else f"{x:.{nd}f}"
 
@@ -60,6 +65,8 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
     for res in results:
         models = res["models"]
         names = list(models)
+        L.append(f"# {res.get('title') or 'Results: ' + ', '.join(names)}")
+        L.append("")
         L.append("## How these numbers were made")
         L.append("")
         L.append(f"- Evaluation: `{res.get('command', 'kitti-lang wgn eval')}`")
@@ -74,8 +81,10 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
             data = ", ".join(f"{d['world']} ({d['source']}, {d['samples']} BEVs, seed {d['seed']})" for d in (r.get("data") or []))
             ft = r.get("finetune")
             ftxt = f"; fine-tuned on {', '.join(ft['worlds'])} ({ft['seconds']:.0f} s)" if ft else ""
-            L.append(f"- {LABEL.get(n.split('@')[0], n)}: `{r.get('command')}` — trained on {data}; "
-                     f"training {_fmt(r.get('train_seconds'), 0)} s CPU (1 thread){ftxt}; commit `{(r.get('git_commit') or '?')[:10]}`")
+            base = f"`{r['base_command']}`, then " if r.get("base_command") and r.get("base_command") != r.get("command") else ""
+            L.append(f"- {_label(n)} (`{models[n]['checkpoint']}`): {base}`{r.get('command')}` — trained on "
+                     f"{data}; training {_fmt(r.get('train_seconds'), 0)} s wall, 1 CPU thread{ftxt}; commit "
+                     f"`{(r.get('git_commit') or '?')[:10]}`")
         L.append("")
         L.append("Correct = the waypoint lies on the right branch, on that road's carriageway (see "
                  "`kitti_lang/waypoint/metrics.py`). **Decision** rows count only (pose, token) pairs whose ground-truth "
@@ -93,7 +102,7 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
             L.append("|---|" + "---|" * len(yaws))
             for n in names:
                 t = _pooled(models[n]["worlds"], ws, "by_yaw_decision")
-                L.append(f"| {LABEL.get(n.split('@')[0], n)} | " + " | ".join(_fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
+                L.append(f"| {_label(n)} | " + " | ".join(_fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
             L.append("| paper CNN-D, KITTI (Table VI) | " + " | ".join(_fmt(PAPER_TABLE_VI.get(y)) for y in yaws) + " |")
             n0 = _pooled(models[names[0]]["worlds"], ws, "by_yaw_decision")
             L.append("| _pairs per column_ | " + " | ".join(str(n0.get(str(y), n0.get(y, (0, 0, 0)))[2]) for y in yaws) + " |")
@@ -106,7 +115,7 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
                 if "by_yaw_in_junction" not in models[n]["worlds"][ws[0]]:
                     continue
                 t = _pooled(models[n]["worlds"], ws, "by_yaw_in_junction")
-                L.append(f"| {LABEL.get(n.split('@')[0], n)} | " + " | ".join(
+                L.append(f"| {_label(n)} | " + " | ".join(
                     _fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
             L.append("")
             L.append(f"All cases (incl. road ahead), % / median distance to the GT waypoint (m):")
@@ -115,7 +124,7 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
             L.append("|---|" + "---|" * len(yaws))
             for n in names:
                 t = _pooled(models[n]["worlds"], ws, "by_yaw_all")
-                L.append(f"| {LABEL.get(n.split('@')[0], n)} | " + " | ".join(
+                L.append(f"| {_label(n)} | " + " | ".join(
                     "{} / {}".format(_fmt(t[k][0]), _fmt(t[k][1], 2)) if (k := (str(y) if str(y) in t else y)) in t else "–"
                     for y in yaws) + " |")
             L.append("")
@@ -126,7 +135,7 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
                 L.append("|---|" + "---|" * len(TOKENS))
                 for n in names:
                     t = _pooled(models[n]["worlds"], ws, key)
-                    L.append(f"| {LABEL.get(n.split('@')[0], n)} | " + " | ".join(
+                    L.append(f"| {_label(n)} | " + " | ".join(
                         f"{_fmt(t[k][0])} / {_fmt(t[k][1], 1)} / {t[k][2]}" if k in t else "–" for k in TOKENS) + " |")
                 L.append("")
         L.append("## Scene head (what the replay's token pointer reads)")
@@ -139,7 +148,7 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
         for n in names:
             for w in res["worlds"]:
                 s = models[n]["worlds"][w]["scene"]
-                L.append(f"| {LABEL.get(n.split('@')[0], n)} | {w} | " + " | ".join(
+                L.append(f"| {_label(n)} | {w} | " + " | ".join(
                     _fmt(100 * s[k]) for k in ("junction", "left", "straight", "right", "traffic_light")) +
                     f" | {_fmt(s['dist_err_m'], 2)} | {s['samples']} |")
         L.append("")
