@@ -9,6 +9,9 @@ corner shared by four cells); this module only uses its conversions.
   drive, between scan rings). Inflated, each would block a car-wide disc, so ``unlabelled`` cells that a
   morphological closing of the drivable mask with a disc of ``fill_holes_m`` fills are drivable. Observed
   obstacles (poles, vehicles, buildings, ...) are never filled; wide unlabelled areas stay non-drivable.
+  Within ``blind_radius_m`` of the ego the closing uses that radius: the HDL-64E never sees the ground
+  within a few metres of itself, so a map built from sparse scans (the motorway of 01 at 2.3 m/frame,
+  scanned every 10th frame) leaves an unseen patch around every recorded pose.
 - **Inflation**: the planner moves the car's reference point (the ego origin, taken as the car's centre), so a
   cell is free only if *every point* of it is at least ``car_width/2 + margin`` from *every point* of every
   non-drivable cell (centre distance >= radius + one cell diagonal). The car's length is not inflated: it is a
@@ -130,7 +133,16 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
     if k > 0 and drive.any():
         yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
         closed = ndimage.binary_closing(drive, structure=(xx * xx + yy * yy) <= k * k)
-        drive = drive | (closed & (bev == CHANNEL_INDEX["unlabelled"]))
+        unl = bev == CHANNEL_INDEX["unlabelled"]
+        drive = drive | (closed & unl)
+        kb = int(round(settings.blind_radius_m / res))
+        if kb > k:
+            rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
+            rr, cc = np.ogrid[:h, :w]
+            near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
+            yy, xx = np.mgrid[-kb:kb + 1, -kb:kb + 1]
+            closed_b = ndimage.binary_closing(drive, structure=(xx * xx + yy * yy) <= kb * kb)
+            drive = drive | (closed_b & unl & near)
     if not (0 < spec.ego_row < h and 0 < spec.ego_col < w):
         raise PlanningError(f"ego corner ({spec.ego_row}, {spec.ego_col}) is not inside the BEV of shape {drive.shape}")
     ratio = settings.plan_resolution_m / res

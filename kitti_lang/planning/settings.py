@@ -43,6 +43,8 @@ class PlannerSettings(BaseModel):
     car_width_m: float = Field(1.8, gt=0)
     car_length_m: float = Field(4.5, gt=0)
     inflation_margin_m: float = Field(0.1, ge=0, description="clearance added to half the car width")
+    blind_radius_m: float = Field(6.0, ge=0, description="near the ego, unlabelled gaps between road cells up to "
+                                  "this size count as drivable: the LiDAR's blind circle around a recorded pose")
     fill_holes_m: float = Field(0.75, ge=0, description="unlabelled gaps in the road narrower than about twice this "
                                 "(sparse map coverage) count as drivable; observed obstacles never do")
     plan_resolution_m: float = Field(0.5, gt=0, description="cell size of the planning grid (a multiple of the BEV's)")
