@@ -106,10 +106,9 @@ def register_cache(app: typer.Typer) -> None:
         total = freed = 0
         for kind in sorted(p for p in root.iterdir() if p.is_dir()):
             for entry in sorted(kind.iterdir()):
-                if entry.name.startswith(".tmp-"):
-                    age_ok = True
-                else:
-                    age_ok = (now - entry.stat().st_mtime) / 86400 >= older_than
+                age_days = (now - entry.stat().st_mtime) / 86400
+                # a .tmp- folder is a build in progress (or an interrupted one): only clean it once it is a day old
+                age_ok = age_days >= (max(older_than, 1.0) if entry.name.startswith(".tmp-") else older_than)
                 size = sum(f.stat().st_size for f in entry.rglob("*") if f.is_file()) if entry.is_dir() else entry.stat().st_size
                 total += size
                 mark = ""
