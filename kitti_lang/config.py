@@ -78,23 +78,34 @@ def sequences_path() -> Path:
     return Path(str(resources.files("kitti_lang") / "resources" / "sequences.yaml"))
 
 
-def load_sequences(path: str | Path | None = None) -> SequencesFile:
-    """Load and validate sequences.yaml; any unknown key or bad value is a ConfigError naming the file."""
-    path = Path(path) if path is not None else sequences_path()
+def read_yaml(path: str | Path):
+    """A YAML (or JSON) file's contents; unreadable or invalid files are a ConfigError naming the file."""
+    path = Path(path)
     try:
-        raw = yaml.safe_load(path.read_text())
+        return yaml.safe_load(path.read_text())
     except OSError as e:
         raise ConfigError(f"{path}: cannot read ({e.strerror or e})") from None
     except yaml.YAMLError as e:
         raise ConfigError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
-    if not isinstance(raw, dict):
-        raise ConfigError(f"{path}: expected a mapping at the top level")
+
+
+def validate(model: type[BaseModel], raw, path: str | Path):
+    """``model.model_validate(raw)``; the first problem becomes a one-line ConfigError 'FILE: key.path: message'."""
     try:
-        return SequencesFile.model_validate(raw)
+        return model.model_validate(raw)
     except ValidationError as e:
         err = e.errors()[0]
         where = ".".join(str(p) for p in err["loc"])
         raise ConfigError(f"{path}: {where}: {err['msg']}") from None
+
+
+def load_sequences(path: str | Path | None = None) -> SequencesFile:
+    """Load and validate sequences.yaml; any unknown key or bad value is a ConfigError naming the file."""
+    path = Path(path) if path is not None else sequences_path()
+    raw = read_yaml(path)
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{path}: expected a mapping at the top level")
+    return validate(SequencesFile, raw, path)
 
 
 def resolve_root(root: str | Path | None = None, sequences: SequencesFile | None = None) -> tuple[Path, str]:

@@ -25,24 +25,13 @@ def _split(spec: str | None) -> list[str]:
 
 
 def _load_config(path: Path):
-    import yaml
-    from pydantic import ValidationError
-
+    from kitti_lang.config import read_yaml, validate
     from kitti_lang.waypoint.settings import WgnSettings
 
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except OSError as e:
-        raise ConfigError(f"{path}: cannot read ({e.strerror or e})") from None
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{path}: not valid YAML/JSON ({str(e).splitlines()[0]})") from None
+    raw = read_yaml(path)
     if isinstance(raw, dict) and "settings" in raw:  # a checkpoint's config.json
         raw = raw["settings"]
-    try:
-        return WgnSettings.model_validate(raw or {})
-    except ValidationError as e:
-        err = e.errors()[0]
-        raise ConfigError(f"{path}: {'.'.join(str(p) for p in err['loc'])}: {err['msg']}") from None
+    return validate(WgnSettings, raw or {}, path)
 
 
 def _settings(model: str, config: Path | None, poses: int | None, epochs: int | None, seed: int | None,

@@ -338,24 +338,14 @@ def evaluate_model(model: Seq2Seq, vocab: Vocab, examples: Sequence[Example], be
 
 def check_config_file(path: str | Path) -> NLETrainConfig:
     """Read a training config (YAML or JSON) -> NLETrainConfig; errors name the file."""
-    import yaml
-    from pydantic import ValidationError
+    from kitti_lang.config import read_yaml, validate
 
     p = Path(path)
-    try:
-        raw = yaml.safe_load(p.read_text())
-    except OSError as e:
-        raise ConfigError(f"{p}: cannot read ({e.strerror or e})") from None
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{p}: not valid YAML/JSON ({str(e).splitlines()[0]})") from None
+
+    raw = read_yaml(p)
     if isinstance(raw, dict) and "config" in raw and "provenance" in raw:
         raw = raw["config"]  # a config.json written next to a checkpoint
-    try:
-        return NLETrainConfig(**(raw or {}))
-    except ValidationError as e:
-        first = e.errors()[0]
-        loc = ".".join(str(x) for x in first["loc"])
-        raise ConfigError(f"{p}: {loc}: {first['msg']}") from None
+    return validate(NLETrainConfig, raw or {}, p)
 
 
 def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dict:

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from kitti_lang.errors import ConfigError
 
@@ -110,16 +110,9 @@ def load_annotations(seq: str, path: str | Path | None = None) -> Annotations:
     path = Path(path) if path else annotations_dir() / f"{seq}.yaml"
     if not path.is_file():
         raise ConfigError(f"{path}: no annotations for sequence {seq} (make them with: kitti-lang annotate --seq {seq})")
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
-    try:
-        return Annotations.model_validate(raw)
-    except ValidationError as e:
-        err = e.errors()[0]
-        where = ".".join(str(p) for p in err["loc"])
-        raise ConfigError(f"{path}: {where}: {err['msg']}") from None
+    from kitti_lang.config import read_yaml, validate
+
+    return validate(Annotations, read_yaml(path), path)
 
 
 def save_annotations(ann: Annotations, path: str | Path) -> Path:
