@@ -26,7 +26,7 @@ import torch
 from pydantic import BaseModel, ConfigDict, Field
 from torch import nn
 
-from kitti_lang.errors import ConfigError, ModelError
+from kitti_lang.errors import ModelError
 from kitti_lang.language.corpus import Corpus, CorpusConfig, Example, generate
 from kitti_lang.language.model import BOS, EOS, PAD, TGT_ITOS, TGT_PAD, UNK, NLEModelConfig, Seq2Seq, count_parameters
 from kitti_lang.language.text import (COMMON_WORDS, UNK as UNK_WORD, SpellFixer, canonicalise, count_words, normalise,
