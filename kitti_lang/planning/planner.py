@@ -115,11 +115,14 @@ def plan(
     spec: BevSpec | None = None,
     *,
     seed: int | None = None,
+    free: FreeSpace | None = None,
 ) -> PlanResult:
     """Plan from the ego (0, 0, yaw 0) to ``goal_xy_ego`` on ``bev`` ((H, W) uint8 channel indices).
 
     ``spec``: the BEV's :class:`kitti_lang.bev.BevSpec` (default ``BevSpec()``: 128 x 128 at 0.25 m, ego at
     row 104, column 64); the BEV's shape must match it. ``seed`` overrides ``settings.seed`` for this call.
+    ``free``: the BEV's :func:`free_space` for these settings when the caller already has it (the replay
+    needs it for its controller too), so it is computed once per step.
     """
     t0 = time.perf_counter()
     settings = settings or PlannerSettings()
@@ -127,7 +130,8 @@ def plan(
     goal_in = _check_goal(goal_xy_ego)
     if goal_yaw is not None and not math.isfinite(float(goal_yaw)):
         raise PlanningError(f"goal_yaw must be finite or None, got {goal_yaw!r}")
-    free = free_space(bev, settings, spec)
+    if free is None:
+        free = free_space(bev, settings, spec)
     notes: list[str] = []
     if free.cleared_cells:
         notes.append(f"start: {free.cleared_cells} blocked cells under the car's footprint treated as free")

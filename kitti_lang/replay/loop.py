@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from kitti_lang.planning import PlannerSettings, advance_along, free_space, plan
 from kitti_lang.replay.pointer import Perception, PointerSettings, TokenPointer
+from kitti_lang.waypoint.roads import distance_to
 
 FINAL_TOKEN = "NL"  # after the last token: keep going straight to the destination
 
@@ -85,14 +86,6 @@ def _perception(scene) -> Perception:
     return Perception(junction=float(scene.junction_ahead), junction_dist_m=float(scene.junction_dist_m),
                       left=float(scene.left), straight=float(scene.straight), right=float(scene.right),
                       light=float(scene.traffic_light))
-
-
-def _dist_to_polyline(p: np.ndarray, P: np.ndarray) -> float:
-    a, b = P[:-1], P[1:]
-    ab = b - a
-    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
-    d = np.linalg.norm(a + t[:, None] * ab - p, axis=1)
-    return float(d.min())
 
 
 def pure_pursuit(path: np.ndarray, step_m: float, lookahead_m: float, free=None) -> tuple[float, float, float]:
@@ -169,7 +162,8 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
             token = pointer.current or FINAL_TOKEN
             pred = predictor.predict(net_in, token)
         t2 = time.perf_counter()
-        res = plan(bev, pred.waypoint_ego, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step)
+        free = free_space(bev, s.planner, spec)
+        res = plan(bev, pred.waypoint_ego, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)
         t3 = time.perf_counter()
         rec = {"step": step, "x": x, "y": y, "yaw": yaw, "token": token, "wp_x": float(pred.waypoint_ego[0]),
                "wp_y": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
@@ -186,7 +180,7 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
                 break
             continue
         fails = 0
-        dx, dy, dyaw = pure_pursuit(res.path, s.step_m, s.lookahead_m, free_space(bev, s.planner, spec))
+        dx, dy, dyaw = pure_pursuit(res.path, s.step_m, s.lookahead_m, free)
         nx, ny, nyaw = _ego2world(x, y, yaw, dx, dy, dyaw)
         moved = math.hypot(nx - x, ny - y)
         dist += moved
@@ -197,7 +191,7 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         while k < len(task.gt_waypoints_xy) and np.linalg.norm(p - task.gt_waypoints_xy[k]) <= s.waypoint_radius_m:
             k += 1
         rec["gt_waypoints_passed"] = k
-        off = _dist_to_polyline(p, task.gt_route_xy)
+        off = float(distance_to(task.gt_route_xy, p)[0])
         rec["dist_to_route_m"] = off
         records.append(rec)
         if k == len(task.gt_waypoints_xy):
