@@ -109,6 +109,7 @@ class LidarSimulator:
         g0 = world.raster_origin
         self._r_origin = np.array(g0, np.float32)
         self._r_inv = np.float32(1.0 / world.raster_res)
+        self._raster_flat = np.ascontiguousarray(world.raster).ravel()
 
     def directions(self, phase: int = 0) -> np.ndarray:
         """Unit ray directions (64*columns, 3) in the sensor frame for sweep start angle number ``phase``."""
@@ -140,9 +141,9 @@ class LidarSimulator:
         keep &= self._uniform[o1:o1 + n] > np.float32(sp.dropout) + np.float32(sp.far_dropout / sp.max_range) * t
         idx = np.flatnonzero(keep)
         m = len(idx)
-        th = t[idx] + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
-        gid = ans["geometry_ids"].numpy()[idx]
-        cls = self.cls_lut[gid]
+        th = np.take(t, idx) + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
+        gid = np.take(ans["geometry_ids"].numpy(), idx)
+        cls = np.take(self.cls_lut, gid)
         ground = np.flatnonzero(gid == 0)
         if len(ground):
             gi = idx[ground]
@@ -152,7 +153,9 @@ class LidarSimulator:
             H, W = self.world.raster.shape
             np.clip(ix, 0, W - 1, out=ix)
             np.clip(iy, 0, H - 1, out=iy)
-            cls[ground] = self.world.raster[iy, ix]
+            iy *= W
+            iy += ix
+            cls[ground] = np.take(self._raster_flat, iy)
         label = cls.copy()
         prim = None
         for g_id, lut in enumerate(self.inst_luts):
@@ -168,6 +171,6 @@ class LidarSimulator:
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
         out = np.empty((m, 4), np.float32)
         for r_ in range(3):
-            np.multiply(d0[r_, idx], th, out=out[:, r_])
+            np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
         np.clip(r, 0.0, 0.99, out=out[:, 3])
         return out, label
