@@ -1,10 +1,14 @@
 """Inference time of the NLE on CPU: ms per instruction, greedy and beam, one at a time and batched.
 
-    python benchmarks/bench_nle.py [--n 300] [--threads 1] [--checkpoint DIR]
+    python benchmarks/bench_nle.py [--n 300] [--threads 1] [--repeat 3] [--checkpoint DIR]
 
 Instructions are the first N of the test split regenerated from the checkpoint's config; the full
 encoder path is timed (normalisation, no-behaviour check, model), after a warm-up. Both wall time and
-the process's CPU time are printed: on a shared machine the CPU time is the better estimate.
+the process's CPU time are printed: on a shared machine the CPU time is the better estimate. Each row
+is the median of ``--repeat`` passes (and the fastest pass, in brackets).
+
+Greedy decoding of one instruction (or a few) runs the numpy decoder (``model.GreedyOne``); the row
+"greedy (torch)" times the torch decoder on the same one-at-a-time calls, for comparison.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=300)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--checkpoint", default=None)
     args = ap.parse_args()
 
@@ -29,7 +34,10 @@ def main() -> None:
     from kitti_lang.language.train import NLETrainConfig
 
     torch.set_num_threads(args.threads)
+    load0 = _load()
     greedy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
+    greedy_torch = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
+    greedy_torch.ONE_BY_ONE_MAX = 0  # always the torch decoder
     beam = NaturalLanguageEncoder.load(args.checkpoint, beam=4, threads=args.threads)
     rules = NaturalLanguageEncoder.load(engine="rules")
     cfg = NLETrainConfig(**greedy.meta["config"])
@@ -47,21 +55,39 @@ def main() -> None:
         enc.encode_many(items)
         return 1000 * (time.perf_counter() - t0) / len(items), 1000 * (time.process_time() - c0) / len(items)
 
-    for enc in (greedy, beam):  # warm-up
+    def repeated(f, enc):
+        runs = [f(enc, texts) for _ in range(max(1, args.repeat))]
+        wall, cpu = [r[0] for r in runs], [r[1] for r in runs]
+        return statistics.median(wall), min(wall), statistics.median(cpu), min(cpu)
+
+    for enc in (greedy, greedy_torch, beam):  # warm-up
         enc.encode_many(texts[:10])
+        for t in texts[:10]:
+            enc.encode_many([t])
     rows = [
-        ("model greedy", "1", one_by_one(greedy, texts)),
-        ("model greedy", "all", batched(greedy, texts)),
-        ("model beam 4", "1", one_by_one(beam, texts)),
-        ("model beam 4", "all", batched(beam, texts)),
-        ("rules", "1", one_by_one(rules, texts)),
+        ("model greedy", "1", repeated(one_by_one, greedy)),
+        ("greedy (torch)", "1", repeated(one_by_one, greedy_torch)),
+        ("model greedy", "all", repeated(batched, greedy)),
+        ("model beam 4", "1", repeated(one_by_one, beam)),
+        ("model beam 4", "all", repeated(batched, beam)),
+        ("rules", "1", repeated(one_by_one, rules)),
     ]
     print(f"NLE inference, {len(texts)} test instructions (mean {words:.1f} words), torch {torch.__version__}, "
           f"{args.threads} thread(s), {platform.processor() or platform.machine()}")
     print("wall = elapsed time; cpu = this process's CPU time (close to wall on an idle machine)")
-    print(f"{'decoder':<14} {'batch':>6} {'wall ms/instr':>14} {'cpu ms/instr':>13}")
-    for name, b, (ms, cpu) in rows:
-        print(f"{name:<14} {b:>6} {ms:>14.3f} {cpu:>13.3f}")
+    print(f"median of {args.repeat} passes [fastest]; load average before: {load0}, after: {_load()}")
+    print(f"{'decoder':<14} {'batch':>6} {'wall ms/instr':>20} {'cpu ms/instr':>20}")
+    for name, b, (ms, ms_min, cpu, cpu_min) in rows:
+        print(f"{name:<14} {b:>6} {ms:>9.3f} [{ms_min:>7.3f}] {cpu:>9.3f} [{cpu_min:>7.3f}]")
+
+
+def _load() -> str:
+    try:
+        import os
+
+        return " ".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:
+        return "n/a"
 
 
 if __name__ == "__main__":

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from kitti_lang.language.corpus import CorpusConfig, FAMILIES, generate, heldout_templates, split_templates
+from kitti_lang.language.corpus import (CorpusConfig, FAMILIES, fresh_training_examples, generate, heldout_templates,
+                                       split_templates)
 from kitti_lang.language.text import normalise, split_words, SpellFixer
 from kitti_lang.language.tokens import MAX_ENCODING_LEN, TOKENS, Step, check_encoding, steps_to_tokens
 
@@ -79,3 +80,22 @@ def test_heldout_templates_never_reach_training_splits():
     for name, ts in FAMILIES.items():
         tr, ho = split_templates(ts, SMALL.heldout_every)
         assert tr and ho and not set(tr) & set(ho), name
+
+
+def test_fresh_training_examples_are_new_seeded_and_never_evaluation_texts():
+    c = generate(SMALL)
+    a, b = fresh_training_examples(c, 300, 1), fresh_training_examples(c, 300, 1)
+    assert [(e.text, e.tokens) for e in a] == [(e.text, e.tokens) for e in b]
+    other = fresh_training_examples(c, 300, 2)
+    assert [e.text for e in other][:20] != [e.text for e in a][:20]
+
+    def key(e):
+        return " ".join(w for w in split_words(e.text) if w.isalpha())
+
+    evaluation = {key(e) for s in ("val", "test", "heldout") for e in c[s]}
+    held = heldout_templates(SMALL.heldout_every)
+    assert len({key(e) for e in a}) == len(a)
+    for e in a + other:
+        assert key(e) not in evaluation, e.text
+        assert not set(e.templates) & held, e.text
+        assert 1 <= len(e.tokens) <= MAX_ENCODING_LEN and e.split == "train"

@@ -11,8 +11,10 @@ torch = pytest.importorskip("torch")
 from kitti_lang.errors import ModelError  # noqa: E402
 from kitti_lang.language.corpus import CorpusConfig  # noqa: E402
 from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError, default_checkpoint_dir  # noqa: E402
-from kitti_lang.language.model import NLEModelConfig  # noqa: E402
-from kitti_lang.language.train import NLETrainConfig, load_checkpoint, score, train  # noqa: E402
+from kitti_lang.language.corpus import generate  # noqa: E402
+from kitti_lang.language.model import GreedyOne, NLEModelConfig  # noqa: E402
+from kitti_lang.language.people import PEOPLE_DEV  # noqa: E402
+from kitti_lang.language.train import NLETrainConfig, decode_texts, load_checkpoint, score, train  # noqa: E402
 
 from tests.test_language_rules import PAPER  # noqa: E402
 
@@ -67,6 +69,22 @@ def test_encode_many_keeps_order_and_marks_errors(nle):
     rs = nle.encode_many(["take the third left", "blah blah", "turn right at the lights"])
     assert [r.encoding for r in rs] == [("NL", "NL", "L"), None, ("TR",)]
     assert rs[1].as_json() == {"instruction": "blah blah", "error": rs[1].error}
+
+
+def test_numpy_greedy_decoder_matches_torch(nle):
+    """The one-instruction decoder (numpy) gives the batched torch decoder's encodings."""
+    corpus = generate(NLETrainConfig(**nle.meta["config"]).corpus)
+    texts = ([e.text for e in corpus["test"][:250]] + [e.text for e in corpus["heldout"][:250]]
+             + [t for t, _ in PEOPLE_DEV])
+    ref = decode_texts(nle.model, nle.vocab, texts)
+    one = GreedyOne(nle.model)
+    for text, (toks, d) in zip(texts, ref):
+        o = one.decode(nle.vocab.ids(nle.vocab.words(text)))
+        assert o.ids == d.ids, text
+        assert o.prob == pytest.approx(d.prob, abs=1e-4) and o.min_token_prob == pytest.approx(d.min_token_prob, abs=1e-4)
+    # the facade: one at a time (numpy) and in one batch (torch) agree
+    few = texts[:40] + ["hello there", "take the secnod rigth"]
+    assert [r.encoding for r in nle.encode_many(few)] == [nle.encode_many([t])[0].encoding for t in few]
 
 
 def test_missing_checkpoint_is_a_model_error(tmp_path):

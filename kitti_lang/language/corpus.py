@@ -410,8 +410,13 @@ class _Realiser:
         raise KeyError(f"template slot {{{name}}} has no filler")
 
 
-def _sample_plan(r: random.Random) -> list[Step]:
-    m = r.choices([1, 2, 3, 4, 5], weights=[32, 38, 20, 8, 2])[0]
+PLAN_STEPS_WEIGHTS = (32, 38, 20, 8, 2)  # how often a plan has 1, 2, .. 5 decisions
+#: the share of plans with 3 to 5 decisions rises from 30 % to 60 %: long plans are where a model slips
+LONG_PLAN_STEPS_WEIGHTS = (16, 24, 32, 20, 8)
+
+
+def _sample_plan(r: random.Random, steps_weights: tuple[int, ...] = PLAN_STEPS_WEIGHTS) -> list[Step]:
+    m = r.choices([1, 2, 3, 4, 5], weights=steps_weights)[0]
     steps: list[Step] = []
     for _ in range(m):
         side = r.choice(["L", "R"])
@@ -603,6 +608,38 @@ def _key(text: str) -> str:
     return " ".join(w for w in split_words(text) if w.isalpha() or w.startswith("<"))
 
 
+def _make(r: random.Random, cfg: CorpusConfig, n: int, split: str, heldout: bool, seen: set[str],
+          long_share: float = 0.0) -> list[Example]:
+    """n examples with texts unique against (and added to) ``seen``; ``heldout``: one step per
+    instruction uses a held-out template, otherwise none does. ``long_share``: the share of plans drawn
+    with :data:`LONG_PLAN_STEPS_WEIGHTS` (0 for the corpus splits)."""
+    out: list[Example] = []
+    tries = 0
+    while len(out) < n:
+        tries += 1
+        if tries > 50 * n + 1000:
+            raise RuntimeError(f"corpus generator cannot find {n} unique {split} instructions")
+        plan = _sample_plan(r, LONG_PLAN_STEPS_WEIGHTS) if long_share and r.random() < long_share else _sample_plan(r)
+        toks = steps_to_tokens(plan)
+        if not 1 <= len(toks) <= MAX_ENCODING_LEN:
+            continue
+        held_step = r.randrange(len(plan)) if heldout else None
+        try:
+            text, used = realise(plan, r, cfg.heldout_every, held_step, allow_held=heldout)
+        except _NoTemplate:
+            continue
+        text = _surface(text, r, cfg.typo_rate)
+        nw = len(text.split())
+        if nw > cfg.max_words:
+            continue
+        key = _key(text)
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append(Example(text, toks, split, used))
+    return out
+
+
 def generate(config: CorpusConfig | None = None) -> Corpus:
     """Generate all splits. Same config (seed included) -> identical corpus.
 
@@ -611,47 +648,30 @@ def generate(config: CorpusConfig | None = None) -> Corpus:
     cfg = config or CorpusConfig()
     r = random.Random(cfg.seed)
     seen: set[str] = set()
-
-    def make(n: int, split: str, heldout: bool) -> list[Example]:
-        out: list[Example] = []
-        tries = 0
-        while len(out) < n:
-            tries += 1
-            if tries > 50 * n + 1000:
-                raise RuntimeError(f"corpus generator cannot find {n} unique {split} instructions")
-            plan = _sample_plan(r)
-            toks = steps_to_tokens(plan)
-            if not 1 <= len(toks) <= MAX_ENCODING_LEN:
-                continue
-            held_step = r.randrange(len(plan)) if heldout else None
-            try:
-                text, used = realise(plan, r, cfg.heldout_every, held_step, allow_held=heldout)
-            except _NoTemplate:
-                continue
-            text = _surface(text, r, cfg.typo_rate)
-            nw = len(text.split())
-            if nw > cfg.max_words:
-                continue
-            key = _key(text)
-            if key in seen:
-                continue
-            seen.add(key)
-            out.append(Example(text, toks, split, used))
-        return out
-
-    main = make(cfg.n_train + cfg.n_val + cfg.n_test, "main", False)
+    main = _make(r, cfg, cfg.n_train + cfg.n_val + cfg.n_test, "main", False, seen)
     r.shuffle(main)
     a, b = cfg.n_train, cfg.n_train + cfg.n_val
     splits = {
         "train": [Example(e.text, e.tokens, "train", e.templates) for e in main[:a]],
         "val": [Example(e.text, e.tokens, "val", e.templates) for e in main[a:b]],
         "test": [Example(e.text, e.tokens, "test", e.templates) for e in main[b:]],
-        "heldout": make(cfg.n_heldout, "heldout", True),
+        "heldout": _make(r, cfg, cfg.n_heldout, "heldout", True, seen),
     }
     nulls = [Example(_null_example(r, cfg.typo_rate), (), "null") for _ in range(cfg.n_null_train + cfg.n_null_eval)]
     splits["null_train"] = [Example(e.text, (), "null_train") for e in nulls[: cfg.n_null_train]]
     splits["null_eval"] = [Example(e.text, (), "null_eval") for e in nulls[cfg.n_null_train :]]
     return Corpus(cfg, splits)
+
+
+def fresh_training_examples(corpus: Corpus, n: int, round_: int, long_share: float = 0.0) -> list[Example]:
+    """``n`` new training instructions for training round ``round_`` (>= 1): drawn like the train split
+    (training templates only; ``long_share`` of the plans with more decisions, see :func:`_make`) from
+    their own seeded stream, and never equal (after normalisation) to a text of any split of
+    ``corpus``, so val / test / held-out stay unseen. Same corpus, round and share -> same examples."""
+    cfg = corpus.config
+    r = random.Random(f"{cfg.seed}/fresh/{round_}")
+    seen = {_key(e.text) for split in ("val", "test", "heldout", "null_eval") for e in corpus[split]}
+    return _make(r, cfg, n, "train", False, seen, long_share)
 
 
 def heldout_templates(every: int = 5) -> set[str]:

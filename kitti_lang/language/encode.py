@@ -71,6 +71,7 @@ class NaturalLanguageEncoder:
         self.model, self.vocab, self.meta = model, vocab, meta or {}
         self.engine: Engine = engine
         self.beam = beam
+        self._one = None  # numpy greedy decoder for small requests, built on first use
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
@@ -108,12 +109,30 @@ class NaturalLanguageEncoder:
                 toks = parsed[i].tokens
                 results[i] = EncodeResult(instructions[i], toks, None if toks else "the rule parser found no behaviour")
         elif todo:
-            from kitti_lang.language.train import decode_texts
-
-            decoded = decode_texts(self.model, self.vocab, [instructions[i] for i in todo], beam=self.beam)
+            decoded = self._decode([instructions[i] for i in todo])
             for i, (toks, d) in zip(todo, decoded):
                 if toks:
                     results[i] = EncodeResult(instructions[i], toks, None, d.prob)
                 else:
                     results[i] = EncodeResult(instructions[i], None, "the model found no behaviour")
         return [r for r in results if r is not None]
+
+    #: up to this many instructions are decoded one by one in numpy (GreedyOne); more go through torch
+    #: in batches, which is cheaper per instruction from about this size on
+    ONE_BY_ONE_MAX = 8
+
+    def _decode(self, texts: list[str]):
+        """-> (tokens, Decoded) per text. Greedy decoding of a few texts uses the numpy decoder (same
+        encodings as the torch one, without torch's per-op overhead); beams and batches use torch."""
+        from kitti_lang.language.model import TGT_ITOS, GreedyOne
+        from kitti_lang.language.train import decode_texts
+
+        if self.beam > 1 or len(texts) > self.ONE_BY_ONE_MAX or not self.model.cfg.input_feeding:
+            return decode_texts(self.model, self.vocab, texts, beam=self.beam)
+        if self._one is None:
+            self._one = GreedyOne(self.model)
+        out = []
+        for t in texts:
+            d = self._one.decode(self.vocab.ids(self.vocab.words(t)))
+            out.append((tuple(TGT_ITOS[j] for j in d.ids), d))
+        return out

@@ -25,6 +25,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Literal
 
+import numpy as np
 import torch
 from pydantic import BaseModel, ConfigDict, Field
 from torch import Tensor, nn
@@ -253,6 +254,225 @@ class Seq2Seq(nn.Module):
         # score prefers long encodings that pad a count ("NR NR NR R" for "the third right")
         best = max(pool, key=lambda h: h[0])
         return Decoded(best[1], math.exp(best[0]), best[2])
+
+
+# ---------------------------------------------------------------------------------------------------- one instruction
+
+class _OneBlasThread:
+    """numpy's bundled OpenBLAS threads its mat-vecs above ~10k elements; for the tiny mat-vecs of one
+    decoding step the thread hand-offs cost 3-4x the work. This context switches OpenBLAS to one thread
+    and back (through its C API, as threadpoolctl does); where numpy's BLAS is not the bundled OpenBLAS
+    it does nothing."""
+
+    _api: tuple | None | bool = False  # False: not looked up yet; None: not available
+
+    @classmethod
+    def _lookup(cls):
+        if cls._api is False:
+            cls._api = None
+            try:
+                import ctypes
+                import glob
+                import os
+
+                libs = glob.glob(os.path.join(os.path.dirname(np.__file__), os.pardir, "numpy.libs", "lib*openblas*"))
+                for path in libs:
+                    lib = ctypes.CDLL(path)
+                    for prefix, suffix in (("scipy_openblas", "64_"), ("openblas", "64_"), ("openblas", "")):
+                        get = getattr(lib, f"{prefix}_get_num_threads{suffix}", None)
+                        put = getattr(lib, f"{prefix}_set_num_threads{suffix}", None)
+                        if get is not None and put is not None:
+                            put.argtypes = [ctypes.c_int]
+                            cls._api = (get, put)
+                            return cls._api
+            except OSError:
+                cls._api = None
+        return cls._api
+
+    def __enter__(self):
+        api = self._lookup()
+        self._prev = api[0]() if api else None
+        if self._prev is not None and self._prev != 1:
+            api[1](1)
+        return self
+
+    def __exit__(self, *exc):
+        if self._prev is not None and self._prev != 1:
+            self._api[1](self._prev)  # type: ignore[index]
+        return False
+
+
+def _lstm_rows(w: Tensor, hidden: int) -> np.ndarray:
+    """PyTorch LSTM gate rows (i, f, g, o) -> float32 rows (i, f, o, g), the i, f, o rows halved:
+    sigmoid(z) = 0.5 + 0.5 tanh(z / 2), so one tanh over all gates gives every activation."""
+    a = w.detach().float().numpy()
+    i, f, g, o = (a[k * hidden : (k + 1) * hidden] for k in range(4))
+    return np.ascontiguousarray(np.concatenate([0.5 * i, 0.5 * f, 0.5 * o, g], axis=0), dtype=np.float32)
+
+
+def _interleave(parts: list[np.ndarray], hidden: int) -> np.ndarray:
+    """Gate rows of several LSTMs run side by side: (i_1, i_2, .., f_1, f_2, .., o_.., g_..)."""
+    return np.concatenate([p[k * hidden : (k + 1) * hidden] for k in range(4) for p in parts], axis=0)
+
+
+class GreedyOne:
+    """Greedy decoding of one instruction in numpy, from a trained :class:`Seq2Seq` (eval mode).
+
+    The same computation as :meth:`Seq2Seq.greedy` for a batch of one, without torch's per-op
+    overhead (which dominates at batch 1: one decoding step is ~40 tiny ops): the LSTM gates are
+    fused into one mat-vec per layer, both encoder directions run in one loop, the attention keys
+    ``enc @ W_a`` are computed once per instruction, and padding masks are not needed. Results equal
+    the torch decoder's up to float rounding (``tests/test_language_model.py`` checks the encodings).
+    The weights are copied: build a new one after the model changes."""
+
+    def __init__(self, model: Seq2Seq):
+        cfg = model.cfg
+        if not cfg.input_feeding:
+            raise ValueError("GreedyOne needs a model with input feeding")
+        self.cfg = cfg
+        H, L, E = cfg.hidden_size, cfg.num_layers, cfg.embedding_dim
+        self.H, self.L = H, L
+        f32 = lambda t: np.ascontiguousarray(t.detach().float().numpy(), dtype=np.float32)  # noqa: E731
+        self.src_emb = f32(model.src_emb.weight)
+        # encoder: per layer, input weights (both directions stacked) and block-diagonal recurrent weights
+        enc, dirs = model.encoder, (2 if cfg.bidirectional_encoder else 1)
+        h = enc.hidden_size
+        self.enc_h, self.dirs = h, dirs
+        self.enc_layers = []
+        for layer in range(L):
+            sfx = [f"_l{layer}", f"_l{layer}_reverse"][:dirs]
+            w_ih = [_lstm_rows(getattr(enc, "weight_ih" + x), h) for x in sfx]
+            w_hh = [_lstm_rows(getattr(enc, "weight_hh" + x), h) for x in sfx]
+            b = [_lstm_rows(getattr(enc, "bias_ih" + x) + getattr(enc, "bias_hh" + x), h) for x in sfx]
+            blk = np.zeros((4 * h * dirs, h * dirs), dtype=np.float32)
+            rows = _interleave([np.pad(w, ((0, 0), (d * h, (dirs - 1 - d) * h))) for d, w in enumerate(w_hh)], h)
+            blk[:] = rows
+            self.enc_layers.append(([w.T.copy() for w in w_ih], b, blk))
+        # decoder: layer 0 input = [target embedding; feed]; the embedding part is a table per target id
+        dec = model.decoder
+        self.dec_layers = []
+        for layer in range(L):
+            w_ih = _lstm_rows(getattr(dec, f"weight_ih_l{layer}"), H)
+            w_hh = _lstm_rows(getattr(dec, f"weight_hh_l{layer}"), H)
+            b = _lstm_rows(getattr(dec, f"bias_ih_l{layer}") + getattr(dec, f"bias_hh_l{layer}"), H)
+            if layer == 0:
+                self.tgt_table = np.ascontiguousarray(f32(model.tgt_emb.weight) @ w_ih[:, :E].T + b)  # (V, 4H)
+                self.dec_layers.append((np.ascontiguousarray(np.concatenate([w_ih[:, E:], w_hh], 1)), None))
+            else:
+                self.dec_layers.append((np.ascontiguousarray(np.concatenate([w_ih, w_hh], 1)), b))
+        at = model.attn
+        self.mode, self.D = at.mode, at.D
+        self.W_a = f32(at.W_a.weight)
+        self.W_p = f32(at.W_p.weight)
+        self.v_p = f32(at.v_p.weight)[0]
+        self.W_c = f32(at.W_c.weight)  # (H, 2H) on [ctx; h]
+        self.W_out = f32(model.out.weight)
+        self.b_out = f32(model.out.bias)
+
+    @staticmethod
+    def _cell(gates: np.ndarray, c: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        t = np.tanh(gates)
+        s = t[: 3 * n] * 0.5 + 0.5  # i, f, o
+        c = s[n : 2 * n] * c + s[:n] * t[3 * n :]
+        return s[2 * n :] * np.tanh(c), c
+
+    def _encode(self, ids: list[int]):
+        """-> enc (S, H), per-layer final (h, c) of the decoder's initial state."""
+        x = self.src_emb[ids]  # (S, E)
+        S, h, dirs = len(ids), self.enc_h, self.dirs
+        n = h * dirs
+        finals = []
+        for w_ih, b, blk in self.enc_layers:
+            proj = [x @ w + bb for w, bb in zip(w_ih, b)]  # (S, 4h) per direction
+            if dirs == 2:
+                proj[1] = proj[1][::-1]  # the backward direction reads the words from the end
+            xp = np.concatenate([p.reshape(S, 4, h) for p in proj], axis=2).reshape(S, 4 * n)
+            # the cell of _cell, written in place (this loop is half the time of a decode)
+            hs = np.zeros(n, dtype=np.float32)
+            cs = np.zeros(n, dtype=np.float32)
+            out = np.empty((S, n), dtype=np.float32)
+            g = np.empty(4 * n, dtype=np.float32)
+            ig = np.empty(n, dtype=np.float32)
+            sig, gi, gf, go, gg = g[: 3 * n], g[:n], g[n : 2 * n], g[2 * n : 3 * n], g[3 * n :]
+            for k in range(S):
+                np.dot(blk, hs, out=g)
+                g += xp[k]
+                np.tanh(g, out=g)
+                sig *= 0.5
+                sig += 0.5
+                cs *= gf
+                np.multiply(gi, gg, out=ig)
+                cs += ig
+                hs = out[k]
+                np.tanh(cs, out=hs)
+                hs *= go
+            hs = hs.copy()
+            x = np.concatenate([out[:, :h], out[::-1, h:]], axis=1) if dirs == 2 else out
+            finals.append((hs, cs))  # [forward final; backward final] = torch's concatenated state
+        return np.ascontiguousarray(x), finals
+
+    def decode(self, ids: list[int], max_len: int = 16) -> Decoded:
+        """Source ids of one instruction (no padding) -> the greedy encoding, like Seq2Seq.greedy."""
+        with _OneBlasThread():
+            return self._decode(ids, max_len)
+
+    def _decode(self, ids: list[int], max_len: int) -> Decoded:
+        if not ids:
+            ids = [UNK]
+        H = self.H
+        enc, state = self._encode(ids)
+        S = enc.shape[0]
+        keys = enc @ self.W_a  # scores = (W_a h) . enc_s = h . (enc_s W_a)
+        last = float(S - 1)
+        pos = np.arange(S, dtype=np.float32)
+        two_sigma2 = 2.0 * (self.D / 2.0) ** 2
+        hs = [h for h, _ in state]
+        cs = [c for _, c in state]
+        feed = np.zeros(H, dtype=np.float32)
+        y = BOS
+        out: list[int] = []
+        logp = 0.0
+        minp = 1.0
+        for t in range(max_len):
+            x = feed  # unused for layer 0
+            for layer, (w, b) in enumerate(self.dec_layers):
+                if layer == 0:
+                    g = self.tgt_table[y] + w @ np.concatenate([feed, hs[0]])
+                else:
+                    g = w @ np.concatenate([x, hs[layer]]) + b
+                hs[layer], cs[layer] = self._cell(g, cs[layer], H)
+                x = hs[layer]
+            # attention over the source (Luong "general" scores; local-p / local-m window with a Gaussian)
+            scores = keys @ x
+            if self.mode == "global":
+                e = np.exp(scores - scores.max())
+                a = e / e.sum()
+                ctx = a @ enc
+            else:
+                if self.mode == "local-p":
+                    p = float(np.float32(last) * (np.float32(1.0) / (np.float32(1.0) + np.exp(
+                        -np.dot(self.v_p, np.tanh(self.W_p @ x))))))
+                else:
+                    p = min(float(t), last)
+                d = pos - np.float32(p)
+                inside = np.flatnonzero(np.abs(d) <= self.D)  # a run of positions, as in torch (float32)
+                lo, hi = int(inside[0]), int(inside[-1]) + 1
+                sc = scores[lo:hi]
+                e = np.exp(sc - sc.max())
+                a = (e / e.sum()) * np.exp(-(d[lo:hi] ** 2) / np.float32(two_sigma2))
+                ctx = a @ enc[lo:hi]
+            feed = np.tanh(self.W_c @ np.concatenate([ctx, x]))
+            logits = self.W_out @ feed + self.b_out
+            best = int(np.argmax(logits[EOS:])) + EOS  # <pad> and <bos> are never predicted
+            m = float(logits.max())
+            lp = float(logits[best]) - m - math.log(float(np.exp(logits - m).sum()))
+            logp += lp
+            minp = min(minp, math.exp(lp))
+            if best == EOS:
+                break
+            out.append(best)
+            y = best
+        return Decoded(out, math.exp(logp), minp)
 
 
 def count_parameters(model: nn.Module) -> int:

@@ -27,7 +27,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from torch import nn
 
 from kitti_lang.errors import ModelError
-from kitti_lang.language.corpus import Corpus, CorpusConfig, Example, generate
+from kitti_lang.language.corpus import Corpus, CorpusConfig, Example, fresh_training_examples, generate
 from kitti_lang.language.model import BOS, EOS, PAD, TGT_ITOS, TGT_PAD, UNK, NLEModelConfig, Seq2Seq, count_parameters
 from kitti_lang.language.text import (COMMON_WORDS, UNK as UNK_WORD, SpellFixer, canonicalise, count_words, normalise,
                                      split_words)
@@ -52,16 +52,22 @@ class NLETrainConfig(BaseModel):
     seed: int = 0
     corpus: CorpusConfig = CorpusConfig()
     model: NLEModelConfig = NLEModelConfig()
-    epochs: int = Field(16, ge=1)
+    epochs: int = Field(18, ge=1)
     batch_size: int = Field(64, ge=1)
     lr: float = Field(2e-3, gt=0)
-    lr_decay_start: int = Field(11, ge=1, description="halve the learning rate every epoch from this one on")
+    lr_decay_start: int = Field(13, ge=1, description="halve the learning rate every epoch from this one on")
     clip: float = Field(5.0, gt=0)
+    fresh_data: bool = Field(True, description="from epoch 2 on, train each epoch on n_train new generated "
+                             "instructions (training templates only, none equal to a val/test/held-out text)")
+    fresh_long_share: float = Field(0.3, ge=0, le=1, description="share of the fresh instructions drawn with "
+                                    "3-5 decisions more often (corpus.LONG_PLAN_STEPS_WEIGHTS)")
+    label_smoothing: float = Field(0.0, ge=0, lt=1)
     word_dropout: float = Field(0.1, ge=0, lt=1, description="chance a non-keyword source word becomes <unk>")
     min_word_count: int = Field(2, ge=1)
     canonical_nouns: bool = Field(True, description="merge junction / signal noun phrases before the model")
     threads: int = Field(1, ge=1, description="torch CPU threads; 1 is fastest on a shared machine")
-    max_minutes: float = Field(14.0, gt=0, description="stop after the epoch that crosses this wall time")
+    max_minutes: float = Field(14.0, gt=0, description="no new epoch is started when, at the pace of the last "
+                               "one, it would end after this wall time (minutes since the start)")
     max_steps: int | None = Field(None, ge=1, description="stop after this many updates (smoke tests)")
 
 
@@ -178,22 +184,36 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
     vocab = Vocab.build([e.text for e in train_ex], config.min_word_count, config.canonical_nouns)
     model = Seq2Seq(config.model, len(vocab.itos))
     opt = torch.optim.Adam(model.parameters(), lr=config.lr)
-    loss_fn = nn.CrossEntropyLoss(ignore_index=TGT_PAD, reduction="sum")
+    loss_fn = nn.CrossEntropyLoss(ignore_index=TGT_PAD, reduction="sum", label_smoothing=config.label_smoothing)
 
-    items = [(vocab.ids(vocab.words(e.text)), _tgt_ids(e.tokens)) for e in train_ex]
-    keep_mask = [[w in KEYWORDS for w in vocab.words(e.text)] for e in train_ex]
-    kw_by_item = {id(items[i]): keep_mask[i] for i in range(len(items))}
+    def encode_items(examples: Sequence[Example]):
+        words = [vocab.words(e.text) for e in examples]
+        its = [(vocab.ids(w), _tgt_ids(e.tokens)) for w, e in zip(words, examples)]
+        return its, {id(it): [x in KEYWORDS for x in w] for it, w in zip(its, words)}
+
+    items, kw_by_item = encode_items(train_ex)
     steps_per_epoch = math.ceil(len(items) / config.batch_size)
     best = (-1.0, None, 0)
     step = 0
     history = []
     stopped = "epochs"
     tail: list[dict] = []  # weights of the epochs with a decaying learning rate, for averaging
+    epoch_s = 0.0
+    last = 0  # the last epoch trained
     for epoch in range(1, config.epochs + 1):
+        e0 = time.perf_counter()
+        if epoch > 1 and (e0 - t0 + epoch_s) / 60 > config.max_minutes:
+            stopped = "max_minutes"
+            break
+        if config.fresh_data and epoch > 1:
+            items, kw_by_item = encode_items(fresh_training_examples(corpus, len(corpus["train"]), epoch - 1,
+                                                                     config.fresh_long_share)
+                                             + corpus["null_train"])
         if epoch >= config.lr_decay_start:
             for g in opt.param_groups:
                 g["lr"] = config.lr * 0.5 ** (epoch - config.lr_decay_start + 1)
         model.train()
+        last = epoch
         tot_loss, tot_tok = 0.0, 0
         for batch in _batches(items, config.batch_size, rng):
             if config.word_dropout > 0:
@@ -229,9 +249,7 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
         if config.max_steps is not None and step >= config.max_steps:
             stopped = "max_steps"
             break
-        if (time.perf_counter() - t0) / 60 > config.max_minutes:
-            stopped = "max_minutes"
-            break
+        epoch_s = time.perf_counter() - e0
     chosen = f"epoch {best[2]}"
     if len(tail) >= 2:  # the average of the low-learning-rate epochs is often better than any one of them
         avg = {k: (torch.stack([t[k].float() for t in tail]).mean(0).to(tail[0][k].dtype)
@@ -241,7 +259,7 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
         history.append({"epoch": f"average of last {len(tail)}", "val_exact_match": val_avg})
         if val_avg >= best[0]:
             best = (val_avg, avg, best[2])
-            chosen = f"average of epochs {epoch - len(tail) + 1}-{epoch}"
+            chosen = f"average of epochs {last - len(tail) + 1}-{last}"
     model.load_state_dict(best[1])
     train_s = time.perf_counter() - t0
     summary = {
