@@ -338,3 +338,22 @@ def test_bad_goal_and_grid_are_rejected():
         advance_along(np.zeros((2, 3)), -1.0)
     with pytest.raises(PlanningError, match=r"shape \(M, 3\)"):
         advance_along(np.zeros((4, 2)), 1.0)
+
+
+@pytest.mark.parametrize("k", [0, 1, 3, 24])
+def test_disc_closing_matches_scipy_binary_closing(k):
+    from scipy import ndimage
+
+    from kitti_lang.planning.grid import disc_closing
+
+    rng = np.random.default_rng(k)
+    for density in (0.0, 0.3, 0.7, 0.95, 1.0):
+        mask = rng.random((128, 128)) < density
+        mask[40:60, :] = True  # a road band with holes around it
+        if density == 0.0:
+            mask[:] = False
+        if density == 1.0:
+            mask[:] = True
+        yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
+        want = ndimage.binary_closing(mask, structure=(xx * xx + yy * yy) <= k * k) if k else mask
+        assert np.array_equal(disc_closing(mask, k), want)

@@ -84,6 +84,23 @@ class FreeSpace:
     spec: BevSpec
     factor: int
     cleared_cells: int
+    clearance: np.ndarray | None = None  # (H, W) metres from each cell centre to the nearest non-drivable one
+
+    def with_clearance(self, radius_m: float) -> "FreeSpace | None":
+        """The free space for a reference point kept ``radius_m`` (> the car's inflation) from every
+        non-drivable cell, on the same grids, without ego clearing; ``None`` when the start cell is not in it."""
+        if self.clearance is None:
+            return None
+        fine = self.clearance >= radius_m + math.sqrt(2.0) * self.spec.resolution
+        fine &= self.fine
+        coarse = _min_pool(fine, self.factor)
+        rows, cols = _start_block(self.spec, self.factor)
+        if not fine[rows, cols].all():
+            return None
+        fine.setflags(write=False)
+        coarse.setflags(write=False)
+        return FreeSpace(fine=fine, coarse=coarse, spec=self.spec, factor=self.factor, cleared_cells=0,
+                         clearance=self.clearance)
 
     def xy_to_rowcol(self, xy: np.ndarray, coarse: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Ego-frame points (N, 2) -> integer (rows, cols) (may be out of range)."""
@@ -119,6 +136,20 @@ def _start_block(spec: BevSpec, k: int) -> tuple[slice, slice]:
     return slice(r, r + k), slice(c, c + k)
 
 
+def disc_closing(mask: np.ndarray, k: int) -> np.ndarray:
+    """``ndimage.binary_closing(mask, structure=disc)`` with the disc ``x*x + y*y <= k*k`` (cells), the same
+    cells (border value 0, as scipy's), by two Euclidean distance transforms: O(cells) for any radius,
+    where the structuring-element version costs O(cells * k^2) (about 200 ms for the 6 m blind circle)."""
+    if k <= 0:
+        return mask.copy()
+    if not mask.any():
+        return np.zeros_like(mask)
+    dilated = ndimage.distance_transform_edt(~mask) <= k if not mask.all() else np.ones_like(mask)
+    p = k + 2  # erosion: outside the image counts as not in the set
+    eroded = ndimage.distance_transform_edt(np.pad(dilated, p, constant_values=False)) > k
+    return eroded[p:-p, p:-p]
+
+
 def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None = None) -> FreeSpace:
     """Inflate the BEV's non-drivable cells by the car (see module docs) and build both grids."""
     if spec is None:
@@ -131,8 +162,7 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
     res = spec.resolution
     k = int(round(settings.fill_holes_m / res))
     if k > 0 and drive.any():
-        yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
-        closed = ndimage.binary_closing(drive, structure=(xx * xx + yy * yy) <= k * k)
+        closed = disc_closing(drive, k)
         unl = bev == CHANNEL_INDEX["unlabelled"]
         drive = drive | (closed & unl)
         kb = int(round(settings.blind_radius_m / res))
@@ -140,8 +170,7 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
             rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
             rr, cc = np.ogrid[:h, :w]
             near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
-            yy, xx = np.mgrid[-kb:kb + 1, -kb:kb + 1]
-            closed_b = ndimage.binary_closing(drive, structure=(xx * xx + yy * yy) <= kb * kb)
+            closed_b = disc_closing(drive, kb)
             drive = drive | (closed_b & unl & near)
     if not (0 < spec.ego_row < h and 0 < spec.ego_col < w):
         raise PlanningError(f"ego corner ({spec.ego_row}, {spec.ego_col}) is not inside the BEV of shape {drive.shape}")
@@ -166,11 +195,17 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
         clear[rows, cols] = True
         cleared = int((clear & ~fine).sum())
         fine = fine | clear
-    # coarse planning grid: min-pool, padding with blocked cells
+    coarse = _min_pool(fine, factor)
+    fine.setflags(write=False)
+    coarse.setflags(write=False)
+    dist.setflags(write=False)
+    return FreeSpace(fine=fine, coarse=coarse, spec=spec, factor=factor, cleared_cells=cleared, clearance=dist)
+
+
+def _min_pool(fine: np.ndarray, factor: int) -> np.ndarray:
+    """Coarse planning grid: a coarse cell is free only if all its fine cells are (partial blocks: blocked)."""
+    h, w = fine.shape
     hp, wp = -(-h // factor), -(-w // factor)
     pad = np.zeros((hp * factor, wp * factor), bool)
     pad[:h, :w] = fine
-    coarse = pad.reshape(hp, factor, wp, factor).all(axis=(1, 3))
-    fine.setflags(write=False)
-    coarse.setflags(write=False)
-    return FreeSpace(fine=fine, coarse=coarse, spec=spec, factor=factor, cleared_cells=cleared)
+    return pad.reshape(hp, factor, wp, factor).all(axis=(1, 3))

@@ -158,6 +158,18 @@ def plan(
     if math.hypot(goal[0], goal[1]) <= settings.goal_tolerance_m:
         return result(start, "exact", "goal within goal_tolerance_m of the start", "start", 0, goal, yaw)
 
+    if settings.preferred_clearance_m is not None and settings.preferred_clearance_m > settings.inflation_radius_m:
+        wide = _preferred(free, goal, settings, seed)
+        if wide is not None:
+            states, pgoal, pyaw, method, iterations, moved_by = wide
+            if moved_by > 0:
+                notes.append(f"preferred clearance {settings.preferred_clearance_m:g} m: goal moved {moved_by:.2f} m")
+            notes.append(f"kept {settings.preferred_clearance_m:g} m from non-drivable cells")
+            reason = "single steering curve is collision-free" if method == "direct" else \
+                f"exact solution after {iterations} iterations"
+            return result(states, "exact", reason + f" with {settings.preferred_clearance_m:g} m clearance", method,
+                          iterations, pgoal, pyaw)
+
     out = _ompl.solve(free, (goal[0], goal[1], yaw), settings, seed)
     notes.extend(out.notes)
     if out.states is not None:
@@ -182,6 +194,30 @@ def plan(
                       f"{path_length(creep):.2f} m", "creep", out.iterations, goal, yaw)
     return result(start, "failed", f"{no_exact}, no approximate path and no free creep of "
                   f"{settings.min_fallback_m:g} m ahead", "none", out.iterations, goal, yaw)
+
+
+def _preferred(free: FreeSpace, goal: np.ndarray, s: PlannerSettings, seed: int):
+    """An exact path in the free space with the preferred clearance, or ``None``: (states, goal, yaw, method,
+    iterations, goal shift). Its goal is the (reachable) goal, moved at most ``preferred_goal_shift_m``."""
+    wide = free.with_clearance(s.preferred_clearance_m)
+    if wide is None:
+        return None
+    reach = reachable_goal(wide, goal)
+    if reach is None or reach[1] > s.preferred_goal_shift_m:
+        return None
+    g, moved = reach
+    if math.hypot(g[0], g[1]) <= s.goal_tolerance_m:
+        return None
+    yaw = default_goal_yaw(g)
+    tier = s.model_copy(update={"restarts": max(1, s.preferred_restarts), "preferred_clearance_m": None})
+    if s.preferred_restarts == 0:
+        tier = tier.model_copy(update={"max_iterations": 1})
+    out = _ompl.solve(wide, (g[0], g[1], yaw), tier, seed)
+    if out.states is None or not out.exact or (s.preferred_restarts == 0 and out.method != "direct"):
+        return None
+    if first_blocked(free.is_free(out.states[:, :2])) != len(out.states):
+        return None
+    return out.states, g, yaw, out.method, out.iterations, moved
 
 
 def _creep(free: FreeSpace, s: PlannerSettings) -> np.ndarray | None:

@@ -47,6 +47,14 @@ class PlannerSettings(BaseModel):
                                   "this size count as drivable: the LiDAR's blind circle around a recorded pose")
     fill_holes_m: float = Field(0.75, ge=0, description="unlabelled gaps in the road narrower than about twice this "
                                 "(sparse map coverage) count as drivable; observed obstacles never do")
+    preferred_clearance_m: float | None = Field(
+        None, gt=0, description="first plan keeping the car's centre this far from every non-drivable cell (kerbs, "
+        "parked cars): a path that keeps to the middle of the road space instead of grazing the inner kerb of a turn "
+        "across the oncoming lane; when that finds no exact path (a narrow road), plan with the car's inflation. "
+        "None: off")
+    preferred_goal_shift_m: float = Field(
+        2.0, ge=0, description="the preferred-clearance plan is used only if its goal moved at most this far")
+    preferred_restarts: int = Field(1, ge=0, description="RRT* attempts with the preferred clearance (0: direct curve only)")
     plan_resolution_m: float = Field(0.5, gt=0, description="cell size of the planning grid (a multiple of the BEV's)")
     check_step_m: float | None = Field(None, gt=0, description="collision-check step along motions; default half a planning cell")
     path_step_m: float = Field(0.1, gt=0, description="spacing of the returned path's points")

@@ -38,8 +38,11 @@ class ReplaySettings(BaseModel):
     stuck_steps: int = Field(6, ge=1)
     max_plan_failures: int = Field(3, ge=1)
     step_budget_factor: float = Field(2.0, gt=1, description="step limit = factor x route length / step_m + 20")
+    hold_m: float | None = Field(10.0, description="turn tokens: hold the lane until the perceived junction centre is "
+                                 "this close, then plan to the waypoint (None: always plan to the waypoint)")
+    min_hold_m: float = Field(3.0, gt=0, description="shortest lane-holding segment worth planning")
     seed: int = 0
-    planner: PlannerSettings = Field(default_factory=PlannerSettings)
+    planner: PlannerSettings = Field(default_factory=lambda: PlannerSettings(preferred_clearance_m=3.0))
     pointer: PointerSettings = Field(default_factory=PointerSettings)
 
 
@@ -86,6 +89,35 @@ def _perception(scene) -> Perception:
     return Perception(junction=float(scene.junction_ahead), junction_dist_m=float(scene.junction_dist_m),
                       left=float(scene.left), straight=float(scene.straight), right=float(scene.right),
                       light=float(scene.traffic_light))
+
+
+def _with_choices(predictor, net_in, seen: Perception) -> tuple[Perception, tuple[float, float]]:
+    """``seen`` with the distances between the network's waypoints for L and NL, and for R and NR, on this BEV."""
+    import dataclasses
+
+    w = [np.asarray(p.waypoint_ego, np.float64) for p in predictor.predict_tokens(net_in, ["L", "NL", "R", "NR"])]
+    left, right = float(np.linalg.norm(w[0] - w[1])), float(np.linalg.norm(w[2] - w[3]))
+    return dataclasses.replace(seen, left_choice_m=left, right_choice_m=right), (left, right)
+
+
+def _approach_goal(predictor, net_in, pred, token: str, s: "ReplaySettings") -> tuple[np.ndarray, bool]:
+    """Where to plan to this step: the network's waypoint, except on the approach to a turn. A turn token's
+    waypoint lies on the branch, and a path straight to it from far before the junction cuts the corner through
+    the oncoming lane. While the scene head sees the junction centre more than ``hold_m`` ahead, the car holds
+    its lane: it plans to the point ``junction distance - hold_m`` along the network's waypoint for passing
+    that side (NL / NR: the lane through the junction), then turns toward the waypoint from there."""
+    core = token[1:] if token.startswith("T") else token
+    sc = pred.scene
+    if core not in ("L", "R") or s.hold_m is None or sc.junction_ahead < s.pointer.junction_prob:
+        return np.asarray(pred.waypoint_ego, np.float64), False
+    ahead = float(sc.junction_dist_m) - s.hold_m
+    if ahead < s.min_hold_m:
+        return np.asarray(pred.waypoint_ego, np.float64), False
+    w = np.asarray(predictor.predict(net_in, "N" + core).waypoint_ego, np.float64)
+    n = float(np.linalg.norm(w))
+    if n < 1e-6:
+        return np.asarray(pred.waypoint_ego, np.float64), False
+    return w * (min(ahead, n) / n), True
 
 
 def pure_pursuit(path: np.ndarray, step_m: float, lookahead_m: float, free=None) -> tuple[float, float, float]:
@@ -139,7 +171,7 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
     spec = predictor.spec
     occupancy_input = predictor.input_kind != "semantic"
     s = settings
-    pointer = TokenPointer(list(task.tokens), s.pointer)
+    pointer = TokenPointer(list(task.tokens), s.pointer, require_choice=True)
     x, y, yaw = task.start
     traj = [(x, y, yaw)]
     length = float(np.linalg.norm(np.diff(task.gt_route_xy, axis=0), axis=1).sum())
@@ -157,18 +189,28 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         pred = predictor.predict(net_in, token)
         # the pointer sees where the car is and what the scene head says here; a consumed token means the
         # waypoint is predicted again for the next one (rare: once per junction)
-        ev = pointer.update(step, x, y, yaw, _perception(pred.scene))
+        seen = _perception(pred.scene)
+        choice = None
+        if pointer.wants_choice(seen):
+            # is there a choice to make here? the network's waypoints for turning and for passing each side
+            seen, choice = _with_choices(predictor, net_in, seen)
+        ev = pointer.update(step, x, y, yaw, seen)
         if ev is not None and (pointer.current or FINAL_TOKEN) != token:
             token = pointer.current or FINAL_TOKEN
             pred = predictor.predict(net_in, token)
+        goal, held = _approach_goal(predictor, net_in, pred, token, s)
         t2 = time.perf_counter()
         free = free_space(bev, s.planner, spec)
-        res = plan(bev, pred.waypoint_ego, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)
+        res = plan(bev, goal, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)
         t3 = time.perf_counter()
         rec = {"step": step, "x": x, "y": y, "yaw": yaw, "token": token, "wp_x": float(pred.waypoint_ego[0]),
                "wp_y": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
                "plan_len_m": res.length_m, "ms_bev": 1e3 * (t1 - t0), "ms_wgn": 1e3 * (t2 - t1),
                "ms_plan": 1e3 * (t3 - t2), "plan_notes": "; ".join(res.notes), **{f"scene_{k}": v for k, v in pred.scene.as_dict().items()}}
+        if held:
+            rec["hold_x"], rec["hold_y"] = round(float(goal[0]), 2), round(float(goal[1]), 2)
+        if choice is not None:
+            rec["choice_left_m"], rec["choice_right_m"] = round(choice[0], 2), round(choice[1], 2)
         if ev is not None:
             rec["pointer_event"] = f"{ev.manoeuvre} ({'consumed ' + ev.token if ev.consumed else 'kept ' + str(ev.token)})"
         logger.log_step(step_offset + step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)

@@ -24,6 +24,16 @@ NL      went straight through a junction that offered a left (TNL: with a signal
 NR      went straight through a junction that offered a right (TNR: with a signal)
 ======  =====================================================================
 
+**A turn needs a choice.** A bend in the road turns the car as much as a junction does, and the scene head
+sometimes reads a bend as a junction. So an executed turn consumes L / R (TL / TR) only if, while the car was
+still approaching (heading within ``choice_turned_deg`` of the opening one) and the junction was perceived
+within ``choice_dist_m`` ahead, the waypoint network itself showed a choice on that side at least
+``choice_sightings`` times: its waypoint for turning (L) and for passing that side (NL) lay at least
+``choice_m`` apart (R / NR likewise). At a junction the two go to different roads (about 15-25 m apart); at a
+bend both follow the only road (a few metres). The loop computes these distances
+(:attr:`Perception.left_choice_m`, :attr:`Perception.right_choice_m`) from the same BEV and builds the
+pointer with ``require_choice=True``; a pointer without it (fed no choices) consumes on any executed turn.
+
 A passage that does not match the current token consumes nothing (for instance going straight through a
 junction with no left while the token is NL). A turn that contradicts the token is recorded as an event;
 whether it left the route is judged by the episode against the ground truth, not here.
@@ -47,6 +57,10 @@ class PointerSettings(BaseModel):
     exit_steps: int = Field(4, description="... or after this many steps without a junction in view")
     turn_deg: float = Field(45.0, description="heading change that makes a passage a turn")
     settled_deg: float = Field(4.0, description="heading change per step below which a turn is complete")
+    choice_m: float = Field(10.0, description="the network's turn and pass waypoints this far apart show a choice")
+    choice_sightings: int = Field(2, ge=0, description="sightings with a choice that make a turn a junction turn")
+    choice_dist_m: float = Field(15.0, description="choices count while the junction is perceived this close ahead")
+    choice_turned_deg: float = Field(30.0, description="... and the heading is within this of the opening one")
 
 
 @dataclass(frozen=True)
@@ -59,6 +73,8 @@ class Perception:
     straight: float
     right: float
     light: float
+    left_choice_m: float | None = None  # |WGN(L) - WGN(NL)| at this pose (None: not computed)
+    right_choice_m: float | None = None  # |WGN(R) - WGN(NR)|
 
 
 @dataclass
@@ -72,6 +88,9 @@ class Passage:
     light: float = 0.0
     unseen_steps: int = 0
     last_yaw: float | None = None
+    left_choices: int = 0
+    right_choices: int = 0
+    choice_known: bool = False
 
 
 @dataclass(frozen=True)
@@ -83,6 +102,7 @@ class PointerEvent:
     token: str | None  # the token current during the passage
     consumed: bool
     heading_change_deg: float
+    choices: tuple[int, int] | None = None  # sightings showing a left / right choice (None: not computed)
 
 
 def _angle_diff(a: float, b: float) -> float:
@@ -96,6 +116,7 @@ class TokenPointer:
     index: int = 0
     passage: Passage | None = None
     events: list[PointerEvent] = field(default_factory=list)
+    require_choice: bool = False  # turns consume only after choice sightings (the loop feeds them)
 
     @property
     def current(self) -> str | None:
@@ -105,6 +126,11 @@ class TokenPointer:
     def done(self) -> bool:
         return self.index >= len(self.tokens)
 
+    def wants_choice(self, seen: Perception) -> bool:
+        """Whether this sighting could count as a choice (the loop then computes the choice distances)."""
+        s = self.settings
+        return seen.junction >= s.junction_prob and 0.0 <= seen.junction_dist_m <= s.choice_dist_m
+
     def update(self, step: int, x: float, y: float, yaw: float, seen: Perception) -> PointerEvent | None:
         """Feed one step (pose after the step, perception at that pose); returns the closed passage, if any."""
         s = self.settings
@@ -112,13 +138,13 @@ class TokenPointer:
         if self.passage is None:
             if close:
                 self.passage = Passage((x, y), yaw, (x, y))
-                self._collect(seen)
+                self._collect(seen, yaw)
             return None
         p = self.passage
         if close:
             p.last_close_xy = (x, y)
             p.unseen_steps = 0
-            self._collect(seen)
+            self._collect(seen, yaw)
         else:
             p.unseen_steps += 1
         past = math.hypot(x - p.last_close_xy[0], y - p.last_close_xy[1])
@@ -133,10 +159,16 @@ class TokenPointer:
             return self._close(step, yaw)
         return None
 
-    def _collect(self, seen: Perception) -> None:
-        p = self.passage
+    def _collect(self, seen: Perception, yaw: float) -> None:
+        s, p = self.settings, self.passage
         p.left, p.straight, p.right = max(p.left, seen.left), max(p.straight, seen.straight), max(p.right, seen.right)
         p.light = max(p.light, seen.light)
+        if seen.left_choice_m is not None or seen.right_choice_m is not None:
+            p.choice_known = True
+            approaching = abs(math.degrees(_angle_diff(yaw, p.start_yaw))) < s.choice_turned_deg
+            if approaching and self.wants_choice(seen):
+                p.left_choices += int((seen.left_choice_m or 0.0) >= s.choice_m)
+                p.right_choices += int((seen.right_choice_m or 0.0) >= s.choice_m)
 
     def _close(self, step: int, yaw: float) -> PointerEvent:
         s, p = self.settings, self.passage
@@ -145,10 +177,14 @@ class TokenPointer:
         offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob)
         signal = p.light >= s.branch_prob
         token = self.current
-        consumed = token is not None and self._matches(token, manoeuvre, offered, signal)
+        choices = (p.left_choices, p.right_choices) if (p.choice_known or self.require_choice) else None
+        chose = True
+        if self.require_choice and manoeuvre != "straight":
+            chose = choices[0 if manoeuvre == "left" else 1] >= s.choice_sightings
+        consumed = token is not None and chose and self._matches(token, manoeuvre, offered, signal)
         if consumed:
             self.index += 1
-        ev = PointerEvent(step, manoeuvre, offered, signal, token, consumed, round(dyaw, 1))
+        ev = PointerEvent(step, manoeuvre, offered, signal, token, consumed, round(dyaw, 1), choices)
         self.events.append(ev)
         self.passage = None
         return ev
