@@ -38,7 +38,7 @@ from kitti_lang.bev.spec import BevSpec
 from kitti_lang.planning import _ompl
 from kitti_lang.planning.errors import PlanningError
 from kitti_lang.planning.grid import FreeSpace, free_space
-from kitti_lang.planning.path import first_blocked, path_length
+from kitti_lang.planning.path import first_blocked, path_length, reverse_length
 from kitti_lang.planning.settings import PlannerSettings
 
 Status = Literal["exact", "fallback", "failed"]
@@ -216,6 +216,10 @@ def _preferred(free: FreeSpace, goal: np.ndarray, s: PlannerSettings, seed: int)
     if out.states is None or not out.exact or (s.preferred_restarts == 0 and out.method != "direct"):
         return None
     if first_blocked(free.is_free(out.states[:, :2])) != len(out.states):
+        return None
+    # a roomier path is worth it only as a forward drive not much longer than the way there (RRT* in a
+    # narrow corridor of the wide space can return back-and-forth manoeuvres)
+    if reverse_length(out.states) > 0.05 or path_length(out.states) > s.preferred_max_detour * math.hypot(g[0], g[1]) + 1.0:
         return None
     return out.states, g, yaw, out.method, out.iterations, moved
 

@@ -54,6 +54,8 @@ class PlannerSettings(BaseModel):
         "None: off")
     preferred_goal_shift_m: float = Field(
         2.0, ge=0, description="the preferred-clearance plan is used only if its goal moved at most this far")
+    preferred_max_detour: float = Field(1.3, ge=1, description="... and only a forward path at most this times (+1 m) "
+                                        "the straight distance to its goal")
     preferred_restarts: int = Field(1, ge=0, description="RRT* attempts with the preferred clearance (0: direct curve only)")
     plan_resolution_m: float = Field(0.5, gt=0, description="cell size of the planning grid (a multiple of the BEV's)")
     check_step_m: float | None = Field(None, gt=0, description="collision-check step along motions; default half a planning cell")

@@ -91,32 +91,48 @@ def _perception(scene) -> Perception:
                       light=float(scene.traffic_light))
 
 
-def _with_choices(predictor, net_in, seen: Perception) -> tuple[Perception, tuple[float, float]]:
-    """``seen`` with the distances between the network's waypoints for L and NL, and for R and NR, on this BEV."""
+ALTERNATIVES = ("L", "NL", "R", "NR")
+
+
+def _with_choices(seen: Perception, alts: dict) -> tuple[Perception, tuple[float, float]]:
+    """``seen`` with the choice on each side: how far the network's waypoint for turning left (right) lies from
+    the farthest of its waypoints for the other tokens, on this BEV."""
     import dataclasses
 
-    w = [np.asarray(p.waypoint_ego, np.float64) for p in predictor.predict_tokens(net_in, ["L", "NL", "R", "NR"])]
-    left, right = float(np.linalg.norm(w[0] - w[1])), float(np.linalg.norm(w[2] - w[3]))
+    def spread(t):
+        return max(float(np.linalg.norm(alts[t] - alts[o])) for o in ALTERNATIVES if o != t)
+
+    left, right = spread("L"), spread("R")
     return dataclasses.replace(seen, left_choice_m=left, right_choice_m=right), (left, right)
 
 
-def _approach_goal(predictor, net_in, pred, token: str, s: "ReplaySettings") -> tuple[np.ndarray, bool]:
+def _alternatives(predictor, net_in) -> dict:
+    """The network's waypoint for each of L, NL, R, NR on one BEV (the map encoded once)."""
+    return {t: np.asarray(p.waypoint_ego, np.float64) for t, p in zip(ALTERNATIVES, predictor.predict_tokens(net_in, list(ALTERNATIVES)))}
+
+
+def _holding(pred, token: str, s: "ReplaySettings") -> bool:
+    core = token[1:] if token.startswith("T") else token
+    sc = pred.scene
+    return (core in ("L", "R") and s.hold_m is not None and sc.junction_ahead >= s.pointer.junction_prob
+            and float(sc.junction_dist_m) - s.hold_m >= s.min_hold_m)
+
+
+def _approach_goal(predictor, net_in, pred, token: str, s: "ReplaySettings", alts: dict | None = None) -> tuple[np.ndarray, bool]:
     """Where to plan to this step: the network's waypoint, except on the approach to a turn. A turn token's
     waypoint lies on the branch, and a path straight to it from far before the junction cuts the corner through
     the oncoming lane. While the scene head sees the junction centre more than ``hold_m`` ahead, the car holds
     its lane: it plans to the point ``junction distance - hold_m`` along the network's waypoint for passing
     that side (NL / NR: the lane through the junction), then turns toward the waypoint from there."""
+    wp = np.asarray(pred.waypoint_ego, np.float64)
+    if not _holding(pred, token, s):
+        return wp, False
     core = token[1:] if token.startswith("T") else token
-    sc = pred.scene
-    if core not in ("L", "R") or s.hold_m is None or sc.junction_ahead < s.pointer.junction_prob:
-        return np.asarray(pred.waypoint_ego, np.float64), False
-    ahead = float(sc.junction_dist_m) - s.hold_m
-    if ahead < s.min_hold_m:
-        return np.asarray(pred.waypoint_ego, np.float64), False
-    w = np.asarray(predictor.predict(net_in, "N" + core).waypoint_ego, np.float64)
+    w = alts["N" + core] if alts is not None else np.asarray(predictor.predict(net_in, "N" + core).waypoint_ego, np.float64)
     n = float(np.linalg.norm(w))
     if n < 1e-6:
-        return np.asarray(pred.waypoint_ego, np.float64), False
+        return wp, False
+    ahead = float(pred.scene.junction_dist_m) - s.hold_m
     return w * (min(ahead, n) / n), True
 
 
@@ -190,15 +206,17 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         # the pointer sees where the car is and what the scene head says here; a consumed token means the
         # waypoint is predicted again for the next one (rare: once per junction)
         seen = _perception(pred.scene)
-        choice = None
+        choice = alts = None
+        if pointer.wants_choice(seen) or _holding(pred, token, s):
+            alts = _alternatives(predictor, net_in)
         if pointer.wants_choice(seen):
-            # is there a choice to make here? the network's waypoints for turning and for passing each side
-            seen, choice = _with_choices(predictor, net_in, seen)
+            # is there a choice to make here? the network's waypoints for turning and for the other tokens
+            seen, choice = _with_choices(seen, alts)
         ev = pointer.update(step, x, y, yaw, seen)
         if ev is not None and (pointer.current or FINAL_TOKEN) != token:
             token = pointer.current or FINAL_TOKEN
             pred = predictor.predict(net_in, token)
-        goal, held = _approach_goal(predictor, net_in, pred, token, s)
+        goal, held = _approach_goal(predictor, net_in, pred, token, s, alts)
         t2 = time.perf_counter()
         free = free_space(bev, s.planner, spec)
         res = plan(bev, goal, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)

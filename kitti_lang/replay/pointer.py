@@ -25,14 +25,15 @@ NR      went straight through a junction that offered a right (TNR: with a signa
 ======  =====================================================================
 
 **A turn needs a choice.** A bend in the road turns the car as much as a junction does, and the scene head
-sometimes reads a bend as a junction. So an executed turn consumes L / R (TL / TR) only if, while the car was
-still approaching (heading within ``choice_turned_deg`` of the opening one) and the junction was perceived
-within ``choice_dist_m`` ahead, the waypoint network itself showed a choice on that side at least
-``choice_sightings`` times: its waypoint for turning (L) and for passing that side (NL) lay at least
-``choice_m`` apart (R / NR likewise). At a junction the two go to different roads (about 15-25 m apart); at a
-bend both follow the only road (a few metres). The loop computes these distances
-(:attr:`Perception.left_choice_m`, :attr:`Perception.right_choice_m`) from the same BEV and builds the
-pointer with ``require_choice=True``; a pointer without it (fed no choices) consumes on any executed turn.
+sometimes reads a bend as a junction. So an executed turn consumes L / R (TL / TR) only if the waypoint
+network itself showed a choice on that side at most sightings of the approach: the sightings are the steps
+while the junction was perceived within ``choice_dist_m`` ahead and the heading was still within
+``choice_turned_deg`` of the opening one; at a sighting there is a choice on the left when the network's
+waypoint for L lies at least ``choice_m`` from one of its waypoints for the other tokens (NL, R, NR): at a
+junction they go to different roads (about 15-25 m apart), at a bend they all follow the only road (a few
+metres). A strict majority is needed (more than ``choice_share`` of the sightings). The loop computes these
+distances (:attr:`Perception.left_choice_m`, :attr:`Perception.right_choice_m`) from the same BEV and builds
+the pointer with ``require_choice=True``; a pointer without it consumes on any executed turn.
 
 A passage that does not match the current token consumes nothing (for instance going straight through a
 junction with no left while the token is NL). A turn that contradicts the token is recorded as an event;
@@ -57,10 +58,12 @@ class PointerSettings(BaseModel):
     exit_steps: int = Field(4, description="... or after this many steps without a junction in view")
     turn_deg: float = Field(45.0, description="heading change that makes a passage a turn")
     settled_deg: float = Field(4.0, description="heading change per step below which a turn is complete")
-    choice_m: float = Field(10.0, description="the network's turn and pass waypoints this far apart show a choice")
-    choice_sightings: int = Field(2, ge=0, description="sightings with a choice that make a turn a junction turn")
-    choice_dist_m: float = Field(15.0, description="choices count while the junction is perceived this close ahead")
-    choice_turned_deg: float = Field(30.0, description="... and the heading is within this of the opening one")
+    turn_exit_m: float = Field(8.0, description="a turn is not complete while the junction is perceived this close ahead")
+    choice_m: float = Field(10.0, description="a turn waypoint this far from another token's waypoint shows a choice")
+    choice_share: float = Field(0.5, ge=0, lt=1, description="a turn consumes when more than this share of the "
+                                "approach sightings showed a choice on its side")
+    choice_dist_m: float = Field(20.0, description="sightings: the junction perceived this close ahead ...")
+    choice_turned_deg: float = Field(20.0, description="... while the heading is within this of the opening one")
 
 
 @dataclass(frozen=True)
@@ -73,8 +76,8 @@ class Perception:
     straight: float
     right: float
     light: float
-    left_choice_m: float | None = None  # |WGN(L) - WGN(NL)| at this pose (None: not computed)
-    right_choice_m: float | None = None  # |WGN(R) - WGN(NR)|
+    left_choice_m: float | None = None  # max |WGN(L) - WGN(t)|, t in NL, R, NR, at this pose (None: not computed)
+    right_choice_m: float | None = None  # max |WGN(R) - WGN(t)|, t in L, NL, NR
 
 
 @dataclass
@@ -88,6 +91,7 @@ class Passage:
     light: float = 0.0
     unseen_steps: int = 0
     last_yaw: float | None = None
+    sightings: int = 0
     left_choices: int = 0
     right_choices: int = 0
     choice_known: bool = False
@@ -102,7 +106,7 @@ class PointerEvent:
     token: str | None  # the token current during the passage
     consumed: bool
     heading_change_deg: float
-    choices: tuple[int, int] | None = None  # sightings showing a left / right choice (None: not computed)
+    choices: tuple[int, int, int] | None = None  # approach sightings, those with a left / right choice (None: not computed)
 
 
 def _angle_diff(a: float, b: float) -> float:
@@ -152,8 +156,11 @@ class TokenPointer:
         rate = abs(math.degrees(_angle_diff(yaw, p.last_yaw))) if p.last_yaw is not None else 180.0
         p.last_yaw = yaw
         settled = turned < 10 or turned > s.turn_deg
-        # a completed turn closes at once (the next junction may already be in view)
-        if turned > s.turn_deg and rate < s.settled_deg:
+        # a completed turn closes at once (the next junction may already be in view), but not while the
+        # junction is still perceived just ahead: a diagonal line through a wide junction settles briefly
+        # at about 45 degrees halfway through the turn
+        ahead = seen.junction >= s.junction_prob and 0.0 < seen.junction_dist_m <= s.turn_exit_m
+        if turned > s.turn_deg and rate < s.settled_deg and not ahead:
             return self._close(step, yaw)
         if past >= s.exit_m or (p.unseen_steps >= s.exit_steps and settled):
             return self._close(step, yaw)
@@ -167,6 +174,7 @@ class TokenPointer:
             p.choice_known = True
             approaching = abs(math.degrees(_angle_diff(yaw, p.start_yaw))) < s.choice_turned_deg
             if approaching and self.wants_choice(seen):
+                p.sightings += 1
                 p.left_choices += int((seen.left_choice_m or 0.0) >= s.choice_m)
                 p.right_choices += int((seen.right_choice_m or 0.0) >= s.choice_m)
 
@@ -177,10 +185,10 @@ class TokenPointer:
         offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob)
         signal = p.light >= s.branch_prob
         token = self.current
-        choices = (p.left_choices, p.right_choices) if (p.choice_known or self.require_choice) else None
+        choices = (p.sightings, p.left_choices, p.right_choices) if (p.choice_known or self.require_choice) else None
         chose = True
         if self.require_choice and manoeuvre != "straight":
-            chose = choices[0 if manoeuvre == "left" else 1] >= s.choice_sightings
+            chose = choices[1 if manoeuvre == "left" else 2] > s.choice_share * p.sightings
         consumed = token is not None and chose and self._matches(token, manoeuvre, offered, signal)
         if consumed:
             self.index += 1
