@@ -78,7 +78,7 @@ def train_nle(
     config: Optional[Path] = typer.Option(None, "--config", "-c", help="Training config (YAML/JSON, NLETrainConfig)."),
     paper: bool = typer.Option(False, "--paper", help="The paper's sizes: embedding 500, hidden 1024."),
     epochs: Optional[int] = typer.Option(None, "--epochs", min=1),
-    threads: Optional[int] = typer.Option(None, "--threads", min=1, help="torch CPU threads (default 2)."),
+    threads: Optional[int] = typer.Option(None, "--threads", min=1, help="torch CPU threads (default: the config's, 1)."),
     max_steps: Optional[int] = typer.Option(None, "--max-steps", min=1, help="Stop after N updates (smoke test)."),
     evaluate: bool = typer.Option(True, "--eval/--no-eval", help="Evaluate the saved checkpoint afterwards."),
 ) -> None:

@@ -96,17 +96,20 @@ class NaturalLanguageEncoder:
     def encode_many(self, instructions: list[str]) -> list[EncodeResult]:
         results: list[EncodeResult | None] = [None] * len(instructions)
         todo: list[int] = []
-        parsed = [rules.parse(t) for t in instructions]
+        parsed: list[rules.ParseResult | None] = [None] * len(instructions)
         for i, text in enumerate(instructions):
-            if not any(w.isalpha() for w in split_words(text)):
+            words = split_words(text)
+            if not any(w.isalpha() for w in words):
                 results[i] = EncodeResult(text, None, "the instruction has no words")
-            elif not parsed[i].mentions_behaviour:
+                continue
+            parsed[i] = rules.parse_words(words)  # = rules.parse(text), without splitting the text again
+            if not parsed[i].mentions_behaviour:
                 results[i] = EncodeResult(text, None, "it names no turn, side or junction to pass")
             else:
                 todo.append(i)
         if self.engine == "rules":
             for i in todo:
-                toks = parsed[i].tokens
+                toks = parsed[i].tokens  # type: ignore[union-attr]
                 results[i] = EncodeResult(instructions[i], toks, None if toks else "the rule parser found no behaviour")
         elif todo:
             decoded = self._decode([instructions[i] for i in todo])

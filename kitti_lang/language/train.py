@@ -1,8 +1,10 @@
 """Training and evaluation of the NLE model (imports torch through :mod:`kitti_lang.language.model`).
 
 ``train(config, out_dir)`` generates the corpus from the config's seed, builds the vocabulary, trains
-with teacher forcing (Adam, gradient clipping, word dropout to ``<unk>``), keeps the epoch with the best
-validation exact match, and writes ``out_dir/nle.pt`` (weights in float16, vocabulary) and
+with teacher forcing (Adam, gradient clipping, word dropout to ``<unk>``; with ``fresh_data`` every
+epoch after the first sees newly generated instructions of the training templates, see
+:func:`~kitti_lang.language.corpus.fresh_training_examples`), keeps the epoch with the best validation
+exact match (or the average of the low-learning-rate epochs when that is better), and writes ``out_dir/nle.pt`` (weights in float16, vocabulary) and
 ``out_dir/config.json`` (this config, provenance, training time and per-split metrics).
 
 Metrics: *exact match* = the whole predicted encoding equals the gold one; *token accuracy* = matching
