@@ -70,3 +70,44 @@ def test_curve_without_junction_is_not_a_turn():
     ptr = TokenPointer(["L"])
     drive(ptr, [(20, 4.5, lambda i: NOTHING)])
     assert ptr.current == "L" and ptr.events == []
+
+
+def with_choice(perceive, left_m, right_m):
+    """A perception function that also carries the loop's choice distances (the network's turn waypoint vs
+    its waypoints for the other tokens)."""
+    import dataclasses
+
+    return lambda d: (lambda p: dataclasses.replace(p, left_choice_m=left_m, right_choice_m=right_m)
+                      if p.junction >= 0.5 else p)(perceive(d))
+
+
+def test_bend_read_as_junction_does_not_consume_a_turn():
+    # the scene head says "junction" at a bend, but the network's waypoints all follow the one road
+    ptr = TokenPointer(["L", "R"], require_choice=True)
+    drive(ptr, approach_and_pass(10.0, with_choice(crossroad, 1.5, 2.0)))
+    assert ptr.current == "L" and ptr.events[-1].manoeuvre == "left" and not ptr.events[-1].consumed
+    # a junction: turning left and going on lead to different roads
+    drive(ptr, approach_and_pass(10.0, with_choice(crossroad, 20.0, 20.0)))
+    assert ptr.current == "R" and ptr.events[-1].consumed
+
+
+def test_pass_token_needs_a_choice_on_its_side():
+    ptr = TokenPointer(["NR", "R"], require_choice=True)
+    drive(ptr, approach_and_pass(0.0, with_choice(crossroad, 2.0, 2.0)))  # no right branch to skip
+    assert ptr.current == "NR"
+    drive(ptr, approach_and_pass(0.0, with_choice(crossroad, 2.0, 18.0)))
+    assert ptr.current == "R"
+
+
+def test_turn_not_complete_while_the_junction_is_just_ahead():
+    # a diagonal through a wide junction: 50 degrees, settled for a step, junction still 6 m ahead
+    ptr = TokenPointer(["L", "NL"], require_choice=True)
+    seen = with_choice(crossroad, 20.0, 20.0)
+    approach = [(6, 0.0, lambda i: seen(20 - 2 * i) if 20 - 2 * i < 14 else NOTHING),
+                (5, 10.0, lambda i: seen(8 - 0.2 * i)),
+                (2, 0.0, lambda i: seen(6.0))]
+    drive(ptr, approach)
+    assert ptr.current == "L" and ptr.events == []
+    ptr = TokenPointer(["L", "NL"], require_choice=True)
+    drive(ptr, approach + [(4, 10.0, lambda i: NOTHING), (10, 0.0, lambda i: NOTHING)])
+    assert ptr.current == "NL" and ptr.events[-1].manoeuvre == "left"

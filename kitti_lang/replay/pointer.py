@@ -31,7 +31,8 @@ while the junction was perceived within ``choice_dist_m`` ahead and the heading 
 ``choice_turned_deg`` of the opening one; at a sighting there is a choice on the left when the network's
 waypoint for L lies at least ``choice_m`` from one of its waypoints for the other tokens (NL, R, NR): at a
 junction they go to different roads (about 15-25 m apart), at a bend they all follow the only road (a few
-metres). A strict majority is needed (more than ``choice_share`` of the sightings). The loop computes these
+metres). A strict majority is needed (more than ``choice_share`` of the sightings, and at least
+``choice_min_sightings`` of them). NL / NR likewise need a choice on the side passed. The loop computes these
 distances (:attr:`Perception.left_choice_m`, :attr:`Perception.right_choice_m`) from the same BEV and builds
 the pointer with ``require_choice=True``; a pointer without it consumes on any executed turn.
 
@@ -62,6 +63,7 @@ class PointerSettings(BaseModel):
     choice_m: float = Field(10.0, description="a turn waypoint this far from another token's waypoint shows a choice")
     choice_share: float = Field(0.5, ge=0, lt=1, description="a turn consumes when more than this share of the "
                                 "approach sightings showed a choice on its side")
+    choice_min_sightings: int = Field(2, ge=1, description="fewer approach sightings than this show no junction")
     choice_dist_m: float = Field(20.0, description="sightings: the junction perceived this close ahead ...")
     choice_turned_deg: float = Field(20.0, description="... while the heading is within this of the opening one")
 
@@ -155,7 +157,7 @@ class TokenPointer:
         turned = abs(math.degrees(_angle_diff(yaw, p.start_yaw)))
         rate = abs(math.degrees(_angle_diff(yaw, p.last_yaw))) if p.last_yaw is not None else 180.0
         p.last_yaw = yaw
-        settled = turned < 10 or turned > s.turn_deg
+        settled = (turned < 10 or turned > s.turn_deg) and rate < s.settled_deg  # not halfway into a bend
         # a completed turn closes at once (the next junction may already be in view), but not while the
         # junction is still perceived just ahead: a diagonal line through a wide junction settles briefly
         # at about 45 degrees halfway through the turn
@@ -187,8 +189,12 @@ class TokenPointer:
         token = self.current
         choices = (p.sightings, p.left_choices, p.right_choices) if (p.choice_known or self.require_choice) else None
         chose = True
-        if self.require_choice and manoeuvre != "straight":
-            chose = choices[1 if manoeuvre == "left" else 2] > s.choice_share * p.sightings
+        if self.require_choice and token is not None:
+            # the side the token is about: the turn executed (L / R), or the side passed (NL / NR)
+            core = token[1:] if token.startswith("T") else token
+            side = {"L": "left", "NL": "left", "R": "right", "NR": "right"}[core]
+            chose = p.sightings >= s.choice_min_sightings and \
+                choices[1 if side == "left" else 2] > s.choice_share * p.sightings
         consumed = token is not None and chose and self._matches(token, manoeuvre, offered, signal)
         if consumed:
             self.index += 1
