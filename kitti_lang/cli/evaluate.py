@@ -79,12 +79,17 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.eval.report import benchmark_markdown
 
         st = BenchmarkSettings(towns=_csv_list(towns), models=_csv_list(models), town_seed=town_seed, route_seed=route_seed)
+        import time
+
+        t0 = time.perf_counter()
         with progress_bar() as prog:
             df, sources = run_benchmark(st, jobs=jobs, progress=prog)
+        wall_s = time.perf_counter() - t0
         out.mkdir(parents=True, exist_ok=True)
         name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
         df.to_csv(out / f"{name}.csv", index=False)
-        (out / f"{name}.md").write_text(benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources))
+        (out / f"{name}.md").write_text(benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources, wall_s, jobs))
+        console.print(f"{len(df)} episodes in {wall_s / 60:.1f} min")
         console.print(table(df).to_string(index=False))
         from kitti_lang.eval.report import write_summary
 

@@ -72,7 +72,8 @@ def sweep_plot(summary, path: Path) -> None:
     plt.close(fig)
 
 
-def benchmark_markdown(df, command: str, settings: dict, sources: dict) -> str:
+def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: float | None = None,
+                       jobs: int | None = None) -> str:
     lines = ["# Tables IV/V: route benchmark in procedural towns", "",
              "Successes out of the routes with 1 / 2 / 3 turns (the paper: 40 / 20 / 10 per town). Every episode "
              "runs the full loop: NLE on the natural-language instruction, then the waypoint network and RRT* "
@@ -95,8 +96,15 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict) -> str:
         fails = g[~g["success"]].groupby(["model", "failure"]).size()
         if len(fails):
             lines += ["", "Failure reasons: " + "; ".join(f"{m}: {f} ×{n}" for (m, f), n in fails.items())]
+            bad = g[(~g["success"]) & (g["model"] == "cnn-d")]
+            if len(bad):
+                lines += ["", "CNN-D failures: " + "; ".join(
+                    f"{r.route} ({r.gt_tokens}: {r.failure}, waypoints {r.waypoints})" for r in bad.itertuples())]
         nle = g.drop_duplicates("route")
         lines += [f"", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
+    if wall_s is not None:
+        lines += [f"Wall time: {wall_s / 60:.1f} min for {len(df)} episodes"
+                  + (f" with --jobs {jobs}" if jobs else "") + ".", ""]
     lines += [provenance(command, settings, sources)]
     return "\n".join(lines)
 
