@@ -261,6 +261,8 @@ def _shortcut(og, si, path, spacing_m: float):
     inner state's yaw replaced by the direction of travel, which removes Reeds-Shepp detours driven
     backwards or facing the wrong way (RRT* samples random headings)."""
     best = _greedy(og, si, path)
+    if best is None:  # a joined (repaired) path whose dense states do not all connect pairwise: keep it as is
+        best = path
     n = int(float(best.length()) / spacing_m) + 1
     if n <= best.getStateCount():
         return best
