@@ -14,7 +14,8 @@ from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError,
 from kitti_lang.language.corpus import generate  # noqa: E402
 from kitti_lang.language.model import GreedyOne, NLEModelConfig  # noqa: E402
 from kitti_lang.language.people import PEOPLE_DEV  # noqa: E402
-from kitti_lang.language.train import NLETrainConfig, decode_texts, load_checkpoint, score, train  # noqa: E402
+from kitti_lang.language.train import (NLETrainConfig, decay_start, decode_texts, load_checkpoint, score,  # noqa: E402
+                                      train)
 
 from tests.test_language_rules import PAPER  # noqa: E402
 
@@ -22,6 +23,11 @@ from tests.test_language_rules import PAPER  # noqa: E402
 @pytest.fixture(scope="module")
 def nle():
     return NaturalLanguageEncoder.load()
+
+
+@pytest.fixture(scope="module")
+def corpus(nle):
+    return generate(NLETrainConfig(**nle.meta["config"]).corpus)
 
 
 @pytest.fixture(scope="module")
@@ -35,8 +41,12 @@ def test_shipped_checkpoint_is_small_and_documented():
     meta = json.loads((d / "config.json").read_text())
     assert meta["config"]["seed"] == 0
     assert "kitti-lang train nle" in meta["provenance"]["command"]
-    # a regression floor, not the target (reports/nle.md has the measured numbers)
-    assert meta["metrics"]["splits"]["test"]["model"]["exact_match"] >= 0.97
+    # the issue's target on the test split, and floors under the other measured numbers (reports/nle.md)
+    splits = meta["metrics"]["splits"]
+    assert splits["test"]["model"]["exact_match"] >= 0.995
+    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.90
+    assert splits["handwritten"]["model"]["exact_match"] >= 0.97
+    assert meta["train_seconds"] <= 15 * 60
 
 
 @pytest.mark.parametrize("text,gold", PAPER)
@@ -71,9 +81,17 @@ def test_encode_many_keeps_order_and_marks_errors(nle):
     assert rs[1].as_json() == {"instruction": "blah blah", "error": rs[1].error}
 
 
-def test_numpy_greedy_decoder_matches_torch(nle):
+def test_shipped_model_measures_up_on_regenerated_splits(nle, corpus):
+    """Re-measured here, not read from config.json: the first 1000 test instructions (99.6 % when
+    written) and 500 held-out-template ones (90.4 %), through the facade with its no-behaviour check."""
+    for split, n, floor in (("test", 1000, 0.99), ("heldout", 500, 0.88)):
+        ex = corpus[split][:n]
+        got = score([e.tokens for e in ex], [r.encoding for r in nle.encode_many([e.text for e in ex])])
+        assert got["exact_match"] >= floor, (split, got)
+
+
+def test_numpy_greedy_decoder_matches_torch(nle, corpus):
     """The one-instruction decoder (numpy) gives the batched torch decoder's encodings."""
-    corpus = generate(NLETrainConfig(**nle.meta["config"]).corpus)
     texts = ([e.text for e in corpus["test"][:250]] + [e.text for e in corpus["heldout"][:250]]
              + [t for t, _ in PEOPLE_DEV])
     ref = decode_texts(nle.model, nle.vocab, texts)
@@ -115,3 +133,14 @@ def test_tiny_training_smoke_run_roundtrips(tmp_path):
     enc = NaturalLanguageEncoder(model, vocab, meta)
     [r] = enc.encode_many(["take the second left"])  # untrained: any output or a refusal, never a crash
     assert r.encoding is None or set(r.encoding) <= {"L", "R", "NL", "NR", "TL", "TR", "TNL", "TNR"}
+
+
+def test_learning_rate_decay_starts_early_only_when_the_time_budget_needs_it():
+    cfg = NLETrainConfig(epochs=18, lr_decay_start=13, max_minutes=14.0)  # 6 decay epochs
+    # the shipped run's pace (~35-48 s per epoch): the decay starts where configured
+    assert not decay_start(cfg, 12, elapsed_s=477.0, epoch_s=32.2)
+    assert decay_start(cfg, 13, elapsed_s=525.0, epoch_s=47.9)
+    # a machine twice as slow: 6 more epochs at 67 s would end after 14 min, so the decay starts now
+    assert not decay_start(cfg, 7, elapsed_s=400.0, epoch_s=67.0)
+    assert decay_start(cfg, 8, elapsed_s=467.0, epoch_s=67.0)
+    assert not decay_start(cfg, 2, elapsed_s=200.0, epoch_s=200.0)  # the first epoch's pace is not used

@@ -57,7 +57,8 @@ class NLETrainConfig(BaseModel):
     epochs: int = Field(18, ge=1)
     batch_size: int = Field(64, ge=1)
     lr: float = Field(2e-3, gt=0)
-    lr_decay_start: int = Field(13, ge=1, description="halve the learning rate every epoch from this one on")
+    lr_decay_start: int = Field(13, ge=1, description="halve the learning rate every epoch from this one on "
+                                "(earlier on a slow machine, see decay_start)")
     clip: float = Field(5.0, gt=0)
     fresh_data: bool = Field(True, description="from epoch 2 on, train each epoch on n_train new generated "
                              "instructions (training templates only, none equal to a val/test/held-out text)")
@@ -112,6 +113,20 @@ class Vocab:
         final = count_words(probe.words(t) for t in texts)
         keep = sorted((w for w, c in final.items() if c >= min_count and w != UNK_WORD), key=lambda w: (-final[w], w))
         return cls(["<pad>", UNK_WORD] + keep, raw, canonical)
+
+
+def decay_start(config: NLETrainConfig, epoch: int, elapsed_s: float, epoch_s: float) -> bool:
+    """Whether the learning-rate decay starts at ``epoch`` (1-based), ``elapsed_s`` after the start of
+    training, when the last epoch took ``epoch_s``. It starts at ``config.lr_decay_start``, or earlier
+    when, at that pace, the planned decay epochs (``lr_decay_start`` .. ``epochs``) would no longer fit
+    in ``max_minutes``: on a slow (shared) machine the run then still ends with low-learning-rate epochs
+    instead of being cut by the time guard at a high learning rate."""
+    if epoch >= config.lr_decay_start:
+        return True
+    if epoch <= 2 or epoch_s <= 0:  # the first epoch's pace includes warm-up
+        return False
+    n_decay = config.epochs - config.lr_decay_start + 1
+    return elapsed_s + n_decay * epoch_s > 60 * config.max_minutes
 
 
 def _tgt_ids(tokens: Sequence[str]) -> list[int]:
@@ -177,7 +192,7 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
           progress: Callable[[dict], None] | None = None, corpus: Corpus | None = None) -> dict:
     """Train and (if ``out_dir``) save. ``progress`` receives dicts: {"phase", "epoch", "step", "steps",
     "loss", "val_exact_match", "elapsed_s"}. Returns the summary written to config.json."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
     rng = random.Random(config.seed)
@@ -202,6 +217,7 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
     tail: list[dict] = []  # weights of the epochs with a decaying learning rate, for averaging
     epoch_s = 0.0
     last = 0  # the last epoch trained
+    decay_from: int | None = None  # the first epoch with a decaying learning rate
     for epoch in range(1, config.epochs + 1):
         e0 = time.perf_counter()
         if epoch > 1 and (e0 - t0 + epoch_s) / 60 > config.max_minutes:
@@ -211,9 +227,11 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
             items, kw_by_item = encode_items(fresh_training_examples(corpus, len(corpus["train"]), epoch - 1,
                                                                      config.fresh_long_share)
                                              + corpus["null_train"])
-        if epoch >= config.lr_decay_start:
+        if decay_from is None and decay_start(config, epoch, e0 - t0, epoch_s):
+            decay_from = epoch
+        if decay_from is not None:
             for g in opt.param_groups:
-                g["lr"] = config.lr * 0.5 ** (epoch - config.lr_decay_start + 1)
+                g["lr"] = config.lr * 0.5 ** (epoch - decay_from + 1)
         model.train()
         last = epoch
         tot_loss, tot_tok = 0.0, 0
@@ -246,7 +264,7 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
                       "elapsed_s": time.perf_counter() - t0})
         if val["exact_match"] > best[0]:
             best = (val["exact_match"], {k: v.detach().clone() for k, v in model.state_dict().items()}, epoch)
-        if epoch >= config.lr_decay_start:
+        if decay_from is not None:
             tail.append({k: v.detach().clone() for k, v in model.state_dict().items()})
         if config.max_steps is not None and step >= config.max_steps:
             stopped = "max_steps"
@@ -273,7 +291,9 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
         "chosen_weights": chosen,
         "val_exact_match": best[0],
         "stopped": stopped,
+        "lr_decay_from_epoch": decay_from,
         "train_seconds": round(train_s, 1),
+        "train_cpu_seconds": round(time.process_time() - c0, 1),
         "threads": config.threads,
         "history": history,
     }
