@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import sys
 
+import pytest
 from typer.testing import CliRunner
 
 from kitti_lang.cli import _register, app
+from kitti_lang.errors import ConfigError
 
 runner = CliRunner()
 
@@ -38,3 +40,21 @@ def test_bad_model_and_bad_config_are_one_line_errors(tmp_path):
     assert r.exit_code == 1 and "configures model 'ed', but --model is 'cnn-d'" in r.output
     r = _run("wgn", "eval", "--checkpoint", str(tmp_path))
     assert r.exit_code == 1 and "not a waypoint checkpoint" in r.output
+
+
+def test_held_out_worlds_are_refused_as_training_worlds(tmp_path):
+    from kitti_lang.waypoint.pipeline import check_training_worlds
+
+    check_training_worlds(["town1", "town1-seed25", "town1-seed34", "05", "06", "07"])  # allowed
+    for bad, words in (("town2", "held-out test town"), ("00", "held-out test sequence"),
+                       ("03", "held-out test sequence"), ("town1-seed2", "seed of the held-out town town2")):
+        with pytest.raises(ConfigError, match=words):
+            check_training_worlds(["town1", bad])
+    # through the CLI, before any world is built or sampled: one line, exit 1, naming the option
+    r = _run("train", "wgn", "--model", "cnn-d", "--worlds", "town1,town2", "--out", str(tmp_path / "ck"))
+    assert r.exit_code == 1 and "--worlds: town2 is a held-out test town" in r.output
+    r = _run("train", "wgn", "--model", "cnn-d", "--worlds", "town1-seed2", "--finetune", "05", "--out", str(tmp_path / "ck"))
+    assert r.exit_code == 1 and "seed 2" in r.output
+    r = _run("train", "wgn", "--model", "cnn-d", "--finetune", "05,01", "--out", str(tmp_path / "ck"))
+    assert r.exit_code == 1 and "--finetune: 01 is a held-out test sequence" in r.output
+    assert not (tmp_path / "ck").exists()

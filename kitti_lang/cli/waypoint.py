@@ -73,7 +73,9 @@ def train_wgn(
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Checkpoint folder (default: outputs/wgn/<model>)."),
     config: Optional[Path] = typer.Option(None, "--config", "-c", help="Settings (YAML/JSON WgnSettings, or a checkpoint's config.json)."),
     init: Optional[Path] = typer.Option(None, "--init", help="Start from this checkpoint instead of training on the base worlds."),
-    worlds: Optional[str] = typer.Option(None, "--worlds", help="Base training worlds (default: town1)."),
+    worlds: Optional[str] = typer.Option(None, "--worlds", help="Base training worlds, comma-separated (default: town1); "
+                                         "town1-seedS is a town like town1 from seed S. Held-out worlds (role test in "
+                                         "sequences.yaml: town2, 00-03, or a test town's seed) are refused."),
     poses: Optional[int] = typer.Option(None, "--poses", min=10, help="Base poses per world (default 8000; the paper used 4000)."),
     epochs: Optional[int] = typer.Option(None, "--epochs", min=1),
     seed: Optional[int] = typer.Option(None, "--seed", help="Seed of sampling, initialisation and batch order (default 0)."),
@@ -84,6 +86,8 @@ def train_wgn(
     (model.pt, config.json, record.json).
 
     Example: kitti-lang train wgn --model cnn-d --finetune 05,06,07 --out kitti_lang/resources/models/wgn/cnn-d
+
+    Several base towns: --worlds town1,town1-seed25 (sampled with seeds seed, seed+1, ...; recorded in config.json).
     """
     try:
         from kitti_lang.waypoint.settings import MODEL_NAMES

@@ -41,10 +41,35 @@ def _world_data(names, n: int, sampling: SamplingSettings, labels: LabelSettings
     return (WgnData.concat(parts) if len(parts) > 1 else parts[0]), record
 
 
+def check_training_worlds(names, what: str = "--worlds", sequences=None) -> None:
+    """Refuse to train on a held-out world: a KITTI sequence or town whose ``sequences.yaml`` role is
+    ``test`` (the twins of 00-03, town2), or a ``<town>-seedS`` variant generated from a test town's seed
+    (town1-seed2 would share most of town2's grid). Other ``<town>-seedS`` names (towns of that kind from
+    another seed) and the fine-tuning twins are allowed."""
+    from kitti_lang.config import load_sequences, town_entry
+
+    seqs = sequences or load_sequences()
+    test_towns = {e.seed: n for n, e in seqs.towns.items() if e.role == "test"}
+    for name in names:
+        k = seqs.kitti.get(name)
+        if k is not None and k.role == "test":
+            raise ConfigError(f"{what}: {name} is a held-out test sequence (sequences.yaml role: test); "
+                              "the waypoint networks are evaluated on it and never trained on it")
+        e = town_entry(name, seqs)
+        if e is None:
+            continue
+        if name in seqs.towns and e.role == "test":
+            raise ConfigError(f"{what}: {name} is a held-out test town (sequences.yaml role: test)")
+        if name not in seqs.towns and e.seed in test_towns:
+            raise ConfigError(f"{what}: {name} is generated from seed {e.seed}, the seed of the held-out town "
+                              f"{test_towns[e.seed]}; pick another seed")
+
+
 def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = None, spec=None, progress=None,
           log=None, command: str = "") -> Path:
     """Train ``settings.model`` on ``settings.data.worlds`` (or start from the checkpoint ``init``), then
-    fine-tune on ``settings.finetune.worlds`` if set; write the checkpoint folder ``out``."""
+    fine-tune on ``settings.finetune.worlds`` if set; write the checkpoint folder ``out``. Held-out worlds
+    are refused (:func:`check_training_worlds`)."""
     import torch
 
     from kitti_lang.bev import BevSpec
@@ -54,6 +79,9 @@ def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = N
     spec = spec or BevSpec()
     t0 = time.time()
     d = settings.data
+    check_training_worlds(d.worlds, "--worlds")
+    if settings.finetune is not None:
+        check_training_worlds(settings.finetune.worlds, "--finetune")
     base, base_rec = _world_data(d.worlds, d.sampling.poses, d.sampling, d.labels, spec, d.seed, progress, log)
     record: dict = {"model": settings.model.name, "command": command, "git_commit": checkpoint.git_commit(),
                     "torch": torch.__version__, "threads": settings.train.threads, "data": base_rec,
