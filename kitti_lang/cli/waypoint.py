@@ -35,7 +35,8 @@ def _load_config(path: Path):
 
 
 def _settings(model: str, config: Path | None, poses: int | None, epochs: int | None, seed: int | None,
-              dense_width: int | None, worlds: str | None, finetune: str | None, threads: int | None):
+              dense_width: int | None, worlds: str | None, finetune: str | None, threads: int | None,
+              skew_share: float | None = None, skew_min_deg: float | None = None):
     from kitti_lang.waypoint.settings import FinetuneSettings, preset
 
     s = _load_config(config) if config else preset(model)
@@ -47,6 +48,9 @@ def _settings(model: str, config: Path | None, poses: int | None, epochs: int | 
         data = data.model_copy(update={"sampling": data.sampling.model_copy(update={"poses": poses})})
     if worlds is not None:
         data = data.model_copy(update={"worlds": tuple(_split(worlds))})
+    skew = {k: v for k, v in (("skew_share", skew_share), ("skew_min_deg", skew_min_deg)) if v is not None}
+    if skew:
+        data = data.model_copy(update={"sampling": data.sampling.model_copy(update=skew)})
     upd["data"] = data
     tr = s.train
     if epochs is not None:
@@ -81,6 +85,11 @@ def train_wgn(
     seed: Optional[int] = typer.Option(None, "--seed", help="Seed of sampling, initialisation and batch order (default 0)."),
     dense_width: Optional[int] = typer.Option(None, "--dense-width", min=8, help="CNN-D dense width (the paper: 1024)."),
     threads: Optional[int] = typer.Option(None, "--threads", min=1, max=2, help="torch threads (default 1)."),
+    skew_share: Optional[float] = typer.Option(None, "--skew-share", min=0.0, max=1.0,
+                                               help="Share of the near-junction base poses drawn before skewed junctions "
+                                                    "(an arm > --skew-min-deg off its chord; default 0: none). Base worlds only."),
+    skew_min_deg: Optional[float] = typer.Option(None, "--skew-min-deg", min=0.0, max=90.0,
+                                                 help="Arm skew (deg) that makes a junction skewed for --skew-share (default 15)."),
 ) -> None:
     """Train a waypoint network on the towns' BEVs (and fine-tune it on KITTI twins) into a checkpoint folder
     (model.pt, config.json, record.json).
@@ -94,7 +103,8 @@ def train_wgn(
 
         if model not in MODEL_NAMES:
             raise ConfigError(f"--model {model!r}: expected one of {', '.join(MODEL_NAMES)}")
-        settings = _settings(model, config, poses, epochs, seed, dense_width, worlds, finetune, threads)
+        settings = _settings(model, config, poses, epochs, seed, dense_width, worlds, finetune, threads, skew_share,
+                             skew_min_deg)
         out = out or Path("outputs/wgn") / model
         from kitti_lang.waypoint.pipeline import train
 

@@ -169,6 +169,41 @@ def _lanes(graph) -> tuple[list[tuple[int, int]], np.ndarray]:
     return lanes, np.asarray(lengths)
 
 
+SKEW_ARM_M = 16.0  # an arm's direction is read this far out from the junction centre
+
+
+def junction_skew_deg(graph, node: int, at_m: float = SKEW_ARM_M) -> float:
+    """Largest skew over a junction's arms: the angle between an arm's direction ``at_m`` out from the centre
+    and the chord of its road (a bent road leaving the junction off the grid, like town2's road 16 at node 5,
+    gives ~25 deg; town1's arms stay within ~13 deg). 0 for a node that is not a junction."""
+    if not graph.nodes[node].is_junction:
+        return 0.0
+    worst = 0.0
+    for r in graph.roads.values():
+        if node not in (r.u, r.v):
+            continue
+        P = r.oriented(node)
+        s = np.r_[0.0, np.cumsum(np.hypot(*np.diff(P, axis=0).T))]
+        k = min(int(np.searchsorted(s, at_m)), len(P) - 1)
+        d, c = P[k] - P[0], P[-1] - P[0]
+        if not (np.any(d) and np.any(c)):
+            continue
+        a = abs((math.degrees(math.atan2(d[1], d[0]) - math.atan2(c[1], c[0])) + 180.0) % 360.0 - 180.0)
+        worst = max(worst, a)
+    return worst
+
+
+def skewed_lanes(graph, lanes, min_deg: float) -> np.ndarray:
+    """Mask over ``lanes`` ((road, from_node)): the lane's far node is a junction with skew >= ``min_deg``."""
+    skew = {n: junction_skew_deg(graph, n) for n in graph.nodes}
+    out = []
+    for rid, a in lanes:
+        r = graph.roads[rid]
+        b = r.v if a == r.u else r.u
+        out.append(skew[b] >= min_deg)
+    return np.asarray(out, bool)
+
+
 def _lane_pose(graph, road: int, from_node: int, s: float, lateral: float) -> tuple[np.ndarray, float]:
     """World point at arc ``s`` along the right lane of ``road`` driven from ``from_node`` (+ lateral, left)."""
     from kitti_lang.waypoint.roads import arc_lengths, point_at
@@ -228,8 +263,11 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
     prob = lengths / lengths.sum()
     rows: dict[str, list] = {a: [] for a in ARRAYS}
     n_near = int(round(n * sampling.junction_share))
-    want = {"near": n_near, "far": n - n_near}
-    have = {"near": 0, "far": 0}
+    skew_mask = skewed_lanes(g, lanes, sampling.skew_min_deg) if sampling.skew_share > 0 else np.zeros(len(lanes), bool)
+    n_skew = int(round(n_near * sampling.skew_share)) if skew_mask.any() else 0
+    skew_prob = np.where(skew_mask, lengths, 0.0) / max(float(lengths[skew_mask].sum()), 1e-9) if n_skew else None
+    want = {"near": n_near - n_skew, "far": n - n_near, "skew": n_skew}
+    have = {"near": 0, "far": 0, "skew": 0}
     tries, base = 0, 0
     t0 = time.time()
     max_tries = 60 * n + 1000
@@ -238,9 +276,11 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
         if tries > max_tries:
             raise DataError(world.name, f"could only sample {base} of {n} observed poses in {tries} tries "
                                         "(is the map database empty or the road graph off the map?)")
-        li = int(rng.choice(len(lanes), p=prob))
+        skew_draw = have["skew"] < want["skew"]
+        li = int(rng.choice(len(lanes), p=skew_prob if skew_draw else prob))
         rid, a = lanes[li]
-        s = float(rng.uniform(0.0, lengths[li]))
+        # a skew draw: within the junction zone before the lane's (skewed) far junction
+        s = float(rng.uniform(max(0.0, lengths[li] - sampling.junction_zone_m - 2.0) if skew_draw else 0.0, lengths[li]))
         lat = float(rng.uniform(-sampling.max_lateral_m, sampling.max_lateral_m)) if lateral else 0.0
         xy, heading = _lane_pose(g, rid, a, s, lat)
         try:
@@ -253,6 +293,11 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
         if j is None and float(roads0.routes["ahead"].s[-1]) < MIN_ROAD_AHEAD_M:
             continue  # the end of a dead end: nothing to drive to
         bucket = "near" if (j is not None and j.distance_m <= sampling.junction_zone_m) else "far"
+        if skew_draw:
+            r = g.roads[rid]
+            if bucket != "near" or j.node != (r.v if a == r.u else r.u):
+                continue
+            bucket = "skew"
         if have[bucket] >= want[bucket]:
             continue
         yaws = [math.radians(y) * rng.choice([-1, 1]) for y in yaws_deg] if yaws_deg else \
@@ -284,16 +329,26 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
     arrays = {k: np.asarray(v, dtype=dtypes[k]) for k, v in rows.items()}
     meta = {"world": world.name, "source": world.source, "base_poses": n, "samples": int(len(arrays["bev"])),
             "tries": tries, "seconds": round(time.time() - t0, 1), "seed": seed,
-            "yaws_deg": list(yaws_deg) if yaws_deg else None}
+            "yaws_deg": list(yaws_deg) if yaws_deg else None,
+            "skew": {"lanes": int(skew_mask.sum()), "poses": have["skew"]} if sampling.skew_share > 0 else None}
     return WgnData(**arrays, worlds=[world.name], meta=meta)
 
 
 # ---- cache ------------------------------------------------------------------------------------------------
 
+def _unkeyed(sampling: SamplingSettings, graph=None) -> set[str]:
+    """Sampling fields left out of the cache key: ``poses`` (``n`` is keyed), and the skew fields while they
+    change nothing: ``skew_share`` 0, or a world without skewed junctions (so datasets cached before the
+    option existed keep their keys)."""
+    inert = sampling.skew_share == 0 or (graph is not None and not skewed_lanes(graph, _lanes(graph)[0],
+                                                                                  sampling.skew_min_deg).any())
+    return {"poses"} | ({"skew_share", "skew_min_deg"} if inert else set())
+
+
 def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                 yaws_deg, lateral: bool) -> str:
     return stable_hash({"v": DATASET_VERSION, "world": world.name, "world_key": world.key, "n": n,
-                        "sampling": sampling.model_dump(mode="json", exclude={"poses"}), "labels": labels.model_dump(mode="json"),
+                        "sampling": sampling.model_dump(mode="json", exclude=_unkeyed(sampling, world.graph)), "labels": labels.model_dump(mode="json"),
                         "spec": spec.as_dict(), "seed": seed, "yaws": list(yaws_deg) if yaws_deg else None,
                         "lateral": lateral})
 

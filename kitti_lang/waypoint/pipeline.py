@@ -103,7 +103,9 @@ def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = N
                            "history": res.history}
     if settings.finetune is not None and settings.finetune.worlds:
         ft = settings.finetune
-        fdata, frec = _world_data(ft.worlds, ft.poses, d.sampling, d.labels, spec, FINETUNE_SEED, progress, log)
+        # skew oversampling (SamplingSettings.skew_share) is for the base towns only; the twins keep plain sampling
+        fsampling = d.sampling.model_copy(update={"skew_share": 0.0})
+        fdata, frec = _world_data(ft.worlds, ft.poses, fsampling, d.labels, spec, FINETUNE_SEED, progress, log)
         res = train_net(settings, fdata, spec, net=net, epochs=ft.epochs, lr=ft.lr, mix=base,
                         mix_share=ft.mix_base_share, progress=progress, log=log)
         net = res.net

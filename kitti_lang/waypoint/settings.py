@@ -43,6 +43,10 @@ class SamplingSettings(Strict):
     max_yaw_deg: float = Field(75.0, ge=0, description="yaw perturbation drawn uniformly in +-this")
     max_lateral_m: float = Field(1.5, ge=0, description="lateral offset from the lane centre drawn in +-this")
     min_before_junction_m: float = Field(1.0, ge=0, description="no poses closer than this before a junction centre")
+    skew_share: float = Field(0.0, ge=0, le=1, description="share of the junction_share poses drawn on lanes that "
+                              "approach a skewed junction (an arm more than skew_min_deg off its chord, see "
+                              "dataset.junction_skew_deg); 0 = plain length-weighted sampling")
+    skew_min_deg: float = Field(15.0, ge=0, le=90, description="arm skew that makes a junction skewed (skew_share)")
 
 
 class DatasetSettings(Strict):
