@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
-from kitti_lang.replay.pointer import Perception, TokenPointer
+from kitti_lang.replay.pointer import Perception, PointerSettings, TokenPointer
 
 NOTHING = Perception(0.0, 99.0, 0.0, 1.0, 0.0, 0.0)
 
@@ -111,3 +112,52 @@ def test_turn_not_complete_while_the_junction_is_just_ahead():
     ptr = TokenPointer(["L", "NL"], require_choice=True)
     drive(ptr, approach + [(4, 10.0, lambda i: NOTHING), (10, 0.0, lambda i: NOTHING)])
     assert ptr.current == "NL" and ptr.events[-1].manoeuvre == "left"
+
+
+def with_branches(perceive, wps, left_m=18.0, right_m=18.0):
+    """A junction with a choice on both sides and the network's ego-frame waypoints for L, NL, R, NR."""
+    return lambda d: dataclasses.replace(perceive(d), left_choice_m=left_m, right_choice_m=right_m, branch_wps=wps)
+
+
+SHALLOW_LEFT = ((18.0, 12.0), (24.0, 0.0), (18.0, -12.0), (24.0, 0.0))  # L 34 deg left of straight on
+
+
+def test_shallow_turn_counts_when_the_car_took_the_branch():
+    # a junction whose left branch leaves at about 30 degrees: below turn_deg, but the car drove toward the
+    # network's L waypoint, not toward its straight-on ones
+    def run(settings):
+        ptr = TokenPointer(["L", "R"], settings, require_choice=True)
+        seen = with_branches(crossroad, SHALLOW_LEFT)
+        drive(ptr, [(6, 0.0, lambda i: seen(14 - 2 * i)), (3, 10.0, lambda i: seen(2 - 2 * i)),
+                    (10, 0.0, lambda i: NOTHING)])
+        return ptr
+
+    ptr = run(PointerSettings())
+    assert ptr.current == "R" and ptr.events[-1].manoeuvre == "left", ptr.events
+    ptr = run(PointerSettings(branch_band_deg=None))  # by heading change alone: straight
+    assert ptr.current == "L" and ptr.events[-1].manoeuvre == "straight"
+
+
+def test_bend_straight_on_through_a_junction_is_not_a_turn():
+    # the road straight on bends 50 degrees right inside a junction that also has a right branch (farther
+    # right); the car follows the network's straight-on (NR) waypoints: it passed the right, it did not take it
+    wps = ((18.0, 12.0), (22.0, -6.0), (8.0, -20.0), (22.0, -6.0))
+    ptr = TokenPointer(["NR", "R"], require_choice=True)
+    seen = with_branches(crossroad, wps)
+    drive(ptr, [(6, 0.0, lambda i: seen(14 - 2 * i)), (5, -10.0, lambda i: seen(2 - 2 * i)),
+                (10, 0.0, lambda i: NOTHING)])
+    assert ptr.events[-1].manoeuvre == "straight" and ptr.current == "R", ptr.events
+    ptr = TokenPointer(["NR", "R"], PointerSettings(branch_band_deg=None), require_choice=True)
+    drive(ptr, [(6, 0.0, lambda i: seen(14 - 2 * i)), (5, -10.0, lambda i: seen(2 - 2 * i)),
+                (10, 0.0, lambda i: NOTHING)])
+    assert ptr.events[-1].manoeuvre == "right" and ptr.current == "NR"  # by heading change alone: a right turn
+
+
+def test_branch_against_the_token_does_not_override_the_heading():
+    # the car drifts 30 degrees left toward the network's L waypoint while the token is NR: the vote would say
+    # left, but only the token's own manoeuvre may settle an ambiguous heading change (here: straight)
+    ptr = TokenPointer(["NR", "R"], require_choice=True)
+    seen = with_branches(crossroad, SHALLOW_LEFT)
+    drive(ptr, [(6, 0.0, lambda i: seen(14 - 2 * i)), (3, 10.0, lambda i: seen(2 - 2 * i)),
+                (10, 0.0, lambda i: NOTHING)])
+    assert ptr.events[-1].manoeuvre == "straight" and ptr.current == "R", ptr.events

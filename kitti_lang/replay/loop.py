@@ -4,6 +4,11 @@ Per step: query the map database at the virtual pose -> 9-channel BEV -> the way
 local waypoint for the current token -> OMPL RRT* plans to it on the BEV -> the pose advances
 ``step_m`` along the plan -> the token pointer sees the new pose and the scene -> repeat.
 
+Two steps stand between the network's waypoint and the planner's goal: on the approach to a turn the car
+holds its lane (``hold_m``), and once the perceived junction centre is within ``commit_m`` the waypoint of that
+step is kept in the world and followed through the junction (``commit_steps``, ``commit_min_ahead_m``): under
+the car the scene head loses the junction and the waypoint can flip to another branch.
+
 The loop sees only the map database (scans + labels + poses) and the instruction's tokens. The ground
 truth (route polyline and waypoints from the annotation) is used only by the judge, to end an episode:
 success when every ground-truth waypoint has been passed in order (the last one is the destination);
@@ -41,6 +46,12 @@ class ReplaySettings(BaseModel):
     hold_m: float | None = Field(10.0, description="turn tokens: hold the lane until the perceived junction centre is "
                                  "this close, then plan to the waypoint (None: always plan to the waypoint)")
     min_hold_m: float = Field(3.0, gt=0, description="shortest lane-holding segment worth planning")
+    commit_m: float | None = Field(8.0, description="inside a junction the network's waypoint is unstable (the scene "
+                                   "head loses the junction under the car): once the perceived junction centre is this "
+                                   "close, the waypoint of that step is kept (in the world) and followed through the "
+                                   "junction (None: never)")
+    commit_steps: int = Field(6, ge=1, description="... for at most this many steps")
+    commit_min_ahead_m: float = Field(6.0, gt=0, description="... while the kept waypoint is still this far ahead")
     seed: int = 0
     planner: PlannerSettings = Field(default_factory=lambda: PlannerSettings(preferred_clearance_m=3.0))
     pointer: PointerSettings = Field(default_factory=PointerSettings)
@@ -103,7 +114,8 @@ def _with_choices(seen: Perception, alts: dict) -> tuple[Perception, tuple[float
         return max(float(np.linalg.norm(alts[t] - alts[o])) for o in ALTERNATIVES if o != t)
 
     left, right = spread("L"), spread("R")
-    return dataclasses.replace(seen, left_choice_m=left, right_choice_m=right), (left, right)
+    wps = tuple((float(alts[t][0]), float(alts[t][1])) for t in ALTERNATIVES)
+    return dataclasses.replace(seen, left_choice_m=left, right_choice_m=right, branch_wps=wps), (left, right)
 
 
 def _alternatives(predictor, net_in) -> dict:
@@ -171,6 +183,11 @@ def pure_pursuit(path: np.ndarray, step_m: float, lookahead_m: float, free=None)
     return out
 
 
+def _world2ego(x, y, yaw, wx, wy) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([c * (wx - x) + s * (wy - y), -s * (wx - x) + c * (wy - y)])
+
+
 def _ego2world(x, y, yaw, dx, dy, dyaw):
     c, s = math.cos(yaw), math.sin(yaw)
     return x + c * dx - s * dy, y + s * dx + c * dy, (yaw + dyaw + math.pi) % (2 * math.pi) - math.pi
@@ -196,6 +213,8 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
     fails = stuck = 0
     failure, records, dist = "step limit", [], 0.0
     step = 0
+    committed = None  # (token, world x, world y, steps): the waypoint kept through a junction
+    armed = True  # a new commitment needs the junction out of commit range first
     for step in range(1, max_steps + 1):
         t0 = time.perf_counter()
         bev = db.bev(x, y, yaw, spec)
@@ -217,6 +236,27 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
             token = pointer.current or FINAL_TOKEN
             pred = predictor.predict(net_in, token)
         goal, held = _approach_goal(predictor, net_in, pred, token, s, alts)
+        # through a junction: the waypoint of the step where the junction centre came within commit_m, kept in
+        # the world (the network's waypoint flips between branches while the car is inside the junction)
+        wp = np.asarray(pred.waypoint_ego, np.float64)
+        commit = None
+        if s.commit_m is not None:
+            near = (pred.scene.junction_ahead >= s.pointer.junction_prob
+                    and float(pred.scene.junction_dist_m) <= s.commit_m)
+            if committed is not None:
+                c = _world2ego(x, y, yaw, committed[1], committed[2])
+                if committed[0] != token or c[0] < s.commit_min_ahead_m or committed[3] >= s.commit_steps:
+                    committed = None
+                else:
+                    committed = (*committed[:3], committed[3] + 1)
+                    commit = c
+            elif near and armed and not held and float(wp[0]) >= s.commit_min_ahead_m:
+                wx, wy, _ = _ego2world(x, y, yaw, float(wp[0]), float(wp[1]), 0.0)
+                committed, armed = (token, wx, wy, 0), False
+            if not near and committed is None:
+                armed = True
+        if commit is not None and not held:
+            goal = commit
         t2 = time.perf_counter()
         free = free_space(bev, s.planner, spec)
         res = plan(bev, goal, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)
@@ -225,6 +265,8 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
                "wp_y": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
                "plan_len_m": res.length_m, "ms_bev": 1e3 * (t1 - t0), "ms_wgn": 1e3 * (t2 - t1),
                "ms_plan": 1e3 * (t3 - t2), "plan_notes": "; ".join(res.notes), **{f"scene_{k}": v for k, v in pred.scene.as_dict().items()}}
+        if commit is not None:
+            rec["commit_x"], rec["commit_y"] = round(float(commit[0]), 2), round(float(commit[1]), 2)
         if held:
             rec["hold_x"], rec["hold_y"] = round(float(goal[0]), 2), round(float(goal[1]), 2)
         if choice is not None:

@@ -15,6 +15,12 @@ evidence of each branch and of a signal while it is open, and closes as soon as 
 ``exit_m`` past the point where the junction was last seen close (or no junction is perceived for
 ``exit_steps`` steps and the heading has settled). The manoeuvre of the passage is the heading change
 from opening to closing: ``left`` above ``+turn_deg``, ``right`` below ``-turn_deg``, else ``straight``.
+Inside ``branch_band_deg`` the heading change alone is ambiguous: a junction whose branch leaves at 30-40
+degrees, or a road straight on that bends 40-50 degrees inside a junction. There the manoeuvre is the branch the
+car drove toward: at each approach sighting the loop gives the network's waypoints for L, NL, R and NR
+(:attr:`Perception.branch_wps`); the direction from that sighting to the car at closing is nearest to the
+direction of one of them (NL / NR: straight on), and a strict majority of sightings decides; it counts only for
+the branch the current token asks for (straight or the side the heading turned to), never against it.
 
 Consumption of the current token at a closed passage:
 
@@ -66,6 +72,10 @@ class PointerSettings(BaseModel):
     choice_min_sightings: int = Field(2, ge=1, description="fewer approach sightings than this show no junction")
     choice_dist_m: float = Field(20.0, description="sightings: the junction perceived this close ahead ...")
     choice_turned_deg: float = Field(20.0, description="... while the heading is within this of the opening one")
+    branch_band_deg: tuple[float, float] | None = Field(
+        (20.0, 70.0), description="a heading change inside this band is ambiguous (a shallow junction, a bend in "
+        "the road straight on): the manoeuvre is the branch whose approach waypoint the car drove toward "
+        "(None: heading change only)")
 
 
 @dataclass(frozen=True)
@@ -80,6 +90,7 @@ class Perception:
     light: float
     left_choice_m: float | None = None  # max |WGN(L) - WGN(t)|, t in NL, R, NR, at this pose (None: not computed)
     right_choice_m: float | None = None  # max |WGN(R) - WGN(t)|, t in L, NL, NR
+    branch_wps: tuple | None = None  # ego-frame WGN waypoints for L, NL, R, NR at this pose (None: not computed)
 
 
 @dataclass
@@ -97,6 +108,7 @@ class Passage:
     left_choices: int = 0
     right_choices: int = 0
     choice_known: bool = False
+    branch_bearings: list = field(default_factory=list)  # per sighting: (x, y, world bearing of W(L), W(NL), W(R), W(NR))
 
 
 @dataclass(frozen=True)
@@ -144,13 +156,13 @@ class TokenPointer:
         if self.passage is None:
             if close:
                 self.passage = Passage((x, y), yaw, (x, y))
-                self._collect(seen, yaw)
+                self._collect(seen, yaw, x, y)
             return None
         p = self.passage
         if close:
             p.last_close_xy = (x, y)
             p.unseen_steps = 0
-            self._collect(seen, yaw)
+            self._collect(seen, yaw, x, y)
         else:
             p.unseen_steps += 1
         past = math.hypot(x - p.last_close_xy[0], y - p.last_close_xy[1])
@@ -163,12 +175,12 @@ class TokenPointer:
         # at about 45 degrees halfway through the turn
         ahead = seen.junction >= s.junction_prob and 0.0 < seen.junction_dist_m <= s.turn_exit_m
         if turned > s.turn_deg and rate < s.settled_deg and not ahead:
-            return self._close(step, yaw)
+            return self._close(step, yaw, x, y)
         if past >= s.exit_m or (p.unseen_steps >= s.exit_steps and settled):
-            return self._close(step, yaw)
+            return self._close(step, yaw, x, y)
         return None
 
-    def _collect(self, seen: Perception, yaw: float) -> None:
+    def _collect(self, seen: Perception, yaw: float, x: float = 0.0, y: float = 0.0) -> None:
         s, p = self.settings, self.passage
         p.left, p.straight, p.right = max(p.left, seen.left), max(p.straight, seen.straight), max(p.right, seen.right)
         p.light = max(p.light, seen.light)
@@ -179,11 +191,40 @@ class TokenPointer:
                 p.sightings += 1
                 p.left_choices += int((seen.left_choice_m or 0.0) >= s.choice_m)
                 p.right_choices += int((seen.right_choice_m or 0.0) >= s.choice_m)
+                if seen.branch_wps is not None:
+                    p.branch_bearings.append((x, y) + tuple(yaw + math.atan2(w[1], w[0]) for w in seen.branch_wps))
 
-    def _close(self, step: int, yaw: float) -> PointerEvent:
+    def _branch_followed(self, x: float, y: float) -> str | None:
+        """The branch (left / straight / right) whose approach waypoints the car drove toward: per sighting, the
+        direction from the sighting pose to the car now against the directions to the network's waypoints for
+        L, R and the straight tokens (NL / NR); a strict majority of sightings decides (None: no majority)."""
+        votes = {"left": 0, "straight": 0, "right": 0}
+        n = 0
+        for sx, sy, bl, bnl, br, bnr in self.passage.branch_bearings:
+            if math.hypot(x - sx, y - sy) < 4.0:
+                continue
+            d = math.atan2(y - sy, x - sx)
+            off = {"left": abs(_angle_diff(d, bl)), "right": abs(_angle_diff(d, br)),
+                   "straight": min(abs(_angle_diff(d, bnl)), abs(_angle_diff(d, bnr)))}
+            votes[min(off, key=lambda b: (off[b], b))] += 1
+            n += 1
+        best = max(votes, key=lambda b: (votes[b], b))
+        return best if n and votes[best] * 2 > n else None
+
+    def _close(self, step: int, yaw: float, x: float | None = None, y: float | None = None) -> PointerEvent:
         s, p = self.settings, self.passage
         dyaw = math.degrees(_angle_diff(yaw, p.start_yaw))
         manoeuvre = "left" if dyaw > s.turn_deg else "right" if dyaw < -s.turn_deg else "straight"
+        band = s.branch_band_deg
+        if band is not None and x is not None and band[0] <= abs(dyaw) <= band[1]:
+            # ambiguous heading change: did the car take the branch the token asks for (the side turned to, or
+            # straight on)? A branch against the token does not override the heading change
+            followed = self._branch_followed(x, y)
+            side = "left" if dyaw > 0 else "right"
+            core = (self.current or "")[1:] if (self.current or "").startswith("T") else (self.current or "")
+            wanted = {"L": "left", "R": "right", "NL": "straight", "NR": "straight"}.get(core)
+            if followed == wanted and followed in ("straight", side):
+                manoeuvre = followed
         offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob)
         signal = p.light >= s.branch_prob
         token = self.current
