@@ -11,7 +11,7 @@ from kitti_lang.eval.sweep import PAPER_TABLE_VI
 
 
 def provenance(command: str, settings: dict, sources: dict) -> str:
-    from kitti_lang.replay.run import git_commit, versions
+    from kitti_lang.provenance import git_commit, versions
 
     kinds = sorted({s["kind"] for s in sources.values()})
     lines = ["## How this was made", "", f"- command: `{command}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",

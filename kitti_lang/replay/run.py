@@ -4,9 +4,6 @@ routes closed-loop; write results that record how they were made."""
 from __future__ import annotations
 
 import json
-import os
-import platform
-import subprocess
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -14,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from kitti_lang.errors import KittiLangError
+from kitti_lang.provenance import git_commit, versions
 from kitti_lang.replay.annotations import Route, load_annotations
 from kitti_lang.replay.loop import EpisodeResult, ReplaySettings, RouteTask, run_episode
 
@@ -31,26 +29,6 @@ class ReplayRequest:
     poses: str = "gt"
     rerun: str | None = None
     out: str | None = None
-
-
-def git_commit() -> str | None:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              cwd=Path(__file__).resolve().parent, timeout=5).stdout.strip() or None
-    except Exception:
-        return None
-
-
-def versions() -> dict:
-    import importlib.metadata as md
-
-    out = {"python": platform.python_version(), "kitti-lang": md.version("kitti-lang")}
-    for pkg in ("numpy", "torch", "open3d", "ompl", "rerun-sdk"):
-        try:
-            out[pkg] = md.version(pkg)
-        except md.PackageNotFoundError:
-            pass
-    return out
 
 
 def task_from_route(route: Route, velo2world: np.ndarray) -> RouteTask:

@@ -9,7 +9,6 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import subprocess
 import tempfile
 from importlib import resources
 from pathlib import Path
@@ -24,15 +23,6 @@ def default_dir(model: str) -> Path:
     if model not in MODEL_NAMES:
         raise ModelError(f"unknown waypoint model {model!r}; expected one of {', '.join(MODEL_NAMES)}")
     return Path(str(resources.files("kitti_lang") / "resources" / "models" / "wgn" / model))
-
-
-def git_commit() -> str | None:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent, capture_output=True,
-                             text=True, timeout=5)
-        return out.stdout.strip() or None if out.returncode == 0 else None
-    except (OSError, subprocess.SubprocessError):
-        return None
 
 
 def save(path: str | Path, model, settings: WgnSettings, spec, record: dict) -> Path:

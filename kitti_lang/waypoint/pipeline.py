@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from kitti_lang.errors import ConfigError
+from kitti_lang.provenance import git_commit
 from kitti_lang.waypoint import checkpoint
 from kitti_lang.waypoint.dataset import WgnData, cached_world_data, open_world
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings, WgnSettings
@@ -83,7 +84,7 @@ def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = N
     if settings.finetune is not None:
         check_training_worlds(settings.finetune.worlds, "--finetune")
     base, base_rec = _world_data(d.worlds, d.sampling.poses, d.sampling, d.labels, spec, d.seed, progress, log)
-    record: dict = {"model": settings.model.name, "command": command, "git_commit": checkpoint.git_commit(),
+    record: dict = {"model": settings.model.name, "command": command, "git_commit": git_commit(short=False),
                     "torch": torch.__version__, "threads": settings.train.threads, "data": base_rec,
                     "bev_spec": spec.as_dict()}
     if init is not None:
