@@ -89,6 +89,11 @@ class Step:
             raise ValueError("skips must be >= 0")
 
 
+def strip_signal(token: str) -> str:
+    """The token without its signal condition: TL -> L, TNR -> NR, NL -> NL."""
+    return token[1:] if token.startswith("T") else token
+
+
 def _tok(side: str, straight: bool, signal: bool) -> str:
     return ("T" if signal else "") + ("N" if straight else "") + side
 

@@ -19,6 +19,7 @@ observed map around the ego), ``no plan`` (the planner failed ``max_plan_failure
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -26,6 +27,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
+from kitti_lang.frames import world2ego_points_2d
+from kitti_lang.language.tokens import strip_signal
 from kitti_lang.planning import PlannerSettings, advance_along, free_space, plan
 from kitti_lang.replay.pointer import Perception, PointerSettings, TokenPointer
 from kitti_lang.waypoint.roads import distance_to
@@ -108,8 +111,6 @@ ALTERNATIVES = ("L", "NL", "R", "NR")
 def _with_choices(seen: Perception, alts: dict) -> tuple[Perception, tuple[float, float]]:
     """``seen`` with the choice on each side: how far the network's waypoint for turning left (right) lies from
     the farthest of its waypoints for the other tokens, on this BEV."""
-    import dataclasses
-
     def spread(t):
         return max(float(np.linalg.norm(alts[t] - alts[o])) for o in ALTERNATIVES if o != t)
 
@@ -124,9 +125,8 @@ def _alternatives(predictor, net_in) -> dict:
 
 
 def _holding(pred, token: str, s: "ReplaySettings") -> bool:
-    core = token[1:] if token.startswith("T") else token
     sc = pred.scene
-    return (core in ("L", "R") and s.hold_m is not None and sc.junction_ahead >= s.pointer.junction_prob
+    return (strip_signal(token) in ("L", "R") and s.hold_m is not None and sc.junction_ahead >= s.pointer.junction_prob
             and float(sc.junction_dist_m) - s.hold_m >= s.min_hold_m)
 
 
@@ -139,8 +139,8 @@ def _approach_goal(predictor, net_in, pred, token: str, s: "ReplaySettings", alt
     wp = np.asarray(pred.waypoint_ego, np.float64)
     if not _holding(pred, token, s):
         return wp, False
-    core = token[1:] if token.startswith("T") else token
-    w = alts["N" + core] if alts is not None else np.asarray(predictor.predict(net_in, "N" + core).waypoint_ego, np.float64)
+    passing = "N" + strip_signal(token)
+    w = alts[passing] if alts is not None else np.asarray(predictor.predict(net_in, passing).waypoint_ego, np.float64)
     n = float(np.linalg.norm(w))
     if n < 1e-6:
         return wp, False
@@ -183,11 +183,6 @@ def pure_pursuit(path: np.ndarray, step_m: float, lookahead_m: float, free=None)
     return out
 
 
-def _world2ego(x, y, yaw, wx, wy) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    return np.array([c * (wx - x) + s * (wy - y), -s * (wx - x) + c * (wy - y)])
-
-
 def _ego2world(x, y, yaw, dx, dy, dyaw):
     c, s = math.cos(yaw), math.sin(yaw)
     return x + c * dx - s * dy, y + s * dx + c * dy, (yaw + dyaw + math.pi) % (2 * math.pi) - math.pi
@@ -226,9 +221,10 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         # waypoint is predicted again for the next one (rare: once per junction)
         seen = _perception(pred.scene)
         choice = alts = None
-        if pointer.wants_choice(seen) or _holding(pred, token, s):
+        wants_choice = pointer.wants_choice(seen)
+        if wants_choice or _holding(pred, token, s):
             alts = _alternatives(predictor, net_in)
-        if pointer.wants_choice(seen):
+        if wants_choice:
             # is there a choice to make here? the network's waypoints for turning and for the other tokens
             seen, choice = _with_choices(seen, alts)
         ev = pointer.update(step, x, y, yaw, seen)
@@ -244,7 +240,7 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
             near = (pred.scene.junction_ahead >= s.pointer.junction_prob
                     and float(pred.scene.junction_dist_m) <= s.commit_m)
             if committed is not None:
-                c = _world2ego(x, y, yaw, committed[1], committed[2])
+                c = world2ego_points_2d(np.array([committed[1:3]]), x, y, yaw)[0]
                 if committed[0] != token or c[0] < s.commit_min_ahead_m or committed[3] >= s.commit_steps:
                     committed = None
                 else:

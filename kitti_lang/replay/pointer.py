@@ -54,6 +54,8 @@ from dataclasses import dataclass, field
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from kitti_lang.language.tokens import strip_signal
+
 
 class PointerSettings(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -221,8 +223,7 @@ class TokenPointer:
             # straight on)? A branch against the token does not override the heading change
             followed = self._branch_followed(x, y)
             side = "left" if dyaw > 0 else "right"
-            core = (self.current or "")[1:] if (self.current or "").startswith("T") else (self.current or "")
-            wanted = {"L": "left", "R": "right", "NL": "straight", "NR": "straight"}.get(core)
+            wanted = {"L": "left", "R": "right", "NL": "straight", "NR": "straight"}.get(strip_signal(self.current or ""))
             if followed == wanted and followed in ("straight", side):
                 manoeuvre = followed
         offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob)
@@ -232,8 +233,7 @@ class TokenPointer:
         chose = True
         if self.require_choice and token is not None:
             # the side the token is about: the turn executed (L / R), or the side passed (NL / NR)
-            core = token[1:] if token.startswith("T") else token
-            side = {"L": "left", "NL": "left", "R": "right", "NR": "right"}[core]
+            side = {"L": "left", "NL": "left", "R": "right", "NR": "right"}[strip_signal(token)]
             chose = p.sightings >= s.choice_min_sightings and \
                 choices[1 if side == "left" else 2] > s.choice_share * p.sightings
         consumed = token is not None and chose and self._matches(token, manoeuvre, offered, signal)
@@ -247,7 +247,7 @@ class TokenPointer:
     @staticmethod
     def _matches(token: str, manoeuvre: str, offered: tuple[str, ...], signal: bool) -> bool:
         at_signal = token.startswith("T")
-        core = token[1:] if at_signal else token
+        core = strip_signal(token)
         side = {"L": "left", "R": "right", "NL": "left", "NR": "right"}[core]
         if core in ("L", "R"):
             # An executed turn consumes TL/TR too: the network only turns under TL at a signal it sees,
