@@ -12,12 +12,17 @@ from kitti_lang.eval.sweep import PAPER_TABLE_VI
 
 def provenance(command: str, settings: dict, sources: dict) -> str:
     from kitti_lang.provenance import git_commit, versions
+    from kitti_lang.waypoint.checkpoint import WGN_DIR_ENV, overrides
 
+    over = overrides()
     kinds = sorted({s["kind"] for s in sources.values()})
     lines = ["## How this was made", "", f"- command: `{command}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",
              f"- git commit: {git_commit() or 'unknown'}",
              f"- data: {', '.join(kinds)} — " + "; ".join(f"{k}: {v['kind']} ({v['root']})" for k, v in sources.items()),
              f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
+             "- waypoint checkpoints: " + ("shipped" if not over else
+                                           f"from ${WGN_DIR_ENV}: " + ", ".join(f"{m} {p}" for m, p in over.items())
+                                           + " (others shipped)"),
              "- settings (seeds included):", "", "```json", json.dumps(settings, indent=1, default=str), "```", ""]
     return "\n".join(lines)
 

@@ -123,6 +123,8 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
 def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult]) -> None:
     import pandas as pd
 
+    from kitti_lang.waypoint.checkpoint import default_dir
+
     pd.DataFrame([r.row() for r in results]).to_csv(out / "results.csv", index=False)  # tokens = NLE output
     recs = []
     for r in results:
@@ -135,6 +137,7 @@ def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info,
         "command": "kitti-lang replay " + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in req.__dict__.items() if v not in (None, False)),
         "request": req.__dict__, "settings": settings.model_dump(mode="json"), "seed": settings.seed,
         "data_source": info.as_dict(), "versions": versions(), "git": git_commit(),
+        "wgn_checkpoint": str(default_dir(req.model)),
         "results": [r.row() for r in results],
         "success_rate": (sum(r.success for r in results) / len(results)) if results else None,
         "pointer_events": {r.route_id: r.pointer_events for r in results},

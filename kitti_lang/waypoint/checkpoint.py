@@ -2,7 +2,10 @@
 :class:`WgnSettings` plus the BEV spec) and ``record.json`` (the data it was trained on: worlds, sample
 counts, dataset keys, seeds, git commit, timings, training history, the command).
 
-The three default checkpoints ship in ``kitti_lang/resources/models/wgn/<model>/``."""
+The three default checkpoints ship in ``kitti_lang/resources/models/wgn/<model>/``. To run every command (replay,
+sweep, benchmark, wgn eval) with other checkpoints, point ``$KITTI_LANG_WGN_DIR`` at a folder holding
+``<model>/`` checkpoint folders: the models found there replace the shipped ones, the others stay shipped, and
+every report names the folders it used (:func:`overrides`)."""
 
 from __future__ import annotations
 
@@ -17,12 +20,34 @@ from kitti_lang.errors import ModelError
 from kitti_lang.waypoint.settings import MODEL_NAMES, WgnSettings
 
 FILES = ("model.pt", "config.json", "record.json")
+WGN_DIR_ENV = "KITTI_LANG_WGN_DIR"
 
 
-def default_dir(model: str) -> Path:
+def shipped_dir(model: str) -> Path:
     if model not in MODEL_NAMES:
         raise ModelError(f"unknown waypoint model {model!r}; expected one of {', '.join(MODEL_NAMES)}")
     return Path(str(resources.files("kitti_lang") / "resources" / "models" / "wgn" / model))
+
+
+def overrides() -> dict[str, str]:
+    """Model name -> checkpoint folder for the models that ``$KITTI_LANG_WGN_DIR`` replaces (empty: all shipped)."""
+    env = os.environ.get(WGN_DIR_ENV)
+    if not env:
+        return {}
+    base = Path(env).expanduser()
+    if not base.is_dir():
+        raise ModelError(f"${WGN_DIR_ENV}={env}: no such folder (it should hold <model>/ checkpoint folders)")
+    found = {m: str((base / m).resolve()) for m in MODEL_NAMES if (base / m / "model.pt").is_file()}
+    if not found:
+        raise ModelError(f"${WGN_DIR_ENV}={env}: holds none of {', '.join(f'{m}/model.pt' for m in MODEL_NAMES)}")
+    return found
+
+
+def default_dir(model: str) -> Path:
+    """The checkpoint folder of ``model``: ``$KITTI_LANG_WGN_DIR/<model>`` when there, else the shipped one."""
+    shipped = shipped_dir(model)
+    over = overrides().get(model)
+    return Path(over) if over else shipped
 
 
 def save(path: str | Path, model, settings: WgnSettings, spec, record: dict) -> Path:
