@@ -92,3 +92,42 @@ def test_replay_cli_with_own_instruction_writes_outputs_and_recording(small_town
     summary = json.loads((run / "summary.json").read_text())
     assert summary["data_source"]["kind"] == "town" and summary["results"][0]["tokens"] == "R"
     assert (run / "steps.csv").stat().st_size > 0 and (tmp_path / "r.rrd").stat().st_size > 10_000
+
+
+def test_choice_ignores_waypoints_collapsed_onto_the_car():
+    """At a corner turning left the network's R waypoint (no road to the right) collapses onto the car: it
+    must not make the corner look like a junction with a choice on the left."""
+    from kitti_lang.replay.loop import _with_choices
+    from kitti_lang.replay.pointer import Perception
+
+    seen = Perception(junction=0.9, junction_dist_m=3.6, left=1.0, straight=0.1, right=0.7, light=0.0)
+    corner = {"L": np.array([10.8, 13.7]), "NL": np.array([9.0, 13.3]), "R": np.array([0.5, -5.0]),
+              "NR": np.array([8.8, 13.0])}
+    _, (left, right) = _with_choices(seen, corner)
+    assert left > 10  # without the test the collapsed R waypoint shows a "choice"
+    _, (left, right) = _with_choices(seen, corner, min_wp_m=8.0)
+    assert left < 10 and right == 0.0
+    junction = dict(corner, R=np.array([6.0, -12.0]))  # a real branch to the right, near the car inside the junction
+    _, (left, right) = _with_choices(seen, junction, min_wp_m=8.0)
+    assert left > 10 and right > 10
+
+
+def test_lane_hold_keeps_the_heading_where_no_road_goes_straight_on():
+    """Approaching a T junction from its stem the waypoint for passing (NR) points at a branch: holding toward
+    it would steer the car into the left turn before a right one."""
+    from types import SimpleNamespace
+
+    from kitti_lang.replay.loop import _approach_goal
+
+    s = ReplaySettings()
+    alts = {"NL": np.array([23.0, 6.2]), "NR": np.array([23.1, 6.2])}
+
+    def pred(straight):
+        scene = SimpleNamespace(junction_ahead=1.0, junction_dist_m=15.2, left=1.0, straight=straight, right=1.0,
+                                traffic_light=0.0)
+        return SimpleNamespace(waypoint_ego=np.array([12.4, -10.1]), scene=scene)
+
+    goal, held = _approach_goal(None, None, pred(0.0), "R", s, alts)
+    assert held and np.allclose(goal, [5.2, 0.0])
+    goal, held = _approach_goal(None, None, pred(1.0), "R", s, alts)
+    assert held and goal[1] > 1.0  # a road straight on: the lane through the junction, as before

@@ -108,11 +108,16 @@ def _perception(scene) -> Perception:
 ALTERNATIVES = ("L", "NL", "R", "NR")
 
 
-def _with_choices(seen: Perception, alts: dict) -> tuple[Perception, tuple[float, float]]:
+def _with_choices(seen: Perception, alts: dict, min_wp_m: float = 0.0) -> tuple[Perception, tuple[float, float]]:
     """``seen`` with the choice on each side: how far the network's waypoint for turning left (right) lies from
-    the farthest of its waypoints for the other tokens, on this BEV."""
+    the farthest of its waypoints for the other tokens, on this BEV. Only waypoints at least ``min_wp_m`` from
+    the ego count (nearer, the network shows no road for that token: 0 m when the turn's own waypoint is one)."""
+    real = {t: float(np.linalg.norm(alts[t])) >= min_wp_m for t in ALTERNATIVES}
+
     def spread(t):
-        return max(float(np.linalg.norm(alts[t] - alts[o])) for o in ALTERNATIVES if o != t)
+        if not real[t]:
+            return 0.0
+        return max((float(np.linalg.norm(alts[t] - alts[o])) for o in ALTERNATIVES if o != t and real[o]), default=0.0)
 
     left, right = spread("L"), spread("R")
     wps = tuple((float(alts[t][0]), float(alts[t][1])) for t in ALTERNATIVES)
@@ -135,16 +140,21 @@ def _approach_goal(predictor, net_in, pred, token: str, s: "ReplaySettings", alt
     waypoint lies on the branch, and a path straight to it from far before the junction cuts the corner through
     the oncoming lane. While the scene head sees the junction centre more than ``hold_m`` ahead, the car holds
     its lane: it plans to the point ``junction distance - hold_m`` along the network's waypoint for passing
-    that side (NL / NR: the lane through the junction), then turns toward the waypoint from there."""
+    that side (NL / NR: the lane through the junction), then turns toward the waypoint from there. Where the
+    scene head sees no road straight on (a T junction met from its stem) there is no lane through the
+    junction: the waypoint for passing points at one of the branches, and holding toward it would steer the
+    car into the other side's turn; the car holds its heading instead."""
     wp = np.asarray(pred.waypoint_ego, np.float64)
     if not _holding(pred, token, s):
         return wp, False
+    ahead = float(pred.scene.junction_dist_m) - s.hold_m
+    if float(pred.scene.straight) < s.pointer.branch_prob:
+        return np.array([ahead, 0.0]), True
     passing = "N" + strip_signal(token)
     w = alts[passing] if alts is not None else np.asarray(predictor.predict(net_in, passing).waypoint_ego, np.float64)
     n = float(np.linalg.norm(w))
     if n < 1e-6:
         return wp, False
-    ahead = float(pred.scene.junction_dist_m) - s.hold_m
     return w * (min(ahead, n) / n), True
 
 
@@ -226,7 +236,7 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
             alts = _alternatives(predictor, net_in)
         if wants_choice:
             # is there a choice to make here? the network's waypoints for turning and for the other tokens
-            seen, choice = _with_choices(seen, alts)
+            seen, choice = _with_choices(seen, alts, s.pointer.choice_min_wp_m)
         ev = pointer.update(step, x, y, yaw, seen)
         if ev is not None and (pointer.current or FINAL_TOKEN) != token:
             token = pointer.current or FINAL_TOKEN

@@ -37,7 +37,9 @@ while the junction was perceived within ``choice_dist_m`` ahead and the heading 
 ``choice_turned_deg`` of the opening one; at a sighting there is a choice on the left when the network's
 waypoint for L lies at least ``choice_m`` from one of its waypoints for the other tokens (NL, R, NR): at a
 junction they go to different roads (about 15-25 m apart), at a bend they all follow the only road (a few
-metres). A strict majority is needed (more than ``choice_share`` of the sightings, and at least
+metres). A waypoint within ``choice_min_wp_m`` of the car shows no road: for a branch that is not there (the
+right at a corner that turns left) the network's waypoint collapses onto the car, a few metres from
+everything, and must not make a corner look like a junction. A strict majority is needed (more than ``choice_share`` of the sightings, and at least
 ``choice_min_sightings`` of them). NL / NR likewise need a choice on the side passed. The loop computes these
 distances (:attr:`Perception.left_choice_m`, :attr:`Perception.right_choice_m`) from the same BEV and builds
 the pointer with ``require_choice=True``; a pointer without it consumes on any executed turn.
@@ -69,6 +71,9 @@ class PointerSettings(BaseModel):
     settled_deg: float = Field(4.0, description="heading change per step below which a turn is complete")
     turn_exit_m: float = Field(8.0, description="a turn is not complete while the junction is perceived this close ahead")
     choice_m: float = Field(10.0, description="a turn waypoint this far from another token's waypoint shows a choice")
+    choice_min_wp_m: float = Field(8.0, ge=0, description="... where both waypoints lie at least this far from the ego: "
+                                   "for a branch the scene does not offer (the right at a corner turning left) the "
+                                   "network's waypoint collapses onto the car, and such a waypoint shows no road")
     choice_share: float = Field(0.5, ge=0, lt=1, description="a turn consumes when more than this share of the "
                                 "approach sightings showed a choice on its side")
     choice_min_sightings: int = Field(2, ge=1, description="fewer approach sightings than this show no junction")
