@@ -4,14 +4,34 @@ schema: kitti-lang/annotations-1
 seq: 09
 made_by:
   command: kitti-lang annotate --seq 09 --seed 0
-  road_graph: /tmp/klcache-lead/twins/09-c422ba9a64323a40
+  road_graph: /root/.cache/kitti-lang/twins/09-c422ba9a64323a40
   poses: gt
 routes:
 - id: 09-s01
-  start_frame: 113
-  end_frame: 168
-  instruction: Go straight on, skip the next right.
+  start_frame: 16
+  end_frame: 92
+  instruction: Go straight on, skip the next left.
   encoding:
+  - NL
+  waypoints:
+  - frame: 76
+    x: 49.54
+    y: 20.13
+    token: NL
+    junction: 6
+  - frame: 92
+    x: 63.17
+    y: 30.59
+    token: null
+    junction: null
+  turns: 0
+  length_m: 65.6
+- id: 09-s02
+  start_frame: 113
+  end_frame: 340
+  instruction: Keep going straight and don't take the next two rights.
+  encoding:
+  - NR
   - NR
   waypoints:
   - frame: 153
@@ -19,70 +39,108 @@ routes:
     y: 90.21
     token: NR
     junction: 8
-  - frame: 168
-    x: 112.06
-    y: 104.81
-    token: null
-    junction: null
-  turns: 0
-  length_m: 65.7
-- id: 09-r01
-  start_frame: 205
-  end_frame: 744
-  instruction: Go down this road and turn right at the fifth opportunity, and you're there.
-  encoding:
-  - NR
-  - NR
-  - NR
-  - NR
-  - R
-  waypoints:
   - frame: 322
     x: 234.67
     y: 62.35
     token: NR
     junction: 13
+  - frame: 340
+    x: 235.53
+    y: 44.67
+    token: null
+    junction: null
+  turns: 0
+  length_m: 264.6
+- id: 09-s03
+  start_frame: 341
+  end_frame: 603
+  instruction: Just keep straight past the next two lefts.
+  encoding:
+  - NL
+  - NL
+  waypoints:
   - frame: 389
     x: 248.48
     y: -0.61
-    token: NR
+    token: NL
     junction: 16
-  - frame: 521
-    x: 353.14
-    y: -80.37
-    token: NR
-    junction: 19
   - frame: 587
     x: 420.96
     y: -70.67
-    token: NR
+    token: NL
     junction: 21
-  - frame: 723
-    x: 527.5
-    y: -83.56
-    token: R
-    junction: 26
-  - frame: 744
-    x: 525.63
-    y: -105.04
+  - frame: 603
+    x: 437.95
+    y: -65.64
     token: null
     junction: null
-  turns: 1
-  length_m: 564.2
+  turns: 0
+  length_m: 269.6
 - id: 09-s04
-  start_frame: 864
-  end_frame: 1369
+  start_frame: 604
+  end_frame: 925
   instruction: Keep going straight and don't take the next three lefts.
   encoding:
   - NL
   - NL
   - NL
   waypoints:
+  - frame: 652
+    x: 482.14
+    y: -52.96
+    token: NL
+    junction: 24
+  - frame: 723
+    x: 527.5
+    y: -83.56
+    token: NL
+    junction: 26
   - frame: 908
     x: 484.22
     y: -281.29
     token: NL
     junction: 32
+  - frame: 925
+    x: 495.04
+    y: -294.34
+    token: null
+    junction: null
+  turns: 0
+  length_m: 342.8
+- id: 09-s05
+  start_frame: 1137
+  end_frame: 1247
+  instruction: Keep going straight and don't take the next two rights.
+  encoding:
+  - NR
+  - NR
+  waypoints:
+  - frame: 1183
+    x: 316.53
+    y: -281.03
+    token: NR
+    junction: 34
+  - frame: 1235
+    x: 259.57
+    y: -249.13
+    token: NR
+    junction: 36
+  - frame: 1247
+    x: 245.66
+    y: -240.0
+    token: null
+    junction: null
+  turns: 0
+  length_m: 129.9
+- id: 09-s06
+  start_frame: 1266
+  end_frame: 1411
+  instruction: Keep going straight and don't take the next three lefts.
+  encoding:
+  - NL
+  - NL
+  - NL
+  waypoints:
   - frame: 1299
     x: 182.22
     y: -198.14
@@ -93,24 +151,10 @@ routes:
     y: -159.39
     token: NL
     junction: 40
-  - frame: 1369
-    x: 95.04
-    y: -148.51
-    token: null
-    junction: null
-  turns: 0
-  length_m: 549.2
-- id: 09-s05
-  start_frame: 1370
-  end_frame: 1411
-  instruction: Keep going straight and don't take the next right.
-  encoding:
-  - NR
-  waypoints:
   - frame: 1400
     x: 62.38
     y: -117.37
-    token: NR
+    token: NL
     junction: 42
   - frame: 1411
     x: 50.75
@@ -118,4 +162,4 @@ routes:
     token: null
     junction: null
   turns: 0
-  length_m: 60.1
+  length_m: 210.7

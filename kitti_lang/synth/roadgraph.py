@@ -486,9 +486,14 @@ class RoadGraph:
         return P[keep[0]:] if len(keep) >= 2 else P[len(P) // 2:]
 
     def junctions_passed(self, xy: np.ndarray, radius: float | None = None, min_gap: int = 3) -> list[Passage]:
-        """The junctions a trajectory (N, 2) passes, in order, with the turn taken (from the heading change
-        between 15 m before entering and 15 m after leaving the junction disc of ``radius`` m, default:
-        the widest road's width there + 2 m)."""
+        """The junctions a trajectory (N, 2) passes, in order, with the turn taken.
+
+        The turn is the label :meth:`classify_branches` gives the branch left by (the road right after the
+        junction disc of ``radius`` m, default: the widest road's width there + 2 m), for the heading on the
+        way in: the same left/straight/right the waypoint labels use, so a bent road that carries straight on
+        beside a true right turn is ``straight``. Only where the branch left by is none of the classified ones
+        (two branches on one side, a U-turn) does the heading change between 15 m before and 15 m after the
+        disc decide (|change| < 35 deg straight, > 150 deg U-turn)."""
         xy = np.asarray(xy, dtype=np.float64)
         junc = [self.nodes[j] for j in self.junction_ids()]
         if not junc or len(xy) < 2:
@@ -520,6 +525,11 @@ class RoadGraph:
                 ang = float(_wrap(h_out - h_in))
                 turn = "straight" if abs(ang) < math.radians(35) else ("uturn" if abs(ang) > math.radians(150) else ("left" if ang > 0 else "right"))
                 r_in, r_out = int(near.road[a]), int(near.road[b])
+                r_from, r_to = int(near.road[max(i - 1, 0)]), int(near.road[min(j + 1, N - 1)])
+                if turn != "uturn" and r_from != r_to:
+                    taken = [lab for lab, br in self.classify_branches(node.id, h_in, arrived_by=r_from).items()
+                             if br.road == r_to]
+                    turn = taken[0] if taken else turn
                 if not out or out[-1].node != node.id or i - out[-1].index_out > min_gap:
                     out.append(Passage(node.id, i, j, r_in, r_out, turn, ang))
             i = j + 1
