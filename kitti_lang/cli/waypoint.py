@@ -159,6 +159,8 @@ def register(app: typer.Typer) -> None:
         out: Path = typer.Option(Path("outputs/wgn/eval.json"), "--out", "-o", help="Results JSON."),
         report: Optional[Path] = typer.Option(None, "--report", help="Also write the markdown report here (e.g. reports/wgn.md)."),
         title: Optional[str] = typer.Option(None, "--title", help="Heading of these results in the report."),
+        no_snap: bool = typer.Option(False, "--no-snap", help="Also evaluate each CNN-D without road snapping "
+                                     "(the network's own mean; an ablation, listed as '<name> (no snap)')."),
     ) -> None:
         """Branch accuracy and waypoint distance per model, world, token and yaw perturbation."""
         try:
@@ -172,6 +174,14 @@ def register(app: typer.Typer) -> None:
                     preds[f"{wp.name}@{p}"] = wp
             else:
                 preds = {m: WaypointPredictor.load(m) for m in _split(models)}
+            if no_snap:
+                from kitti_lang.waypoint.snap import SnapSettings
+
+                for name, p in list(preds.items()):
+                    if p.snap.enabled:
+                        raw = WaypointPredictor.load(path=p.path)
+                        raw.snap = SnapSettings(enabled=False)
+                        preds[f"{name} (no snap)"] = raw
             yy = tuple(int(float(v)) for v in _split(yaws))
             with progress_bar() as prog:
                 res = run_eval(preds, _split(worlds), poses, yy, prog, log=lambda s: err_console.print(s))

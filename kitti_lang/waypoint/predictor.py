@@ -5,7 +5,9 @@
     bev = db.bev(x, y, yaw, wgn.spec)              # ed-nosem wants db.occupancy(...): see wgn.input_kind
     p = wgn.predict(bev, "L")                      # Prediction(waypoint_ego, sigma, scene, ...)
 
-``Prediction.scene`` (:class:`SceneInfo`) is what the token pointer needs, read from the BEV by the
+CNN-D's waypoint is the Gaussian's mean moved onto the road the BEV shows when it falls a little off it
+(:mod:`kitti_lang.waypoint.snap`; ``WaypointPredictor.snap``, on by default for CNN-D; ``Prediction.mean_ego``
+keeps the network's own mean). ``Prediction.scene`` (:class:`SceneInfo`) is what the token pointer needs, read from the BEV by the
 network's scene head (never from the road graph): junction ahead, its ego-x distance, left / straight /
 right offered, traffic light.
 """
@@ -21,6 +23,7 @@ from kitti_lang.errors import ModelError
 from kitti_lang.waypoint import checkpoint, goalmap
 from kitti_lang.waypoint.inputs import InputError, as_index_batch, pooled
 from kitti_lang.waypoint.roads import TOKENS, token_parts
+from kitti_lang.waypoint.snap import RoadSnapper, SnapSettings
 
 TOKEN_INDEX = {t: i for i, t in enumerate(TOKENS)}
 
@@ -54,6 +57,7 @@ class Prediction:
     token: str
     model: str
     candidates: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # ED: all goals found (K, 2)
+    mean_ego: np.ndarray | None = None  # CNN-D: the network's mean before road snapping (None: not snapped)
 
 
 def _check_token(token: str) -> str:
@@ -88,6 +92,8 @@ class WaypointPredictor:
         self.scale = m.waypoint_scale_m
         self._factor = m.downsample * m.stem_stride
         self._centres = goalmap.cell_centres(spec, self._factor) if m.architecture == "ed" else None
+        #: road snapping of CNN-D's mean (semantic input only; ED picks goals from its own map)
+        self.snap = SnapSettings(enabled=m.architecture == "cnn-d" and m.input == "semantic")
 
     @classmethod
     def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
@@ -131,8 +137,8 @@ class WaypointPredictor:
                 mu, sigma, scene = self.net(x, tok, pooled=True)
                 mu, sigma = mu[:, 0].numpy() * self.scale, sigma[:, 0].numpy() * self.scale
                 scene = scene.numpy()
-                return [Prediction(mu[b].astype(np.float64), sigma[b].astype(np.float64), self._scene(scene[b]),
-                                   tokens[b], self.name) for b in range(len(tokens))]
+                return [self._gaussian(idx[b], mu[b], sigma[b], self._scene(scene[b]), tokens[b])
+                        for b in range(len(tokens))]
             logits, scene = self.net(x, pooled=True)
             prob = _sigmoid(logits[:, 0].numpy())
             scene = scene.numpy()
@@ -150,8 +156,8 @@ class WaypointPredictor:
                 mu, sigma = self.net.head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
                 scene = self._scene(self.net.scene(f)[0].numpy())
                 mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
-                return [Prediction(mu[k].astype(np.float64), sigma[k].astype(np.float64), scene, t, self.name)
-                        for k, t in enumerate(tokens)]
+                snapper = self._snapper(idx[0])
+                return [self._gaussian(idx[0], mu[k], sigma[k], scene, t, snapper) for k, t in enumerate(tokens)]
             logits, sc = self.net(x, pooled=True)
             prob = _sigmoid(logits[0, 0].numpy())
             sc = sc[0].numpy()
@@ -160,7 +166,7 @@ class WaypointPredictor:
     def predict_grid(self, bevs: np.ndarray, tokens=TOKENS, batch: int = 64) -> dict[str, np.ndarray]:
         """Every BEV of a batch (leading B axis) with every token (evaluation): ``waypoint`` (B, T, 2) and
         ``sigma`` (B, T, 2) in metres, ``scene`` (B, 6) = [junction_ahead, junction_dist_m, left, straight,
-        right, traffic_light]."""
+        right, traffic_light]. CNN-D waypoints are road-snapped as in :meth:`predict`."""
         torch = self._torch
         tokens = [_check_token(t) for t in tokens]
         idx_all = as_index_batch(bevs, self.input_kind, self.spec.shape, batch=True)
@@ -175,6 +181,10 @@ class WaypointPredictor:
                     mu, sigma, scene = self.net(x, tok.expand(n, T), pooled=True)
                     wp[k:k + n], sg[k:k + n] = mu.numpy() * self.scale, sigma.numpy() * self.scale
                     scene = scene.numpy()
+                    if self.snap.enabled:
+                        for b in range(n):
+                            snapper = RoadSnapper(idx_all[k + b], self.spec, self.snap)
+                            wp[k + b] = [snapper(w) for w in wp[k + b]]
                 else:
                     logits, scene = self.net(x, pooled=True)
                     prob, scene = _sigmoid(logits[:, 0].numpy()), scene.numpy()
@@ -188,6 +198,16 @@ class WaypointPredictor:
             for b in range(n):
                 sc[k + b] = list(self._scene(scene[b]).as_dict().values())
         return {"waypoint": wp, "sigma": sg, "scene": sc}
+
+    def _snapper(self, label_img: np.ndarray) -> RoadSnapper | None:
+        return RoadSnapper(label_img, self.spec, self.snap) if self.snap.enabled else None
+
+    def _gaussian(self, label_img, mu, sigma, scene: SceneInfo, token: str, snapper: RoadSnapper | None = None) -> Prediction:
+        mean = np.asarray(mu, np.float64)
+        snapper = snapper or self._snapper(label_img)
+        if snapper is None:
+            return Prediction(mean, np.asarray(sigma, np.float64), scene, token, self.name)
+        return Prediction(snapper(mean), np.asarray(sigma, np.float64), scene, token, self.name, mean_ego=mean)
 
     def _input(self, idx: np.ndarray):
         return self._torch.from_numpy(pooled(idx, self.input_kind, self.settings.model.downsample))

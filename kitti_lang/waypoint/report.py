@@ -35,8 +35,9 @@ def _pooled(models_worlds: dict, worlds: list[str], key: str) -> dict:
 
 
 def _label(name: str) -> str:
-    base, _, path = name.partition("@")
-    return LABEL.get(base, base) + (f" [{path}]" if path else "")
+    suffix = " (no snap)" if name.endswith(" (no snap)") else ""
+    base, _, path = name.removesuffix(suffix).partition("@")
+    return LABEL.get(base, base) + (f" [{path}]" if path else "") + suffix
 
 
 def _fmt(x, nd=1):
