@@ -34,13 +34,15 @@ NR      went straight through a junction that offered a right (TNR: with a signa
 sometimes reads a bend as a junction. So an executed turn consumes L / R (TL / TR) only if the waypoint
 network itself showed a choice on that side at most sightings of the approach: the sightings are the steps
 while the junction was perceived within ``choice_dist_m`` ahead and the heading was still within
-``choice_turned_deg`` of the opening one; at a sighting there is a choice on the left when the network's
+``choice_turned_deg`` of the opening one or the junction still ``choice_ahead_m`` or more ahead (an approach
+road that bends into the junction turns the car before it gets there); at a sighting there is a choice on the left when the network's
 waypoint for L lies at least ``choice_m`` from one of its waypoints for the other tokens (NL, R, NR): at a
 junction they go to different roads (about 15-25 m apart), at a bend they all follow the only road (a few
 metres). A waypoint within ``choice_min_wp_m`` of the car shows no road: for a branch that is not there (the
 right at a corner that turns left) the network's waypoint collapses onto the car, a few metres from
 everything, and must not make a corner look like a junction. A strict majority is needed (more than ``choice_share`` of the sightings, and at least
-``choice_min_sightings`` of them). NL / NR likewise need a choice on the side passed. The loop computes these
+``choice_min_sightings`` of them: a corner the scene head half-reads as a junction gives one or two, a
+junction six to twelve). NL / NR likewise need a choice on the side passed. The loop computes these
 distances (:attr:`Perception.left_choice_m`, :attr:`Perception.right_choice_m`) from the same BEV and builds
 the pointer with ``require_choice=True``; a pointer without it consumes on any executed turn.
 
@@ -76,9 +78,11 @@ class PointerSettings(BaseModel):
                                    "network's waypoint collapses onto the car, and such a waypoint shows no road")
     choice_share: float = Field(0.5, ge=0, lt=1, description="a turn consumes when more than this share of the "
                                 "approach sightings showed a choice on its side")
-    choice_min_sightings: int = Field(2, ge=1, description="fewer approach sightings than this show no junction")
+    choice_min_sightings: int = Field(3, ge=1, description="fewer approach sightings than this show no junction")
     choice_dist_m: float = Field(20.0, description="sightings: the junction perceived this close ahead ...")
     choice_turned_deg: float = Field(20.0, description="... while the heading is within this of the opening one")
+    choice_ahead_m: float = Field(8.0, description="... or the junction is still this far ahead (an approach road that "
+                                  "bends into the junction turns the car before it gets there)")
     branch_band_deg: tuple[float, float] | None = Field(
         (20.0, 70.0), description="a heading change inside this band is ambiguous (a shallow junction, a bend in "
         "the road straight on): the manoeuvre is the branch whose approach waypoint the car drove toward "
@@ -193,7 +197,8 @@ class TokenPointer:
         p.light = max(p.light, seen.light)
         if seen.left_choice_m is not None or seen.right_choice_m is not None:
             p.choice_known = True
-            approaching = abs(math.degrees(_angle_diff(yaw, p.start_yaw))) < s.choice_turned_deg
+            approaching = (abs(math.degrees(_angle_diff(yaw, p.start_yaw))) < s.choice_turned_deg
+                           or seen.junction_dist_m >= s.choice_ahead_m)
             if approaching and self.wants_choice(seen):
                 p.sightings += 1
                 p.left_choices += int((seen.left_choice_m or 0.0) >= s.choice_m)
