@@ -19,6 +19,7 @@ import math
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
+from kitti_lang.errors import KittiLangError
 from kitti_lang.synth.graphbuild import GraphBuilder
 from kitti_lang.synth.roadgraph import RoadGraph
 from kitti_lang.synth.scenery import SENSOR_HEIGHT, GroundModel
@@ -247,15 +248,31 @@ def make_town(st: TownSettings, name: str) -> tuple[RoadGraph, GroundModel, np.n
     c, s_ = math.cos(yaw0), math.sin(yaw0)
     x0, y0 = P[i]
     world2start = np.array([[c, s_, -(c * x0 + s_ * y0)], [-s_, c, s_ * x0 - c * y0], [0, 0, 1.0]])
+    g, ground, velo2world, poly = _anchored(g0, route, world2start, st, float(s[i]))
+    err = np.abs(velo2world[0] - np.eye(4)).max()
+    if err > 1e-3:
+        # on a curved start the drive's first heading (a one-sided difference where the drive is cut) differs
+        # from the central one above (town2-seed31: 0.65 deg): anchor the town on the first drive pose itself
+        T0 = velo2world[0]
+        c, s_ = T0[0, 0] / math.hypot(T0[0, 0], T0[1, 0]), T0[1, 0] / math.hypot(T0[0, 0], T0[1, 0])
+        x0, y0 = T0[0, 3], T0[1, 3]
+        fix = np.array([[c, s_, -(c * x0 + s_ * y0)], [-s_, c, s_ * x0 - c * y0], [0, 0, 1.0]])
+        g, ground, velo2world, poly = _anchored(g0, route, fix @ world2start, st, float(s[i]))
+        err = np.abs(velo2world[0] - np.eye(4)).max()
+    if err > 1e-3:
+        raise KittiLangError(f"town seed {st.seed}: the drive does not start at the world origin (max deviation "
+                             f"{err:.2e}); try another seed")
+    velo2world[0] = np.eye(4)
+    return g, ground, velo2world, poly
+
+
+def _anchored(g0: RoadGraph, route, world2start: np.ndarray, st: TownSettings, skip: float):
+    """The graph moved by ``world2start``, its ground, and the drive on it (poses, driven polyline)."""
     g = g0.transformed(world2start)
     g.meta["route"] = [int(n) for n in route]
     g.meta["town_frame_to_world"] = world2start.round(9).tolist()
     ground = GroundModel.hills(g.bounds(margin=120), np.random.default_rng([st.seed, 3003]), amplitude=st.hills_m)
-    velo2world, poly = drive_poses(g, route, ground, st, skip_start=float(s[i]))
-    err = np.abs(velo2world[0] - np.eye(4)).max()
-    if err > 1e-3:
-        raise RuntimeError(f"town drive does not start at the world origin (max deviation {err:.2e})")
-    velo2world[0] = np.eye(4)
+    velo2world, poly = drive_poses(g, route, ground, st, skip_start=skip)
     return g, ground, velo2world, poly
 
 
