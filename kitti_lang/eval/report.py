@@ -144,6 +144,18 @@ def write_summary(reports: Path) -> Path:
             paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
             lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
         lines.append("")
+    seeded = sorted([*reports.glob("tables4-5-seed*.csv"), *reports.glob("unseen/tables4-5-seed*.csv")],
+                    key=lambda p: (len(p.stem), p.stem))
+    if seeded:
+        lines += ["## Route benchmark in towns from unseen seeds", "",
+                  "| town | model | 1 turn | 2 turns | 3 turns | page |", "|---|---|---|---|---|---|"]
+        for p in seeded:
+            df = pd.read_csv(p)
+            link = p.relative_to(reports).with_suffix(".md").as_posix()
+            for (town, model), g in df.groupby(["town", "model"]):
+                cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
+                lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | [{link}]({link}) |")
+        lines.append("")
     for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks")):
         if (reports / name).is_file():
             lines += [f"## {title} — [{name}]({name})", ""]
