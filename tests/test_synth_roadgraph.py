@@ -119,3 +119,35 @@ def test_coverage_route_drives_every_road_without_uturns():
     driven = {g.edge_between(a, b).id for a, b in zip(route[:-1], route[1:])}
     assert driven == set(g.roads)
     assert all(route[i] != route[i + 2] for i in range(len(route) - 2))
+
+
+def _bent_junction():
+    """A junction at the origin: the approach from -x, a left (+90 deg), a true right (-93 deg) and a road that
+    carries straight on but bends right (-24 deg 10 m out, -45 deg after)."""
+    from kitti_lang.synth.graphbuild import GraphBuilder
+
+    b = GraphBuilder({"width": 7.0, "lanes": 2, "lane_width": 3.25})
+    j = b.add_node((0.0, 0.0))
+    ends = [b.add_node(p) for p in ((-80.0, 0.0), (0.0, 80.0), (-4.0, -80.0), (60.0, -54.0))]
+    b.add_road(ends[0], j, [])
+    b.add_road(j, ends[1], [])
+    b.add_road(j, ends[2], [])
+    bent = [(5.0, -1.6), (10.0, -4.5), (15.0, -9.0), (20.0, -14.0), (35.0, -29.0)]
+    b.add_road(j, ends[3], bent)
+    g = b.finish(np.random.default_rng(0), 0.0, {"name": "bent"})
+    return g, bent
+
+
+def test_a_bent_road_straight_on_is_straight_beside_a_true_right():
+    g, bent = _bent_junction()
+    # drive along the approach and onto the bent road (right-hand lane ignored: the centreline is enough here)
+    P = np.vstack([np.c_[np.linspace(-60, 0, 121), np.zeros(121)], bent, (60.0, -54.0)])
+    s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
+    q = np.arange(0.0, s[-1], 0.5)
+    xy = np.c_[np.interp(q, s, P[:, 0]), np.interp(q, s, P[:, 1])]
+    (p,) = [p for p in g.junctions_passed(xy) if g.degree(p.node) >= 3]
+    assert math.degrees(p.angle) < -35.0  # the old heading-change rule would have called it a right turn
+    assert p.turn == "straight"
+    j = p.node
+    labels = {lab: br.road for lab, br in g.classify_branches(j, 0.0).items()}
+    assert p.road_out == labels["straight"] and "right" in labels
