@@ -161,3 +161,16 @@ def test_branch_against_the_token_does_not_override_the_heading():
     drive(ptr, [(6, 0.0, lambda i: seen(14 - 2 * i)), (3, 10.0, lambda i: seen(2 - 2 * i)),
                 (10, 0.0, lambda i: NOTHING)])
     assert ptr.events[-1].manoeuvre == "straight" and ptr.current == "R", ptr.events
+
+
+def test_a_single_flicker_of_a_branch_is_not_offered():
+    # 02-r01: a T with a right only; under the car the scene head showed a left once (0.62, 3 m ahead)
+    def flicker(dist):
+        seen = t_right_only(dist)
+        return dataclasses.replace(seen, left=0.62) if dist == 4 else seen
+
+    ptr = TokenPointer(["NL", "L"])
+    drive(ptr, approach_and_pass(0.0, flicker))
+    assert ptr.current == "NL" and not ptr.events[-1].consumed and "left" not in ptr.events[-1].offered
+    drive(ptr, approach_and_pass(0.0, crossroad))  # a left seen at every sighting still counts
+    assert ptr.current == "L"

@@ -10,7 +10,9 @@ The pointer watches two signals each step:
 - **motion**: the ego heading, integrated over the passage through a junction.
 
 A *junction passage* opens when a junction is perceived within ``enter_m`` ahead, collects the strongest
-evidence of each branch and of a signal while it is open, and closes as soon as a turn is complete
+evidence of each branch and of a signal while it is open (a branch is offered only if perceived at
+``branch_min_steps`` steps or more: close to the junction centre the scene head can flicker a branch that is not
+there for a step or two), and closes as soon as a turn is complete
 (heading changed by more than ``turn_deg`` and settled), or once the car has driven
 ``exit_m`` past the point where the junction was last seen close (or no junction is perceived for
 ``exit_steps`` steps and the heading has settled). The manoeuvre of the passage is the heading change
@@ -66,6 +68,9 @@ class PointerSettings(BaseModel):
 
     junction_prob: float = Field(0.5, description="perceived junction probability that counts as a junction")
     branch_prob: float = Field(0.5, description="branch / signal probability that counts as available")
+    branch_min_steps: int = Field(3, ge=1, description="a branch counts as offered only if perceived at this many "
+                                  "steps of the passage: a single flicker of a branch under the car (the scene head "
+                                  "close to the junction centre) is not a branch")
     enter_m: float = Field(20.0, description="open a passage when a junction is perceived this close ahead")
     exit_m: float = Field(12.0, description="close it this far past the last close sighting")
     exit_steps: int = Field(4, description="... or after this many steps without a junction in view")
@@ -113,6 +118,7 @@ class Passage:
     straight: float = 0.0
     right: float = 0.0
     light: float = 0.0
+    branch_steps: dict = field(default_factory=lambda: {"left": 0, "straight": 0, "right": 0})
     unseen_steps: int = 0
     last_yaw: float | None = None
     sightings: int = 0
@@ -195,6 +201,8 @@ class TokenPointer:
         s, p = self.settings, self.passage
         p.left, p.straight, p.right = max(p.left, seen.left), max(p.straight, seen.straight), max(p.right, seen.right)
         p.light = max(p.light, seen.light)
+        for b in ("left", "straight", "right"):
+            p.branch_steps[b] += int(getattr(seen, b) >= s.branch_prob)
         if seen.left_choice_m is not None or seen.right_choice_m is not None:
             p.choice_known = True
             approaching = (abs(math.degrees(_angle_diff(yaw, p.start_yaw))) < s.choice_turned_deg
@@ -236,7 +244,8 @@ class TokenPointer:
             wanted = {"L": "left", "R": "right", "NL": "straight", "NR": "straight"}.get(strip_signal(self.current or ""))
             if followed == wanted and followed in ("straight", side):
                 manoeuvre = followed
-        offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob)
+        offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob
+                        and p.branch_steps[b] >= s.branch_min_steps)
         signal = p.light >= s.branch_prob
         token = self.current
         choices = (p.sightings, p.left_choices, p.right_choices) if (p.choice_known or self.require_choice) else None
