@@ -175,11 +175,13 @@ def register(app: typer.Typer) -> None:
             else:
                 preds = {m: WaypointPredictor.load(m) for m in _split(models)}
             if no_snap:
+                import copy
+
                 from kitti_lang.waypoint.snap import SnapSettings
 
                 for name, p in list(preds.items()):
                     if p.snap.enabled:
-                        raw = WaypointPredictor.load(path=p.path)
+                        raw = copy.copy(p)  # the same network, its own mean
                         raw.snap = SnapSettings(enabled=False)
                         preds[f"{name} (no snap)"] = raw
             yy = tuple(int(float(v)) for v in _split(yaws))

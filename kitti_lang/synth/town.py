@@ -20,6 +20,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from kitti_lang.errors import KittiLangError
+from kitti_lang.frames import se2, se3_to_se2
 from kitti_lang.synth.graphbuild import GraphBuilder
 from kitti_lang.synth.roadgraph import RoadGraph
 from kitti_lang.synth.scenery import SENSOR_HEIGHT, GroundModel
@@ -253,10 +254,7 @@ def make_town(st: TownSettings, name: str) -> tuple[RoadGraph, GroundModel, np.n
     if err > 1e-3:
         # on a curved start the drive's first heading (a one-sided difference where the drive is cut) differs
         # from the central one above (town2-seed31: 0.65 deg): anchor the town on the first drive pose itself
-        T0 = velo2world[0]
-        c, s_ = T0[0, 0] / math.hypot(T0[0, 0], T0[1, 0]), T0[1, 0] / math.hypot(T0[0, 0], T0[1, 0])
-        x0, y0 = T0[0, 3], T0[1, 3]
-        fix = np.array([[c, s_, -(c * x0 + s_ * y0)], [-s_, c, s_ * x0 - c * y0], [0, 0, 1.0]])
+        fix = np.linalg.inv(se2(*se3_to_se2(velo2world[0])))  # world2pose0
         g, ground, velo2world, poly = _anchored(g0, route, fix @ world2start, st, float(s[i]))
         err = np.abs(velo2world[0] - np.eye(4)).max()
     if err > 1e-3:

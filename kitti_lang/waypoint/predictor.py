@@ -94,6 +94,7 @@ class WaypointPredictor:
         self._centres = goalmap.cell_centres(spec, self._factor) if m.architecture == "ed" else None
         #: road snapping of CNN-D's mean (semantic input only; ED picks goals from its own map)
         self.snap = SnapSettings(enabled=m.architecture == "cnn-d" and m.input == "semantic")
+        self._last_snapper: tuple[np.ndarray, RoadSnapper] | None = None  # the replay asks several times per BEV
 
     @classmethod
     def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
@@ -156,8 +157,7 @@ class WaypointPredictor:
                 mu, sigma = self.net.head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
                 scene = self._scene(self.net.scene(f)[0].numpy())
                 mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
-                snapper = self._snapper(idx[0])
-                return [self._gaussian(idx[0], mu[k], sigma[k], scene, t, snapper) for k, t in enumerate(tokens)]
+                return [self._gaussian(idx[0], mu[k], sigma[k], scene, t) for k, t in enumerate(tokens)]
             logits, sc = self.net(x, pooled=True)
             prob = _sigmoid(logits[0, 0].numpy())
             sc = sc[0].numpy()
@@ -183,7 +183,7 @@ class WaypointPredictor:
                     scene = scene.numpy()
                     if self.snap.enabled:
                         for b in range(n):
-                            snapper = RoadSnapper(idx_all[k + b], self.spec, self.snap)
+                            snapper = self._snapper(idx_all[k + b])
                             wp[k + b] = [snapper(w) for w in wp[k + b]]
                 else:
                     logits, scene = self.net(x, pooled=True)
@@ -200,11 +200,20 @@ class WaypointPredictor:
         return {"waypoint": wp, "sigma": sg, "scene": sc}
 
     def _snapper(self, label_img: np.ndarray) -> RoadSnapper | None:
-        return RoadSnapper(label_img, self.spec, self.snap) if self.snap.enabled else None
+        """The road snapper of one BEV (None: snapping off); the last one is reused while the BEV is the same
+        (a replay step predicts its token, the four alternatives and, after a pointer event, the next token)."""
+        if not self.snap.enabled:
+            return None
+        last = self._last_snapper
+        if last is not None and last[1].settings == self.snap and np.array_equal(last[0], label_img):
+            return last[1]
+        snapper = RoadSnapper(label_img, self.spec, self.snap)
+        self._last_snapper = (np.array(label_img, copy=True), snapper)
+        return snapper
 
-    def _gaussian(self, label_img, mu, sigma, scene: SceneInfo, token: str, snapper: RoadSnapper | None = None) -> Prediction:
+    def _gaussian(self, label_img, mu, sigma, scene: SceneInfo, token: str) -> Prediction:
         mean = np.asarray(mu, np.float64)
-        snapper = snapper or self._snapper(label_img)
+        snapper = self._snapper(label_img)
         if snapper is None:
             return Prediction(mean, np.asarray(sigma, np.float64), scene, token, self.name)
         return Prediction(snapper(mean), np.asarray(sigma, np.float64), scene, token, self.name, mean_ego=mean)
