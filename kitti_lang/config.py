@@ -28,7 +28,7 @@ class Strict(BaseModel):
 
 class KittiEntry(Strict):
     frames: int = Field(gt=0)
-    role: Literal["test", "finetune", "train", "available"]
+    role: Literal["test", "finetune", "train", "validation", "available"]
 
 
 class TownEntry(Strict):
@@ -36,14 +36,29 @@ class TownEntry(Strict):
 
     seed: int
     size_m: float = Field(gt=50)
-    role: Literal["train", "test", "available"] = "available"
+    role: Literal["train", "test", "validation", "available"] = "available"
     traffic_light_share: float = Field(default=0.5, ge=0, le=1)
+
+
+class TownSeeds(Strict):
+    """Roles of ``<town>-seedS`` towns by seed; a seed in no list is ``available``."""
+
+    train: list[int] = []
+    validation: list[int] = []
+    test: list[int] = []
+
+    def role(self, seed: int) -> str | None:
+        for role in ("test", "validation", "train"):
+            if seed in getattr(self, role):
+                return role
+        return None
 
 
 class SequencesFile(Strict):
     data_root: str = "~/data/kitti"
     kitti: dict[str, KittiEntry]
     towns: dict[str, TownEntry] = {}
+    town_seeds: TownSeeds = TownSeeds()
 
     @field_validator("kitti")
     @classmethod
@@ -64,6 +79,50 @@ def town_entry(name: str, sequences: "SequencesFile | None" = None) -> "TownEntr
     if sep and base in seqs.towns and seed.isdigit():
         return seqs.towns[base].model_copy(update={"seed": int(seed)})
     return None
+
+
+def world_role(name: str, sequences: "SequencesFile | None" = None) -> str:
+    """The protocol role of a world: a KITTI sequence id (its twin or the real sequence), a named town, or
+    ``<town>-seedS``. Roles: ``train``, ``finetune``, ``validation``, ``test``, ``available``. A seed of a test
+    town (town2's seed 2) is ``test`` for every base town, since it shares most of that town's grid."""
+    seqs = sequences or load_sequences()
+    if name in seqs.kitti:
+        return seqs.kitti[name].role
+    if name in seqs.towns:
+        return seqs.towns[name].role
+    e = town_entry(name, seqs)
+    if e is None:
+        return "available"
+    if any(t.seed == e.seed and t.role == "test" for t in seqs.towns.values()):
+        return "test"
+    return seqs.town_seeds.role(e.seed) or "available"
+
+
+def refuse_test_worlds(names, what: str, purpose: str = "selection", sequences: "SequencesFile | None" = None,
+                       also_validation: bool = False) -> None:
+    """Raise a one-line ConfigError if any of ``names`` is a test world (role ``test`` in sequences.yaml):
+    checkpoint selection and any tuning must use validation worlds only. With ``also_validation`` (training),
+    validation worlds are refused as well, so that selecting on them stays meaningful."""
+    seqs = sequences or load_sequences()
+    for name in names:
+        role = world_role(name, seqs)
+        if role == "test":
+            raise ConfigError(f"{what}: {name} is a test world (sequences.yaml role: test); {purpose} must not "
+                              "read test worlds (validation worlds: " + ", ".join(validation_worlds(seqs)) + ")")
+        if also_validation and role == "validation":
+            raise ConfigError(f"{what}: {name} is a validation world (sequences.yaml role: validation); "
+                              f"{purpose} must not read the worlds that checkpoints are selected on")
+
+
+def validation_worlds(sequences: "SequencesFile | None" = None) -> list[str]:
+    """The validation worlds: KITTI twins with role validation, then ``<town>-seedS`` for every base town and
+    validation seed."""
+    seqs = sequences or load_sequences()
+    out = [k for k, e in seqs.kitti.items() if e.role == "validation"]
+    out += [n for n, e in seqs.towns.items() if e.role == "validation"]
+    base = [n for n, e in seqs.towns.items() if e.role in ("train", "test")]
+    out += [f"{b}-seed{s}" for s in seqs.town_seeds.validation for b in base]
+    return out
 
 
 def sequences_path() -> Path:

@@ -46,15 +46,17 @@ def test_held_out_worlds_are_refused_as_training_worlds(tmp_path):
     from kitti_lang.waypoint.pipeline import check_training_worlds
 
     check_training_worlds(["town1", "town1-seed25", "town1-seed34", "05", "06", "07"])  # allowed
-    for bad, words in (("town2", "held-out test town"), ("00", "held-out test sequence"),
-                       ("03", "held-out test sequence"), ("town1-seed2", "seed of the held-out town town2")):
+    for bad, words in (("town2", "town2 is a test world"), ("00", "00 is a test world"),
+                       ("03", "03 is a test world"), ("town1-seed2", "town1-seed2 is a test world"),
+                       ("town2-seed31", "town2-seed31 is a test world"), ("09", "09 is a validation world"),
+                       ("town1-seed7", "town1-seed7 is a validation world")):
         with pytest.raises(ConfigError, match=words):
             check_training_worlds(["town1", bad])
     # through the CLI, before any world is built or sampled: one line, exit 1, naming the option
     r = _run("train", "wgn", "--model", "cnn-d", "--worlds", "town1,town2", "--out", str(tmp_path / "ck"))
-    assert r.exit_code == 1 and "--worlds: town2 is a held-out test town" in r.output
+    assert r.exit_code == 1 and "--worlds: town2 is a test world" in r.output
     r = _run("train", "wgn", "--model", "cnn-d", "--worlds", "town1-seed2", "--finetune", "05", "--out", str(tmp_path / "ck"))
-    assert r.exit_code == 1 and "seed 2" in r.output
+    assert r.exit_code == 1 and "town1-seed2 is a test world" in r.output
     r = _run("train", "wgn", "--model", "cnn-d", "--finetune", "05,01", "--out", str(tmp_path / "ck"))
-    assert r.exit_code == 1 and "--finetune: 01 is a held-out test sequence" in r.output
+    assert r.exit_code == 1 and "--finetune: 01 is a test world" in r.output
     assert not (tmp_path / "ck").exists()

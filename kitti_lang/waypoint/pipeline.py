@@ -43,27 +43,13 @@ def _world_data(names, n: int, sampling: SamplingSettings, labels: LabelSettings
 
 
 def check_training_worlds(names, what: str = "--worlds", sequences=None) -> None:
-    """Refuse to train on a held-out world: a KITTI sequence or town whose ``sequences.yaml`` role is
-    ``test`` (the twins of 00-03, town2), or a ``<town>-seedS`` variant generated from a test town's seed
-    (town1-seed2 would share most of town2's grid). Other ``<town>-seedS`` names (towns of that kind from
-    another seed) and the fine-tuning twins are allowed."""
-    from kitti_lang.config import load_sequences, town_entry
+    """Refuse to train on a held-out world: a KITTI sequence or town whose protocol role
+    (:func:`kitti_lang.config.world_role`) is ``test`` (the twins of 00-03, town2, test seeds, any
+    ``<town>-seed2``) or ``validation`` (the twins of 04, 08-10, validation seeds). Train towns, other seeds
+    and the fine-tuning twins are allowed."""
+    from kitti_lang.config import refuse_test_worlds
 
-    seqs = sequences or load_sequences()
-    test_towns = {e.seed: n for n, e in seqs.towns.items() if e.role == "test"}
-    for name in names:
-        k = seqs.kitti.get(name)
-        if k is not None and k.role == "test":
-            raise ConfigError(f"{what}: {name} is a held-out test sequence (sequences.yaml role: test); "
-                              "the waypoint networks are evaluated on it and never trained on it")
-        e = town_entry(name, seqs)
-        if e is None:
-            continue
-        if name in seqs.towns and e.role == "test":
-            raise ConfigError(f"{what}: {name} is a held-out test town (sequences.yaml role: test)")
-        if name not in seqs.towns and e.seed in test_towns:
-            raise ConfigError(f"{what}: {name} is generated from seed {e.seed}, the seed of the held-out town "
-                              f"{test_towns[e.seed]}; pick another seed")
+    refuse_test_worlds(names, what, "training", sequences, also_validation=True)
 
 
 def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = None, spec=None, progress=None,
