@@ -14,4 +14,9 @@ Pipeline (one subpackage per stage, dependencies point down the list):
     cli       the typer app (the only place that prints and exits)
 """
 
-__version__ = "0.1.0"
+from importlib import metadata as _metadata
+
+try:  # the one version is in pyproject.toml; the installed metadata carries it
+    __version__ = _metadata.version("kitti-lang")
+except _metadata.PackageNotFoundError:  # a source tree on sys.path that was never installed
+    __version__ = "0+unknown"

@@ -126,14 +126,14 @@ def validation_worlds(sequences: "SequencesFile | None" = None) -> list[str]:
 
 
 def sequences_path() -> Path:
-    """The sequences.yaml in use: $KITTI_LANG_SEQUENCES, else the checkout's top-level file, else the packaged copy."""
+    """The sequences.yaml in use: $KITTI_LANG_SEQUENCES, else the packaged copy.
+
+    In a checkout the packaged ``kitti_lang/resources/sequences.yaml`` is a link to the top-level file (the
+    source, copied into the sdist and wheel at build time), so editing that file takes effect; an installed
+    program never looks beside its package (that folder is site-packages)."""
     env = os.environ.get(SEQUENCES_ENV)
     if env:
         return Path(env).expanduser()
-    here = Path(__file__).resolve().parent
-    top = here.parent / "sequences.yaml"
-    if top.is_file():
-        return top
     return Path(str(resources.files("kitti_lang") / "resources" / "sequences.yaml"))
 
 

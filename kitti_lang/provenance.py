@@ -13,10 +13,25 @@ _PACKAGES = ("numpy", "torch", "open3d", "ompl", "rerun-sdk")
 _INPUTS = (":/kitti_lang", ":/annotations", ":/sequences.yaml", ":/pyproject.toml")
 
 
+def source_checkout() -> Path | None:
+    """The kitti-lang git checkout this package was imported from, or None for an installed package.
+
+    A checkout is the folder above ``kitti_lang/`` holding both ``pyproject.toml`` and ``.git`` (a folder, or a
+    file in a worktree). Asking git from the package folder alone would be wrong for an installed package:
+    a virtual environment or a ``pip install --target`` folder inside some other repository would report
+    that repository's commit."""
+    top = Path(__file__).resolve().parent.parent
+    if (top / ".git").exists() and (top / "pyproject.toml").is_file():
+        return top
+    return None
+
+
 def _git(*args: str) -> str | None:
+    top = source_checkout()
+    if top is None:
+        return None
     try:
-        out = subprocess.run(["git", *args], cwd=Path(__file__).resolve().parent, capture_output=True, text=True,
-                             timeout=5)
+        out = subprocess.run(["git", *args], cwd=top, capture_output=True, text=True, timeout=5)
     except (OSError, subprocess.SubprocessError):
         return None
     return out.stdout.strip() if out.returncode == 0 else None
@@ -24,7 +39,8 @@ def _git(*args: str) -> str | None:
 
 def git_commit(short: bool = True) -> str | None:
     """The commit of the kitti-lang source tree, with ``+dirty`` when tracked code, annotations or config differ
-    from it (the result then came from uncommitted changes). None outside a git checkout (an installed wheel)."""
+    from it (the result then came from uncommitted changes). None outside a kitti-lang checkout (an installed
+    package: its version, in :func:`versions`, says what it is)."""
     rev = _git("rev-parse", "--short", "HEAD") if short else _git("rev-parse", "HEAD")
     if not rev:
         return None
@@ -34,7 +50,9 @@ def git_commit(short: bool = True) -> str | None:
 
 def versions() -> dict[str, str]:
     """Python, kitti-lang and the heavy libraries that shape results."""
-    out = {"python": platform.python_version(), "kitti-lang": md.version("kitti-lang")}
+    from kitti_lang import __version__
+
+    out = {"python": platform.python_version(), "kitti-lang": __version__}
     for pkg in _PACKAGES:
         try:
             out[pkg] = md.version(pkg)

@@ -22,6 +22,22 @@ app = typer.Typer(
 _REGISTERED = False
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        from kitti_lang import __version__
+
+        typer.echo(f"kitti-lang {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: bool = typer.Option(False, "--version", help="Print the version and exit.", is_eager=True,
+                                 callback=_print_version),
+) -> None:
+    """Replay and evaluate language-conditioned driving on KITTI, SemanticKITTI and built-in digital twins."""
+
+
 def _register() -> None:
     global _REGISTERED
     if _REGISTERED:

@@ -30,6 +30,9 @@ def register(app: typer.Typer) -> None:
         seed: int = typer.Option(0, help="Base seed of the placements."),
         jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
         root: Path = root_option(),
+        annotations: Path = typer.Option(None, "--annotations", help="Route annotations: an NN.yaml file (with one "
+                                         "sequence) or a folder of them (default: $KITTI_LANG_ANNOTATIONS, else the "
+                                         "packaged ones)."),
         out: Path = typer.Option(Path("reports"), help="Folder for table6.md, table6.csv, table6.png."),
     ) -> None:
         """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
@@ -44,9 +47,11 @@ def register(app: typer.Typer) -> None:
         st = SweepSettings(seqs=_csv_list(seqs), angles=[float(a) for a in _csv_list(angles)],
                            lateral=[float(a) for a in _csv_list(lateral)], models=_csv_list(models), seeds=seeds, seed=seed)
         with progress_bar() as prog:
-            df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog)
+            df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog,
+                                    annotations=str(annotations) if annotations else None)
         for k, v in sources.items():
-            console.print(f"sequence {k}: {v['kind']} at {v['root']}")
+            console.print(f"sequence {k}: {v['kind']} at {v['root']}; annotations {v['annotations']['path']} "
+                          f"({v['annotations']['origin']})")
         out.mkdir(parents=True, exist_ok=True)
         df.to_csv(out / "table6.csv", index=False)
         summ = summarise(df)

@@ -14,7 +14,8 @@ def register(app: typer.Typer) -> None:
     def annotate(
         seq: str = seq_option("KITTI sequence 00-10 (its twin's road graph gives the junctions)."),
         seed: int = typer.Option(0, help="Seed for route choice and wording."),
-        out: Path = typer.Option(None, help="Output file (default: annotations/NN.yaml in the checkout)."),
+        out: Path = typer.Option(None, help="Output file (default: annotations/NN.yaml in the current folder; "
+                                            "in a checkout's top folder, the packaged source)."),
     ) -> None:
         """Make route annotations (start/end frames, instruction, encoding, ground-truth waypoints) from
         the ground-truth trajectory and the twin's road graph: routes of 1-3 turns, plus straight routes past
@@ -22,7 +23,7 @@ def register(app: typer.Typer) -> None:
 
         Example: kitti-lang annotate --seq 00
         """
-        from kitti_lang.replay.annotations import (Annotations, annotations_dir, generate_routes, generate_skip_routes,
+        from kitti_lang.replay.annotations import (Annotations, generate_routes, generate_skip_routes,
                                                    save_annotations)
         from kitti_lang.sources import open_sequence
         from kitti_lang.synth.roadgraph import RoadGraph
@@ -45,16 +46,19 @@ def register(app: typer.Typer) -> None:
             routes.sort(key=lambda r: r.start_frame)
         ann = Annotations(seq=twin.seq, made_by={"command": f"kitti-lang annotate --seq {twin.seq} --seed {seed}",
                                                   "road_graph": str(twin_root), "poses": "gt"}, routes=routes)
-        path = save_annotations(ann, out or annotations_dir() / f"{twin.seq}.yaml")
+        path = save_annotations(ann, out or Path("annotations") / f"{twin.seq}.yaml")
         for r in routes:
             console.print(f"{r.id}  frames {r.start_frame}-{r.end_frame}  {r.length_m:6.0f} m  {' '.join(r.encoding):<16s} {r.instruction}")
-        console.print(f"wrote {len(routes)} routes to {path}")
+        console.print(f"wrote {len(routes)} routes to {path} (use them with: kitti-lang replay --seq {twin.seq} "
+                      f"--annotations {path})")
 
     @app.command()
     def replay(
         seq: str = seq_option(),
         root: Path = root_option(),
         route: str = typer.Option(None, "--route", help="Route id from annotations/NN.yaml (default: all routes)."),
+        annotations: Path = typer.Option(None, "--annotations", help="Route annotations: an NN.yaml file or a folder "
+                                         "of them (default: $KITTI_LANG_ANNOTATIONS, else the packaged ones)."),
         all_routes: bool = typer.Option(False, "--all", help="Run every annotated route."),
         instruction: str = typer.Option(None, help="Your own instruction instead of an annotated route."),
         start_frame: int = typer.Option(None, help="With --instruction: frame the car starts at."),
@@ -78,6 +82,7 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.replay.run import ReplayRequest, replay as run_replay
 
         req = ReplayRequest(seq=seq, root=str(root) if root else None, route=route, all_routes=all_routes,
+                            annotations=str(annotations) if annotations else None,
                             instruction=instruction, start_frame=start_frame, end_frame=end_frame, model=model,
                             poses=poses, rerun=str(rerun) if rerun else None, out=str(out) if out else None)
         with progress_bar() as prog:

@@ -16,9 +16,12 @@ def provenance(command: str, settings: dict, sources: dict) -> str:
 
     over = overrides()
     kinds = sorted({s["kind"] for s in sources.values()})
+    ann = [f"{k}: {a['path']} ({a['origin']}, sha256 {a['sha256']})" for k, v in sources.items()
+           if (a := v.get("annotations"))]
     lines = ["## How this was made", "", f"- command: `{command}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",
              f"- git commit: {git_commit() or 'unknown'}",
              f"- data: {', '.join(kinds)} — " + "; ".join(f"{k}: {v['kind']} ({v['root']})" for k, v in sources.items()),
+             *(["- route annotations: " + "; ".join(ann)] if ann else []),
              f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
              "- waypoint checkpoints: " + ("shipped" if not over else
                                            f"from ${WGN_DIR_ENV}: " + ", ".join(f"{m} {p}" for m, p in over.items())

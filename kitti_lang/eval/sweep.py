@@ -116,11 +116,13 @@ def road_graph_for(seq_obj, info):
     return RoadGraph.load(root / "sequences" / seq_obj.seq / "roadgraph.json")
 
 
-def sweep_job(job: tuple[str, str, dict, str | None]) -> tuple[list[dict], dict]:
-    """One (sequence, model): returns the judged rows and the data source description."""
-    seq, model, settings_json, root = job
+def sweep_job(job: tuple) -> tuple[list[dict], dict]:
+    """One (sequence, model, settings, root[, annotations]): returns the judged rows and the data source
+    description (with the annotations file used)."""
+    seq, model, settings_json, root = job[:4]
+    annotations = job[4] if len(job) > 4 else None
     from kitti_lang.mapdb import MapDB
-    from kitti_lang.replay.annotations import load_annotations
+    from kitti_lang.replay.annotations import load_annotations, resolve_annotations
     from kitti_lang.sources import open_sequence
     from kitti_lang.waypoint import WaypointPredictor
 
@@ -130,8 +132,10 @@ def sweep_job(job: tuple[str, str, dict, str | None]) -> tuple[list[dict], dict]
     v2w = sq.velo2world("gt")
     db = MapDB.for_sequence(sq, info, poses="gt")
     predictor = WaypointPredictor.load(model)
-    points = decision_points(sq.seq, load_annotations(sq.seq), v2w, graph, settings)
-    return evaluate_points(db, graph, predictor, points, settings, model), info.as_dict()
+    ann_file = resolve_annotations(sq.seq, annotations)
+    points = decision_points(sq.seq, load_annotations(sq.seq, ann_file), v2w, graph, settings)
+    return evaluate_points(db, graph, predictor, points, settings, model), {**info.as_dict(),
+                                                                            "annotations": ann_file.as_dict()}
 
 
 def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
@@ -145,17 +149,19 @@ def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
         MapDB.for_sequence(sq, info, poses="gt", progress=progress)
 
 
-def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, progress=None):
-    """All (sequence, model) jobs; returns (DataFrame of judged rows, {seq: data source})."""
+def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, progress=None,
+              annotations: str | None = None):
+    """All (sequence, model) jobs; returns (DataFrame of judged rows, {seq: data source and annotations file}).
+    ``annotations``: --annotations FILE_OR_DIR (see :func:`kitti_lang.replay.annotations.resolve_annotations`)."""
     import pandas as pd
 
     from kitti_lang.eval.parallel import run_jobs
 
     prepare(settings, root, progress)
-    work = [(seq, m, settings.model_dump(mode="json"), root) for seq in settings.seqs for m in settings.models]
+    work = [(seq, m, settings.model_dump(mode="json"), root, annotations) for seq in settings.seqs for m in settings.models]
     results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)")
     rows, sources = [], {}
-    for (seq, _, _, _), (r, src) in zip(work, results):
+    for (seq, *_), (r, src) in zip(work, results):
         rows.extend(r)
         sources[seq] = src
     return pd.DataFrame(rows), sources

@@ -20,12 +20,21 @@ destination. Schema (validated with pydantic; an unknown key or a bad value is a
 
 ``generate_routes`` makes them from the ground-truth trajectory and the twin's road graph (the road
 graph is an answer key: annotation and metrics only, never the replay loop).
+
+Which file a command reads (:func:`resolve_annotations`): ``--annotations FILE_OR_DIR`` >
+``$KITTI_LANG_ANNOTATIONS`` (a file or a folder of ``NN.yaml``) > the annotations packaged with kitti-lang
+(``kitti_lang/resources/annotations``: in a checkout a link to the top-level ``annotations/`` folder, their
+source; copied into the sdist and wheel at build time). Every output names the file it used.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
 import random
+from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +44,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from kitti_lang.errors import ConfigError
 
 SCHEMA = "kitti-lang/annotations-1"
+ANNOTATIONS_ENV = "KITTI_LANG_ANNOTATIONS"
 TOKENS = ("L", "R", "NL", "NR", "TL", "TR", "TNL", "TNR")
 
 
@@ -103,16 +113,55 @@ class Annotations(_Strict):
 
 
 def annotations_dir() -> Path:
-    return Path(__file__).resolve().parents[2] / "annotations"
+    """The annotations packaged with kitti-lang (in a checkout: the top-level ``annotations/``, via a link)."""
+    return Path(str(resources.files("kitti_lang") / "resources" / "annotations"))
 
 
-def load_annotations(seq: str, path: str | Path | None = None) -> Annotations:
-    path = Path(path) if path else annotations_dir() / f"{seq}.yaml"
-    if not path.is_file():
-        raise ConfigError(f"{path}: no annotations for sequence {seq} (make them with: kitti-lang annotate --seq {seq})")
+@dataclass(frozen=True)
+class AnnotationsFile:
+    """The annotations file of one sequence and where the choice came from: ``--annotations``,
+    ``$KITTI_LANG_ANNOTATIONS`` or ``packaged``."""
+
+    seq: str
+    path: Path
+    origin: str
+
+    def as_dict(self) -> dict:
+        """For outputs: the file, the origin and the first 16 hex digits of the file's SHA-256."""
+        digest = hashlib.sha256(self.path.read_bytes()).hexdigest()[:16] if self.path.is_file() else None
+        return {"path": str(self.path), "origin": self.origin, "sha256": digest}
+
+    def describe(self) -> str:
+        return f"annotations of {self.seq}: {self.path} ({self.origin})"
+
+
+def resolve_annotations(seq: str, given: str | Path | None = None) -> AnnotationsFile:
+    """The annotations file of ``seq``: ``given`` (--annotations) > $KITTI_LANG_ANNOTATIONS > the packaged
+    ones. A folder means its ``NN.yaml``; a file is used as it is (it must be the annotations of ``seq``)."""
+    env = os.environ.get(ANNOTATIONS_ENV)
+    if given:
+        base, origin = Path(given).expanduser(), "--annotations"
+    elif env:
+        base, origin = Path(env).expanduser(), f"${ANNOTATIONS_ENV}"
+    else:
+        base, origin = annotations_dir(), "packaged"
+    path = base / f"{seq}.yaml" if base.is_dir() else base
+    return AnnotationsFile(seq, path.resolve(), origin)
+
+
+def load_annotations(seq: str, path: str | Path | AnnotationsFile | None = None) -> Annotations:
+    """The validated annotations of ``seq``; ``path`` is a file, a folder of ``NN.yaml``, an
+    :class:`AnnotationsFile`, or None (see :func:`resolve_annotations`)."""
+    ref = path if isinstance(path, AnnotationsFile) else resolve_annotations(seq, path)
+    if not ref.path.is_file():
+        raise ConfigError(f"{ref.path}: no annotations for sequence {seq} ({ref.origin}; make them with: "
+                          f"kitti-lang annotate --seq {seq})")
     from kitti_lang.config import read_yaml, validate
 
-    return validate(Annotations, read_yaml(path), path)
+    ann = validate(Annotations, read_yaml(ref.path), ref.path)
+    if ann.seq != seq:
+        raise ConfigError(f"{ref.path}: these are the annotations of sequence {ann.seq}, not {seq} ({ref.origin})")
+    return ann
 
 
 def save_annotations(ann: Annotations, path: str | Path) -> Path:

@@ -12,7 +12,7 @@ import numpy as np
 
 from kitti_lang.errors import KittiLangError
 from kitti_lang.provenance import git_commit, versions
-from kitti_lang.replay.annotations import Route, load_annotations
+from kitti_lang.replay.annotations import AnnotationsFile, Route, load_annotations, resolve_annotations
 from kitti_lang.replay.loop import EpisodeResult, ReplaySettings, RouteTask, run_episode
 
 
@@ -22,6 +22,7 @@ class ReplayRequest:
     root: str | None = None
     route: str | None = None
     all_routes: bool = False
+    annotations: str | None = None  # --annotations FILE_OR_DIR (see replay.annotations.resolve_annotations)
     instruction: str | None = None
     start_frame: int | None = None
     end_frame: int | None = None
@@ -74,6 +75,7 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
 
     enc = NaturalLanguageEncoder.load()  # the loop starts from words: the NLE gives the tokens
 
+    ann_file: AnnotationsFile | None = None
     if req.instruction is not None:
         if req.start_frame is None or req.end_frame is None:
             raise KittiLangError("--instruction needs --start-frame and --end-frame (the drive it should follow, for judging)")
@@ -84,7 +86,9 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
                          P[req.start_frame:req.end_frame + 1], P[[req.end_frame]], [None])
         tasks = [task]
     else:
-        ann = load_annotations(seq.seq)
+        ann_file = resolve_annotations(seq.seq, req.annotations)
+        say(ann_file.describe())
+        ann = load_annotations(seq.seq, ann_file)
         routes = [ann.route(req.route)] if req.route and not req.all_routes else ann.routes
         tasks = []
         for r in routes:
@@ -116,11 +120,12 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
 
         logger.close()
         verify_recording(Path(req.rerun))  # `rerun rrd verify`; raises with its output on failure
-    write_outputs(out, req, settings, info, results)
+    write_outputs(out, req, settings, info, results, ann_file)
     return out, results
 
 
-def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult]) -> None:
+def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult],
+                  annotations: AnnotationsFile | None = None) -> None:
     import pandas as pd
 
     from kitti_lang.waypoint.checkpoint import default_dir
@@ -138,6 +143,7 @@ def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info,
         "request": req.__dict__, "settings": settings.model_dump(mode="json"), "seed": settings.seed,
         "data_source": info.as_dict(), "versions": versions(), "git": git_commit(),
         "wgn_checkpoint": str(default_dir(req.model)),
+        "annotations": annotations.as_dict() if annotations else None,  # None: --instruction, no annotated route
         "results": [r.row() for r in results],
         "success_rate": (sum(r.success for r in results) / len(results)) if results else None,
         "pointer_events": {r.route_id: r.pointer_events for r in results},
