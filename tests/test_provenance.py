@@ -1,5 +1,7 @@
 """Provenance: the recorded revision says when a result came from uncommitted code."""
 
+import pytest
+
 from kitti_lang import provenance
 
 
@@ -28,3 +30,18 @@ def test_git_commit_clean_and_outside_a_checkout(monkeypatch):
 def test_versions_names_the_libraries_that_shape_results():
     v = provenance.versions()
     assert {"python", "kitti-lang", "numpy", "torch"} <= set(v)
+
+
+def test_no_commit_for_a_package_outside_a_kitti_lang_checkout(tmp_path, monkeypatch):
+    """An installed package (site-packages, a --target folder) inside some other git repository must not
+    report that repository's commit: git is not even asked."""
+    checkout = tmp_path / "kitti-lang"
+    (checkout / ".git").mkdir(parents=True)
+    (checkout / "pyproject.toml").write_text("")
+    monkeypatch.setattr(provenance, "__file__", str(checkout / "kitti_lang" / "provenance.py"))
+    assert provenance.source_checkout() == checkout.resolve()
+    other = tmp_path / "someone-elses-repo"
+    (other / ".git").mkdir(parents=True)
+    monkeypatch.setattr(provenance, "__file__", str(other / "site" / "kitti_lang" / "provenance.py"))
+    monkeypatch.setattr(provenance.subprocess, "run", lambda *a, **k: pytest.fail("git was asked"))
+    assert provenance.source_checkout() is None and provenance.git_commit() is None
