@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-$(shell cat pyproject.toml | md5sum | cut -c1-12)
 DEMO_OUT ?= outputs/demo
 
-.PHONY: setup demo test bench clean sysdeps
+.PHONY: setup demo test lint bench clean sysdeps
 
 setup: sysdeps $(STAMP)
 
@@ -40,7 +40,12 @@ demo: setup
 	$(BIN)/kitti-lang replay --seq 00 --out $(DEMO_OUT) --rerun $(DEMO_OUT)/replay-00.rrd
 	@echo "outputs: $(DEMO_OUT)/latest (results.csv, steps.csv, trajectories, summary.json); recording: $(DEMO_OUT)/replay-00.rrd (open with: $(BIN)/rerun $(DEMO_OUT)/replay-00.rrd)"
 
-test: setup
+# ruff (rules in pyproject [tool.ruff]) and import-linter (the layers and library fences in [tool.importlinter]).
+lint: setup
+	$(BIN)/ruff check kitti_lang tests benchmarks
+	$(BIN)/lint-imports --no-cache
+
+test: lint
 	$(BIN)/python -m pytest tests
 
 bench: setup

@@ -160,7 +160,7 @@ def main():
     rows.append((f"scans/s, {n_workers} worker processes x 1 thread (as builds run)", f"{rate_mp:.1f} ({cpu_mp:.1f} ms CPU/scan)", ">= 50", la))
     la = load()
     rate, cpu, npts, nrays = bench_single(world, poses, frames)
-    rows.append((f"scans/s, 1 process, open3d on all cores", f"{rate:.1f} ({cpu:.1f} ms CPU/scan)", "", la))
+    rows.append(("scans/s, 1 process, open3d on all cores", f"{rate:.1f} ({cpu:.1f} ms CPU/scan)", "", la))
     rows.append(("rays per scan / median points per scan", f"{nrays:,} / {npts:,}", "real 00: ~124.5k pts", ""))
     rows.append(("world of twin 00: triangles", f"{world.triangle_count():,}", "", ""))
     if not args.quick:

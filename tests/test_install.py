@@ -24,7 +24,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 PYPROJECT = tomllib.loads((REPO / "pyproject.toml").read_text())
 VERSION = PYPROJECT["project"]["version"]
-IGNORED = shutil.ignore_patterns(".git", ".venv", "outputs", "build", "dist", "*.egg-info", "__pycache__",
+IGNORED = shutil.ignore_patterns(".git", ".venv", "outputs", "build", "dist", "*.egg-info", "__pycache__", ".*_cache",
                                  ".pytest_cache", ".cache", "*.rrd")
 
 pytestmark = pytest.mark.slow
@@ -86,7 +86,7 @@ def installed(tmp_path_factory):
         sdist, log_s = _build("build_sdist", src, dist)
         unpacked = base / "unpacked"
         with tarfile.open(sdist) as tf:
-            tf.extractall(unpacked, filter="data")
+            tf.extractall(unpacked, **({"filter": "data"} if hasattr(tarfile, "data_filter") else {}))
         wheel, log_w = _build("build_wheel", unpacked / sdist.name.removesuffix(".tar.gz"), dist)
         site = base / "site"
         _run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "--no-compile", "--quiet",

@@ -11,7 +11,7 @@ from kitti_lang.bev import BevSpec
 from kitti_lang.errors import ModelError
 from kitti_lang.waypoint import checkpoint
 from kitti_lang.waypoint.dataset import WgnData, cached_world_data, sample_world, toy_world
-from kitti_lang.waypoint.evaluate import judge_dataset, summary
+from kitti_lang.waypoint.evaluate import judge_dataset
 from kitti_lang.waypoint.predictor import Prediction, SceneInfo, WaypointPredictor
 from kitti_lang.waypoint.roads import TOKENS
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings, preset

@@ -24,7 +24,7 @@ import numpy as np
 from kitti_lang.config import bundled_kitti_dir
 from kitti_lang.data.labels import split_label
 from kitti_lang.errors import DataError
-from kitti_lang.frames import cam2world_to_velo2world, rigidity_error
+from kitti_lang.frames import rigidity_error
 
 CALIB_KEYS = ("P0", "P1", "P2", "P3", "Tr")
 

@@ -14,9 +14,13 @@ from __future__ import annotations
 import math
 import zlib
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from kitti_lang.replay.loop import ReplaySettings, RouteTask
 

@@ -6,7 +6,7 @@ runs in do not matter; results are returned in job order. ``jobs=1`` runs in thi
 from __future__ import annotations
 
 import multiprocessing as mp
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 
 def run_jobs(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Callable | None = None,

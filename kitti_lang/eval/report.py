@@ -109,7 +109,7 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
                 lines += ["", "CNN-D failures: " + "; ".join(
                     f"{r.route} ({r.gt_tokens}: {r.failure}, waypoints {r.waypoints})" for r in bad.itertuples())]
         nle = g.drop_duplicates("route")
-        lines += [f"", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
+        lines += ["", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
     if wall_s is not None:
         lines += [f"Wall time: {wall_s / 60:.1f} min for {len(df)} episodes"
                   + (f" with --jobs {jobs}" if jobs else "") + ".", ""]

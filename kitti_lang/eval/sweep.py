@@ -15,9 +15,13 @@ import math
 import random
 import zlib
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 PAPER_TABLE_VI = {0: 100.0, 10: 95.8, 20: 93.3, 30: 88.3, 40: 85.0, 50: 79.1, 60: 79.1}
 

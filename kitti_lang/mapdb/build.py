@@ -24,9 +24,9 @@ import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
+from datetime import datetime, UTC
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import numpy as np
 
@@ -381,7 +381,7 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
     return {
         "format": DB_FORMAT,
         "complete": True,
-        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "created": datetime.now(UTC).isoformat(timespec="seconds"),
         "seq": plan.seq,
         "poses": plan.poses,
         "source": plan.source,

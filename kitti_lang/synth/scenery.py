@@ -379,7 +379,7 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     f = int(round(gres / res))
     nxv, nyv = (W - 1) // f + 1, (H - 1) // f + 1
     coarse = raster[: (nyv - 1) * f + 1: f, : (nxv - 1) * f + 1: f]
-    paved = ((coarse != TERRAIN)).astype(np.uint8)
+    paved = (coarse != TERRAIN).astype(np.uint8)
     dist = cv2.distanceTransform(1 - paved, cv2.DIST_L2, 5) * gres
     near = dist <= st.ground_reach
     gx, gy = np.meshgrid(bx0 + gres * np.arange(nxv), by0 + gres * np.arange(nyv))

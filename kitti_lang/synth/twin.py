@@ -175,7 +175,6 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
     rng = np.random.default_rng([seed, 7001])
     Q, corners = centreline_passes(velo2world[:, :2, 3], st)
     cov = _coverage(Q, st)
-    cornerset = set(corners)
 
     def attrs(kind: str) -> dict:
         sw = float(rng.uniform(*st.sidewalk))

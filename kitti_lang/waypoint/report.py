@@ -119,14 +119,14 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
                 L.append(f"| {_label(n)} | " + " | ".join(
                     _fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
             L.append("")
-            L.append(f"All cases (incl. road ahead), % / median distance to the GT waypoint (m):")
+            L.append("All cases (incl. road ahead), % / median distance to the GT waypoint (m):")
             L.append("")
             L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
             L.append("|---|" + "---|" * len(yaws))
             for n in names:
                 t = _pooled(models[n]["worlds"], ws, "by_yaw_all")
                 L.append(f"| {_label(n)} | " + " | ".join(
-                    "{} / {}".format(_fmt(t[k][0]), _fmt(t[k][1], 2)) if (k := (str(y) if str(y) in t else y)) in t else "–"
+                    f"{_fmt(t[k][0])} / {_fmt(t[k][1], 2)}" if (k := (str(y) if str(y) in t else y)) in t else "–"
                     for y in yaws) + " |")
             L.append("")
             for key, title in (("by_token_decision_0", "0°"), ("by_token_decision_60", f"{max(yaws)}°")):
