@@ -120,11 +120,10 @@ def road_graph_for(seq_obj, info):
     return RoadGraph.load(root / "sequences" / seq_obj.seq / "roadgraph.json")
 
 
-def sweep_job(job: tuple) -> tuple[list[dict], dict]:
-    """One (sequence, model, settings, root[, annotations]): returns the judged rows and the data source
+def sweep_job(job: tuple[str, str, dict, str | None, str | None]) -> tuple[list[dict], dict]:
+    """One (sequence, model, settings, root, annotations): returns the judged rows and the data source
     description (with the annotations file used)."""
-    seq, model, settings_json, root = job[:4]
-    annotations = job[4] if len(job) > 4 else None
+    seq, model, settings_json, root, annotations = job
     from kitti_lang.mapdb import MapDB
     from kitti_lang.replay.annotations import load_annotations, resolve_annotations
     from kitti_lang.sources import open_sequence
