@@ -10,10 +10,10 @@ import json
 import os
 from importlib import resources
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from kitti_lang.errors import ConfigError
 
@@ -29,6 +29,17 @@ class Strict(BaseModel):
 class KittiEntry(Strict):
     frames: int = Field(gt=0)
     role: Literal["test", "finetune", "train", "validation", "available"]
+    street: str | None = None  # a key of ``streets``: the twin's cross-section under a KITTI-like profile
+
+
+class StreetProfile(Strict):
+    """A street type's priors for the KITTI-like profiles (``sequences.yaml`` ``streets``): overrides of the
+    twin's road-graph settings (``twin``: TwinSettings fields, e.g. lane_width, ego_offset, parking_share,
+    sidewalk) and of the scenery (``scenery``: ScenerySettings fields). Validated when a world is built."""
+
+    note: str = ""
+    twin: dict[str, Any] = {}
+    scenery: dict[str, Any] = {}
 
 
 class TownEntry(Strict):
@@ -59,6 +70,9 @@ class SequencesFile(Strict):
     kitti: dict[str, KittiEntry]
     towns: dict[str, TownEntry] = {}
     town_seeds: TownSeeds = TownSeeds()
+    streets: dict[str, StreetProfile] = {}
+    town_street: str | None = None  # the street type of the procedural towns under a KITTI-like profile
+    synthetic_profile: str = "clean"  # the realism profile of built-in worlds ($KITTI_LANG_PROFILE overrides it)
 
     @field_validator("kitti")
     @classmethod
@@ -67,6 +81,15 @@ class SequencesFile(Strict):
             if not (len(k) == 2 and k.isdigit()):
                 raise ValueError(f"sequence id {k!r} must be two digits, like '00'")
         return v
+
+    @model_validator(mode="after")
+    def _known_streets(self):
+        for k, e in self.kitti.items():
+            if e.street is not None and e.street not in self.streets:
+                raise ValueError(f"kitti.{k}.street: {e.street!r} is not in streets ({', '.join(self.streets) or 'none'})")
+        if self.town_street is not None and self.town_street not in self.streets:
+            raise ValueError(f"town_street: {self.town_street!r} is not in streets ({', '.join(self.streets) or 'none'})")
+        return self
 
 
 def town_entry(name: str, sequences: "SequencesFile | None" = None) -> "TownEntry | None":

@@ -57,7 +57,25 @@ class BuildReport:
 
 
 def _settings_dump(**models) -> dict:
-    return {k: v.model_dump(mode="json") for k, v in models.items()}
+    from kitti_lang.synth.scenery import settings_record
+
+    return {k: settings_record(v) for k, v in models.items()}
+
+
+def _resolve_twin_profile(profile, seq: str, seed: int):
+    from kitti_lang.synth.profile import RealismProfile, twin_profile
+
+    return profile if isinstance(profile, RealismProfile) else twin_profile(profile, seq, seed)
+
+
+def _resolve_town_profile(profile, town):
+    """(profile, town settings with the profile's street overrides) for a town."""
+    from kitti_lang.synth.profile import RealismProfile, town_profile
+    from kitti_lang.synth.town import TownSettings
+
+    prof = profile if isinstance(profile, RealismProfile) else town_profile(profile, town.seed)
+    over = prof.town_overrides()
+    return prof, (TownSettings(**{**town.model_dump(), **over}) if over else town)
 
 
 def _frame_list(n: int, frames: slice | None, default_step: int) -> list[int]:
@@ -161,18 +179,24 @@ def _bundled(seq: str) -> dict[str, Path]:
 
 def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed: int = 0,
                progress: Progress | None = None, settings=None, scenery=None, lidar=None,
-               workers: int | None = None) -> BuildReport:
-    """Write the digital twin of KITTI ``seq`` (00-10) under ``out_root`` (KITTI layout)."""
+               workers: int | None = None, profile=None) -> BuildReport:
+    """Write the digital twin of KITTI ``seq`` (00-10) under ``out_root`` (KITTI layout).
+
+    ``profile``: a realism profile name (see :mod:`kitti_lang.synth.profile`; None: ``$KITTI_LANG_PROFILE``,
+    else sequences.yaml) or a resolved :class:`RealismProfile`; ``settings``/``scenery``/``lidar`` given
+    explicitly replace the profile's."""
     from kitti_lang.data.kitti import read_calib, read_poses
     from kitti_lang.frames import cam2world_to_velo2world
-    from kitti_lang.synth.scenery import GroundModel, ScenerySettings, build_world
-    from kitti_lang.synth.twin import TwinSettings, twin_road_graph
+    from kitti_lang.synth.scenery import GroundModel, build_world
+    from kitti_lang.synth.twin import twin_road_graph
     from kitti_lang.synth.writer import SequenceWriter
 
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
     if seq not in TWIN_SEQUENCES:
         raise ConfigError(f"--seq {seq}: digital twins exist for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} (they need ground-truth poses)")
-    st, sc = settings or TwinSettings(), scenery or ScenerySettings()
+    prof = _resolve_twin_profile(profile, seq, seed)
+    st, sc = settings or prof.twin, scenery or prof.scenery
+    lidar = lidar or (None if prof.is_clean else prof.lidar)
     files = _bundled(seq)
     t0 = time.perf_counter()
     cam2world = read_poses(files["poses"], "ground-truth poses")
@@ -180,6 +204,8 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
     velo2world = cam2world_to_velo2world(cam2world, velo2cam)
     meta = {"kind": "twin", "seq": seq, "seed": seed, "generator": GENERATOR_VERSION,
             "note": "digital twin of KITTI %s: roads follow the real ground-truth trajectory" % seq}
+    if not prof.is_clean:  # (the clean graph's meta, and so roadgraph.json, stay as they were)
+        meta["profile"] = prof.name
     if progress:
         progress(0, 2, f"twin {seq}: building the world")
     graph = twin_road_graph(velo2world, st, seed, meta)
@@ -205,22 +231,27 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
                                                "SENSOR_HEIGHT above the one ground all passes share; KITTI ground truth z "
                                                "disagrees between passes over the same street. poses/NN.txt is unchanged."}}
     return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
-                   {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel, extra)
+                   {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel, extra, prof)
 
 
 def build_town(name: str, out_root: str | Path, town=None, frames: slice | None = None,
-               progress: Progress | None = None, scenery=None, lidar=None, workers: int | None = None) -> BuildReport:
-    """Write procedural town ``name`` (settings ``town``: a TownSettings) under ``out_root``."""
-    from kitti_lang.synth.scenery import ScenerySettings, build_world
+               progress: Progress | None = None, scenery=None, lidar=None, workers: int | None = None,
+               profile=None) -> BuildReport:
+    """Write procedural town ``name`` (settings ``town``: a TownSettings) under ``out_root``; ``profile`` as
+    for :func:`build_twin` (a KITTI-like profile also sets the town's lane width, parking and sidewalks)."""
+    from kitti_lang.synth.scenery import build_world
     from kitti_lang.synth.town import TownSettings, make_town
     from kitti_lang.synth.writer import SequenceWriter, format_poses, parse_poses
 
-    st, sc = town or TownSettings(), scenery or ScenerySettings()
+    prof, st = _resolve_town_profile(profile, town or TownSettings())
+    sc = scenery or prof.scenery
+    lidar = lidar or (None if prof.is_clean else prof.lidar)
     t0 = time.perf_counter()
     if progress:
         progress(0, 2, f"town {name}: building the world")
     graph, ground, velo2world, poly = make_town(st, name)
-    graph.meta.update({"kind": "town", "seq": name, "generator": GENERATOR_VERSION})
+    graph.meta.update({"kind": "town", "seq": name, "generator": GENERATOR_VERSION,
+                       **({} if prof.is_clean else {"profile": prof.name})})
     t1 = time.perf_counter()
     world = build_world(graph, ground, sc, st.seed, keep_xy=poly)
     if progress:
@@ -245,7 +276,7 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
     t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar, workers)
     t3 = time.perf_counter()
     return _finish(w, "town", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
-                   {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel, {})
+                   {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel, {}, prof)
 
 
 def sensor_on_ground(velo2world: np.ndarray, ground) -> tuple[np.ndarray, np.ndarray]:
@@ -259,7 +290,7 @@ def sensor_on_ground(velo2world: np.ndarray, ground) -> tuple[np.ndarray, np.nda
     return out, shift
 
 
-def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra) -> BuildReport:
+def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra, prof) -> BuildReport:
     from kitti_lang.synth.lidar import LidarSpec
 
     if "lidar" not in models:
@@ -267,7 +298,8 @@ def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra) 
     pts = np.array(w.points)
     rep = BuildReport(w.root, w.seq, kind, n_frames, sel, (int(pts.min()), int(np.median(pts)), int(pts.max())),
                       graph.summary(), {k: round(v, 2) for k, v in seconds.items()})
-    info = {"generator": GENERATOR_VERSION, "kind": kind, "seq": w.seq, "seed": seed, "settings": _settings_dump(**models),
+    info = {"generator": GENERATOR_VERSION, "kind": kind, "seq": w.seq, "seed": seed, "profile": prof.record(),
+            "settings": _settings_dump(**models),
             "frames": {"total": n_frames, "with_scans": len(sel), "first": sel[0], "last": sel[-1],
                        "step": (sel[1] - sel[0]) if len(sel) > 1 else 1},
             "points_per_scan": {"min": rep.points_per_scan[0], "median": rep.points_per_scan[1], "max": rep.points_per_scan[2]},
@@ -289,15 +321,15 @@ def _file_digest(p: Path) -> str:
     return hashlib.sha256(p.read_bytes()).hexdigest()[:16]
 
 
-def twin_key(seq: str, frames_step: int, seed: int) -> str:
-    from kitti_lang.synth.lidar import LidarSpec
-    from kitti_lang.synth.scenery import ScenerySettings
-    from kitti_lang.synth.twin import TwinSettings
+def twin_key(seq: str, frames_step: int, seed: int, profile=None) -> str:
+    """Cache key of a twin: its settings under ``profile`` (clean: as before profiles existed), inputs, version."""
+    from kitti_lang.synth.profile import profile_key
 
+    prof = _resolve_twin_profile(profile, seq, seed)
     files = _bundled(seq)
     return stable_hash({"kind": "twin", "seq": seq, "frames_step": frames_step, "seed": seed, "version": GENERATOR_VERSION,
-                        "settings": _settings_dump(twin=TwinSettings(), scenery=ScenerySettings(), lidar=LidarSpec()),
-                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}})
+                        "settings": _settings_dump(twin=prof.twin, scenery=prof.scenery, lidar=prof.lidar),
+                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}, **profile_key(prof)})
 
 
 def _town_settings(name: str):
@@ -314,13 +346,14 @@ def _town_settings(name: str):
     return TownSettings(seed=e.seed, size_m=e.size_m, traffic_light_share=e.traffic_light_share)
 
 
-def town_key(name: str, town) -> str:
-    from kitti_lang.synth.lidar import LidarSpec
-    from kitti_lang.synth.scenery import ScenerySettings
+def town_key(name: str, town, profile=None) -> str:
+    """Cache key of a town: ``town`` settings (before the profile's overrides), the profile's, the calibration."""
+    from kitti_lang.synth.profile import profile_key
 
+    prof, town = _resolve_town_profile(profile, town)
     return stable_hash({"kind": "town", "name": name, "frames_step": TOWN_FRAMES_STEP, "version": GENERATOR_VERSION,
-                        "settings": _settings_dump(town=town, scenery=ScenerySettings(), lidar=LidarSpec()),
-                        "calib": _file_digest(_bundled("00")["calib"])})
+                        "settings": _settings_dump(town=town, scenery=prof.scenery, lidar=prof.lidar),
+                        "calib": _file_digest(_bundled("00")["calib"]), **profile_key(prof)})
 
 
 def _cached_build(final: Path, build: Callable[[Path], object]) -> Path:
@@ -344,19 +377,26 @@ def _cached_build(final: Path, build: Callable[[Path], object]) -> Path:
     return final
 
 
-def ensure_twin(seq: str, progress: Progress | None = None, frames_step: int = 10, seed: int = 0) -> Path:
-    """The data root of KITTI ``seq``'s digital twin (scans every ``frames_step``-th frame), built on first use."""
+def ensure_twin(seq: str, progress: Progress | None = None, frames_step: int = 10, seed: int = 0,
+                profile: str | None = None) -> Path:
+    """The data root of KITTI ``seq``'s digital twin (scans every ``frames_step``-th frame) under realism
+    ``profile`` (None: ``$KITTI_LANG_PROFILE``, else sequences.yaml), built on first use."""
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
     if seq not in TWIN_SEQUENCES:
         raise ConfigError(f"sequence {seq!r}: digital twins exist for KITTI 00-10 only")
     if frames_step < 1:
         raise ConfigError(f"frames_step must be >= 1, got {frames_step}")
-    final = cache_dir() / "twins" / f"{seq}-{twin_key(seq, frames_step, seed)}"
-    return _cached_build(final, lambda tmp: build_twin(seq, tmp, slice(0, None, frames_step), seed, progress))
+    prof = _resolve_twin_profile(profile, seq, seed)
+    final = cache_dir() / "twins" / f"{seq}-{twin_key(seq, frames_step, seed, prof)}"
+    return _cached_build(final, lambda tmp: build_twin(seq, tmp, slice(0, None, frames_step), seed, progress, profile=prof))
 
 
-def ensure_town(name: str, progress: Progress | None = None) -> Path:
-    """The data root of the town ``name`` from sequences.yaml (sequence folder = the town's name), built on first use."""
+def ensure_town(name: str, progress: Progress | None = None, profile: str | None = None) -> Path:
+    """The data root of the town ``name`` from sequences.yaml (sequence folder = the town's name) under realism
+    ``profile`` (as for :func:`ensure_twin`), built on first use."""
+    from kitti_lang.synth.profile import town_profile
+
     town = _town_settings(name)
-    final = cache_dir() / "towns" / f"{name}-{town_key(name, town)}"
-    return _cached_build(final, lambda tmp: build_town(name, tmp, town, None, progress))
+    prof = town_profile(profile, town.seed)
+    final = cache_dir() / "towns" / f"{name}-{town_key(name, town, prof)}"
+    return _cached_build(final, lambda tmp: build_town(name, tmp, town, None, progress, profile=prof))

@@ -15,15 +15,21 @@ compensated), so no deskewing is needed.
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from kitti_lang.synth.scenery import INSTANCE_CLASSES, World
+
+# fields added after generator synth-1 (left out of records and cache keys while at their default)
+_LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "zero_reflectance_share", "label_jitter", "unlabelled_share"})
 
 # (mean, std) reflectance per class, measured on SemanticKITTI 00 scans 0-2 (kitti-lang ../shared/kitti)
 REFLECTANCE = {40: (0.21, 0.11), 44: (0.24, 0.11), 48: (0.30, 0.08), 60: (0.45, 0.15), 72: (0.31, 0.12),
                50: (0.43, 0.15), 51: (0.33, 0.14), 70: (0.33, 0.13), 71: (0.31, 0.14), 10: (0.15, 0.19),
                30: (0.25, 0.12), 80: (0.20, 0.17), 81: (0.55, 0.22)}
+REFLECTANCE.update({252: REFLECTANCE[10], 254: REFLECTANCE[30]})  # moving car / person: as their static twins
 
 
 class LidarSpec(BaseModel):
@@ -44,8 +50,29 @@ class LidarSpec(BaseModel):
     laser_el_jitter: float = 0.03
     seed: int = 64
     phases: int = 8  # sweep start angles (fractions of an azimuth step) drawn per frame
+    # --- KITTI-like sensor effects (off in the clean profile)
+    elevations_deg: tuple[float, ...] | None = Field(
+        None, description="per-laser elevations (deg, top first), e.g. measured on real scans; replaces upper/lower")
+    body_blind: tuple[float, float, float, float] | None = Field(
+        None, description="the ego car's body as a box in the sensor frame (x_min, x_max, y_half, z_top, m): rays "
+                          "that reach z_top inside its footprint hit the car and return nothing")
+    zero_reflectance_share: float = Field(0.0, ge=0, le=1, description="returns read with reflectance 0 (as KITTI's)")
+    label_jitter: float = Field(0.0, ge=0, description="std (m) of where a ground return's class is looked up: "
+                                                        "annotation noise at class boundaries")
+    unlabelled_share: float = Field(0.0, ge=0, le=1, description="returns labelled unlabeled (0), as annotators leave some")
+
+    later_fields: ClassVar[frozenset] = _LATER_FIELDS
+
+    @model_validator(mode="after")
+    def _elevation_count(self):
+        if self.elevations_deg is not None and len(self.elevations_deg) != 2 * self.beams_per_block:
+            raise ValueError(f"elevations_deg has {len(self.elevations_deg)} values; the sensor has "
+                             f"{2 * self.beams_per_block} lasers (2 x beams_per_block)")
+        return self
 
     def elevations(self) -> np.ndarray:
+        if self.elevations_deg is not None:
+            return np.asarray(self.elevations_deg, np.float64)
         return np.r_[np.linspace(*self.upper, self.beams_per_block), np.linspace(*self.lower, self.beams_per_block)]
 
     @property
@@ -93,6 +120,7 @@ class LidarSimulator:
         self._dirs = [np.ascontiguousarray(np.stack([ce * np.cos(A + ph), ce * np.sin(A + ph), np.sin(E)]), np.float32)
                       for ph in (np.arange(spec.phases) + 0.5) * (2 * np.pi / spec.columns / spec.phases)]
         self._d0 = self._dirs[0]
+        self._blind = [self._body_mask(d) for d in self._dirs] if spec.body_blind is not None else None
         self._tmp = np.empty(self._d0.shape[1], np.float32)
         self._rays = np.empty((self._d0.shape[1], 6), np.float32)
         self.refl_mean = np.zeros(256, np.float32)
@@ -110,6 +138,14 @@ class LidarSimulator:
         self._r_origin = np.array(g0, np.float32)
         self._r_inv = np.float32(1.0 / world.raster_res)
         self._raster_flat = np.ascontiguousarray(world.raster).ravel()
+
+    def _body_mask(self, d: np.ndarray) -> np.ndarray:
+        """Rays (sensor frame, (3, N)) that hit the ego car's body: they reach ``z_top`` inside its footprint."""
+        x0, x1, yh, zt = self.spec.body_blind
+        down = d[2] < -1e-6
+        s = np.where(down, zt / np.where(down, d[2], -1.0), np.inf)
+        x, y = d[0] * s, d[1] * s
+        return down & (x > x0) & (x < x1) & (np.abs(y) < yh)
 
     def directions(self, phase: int = 0) -> np.ndarray:
         """Unit ray directions (64*columns, 3) in the sensor frame for sweep start angle number ``phase``."""
@@ -139,6 +175,10 @@ class LidarSimulator:
         # dropout grows linearly with range: keep if u > dropout + far_dropout * t / max_range
         keep = (t < sp.max_range) & (t > sp.min_range)
         keep &= self._uniform[o1:o1 + n] > np.float32(sp.dropout) + np.float32(sp.far_dropout / sp.max_range) * t
+        if self._blind is not None:
+            keep &= ~self._blind[ph]
+        kitti_like = sp.label_jitter > 0 or sp.zero_reflectance_share > 0 or sp.unlabelled_share > 0
+        o4, o5 = (int(v) for v in rng.integers(0, self._pool_n, 2)) if kitti_like else (0, 0)
         idx = np.flatnonzero(keep)
         m = len(idx)
         th = np.take(t, idx) + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
@@ -148,8 +188,14 @@ class LidarSimulator:
         if len(ground):
             gi = idx[ground]
             tg = th[ground]
-            ix = ((o[0] - self._r_origin[0] + rays[gi, 3] * tg) * self._r_inv).astype(np.int32)
-            iy = ((o[1] - self._r_origin[1] + rays[gi, 4] * tg) * self._r_inv).astype(np.int32)
+            gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
+            gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
+            if sp.label_jitter > 0:  # the annotator's boundary: where the class is read, not where the point is
+                k = len(gi)
+                gx = gx + self._normal[o4:o4 + k] * np.float32(sp.label_jitter)
+                gy = gy + self._normal[o5:o5 + k] * np.float32(sp.label_jitter)
+            ix = (gx * self._r_inv).astype(np.int32)
+            iy = (gy * self._r_inv).astype(np.int32)
             H, W = self.world.raster.shape
             np.clip(ix, 0, W - 1, out=ix)
             np.clip(iy, 0, H - 1, out=iy)
@@ -166,6 +212,8 @@ class LidarSimulator:
                 if prim is None:
                     prim = ans["primitive_ids"].numpy()
                 label[sel] |= lut[prim[idx[sel]]] << 16
+        if sp.unlabelled_share > 0:
+            label[self._uniform[o5:o5 + m] < np.float32(sp.unlabelled_share)] = 0
         # reflectance: the class's mean and spread, dimmed a little with range
         r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
@@ -173,4 +221,6 @@ class LidarSimulator:
         for r_ in range(3):
             np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
         np.clip(r, 0.0, 0.99, out=out[:, 3])
+        if sp.zero_reflectance_share > 0:
+            out[self._uniform[o4:o4 + m] < np.float32(sp.zero_reflectance_share), 3] = 0.0
         return out, label

@@ -8,22 +8,35 @@ A :class:`World` holds
 - ``raster``: SemanticKITTI class of the ground at 0.2 m (road 40, parking 44, sidewalk 48, lane marking
   60, terrain 72). The LiDAR labels ground hits by looking their (x, y) up here.
 - ``objects``: one merged triangle mesh per class id (building 50, fence 51, vegetation 70, trunk 71,
-  car 10, person 30, pole 80, traffic-light head 81), each triangle with an instance id (cars, persons).
+  car 10, person 30, pole 80, traffic-light head 81, and with a KITTI-like profile moving-car 252 and
+  moving-person 254), each triangle with an instance id (cars, persons).
 
-Placement follows a road cross-section: carriageway, optional parking strips, kerb, sidewalk, a setback
-verge (terrain, hedges, fences, trees), then lots of buildings with varied widths, heights, setbacks and
-facade steps (segmented facades keep ICP from sliding along walls). Nothing is placed within
-``keep_out`` metres of the ego trajectory, so the replayed sensor never sits inside an object.
-All randomness comes from ``numpy.random.default_rng`` seeded by the caller: same seed, same world.
+Placement follows a road cross-section: carriageway, optional parking strips, kerb, sidewalk, an optional
+paved forecourt, a setback verge (terrain, hedges, fences, trees), then lots of buildings with varied
+widths, heights, setbacks and facade steps (segmented facades keep ICP from sliding along walls).
+Nothing is placed within ``keep_out`` metres of the ego trajectory, so the replayed sensor never sits
+inside an object. All randomness comes from ``numpy.random.default_rng`` seeded by the caller: same
+seed, same world.
+
+:func:`build_world` runs one function per layer, in this order (the order is part of the output: every
+layer draws from one generator): raster (:func:`_draw_raster`), ground mesh (:func:`_ground_mesh`), per
+road and side the street furniture (:func:`_street_lamps`, :func:`_kerb_trees`, :func:`_parked_cars`,
+:func:`_pedestrians`, :func:`_lots`), the blocks' insides (:func:`_filler`), signals
+(:func:`_traffic_lights`), traffic (:func:`_moving_traffic`, its own generator), then
+:func:`_finalise`.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
+import cv2
 import numpy as np
-from pydantic import BaseModel, ConfigDict
+import scipy.ndimage as ndi
+from pydantic import BaseModel, ConfigDict, Field
+from scipy.spatial import cKDTree
 
 from kitti_lang.data.labels import class_name
 from kitti_lang.synth.roadgraph import PARKING_WIDTH, RoadGraph, resample_polyline
@@ -32,13 +45,35 @@ SENSOR_HEIGHT = 1.73  # HDL-64E mount height above the ground on the KITTI car (
 
 ROAD, PARKING, SIDEWALK, LANE, TERRAIN = 40, 44, 48, 60, 72
 BUILDING, FENCE, VEGETATION, TRUNK, CAR, PERSON, POLE, SIGN = 50, 51, 70, 71, 10, 30, 80, 81
-INSTANCE_CLASSES = (CAR, PERSON)
+MOVING_CAR, MOVING_PERSON = 252, 254  # SemanticKITTI's moving classes (the map database drops them)
+INSTANCE_CLASSES = (CAR, PERSON, MOVING_CAR, MOVING_PERSON)
+
+# fields added after generator synth-1: left out of records and cache keys while at their default, so the
+# clean profile's cache keys (and the worlds and networks built from them) stay valid
+_LATER_FIELDS = frozenset({
+    "seed_salt", "edge_line_share", "dash_period", "dash_length", "lamp_height", "parking_slot", "no_gap_share",
+    "lot_gap", "park_items", "park_tree_share", "back_tree_share", "back_trees", "gap_tree_share",
+    "filler_tree_share", "filler_bush_share", "filler_share", "mast_arm_share", "pedestrian_height",
+    "forecourt", "forecourt_class", "moving_cars_per_100m", "moving_pedestrians_per_100m", "lot_building_share",
+    "carriageway_parking_class",
+})
+
+
+def settings_record(model: BaseModel) -> dict:
+    """``model_dump(mode="json")`` without the fields added after synth-1 that still hold their default."""
+    d = model.model_dump(mode="json")
+    later = getattr(type(model), "later_fields", frozenset())
+    for k in later:
+        if k in d and getattr(model, k) == type(model).model_fields[k].default:
+            del d[k]
+    return d
 
 
 class ScenerySettings(BaseModel):
-    """Scenery knobs (metres, shares in [0, 1])."""
+    """Scenery knobs (metres, shares in [0, 1]). The defaults are the ``clean`` profile (generator synth-1)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+    later_fields: ClassVar[frozenset] = _LATER_FIELDS
 
     raster_res: float = 0.2
     ground_res: float = 1.0
@@ -66,6 +101,32 @@ class ScenerySettings(BaseModel):
     fence_share: float = 0.3
     keep_out: float = 2.4
     marking_share: float = 0.75
+    # --- named since synth-2 (issue 18); the values are synth-1's inline constants
+    seed_salt: int = Field(9001, description="second word of the scenery generator's seed, after the world seed")
+    edge_line_share: float = Field(0.4, description="share of marked roads that also get edge lines")
+    dash_period: float = Field(9.0, description="centre-line dash period (m)")
+    dash_length: float = Field(3.0, description="centre-line dash length (m)")
+    lamp_height: tuple[float, float] = (6.5, 9.0)
+    parking_slot: tuple[float, float] = Field((5.4, 7.5), description="kerbside parking slot length (m)")
+    no_gap_share: float = Field(0.45, description="share of lots that touch the next lot (no gap between them)")
+    lot_gap: tuple[float, float] = Field((1.0, 8.0), description="gap between lots otherwise (m): driveways, yards")
+    park_items: tuple[int, int] = Field((4, 11), description="trees and bushes per park lot (high exclusive)")
+    park_tree_share: float = 0.6
+    back_tree_share: float = Field(0.8, description="lots without a back row that get trees behind the building")
+    back_trees: tuple[int, int] = (2, 5)
+    gap_tree_share: float = Field(0.75, description="gaps between lots with trees in them")
+    filler_share: float = Field(1.0, description="share of filler candidates (blocks' insides) kept")
+    filler_tree_share: float = 0.65
+    filler_bush_share: float = 0.25
+    mast_arm_share: float = Field(0.4, description="signals on two-lane roads with a mast arm over the lanes")
+    pedestrian_height: tuple[float, float] = (1.55, 1.9)
+    lot_building_share: float = Field(1.0, description="non-park lots that get a building (else a yard: verge only)")
+    # --- KITTI-like profile only (off in clean)
+    forecourt: float = Field(0.0, description="paved band beyond the sidewalk (m), labelled forecourt_class")
+    forecourt_class: int = SIDEWALK
+    carriageway_parking_class: int = Field(ROAD, description="label of unmarked kerbside parking lanes")
+    moving_cars_per_100m: float = Field(0.0, description="moving cars on the far lane (labelled moving-car 252)")
+    moving_pedestrians_per_100m: float = Field(0.0, description="walking people on sidewalks (moving-person 254)")
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -95,8 +156,6 @@ class GroundModel:
                    lateral_cap: float = 25.0) -> "GroundModel":
         """Ground that passes ``sensor_height`` below every pose, tilted like the car, blended between poses
         (inverse-distance weights over the 8 nearest samples of the path)."""
-        from scipy.spatial import cKDTree
-
         P = velo2world[:, :3, 3]
         d = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P[:, :2], axis=0), axis=1))]
         pick = np.unique(np.searchsorted(d, np.arange(0.0, d[-1] + 1e-9, 2.0)).clip(0, len(P) - 1))
@@ -272,19 +331,29 @@ def _side_frames(P: np.ndarray):
     return t, n, np.arctan2(t[:, 1], t[:, 0])
 
 
-def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettings, rng, origin, shape):
-    import cv2
+def _px(P, origin, res):
+    """World xy -> cv2 fixed-point pixel coordinates (``_SHIFT`` sub-pixel bits)."""
+    return np.round(((P - origin) / res) * (1 << _SHIFT)).astype(np.int32).reshape(-1, 1, 2)
 
+
+_SHIFT = 4  # cv2 sub-pixel bits
+
+
+def _draw_bands(img, graph: RoadGraph, roads, dense, st: ScenerySettings, rng, origin):
+    """Forecourts (KITTI-like profile), sidewalks and parking strips, per side, as bands between offset curves."""
     res = st.raster_res
-    SH = 4  # cv2 sub-pixel bits
 
-    def px(P):
-        return np.round(((P - origin) / res) * (1 << SH)).astype(np.int32).reshape(-1, 1, 2)
+    def band(P, n, sgn, d1, d2, c):
+        poly = np.vstack([P + sgn * d1 * n, (P + sgn * d2 * n)[::-1]])
+        cv2.fillPoly(img, [_px(poly, origin, res)], int(c), lineType=cv2.LINE_8, shift=_SHIFT)
 
-    img = np.full(shape, TERRAIN, np.uint8)
-    roads = sorted(graph.roads.values(), key=lambda r: r.id)
-    dense = {r.id: resample_polyline(r.centreline, 1.0) for r in roads}
-    # sidewalks and parking strips, per side, as bands between offset curves
+    if st.forecourt > 0:  # draws nothing from rng: the clean profile's stream is unchanged
+        for r in roads:
+            P = dense[r.id]
+            _, n, _ = _side_frames(P)
+            for side, sgn in ((0, 1.0), (1, -1.0)):
+                walk = r.width / 2 + PARKING_WIDTH * r.parking[side] + r.sidewalk
+                band(P, n, sgn, walk - 0.1, walk + st.forecourt, st.forecourt_class)
     for cls_pass in ("sidewalk", "parking"):
         for r in roads:
             P = dense[r.id]
@@ -292,29 +361,37 @@ def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettin
             for side, sgn in ((0, 1.0), (1, -1.0)):
                 kerb = r.width / 2 + PARKING_WIDTH * r.parking[side]
                 if cls_pass == "sidewalk":
-                    d1, d2, c = kerb, kerb + r.sidewalk, SIDEWALK
-                else:
-                    if not r.parking[side]:
-                        continue
+                    band(P, n, sgn, kerb, kerb + r.sidewalk, SIDEWALK)
+                elif r.parking[side]:
                     # SemanticKITTI labels most kerbside parking lanes road; marked bays are parking
-                    d1, d2, c = r.width / 2 - 0.2, kerb, PARKING if rng.random() < st.parking_bay_share else ROAD
-                poly = np.vstack([P + sgn * d1 * n, (P + sgn * d2 * n)[::-1]])
-                cv2.fillPoly(img, [px(poly)], int(c), lineType=cv2.LINE_8, shift=SH)
+                    c = PARKING if rng.random() < st.parking_bay_share else st.carriageway_parking_class
+                    band(P, n, sgn, r.width / 2 - 0.2, kerb, c)
         if cls_pass == "sidewalk":  # fill the outer corner where a road bends at a node
             for nd in graph.nodes.values():
                 if graph.degree(nd.id) == 2:
                     rr = max(graph.roads[k].width / 2 + max(graph.roads[k].parking) * PARKING_WIDTH + graph.roads[k].sidewalk
                              for k in graph._incident[nd.id])
-                    cv2.circle(img, tuple(px(nd.xy).ravel()), int(rr / res * (1 << SH)), SIDEWALK, -1, cv2.LINE_8, SH)
+                    cv2.circle(img, tuple(_px(nd.xy, origin, res).ravel()), int(rr / res * (1 << _SHIFT)), SIDEWALK, -1,
+                               cv2.LINE_8, _SHIFT)
+
+
+def _draw_carriageways(img, graph: RoadGraph, roads, dense, keep_xy, st: ScenerySettings, origin):
+    """Road surface: each road's width along its centreline, junction discs, and the ego path (2 m wide)."""
+    res = st.raster_res
     for r in roads:
-        cv2.polylines(img, [px(dense[r.id])], False, ROAD, max(1, int(round(r.width / res))), cv2.LINE_8, SH)
+        cv2.polylines(img, [_px(dense[r.id], origin, res)], False, ROAD, max(1, int(round(r.width / res))), cv2.LINE_8, _SHIFT)
     for nd in graph.nodes.values():
         if graph.degree(nd.id) >= 2:
-            cv2.circle(img, tuple(px(nd.xy).ravel()), int(junction_disc_radius(graph, nd.id) / res * (1 << SH)), ROAD, -1, cv2.LINE_8, SH)
+            cv2.circle(img, tuple(_px(nd.xy, origin, res).ravel()), int(junction_disc_radius(graph, nd.id) / res * (1 << _SHIFT)),
+                       ROAD, -1, cv2.LINE_8, _SHIFT)
     if keep_xy is not None and len(keep_xy) > 1:
-        cv2.polylines(img, [px(keep_xy)], False, ROAD, max(1, int(round(2.0 / res))), cv2.LINE_8, SH)
-    # lane markings: dashed centre line, optional edge lines, stop lines and zebras at signalled junctions
-    marks = np.zeros(shape, np.uint8)
+        cv2.polylines(img, [_px(keep_xy, origin, res)], False, ROAD, max(1, int(round(2.0 / res))), cv2.LINE_8, _SHIFT)
+
+
+def _draw_markings(img, graph: RoadGraph, roads, dense, st: ScenerySettings, rng, origin):
+    """Lane markings on road cells: dashed centre line, optional edge lines, stop lines and zebras at signals."""
+    res = st.raster_res
+    marks = np.zeros(img.shape, np.uint8)
     for r in roads:
         P = dense[r.id]
         if len(P) < 3 or rng.random() > st.marking_share:
@@ -324,16 +401,16 @@ def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettin
         cu = junction_disc_radius(graph, r.u) + 2.0 if graph.degree(r.u) >= 2 else 1.0
         cv_ = junction_disc_radius(graph, r.v) + 2.0 if graph.degree(r.v) >= 2 else 1.0
         inside = (s > cu) & (s < s[-1] - cv_)
-        dash = inside & ((s % 9.0) < 3.0)
+        dash = inside & ((s % st.dash_period) < st.dash_length)
         runs = np.flatnonzero(np.diff(np.r_[0, dash.astype(np.int8), 0]))
         lines = [P[a:b] for a, b in zip(runs[::2], runs[1::2]) if b - a >= 2]
-        if rng.random() < 0.4:
+        if rng.random() < st.edge_line_share:
             for sgn in (1.0, -1.0):
                 E = P + sgn * (r.width / 2 - 0.3) * n
                 runs2 = np.flatnonzero(np.diff(np.r_[0, inside.astype(np.int8), 0]))
                 lines += [E[a:b] for a, b in zip(runs2[::2], runs2[1::2]) if b - a >= 2]
         if lines:
-            cv2.polylines(marks, [px(L) for L in lines], False, 1, 1, cv2.LINE_8, SH)
+            cv2.polylines(marks, [_px(L, origin, res) for L in lines], False, 1, 1, cv2.LINE_8, _SHIFT)
     for nd in graph.nodes.values():
         if not nd.traffic_light:
             continue
@@ -348,46 +425,64 @@ def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettin
             n = np.array([-t[1], t[0]])
             hw = r.width / 2
             # stop line across the lanes arriving at the node (they are on the left of the outgoing direction)
-            cv2.polylines(marks, [px(np.vstack([P[k0], P[k0] + n * hw]))], False, 1, 2, cv2.LINE_8, SH)
+            cv2.polylines(marks, [_px(np.vstack([P[k0], P[k0] + n * hw]), origin, res)], False, 1, 2, cv2.LINE_8, _SHIFT)
             # zebra just outside the stop line
             for q in np.arange(-hw + 0.4, hw - 0.2, 1.0):
                 c0 = P[k0] + t * 1.5 + n * q
-                cv2.polylines(marks, [px(np.vstack([c0, c0 + t * 3.0]))], False, 1, 2, cv2.LINE_8, SH)
+                cv2.polylines(marks, [_px(np.vstack([c0, c0 + t * 3.0]), origin, res)], False, 1, 2, cv2.LINE_8, _SHIFT)
     img[(marks > 0) & (img == ROAD)] = LANE
+
+
+def _draw_raster(graph: RoadGraph, keep_xy: np.ndarray | None, st: ScenerySettings, rng, origin, shape):
+    """The ground class raster: terrain, then bands, carriageways and markings on top."""
+    img = np.full(shape, TERRAIN, np.uint8)
+    roads = sorted(graph.roads.values(), key=lambda r: r.id)
+    dense = {r.id: resample_polyline(r.centreline, 1.0) for r in roads}
+    _draw_bands(img, graph, roads, dense, st, rng, origin)
+    _draw_carriageways(img, graph, roads, dense, keep_xy, st, origin)
+    _draw_markings(img, graph, roads, dense, st, rng, origin)
     return img
 
 
-def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed: int,
-                keep_xy: np.ndarray | None = None) -> World:
-    """The labelled geometry of a world. ``keep_xy`` (N, 2): the ego path, kept clear of objects."""
-    import cv2
+@dataclass
+class _Frame:
+    """The raster's and ground grid's placement: origin (bx0, by0), far corner, raster shape."""
 
-    rng = np.random.default_rng([seed, 9001])
-    res = st.raster_res
+    bx0: float
+    by0: float
+    bx1: float
+    by1: float
+    H: int
+    W: int
+
+    @property
+    def origin(self) -> np.ndarray:
+        return np.array([self.bx0, self.by0])
+
+
+def _world_frame(graph: RoadGraph, keep_xy, st: ScenerySettings) -> _Frame:
+    res, gres = st.raster_res, st.ground_res
     bx0, by0, bx1, by1 = graph.bounds(margin=st.ground_reach)
     if keep_xy is not None and len(keep_xy):
         bx0, by0 = min(bx0, keep_xy[:, 0].min() - 20), min(by0, keep_xy[:, 1].min() - 20)
         bx1, by1 = max(bx1, keep_xy[:, 0].max() + 20), max(by1, keep_xy[:, 1].max() + 20)
-    gres = st.ground_res
     bx0, by0 = math.floor(bx0 / gres) * gres, math.floor(by0 / gres) * gres
-    W = int(math.ceil((bx1 - bx0) / res)) + 1
-    H = int(math.ceil((by1 - by0) / res)) + 1
-    origin = np.array([bx0, by0])
-    raster = _draw_raster(graph, keep_xy, st, rng, origin, (H, W))
+    return _Frame(bx0, by0, bx1, by1, int(math.ceil((by1 - by0) / res)) + 1, int(math.ceil((bx1 - bx0) / res)) + 1)
 
-    # ---------------- ground heightfield ----------------
-    f = int(round(gres / res))
-    nxv, nyv = (W - 1) // f + 1, (H - 1) // f + 1
+
+def _ground_mesh(raster, ground: GroundModel, fr: _Frame, st: ScenerySettings, rng) -> tuple[Mesh, np.ndarray]:
+    """The ground heightfield on the ``ground_res`` grid within ``ground_reach`` of paved ground (base height,
+    fine and mid-scale roughness, kerb lift); also the distance (m) of every grid vertex to paved ground."""
+    gres = st.ground_res
+    f = int(round(gres / st.raster_res))
+    nxv, nyv = (fr.W - 1) // f + 1, (fr.H - 1) // f + 1
     coarse = raster[: (nyv - 1) * f + 1: f, : (nxv - 1) * f + 1: f]
-    paved = ((coarse != TERRAIN)).astype(np.uint8)
+    paved = (coarse != TERRAIN).astype(np.uint8)
     dist = cv2.distanceTransform(1 - paved, cv2.DIST_L2, 5) * gres
     near = dist <= st.ground_reach
-    gx, gy = np.meshgrid(bx0 + gres * np.arange(nxv), by0 + gres * np.arange(nyv))
+    gx, gy = np.meshgrid(fr.bx0 + gres * np.arange(nxv), fr.by0 + gres * np.arange(nyv))
     base = ground.height(np.stack([gx.ravel(), gy.ravel()], 1)).reshape(gx.shape)
-    noise = rng.standard_normal(gx.shape)
-    import scipy.ndimage as ndi
-
-    fine = ndi.gaussian_filter(noise, 0.8)
+    fine = ndi.gaussian_filter(rng.standard_normal(gx.shape), 0.8)
     fine /= max(fine.std(), 1e-9)
     mid = ndi.gaussian_filter(rng.standard_normal(gx.shape), 4.0)
     mid /= max(mid.std(), 1e-9)
@@ -397,156 +492,236 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     Zg = base + rough + lift
     cell = near[:-1, :-1] | near[1:, :-1] | near[:-1, 1:] | near[1:, 1:]
     iy, ix = np.nonzero(cell)
-    vid = lambda yy, xx: yy * nxv + xx  # noqa: E731
-    a, b, c, d = vid(iy, ix), vid(iy, ix + 1), vid(iy + 1, ix + 1), vid(iy + 1, ix)
+    a, b, c, d = iy * nxv + ix, iy * nxv + ix + 1, (iy + 1) * nxv + ix + 1, (iy + 1) * nxv + ix
     F = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)]).astype(np.int64)
     used, inv = np.unique(F, return_inverse=True)
     Vall = np.stack([gx.ravel(), gy.ravel(), Zg.ravel()], 1)
-    ground_mesh = Mesh(Vall[used].astype(np.float32), inv.reshape(-1, 3).astype(np.uint32))
+    return Mesh(Vall[used].astype(np.float32), inv.reshape(-1, 3).astype(np.uint32)), dist
 
-    def zbase(xy):
-        return ground.height(np.atleast_2d(xy))
 
-    # ---------------- objects ----------------
-    col = _Collector()
-    inst_counter = {CAR: 0, PERSON: 0}
+class _Placer:
+    """What the object layers share: the collector, the generator, settings, ground height, instance ids."""
 
-    def next_inst(c):
-        inst_counter[c] += 1
-        return inst_counter[c]
+    def __init__(self, col: _Collector, rng, st: ScenerySettings, ground: GroundModel):
+        self.col, self.rng, self.st, self.ground = col, rng, st, ground
+        self._inst: dict[int, int] = {}
 
+    def z(self, xy) -> float:
+        return self.ground.height(np.atleast_2d(xy))[0]
+
+    def next_inst(self, c: int) -> int:
+        self._inst[c] = self._inst.get(c, 0) + 1
+        return self._inst[c]
+
+
+@dataclass
+class _Street:
+    """One road resampled every metre, with its frames and the stretch clear of junction discs."""
+
+    road: object
+    P: np.ndarray
+    t: np.ndarray
+    n: np.ndarray
+    yaw: np.ndarray
+    cu: float  # start of the clear stretch (m from u)
+    cv: float  # clearance at the v end (m)
+
+    @property
+    def L(self) -> int:
+        return len(self.P) - 1
+
+    def at(self, sv: float, off: float, sgn: float):
+        i = int(np.clip(round(sv), 0, self.L))
+        return self.P[i] + sgn * off * self.n[i], self.yaw[i]
+
+
+def _street(graph: RoadGraph, r) -> _Street | None:
+    P = resample_polyline(r.centreline, 1.0)
+    if len(P) < 4:
+        return None
+    t, n, yaw = _side_frames(P)
+    cu = (junction_disc_radius(graph, r.u) + 3.0) if graph.degree(r.u) >= 2 else 0.0
+    cv_ = (junction_disc_radius(graph, r.v) + 3.0) if graph.degree(r.v) >= 2 else 0.0
+    return _Street(r, P, t, n, yaw, cu, cv_)
+
+
+def _street_lamps(pl: _Placer, s: _Street, sgn: float, kerb: float) -> None:
+    rng, st = pl.rng, pl.st
+    sv = rng.uniform(0, st.lamp_spacing[1]) + s.cu
+    while sv < s.L - s.cv:
+        p, yw = s.at(sv, kerb + 0.5, sgn)
+        h = rng.uniform(*st.lamp_height)
+        pl.col.prism(POLE, p[0], p[1], pl.z(p) - 0.3, 0.11, h + 0.3)
+        arm = p - sgn * s.n[int(round(sv))] * 0.9
+        pl.col.box(POLE, arm[0], arm[1], pl.z(p) + h - 0.15, 0.25, 1.8, 0.15, yw, low=False)
+        sv += rng.uniform(*st.lamp_spacing)
+
+
+def _kerb_trees(pl: _Placer, s: _Street, sgn: float, kerb: float) -> None:
+    """Street trees on the sidewalk by the kerb, one crown each, carried above 2.8 m (a car passes under)."""
+    sv = pl.rng.uniform(2, pl.st.tree_spacing[1]) + s.cu
+    while sv < s.L - s.cv:
+        p, _ = s.at(sv, kerb + 0.9, sgn)
+        _tree(pl.col, pl.rng, p, pl.z(p))
+        sv += pl.rng.uniform(*pl.st.tree_spacing)
+
+
+def _parked_cars(pl: _Placer, s: _Street, sgn: float) -> None:
+    rng, st, r = pl.rng, pl.st, s.road
+    sv = s.cu + rng.uniform(0, 3)
+    while sv < s.L - s.cv - 3:
+        slot = rng.uniform(*st.parking_slot)
+        if rng.random() < st.parking_occupancy:
+            p, yw = s.at(sv + slot / 2, r.width / 2 + PARKING_WIDTH / 2, sgn)
+            _car(pl.col, rng, p, pl.z(p), yw + (np.pi if rng.random() < 0.5 else 0.0) + rng.normal(0, 0.03), pl.next_inst(CAR))
+        sv += slot
+
+
+def _pedestrians(pl: _Placer, s: _Street, sgn: float, kerb: float, cls: int = PERSON, per_100m: float | None = None) -> None:
+    rng, st, r = pl.rng, pl.st, s.road
+    rate = st.pedestrians_per_100m if per_100m is None else per_100m
+    npd = rng.poisson(rate * max(s.L - s.cu - s.cv, 0) / 100)
+    for sv in np.sort(rng.uniform(s.cu, max(s.cu, s.L - s.cv), npd)):
+        p, _ = s.at(sv, kerb + rng.uniform(0.5, max(0.6, r.sidewalk - 0.4)), sgn)
+        h = rng.uniform(*st.pedestrian_height)
+        z = pl.z(p)
+        i_ = pl.next_inst(cls)
+        pl.col.prism(cls, p[0], p[1], z - 0.1, 0.2, h * 0.82 + 0.1, i_)
+        pl.col.ellipsoid(cls, p[0], p[1], z + h * 0.9, 0.11, 0.11, 0.12, i_)
+
+
+def _park_lot(pl: _Placer, q0, t, n_out, front, wl, depth) -> None:
+    rng = pl.rng
+    for _ in range(rng.integers(*pl.st.park_items)):
+        q = q0 + n_out * (front + rng.uniform(0, depth + 8)) + t * rng.uniform(-wl / 2, wl / 2)
+        if rng.random() < pl.st.park_tree_share:
+            _tree(pl.col, rng, q, pl.z(q), big=True, low_crown=True)
+        else:
+            _bush(pl.col, rng, q, pl.z(q), 1.8)
+
+
+def _built_lot(pl: _Placer, q0, t, n_out, yaw, front, walk, wl, depth, road_height) -> None:
+    """A building on the lot, then a second row behind it or trees in its back yard."""
+    rng, st = pl.rng, pl.st
+    h = float(np.clip(road_height * rng.uniform(0.7, 1.3), *st.building_height))
+    _building(pl.col, rng, q0, t, n_out, yaw, front, walk, wl, depth, h, pl.z(q0))
+    back = front + depth + rng.uniform(4.0, 12.0)
+    if rng.random() < st.back_row_share:  # a second row behind (courtyards, the next street)
+        _building(pl.col, rng, q0, t, n_out, yaw, back, back, wl * rng.uniform(0.7, 1.1),
+                  rng.uniform(8.0, 16.0), float(np.clip(h * rng.uniform(0.8, 1.4), *st.building_height)), pl.z(q0))
+    elif rng.random() < st.back_tree_share:
+        for _ in range(rng.integers(*st.back_trees)):
+            q = q0 + n_out * (back + rng.uniform(0, 6)) + t * rng.uniform(-wl / 2, wl / 2)
+            _tree(pl.col, rng, q, pl.z(q), big=True, low_crown=True)
+
+
+def _verge(pl: _Placer, q0, t, n_out, yaw, walk, setback, wl, gap) -> None:
+    """In front of the lot: a front-yard tree, then a hedge along the sidewalk, bushes, or grass."""
+    rng, st = pl.rng, pl.st
+    if setback > 3.0 and rng.random() < st.yard_tree_share:
+        q = q0 + n_out * (walk + setback / 2) + t * rng.uniform(-wl / 3, wl / 3)
+        _tree(pl.col, rng, q, pl.z(q), big=True, low_crown=True)
+    u_ = rng.random()
+    if setback > 0.7 and u_ < st.hedge_share:
+        hd = min(setback - 0.2, rng.uniform(0.6, 1.4))
+        q = q0 + n_out * (walk + hd / 2 + 0.15)  # hedges line the sidewalk
+        pl.col.box(VEGETATION, q[0], q[1], pl.z(q) - 0.2, (wl + gap) * rng.uniform(0.7, 1.0), hd, rng.uniform(1.0, 2.6), yaw)
+    elif setback > 0.7 and u_ < st.hedge_share + st.bush_share:
+        for _ in range(rng.integers(3, 8)):
+            rb = rng.uniform(0.5, 1.4)
+            q = q0 + n_out * (walk + 0.15 + rb * rng.uniform(0.7, 1.5)) + t * rng.uniform(-wl / 2, wl / 2)
+            _bush(pl.col, rng, q, pl.z(q), rb)
+
+
+def _lot_gap(pl: _Placer, s: _Street, sgn: float, j: int, walk, setback, depth, gap) -> None:
+    """Between two lots: a fence along the sidewalk, trees and bushes (driveways and yards)."""
+    rng, st = pl.rng, pl.st
+    q0, t, n_out, yaw = s.P[j], s.t[j], sgn * s.n[j], s.yaw[j]
+    if rng.random() < st.fence_share:
+        q = q0 + n_out * (walk + 0.4)
+        pl.col.box(FENCE, q[0], q[1], pl.z(q) - 0.2, gap, 0.08, rng.uniform(1.2, 2.0), yaw)
+    if rng.random() < st.gap_tree_share:
+        for _ in range(rng.integers(1, 3)):
+            q = q0 + n_out * (walk + setback + rng.uniform(1, depth)) + t * rng.uniform(-gap / 2, gap / 2)
+            _tree(pl.col, rng, q, pl.z(q), big=True, low_crown=True)
+    for _ in range(rng.integers(0, 4)):
+        q = q0 + n_out * (walk + rng.uniform(0.8, setback + depth)) + t * rng.uniform(-gap / 2, gap / 2)
+        _bush(pl.col, rng, q, pl.z(q), 1.5)
+
+
+def _lots(pl: _Placer, s: _Street, sgn: float, walk: float, base_setback: float, road_height: float) -> None:
+    """Lots along one side: parks or buildings, each with its verge, and the gaps between them."""
+    rng, st = pl.rng, pl.st
+    sv = s.cu + rng.uniform(0, 4)
+    while sv < s.L - s.cv - 4:
+        wl = rng.uniform(*st.lot_width)
+        gap = 0.0 if rng.random() < st.no_gap_share else rng.uniform(*st.lot_gap)
+        mid_s = sv + wl / 2
+        if mid_s > s.L - s.cv:
+            break
+        setback = max(0.3, base_setback + rng.uniform(-1.0, 1.0))
+        depth = rng.uniform(*st.building_depth)
+        i = int(np.clip(round(mid_s), 0, s.L))
+        front = walk + setback
+        q0, t, n_out, yaw = s.P[i], s.t[i], sgn * s.n[i], s.yaw[i]
+        if rng.random() < st.park_lot_share:
+            _park_lot(pl, q0, t, n_out, front, wl, depth)
+        elif st.lot_building_share >= 1.0 or rng.random() < st.lot_building_share:
+            _built_lot(pl, q0, t, n_out, yaw, front, walk, wl, depth, road_height)
+        _verge(pl, q0, t, n_out, yaw, walk, setback, wl, gap)
+        if gap > 0:
+            _lot_gap(pl, s, sgn, int(np.clip(round(sv + wl + gap / 2), 0, s.L)), walk, setback, depth, gap)
+        sv += wl + gap
+
+
+def _street_scenery(pl: _Placer, graph: RoadGraph) -> None:
+    """Every road, both sides: lamps, kerb trees, parked cars, pedestrians, lots."""
     for r in sorted(graph.roads.values(), key=lambda r: r.id):
-        P = resample_polyline(r.centreline, 1.0)
-        if len(P) < 4:
+        s = _street(graph, r)
+        if s is None:
             continue
-        t, n, yaw = _side_frames(P)
-        L = len(P) - 1
-        cu = (junction_disc_radius(graph, r.u) + 3.0) if graph.degree(r.u) >= 2 else 0.0
-        cv_ = (junction_disc_radius(graph, r.v) + 3.0) if graph.degree(r.v) >= 2 else 0.0
-        tree_lined = rng.random() < st.tree_lined_share
-        road_height = rng.uniform(*st.building_height)
-
-        def at(sv, off, sgn):
-            i = int(np.clip(round(sv), 0, L))
-            p = P[i] + sgn * off * n[i]
-            return p, yaw[i]
-
+        tree_lined = pl.rng.random() < pl.st.tree_lined_share
+        road_height = pl.rng.uniform(*pl.st.building_height)
         for side, sgn in ((0, 1.0), (1, -1.0)):
             kerb = r.width / 2 + PARKING_WIDTH * r.parking[side]
             walk = kerb + r.sidewalk
-            base_setback = rng.uniform(*st.setback)
-            # street lamps
-            sv = rng.uniform(0, st.lamp_spacing[1]) + cu
-            while sv < L - cv_:
-                p, yw = at(sv, kerb + 0.5, sgn)
-                h = rng.uniform(6.5, 9.0)
-                col.prism(POLE, p[0], p[1], zbase(p)[0] - 0.3, 0.11, h + 0.3)
-                arm = p - sgn * n[int(round(sv))] * 0.9
-                col.box(POLE, arm[0], arm[1], zbase(p)[0] + h - 0.15, 0.25, 1.8, 0.15, yw, low=False)
-                sv += rng.uniform(*st.lamp_spacing)
-            # kerb-side trees
+            base_setback = pl.rng.uniform(*pl.st.setback)
+            _street_lamps(pl, s, sgn, kerb)
             if tree_lined:
-                sv = rng.uniform(2, st.tree_spacing[1]) + cu
-                while sv < L - cv_:
-                    p, _ = at(sv, kerb + 0.9, sgn)
-                    _tree(col, rng, p, zbase(p)[0])
-                    sv += rng.uniform(*st.tree_spacing)
-            # parked cars
+                _kerb_trees(pl, s, sgn, kerb)
             if r.parking[side]:
-                sv = cu + rng.uniform(0, 3)
-                while sv < L - cv_ - 3:
-                    slot = rng.uniform(5.4, 7.5)
-                    if rng.random() < st.parking_occupancy:
-                        p, yw = at(sv + slot / 2, r.width / 2 + PARKING_WIDTH / 2, sgn)
-                        _car(col, rng, p, zbase(p)[0], yw + (np.pi if rng.random() < 0.5 else 0.0) + rng.normal(0, 0.03), next_inst(CAR))
-                    sv += slot
-            # pedestrians
-            npd = rng.poisson(st.pedestrians_per_100m * max(L - cu - cv_, 0) / 100)
-            for sv in np.sort(rng.uniform(cu, max(cu, L - cv_), npd)):
-                p, _ = at(sv, kerb + rng.uniform(0.5, max(0.6, r.sidewalk - 0.4)), sgn)
-                h = rng.uniform(1.55, 1.9)
-                z = zbase(p)[0]
-                i_ = next_inst(PERSON)
-                col.prism(PERSON, p[0], p[1], z - 0.1, 0.2, h * 0.82 + 0.1, i_)
-                col.ellipsoid(PERSON, p[0], p[1], z + h * 0.9, 0.11, 0.11, 0.12, i_)
-            # lots: buildings, parks, verges
-            sv = cu + rng.uniform(0, 4)
-            while sv < L - cv_ - 4:
-                wl = rng.uniform(*st.lot_width)
-                gap = 0.0 if rng.random() < 0.45 else rng.uniform(1.0, 8.0)
-                mid_s = sv + wl / 2
-                if mid_s > L - cv_:
-                    break
-                setback = max(0.3, base_setback + rng.uniform(-1.0, 1.0))
-                depth = rng.uniform(*st.building_depth)
-                i = int(np.clip(round(mid_s), 0, L))
-                front = walk + setback
-                if rng.random() < st.park_lot_share:
-                    for _ in range(rng.integers(4, 11)):
-                        q = P[i] + sgn * n[i] * (front + rng.uniform(0, depth + 8)) + t[i] * rng.uniform(-wl / 2, wl / 2)
-                        if rng.random() < 0.6:
-                            _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
-                        else:
-                            _bush(col, rng, q, zbase(q)[0], 1.8)
-                else:
-                    h = float(np.clip(road_height * rng.uniform(0.7, 1.3), *st.building_height))
-                    _building(col, rng, P[i], t[i], sgn * n[i], yaw[i], front, walk, wl, depth, h, zbase(P[i])[0])
-                    back = front + depth + rng.uniform(4.0, 12.0)
-                    if rng.random() < st.back_row_share:  # a second row behind (courtyards, the next street)
-                        _building(col, rng, P[i], t[i], sgn * n[i], yaw[i], back, back, wl * rng.uniform(0.7, 1.1),
-                                  rng.uniform(8.0, 16.0), float(np.clip(h * rng.uniform(0.8, 1.4), *st.building_height)), zbase(P[i])[0])
-                    elif rng.random() < 0.8:
-                        for _ in range(rng.integers(2, 5)):
-                            q = P[i] + sgn * n[i] * (back + rng.uniform(0, 6)) + t[i] * rng.uniform(-wl / 2, wl / 2)
-                            _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
-                if setback > 3.0 and rng.random() < st.yard_tree_share:  # a front-yard tree
-                    q = P[i] + sgn * n[i] * (walk + setback / 2) + t[i] * rng.uniform(-wl / 3, wl / 3)
-                    _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
-                # verge in front of the lot: hedge, bushes or grass
-                u_ = rng.random()
-                if setback > 0.7 and u_ < st.hedge_share:
-                    hd = min(setback - 0.2, rng.uniform(0.6, 1.4))
-                    q = P[i] + sgn * n[i] * (walk + hd / 2 + 0.15)  # hedges line the sidewalk
-                    col.box(VEGETATION, q[0], q[1], zbase(q)[0] - 0.2, (wl + gap) * rng.uniform(0.7, 1.0), hd,
-                            rng.uniform(1.0, 2.6), yaw[i])
-                elif setback > 0.7 and u_ < st.hedge_share + st.bush_share:
-                    for _ in range(rng.integers(3, 8)):
-                        rb = rng.uniform(0.5, 1.4)
-                        q = P[i] + sgn * n[i] * (walk + 0.15 + rb * rng.uniform(0.7, 1.5)) + t[i] * rng.uniform(-wl / 2, wl / 2)
-                        _bush(col, rng, q, zbase(q)[0], rb)
-                if gap > 0:
-                    j = int(np.clip(round(sv + wl + gap / 2), 0, L))
-                    if rng.random() < st.fence_share:
-                        q = P[j] + sgn * n[j] * (walk + 0.4)
-                        col.box(FENCE, q[0], q[1], zbase(q)[0] - 0.2, gap, 0.08, rng.uniform(1.2, 2.0), yaw[j])
-                    if rng.random() < 0.75:
-                        for _ in range(rng.integers(1, 3)):
-                            q = P[j] + sgn * n[j] * (walk + setback + rng.uniform(1, depth)) + t[j] * rng.uniform(-gap / 2, gap / 2)
-                            _tree(col, rng, q, zbase(q)[0], big=True, low_crown=True)
-                    for _ in range(rng.integers(0, 4)):
-                        q = P[j] + sgn * n[j] * (walk + rng.uniform(0.8, setback + depth)) + t[j] * rng.uniform(-gap / 2, gap / 2)
-                        _bush(col, rng, q, zbase(q)[0], 1.5)
-                sv += wl + gap
+                _parked_cars(pl, s, sgn)
+            _pedestrians(pl, s, sgn, kerb)
+            _lots(pl, s, sgn, walk, base_setback, road_height)
 
-    # filler: trees, bushes and small buildings on open ground away from the streets (the blocks' insides)
-    step = st.filler_spacing
-    fx, fy = np.meshgrid(np.arange(bx0, bx1, step), np.arange(by0, by1, step))
+
+def _filler(pl: _Placer, fr: _Frame, dist: np.ndarray) -> None:
+    """Trees, bushes and small buildings on open ground away from the streets (the blocks' insides)."""
+    rng, st, col = pl.rng, pl.st, pl.col
+    step, gres = st.filler_spacing, st.ground_res
+    fx, fy = np.meshgrid(np.arange(fr.bx0, fr.bx1, step), np.arange(fr.by0, fr.by1, step))
     cand = np.stack([fx.ravel(), fy.ravel()], 1) + rng.uniform(-step / 2, step / 2, (fx.size, 2))
-    ci = np.clip(((cand[:, 1] - by0) / gres).astype(int), 0, dist.shape[0] - 1)
-    cj = np.clip(((cand[:, 0] - bx0) / gres).astype(int), 0, dist.shape[1] - 1)
+    ci = np.clip(((cand[:, 1] - fr.by0) / gres).astype(int), 0, dist.shape[0] - 1)
+    cj = np.clip(((cand[:, 0] - fr.bx0) / gres).astype(int), 0, dist.shape[1] - 1)
     dc = dist[ci, cj]
     cand = cand[(dc > st.filler_clearance) & (dc < st.ground_reach - 5)]
     kinds = rng.random(len(cand))
+    if st.filler_share < 1.0:  # thinned with its own generator: the kept candidates draw as before
+        keep = np.random.default_rng([st.seed_salt, len(cand)]).random(len(cand)) < st.filler_share
+        cand, kinds = cand[keep], kinds[keep]
     for q, u_ in zip(cand, kinds):
-        z = zbase(q)[0]
-        if u_ < 0.65:
+        z = pl.z(q)
+        if u_ < st.filler_tree_share:
             _tree(col, rng, q, z, big=True, low_crown=True)
-        elif u_ < 0.9:
+        elif u_ < st.filler_tree_share + st.filler_bush_share:
             _bush(col, rng, q, z, 2.0)
         else:
             col.box(BUILDING, q[0], q[1], z - 0.5, rng.uniform(6, 16), rng.uniform(6, 12), rng.uniform(4, 14), rng.uniform(0, np.pi))
 
-    # traffic lights: a pole with a head on the right of every approach to a signalled junction
+
+def _traffic_lights(pl: _Placer, graph: RoadGraph) -> None:
+    """A pole with a head on the right of every approach to a signalled junction, some with a mast arm."""
+    col = pl.col
     for nd in sorted(graph.nodes.values(), key=lambda n: n.id):
         if not nd.traffic_light:
             continue
@@ -563,21 +738,59 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
             park = r.parking[0] if r.u == nd.id else r.parking[1]
             reach = r.width / 2 + PARKING_WIDTH * park + 0.7
             p = P[k0] + nn * reach
-            z = zbase(p)[0]
+            z = pl.z(p)
             yw = math.atan2(tt[1], tt[0])
-            if r.lanes >= 4 or rng.random() < 0.4:  # a mast arm over the lanes with a second head
+            if r.lanes >= 4 or pl.rng.random() < pl.st.mast_arm_share:  # a mast arm over the lanes, a second head
                 col.prism(POLE, p[0], p[1], z - 0.3, 0.13, 6.0)
                 arm_c = p - nn * (reach / 2)
                 col.box(POLE, arm_c[0], arm_c[1], z + 5.3, 0.2, reach + 0.5, 0.2, yw, low=False)
                 hc = p - nn * (reach * 0.7)
                 col.box(SIGN, hc[0], hc[1], z + 4.3, 0.4, 0.35, 1.0, yw, low=False)
             col.prism(POLE, p[0], p[1], z - 0.3, 0.1, 3.3)
-            col.box(SIGN, p[0], p[1] , z + 2.3, 0.4, 0.35, 1.0, yw)
+            col.box(SIGN, p[0], p[1], z + 2.3, 0.4, 0.35, 1.0, yw)
 
-    objects, nobj = _finalise(col, raster, origin, res, keep_xy, st, rng)
+
+def _moving_traffic(pl: _Placer, graph: RoadGraph, seed: int) -> None:
+    """Cars driving on the far lane (moving-car 252) and people walking on sidewalks (moving-person 254), from
+    their own generator (the static layers draw as without them). Frozen in time: each scan sees them where they
+    are; the map database drops both classes, so they only occlude and add points, as in SemanticKITTI."""
+    st = pl.st
+    if st.moving_cars_per_100m <= 0 and st.moving_pedestrians_per_100m <= 0:
+        return
+    own = _Placer(pl.col, np.random.default_rng([seed, st.seed_salt, 252]), st, pl.ground)
+    own._inst = pl._inst
+    rng = own.rng
+    for r in sorted(graph.roads.values(), key=lambda r: r.id):
+        s = _street(graph, r)
+        if s is None:
+            continue
+        n = rng.poisson(st.moving_cars_per_100m * max(s.L - s.cu - s.cv, 0) / 100)
+        for sv in rng.uniform(s.cu, max(s.cu, s.L - s.cv), n):
+            sgn = 1.0 if rng.random() < 0.5 else -1.0  # right-hand traffic: +n side drives towards u
+            p, yw = s.at(sv, r.lane_width / 2, sgn)
+            _car(own.col, rng, p, own.z(p), yw + (np.pi if sgn > 0 else 0.0), own.next_inst(MOVING_CAR), MOVING_CAR)
+        if st.moving_pedestrians_per_100m > 0:
+            for side, sgn in ((0, 1.0), (1, -1.0)):
+                _pedestrians(own, s, sgn, r.width / 2 + PARKING_WIDTH * r.parking[side], MOVING_PERSON,
+                             st.moving_pedestrians_per_100m)
+
+
+def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed: int,
+                keep_xy: np.ndarray | None = None) -> World:
+    """The labelled geometry of a world. ``keep_xy`` (N, 2): the ego path, kept clear of objects."""
+    rng = np.random.default_rng([seed, st.seed_salt])
+    fr = _world_frame(graph, keep_xy, st)
+    raster = _draw_raster(graph, keep_xy, st, rng, fr.origin, (fr.H, fr.W))
+    ground_mesh, dist = _ground_mesh(raster, ground, fr, st, rng)
+    pl = _Placer(_Collector(), rng, st, ground)
+    _street_scenery(pl, graph)
+    _filler(pl, fr, dist)
+    _traffic_lights(pl, graph)
+    _moving_traffic(pl, graph, seed)
+    objects, nobj = _finalise(pl.col, raster, fr.origin, st.raster_res, keep_xy, st, rng)
     stats = {"raster_px": int(raster.size), "ground_triangles": int(len(ground_mesh.F)), "objects": nobj,
              "triangles": int(len(ground_mesh.F) + sum(len(m.F) for m in objects.values()))}
-    return World(ground_mesh, objects, raster, (float(origin[0]), float(origin[1])), res, ground, stats)
+    return World(ground_mesh, objects, raster, (float(fr.origin[0]), float(fr.origin[1])), st.raster_res, ground, stats)
 
 
 def _tree(col: _Collector, rng, p, z, big: bool = False, low_crown: bool = False):
@@ -596,18 +809,18 @@ def _bush(col: _Collector, rng, p, z, rmax: float):
     col.ellipsoid(VEGETATION, p[0], p[1], z + 0.15, r, r * rng.uniform(0.7, 1.3), r * rng.uniform(0.6, 1.0))
 
 
-def _car(col: _Collector, rng, p, z, yaw, inst):
+def _car(col: _Collector, rng, p, z, yaw, inst, cls: int = CAR):
     L, W = rng.uniform(3.9, 4.9), rng.uniform(1.7, 1.9)
     body = rng.uniform(0.75, 0.95)
-    col.box(CAR, p[0], p[1], z + 0.22, L, W, body, yaw, inst)
+    col.box(cls, p[0], p[1], z + 0.22, L, W, body, yaw, inst)
     cab = L * rng.uniform(0.45, 0.6)
     off = rng.uniform(-0.4, 0.1) * L * 0.25
     c = p + off * np.array([math.cos(yaw), math.sin(yaw)])
-    col.box(CAR, c[0], c[1], z + 0.22 + body, cab, W * 0.9, rng.uniform(0.45, 0.65), yaw, inst)
+    col.box(cls, c[0], c[1], z + 0.22 + body, cab, W * 0.9, rng.uniform(0.45, 0.65), yaw, inst)
     for fx in (-0.32, 0.32):
         for fy in (-0.42, 0.42):
             w = p + np.array([math.cos(yaw), math.sin(yaw)]) * fx * L + np.array([-math.sin(yaw), math.cos(yaw)]) * fy * W
-            col.prism(CAR, w[0], w[1], z - 0.05, 0.32, 0.4, inst)
+            col.prism(cls, w[0], w[1], z - 0.05, 0.32, 0.4, inst)
 
 
 def _building(col: _Collector, rng, p, t, n_out, yaw, front, walk, width, depth, height, z):
@@ -638,8 +851,6 @@ def _building(col: _Collector, rng, p, t, n_out, yaw, front, walk, width, depth,
 def _finalise(col: _Collector, raster, origin, res, keep_xy, st: ScenerySettings, rng):
     """Drop primitives that would stand on a carriageway (buildings: or a sidewalk) or come within
     ``keep_out`` of the ego path (a car or person is dropped whole), then make one mesh per class."""
-    from scipy.spatial import cKDTree
-
     H, W = raster.shape
 
     def cls_at(xy):
@@ -668,10 +879,10 @@ def _finalise(col: _Collector, raster, origin, res, keep_xy, st: ScenerySettings
             rad = 0.5 * np.hypot(sx, sy)
         else:
             under = cls_at(np.stack([x, y], 1))
-            keep &= ~(low & np.isin(under, paved) & (cls != CAR))
+            keep &= ~(low & np.isin(under, paved) & ~np.isin(cls, (CAR, MOVING_CAR)))
             rad = np.maximum(sx, sy)
         if tree is not None:
-            margin = np.where(cls == CAR, st.keep_out, st.keep_out + 0.3)
+            margin = np.where(np.isin(cls, (CAR, MOVING_CAR)), st.keep_out, st.keep_out + 0.3)
             d, _ = tree.query(np.stack([x, y], 1))
             # distance from the path to the object's outline, conservatively its circumscribed circle
             # (boxes: the half width across, since boxes run along the road)

@@ -19,6 +19,7 @@ Recipe (all in the velodyne frame of frame 0, the sequence's world):
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -48,6 +49,10 @@ class TwinSettings(BaseModel):
     traffic_light_share: float = 0.3
     lead_in: float = 70.0
     keep_out: float = Field(default=2.4, description="no scenery closer than this to the real trajectory")
+    ego_offset: float | None = Field(
+        default=None, description="how far the car drives right of the carriageway centre (m); None: half a lane")
+
+    later_fields: ClassVar[frozenset] = frozenset({"ego_offset"})
 
 
 def resample_trajectory(xy: np.ndarray, step: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
@@ -72,7 +77,8 @@ def centreline_passes(xy: np.ndarray, st: TwinSettings) -> tuple[np.ndarray, lis
         return P, []
     h = _headings(gaussian_filter1d(P, 2.0, axis=0, mode="nearest"))
     n_left = np.stack([-np.sin(h), np.cos(h)], axis=1)
-    C = gaussian_filter1d(P + n_left * (st.lane_width / 2), 2.0, axis=0, mode="nearest")
+    off = st.lane_width / 2 if st.ego_offset is None else st.ego_offset
+    C = gaussian_filter1d(P + n_left * off, 2.0, axis=0, mode="nearest")
     hc = _headings(C)
     w = int(st.turn_window)
     N = len(C)

@@ -1,0 +1,188 @@
+"""Realism profiles of the synthetic worlds: how much a twin or town looks like real KITTI.
+
+- ``clean``: the generator as it was (synth-1): uniform streets, blanket verges, an ideal sensor. Its
+  worlds, cache keys and the networks trained on them are unchanged.
+- ``kitti``: KITTI-like. Streets follow a per-sequence street profile (``sequences.yaml`` ``streets``
+  and ``kitti.NN.street``; towns use ``town_street``): carriageway and parking-lane widths, parked cars
+  on both kerbs at a realistic density, sidewalks, paved forecourts and facades at short setbacks with
+  driveways between them, street trees as separate crowns, fewer blanket verges; moving cars and people
+  (SemanticKITTI's moving classes, which the map database drops). The sensor has the HDL-64E's laser
+  elevations as measured on real KITTI 00 scans, the ego car's body as a blind spot, KITTI's share of
+  zero-reflectance returns, label noise at class boundaries and a share of unlabelled returns.
+- ``kitti-random``: ``kitti`` with the parameters in :data:`RANDOM_RANGES` drawn per world from a
+  generator seeded by the world (town seed, or twin sequence and seed): for training that transfers.
+
+The profile is chosen by ``--profile`` (``twin``, ``town``), else ``$KITTI_LANG_PROFILE``, else
+``sequences.yaml`` ``synthetic_profile`` (``clean``). It is recorded in ``synth.json`` and in
+:class:`kitti_lang.sources.SourceInfo`, and (except for ``clean``) in the cache key of the world.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from kitti_lang.errors import ConfigError
+from kitti_lang.synth.lidar import LidarSpec
+from kitti_lang.synth.scenery import ScenerySettings, settings_record
+from kitti_lang.synth.twin import TwinSettings
+
+PROFILE_ENV = "KITTI_LANG_PROFILE"
+PROFILES = ("clean", "kitti", "kitti-random")
+
+# Median elevation (deg) of each of the 64 rings of real KITTI 00 scans 0-100 (every 5th scan with 64
+# complete rings: 16 scans; spread <= 0.19 deg), top laser first. The lowest ring is partly hidden by the
+# car; its value is extrapolated from the block's 0.52 deg spacing.
+KITTI_ELEVATIONS_DEG = (
+    2.51, 2.20, 1.83, 1.49, 1.14, 0.83, 0.48, 0.13, -0.25, -0.57, -0.90, -1.28, -1.64, -1.95, -2.30, -2.62,
+    -3.00, -3.30, -3.65, -3.98, -4.31, -4.66, -4.96, -5.31, -5.66, -5.97, -6.25, -6.58, -6.97, -7.26, -7.55,
+    -8.06, -8.58, -9.11, -9.52, -9.96, -10.51, -11.04, -11.48, -11.92, -12.35, -12.86, -13.39, -13.94, -14.42,
+    -14.89, -15.28, -15.86, -16.44, -16.95, -17.49, -18.08, -18.44, -18.89, -19.42, -19.94, -20.45, -21.00,
+    -21.45, -21.86, -22.42, -22.97, -23.49, -24.01,
+)
+
+# The sensor under the KITTI-like profiles (what the real scans of 00 show: 8.3 % of returns have
+# reflectance 0, 1.7 % are unlabeled; no ground return nearer than ~4.5 m behind the car, ~3.9 m beside it)
+KITTI_LIDAR = {
+    "elevations_deg": KITTI_ELEVATIONS_DEG,
+    "body_blind": (-1.9, 1.7, 0.9, -0.73),
+    "zero_reflectance_share": 0.08,
+    "label_jitter": 0.12,
+    "unlabelled_share": 0.015,
+    "range_noise": 0.025,
+    "min_range": 1.2,
+}
+
+# Scenery common to every street type under the KITTI-like profiles (a street profile overrides these)
+KITTI_SCENERY = {
+    "forecourt": 4.0,
+    "moving_cars_per_100m": 0.8,
+    "moving_pedestrians_per_100m": 0.4,
+    "filler_share": 0.5,
+}
+
+# kitti-random: each parameter drawn uniformly from its range per world ("section.field": (low, high))
+RANDOM_RANGES: dict[str, tuple[float, float]] = {
+    "twin.lane_width": (3.0, 3.9),
+    "twin.parking_share": (0.5, 1.0),
+    "scenery.parking_occupancy": (0.5, 0.95),
+    "scenery.tree_lined_share": (0.3, 0.9),
+    "scenery.hedge_share": (0.3, 0.8),
+    "scenery.no_gap_share": (0.4, 0.85),
+    "scenery.forecourt": (1.0, 6.0),
+    "scenery.moving_cars_per_100m": (0.0, 2.0),
+    "scenery.moving_pedestrians_per_100m": (0.0, 1.0),
+    "lidar.dropout": (0.0, 0.06),
+    "lidar.range_noise": (0.01, 0.04),
+    "lidar.label_jitter": (0.0, 0.25),
+    "lidar.zero_reflectance_share": (0.03, 0.12),
+}
+_TOWN_FIELDS = ("lane_width", "parking_share", "sidewalk")  # street-profile twin fields a town takes
+
+
+class RealismProfile(BaseModel):
+    """The resolved settings of one world under a profile, and what was drawn for it."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    name: str
+    street: str | None = None
+    twin: TwinSettings = TwinSettings()
+    scenery: ScenerySettings = ScenerySettings()
+    lidar: LidarSpec = LidarSpec()
+    drawn: dict[str, float] = {}
+
+    @property
+    def is_clean(self) -> bool:
+        return self.name == "clean"
+
+    def record(self) -> dict:
+        """What synth.json and SourceInfo record (settings are recorded beside it)."""
+        return {"name": self.name, "street": self.street, "drawn": dict(self.drawn)}
+
+    def town_overrides(self) -> dict:
+        """TownSettings fields a town takes from its street profile (lane width, parking share, sidewalks)."""
+        d = self.twin.model_dump()
+        return {k: d[k] for k in _TOWN_FIELDS} if not self.is_clean else {}
+
+
+def resolve_profile_name(name: str | None = None, sequences=None) -> str:
+    """``name`` > ``$KITTI_LANG_PROFILE`` > sequences.yaml ``synthetic_profile``; a ConfigError for others."""
+    if name is None:
+        name = os.environ.get(PROFILE_ENV) or None
+        where = f"${PROFILE_ENV}"
+    else:
+        where = "--profile"
+    if name is None:
+        from kitti_lang.config import load_sequences
+
+        name = (sequences or load_sequences()).synthetic_profile
+        where = "sequences.yaml synthetic_profile"
+    if name not in PROFILES:
+        raise ConfigError(f"{where}: unknown realism profile {name!r} (profiles: {', '.join(PROFILES)})")
+    return name
+
+
+def _build(model, base: dict, what: str):
+    try:
+        return model(**base)
+    except ValidationError as e:
+        err = e.errors()[0]
+        where = ".".join(str(p) for p in err["loc"])
+        raise ConfigError(f"realism profile: {what}.{where}: {err['msg']}") from None
+
+
+def make_profile(name: str | None, street: str | None, world_seed: list[int], sequences=None) -> RealismProfile:
+    """The profile ``name`` for a world of street type ``street`` (a key of sequences.yaml ``streets``);
+    ``world_seed`` seeds the draws of ``kitti-random``."""
+    from kitti_lang.config import load_sequences
+
+    name = resolve_profile_name(name, sequences)
+    if name == "clean":
+        return RealismProfile(name="clean")
+    seqs = sequences or load_sequences()
+    sp = seqs.streets.get(street) if street else None
+    if street and sp is None:
+        raise ConfigError(f"sequences.yaml: street profile {street!r} is not in streets ({', '.join(seqs.streets) or 'none'})")
+    sec = {"twin": dict(sp.twin) if sp else {}, "scenery": {**KITTI_SCENERY, **(sp.scenery if sp else {})},
+           "lidar": dict(KITTI_LIDAR)}
+    drawn: dict[str, float] = {}
+    if name == "kitti-random":
+        rng = np.random.default_rng([*world_seed, 4242])
+        for key, (lo, hi) in RANDOM_RANGES.items():
+            section, field = key.split(".")
+            drawn[key] = round(float(rng.uniform(lo, hi)), 4)
+            sec[section][field] = drawn[key]
+    return RealismProfile(name=name, street=street, twin=_build(TwinSettings, sec["twin"], f"streets.{street}.twin"),
+                          scenery=_build(ScenerySettings, sec["scenery"], f"streets.{street}.scenery"),
+                          lidar=_build(LidarSpec, sec["lidar"], "lidar"), drawn=drawn)
+
+
+def twin_profile(name: str | None, seq: str, seed: int = 0, sequences=None) -> RealismProfile:
+    """The profile of KITTI ``seq``'s twin: its street type from sequences.yaml ``kitti.<seq>.street``."""
+    from kitti_lang.config import load_sequences
+
+    seqs = sequences or load_sequences()
+    e = seqs.kitti.get(seq)
+    return make_profile(name, e.street if e else None, [int(seq) if seq.isdigit() else 0, seed], seqs)
+
+
+def town_profile(name: str | None, town_seed: int, sequences=None) -> RealismProfile:
+    """The profile of a town (street type: sequences.yaml ``town_street``), draws seeded by its seed."""
+    from kitti_lang.config import load_sequences
+
+    seqs = sequences or load_sequences()
+    return make_profile(name, seqs.town_street, [1000 + int(town_seed)], seqs)
+
+
+def profile_key(p: RealismProfile) -> dict:
+    """The part of a cache key a profile adds: nothing for ``clean`` (its keys predate profiles)."""
+    if p.is_clean:
+        return {}
+    return {"profile": p.record()}
+
+
+__all__ = ["KITTI_ELEVATIONS_DEG", "PROFILES", "PROFILE_ENV", "RANDOM_RANGES", "RealismProfile", "make_profile",
+           "profile_key", "resolve_profile_name", "settings_record", "town_profile", "twin_profile"]
