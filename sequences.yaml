@@ -11,18 +11,19 @@ data_root: ~/data/kitti
 #   test        00, 01, 02, 03 - reported once; never read by training, checkpoint selection or tuning
 #   validation  04, 08, 09, 10 - every selection, threshold search, early stopping and ablation uses these
 #   available   anything else (extra evaluation only)
+# street: the street type (a key of `streets` below) of the sequence's twin under a KITTI-like profile.
 kitti:
-  "00": {frames: 4541, role: test}
-  "01": {frames: 1101, role: test}
-  "02": {frames: 4661, role: test}
-  "03": {frames: 801, role: test}
-  "04": {frames: 271, role: validation}
-  "05": {frames: 2761, role: finetune}
-  "06": {frames: 1101, role: finetune}
-  "07": {frames: 1101, role: finetune}
-  "08": {frames: 4071, role: validation}
-  "09": {frames: 1591, role: validation}
-  "10": {frames: 1201, role: validation}
+  "00": {frames: 4541, role: test, street: residential}
+  "01": {frames: 1101, role: test, street: motorway}
+  "02": {frames: 4661, role: test, street: suburban}
+  "03": {frames: 801, role: test, street: country}
+  "04": {frames: 271, role: validation, street: country}
+  "05": {frames: 2761, role: finetune, street: residential}
+  "06": {frames: 1101, role: finetune, street: residential}
+  "07": {frames: 1101, role: finetune, street: residential}
+  "08": {frames: 4071, role: validation, street: residential}
+  "09": {frames: 1591, role: validation, street: country}
+  "10": {frames: 1201, role: validation, street: country}
 
 # Procedural towns (kitti-lang's stand-in for CARLA, whose Town1 trained the paper's waypoint network and
 # whose Town2 was held out). Each is a seed and a size; `kitti-lang town --seed S` builds any other seed.
@@ -40,3 +41,41 @@ town_seeds:
   train: [13, 25, 34]
   validation: [7, 11, 23]
   test: [31, 42]
+
+# Realism profile of the built-in twins and towns (see README "Realism profiles"): clean (the synth-1
+# generator), kitti (KITTI-like streets and sensor) or kitti-random (kitti, parameters drawn per world).
+# $KITTI_LANG_PROFILE and the --profile option of `twin` / `town` override it.
+synthetic_profile: clean
+
+# Street types under the KITTI-like profiles: overrides of the twin's road graph (`twin`: TwinSettings)
+# and of the scenery (`scenery`: ScenerySettings). Priors: KITTI odometry was recorded in and around
+# Karlsruhe; 00 and 05-08 are narrow residential streets with cars parked on both sides and buildings at
+# the sidewalk, 01 a motorway, 03, 04, 09 and 10 country and suburban roads. `residential` is calibrated
+# on the real scans of 00 frames 0-2 (../shared/kitti/drive00: carriageway ~7.5 m between the parked
+# cars, the car ~1.3 m right of its centre, parking lanes 2.2 m on both kerbs, sidewalks ~2-2.5 m,
+# facades ~1-4 m behind the sidewalk with hedges in front).
+town_street: residential
+streets:
+  residential:
+    note: narrow residential streets, cars parked on both kerbs, terraced facades close to the sidewalk
+    twin: {lane_width: 3.6, ego_offset: 1.25, parking_share: 0.95, sidewalk: [2.0, 2.8]}
+    scenery: {parking_occupancy: 0.8, parking_slot: [5.0, 6.8], setback: [0.5, 3.5], lot_width: [12.0, 30.0],
+              no_gap_share: 0.7, lot_gap: [2.5, 6.0], park_lot_share: 0.05, hedge_share: 0.6, bush_share: 0.2,
+              tree_lined_share: 0.7, tree_spacing: [8.0, 15.0], yard_tree_share: 0.3, back_row_share: 0.4}
+  suburban:
+    note: wider streets, detached houses behind front yards, some kerbside parking
+    twin: {lane_width: 3.5, parking_share: 0.6, sidewalk: [1.8, 3.0]}
+    scenery: {parking_occupancy: 0.5, setback: [2.0, 8.0], no_gap_share: 0.3, lot_gap: [3.0, 10.0],
+              park_lot_share: 0.15, hedge_share: 0.6, forecourt: 2.0, tree_lined_share: 0.6}
+  country:
+    note: country roads - fields, hedgerows and trees, few buildings set far back, no parking
+    twin: {lane_width: 3.25, parking_share: 0.05, sidewalk: [0.8, 2.0]}
+    scenery: {parking_occupancy: 0.3, setback: [6.0, 20.0], park_lot_share: 0.45, lot_building_share: 0.4,
+              hedge_share: 0.5, bush_share: 0.3, forecourt: 0.0, tree_lined_share: 0.5, tree_spacing: [8.0, 20.0],
+              pedestrians_per_100m: 0.2, moving_pedestrians_per_100m: 0.05}
+  motorway:
+    note: a motorway - wide lanes, no parking, no sidewalks, guard rails and embankments, buildings far away
+    twin: {lane_width: 3.75, parking_share: 0.0, sidewalk: [0.5, 1.0], ego_offset: 1.9}
+    scenery: {setback: [15.0, 40.0], park_lot_share: 0.5, lot_building_share: 0.2, fence_share: 0.9,
+              no_gap_share: 0.2, hedge_share: 0.2, forecourt: 0.0, tree_lined_share: 0.1, pedestrians_per_100m: 0.0,
+              moving_pedestrians_per_100m: 0.0, moving_cars_per_100m: 2.0, lamp_spacing: [40.0, 80.0]}

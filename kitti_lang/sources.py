@@ -3,7 +3,11 @@
 ``open_sequence("00")`` returns the real sequence when its scans are under the resolved root
 (``--root`` > ``$KITTI_ROOT`` > ``sequences.yaml``); otherwise, for KITTI 00-10, the digital twin of that
 sequence (built into the cache on first use); for a town name in ``sequences.yaml``, that town.
-Every command reports ``SourceInfo.describe()`` so a user always knows which data was used.
+Built-in worlds are built under a realism profile (``profile=`` > ``$KITTI_LANG_PROFILE`` >
+``sequences.yaml`` ``synthetic_profile``; see :mod:`kitti_lang.synth.profile`), so every command that opens
+sequences (replay, sweep, benchmark, wgn, build-db, bev, ...) follows ``KITTI_LANG_PROFILE=kitti``.
+Every command reports ``SourceInfo.describe()`` so a user always knows which data was used, and the
+profile of a synthetic world is part of it.
 """
 
 from __future__ import annotations
@@ -24,14 +28,20 @@ class SourceInfo:
     root: Path
     root_from: str  # "--root", "KITTI_ROOT", "sequences.yaml", "cache"
     note: str = ""
+    profile: str | None = None  # realism profile of a synthetic world ("clean", "kitti", ...); None for real data
 
     def describe(self) -> str:
         what = {"kitti": "real KITTI", "twin": "built-in digital twin", "town": "procedural town"}[self.kind]
+        if self.profile is not None:
+            what += f" (realism profile {self.profile})"
         s = f"sequence {self.seq}: {what} at {self.root} (root from {self.root_from})"
         return s + (f"; {self.note}" if self.note else "")
 
     def as_dict(self) -> dict:
-        return {"kind": self.kind, "seq": self.seq, "root": str(self.root), "root_from": self.root_from, "note": self.note}
+        d = {"kind": self.kind, "seq": self.seq, "root": str(self.root), "root_from": self.root_from, "note": self.note}
+        if self.profile is not None:
+            d["profile"] = self.profile
+        return d
 
 
 def has_real_scans(root: Path, seq: str) -> bool:
@@ -42,48 +52,61 @@ def has_real_scans(root: Path, seq: str) -> bool:
 def synthetic_kind(root: Path, seq: str) -> str | None:
     """"twin" or "town" when the sequence under ``root`` was written by kitti-lang's synthetic worlds
     (they leave ``synth.json`` beside the scans), else None."""
+    return synthetic_meta(root, seq)[0]
+
+
+def synthetic_meta(root: Path, seq: str) -> tuple[str | None, str | None]:
+    """(kind, realism profile) of a sequence written by kitti-lang's synthetic worlds, else (None, None).
+    Worlds written before profiles existed record none: they are ``clean``."""
     meta = root / "sequences" / seq / "synth.json"
     if not meta.is_file():
-        return None
+        return None, None
     import json
 
     try:
-        kind = json.loads(meta.read_text()).get("kind", "twin")
+        info = json.loads(meta.read_text())
     except (OSError, ValueError):
-        return "twin"
-    return "town" if kind == "town" else "twin"
+        return "twin", "clean"
+    kind = "town" if info.get("kind", "twin") == "town" else "twin"
+    prof = info.get("profile") or {}
+    return kind, (prof.get("name", "clean") if isinstance(prof, dict) else str(prof))
 
 
 def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: bool = True,
-                  progress=None) -> tuple[KittiSequence, SourceInfo]:
-    """Open ``seq`` (``"00"``.. or a town name) from real data if present, else its synthetic world.
+                  progress=None, profile: str | None = None) -> tuple[KittiSequence, SourceInfo]:
+    """Open ``seq`` (``"00"``.. or a town name) from real data if present, else its synthetic world, built
+    under realism ``profile`` (None: ``$KITTI_LANG_PROFILE``, else sequences.yaml ``synthetic_profile``).
 
     ``root`` given explicitly must hold the sequence: an explicit root never silently falls back."""
     seqs = load_sequences()
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
     if root is not None and has_real_scans(Path(root).expanduser().resolve(), seq):
         r = Path(root).expanduser().resolve()
-        kind = synthetic_kind(r, seq)
+        kind, prof = synthetic_meta(r, seq)
         return KittiSequence(r, seq), SourceInfo(kind or "kitti", seq, r, "--root",
-                                                 "written by kitti-lang's synthetic worlds" if kind else "")
+                                                 "written by kitti-lang's synthetic worlds" if kind else "", prof)
     from kitti_lang.config import town_entry
 
     if town_entry(seq, seqs) is not None:
         from kitti_lang.synth.build import ensure_town
+        from kitti_lang.synth.profile import resolve_profile_name
 
-        town_root = ensure_town(seq, progress=progress)
-        return KittiSequence(town_root, seq), SourceInfo("town", seq, town_root, "cache")
+        name = resolve_profile_name(profile, seqs)
+        town_root = ensure_town(seq, progress=progress, profile=name)
+        return KittiSequence(town_root, seq), SourceInfo("town", seq, town_root, "cache", profile=name)
     data_root, root_from = resolve_root(root, seqs)
     if has_real_scans(data_root, seq):
-        kind = synthetic_kind(data_root, seq) or "kitti"
-        return KittiSequence(data_root, seq), SourceInfo(kind, seq, data_root, root_from)
+        kind, prof = synthetic_meta(data_root, seq)
+        return KittiSequence(data_root, seq), SourceInfo(kind or "kitti", seq, data_root, root_from, profile=prof)
     if root_from == "--root" or not synthetic_ok:
         raise DataError(data_root / "sequences" / seq / "velodyne", "no scans for this sequence under the given root")
     if seq not in seqs.kitti:
         known = ", ".join(list(seqs.kitti) + list(seqs.towns))
         raise DataError(data_root / "sequences" / seq, f"no data and no built-in world for sequence {seq!r} (known: {known})")
     from kitti_lang.synth.build import ensure_twin
+    from kitti_lang.synth.profile import resolve_profile_name
 
-    twin_root = ensure_twin(seq, progress=progress)
+    name = resolve_profile_name(profile, seqs)
+    twin_root = ensure_twin(seq, progress=progress, profile=name)
     note = f"no real scans under {data_root}"
-    return KittiSequence(twin_root, seq), SourceInfo("twin", seq, twin_root, "cache", note)
+    return KittiSequence(twin_root, seq), SourceInfo("twin", seq, twin_root, "cache", note, name)

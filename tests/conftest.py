@@ -21,6 +21,7 @@ def _isolated_cache(tmp_path_factory):
     old = os.environ.get("KITTI_LANG_CACHE")
     os.environ["KITTI_LANG_CACHE"] = cache
     os.environ.pop("KITTI_ROOT", None)
+    os.environ.pop("KITTI_LANG_PROFILE", None)  # built-in worlds: sequences.yaml's profile (clean)
     yield Path(cache)
     if old is None:
         os.environ.pop("KITTI_LANG_CACHE", None)

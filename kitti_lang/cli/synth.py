@@ -8,12 +8,15 @@ import typer
 
 from kitti_lang.cli.common import console, parse_frames, progress_bar
 
+PROFILE_HELP = ("Realism profile: clean (the synth-1 worlds), kitti (KITTI-like streets and sensor) or kitti-random "
+                "(kitti, parameters drawn per world). Default: $KITTI_LANG_PROFILE, else sequences.yaml synthetic_profile.")
+
 
 def _summary(rep) -> None:
     g = rep.graph
     sec = rep.seconds
     mn, med, mx = rep.points_per_scan
-    console.print(f"[bold]{rep.kind} {rep.seq}[/bold] written to {rep.root}")
+    console.print(f"[bold]{rep.kind} {rep.seq}[/bold] written to {rep.root} (realism profile {rep.profile})")
     console.print(f"frames        {rep.n_frames} (times, poses), scans for {len(rep.frames_written)} "
                   f"(frames {rep.frames_written[0]}..{rep.frames_written[-1]})")
     console.print(f"points/scan   min {mn:,}  median {med:,}  max {mx:,}")
@@ -33,6 +36,7 @@ def register(app: typer.Typer) -> None:
         out: Path = typer.Option(..., "--out", help="Data root to write (KITTI layout: OUT/sequences/NN, OUT/poses/NN.txt)."),
         frames: str = typer.Option("::10", "--frames", help="Frames to simulate scans for, A:B[:STEP] (B exclusive)."),
         seed: int = typer.Option(0, "--seed", help="Seed for side streets, traffic lights and scenery."),
+        profile: str = typer.Option(None, "--profile", help=PROFILE_HELP),
     ) -> None:
         """Build the digital twin of a KITTI sequence: a world whose roads follow its real trajectory,
         scanned by a simulated HDL-64E at the real poses with the real calibration.
@@ -40,13 +44,13 @@ def register(app: typer.Typer) -> None:
         poses/NN.txt, times.txt and calib.txt are the real KITTI files; scans and SemanticKITTI labels are
         simulated; roadgraph.json is the world's ground-truth road graph (for labels and metrics only).
 
-        Example: kitti-lang twin --seq 00 --out outputs/twins --frames 0:500:10
+        Example: kitti-lang twin --seq 00 --out outputs/twins --frames 0:500:10 --profile kitti
         """
         sl = parse_frames(frames)
         from kitti_lang.synth.build import build_twin
 
         with progress_bar() as prog:
-            rep = build_twin(seq, out, sl, seed, prog)
+            rep = build_twin(seq, out, sl, seed, prog, profile=profile)
         _summary(rep)
 
     @app.command()
@@ -57,6 +61,7 @@ def register(app: typer.Typer) -> None:
         size: float = typer.Option(None, "--size", help="Town size in metres (default: sequences.yaml, or 300 for --seed)."),
         traffic_light_share: float = typer.Option(None, "--traffic-light-share", help="Share of junctions with traffic lights (0-1)."),
         frames: str = typer.Option("::10", "--frames", help="Frames of the drive to simulate scans for, A:B[:STEP]."),
+        profile: str = typer.Option(None, "--profile", help=PROFILE_HELP),
     ) -> None:
         """Build a procedural town and a drive that covers all its roads, in KITTI layout.
 
@@ -82,5 +87,5 @@ def register(app: typer.Typer) -> None:
             except ValueError as e:
                 raise ConfigError(f"invalid town option: {str(e).splitlines()[-1]}") from None
         with progress_bar() as prog:
-            rep = build_town(name, out, st, sl, prog)
+            rep = build_town(name, out, st, sl, prog, profile=profile)
         _summary(rep)

@@ -47,6 +47,7 @@ class BuildReport:
     graph: dict
     seconds: dict = field(default_factory=dict)
     files: list[str] = field(default_factory=list)
+    profile: str = "clean"
 
     def as_dict(self) -> dict:
         d = dict(self.__dict__)
@@ -297,7 +298,7 @@ def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra, 
         models["lidar"] = LidarSpec()
     pts = np.array(w.points)
     rep = BuildReport(w.root, w.seq, kind, n_frames, sel, (int(pts.min()), int(np.median(pts)), int(pts.max())),
-                      graph.summary(), {k: round(v, 2) for k, v in seconds.items()})
+                      graph.summary(), {k: round(v, 2) for k, v in seconds.items()}, profile=prof.name)
     info = {"generator": GENERATOR_VERSION, "kind": kind, "seq": w.seq, "seed": seed, "profile": prof.record(),
             "settings": _settings_dump(**models),
             "frames": {"total": n_frames, "with_scans": len(sel), "first": sel[0], "last": sel[-1],

@@ -46,6 +46,7 @@ SENSOR_HEIGHT = 1.73  # HDL-64E mount height above the ground on the KITTI car (
 ROAD, PARKING, SIDEWALK, LANE, TERRAIN = 40, 44, 48, 60, 72
 BUILDING, FENCE, VEGETATION, TRUNK, CAR, PERSON, POLE, SIGN = 50, 51, 70, 71, 10, 30, 80, 81
 MOVING_CAR, MOVING_PERSON = 252, 254  # SemanticKITTI's moving classes (the map database drops them)
+_FORECOURT = 49  # raster code of forecourts while objects are placed (other-ground: buildings may stand on it)
 INSTANCE_CLASSES = (CAR, PERSON, MOVING_CAR, MOVING_PERSON)
 
 # fields added after generator synth-1: left out of records and cache keys while at their default, so the
@@ -353,7 +354,7 @@ def _draw_bands(img, graph: RoadGraph, roads, dense, st: ScenerySettings, rng, o
             _, n, _ = _side_frames(P)
             for side, sgn in ((0, 1.0), (1, -1.0)):
                 walk = r.width / 2 + PARKING_WIDTH * r.parking[side] + r.sidewalk
-                band(P, n, sgn, walk - 0.1, walk + st.forecourt, st.forecourt_class)
+                band(P, n, sgn, walk - 0.1, walk + st.forecourt, _FORECOURT)
     for cls_pass in ("sidewalk", "parking"):
         for r in roads:
             P = dense[r.id]
@@ -488,7 +489,8 @@ def _ground_mesh(raster, ground: GroundModel, fr: _Frame, st: ScenerySettings, r
     mid /= max(mid.std(), 1e-9)
     road_like = np.isin(coarse, (ROAD, LANE, PARKING))
     rough = np.where(road_like, st.road_roughness, st.verge_roughness) * fine + 0.03 * mid
-    lift = np.where(coarse == SIDEWALK, st.kerb_height, np.where(coarse == TERRAIN, st.kerb_height + 0.03, 0.0))
+    lift = np.where(np.isin(coarse, (SIDEWALK, _FORECOURT)), st.kerb_height,
+                    np.where(coarse == TERRAIN, st.kerb_height + 0.03, 0.0))
     Zg = base + rough + lift
     cell = near[:-1, :-1] | near[1:, :-1] | near[:-1, 1:] | near[1:, 1:]
     iy, ix = np.nonzero(cell)
@@ -788,6 +790,8 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     _traffic_lights(pl, graph)
     _moving_traffic(pl, graph, seed)
     objects, nobj = _finalise(pl.col, raster, fr.origin, st.raster_res, keep_xy, st, rng)
+    if st.forecourt > 0:
+        raster[raster == _FORECOURT] = st.forecourt_class
     stats = {"raster_px": int(raster.size), "ground_triangles": int(len(ground_mesh.F)), "objects": nobj,
              "triangles": int(len(ground_mesh.F) + sum(len(m.F) for m in objects.values()))}
     return World(ground_mesh, objects, raster, (float(fr.origin[0]), float(fr.origin[1])), st.raster_res, ground, stats)

@@ -1,0 +1,120 @@
+"""Realism profiles: clean stays what it was (keys, records), kitti and kitti-random are selectable,
+recorded, seeded, and their sensor effects and moving objects do what they claim."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from kitti_lang.errors import ConfigError
+from kitti_lang.synth.build import _town_settings, build_town, town_key, twin_key
+from kitti_lang.synth.lidar import LidarSimulator, LidarSpec
+from kitti_lang.synth.profile import RANDOM_RANGES, resolve_profile_name, town_profile, twin_profile
+from kitti_lang.synth.scenery import MOVING_CAR, MOVING_PERSON, ScenerySettings, settings_record
+from kitti_lang.synth.town import TownSettings
+
+from tests.test_synth_lidar import _box_world
+
+
+@pytest.fixture(autouse=True)
+def _no_profile_env(monkeypatch):
+    monkeypatch.delenv("KITTI_LANG_PROFILE", raising=False)
+
+
+def test_clean_cache_keys_are_those_of_synth_1():
+    # the keys of the cached worlds (and so of the networks trained on them) before profiles existed
+    assert twin_key("00", 10, 0) == "a33c12a74b7c0b1a"
+    assert twin_key("00", 10, 0, "clean") == "a33c12a74b7c0b1a"
+    assert town_key("town1", _town_settings("town1")) == "248a2a42c4f109cc"
+    assert "seed_salt" not in settings_record(ScenerySettings())
+    assert settings_record(ScenerySettings(seed_salt=5))["seed_salt"] == 5
+
+
+def test_kitti_profiles_have_their_own_keys_and_street_types():
+    keys = {twin_key("00", 10, 0, p) for p in ("clean", "kitti", "kitti-random")}
+    assert len(keys) == 3
+    assert town_key("town1", _town_settings("town1"), "kitti") != town_key("town1", _town_settings("town1"))
+    assert twin_profile("kitti", "00").street == "residential"
+    assert twin_profile("kitti", "01").street == "motorway"
+    assert twin_profile("kitti", "09").street == "country"
+    res, mot = twin_profile("kitti", "05"), twin_profile("kitti", "01")
+    assert res.twin.parking_share > 0.9 and mot.twin.parking_share == 0.0
+    assert res.lidar.body_blind is not None and len(res.lidar.elevations()) == 64
+
+
+def test_kitti_random_draws_per_world_within_ranges():
+    a, b, a2 = town_profile("kitti-random", 13), town_profile("kitti-random", 25), town_profile("kitti-random", 13)
+    assert a.drawn == a2.drawn and a.drawn != b.drawn
+    for k, (lo, hi) in RANDOM_RANGES.items():
+        assert lo <= a.drawn[k] <= hi
+    assert a.scenery.parking_occupancy == a.drawn["scenery.parking_occupancy"]
+    assert a.lidar.dropout == a.drawn["lidar.dropout"]
+    assert a.town_overrides()["lane_width"] == a.drawn["twin.lane_width"]
+
+
+def test_profile_name_resolution(monkeypatch):
+    assert resolve_profile_name(None) == "clean"  # sequences.yaml synthetic_profile
+    monkeypatch.setenv("KITTI_LANG_PROFILE", "kitti")
+    assert resolve_profile_name(None) == "kitti"
+    assert resolve_profile_name("clean") == "clean"
+    with pytest.raises(ConfigError, match=r"--profile: unknown realism profile 'kity'"):
+        resolve_profile_name("kity")
+    monkeypatch.setenv("KITTI_LANG_PROFILE", "nope")
+    with pytest.raises(ConfigError, match=r"\$KITTI_LANG_PROFILE"):
+        resolve_profile_name(None)
+
+
+def test_sensor_effects_blind_spot_zero_reflectance_unlabelled():
+    clean = LidarSimulator(_box_world())
+    spec = LidarSpec(**twin_profile("kitti", "00").lidar.model_dump())
+    kitti = LidarSimulator(_box_world(), spec)
+    pose = np.eye(4)
+    pc, lc = clean.scan(pose, 3)
+    pk, lk = kitti.scan(pose, 3)
+    # the car body hides the ground near the car, most behind it (x_min -1.9 m vs x_max 1.7 m)
+    rc, rk = np.hypot(pc[:, 0], pc[:, 1]), np.hypot(pk[:, 0], pk[:, 1])
+    behind_c, behind_k = (pc[:, 0] < 0) & (np.abs(pc[:, 1]) < 1), (pk[:, 0] < 0) & (np.abs(pk[:, 1]) < 1)
+    assert rk[behind_k].min() > 4.2 > rc[behind_c].min()
+    assert np.mean(pk[:, 3] == 0) == pytest.approx(0.08, abs=0.02)
+    assert np.mean(pc[:, 3] == 0) < 0.03
+    assert np.mean(lk == 0) == pytest.approx(0.015, abs=0.006) and not (lc == 0).any()
+    # measured elevations: the lowest ring lands about 1.73 / tan(24.0 deg) = 3.9 m out on flat ground
+    side = np.abs(pk[:, 1]) > 2.5
+    assert rk[side].min() == pytest.approx(1.73 / np.tan(np.radians(24.01)), abs=0.25)
+
+
+def test_label_jitter_moves_labels_only_at_boundaries():
+    spec = LidarSpec(label_jitter=0.3)
+    pk, lk = LidarSimulator(_box_world(), spec).scan(np.eye(4), 1)
+    pc, lc = LidarSimulator(_box_world()).scan(np.eye(4), 1)
+    assert np.array_equal(pk[:, :3], pc[:, :3])  # geometry unchanged (reflectance follows the class)
+    differ = lk != lc
+    assert 0 < differ.mean() < 0.1
+    # the road is |y| < 4 m: every changed label lies within 5 sigma (1.5 m) of that boundary, most within 2 sigma
+    dev = np.abs(np.abs(pk[differ, 1]) - 4.0)
+    assert np.all(dev < 1.5) and np.mean(dev < 0.6) > 0.9
+
+
+def test_kitti_town_has_moving_objects_the_database_drops(tmp_path):
+    from kitti_lang.data.kitti import KittiSequence
+    from kitti_lang.mapdb import MapDB, build_db
+    from kitti_lang.sources import open_sequence
+
+    build_town("small", tmp_path, TownSettings(seed=11, size_m=160), slice(0, 200, 50), workers=1, profile="kitti")
+    info = json.loads((tmp_path / "sequences/small/synth.json").read_text())
+    assert info["profile"]["name"] == "kitti" and info["profile"]["street"] == "residential"
+    assert info["settings"]["town"]["lane_width"] == twin_profile("kitti", "00").twin.lane_width
+    objs = info["world"]["objects"]
+    assert objs.get("moving-car", 0) > 0 and objs.get("moving-person", 0) > 0
+    seq = KittiSequence(tmp_path, "small")
+    labels = np.concatenate([seq.labels(f)[0] for f in seq.frames])
+    assert np.isin(labels, (MOVING_CAR, MOVING_PERSON)).any()
+    _, src = open_sequence("small", tmp_path)
+    assert src.kind == "town" and src.profile == "kitti" and src.as_dict()["profile"] == "kitti"
+    assert "realism profile kitti" in src.describe()
+    db = MapDB.open(build_db(seq, "gt", None, source_info=src, db_root=tmp_path / "db"))
+    _, cls, *_ = db.points_world()
+    assert not np.isin(cls, (MOVING_CAR, MOVING_PERSON)).any()
+    assert {10, 40, 50} <= set(np.unique(cls).tolist())  # parked cars, road, buildings stay
