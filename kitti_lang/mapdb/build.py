@@ -388,6 +388,7 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
         "inputs": plan.inputs,
         "settings": settings.model_dump(mode="json"),
         "frames": {"used": int(len(frames)), "first": int(frames[0]), "last": int(frames[-1]), **plan.frame_notes},
+        **({"geometry_only": True} if settings.geometry_only else {}),
         "stats": {
             **{k: int(v) for k, v in stats.__dict__.items()},
             "voxels": int(n), "columns": int(len(col_start)), "tiles": int(len(tile_keys)),
@@ -460,6 +461,11 @@ def plan_for_sequence(seq, poses: str = "gt", frames: slice | Sequence[int] | No
     present = present[ok]
     labelled = np.array([seq.has_labels(f) for f in present], dtype=bool)
     notes["unlabelled"] = int(np.count_nonzero(~labelled))
+    if settings.geometry_only:  # every frame registered from its geometry alone: no label file is read
+        notes["geometry_only"] = True
+        notes["labels_not_read"] = int(np.count_nonzero(labelled))
+        notes["unlabelled_registered"] = notes.pop("unlabelled")
+        labelled[:] = False
     if settings.unlabelled_frames == "error" and not labelled.all():
         raise DataError(seq.label_path(int(present[~labelled][0])), "label file not found (unlabelled_frames='error')")
     if settings.unlabelled_frames == "skip":

@@ -25,7 +25,11 @@ class MapDBSettings(BaseModel):
     - ``tile_bits``: tiles of ``2**tile_bits`` voxels on a side (default 16 x 0.2 m = 3.2 m): the spatial
       index, so a query reads only the tiles its window overlaps.
     - ``unlabelled_frames``: a frame without a label file is skipped (``skip``), registered with class 0
-      (``include``), or an error (``error``).
+      (``include``), or an error (``error``). ``geometry`` builds a **geometry-only** database: every frame
+      with a scan and a pose is registered and no label file is read (every point is class 0, unlabelled),
+      so an unlabelled point never enters a semantic cell; it serves the occupancy BEV (Baseline 1, the
+      realism report), and :meth:`MapDB.bev` refuses it. Without labels nothing can be dropped by class:
+      moving objects stay in the map (smeared along their tracks) as they do for any occupancy map.
     - ``min_hits``: drop voxels observed by fewer points than this (1 keeps everything).
     - ``zref_resolution`` (m): cell size of the height reference raster (the LiDAR height of the nearest
       recorded pose), from which each point's terrain-following height ``zrel`` is computed.
@@ -37,7 +41,7 @@ class MapDBSettings(BaseModel):
     min_range: float = Field(2.0, ge=0.0)
     max_range: float = Field(40.0, gt=0.0, le=200.0)
     drop_classes: tuple[int, ...] = DEFAULT_DROP_CLASSES
-    unlabelled_frames: Literal["skip", "include", "error"] = "skip"
+    unlabelled_frames: Literal["skip", "include", "error", "geometry"] = "skip"
     tile_bits: int = Field(4, ge=1, le=8)
     min_hits: int = Field(1, ge=1)
     zref_resolution: float = Field(2.0, gt=0.0)
@@ -47,6 +51,10 @@ class MapDBSettings(BaseModel):
         if self.min_range >= self.max_range:
             raise ValueError(f"min_range ({self.min_range}) must be below max_range ({self.max_range})")
         return self
+
+    @property
+    def geometry_only(self) -> bool:
+        return self.unlabelled_frames == "geometry"
 
     @property
     def tile_size(self) -> float:

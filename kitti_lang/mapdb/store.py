@@ -139,6 +139,11 @@ class MapDB:
         return self.meta.get("source", {}).get("kind", self.meta["inputs"].get("kind", "kitti"))
 
     @property
+    def geometry_only(self) -> bool:
+        """True for a geometry-only database (every point unlabelled; occupancy BEVs only)."""
+        return self.settings.geometry_only
+
+    @property
     def frames(self) -> np.ndarray:
         """Frames registered into the database."""
         return self._a["frames"]
@@ -323,6 +328,10 @@ class MapDB:
             taxonomy: Taxonomy | None = None) -> np.ndarray:
         """(H, W) uint8 BEV channel image at pose (x, y, yaw): the same image as
         ``project_classes(*db.query(x, y, yaw, spec), spec, taxonomy)``, fast (the replay's per-step call)."""
+        if self.geometry_only:
+            raise KittiLangError(f"{self.path}: a geometry-only database (unlabelled_frames='geometry', no labels "
+                                 "read) has no semantic BEV; use its occupancy BEV, or build the database from "
+                                 "labelled frames")
         spec = spec or BevSpec()
         taxonomy = taxonomy or default_taxonomy()
         ci = self._semantic_columns(taxonomy, spec.height)

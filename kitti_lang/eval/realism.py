@@ -1,0 +1,487 @@
+"""How far a twin is from real KITTI: sensor, scene and BEV statistics of real scans and of the twin's
+simulated scans at the same poses (issue 13, the realism measurement).
+
+    from kitti_lang.eval.realism import realism_summary
+    r = realism_summary(real_seq, twin_seq, frames=range(101))      # KittiSequence objects
+    r["distances"]["single_scan_road_iou"], r["targets"]             # one number per measure, 0 = identical
+    realism_summary(real_seq, twin_seq, fast=True)                    # a few seconds: a calibration loop
+
+Every measure compares the two sides at the same frames and poses (both use ground-truth poses; the twin's
+``poses/00.txt`` is a byte copy of KITTI's) and gives one **distance** (>= 0, 0 when the two sides agree;
+``realism_summary(real, real)`` gives 0 everywhere) between the two distributions, not only their means:
+
+per scan (every frame of ``frames`` present on both sides)
+    ``points_per_scan``    returns per scan: W1 between the per-frame counts, relative to the real median
+    ``range``              range of every return: W1 (m) between the pooled distributions (KS and the L1
+                           of 1 m histograms as well)
+    ``rings``              returns per laser ring, the ring derived from the elevation angle (nearest of the
+                           64 nominal HDL-64E elevations): L1 between the two mean ring profiles (shares)
+    ``near_3m``            share of returns closer than 3 m per scan: W1 between the per-frame shares
+    ``reflectance``        reflectance of every return: W1 (KS, L1 of 0.02 histograms)
+    ``class_points``       per-class point shares (SemanticKITTI ids) on the labelled frames: L1
+per BEV (the 9-channel BEV of :mod:`kitti_lang.bev`, default grid)
+    ``map_bev_*``          one database per side from the labelled frames; the BEV at each labelled frame's
+                           pose and at perturbed headings: per-channel IoU (distance 1 - IoU) and the L1
+                           between class-share vectors (share of all cells per channel, unlabelled included)
+    ``single_scan_*``      the same on a database built from that one scan on each side, at its pose: the
+                           issue's targets are road IoU >= 0.6 and class-share L1 <= 0.15 (averaged)
+    ``occupancy_*``        geometry-only databases (no labels) from all ``frames``: the occupancy BEV
+                           [free, occupied] at every frame: IoU per channel, L1 of (free, occupied,
+                           unobserved) shares
+
+Pure numpy/scipy on top of :mod:`kitti_lang.mapdb` and :mod:`kitti_lang.bev`; nothing here reads the road
+graph or a network. The twin of a test sequence is compared on its sensor and scene statistics only: this
+module selects nothing.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from kitti_lang.bev.spec import BevSpec
+from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_INDEX
+from kitti_lang.errors import KittiLangError
+
+Progress = Callable[[int, int, str], None]
+
+#: nominal HDL-64E elevations (deg), top laser first: the KITTI car's two blocks of 32 lasers (the same
+#: table as :class:`kitti_lang.synth.lidar.LidarSpec`, which simulates them)
+HDL64_ELEVATIONS = np.r_[np.linspace(2.0, -8.33, 32), np.linspace(-8.87, -24.8, 32)]
+NEAR_M = 3.0
+HEADINGS_DEG = (0.0, -30.0, 30.0, -60.0, 60.0)
+#: the issue's targets (single-scan BEV, averaged over the labelled frames)
+TARGETS = {"single_scan_road_iou": ("iou", ">=", 0.6), "single_scan_class_l1": ("l1", "<=", 0.15)}
+
+# fine histograms (W1 and KS are computed from their CDFs) and the report's coarser ones (L1)
+_RANGE_FINE = 0.05
+_RANGE_MAX = 130.0
+_REFL_FINE = 0.002
+_RANGE_COARSE = 20  # fine bins per coarse bin: 1 m
+_REFL_COARSE = 10  # 0.02
+
+
+# ---------------------------------------------------------------------------------------------------------
+# distances
+def w1_samples(a: np.ndarray, b: np.ndarray) -> float:
+    """Wasserstein-1 distance between two 1-D samples (scipy's, NaN when a side is empty)."""
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    if len(a) == 0 or len(b) == 0:
+        return float("nan")
+    from scipy.stats import wasserstein_distance
+
+    return float(wasserstein_distance(a, b))
+
+
+def ks_samples(a: np.ndarray, b: np.ndarray) -> float:
+    """Kolmogorov-Smirnov statistic (largest CDF gap) between two 1-D samples."""
+    a, b = np.sort(np.asarray(a, np.float64)), np.sort(np.asarray(b, np.float64))
+    if len(a) == 0 or len(b) == 0:
+        return float("nan")
+    x = np.r_[a, b]
+    return float(np.max(np.abs(np.searchsorted(a, x, "right") / len(a) - np.searchsorted(b, x, "right") / len(b))))
+
+
+def hist_distances(h_real: np.ndarray, h_twin: np.ndarray, bin_width: float, coarse: int) -> dict:
+    """W1 (in the histogram's unit), KS and the L1 between coarse (``coarse`` fine bins each) shares of two
+    fine count histograms on the same bins."""
+    p, q = _shares(h_real), _shares(h_twin)
+    if p is None or q is None:
+        return {"w1": float("nan"), "ks": float("nan"), "l1": float("nan")}
+    F, G = np.cumsum(p), np.cumsum(q)
+    n = len(p) // coarse * coarse
+    pc = np.add.reduceat(p[:n], np.arange(0, n, coarse)) if n else p
+    qc = np.add.reduceat(q[:n], np.arange(0, n, coarse)) if n else q
+    tail = float(abs(p[n:].sum() - q[n:].sum()))
+    return {"w1": float(np.abs(F - G).sum() * bin_width), "ks": float(np.abs(F - G).max()),
+            "l1": float(np.abs(pc - qc).sum() + tail)}
+
+
+def _shares(counts) -> np.ndarray | None:
+    c = np.asarray(counts, np.float64)
+    s = c.sum()
+    return c / s if s > 0 else None
+
+
+def share_l1(a: np.ndarray, b: np.ndarray) -> float:
+    """L1 distance between two count (or share) vectors after normalising each to sum 1 (0..2)."""
+    p, q = _shares(a), _shares(b)
+    if p is None or q is None:
+        return float("nan")
+    return float(np.abs(p - q).sum())
+
+
+def iou(a: np.ndarray, b: np.ndarray) -> float:
+    """Intersection over union of two boolean masks (NaN when both are empty)."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    u = np.count_nonzero(a | b)
+    return float(np.count_nonzero(a & b) / u) if u else float("nan")
+
+
+def channel_ious(real_img: np.ndarray, twin_img: np.ndarray, n: int = len(BEV_CHANNELS)) -> np.ndarray:
+    """(n,) IoU of every channel of two (H, W) channel images (NaN where the channel is in neither)."""
+    return np.array([iou(real_img == c, twin_img == c) for c in range(n)])
+
+
+def class_shares(img: np.ndarray, n: int = len(BEV_CHANNELS)) -> np.ndarray:
+    """(n,) share of all cells of an (H, W) channel image per channel (sums to 1)."""
+    return np.bincount(np.asarray(img).ravel(), minlength=n)[:n] / np.asarray(img).size
+
+
+# ---------------------------------------------------------------------------------------------------------
+# per scan
+def ring_of(points: np.ndarray, elevations: np.ndarray = HDL64_ELEVATIONS) -> np.ndarray:
+    """Laser ring (0 = top) of each point, from its elevation angle seen from the sensor origin: the nearest
+    of the nominal elevations (points above the top or below the bottom laser go to that laser)."""
+    P = np.asarray(points)
+    el = np.degrees(np.arctan2(P[:, 2], np.hypot(P[:, 0], P[:, 1])))
+    e = np.asarray(elevations, np.float64)
+    order = np.argsort(e)  # ascending
+    es = e[order]
+    cut = (es[1:] + es[:-1]) / 2
+    return order[np.searchsorted(cut, el)]
+
+
+@dataclass
+class ScanSide:
+    """Accumulated per-scan statistics of one side (real or twin)."""
+
+    frames: list[int] = field(default_factory=list)
+    n_points: list[int] = field(default_factory=list)
+    near_share: list[float] = field(default_factory=list)
+    rings: list[np.ndarray] = field(default_factory=list)
+    range_hist: np.ndarray = field(default_factory=lambda: np.zeros(int(_RANGE_MAX / _RANGE_FINE) + 1, np.int64))
+    refl_hist: np.ndarray = field(default_factory=lambda: np.zeros(int(1.0 / _REFL_FINE) + 1, np.int64))
+    class_counts: dict[int, int] = field(default_factory=dict)
+    labelled_frames: list[int] = field(default_factory=list)
+
+    def add(self, frame: int, scan: np.ndarray, sem: np.ndarray | None = None) -> None:
+        P = np.asarray(scan)
+        r = np.sqrt((P[:, :3].astype(np.float64) ** 2).sum(1))
+        self.frames.append(int(frame))
+        self.n_points.append(len(P))
+        self.near_share.append(float(np.mean(r < NEAR_M)) if len(P) else float("nan"))
+        self.rings.append(np.bincount(ring_of(P), minlength=len(HDL64_ELEVATIONS)))
+        self.range_hist += np.bincount(np.minimum((r / _RANGE_FINE).astype(np.int64), len(self.range_hist) - 1),
+                                       minlength=len(self.range_hist))
+        refl = np.clip(P[:, 3].astype(np.float64), 0.0, 1.0)
+        self.refl_hist += np.bincount((refl / _REFL_FINE).astype(np.int64), minlength=len(self.refl_hist))
+        if sem is not None:
+            self.labelled_frames.append(int(frame))
+            u, c = np.unique(np.asarray(sem), return_counts=True)
+            for k, v in zip(u.tolist(), c.tolist()):
+                self.class_counts[k] = self.class_counts.get(k, 0) + v
+
+
+@dataclass
+class Measure:
+    """One row of the report: a statistic on each side and the distance between their distributions."""
+
+    name: str
+    group: str  # scan, map_bev, single_scan, occupancy
+    statistic: str  # what real / twin hold
+    real: float
+    twin: float
+    distance: float
+    distance_kind: str
+    summary: str
+    extra: dict = field(default_factory=dict)
+
+    def as_dict(self) -> dict:
+        return {"measure": self.name, "group": self.group, "statistic": self.statistic, "real": _r(self.real),
+                "twin": _r(self.twin), "distance": _r(self.distance), "distance_kind": self.distance_kind,
+                "summary": self.summary, **{k: _r(v) for k, v in self.extra.items()}}
+
+
+def _r(v, nd: int = 4):
+    if isinstance(v, (float, np.floating)):
+        return None if not np.isfinite(v) else round(float(v), nd)
+    return v
+
+
+def scan_measures(real: ScanSide, twin: ScanSide) -> list[Measure]:
+    """The per-scan measures of two accumulated sides (same frames)."""
+    out = []
+    nr, nt = np.array(real.n_points, float), np.array(twin.n_points, float)
+    med = float(np.median(nr)) if len(nr) else float("nan")
+    d = w1_samples(nr, nt) / med if med else float("nan")
+    out.append(Measure("points_per_scan", "scan", "median returns per scan", med, float(np.median(nt)) if len(nt) else
+                       float("nan"), d, "W1 of per-scan counts / real median",
+                       f"returns per scan: real median {med:,.0f}, twin {np.median(nt):,.0f} "
+                       f"({len(nr)} frames); W1 {d:.1%} of the real median", {"ks": ks_samples(nr, nt)}))
+    rh = hist_distances(real.range_hist, twin.range_hist, _RANGE_FINE, _RANGE_COARSE)
+    mr, mt = _hist_median(real.range_hist, _RANGE_FINE), _hist_median(twin.range_hist, _RANGE_FINE)
+    out.append(Measure("range", "scan", "median range (m)", mr, mt, rh["w1"], "W1 (m) of pooled ranges",
+                       f"range of returns: median real {mr:.1f} m, twin {mt:.1f} m; W1 {rh['w1']:.2f} m, "
+                       f"KS {rh['ks']:.3f}, 1 m histogram L1 {rh['l1']:.3f}", {"ks": rh["ks"], "hist_l1": rh["l1"]}))
+    pr, pt = np.mean(real.rings, 0), np.mean(twin.rings, 0)
+    d = share_l1(pr, pt)
+    worst = int(np.argmax(np.abs(pr / max(pr.sum(), 1) - pt / max(pt.sum(), 1))))
+    out.append(Measure("rings", "scan", "rings with >= 1 % of the returns", float(np.sum(pr > 0.01 * pr.sum())),
+                       float(np.sum(pt > 0.01 * pt.sum())), d, "L1 of mean returns-per-ring shares",
+                       f"returns per ring (ring from elevation): L1 {d:.3f} between the ring profiles; largest gap at "
+                       f"ring {worst} ({HDL64_ELEVATIONS[worst]:+.1f} deg): real {pr[worst]:,.0f}, twin {pt[worst]:,.0f} "
+                       "returns a scan", {"ks": ks_samples(np.repeat(np.arange(64), np.round(pr).astype(int)),
+                                                           np.repeat(np.arange(64), np.round(pt).astype(int)))}))
+    sr, st = np.array(real.near_share), np.array(twin.near_share)
+    d = w1_samples(sr, st)
+    out.append(Measure("near_3m", "scan", f"mean share of returns < {NEAR_M:g} m", float(np.mean(sr)), float(np.mean(st)),
+                       d, "W1 of per-scan shares", f"returns closer than {NEAR_M:g} m: real {np.mean(sr):.2%}, twin "
+                       f"{np.mean(st):.2%} of a scan; W1 {d:.4f}", {"ks": ks_samples(sr, st)}))
+    fh = hist_distances(real.refl_hist, twin.refl_hist, _REFL_FINE, _REFL_COARSE)
+    mr, mt = _hist_mean(real.refl_hist, _REFL_FINE), _hist_mean(twin.refl_hist, _REFL_FINE)
+    out.append(Measure("reflectance", "scan", "mean reflectance", mr, mt, fh["w1"], "W1 of pooled reflectance",
+                       f"reflectance: mean real {mr:.3f}, twin {mt:.3f}; W1 {fh['w1']:.3f}, KS {fh['ks']:.3f}, "
+                       f"histogram L1 {fh['l1']:.3f}", {"ks": fh["ks"], "hist_l1": fh["l1"]}))
+    if real.labelled_frames and twin.labelled_frames:
+        ids = sorted(set(real.class_counts) | set(twin.class_counts))
+        cr = np.array([real.class_counts.get(i, 0) for i in ids], float)
+        ct = np.array([twin.class_counts.get(i, 0) for i in ids], float)
+        d = share_l1(cr, ct)
+        from kitti_lang.data.labels import class_name
+
+        diff = cr / cr.sum() - ct / ct.sum()
+        top = [ids[i] for i in np.argsort(-np.abs(diff))[:3]]
+        out.append(Measure("class_points", "scan", "classes with >= 1 % of the points", float(np.sum(cr > 0.01 * cr.sum())),
+                           float(np.sum(ct > 0.01 * ct.sum())), d, "L1 of per-class point shares",
+                           f"per-class point shares (frames {_frames_txt(real.labelled_frames)}): L1 {d:.3f}; largest gaps "
+                           + ", ".join(f"{class_name(i)} {cr[ids.index(i)] / cr.sum():.1%} vs {ct[ids.index(i)] / ct.sum():.1%}"
+                                       for i in top),
+                           {"shares_real": {class_name(i): round(float(v), 4) for i, v in zip(ids, cr / cr.sum()) if v},
+                            "shares_twin": {class_name(i): round(float(v), 4) for i, v in zip(ids, ct / ct.sum()) if v}}))
+    return out
+
+
+def _hist_median(h: np.ndarray, w: float) -> float:
+    c = np.cumsum(h)
+    return float((np.searchsorted(c, c[-1] / 2) + 0.5) * w) if c[-1] else float("nan")
+
+
+def _hist_mean(h: np.ndarray, w: float) -> float:
+    return float(((np.arange(len(h)) + 0.5) * w * h).sum() / h.sum()) if h.sum() else float("nan")
+
+
+def _frames_txt(frames: Sequence[int]) -> str:
+    f = sorted(int(v) for v in frames)
+    if len(f) > 2 and f == list(range(f[0], f[-1] + 1)):
+        return f"{f[0]}-{f[-1]}"
+    if len(f) > 2 and len(set(np.diff(f))) == 1:
+        return f"{f[0]}-{f[-1]} every {f[1] - f[0]}"
+    return ", ".join(map(str, f))
+
+
+# ---------------------------------------------------------------------------------------------------------
+# per BEV
+@dataclass
+class BevPair:
+    """The real and twin BEV (channel images, or occupancy stacks) of one view."""
+
+    frame: int
+    heading_deg: float
+    real: np.ndarray
+    twin: np.ndarray
+
+
+def semantic_measures(pairs: list[BevPair], group: str, what: str) -> list[Measure]:
+    """Per-channel IoU and class-share L1 over the views of ``pairs`` (means; per-view values in ``extra``)."""
+    if not pairs:
+        return []
+    ious = np.array([channel_ious(p.real, p.twin) for p in pairs])  # (V, 9)
+    l1 = np.array([float(np.abs(class_shares(p.real) - class_shares(p.twin)).sum()) for p in pairs])
+    sr = np.mean([class_shares(p.real) for p in pairs], 0)
+    stw = np.mean([class_shares(p.twin) for p in pairs], 0)
+    views = f"{len(pairs)} views ({what})"
+    out = []
+    road = ious[:, CHANNEL_INDEX["road"]]
+    out.append(Measure(f"{group}_road_iou", group, "road share of cells", float(sr[CHANNEL_INDEX["road"]]),
+                       float(stw[CHANNEL_INDEX["road"]]), 1 - float(np.nanmean(road)), "1 - mean road IoU",
+                       f"road IoU twin vs real {np.nanmean(road):.3f} (min {np.nanmin(road):.3f}, max "
+                       f"{np.nanmax(road):.3f}) over {views}",
+                       {"iou": float(np.nanmean(road)), "per_view": [_r(v, 3) for v in road]}))
+    u = CHANNEL_INDEX["unlabelled"]
+    out.append(Measure(f"{group}_class_l1", group, "labelled share of cells", 1 - float(sr[u]), 1 - float(stw[u]),
+                       float(np.mean(l1)), "mean L1 of class-share vectors",
+                       f"class-share L1 {np.mean(l1):.3f} (max {np.max(l1):.3f}) over {views}; shares real / twin: "
+                       + ", ".join(f"{BEV_CHANNELS[c]} {sr[c]:.0%}/{stw[c]:.0%}" for c in np.argsort(-np.abs(sr - stw))[:4]),
+                       {"l1": float(np.mean(l1)), "per_view": [_r(v, 3) for v in l1],
+                        "shares_real": {BEV_CHANNELS[c]: _r(float(sr[c])) for c in range(len(sr))},
+                        "shares_twin": {BEV_CHANNELS[c]: _r(float(stw[c])) for c in range(len(stw))}}))
+    for c, name in enumerate(BEV_CHANNELS):
+        if name in ("road",):
+            continue
+        col = ious[:, c]
+        if np.all(np.isnan(col)):
+            continue
+        m = float(np.nanmean(col))
+        out.append(Measure(f"{group}_iou_{name}", group, f"{name} share of cells", float(sr[c]), float(stw[c]), 1 - m,
+                           "1 - mean IoU", f"{name} IoU {m:.3f} over {views}; cells real {sr[c]:.1%}, twin {stw[c]:.1%}",
+                           {"iou": m}))
+    return out
+
+
+def occupancy_measures(pairs: list[BevPair]) -> list[Measure]:
+    """IoU of free and of occupied cells, and the L1 of (free, occupied, unobserved) shares, over the views."""
+    if not pairs:
+        return []
+
+    def shares(o):
+        f, oc = o[0].mean(), o[1].mean()
+        return np.array([f, oc, 1 - f - oc])
+
+    out = []
+    l1 = np.array([float(np.abs(shares(p.real) - shares(p.twin)).sum()) for p in pairs])
+    sr, stw = np.mean([shares(p.real) for p in pairs], 0), np.mean([shares(p.twin) for p in pairs], 0)
+    frames = [p.frame for p in pairs]
+    for c, name in enumerate(("free", "occupied")):
+        v = np.array([iou(p.real[c], p.twin[c]) for p in pairs])
+        m = float(np.nanmean(v))
+        out.append(Measure(f"occupancy_iou_{name}", "occupancy", f"{name} share of cells", float(sr[c]), float(stw[c]),
+                           1 - m, "1 - mean IoU", f"occupancy BEV, {name} cells: IoU {m:.3f} (min {np.nanmin(v):.3f}) at "
+                           f"{len(pairs)} frames ({_frames_txt(frames)}); cells real {sr[c]:.1%}, twin {stw[c]:.1%}",
+                           {"iou": m, "per_view": [_r(x, 3) for x in v]}))
+    out.append(Measure("occupancy_share_l1", "occupancy", "unobserved share of cells", float(sr[2]), float(stw[2]),
+                       float(np.mean(l1)), "mean L1 of (free, occupied, unobserved) shares",
+                       f"occupancy shares free/occupied/unobserved real {sr[0]:.0%}/{sr[1]:.0%}/{sr[2]:.0%}, twin "
+                       f"{stw[0]:.0%}/{stw[1]:.0%}/{stw[2]:.0%}; L1 {np.mean(l1):.3f}", {"per_view": [_r(x, 3) for x in l1]}))
+    return out
+
+
+# ---------------------------------------------------------------------------------------------------------
+# the whole comparison
+def _common_frames(real_seq, twin_seq, frames) -> np.ndarray:
+    have = np.intersect1d(real_seq.frames, twin_seq.frames)
+    if frames is None:
+        return have
+    sel = np.unique(np.asarray(list(frames), np.int64))
+    missing = np.setdiff1d(sel, have)
+    if len(missing):
+        side = "real" if not np.isin(missing[0], real_seq.frames) else "twin"
+        root = real_seq.root if side == "real" else twin_seq.root
+        raise KittiLangError(f"frame {int(missing[0])} has no {side} scan under {root} (realism compares frames that "
+                             "both sides have)")
+    return sel
+
+
+def _labelled(seq, frames) -> list[int]:
+    return [int(f) for f in frames if seq.has_labels(int(f))]
+
+
+def realism_summary(real_seq, twin_seq, frames: Sequence[int] | None = None, *, fast: bool = False,
+                    labelled: Sequence[int] | None = None, headings_deg: Sequence[float] = HEADINGS_DEG,
+                    spec: BevSpec | None = None, occupancy: bool | None = None, db_root: str | Path | None = None,
+                    keep_bevs: bool = False, progress: Progress | None = None) -> dict:
+    """Every realism measure of ``twin_seq`` against ``real_seq`` (two :class:`~kitti_lang.data.kitti.KittiSequence`).
+
+    ``frames``: the frames of the per-scan statistics and of the occupancy BEVs (default: every frame both
+    sides have); ``labelled``: the frames of the semantic measures (default: those of ``frames`` labelled on
+    both sides). ``fast``: per-scan statistics on every 10th of ``frames``, no occupancy databases (a few
+    seconds). ``db_root``: where the map databases go (default: a temporary folder, removed afterwards).
+
+    Returns ``{"frames", "measures" (list of row dicts), "distances" {name: distance}, "targets", "seconds"}``
+    and, with ``keep_bevs``, ``"bevs"`` (the :class:`BevPair` lists, for figures)."""
+    t0 = time.perf_counter()
+    spec = spec or BevSpec()
+    sel = _common_frames(real_seq, twin_seq, frames)
+    if len(sel) == 0:
+        raise KittiLangError(f"no frame has a scan both under {real_seq.root} and {twin_seq.root}")
+    scan_frames = sel[::10] if fast else sel
+    lab = ([int(f) for f in labelled] if labelled is not None else
+           [f for f in _labelled(real_seq, sel) if twin_seq.has_labels(f)])
+    for f in lab:
+        for s, side in ((real_seq, "real"), (twin_seq, "twin")):
+            if not s.has_labels(f):
+                raise KittiLangError(f"frame {f} has no {side} labels ({s.label_path(f)}); the semantic measures need them")
+    do_occ = (not fast) if occupancy is None else occupancy
+
+    # ---- per scan
+    real_side, twin_side = ScanSide(), ScanSide()
+    what = f"realism: per-scan statistics of {len(scan_frames)} frames"
+    for k, f in enumerate(scan_frames.tolist()):
+        for seq, side in ((real_seq, real_side), (twin_seq, twin_side)):
+            pts = seq.scan(f)
+            sem = seq.labels(f, len(pts))[0] if f in lab else None
+            side.add(f, pts, sem)
+        if progress:
+            progress(k + 1, len(scan_frames), what)
+    for f in lab:  # labelled frames outside the per-scan subset still give their class shares
+        if f not in scan_frames:
+            for seq, side in ((real_seq, real_side), (twin_seq, twin_side)):
+                side.labelled_frames.append(f)
+                u, c = np.unique(seq.labels(f)[0], return_counts=True)
+                for a, b in zip(u.tolist(), c.tolist()):
+                    side.class_counts[a] = side.class_counts.get(a, 0) + b
+    measures = scan_measures(real_side, twin_side)
+    t_scan = time.perf_counter() - t0
+
+    # ---- per BEV
+    tmp = None
+    if db_root is None:
+        tmp = tempfile.TemporaryDirectory(prefix="kitti-lang-realism-")
+        db_root = tmp.name
+    try:
+        bevs = _bev_pairs(real_seq, twin_seq, sel, lab, headings_deg, spec, do_occ, Path(db_root), progress)
+    finally:
+        if tmp is not None:
+            tmp.cleanup()
+    hd = ", ".join(f"{h:+g}" for h in headings_deg)
+    measures += semantic_measures(bevs["single_scan"], "single_scan", f"a database of one scan on each side, at the "
+                                  f"pose of frames {_frames_txt(lab)}" if lab else "")
+    measures += semantic_measures(bevs["map_bev"], "map_bev", f"one database of frames {_frames_txt(lab)} on each side, "
+                                  f"at their poses, headings {hd} deg" if lab else "")
+    measures += occupancy_measures(bevs["occupancy"])
+    dist = {m.name: m.distance for m in measures}
+    targets = {}
+    for name, (kind, op, bound) in TARGETS.items():
+        m = next((x for x in measures if x.name == name), None)
+        if m is None:
+            continue
+        v = m.extra[kind]
+        targets[name] = {"value": _r(v), "target": f"{op} {bound}", "met": bool(v >= bound if op == ">=" else v <= bound)}
+    out = {"frames": {"scan": [int(f) for f in scan_frames], "labelled": lab,
+                      "occupancy": [p.frame for p in bevs["occupancy"]], "headings_deg": list(headings_deg)},
+           "measures": [m.as_dict() for m in measures], "distances": {k: _r(v) for k, v in dist.items()},
+           "targets": targets, "fast": fast,
+           "seconds": {"scan": round(t_scan, 2), "total": round(time.perf_counter() - t0, 2)}}
+    if keep_bevs:
+        out["bevs"] = bevs
+    return out
+
+
+def _bev_pairs(real_seq, twin_seq, frames: np.ndarray, lab: list[int], headings_deg, spec: BevSpec, do_occ: bool,
+               db_root: Path, progress: Progress | None) -> dict[str, list[BevPair]]:
+    from kitti_lang.mapdb import MapDB, MapDBSettings, build_db, perturb
+
+    out: dict[str, list[BevPair]] = {"single_scan": [], "map_bev": [], "occupancy": []}
+
+    def open_db(seq, fr, settings=None, what=""):
+        return MapDB.open(build_db(seq, "gt", [int(f) for f in fr], settings, db_root=db_root, workers=2,
+                                   progress=progress if what else None))
+
+    n = len(lab)
+    for k, f in enumerate(lab):
+        dr, dt = open_db(real_seq, [f]), open_db(twin_seq, [f])
+        pose = dr.frame_pose2d(f)
+        out["single_scan"].append(BevPair(f, 0.0, dr.bev(*pose, spec), dt.bev(*dt.frame_pose2d(f), spec)))
+        if progress:
+            progress(k + 1, n, "realism: single-scan BEVs")
+    if lab:
+        dr, dt = open_db(real_seq, lab), open_db(twin_seq, lab)
+        for f in lab:
+            for h in headings_deg:
+                pr = perturb(dr.frame_pose2d(f), 0.0, 0.0, math.radians(h))
+                pt = perturb(dt.frame_pose2d(f), 0.0, 0.0, math.radians(h))
+                out["map_bev"].append(BevPair(f, float(h), dr.bev(*pr, spec), dt.bev(*pt, spec)))
+    if do_occ:
+        geo = MapDBSettings(unlabelled_frames="geometry")
+        dr = open_db(real_seq, frames, geo, "real")
+        dt = open_db(twin_seq, frames, geo, "twin")
+        for f in frames.tolist():
+            out["occupancy"].append(BevPair(int(f), 0.0, dr.occupancy(*dr.frame_pose2d(f), spec),
+                                            dt.occupancy(*dt.frame_pose2d(f), spec)))
+    return out
