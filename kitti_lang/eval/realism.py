@@ -47,7 +47,7 @@ import numpy as np
 
 from kitti_lang.bev.spec import BevSpec
 from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_INDEX
-from kitti_lang.errors import KittiLangError
+from kitti_lang.errors import ConfigError, KittiLangError
 
 Progress = Callable[[int, int, str], None]
 
@@ -485,3 +485,54 @@ def _bev_pairs(real_seq, twin_seq, frames: np.ndarray, lab: list[int], headings_
             out["occupancy"].append(BevPair(int(f), 0.0, dr.occupancy(*dr.frame_pose2d(f), spec),
                                             dt.occupancy(*dt.frame_pose2d(f), spec)))
     return out
+
+
+# ---------------------------------------------------------------------------------------------------------
+# the twin at the real frames
+PROFILES_KNOWN = ("clean",)
+
+
+def twin_profiles() -> tuple[str, ...]:
+    """Realism profiles the synthetic worlds offer (``clean`` = today's generator), from :mod:`kitti_lang.synth`
+    when it names them (``synth.profiles.PROFILES``), else ``("clean",)``."""
+    try:
+        from kitti_lang.synth.profiles import PROFILES  # the KITTI-like profiles, once the generator has them
+    except ImportError:
+        return PROFILES_KNOWN
+    return tuple(PROFILES)
+
+
+def twin_for_frames(seq: str, frames: Sequence[int], profile: str = "clean", seed: int = 0,
+                    progress: Progress | None = None) -> Path:
+    """The data root of ``seq``'s digital twin with scans at exactly ``frames`` (every one of them, unlike the
+    default twin's every 10th), built on first use into ``cache_dir()/twins/<seq>-frames-<hash>``.
+
+    The world is the default twin's (same seed and settings, so its scans at common frames are the same
+    bytes): a scan depends only on the world and the frame."""
+    import inspect
+
+    from kitti_lang.config import cache_dir, stable_hash
+    from kitti_lang.synth import build as sb
+
+    known = twin_profiles()
+    if profile not in known:
+        raise ConfigError(f"--profile {profile!r}: the synthetic worlds offer {', '.join(known)}")
+    fr = sorted({int(f) for f in frames})
+    if not fr:
+        raise ConfigError("no frames to simulate the twin at")
+    step = fr[1] - fr[0] if len(fr) > 1 else 1
+    if fr != list(range(fr[0], fr[-1] + 1, step)):
+        raise ConfigError(f"twin frames must be evenly spaced (A:B:STEP), got {_frames_txt(fr)}")
+    takes_profile = "profile" in inspect.signature(sb.build_twin).parameters
+    if profile != "clean" and not takes_profile:
+        raise ConfigError(f"--profile {profile!r}: build_twin of this version takes no profile")
+    key = {"twin": sb.twin_key(seq, 1, seed), "frames": fr}
+    if profile != "clean":
+        key["profile"] = profile
+    final = cache_dir() / "twins" / f"{seq}-frames-{stable_hash(key)}"
+    kw = {"profile": profile} if profile != "clean" else {}
+
+    def build(tmp: Path):
+        sb.build_twin(seq, tmp, slice(fr[0], fr[-1] + 1, step), seed, progress, **kw)
+
+    return sb._cached_build(final, build)

@@ -1,0 +1,188 @@
+"""``reports/realism.md``, ``realism.csv`` and ``realism.png``: the realism measurement of
+:func:`kitti_lang.eval.realism.realism_summary` for one or more twin profiles against the same real frames.
+
+The first profile is the baseline column (``clean``: the generator as it was before the KITTI-like profile),
+so every later profile's distances stand beside today's."""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from kitti_lang.errors import KittiLangError
+
+CSV_FIELDS = ("profile", "measure", "group", "statistic", "real", "twin", "distance", "distance_kind", "ks",
+              "hist_l1", "iou", "l1", "summary")
+GROUP_TITLES = {"scan": "Per scan", "single_scan": "Single-scan BEV (database of one scan on each side)",
+                "map_bev": "Map BEV (one database of the labelled frames on each side, perturbed headings)",
+                "occupancy": "Occupancy BEV (geometry-only databases of every frame, no labels)"}
+
+
+def _fmt(v) -> str:
+    if v is None:
+        return "–"
+    if isinstance(v, float):
+        a = abs(v)
+        return f"{v:,.0f}" if a >= 1000 else f"{v:.3f}" if a < 10 else f"{v:.2f}"
+    return str(v)
+
+
+def write_csv(results: dict[str, dict], path: Path) -> Path:
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=CSV_FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for profile, r in results.items():
+            for m in r["measures"]:
+                w.writerow({"profile": profile, **{k: ("" if m.get(k) is None else m.get(k)) for k in CSV_FIELDS[1:]}})
+    return path
+
+
+def markdown(results: dict[str, dict], info: dict) -> str:
+    """The report page. ``info``: command, real (SourceInfo dict), twins {profile: root}, seq."""
+    from kitti_lang.provenance import git_commit, versions
+
+    profiles = list(results)
+    base = results[profiles[0]]
+    fr = base["frames"]
+    n_scan, lab = len(fr["scan"]), fr["labelled"]
+    lines = [f"# Realism: real KITTI {info['seq']} vs its digital twin at the same poses", "",
+             f"Real scans: `{info['real']['root']}` ({info['real']['kind']}), sequence {info['seq']}: "
+             f"**{n_scan} frames** ({_frames(fr['scan'])}) for the per-scan statistics"
+             + (f" and the occupancy BEVs ({len(fr['occupancy'])} frames)" if fr["occupancy"] else "")
+             + f", **{len(lab)} labelled frames** ({_frames(lab)}) for the semantic measures. These are few frames "
+             "of one street (the approach to 00's first junction, about 85 m): the numbers describe that street, "
+             "not KITTI at large, and the semantic measures rest on three scans.", "",
+             "Twins: " + "; ".join(f"profile **{p}** at `{info['twins'][p]}`" for p in profiles)
+             + ". Both sides use KITTI's ground-truth poses (the twin's `poses/00.txt` is a byte copy), the default "
+             "BEV grid (0.25 m, 128 x 128, 26 m ahead) and the default map settings.", "",
+             f"The first profile (**{profiles[0]}**) is the baseline: the distances of the generator before the "
+             "KITTI-like work. Every distance is >= 0 and 0 when the twin's distribution equals the real one "
+             "(the tests check that real vs real gives 0).", "",
+             "## Targets (issue 13)", "", "| target | " + " | ".join(profiles) + " |", "|---|" + "---|" * len(profiles)]
+    for name in base["targets"]:
+        t = base["targets"][name]
+        cells = []
+        for p in profiles:
+            tp = results[p]["targets"].get(name)
+            cells.append("–" if tp is None else f"{tp['value']:.3f} ({'met' if tp['met'] else 'not met'})")
+        lines.append(f"| {name.replace('_', ' ')} {t['target']} | " + " | ".join(cells) + " |")
+    lines += ["", "## Distances", "",
+              "| measure | statistic | real | " + " | ".join(f"twin {p}" for p in profiles) + " | distance | "
+              + " | ".join(f"{p}" for p in profiles) + " |",
+              "|---|---|---|" + "---|" * len(profiles) + "---|" + "---|" * len(profiles)]
+    by_name = {p: {m["measure"]: m for m in results[p]["measures"]} for p in profiles}
+    group = None
+    for m in base["measures"]:
+        if m["group"] != group:
+            group = m["group"]
+            lines.append(f"| **{GROUP_TITLES.get(group, group)}** | | |" + " |" * len(profiles) + " |" + " |" * len(profiles))
+        name = m["measure"]
+        twins = [_fmt(by_name[p].get(name, {}).get("twin")) for p in profiles]
+        dists = [_fmt(by_name[p].get(name, {}).get("distance")) for p in profiles]
+        lines.append(f"| {name} | {m['statistic']} | {_fmt(m['real'])} | " + " | ".join(twins) + f" | {m['distance_kind']} | "
+                     + " | ".join(dists) + " |")
+    lines += ["", "## One line per measure", ""]
+    for p in profiles:
+        lines += [f"### profile {p}", ""]
+        lines += [f"- **{m['measure']}**: {m['summary']}" for m in results[p]["measures"]]
+        lines.append("")
+    lines += ["## Figure", "", "![real and twin BEVs](realism.png)", "",
+              "Rows: the single-scan BEV and the map BEV (database of the labelled frames) at each labelled frame, and "
+              "the occupancy BEV (geometry-only database of every frame) at three frames; columns: real, then each "
+              "twin profile.", "",
+              "## How the measures are made", "",
+              "- Per scan: every return of every frame; W1 (Wasserstein-1) and KS from the pooled distributions "
+              "(0.05 m and 0.002 bins), histogram L1 from 1 m / 0.02 bins. Points per scan and the share closer "
+              "than 3 m compare the per-frame values (W1 over frames).",
+              "- Rings: the ring of a return is the nearest of the 64 nominal HDL-64E elevations to its elevation "
+              "angle from the sensor origin. Real lasers sit a few centimetres off that origin, so a near real "
+              "return can land one ring off (and returns above +2 deg count to the top ring); the twin casts from "
+              "the origin. The ring distance therefore has a floor above 0 even for a perfect twin.",
+              "- Per-class point shares: SemanticKITTI ids of the labelled frames, L1 between share vectors (0..2).",
+              "- BEV class shares: share of all 128 x 128 cells per channel, unlabelled (sidewalks, unseen) included; "
+              "L1 between the two vectors (0..2). IoU per channel; a channel absent on both sides is left out.",
+              "- Occupancy: geometry-only databases (`unlabelled_frames=geometry`: no label read, so nothing is "
+              "dropped by class; moving objects of the real drive stay in its map); free = observed ground-level, "
+              "occupied = anything 0.3 m above the road.",
+              "- Nothing here selects or tunes anything on the test sequence 00: it compares sensor and scene "
+              "statistics of its real scans with its twin's (issue 13's method: these are the only real scans).", "",
+              "## How this was made", "", f"- command: `{info['command']}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",
+              f"- git commit: {git_commit() or 'unknown'}",
+              f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
+              "- seconds: " + ", ".join(f"{p} {results[p]['seconds']['total']:.0f}" for p in profiles),
+              "- settings:", "", "```json", json.dumps(info.get("settings", {}), indent=1, default=str), "```", ""]
+    return "\n".join(lines)
+
+
+def _frames(frames) -> str:
+    from kitti_lang.eval.realism import _frames_txt
+
+    return _frames_txt(frames) if len(frames) else "none"
+
+
+def figure(results: dict[str, dict], path: Path, occupancy_frames: int = 3) -> Path:
+    """Real and twin BEVs side by side (needs ``realism_summary(..., keep_bevs=True)``)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    from kitti_lang.bev.render import OCCUPANCY_COLOURS, label_rgb, occupancy_rgb
+    from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_COLOURS
+
+    profiles = list(results)
+    if any("bevs" not in r for r in results.values()):
+        raise KittiLangError("realism figure: the summaries hold no BEVs (call realism_summary with keep_bevs=True)")
+    base = results[profiles[0]]["bevs"]
+    rows = [("single_scan", i, "single scan") for i in range(len(base["single_scan"]))]
+    rows += [("map_bev", i, "map") for i, p in enumerate(base["map_bev"]) if p.heading_deg == 0]
+    occ = base["occupancy"]
+    if occ:
+        pick = np.unique(np.linspace(0, len(occ) - 1, occupancy_frames).round().astype(int))
+        rows += [("occupancy", int(i), "occupancy") for i in pick]
+    if not rows:
+        raise KittiLangError("realism figure: no BEV to show")
+    ncol = 1 + len(profiles)
+    fig, axes = plt.subplots(len(rows), ncol, figsize=(2.3 * ncol + 1.6, 2.4 * len(rows)), dpi=100, squeeze=False)
+    for r, (kind, i, what) in enumerate(rows):
+        for c in range(ncol):
+            pair = (base if c == 0 else results[profiles[c - 1]]["bevs"])[kind][i]
+            img = pair.real if c == 0 else pair.twin
+            rgb = occupancy_rgb(img) if kind == "occupancy" else label_rgb(img)
+            ax = axes[r, c]
+            ax.imshow(rgb, interpolation="nearest")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if r == 0:
+                ax.set_title("real" if c == 0 else f"twin ({profiles[c - 1]})", fontsize=9)
+            if c == 0:
+                ax.set_ylabel(f"{what}\nframe {pair.frame}", fontsize=8)
+    handles = [Patch(facecolor=np.array(CHANNEL_COLOURS[n]) / 255, edgecolor="0.4", label=n.replace("_", " "))
+               for n in BEV_CHANNELS]
+    handles += [Patch(facecolor=np.array(v) / 255, edgecolor="0.4", label=f"occ. {k}") for k, v in OCCUPANCY_COLOURS.items()]
+    fig.legend(handles=handles, loc="center right", fontsize=7, frameon=False)
+    fig.tight_layout(rect=(0, 0, 1 - 1.5 / (2.3 * ncol + 1.6), 1))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        fig.savefig(path)
+    except OSError as e:
+        raise KittiLangError(f"{path}: cannot write PNG ({e.strerror or e})") from None
+    finally:
+        plt.close(fig)
+    return path
+
+
+def write_report(results: dict[str, dict], out: Path, info: dict) -> dict[str, Path]:
+    """realism.md, realism.csv and realism.png under ``out``."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"md": out / "realism.md", "csv": out / "realism.csv", "png": out / "realism.png"}
+    write_csv(results, paths["csv"])
+    figure(results, paths["png"])
+    paths["md"].write_text(markdown(results, info))
+    return paths
