@@ -71,8 +71,8 @@ def markdown(results: dict[str, dict], info: dict) -> str:
             cells.append("–" if tp is None else f"{tp['value']:.3f} ({'met' if tp['met'] else 'not met'})")
         lines.append(f"| {name.replace('_', ' ')} {t['target']} | " + " | ".join(cells) + " |")
     lines += ["", "## Distances", "",
-              "| measure | statistic | real | " + " | ".join(f"twin {p}" for p in profiles) + " | distance | "
-              + " | ".join(f"{p}" for p in profiles) + " |",
+              "| measure | statistic | real | " + " | ".join(f"twin {p}" for p in profiles) + " | distance between the "
+              "distributions | " + " | ".join(f"distance, {p}" for p in profiles) + " |",
               "|---|---|---|" + "---|" * len(profiles) + "---|" + "---|" * len(profiles)]
     by_name = {p: {m["measure"]: m for m in results[p]["measures"]} for p in profiles}
     group = None
