@@ -12,10 +12,12 @@ from kitti_lang.cli.common import console, parse_frames, progress_bar, root_opti
 
 POSES_HELP = "Pose source: gt (KITTI ground truth), semantickitti (SuMa) or kiss-icp (odometry, cached)."
 FRAMES_HELP = "Frames to register, A:B[:STEP] (B exclusive), e.g. 0:1000:2. Default: every frame with a scan."
+GEOMETRY_HELP = ("Register every frame from its geometry alone, labelled or not (no label is read, every point "
+                 "unlabelled): a geometry-only database for occupancy BEVs.")
 CACHE_HELP = "Database folder root (default: the per-user cache, $KITTI_LANG_CACHE/mapdb or ~/.cache/kitti-lang/mapdb)."
 
 
-def _settings(voxel: float, max_range: float):
+def _settings(voxel: float, max_range: float, geometry_only: bool = False):
     from kitti_lang.mapdb import MapDBSettings
 
     from pydantic import ValidationError
@@ -23,7 +25,8 @@ def _settings(voxel: float, max_range: float):
     from kitti_lang.errors import ConfigError
 
     try:
-        return MapDBSettings(voxel_size=voxel, max_range=max_range)
+        extra = {"unlabelled_frames": "geometry"} if geometry_only else {}
+        return MapDBSettings(voxel_size=voxel, max_range=max_range, **extra)
     except ValidationError as e:
         err = e.errors()[0]
         where = ".".join(str(p) for p in err["loc"]) or "settings"
@@ -31,13 +34,13 @@ def _settings(voxel: float, max_range: float):
         raise ConfigError(f"map settings: {opt} ({where}): {err['msg']}") from None
 
 
-def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force=False):
+def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force=False, geometry_only=False):
     """Open the sequence and its database (building it if needed); prints the data source."""
     from kitti_lang.mapdb import MapDB
     from kitti_lang.mapdb.build import build_from_plan, db_path, is_built, plan_for_sequence
     from kitti_lang.sources import open_sequence
 
-    settings = _settings(voxel, max_range)
+    settings = _settings(voxel, max_range, geometry_only)
     with progress_bar() as prog:
         sequence, info = open_sequence(seq, root, progress=prog)
         console.print(f"[bold]{info.describe()}[/bold]")
@@ -60,6 +63,7 @@ def register(app: typer.Typer) -> None:
         workers: int = typer.Option(2, "--workers", help="Threads reading and voxelising scans."),
         force: bool = typer.Option(False, "--force", help="Rebuild even if the cache holds this database."),
         as_json: bool = typer.Option(False, "--json", help="Print the database's meta.json."),
+        geometry_only: bool = typer.Option(False, "--geometry-only", help=GEOMETRY_HELP),
     ) -> None:
         """Build the registered semantic point database of a sequence (cached; a rebuild with the same inputs
         and settings is a cache hit).
@@ -67,9 +71,12 @@ def register(app: typer.Typer) -> None:
         Scans are range-filtered, moving objects and outliers dropped, registered with the pose source, and
         voxelised with the majority class per voxel; the result is tiled for fast queries at any pose.
 
+        Frames without SemanticKITTI labels are skipped (the map is semantic); --geometry-only registers every
+        frame without reading any label: a geometry-only map for occupancy BEVs (Baseline 1, the realism report).
+
         Example: kitti-lang build-db --seq 00 --root ../shared/kitti/scans
         """
-        db, hit, _ = _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force)
+        db, hit, _ = _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, force, geometry_only)
         m = db.meta
         if as_json:
             console.print_json(json.dumps(m))
@@ -85,6 +92,12 @@ def register(app: typer.Typer) -> None:
         console.print(f"map           {st['voxels']:,} voxels of {m['settings']['voxel_size']} m in {st['tiles']:,} tiles "
                       f"of {m['tile_size_m']:.1f} m; bounds x {m['bounds']['min'][0]:.0f}..{m['bounds']['max'][0]:.0f} "
                       f"y {m['bounds']['min'][1]:.0f}..{m['bounds']['max'][1]:.0f} m")
+        if db.geometry_only:
+            console.print("labels        none read: a geometry-only database (every point unlabelled, nothing dropped "
+                          "by class); it gives occupancy BEVs only (bev --occupancy --geometry-only)")
+        elif fr.get("unlabelled"):
+            console.print(f"note          {fr['unlabelled']} frames without labels were skipped; --geometry-only "
+                          "registers them too, for occupancy BEVs")
         if not hit:
             console.print(f"time          {st['build_s']:.1f} s ({st['scans_per_s']:.0f} scans/s)")
 
@@ -104,6 +117,7 @@ def register(app: typer.Typer) -> None:
         cache_dir: Path = typer.Option(None, "--cache-dir", help=CACHE_HELP),
         resolution: float = typer.Option(0.25, "--resolution", help="BEV cell size (m)."),
         size: int = typer.Option(128, "--size", help="BEV cells on a side; the ego stays at 13/16 of the height, centred."),
+        geometry_only: bool = typer.Option(False, "--geometry-only", help="With --occupancy: " + GEOMETRY_HELP),
     ) -> None:
         """Write the BEV at the pose of a frame, optionally perturbed: the map database is queried at that
         (virtual) pose and projected to the paper's 9 channels.
@@ -120,7 +134,9 @@ def register(app: typer.Typer) -> None:
         if size < 8:
             raise ConfigError(f"--size {size}: the BEV needs at least 8 cells on a side")
         spec = BevSpec(resolution=resolution, rows=size, cols=size, ego_row=round(size * 13 / 16), ego_col=size // 2)
-        db, _, info = _open_db(seq, root, poses, frames, cache_dir, 0.2, 40.0, 2)
+        if geometry_only and not occupancy:
+            raise ConfigError("--geometry-only: a geometry-only database has no semantic BEV; add --occupancy")
+        db, _, info = _open_db(seq, root, poses, frames, cache_dir, 0.2, 40.0, 2, geometry_only=geometry_only)
         pose = perturb(db.frame_pose2d(frame), dx, dy, math.radians(yaw_offset))
         if not (db.frames.min() <= frame <= db.frames.max()):
             console.print(f"[yellow]note: frame {frame} is outside the registered frames {db.frames.min()}..{db.frames.max()}; "

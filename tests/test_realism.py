@@ -1,0 +1,246 @@
+"""The realism measurement on real data: drive00 (101 real scans of KITTI 00, labels for 0-2) against itself,
+against a distorted copy, and against the clean twin of 00 at frames 0-2; the geometry-only database."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+
+from kitti_lang.data.kitti import KittiSequence
+from kitti_lang.errors import KittiLangError
+from kitti_lang.eval.realism import (HDL64_ELEVATIONS, ScanSide, hist_distances, realism_summary, ring_of,
+                                     twin_for_frames, w1_samples)
+from kitti_lang.mapdb import MapDB, MapDBSettings, build_db
+
+from tests.conftest import SHARED_KITTI
+
+DRIVE00 = SHARED_KITTI / "drive00"
+FRAMES = [0, 1, 2]
+
+# The clean twin of 00 against drive00 at frames 0-2, measured at commit 46ccdef (the clean profile is
+# byte-identical by rule, so these only move when the measurement changes). Bounds: the measured value
+# with a small margin; a twin that gets *less* real fails.
+CLEAN_00_FRAMES_0_2 = {
+    "points_per_scan": 0.016, "range": 2.07, "rings": 0.19, "near_3m": 0.0005, "reflectance": 0.025,
+    "class_points": 0.447, "single_scan_road_iou": 0.634, "single_scan_class_l1": 0.261, "map_bev_road_iou": 0.561,
+    "map_bev_class_l1": 0.473, "occupancy_share_l1": 0.414,
+}
+
+
+@pytest.fixture(scope="module")
+def real() -> KittiSequence:
+    if not (DRIVE00 / "sequences" / "00" / "velodyne").is_dir():
+        pytest.fail(f"real KITTI drive not found at {DRIVE00} (expected ../shared/kitti beside the repo)")
+    return KittiSequence(DRIVE00, "00")
+
+
+@pytest.fixture(scope="module")
+def twin() -> KittiSequence:
+    return KittiSequence(twin_for_frames("00", FRAMES, "clean"), "00")
+
+
+@pytest.fixture(scope="module")
+def clean(real, twin) -> dict:
+    return realism_summary(real, twin, FRAMES)
+
+
+def test_real_against_itself_is_zero(real, tmp_path):
+    r = realism_summary(real, real, fast=True, db_root=tmp_path)
+    assert r["frames"]["labelled"] == FRAMES and r["frames"]["scan"] == list(range(0, 101, 10))
+    assert r["frames"]["occupancy"] == []  # fast: no geometry databases
+    d = r["distances"]
+    assert {"points_per_scan", "range", "rings", "near_3m", "reflectance", "class_points", "single_scan_road_iou",
+            "single_scan_class_l1", "map_bev_road_iou", "map_bev_class_l1"} <= set(d)
+    assert all(v == 0 for v in d.values()), {k: v for k, v in d.items() if v != 0}
+    assert r["targets"]["single_scan_road_iou"] == {"value": 1.0, "target": ">= 0.6", "met": True}
+
+
+def test_occupancy_measures_real_against_itself(real, tmp_path):
+    r = realism_summary(real, real, range(0, 101, 25), labelled=[], occupancy=True, db_root=tmp_path)
+    assert r["frames"]["occupancy"] == [0, 25, 50, 75, 100]
+    occ = {m["measure"]: m for m in r["measures"] if m["group"] == "occupancy"}
+    assert set(occ) == {"occupancy_iou_free", "occupancy_iou_occupied", "occupancy_share_l1"}
+    assert all(m["distance"] == 0 for m in occ.values())
+    assert 0.2 < occ["occupancy_iou_free"]["real"] < 0.8  # a real street: much free ground, some occupied
+
+
+def _distorted_copy(real: KittiSequence, root, scale: float = 1.1, keep_every: int = 2):
+    """drive00 frames 0-2 with every range stretched by ``scale`` and every ``keep_every``-th point kept."""
+    seq = root / "sequences" / "00"
+    (seq / "velodyne").mkdir(parents=True)
+    (seq / "labels").mkdir()
+    for name in ("calib.txt", "times.txt"):
+        shutil.copy(real.seq_dir / name, seq / name)
+    (root / "poses").mkdir()
+    shutil.copy(real.root / "poses" / "00.txt", root / "poses" / "00.txt")
+    for f in FRAMES:
+        p = real.scan(f)[::keep_every].copy()
+        p[:, :3] *= scale
+        p.tofile(seq / "velodyne" / f"{f:06d}.bin")
+        raw = np.fromfile(real.label_path(f), np.uint32)[::keep_every]
+        raw.tofile(seq / "labels" / f"{f:06d}.label")
+    return KittiSequence(root, "00")
+
+
+def test_distortions_show_in_their_measures(real, tmp_path):
+    other = _distorted_copy(real, tmp_path / "distorted")
+    r = realism_summary(real, other, FRAMES, occupancy=False, db_root=tmp_path / "db")
+    m = {x["measure"]: x for x in r["measures"]}
+    assert m["points_per_scan"]["distance"] == pytest.approx(0.5, abs=0.002)  # half the points
+    # ranges x 1.1: W1 = 0.1 x mean range; the histogram W1 matches scipy's on the raw samples
+    rr = np.concatenate([np.linalg.norm(real.scan(f)[:, :3], axis=1) for f in FRAMES])
+    ro = np.concatenate([np.linalg.norm(other.scan(f)[:, :3], axis=1) for f in FRAMES])
+    assert m["range"]["distance"] == pytest.approx(w1_samples(rr, ro), abs=0.03)
+    assert m["range"]["distance"] == pytest.approx(0.1 * rr.mean(), rel=0.05)
+    assert m["reflectance"]["distance"] < 0.002  # untouched (every other point: the same distribution)
+    assert m["class_points"]["distance"] < 0.01
+    assert m["rings"]["distance"] < 0.02  # elevation angles do not change with range
+    # the map stretched by 10 % about each sensor: the road moves, IoU drops below 1 but stays substantial
+    assert 0.3 < r["targets"]["single_scan_road_iou"]["value"] < 0.95
+
+
+def test_histogram_w1_and_ks_match_the_samples():
+    rng = np.random.default_rng(0)
+    a, b = rng.gamma(2.0, 6.0, 20000), rng.gamma(2.5, 5.0, 30000)
+    ha, hb = ScanSide(), ScanSide()
+    for side, x in ((ha, a), (hb, b)):
+        pts = np.zeros((len(x), 4), np.float32)
+        pts[:, 0] = x
+        side.add(0, pts)
+    d = hist_distances(ha.range_hist, hb.range_hist, 0.05, 20)
+    from scipy.stats import ks_2samp
+
+    assert d["w1"] == pytest.approx(w1_samples(a, b), abs=0.03)
+    assert d["ks"] == pytest.approx(ks_2samp(a, b).statistic, abs=0.01)
+    assert 0 < d["l1"] <= 2
+
+
+def test_rings_from_elevation():
+    el = np.radians(HDL64_ELEVATIONS)
+    r = np.array([5.0, 20.0, 60.0])[:, None]
+    pts = np.stack([(r * np.cos(el)).ravel(), np.zeros(3 * 64), (r * np.sin(el)).ravel()], 1)
+    assert ring_of(pts).tolist() == list(range(64)) * 3
+    assert ring_of(np.array([[10.0, 0.0, 5.0], [10.0, 0.0, -9.0]])).tolist() == [0, 63]  # beyond the ends
+    real = KittiSequence(DRIVE00, "00").scan(0)
+    counts = np.bincount(ring_of(real), minlength=64)
+    assert (counts > 200).sum() >= 60  # a real HDL-64E scan: returns on (nearly) every ring
+
+
+def test_clean_twin_is_within_the_recorded_bounds(clean):
+    d = clean["distances"]
+    for name, bound in CLEAN_00_FRAMES_0_2.items():
+        assert np.isfinite(d[name]) and 0 < d[name] <= bound + 1e-3, (name, d[name], bound)
+    t = clean["targets"]
+    assert 0.3 < t["single_scan_road_iou"]["value"] < 0.45 and not t["single_scan_road_iou"]["met"]
+    assert not t["single_scan_class_l1"]["met"]
+    # the issue's observation: the twin's map is far more vegetation than the real one
+    m = {x["measure"]: x for x in clean["measures"]}
+    assert m["map_bev_class_l1"]["shares_twin"]["vegetation"] > 2 * m["map_bev_class_l1"]["shares_real"]["vegetation"]
+
+
+def test_twin_for_frames_reuses_the_default_twins_scans(twin):
+    """A scan depends only on the world and the frame: the twin at frames 0-2 is the default twin's world."""
+    from kitti_lang.synth.build import ensure_twin  # noqa: F401  (documented contract, not rebuilt here)
+
+    assert twin.frames.tolist() == FRAMES and all(twin.has_labels(f) for f in FRAMES)
+    assert (twin.root / "sequences" / "00" / "synth.json").is_file()
+    assert twin_for_frames("00", FRAMES, "clean") == twin.root  # cached
+    with pytest.raises(KittiLangError, match="--profile 'nope'"):
+        twin_for_frames("00", FRAMES, "nope")
+    with pytest.raises(KittiLangError, match="evenly spaced"):
+        twin_for_frames("00", [0, 1, 5], "clean")
+
+
+def test_frames_missing_on_one_side_are_refused(real, twin):
+    with pytest.raises(KittiLangError, match="frame 3 has no twin scan"):
+        realism_summary(real, twin, [0, 3])
+
+
+# ---- geometry-only database -------------------------------------------------------------------------------
+def test_geometry_only_db_registers_unlabelled_frames(real, tmp_path):
+    geo = MapDBSettings(unlabelled_frames="geometry")
+    dbg = MapDB.open(build_db(real, "gt", list(range(0, 11)), geo, db_root=tmp_path))
+    assert dbg.geometry_only and dbg.frames.tolist() == list(range(11))
+    fr = dbg.meta["frames"]
+    assert fr["geometry_only"] and fr["labels_not_read"] == 3 and fr["unlabelled_registered"] == 8
+    _, cls, _ = dbg.points_world()
+    assert set(np.unique(cls).tolist()) == {0}  # no label read: nothing semantic in the map
+    with pytest.raises(KittiLangError, match="geometry-only database"):
+        dbg.bev(*dbg.frame_pose2d(5))
+    occ = dbg.occupancy(*dbg.frame_pose2d(5))
+    assert occ.shape == (2, 128, 128) and occ[0].mean() > 0.2 and occ[1].mean() > 0.05
+    # the default still skips unlabelled scans, and its occupancy at frame 0 is that of the same scans'
+    # geometry (up to the moving objects and outliers the semantic map drops)
+    dbs = MapDB.open(build_db(real, "gt", list(range(0, 11)), db_root=tmp_path))
+    assert not dbs.geometry_only and dbs.frames.tolist() == FRAMES and dbs.meta["frames"]["unlabelled"] == 8
+    dg3 = MapDB.open(build_db(real, "gt", FRAMES, geo, db_root=tmp_path))
+    a, b = dg3.occupancy(*dg3.frame_pose2d(0)), dbs.occupancy(*dbs.frame_pose2d(0))
+    for c in (0, 1):
+        inter, union = np.count_nonzero(a[c] & b[c]), np.count_nonzero(a[c] | b[c])
+        assert inter / union > 0.95
+
+
+def test_geometry_only_keys_differ_and_defaults_keep_theirs(real):
+    from kitti_lang.mapdb.build import db_key, plan_for_sequence
+
+    plan = plan_for_sequence(real, "gt", FRAMES)
+    assert "unlabelled_frames" in MapDBSettings().model_dump() and MapDBSettings().unlabelled_frames == "skip"
+    assert db_key(plan, MapDBSettings()) != db_key(plan_for_sequence(real, "gt", FRAMES, MapDBSettings(
+        unlabelled_frames="geometry")), MapDBSettings(unlabelled_frames="geometry"))
+
+
+# ---- the command ------------------------------------------------------------------------------------------
+def test_realism_command_writes_the_report(capsys, twin, tmp_path):
+    from kitti_lang.cli import main
+
+    out = tmp_path / "reports"
+    with pytest.raises(SystemExit) as exc:
+        main(["realism", "--root", str(DRIVE00), "--twin-root", str(twin.root), "--frames", "0:3", "--out", str(out)])
+    cap = capsys.readouterr()
+    assert exc.value.code == 0, cap.err
+    assert "profile clean" in cap.out and "single scan road iou 0.367 (not met, target >= 0.6)" in cap.out
+    md = (out / "realism.md").read_text()
+    assert "**3 frames** (0-2)" in md and "**3 labelled frames** (0-2)" in md and "few frames" in md
+    assert "profile **clean**" in md and "git commit:" in md and "- command: `kitti-lang " in md
+    assert "| single scan road iou >= 0.6 | 0.367 (not met) |" in md
+    import csv
+
+    rows = list(csv.DictReader(open(out / "realism.csv")))
+    names = {r["measure"] for r in rows}
+    assert {"points_per_scan", "range", "rings", "near_3m", "reflectance", "class_points", "single_scan_road_iou",
+            "map_bev_class_l1", "occupancy_iou_free"} <= names and {r["profile"] for r in rows} == {"clean"}
+    assert (out / "realism.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_realism_command_refuses_a_synthetic_root(capsys, twin, tmp_path):
+    from kitti_lang.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main(["realism", "--root", str(twin.root), "--out", str(tmp_path)])
+    assert exc.value.code == 1 and "not real scans" in capsys.readouterr().err
+
+
+def test_build_db_geometry_only_command(capsys, tmp_path):
+    from kitti_lang.cli import main
+
+    def run(*args):
+        with pytest.raises(SystemExit) as exc:
+            main(list(args))
+        cap = capsys.readouterr()
+        return exc.value.code, cap.out, cap.err
+
+    base = ("--seq", "00", "--root", str(DRIVE00), "--cache-dir", str(tmp_path))
+    code, out, err = run("build-db", *base, "--frames", "0:20", "--geometry-only")
+    assert code == 0, err
+    assert "20 registered (0..19)" in out and "geometry-only database" in out and "unlabelled" not in out.split("labels")[0]
+    code, out, err = run("build-db", *base, "--frames", "0:20")
+    assert code == 0 and "3 registered (0..2)" in out and "17 unlabelled" in out and "--geometry-only registers" in out
+    npy = tmp_path / "occ.npy"
+    code, out, err = run("bev", *base, "--frames", "0:20", "--frame", "15", "--occupancy", "--geometry-only",
+                         "--npy", str(npy))
+    assert code == 0, err
+    assert np.load(npy).shape == (2, 128, 128) and "free" in out
+    code, out, err = run("bev", *base, "--frame", "15", "--geometry-only")
+    assert code == 1 and "add --occupancy" in err
