@@ -4,7 +4,7 @@
 (``--root`` > ``$KITTI_ROOT`` > ``sequences.yaml``); otherwise, for KITTI 00-10, the digital twin of that
 sequence (built into the cache on first use); for a town name in ``sequences.yaml``, that town.
 Built-in worlds are built under a realism profile (``profile=`` > ``$KITTI_LANG_PROFILE`` >
-``sequences.yaml`` ``synthetic_profile``; see :mod:`kitti_lang.synth.profile`), so every command that opens
+``sequences.yaml`` ``synthetic_profile``; see :mod:`kitti_lang.synth.profiles`), so every command that opens
 sequences (replay, sweep, benchmark, wgn, build-db, bev, ...) follows ``KITTI_LANG_PROFILE=kitti``.
 Every command reports ``SourceInfo.describe()`` so a user always knows which data was used, and the
 profile of a synthetic world is part of it.
@@ -89,7 +89,7 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
 
     if town_entry(seq, seqs) is not None:
         from kitti_lang.synth.build import ensure_town
-        from kitti_lang.synth.profile import resolve_profile_name
+        from kitti_lang.synth.profiles import resolve_profile_name
 
         name = resolve_profile_name(profile, seqs)
         town_root = ensure_town(seq, progress=progress, profile=name)
@@ -104,7 +104,7 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
         known = ", ".join(list(seqs.kitti) + list(seqs.towns))
         raise DataError(data_root / "sequences" / seq, f"no data and no built-in world for sequence {seq!r} (known: {known})")
     from kitti_lang.synth.build import ensure_twin
-    from kitti_lang.synth.profile import resolve_profile_name
+    from kitti_lang.synth.profiles import resolve_profile_name
 
     name = resolve_profile_name(profile, seqs)
     twin_root = ensure_twin(seq, progress=progress, profile=name)

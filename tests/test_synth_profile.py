@@ -11,7 +11,7 @@ import pytest
 from kitti_lang.errors import ConfigError
 from kitti_lang.synth.build import _town_settings, build_town, town_key, twin_key
 from kitti_lang.synth.lidar import LidarSimulator, LidarSpec
-from kitti_lang.synth.profile import RANDOM_RANGES, resolve_profile_name, town_profile, twin_profile
+from kitti_lang.synth.profiles import RANDOM_RANGES, resolve_profile_name, town_profile, twin_profile
 from kitti_lang.synth.scenery import MOVING_CAR, MOVING_PERSON, ScenerySettings, settings_record
 from kitti_lang.synth.town import TownSettings
 
@@ -66,7 +66,7 @@ def test_profile_name_resolution(monkeypatch):
         resolve_profile_name(None)
 
 
-def test_sensor_effects_blind_spot_zero_reflectance_unlabelled():
+def test_sensor_effects_blind_spot_reflectance_unlabelled():
     clean = LidarSimulator(_box_world())
     spec = LidarSpec(**twin_profile("kitti", "00").lidar.model_dump())
     kitti = LidarSimulator(_box_world(), spec)
@@ -77,7 +77,12 @@ def test_sensor_effects_blind_spot_zero_reflectance_unlabelled():
     rc, rk = np.hypot(pc[:, 0], pc[:, 1]), np.hypot(pk[:, 0], pk[:, 1])
     behind_c, behind_k = (pc[:, 0] < 0) & (np.abs(pc[:, 1]) < 1), (pk[:, 0] < 0) & (np.abs(pk[:, 1]) < 1)
     assert rk[behind_k].min() > 4.2 > rc[behind_c].min()
-    assert np.mean(pk[:, 3] == 0) == pytest.approx(0.08, abs=0.02)
+    # KITTI's zero reflectance: ~10 % on near asphalt, most of the road beyond 35 m, little on walls
+    road_k = (np.abs(pk[:, 1]) < 3.5) & (pk[:, 2] < -1.5)
+    near, far = road_k & (rk < 15), road_k & (rk > 40)
+    assert np.mean(pk[near, 3] == 0) == pytest.approx(0.104, abs=0.04)
+    assert np.mean(pk[far, 3] == 0) > 0.8
+    assert np.mean(pk[pk[:, 0] > 19.5, 3] == 0) < 0.08  # the wall at 20-36 m (2 % near, a little more far)
     assert np.mean(pc[:, 3] == 0) < 0.03
     assert np.mean(lk == 0) == pytest.approx(0.015, abs=0.006) and not (lc == 0).any()
     # measured elevations: the lowest ring lands about 1.73 / tan(24.0 deg) = 3.9 m out on flat ground

@@ -64,14 +64,14 @@ def _settings_dump(**models) -> dict:
 
 
 def _resolve_twin_profile(profile, seq: str, seed: int):
-    from kitti_lang.synth.profile import RealismProfile, twin_profile
+    from kitti_lang.synth.profiles import RealismProfile, twin_profile
 
     return profile if isinstance(profile, RealismProfile) else twin_profile(profile, seq, seed)
 
 
 def _resolve_town_profile(profile, town):
     """(profile, town settings with the profile's street overrides) for a town."""
-    from kitti_lang.synth.profile import RealismProfile, town_profile
+    from kitti_lang.synth.profiles import RealismProfile, town_profile
     from kitti_lang.synth.town import TownSettings
 
     prof = profile if isinstance(profile, RealismProfile) else town_profile(profile, town.seed)
@@ -183,7 +183,7 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
                workers: int | None = None, profile=None) -> BuildReport:
     """Write the digital twin of KITTI ``seq`` (00-10) under ``out_root`` (KITTI layout).
 
-    ``profile``: a realism profile name (see :mod:`kitti_lang.synth.profile`; None: ``$KITTI_LANG_PROFILE``,
+    ``profile``: a realism profile name (see :mod:`kitti_lang.synth.profiles`; None: ``$KITTI_LANG_PROFILE``,
     else sequences.yaml) or a resolved :class:`RealismProfile`; ``settings``/``scenery``/``lidar`` given
     explicitly replace the profile's."""
     from kitti_lang.data.kitti import read_calib, read_poses
@@ -324,7 +324,7 @@ def _file_digest(p: Path) -> str:
 
 def twin_key(seq: str, frames_step: int, seed: int, profile=None) -> str:
     """Cache key of a twin: its settings under ``profile`` (clean: as before profiles existed), inputs, version."""
-    from kitti_lang.synth.profile import profile_key
+    from kitti_lang.synth.profiles import profile_key
 
     prof = _resolve_twin_profile(profile, seq, seed)
     files = _bundled(seq)
@@ -349,7 +349,7 @@ def _town_settings(name: str):
 
 def town_key(name: str, town, profile=None) -> str:
     """Cache key of a town: ``town`` settings (before the profile's overrides), the profile's, the calibration."""
-    from kitti_lang.synth.profile import profile_key
+    from kitti_lang.synth.profiles import profile_key
 
     prof, town = _resolve_town_profile(profile, town)
     return stable_hash({"kind": "town", "name": name, "frames_step": TOWN_FRAMES_STEP, "version": GENERATOR_VERSION,
@@ -395,7 +395,7 @@ def ensure_twin(seq: str, progress: Progress | None = None, frames_step: int = 1
 def ensure_town(name: str, progress: Progress | None = None, profile: str | None = None) -> Path:
     """The data root of the town ``name`` from sequences.yaml (sequence folder = the town's name) under realism
     ``profile`` (as for :func:`ensure_twin`), built on first use."""
-    from kitti_lang.synth.profile import town_profile
+    from kitti_lang.synth.profiles import town_profile
 
     town = _town_settings(name)
     prof = town_profile(profile, town.seed)

@@ -15,7 +15,7 @@ compensated), so no deskewing is needed.
 
 from __future__ import annotations
 
-from typing import ClassVar
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
@@ -23,13 +23,24 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from kitti_lang.synth.scenery import INSTANCE_CLASSES, World
 
 # fields added after generator synth-1 (left out of records and cache keys while at their default)
-_LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "zero_reflectance_share", "label_jitter", "unlabelled_share"})
+_LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "reflectance_model", "label_jitter", "unlabelled_share"})
 
 # (mean, std) reflectance per class, measured on SemanticKITTI 00 scans 0-2 (kitti-lang ../shared/kitti)
 REFLECTANCE = {40: (0.21, 0.11), 44: (0.24, 0.11), 48: (0.30, 0.08), 60: (0.45, 0.15), 72: (0.31, 0.12),
                50: (0.43, 0.15), 51: (0.33, 0.14), 70: (0.33, 0.13), 71: (0.31, 0.14), 10: (0.15, 0.19),
                30: (0.25, 0.12), 80: (0.20, 0.17), 81: (0.55, 0.22)}
 REFLECTANCE.update({252: REFLECTANCE[10], 254: REFLECTANCE[30]})  # moving car / person: as their static twins
+
+# reflectance_model "kitti": (mean, std) of the non-zero reflectance and the share of returns read as 0 within
+# 20 m, per class, measured on the same real scans; beyond, asphalt at grazing incidence reads 0 more and more
+# (real 00: road 10 % zero within 20 m, 18 % at 20-30 m, 85 % at 30-40 m) and so do far objects (26 % at 40-60 m)
+KITTI_REFLECTANCE = {40: (0.246, 0.085, 0.104), 44: (0.31, 0.07, 0.006), 48: (0.308, 0.069, 0.013),
+                     60: (0.40, 0.159, 0.022), 72: (0.371, 0.072, 0.01), 50: (0.454, 0.138, 0.022),
+                     51: (0.316, 0.113, 0.01), 70: (0.366, 0.102, 0.008), 71: (0.379, 0.115, 0.01),
+                     10: (0.245, 0.194, 0.512), 30: (0.25, 0.12, 0.05), 80: (0.272, 0.143, 0.255),
+                     81: (0.308, 0.12, 0.022)}
+KITTI_REFLECTANCE.update({252: KITTI_REFLECTANCE[10], 254: KITTI_REFLECTANCE[30]})
+_ASPHALT = (40, 44, 60)
 
 
 class LidarSpec(BaseModel):
@@ -56,7 +67,9 @@ class LidarSpec(BaseModel):
     body_blind: tuple[float, float, float, float] | None = Field(
         None, description="the ego car's body as a box in the sensor frame (x_min, x_max, y_half, z_top, m): rays "
                           "that reach z_top inside its footprint hit the car and return nothing")
-    zero_reflectance_share: float = Field(0.0, ge=0, le=1, description="returns read with reflectance 0 (as KITTI's)")
+    reflectance_model: Literal["class", "kitti"] = Field(
+        "class", description="class: per-class (mean, std) incl. zeros; kitti: non-zero (mean, std) per class and "
+                             "KITTI's returns of reflectance 0 (per class, more on far asphalt)")
     label_jitter: float = Field(0.0, ge=0, description="std (m) of where a ground return's class is looked up: "
                                                         "annotation noise at class boundaries")
     unlabelled_share: float = Field(0.0, ge=0, le=1, description="returns labelled unlabeled (0), as annotators leave some")
@@ -128,6 +141,12 @@ class LidarSimulator:
         for c, (mu, sd) in REFLECTANCE.items():
             self.refl_mean[c], self.refl_std[c] = mu, sd
         self.refl_mean[0], self.refl_std[0] = 0.3, 0.1
+        self.kref_mean, self.kref_std, self.kref_zero = (np.zeros(256, np.float32) for _ in range(3))
+        for c, (mu, sd, z0) in KITTI_REFLECTANCE.items():
+            self.kref_mean[c], self.kref_std[c], self.kref_zero[c] = mu, sd, z0
+        self.kref_mean[0], self.kref_std[0] = 0.3, 0.1
+        self._asphalt = np.zeros(256, bool)
+        self._asphalt[list(_ASPHALT)] = True
         # noise pools (drawn once from the spec seed); each sweep reads them at offsets drawn from its own key.
         # Drawing 2 x 130k normals per sweep would cost more than a quarter of the numpy time.
         n = self._d0.shape[1]
@@ -177,7 +196,7 @@ class LidarSimulator:
         keep &= self._uniform[o1:o1 + n] > np.float32(sp.dropout) + np.float32(sp.far_dropout / sp.max_range) * t
         if self._blind is not None:
             keep &= ~self._blind[ph]
-        kitti_like = sp.label_jitter > 0 or sp.zero_reflectance_share > 0 or sp.unlabelled_share > 0
+        kitti_like = sp.label_jitter > 0 or sp.reflectance_model == "kitti" or sp.unlabelled_share > 0
         o4, o5 = (int(v) for v in rng.integers(0, self._pool_n, 2)) if kitti_like else (0, 0)
         idx = np.flatnonzero(keep)
         m = len(idx)
@@ -215,12 +234,18 @@ class LidarSimulator:
         if sp.unlabelled_share > 0:
             label[self._uniform[o5:o5 + m] < np.float32(sp.unlabelled_share)] = 0
         # reflectance: the class's mean and spread, dimmed a little with range
-        r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
+        if sp.reflectance_model == "kitti":
+            r = self.kref_mean[cls] + self.kref_std[cls] * self._normal[o3:o3 + m]
+        else:
+            r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
         out = np.empty((m, 4), np.float32)
         for r_ in range(3):
             np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
         np.clip(r, 0.0, 0.99, out=out[:, 3])
-        if sp.zero_reflectance_share > 0:
-            out[self._uniform[o4:o4 + m] < np.float32(sp.zero_reflectance_share), 3] = 0.0
+        if sp.reflectance_model == "kitti":
+            z = self.kref_zero[cls]
+            far = np.where(self._asphalt[cls], 0.95 * np.clip((th - 24.0) / 14.0, 0, 1), 0.8 * np.clip((th - 30.0) / 60.0, 0, 1))
+            z = z + (1 - z) * far.astype(np.float32)
+            out[self._uniform[o4:o4 + m] < z, 3] = 0.0
         return out, label

@@ -56,7 +56,7 @@ _LATER_FIELDS = frozenset({
     "lot_gap", "park_items", "park_tree_share", "back_tree_share", "back_trees", "gap_tree_share",
     "filler_tree_share", "filler_bush_share", "filler_share", "mast_arm_share", "pedestrian_height",
     "forecourt", "forecourt_class", "moving_cars_per_100m", "moving_pedestrians_per_100m", "lot_building_share",
-    "carriageway_parking_class",
+    "carriageway_parking_class", "street_tree_crown", "hedge_segment", "garden_bushes_per_10m", "garden_bush_size",
 })
 
 
@@ -121,6 +121,12 @@ class ScenerySettings(BaseModel):
     filler_bush_share: float = 0.25
     mast_arm_share: float = Field(0.4, description="signals on two-lane roads with a mast arm over the lanes")
     pedestrian_height: tuple[float, float] = (1.55, 1.9)
+    street_tree_crown: tuple[float, float] = Field((1.8, 3.4), description="crown radius of kerbside trees (m)")
+    hedge_segment: float = Field(0.0, description="hedges in pieces of at most this length (m) along the sidewalk "
+                                                 "(0: one straight box per lot)")
+    garden_bushes_per_10m: float = Field(0.0, description="bushes in the front gardens between sidewalk and facade "
+                                                          "(per 10 m of frontage; their own generator)")
+    garden_bush_size: tuple[float, float] = Field((0.6, 1.5), description="garden bush radius range (m)")
     lot_building_share: float = Field(1.0, description="non-park lots that get a building (else a yard: verge only)")
     # --- KITTI-like profile only (off in clean)
     forecourt: float = Field(0.0, description="paved band beyond the sidewalk (m), labelled forecourt_class")
@@ -564,7 +570,7 @@ def _kerb_trees(pl: _Placer, s: _Street, sgn: float, kerb: float) -> None:
     sv = pl.rng.uniform(2, pl.st.tree_spacing[1]) + s.cu
     while sv < s.L - s.cv:
         p, _ = s.at(sv, kerb + 0.9, sgn)
-        _tree(pl.col, pl.rng, p, pl.z(p))
+        _tree(pl.col, pl.rng, p, pl.z(p), crown=pl.st.street_tree_crown)
         sv += pl.rng.uniform(*pl.st.tree_spacing)
 
 
@@ -617,9 +623,10 @@ def _built_lot(pl: _Placer, q0, t, n_out, yaw, front, walk, wl, depth, road_heig
             _tree(pl.col, rng, q, pl.z(q), big=True, low_crown=True)
 
 
-def _verge(pl: _Placer, q0, t, n_out, yaw, walk, setback, wl, gap) -> None:
+def _verge(pl: _Placer, s: _Street, sgn: float, i: int, walk, setback, wl, gap) -> None:
     """In front of the lot: a front-yard tree, then a hedge along the sidewalk, bushes, or grass."""
     rng, st = pl.rng, pl.st
+    q0, t, n_out, yaw = s.P[i], s.t[i], sgn * s.n[i], s.yaw[i]
     if setback > 3.0 and rng.random() < st.yard_tree_share:
         q = q0 + n_out * (walk + setback / 2) + t * rng.uniform(-wl / 3, wl / 3)
         _tree(pl.col, rng, q, pl.z(q), big=True, low_crown=True)
@@ -627,7 +634,15 @@ def _verge(pl: _Placer, q0, t, n_out, yaw, walk, setback, wl, gap) -> None:
     if setback > 0.7 and u_ < st.hedge_share:
         hd = min(setback - 0.2, rng.uniform(0.6, 1.4))
         q = q0 + n_out * (walk + hd / 2 + 0.15)  # hedges line the sidewalk
-        pl.col.box(VEGETATION, q[0], q[1], pl.z(q) - 0.2, (wl + gap) * rng.uniform(0.7, 1.0), hd, rng.uniform(1.0, 2.6), yaw)
+        length, height = (wl + gap) * rng.uniform(0.7, 1.0), rng.uniform(1.0, 2.6)
+        if st.hedge_segment > 0 and length > st.hedge_segment:  # pieces that follow a curving sidewalk
+            k = int(math.ceil(length / st.hedge_segment))
+            for a in (np.arange(k) + 0.5) * (length / k) - length / 2:
+                j = int(np.clip(round(i + a), 0, s.L))
+                qj = s.P[j] + sgn * s.n[j] * (walk + hd / 2 + 0.15)
+                pl.col.box(VEGETATION, qj[0], qj[1], pl.z(qj) - 0.2, length / k + 0.1, hd, height, s.yaw[j])
+        else:
+            pl.col.box(VEGETATION, q[0], q[1], pl.z(q) - 0.2, length, hd, height, yaw)
     elif setback > 0.7 and u_ < st.hedge_share + st.bush_share:
         for _ in range(rng.integers(3, 8)):
             rb = rng.uniform(0.5, 1.4)
@@ -651,6 +666,20 @@ def _lot_gap(pl: _Placer, s: _Street, sgn: float, j: int, walk, setback, depth, 
         _bush(pl.col, rng, q, pl.z(q), 1.5)
 
 
+def _garden(pl: _Placer, s: _Street, sgn: float, sv: float, frontage: float, walk: float, setback: float) -> None:
+    """Bushes in the front garden of one lot (KITTI-like profiles): between the sidewalk and the facade, low
+    enough to be seen from the street. Drawn from a generator of their own, keyed by the road and the lot."""
+    st = pl.st
+    rng = np.random.default_rng([st.seed_salt, 71, s.road.id, int(sgn > 0), int(sv * 10)])
+    depth = max(setback, 1.0) + 1.5
+    for _ in range(rng.poisson(st.garden_bushes_per_10m * frontage / 10)):
+        a = sv + rng.uniform(0, frontage)
+        i = int(np.clip(round(a), 0, s.L))
+        rb = rng.uniform(*st.garden_bush_size)
+        q = s.P[i] + sgn * s.n[i] * (walk + 0.2 + rng.uniform(0, depth) + rb * 0.5)
+        _bush(pl.col, rng, q, pl.z(q), rb)
+
+
 def _lots(pl: _Placer, s: _Street, sgn: float, walk: float, base_setback: float, road_height: float) -> None:
     """Lots along one side: parks or buildings, each with its verge, and the gaps between them."""
     rng, st = pl.rng, pl.st
@@ -670,9 +699,11 @@ def _lots(pl: _Placer, s: _Street, sgn: float, walk: float, base_setback: float,
             _park_lot(pl, q0, t, n_out, front, wl, depth)
         elif st.lot_building_share >= 1.0 or rng.random() < st.lot_building_share:
             _built_lot(pl, q0, t, n_out, yaw, front, walk, wl, depth, road_height)
-        _verge(pl, q0, t, n_out, yaw, walk, setback, wl, gap)
+        _verge(pl, s, sgn, i, walk, setback, wl, gap)
         if gap > 0:
             _lot_gap(pl, s, sgn, int(np.clip(round(sv + wl + gap / 2), 0, s.L)), walk, setback, depth, gap)
+        if st.garden_bushes_per_10m > 0:
+            _garden(pl, s, sgn, sv, wl + gap, walk, setback)
         sv += wl + gap
 
 
@@ -797,10 +828,11 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     return World(ground_mesh, objects, raster, (float(fr.origin[0]), float(fr.origin[1])), st.raster_res, ground, stats)
 
 
-def _tree(col: _Collector, rng, p, z, big: bool = False, low_crown: bool = False):
+def _tree(col: _Collector, rng, p, z, big: bool = False, low_crown: bool = False, crown=(1.8, 3.4)):
     """A trunk and an irregular crown. Street trees (``low_crown`` False) keep their crown above 2.8 m so a
-    car passes under; trees in yards and parks may carry their crown down to 1 m."""
-    rc = rng.uniform(2.2, 4.2) if big else rng.uniform(1.8, 3.4)
+    car passes under; trees in yards and parks may carry their crown down to 1 m. ``crown``: the radius range
+    of a tree that is not ``big``."""
+    rc = rng.uniform(2.2, 4.2) if big else rng.uniform(*crown)
     rz = rc * rng.uniform(0.8, 1.3)
     bottom = rng.uniform(0.8, 2.2) if low_crown else rng.uniform(2.8, 3.8)
     trunk_h = bottom + 0.5 * rz

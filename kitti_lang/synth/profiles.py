@@ -7,8 +7,8 @@
   on both kerbs at a realistic density, sidewalks, paved forecourts and facades at short setbacks with
   driveways between them, street trees as separate crowns, fewer blanket verges; moving cars and people
   (SemanticKITTI's moving classes, which the map database drops). The sensor has the HDL-64E's laser
-  elevations as measured on real KITTI 00 scans, the ego car's body as a blind spot, KITTI's share of
-  zero-reflectance returns, label noise at class boundaries and a share of unlabelled returns.
+  elevations as measured on real KITTI 00 scans, the ego car's body as a blind spot, KITTI's reflectance
+  (per class, with its returns of reflectance 0), label noise at class boundaries and a share of unlabelled returns.
 - ``kitti-random``: ``kitti`` with the parameters in :data:`RANDOM_RANGES` drawn per world from a
   generator seeded by the world (town seed, or twin sequence and seed): for training that transfers.
 
@@ -44,11 +44,12 @@ KITTI_ELEVATIONS_DEG = (
 )
 
 # The sensor under the KITTI-like profiles (what the real scans of 00 show: 8.3 % of returns have
-# reflectance 0, 1.7 % are unlabeled; no ground return nearer than ~4.5 m behind the car, ~3.9 m beside it)
+# reflectance 0, most of them on cars, poles and far asphalt; 1.7 % are unlabeled; no ground return nearer
+# than ~4.5 m behind the car, ~3.9 m beside it)
 KITTI_LIDAR = {
     "elevations_deg": KITTI_ELEVATIONS_DEG,
     "body_blind": (-1.9, 1.7, 0.9, -0.73),
-    "zero_reflectance_share": 0.08,
+    "reflectance_model": "kitti",
     "label_jitter": 0.12,
     "unlabelled_share": 0.015,
     "range_noise": 0.025,
@@ -61,6 +62,8 @@ KITTI_SCENERY = {
     "moving_cars_per_100m": 0.8,
     "moving_pedestrians_per_100m": 0.4,
     "filler_share": 0.5,
+    "hedge_segment": 4.0,
+    "keep_out": 2.2,  # parked cars from 3.1 m beside the path, as on 00 (their near side 2.5 m away; clean: 2.4 m)
 }
 
 # kitti-random: each parameter drawn uniformly from its range per world ("section.field": (low, high))
@@ -77,7 +80,6 @@ RANDOM_RANGES: dict[str, tuple[float, float]] = {
     "lidar.dropout": (0.0, 0.06),
     "lidar.range_noise": (0.01, 0.04),
     "lidar.label_jitter": (0.0, 0.25),
-    "lidar.zero_reflectance_share": (0.03, 0.12),
 }
 _TOWN_FIELDS = ("lane_width", "parking_share", "sidewalk")  # street-profile twin fields a town takes
 
