@@ -2,12 +2,14 @@
 
     python benchmarks/bench_synth.py            # all rows (about 3-5 minutes on 2 cores)
     python benchmarks/bench_synth.py --quick    # skip the KISS-ICP drift row
+    python benchmarks/bench_synth.py --build-only   # only the twin build rows (clean and kitti profiles)
 
 Rows:
 - scans/s at full HDL-64E resolution (64 x 2000 rays) on the world of twin 00, writing excluded:
   one process (open3d casting on all cores) and one worker process per core (how builds run);
   also CPU milliseconds per scan, which does not depend on what else runs on the machine.
-- twin 00 at every 10th frame (455 scans, written) built from nothing: a fresh process and a fresh cache.
+- twin 00 at every 10th frame (455 scans, written) built from nothing: a fresh process and a fresh cache,
+  under the clean profile (target <= 60 s) and the KITTI-like profile (target <= 30 s, issue 13).
 - KISS-ICP (kiss-icp 1.3, voxel 1.0 m, no deskew) on every frame of twin 00's first 450 frames (>300 m),
   KITTI devkit segment metric against the twin's ground truth (the real KITTI poses).
 
@@ -110,9 +112,9 @@ def bench_single(world, poses, frames):
     return len(frames) / wall, cpu / len(frames) * 1e3, int(np.median(npts)), sim.spec.n_rays
 
 
-def bench_twin_build():
+def bench_twin_build(profile: str = "clean"):
     with tempfile.TemporaryDirectory() as cache:
-        env = dict(os.environ, KITTI_LANG_CACHE=cache, PYTHONPATH=str(REPO))
+        env = dict(os.environ, KITTI_LANG_CACHE=cache, PYTHONPATH=str(REPO), KITTI_LANG_PROFILE=profile)
         code = "from kitti_lang.synth.build import ensure_twin; print(ensure_twin('00'))"
         t0 = time.perf_counter()
         out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
@@ -143,14 +145,19 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="skip the KISS-ICP drift row")
     ap.add_argument("--scans", type=int, default=100, help="scans per speed measurement")
+    ap.add_argument("--build-only", action="store_true", help="only the twin build rows")
     args = ap.parse_args()
     rows = []
     print(f"machine: {os.cpu_count()} CPUs, python {sys.version.split()[0]}", flush=True)
     # 1. the full build in a fresh process (imports, world, 455 scans, writing) -- first, on a cold cache
-    la = load()
-    wall, n, gib = bench_twin_build()
-    rows.append(("twin 00 every 10th frame, built from nothing (fresh process + cache, writing included)",
-                 f"{wall:.1f} s for {n} scans ({gib:.2f} GiB)", "<= 60 s", la))
+    for profile, target in (("clean", "<= 60 s"), ("kitti", "<= 30 s")):
+        la = load()
+        wall, n, gib = bench_twin_build(profile)
+        rows.append((f"twin 00 every 10th frame, profile {profile}, built from nothing (fresh process + cache, writing included)",
+                     f"{wall:.1f} s for {n} scans ({gib:.2f} GiB)", target, la))
+    if args.build_only:
+        _table(rows)
+        return
     # 2. simulation speed, writing excluded (workers are forked before this process imports open3d)
     world, poses = twin00_world()
     frames = list(range(0, 4541, max(1, 4541 // args.scans)))[: args.scans]
@@ -169,6 +176,10 @@ def main():
         rows.append((f"KISS-ICP on twin 00 frames 0-449 ({rep.path_length_m:.0f} m), translational drift",
                      f"{rep.translation_pct:.2f} % ({rep.n_segments} segments; ATE {rep.ate_rmse_m:.3f} m)", "< 2 %", la))
         rows.append(("  rotational drift / time (build, KISS-ICP)", f"{rep.rotation_deg_per_100m:.3f} deg/100 m / {tb:.0f} s, {tk:.0f} s", "", ""))
+    _table(rows)
+
+
+def _table(rows):
     w = max(len(r[0]) for r in rows)
     print(f"\n{'measure':<{w}}  {'result':<44} {'target':<22} load")
     for r in rows:
