@@ -53,7 +53,8 @@ synthetic_profile: clean
 # the sidewalk, 01 a motorway, 03, 04, 09 and 10 country and suburban roads. `residential` is calibrated
 # on the real scans of 00 frames 0-2 (../shared/kitti/drive00: carriageway ~7.5 m between the parked
 # cars, the car ~1.3 m right of its centre, parking lanes 2.2 m on both kerbs, sidewalks ~2-2.5 m,
-# facades ~1-4 m behind the sidewalk with hedges in front).
+# facades ~1-4 m behind the sidewalk with hedges in front; cars parked on a kerbside strip that is
+# labelled sidewalk (SemanticKITTI: road 27 %, parking 3 %, sidewalk 21 % of the points).
 town_street: residential
 streets:
   residential:
@@ -62,7 +63,8 @@ streets:
     scenery: {parking_occupancy: 0.85, parking_slot: [5.0, 6.8], setback: [0.5, 3.0], lot_width: [12.0, 30.0],
               no_gap_share: 0.7, lot_gap: [2.5, 6.0], park_lot_share: 0.05, hedge_share: 0.8, bush_share: 0.15,
               tree_lined_share: 0.95, tree_spacing: [7.0, 12.0], street_tree_crown: [2.5, 4.2],
-              yard_tree_share: 0.3, back_row_share: 0.4, garden_bushes_per_10m: 8.0, garden_bush_size: [0.8, 1.8]}
+              yard_tree_share: 0.3, back_row_share: 0.4, garden_bushes_per_10m: 14.0, garden_bush_size: [1.0, 2.0],
+              forecourt: 8.0, carriageway_parking_class: 48, parking_bay_share: 0.25}
   suburban:
     note: wider streets, detached houses behind front yards, some kerbside parking
     twin: {lane_width: 3.5, parking_share: 0.6, sidewalk: [1.8, 3.0]}

@@ -47,6 +47,7 @@ ROAD, PARKING, SIDEWALK, LANE, TERRAIN = 40, 44, 48, 60, 72
 BUILDING, FENCE, VEGETATION, TRUNK, CAR, PERSON, POLE, SIGN = 50, 51, 70, 71, 10, 30, 80, 81
 MOVING_CAR, MOVING_PERSON = 252, 254  # SemanticKITTI's moving classes (the map database drops them)
 _FORECOURT = 49  # raster code of forecourts while objects are placed (other-ground: buildings may stand on it)
+_KERB_PARKING = 46  # raster code of unmarked parking lanes labelled other than road, while objects are placed
 INSTANCE_CLASSES = (CAR, PERSON, MOVING_CAR, MOVING_PERSON)
 
 # fields added after generator synth-1: left out of records and cache keys while at their default, so the
@@ -372,6 +373,8 @@ def _draw_bands(img, graph: RoadGraph, roads, dense, st: ScenerySettings, rng, o
                 elif r.parking[side]:
                     # SemanticKITTI labels most kerbside parking lanes road; marked bays are parking
                     c = PARKING if rng.random() < st.parking_bay_share else st.carriageway_parking_class
+                    if c not in (PARKING, ROAD):
+                        c = _KERB_PARKING  # cars stand on it, nothing else does; relabelled after placement
                     band(P, n, sgn, r.width / 2 - 0.2, kerb, c)
         if cls_pass == "sidewalk":  # fill the outer corner where a road bends at a node
             for nd in graph.nodes.values():
@@ -493,7 +496,7 @@ def _ground_mesh(raster, ground: GroundModel, fr: _Frame, st: ScenerySettings, r
     fine /= max(fine.std(), 1e-9)
     mid = ndi.gaussian_filter(rng.standard_normal(gx.shape), 4.0)
     mid /= max(mid.std(), 1e-9)
-    road_like = np.isin(coarse, (ROAD, LANE, PARKING))
+    road_like = np.isin(coarse, (ROAD, LANE, PARKING, _KERB_PARKING))
     rough = np.where(road_like, st.road_roughness, st.verge_roughness) * fine + 0.03 * mid
     lift = np.where(np.isin(coarse, (SIDEWALK, _FORECOURT)), st.kerb_height,
                     np.where(coarse == TERRAIN, st.kerb_height + 0.03, 0.0))
@@ -823,6 +826,8 @@ def build_world(graph: RoadGraph, ground: GroundModel, st: ScenerySettings, seed
     objects, nobj = _finalise(pl.col, raster, fr.origin, st.raster_res, keep_xy, st, rng)
     if st.forecourt > 0:
         raster[raster == _FORECOURT] = st.forecourt_class
+    if st.carriageway_parking_class not in (PARKING, ROAD):
+        raster[raster == _KERB_PARKING] = st.carriageway_parking_class
     stats = {"raster_px": int(raster.size), "ground_triangles": int(len(ground_mesh.F)), "objects": nobj,
              "triangles": int(len(ground_mesh.F) + sum(len(m.F) for m in objects.values()))}
     return World(ground_mesh, objects, raster, (float(fr.origin[0]), float(fr.origin[1])), st.raster_res, ground, stats)
@@ -910,12 +915,12 @@ def _finalise(col: _Collector, raster, origin, res, keep_xy, st: ScenerySettings
             lx, ly = gu.ravel()[None] * sx[:, None], gv.ravel()[None] * sy[:, None]
             under = cls_at(np.stack([x[:, None] + lx * c - ly * s, y[:, None] + lx * s + ly * c], -1))
             solid = np.isin(cls, (BUILDING, FENCE, VEGETATION)) & low
-            keep &= ~(solid & np.isin(under, paved + (SIDEWALK,)).any(1))
-            keep &= ~((cls == CAR) & ~np.isin(under[:, 4], (PARKING, ROAD)))
+            keep &= ~(solid & np.isin(under, paved + (SIDEWALK, _KERB_PARKING)).any(1))
+            keep &= ~((cls == CAR) & ~np.isin(under[:, 4], (PARKING, ROAD, _KERB_PARKING)))
             rad = 0.5 * np.hypot(sx, sy)
         else:
             under = cls_at(np.stack([x, y], 1))
-            keep &= ~(low & np.isin(under, paved) & ~np.isin(cls, (CAR, MOVING_CAR)))
+            keep &= ~(low & np.isin(under, paved + (_KERB_PARKING,)) & ~np.isin(cls, (CAR, MOVING_CAR)))
             rad = np.maximum(sx, sy)
         if tree is not None:
             margin = np.where(np.isin(cls, (CAR, MOVING_CAR)), st.keep_out, st.keep_out + 0.3)
