@@ -73,7 +73,7 @@ def test_sensor_effects_blind_spot_reflectance_unlabelled():
     pose = np.eye(4)
     pc, lc = clean.scan(pose, 3)
     pk, lk = kitti.scan(pose, 3)
-    # the car body hides the ground near the car, most behind it (x_min -1.9 m vs x_max 1.7 m)
+    # the car body hides the ground near the car, most behind it (x_min -2.1 m vs x_max 1.9 m)
     rc, rk = np.hypot(pc[:, 0], pc[:, 1]), np.hypot(pk[:, 0], pk[:, 1])
     behind_c, behind_k = (pc[:, 0] < 0) & (np.abs(pc[:, 1]) < 1), (pk[:, 0] < 0) & (np.abs(pk[:, 1]) < 1)
     assert rk[behind_k].min() > 4.2 > rc[behind_c].min()
@@ -85,9 +85,14 @@ def test_sensor_effects_blind_spot_reflectance_unlabelled():
     assert np.mean(pk[pk[:, 0] > 19.5, 3] == 0) < 0.08  # the wall at 20-36 m (2 % near, a little more far)
     assert np.mean(pc[:, 3] == 0) < 0.03
     assert np.mean(lk == 0) == pytest.approx(0.015, abs=0.006) and not (lc == 0).any()
-    # measured elevations: the lowest ring lands about 1.73 / tan(24.0 deg) = 3.9 m out on flat ground
+    # measured geometry: the lowest laser (-24.91 deg, 0.125 m above the origin) meets flat ground 4.0 m out
     side = np.abs(pk[:, 1]) > 2.5
-    assert rk[side].min() == pytest.approx(1.73 / np.tan(np.radians(24.01)), abs=0.25)
+    assert rk[side].min() == pytest.approx((1.73 + 0.125) / np.tan(np.radians(24.91)), abs=0.15)
+    # a laser's returns come from its own height: on the wall at 20 m the upper block's rings sit 0.236 m higher
+    # than its angle alone would put them, so tan(elevation) = tan(theta) + 0.236 / range
+    wall = pk[:, 0] > 19.5
+    el = np.degrees(np.arctan2(pk[wall, 2], np.hypot(pk[wall, 0], pk[wall, 1])))
+    assert el.max() == pytest.approx(np.degrees(np.arctan(np.tan(np.radians(1.6)) + 0.236 / 20.0)), abs=0.1)
 
 
 def test_label_jitter_moves_labels_only_at_boundaries():

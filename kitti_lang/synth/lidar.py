@@ -23,7 +23,8 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from kitti_lang.synth.scenery import INSTANCE_CLASSES, World
 
 # fields added after generator synth-1 (left out of records and cache keys while at their default)
-_LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "reflectance_model", "label_jitter", "unlabelled_share"})
+_LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "reflectance_model", "label_jitter", "unlabelled_share",
+                           "laser_z_offset"})
 
 # (mean, std) reflectance per class, measured on SemanticKITTI 00 scans 0-2 (kitti-lang ../shared/kitti)
 REFLECTANCE = {40: (0.21, 0.11), 44: (0.24, 0.11), 48: (0.30, 0.08), 60: (0.45, 0.15), 72: (0.31, 0.12),
@@ -64,6 +65,9 @@ class LidarSpec(BaseModel):
     # --- KITTI-like sensor effects (off in the clean profile)
     elevations_deg: tuple[float, ...] | None = Field(
         None, description="per-laser elevations (deg, top first), e.g. measured on real scans; replaces upper/lower")
+    laser_z_offset: tuple[float, float] | None = Field(
+        None, description="height (m) of the upper / lower block's lasers above the sensor origin: a laser's returns "
+                          "then appear at a range-dependent elevation, as KITTI's do")
     body_blind: tuple[float, float, float, float] | None = Field(
         None, description="the ego car's body as a box in the sensor frame (x_min, x_max, y_half, z_top, m): rays "
                           "that reach z_top inside its footprint hit the car and return nothing")
@@ -133,6 +137,11 @@ class LidarSimulator:
         self._dirs = [np.ascontiguousarray(np.stack([ce * np.cos(A + ph), ce * np.sin(A + ph), np.sin(E)]), np.float32)
                       for ph in (np.arange(spec.phases) + 0.5) * (2 * np.pi / spec.columns / spec.phases)]
         self._d0 = self._dirs[0]
+        if spec.laser_z_offset is not None:  # per ray (laser-major order), float32
+            per_laser = np.repeat(np.asarray(spec.laser_z_offset, np.float32), spec.beams_per_block)
+            self._dz = np.ascontiguousarray(np.repeat(per_laser, spec.columns), np.float32)
+        else:
+            self._dz = None
         self._blind = [self._body_mask(d) for d in self._dirs] if spec.body_blind is not None else None
         self._tmp = np.empty(self._d0.shape[1], np.float32)
         self._rays = np.empty((self._d0.shape[1], 6), np.float32)
@@ -162,7 +171,8 @@ class LidarSimulator:
         """Rays (sensor frame, (3, N)) that hit the ego car's body: they reach ``z_top`` inside its footprint."""
         x0, x1, yh, zt = self.spec.body_blind
         down = d[2] < -1e-6
-        s = np.where(down, zt / np.where(down, d[2], -1.0), np.inf)
+        top = zt - (self._dz if self._dz is not None else 0.0)  # the drop from the laser to the body's top
+        s = np.where(down, top / np.where(down, d[2], -1.0), np.inf)
         x, y = d[0] * s, d[1] * s
         return down & (x > x0) & (x < x1) & (np.abs(y) < yh)
 
@@ -188,6 +198,8 @@ class LidarSimulator:
             np.multiply(d0[2], M[r_, 2], out=tmp)
             col += tmp
             rays[:, r_] = o[r_]
+            if self._dz is not None:
+                rays[:, r_] += self._dz * M[r_, 2]
         ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(rays), nthreads=self.nthreads)
         t = ans["t_hit"].numpy()
         n = len(t)
@@ -207,8 +219,12 @@ class LidarSimulator:
         if len(ground):
             gi = idx[ground]
             tg = th[ground]
-            gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
-            gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
+            if self._dz is None:
+                gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
+                gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
+            else:  # rays leave the lasers, above the origin
+                gx = rays[gi, 0] - self._r_origin[0] + rays[gi, 3] * tg
+                gy = rays[gi, 1] - self._r_origin[1] + rays[gi, 4] * tg
             if sp.label_jitter > 0:  # the annotator's boundary: where the class is read, not where the point is
                 k = len(gi)
                 gx = gx + self._normal[o4:o4 + k] * np.float32(sp.label_jitter)
@@ -242,6 +258,8 @@ class LidarSimulator:
         out = np.empty((m, 4), np.float32)
         for r_ in range(3):
             np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
+        if self._dz is not None:
+            out[:, 2] += np.take(self._dz, idx)
         np.clip(r, 0.0, 0.99, out=out[:, 3])
         if sp.reflectance_model == "kitti":
             z = self.kref_zero[cls]

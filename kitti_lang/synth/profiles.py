@@ -32,28 +32,34 @@ from kitti_lang.synth.twin import TwinSettings
 PROFILE_ENV = "KITTI_LANG_PROFILE"
 PROFILES = ("clean", "kitti", "kitti-random")
 
-# Median elevation (deg) of each of the 64 rings of real KITTI 00 scans 0-100 (every 5th scan with 64
-# complete rings: 16 scans; spread <= 0.19 deg), top laser first. The lowest ring is partly hidden by the
-# car; its value is extrapolated from the block's 0.52 deg spacing.
+# The HDL-64E of KITTI as its real scans of 00 show it (frames 0-100, every 5th scan with 64 complete rings:
+# 16 scans): per ring, tan(elevation) of the returns against 1 / horizontal range is a line whose slope is the
+# laser's height above the velodyne origin (upper block 0.21-0.26 m, median 0.236; lower 0.06-0.16 m, median
+# 0.125) and whose intercept is its true elevation (below, top laser first; the lowest six, partly hidden by
+# the car, from the lower block's linear fit: -9.52 - 0.496 deg per laser). The nominal table (2.0 .. -24.8 deg from the origin) is what
+# these lasers look like from the origin at mid range.
 KITTI_ELEVATIONS_DEG = (
-    2.51, 2.20, 1.83, 1.49, 1.14, 0.83, 0.48, 0.13, -0.25, -0.57, -0.90, -1.28, -1.64, -1.95, -2.30, -2.62,
-    -3.00, -3.30, -3.65, -3.98, -4.31, -4.66, -4.96, -5.31, -5.66, -5.97, -6.25, -6.58, -6.97, -7.26, -7.55,
-    -8.06, -8.58, -9.11, -9.52, -9.96, -10.51, -11.04, -11.48, -11.92, -12.35, -12.86, -13.39, -13.94, -14.42,
-    -14.89, -15.28, -15.86, -16.44, -16.95, -17.49, -18.08, -18.44, -18.89, -19.42, -19.94, -20.45, -21.00,
-    -21.45, -21.86, -22.42, -22.97, -23.49, -24.01,
+    1.6, 1.32, 0.89, 0.59, 0.2, -0.07, -0.44, -0.79, -1.18, -1.48, -1.82, -2.18, -2.51, -2.83, -3.19, -3.5,
+    -3.88, -4.19, -4.57, -4.89, -5.24, -5.6, -5.93, -6.3, -6.65, -6.97, -7.24, -7.66, -8.04, -8.27, -8.66, -9.25,
+    -9.49, -9.98, -10.41, -10.89, -11.52, -12.04, -12.42, -12.87, -13.3, -13.93, -14.73, -15.19, -15.74, -16.15,
+    -16.29, -17.21, -17.55, -17.94, -18.24, -19.04, -19.42, -19.93, -20.51, -20.83, -21.66, -22.15, -22.43, -22.92, -23.42,
+    -23.92, -24.41, -24.91,
 )
+KITTI_LASER_Z_OFFSET = (0.236, 0.125)
 
 # The sensor under the KITTI-like profiles (what the real scans of 00 show: 8.3 % of returns have
 # reflectance 0, most of them on cars, poles and far asphalt; 1.7 % are unlabeled; no ground return nearer
 # than ~4.5 m behind the car, ~3.9 m beside it)
 KITTI_LIDAR = {
     "elevations_deg": KITTI_ELEVATIONS_DEG,
-    "body_blind": (-1.9, 1.7, 0.9, -0.73),
+    "laser_z_offset": KITTI_LASER_Z_OFFSET,
+    "body_blind": (-2.1, 1.9, 0.9, -0.73),
     "reflectance_model": "kitti",
     "label_jitter": 0.12,
     "unlabelled_share": 0.015,
     "range_noise": 0.025,
     "min_range": 1.2,
+    "dropout": 0.005,  # real 00: ~121k returns a scan (the clean sensor's 2 % dropout gives ~119k here)
 }
 
 # Scenery common to every street type under the KITTI-like profiles (a street profile overrides these)
