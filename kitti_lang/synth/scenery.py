@@ -57,7 +57,7 @@ _LATER_FIELDS = frozenset({
     "lot_gap", "park_items", "park_tree_share", "back_tree_share", "back_trees", "gap_tree_share",
     "filler_tree_share", "filler_bush_share", "filler_share", "mast_arm_share", "pedestrian_height",
     "forecourt", "forecourt_class", "moving_cars_per_100m", "moving_pedestrians_per_100m", "lot_building_share",
-    "carriageway_parking_class", "street_tree_crown", "hedge_segment", "garden_bushes_per_10m", "garden_bush_size",
+    "carriageway_parking_class", "street_tree_crown", "hedge_segment", "hedge_height", "garden_bushes_per_10m", "garden_bush_size",
 })
 
 
@@ -125,6 +125,7 @@ class ScenerySettings(BaseModel):
     street_tree_crown: tuple[float, float] = Field((1.8, 3.4), description="crown radius of kerbside trees (m)")
     hedge_segment: float = Field(0.0, description="hedges in pieces of at most this length (m) along the sidewalk "
                                                  "(0: one straight box per lot)")
+    hedge_height: tuple[float, float] = (1.0, 2.6)
     garden_bushes_per_10m: float = Field(0.0, description="bushes in the front gardens between sidewalk and facade "
                                                           "(per 10 m of frontage; their own generator)")
     garden_bush_size: tuple[float, float] = Field((0.6, 1.5), description="garden bush radius range (m)")
@@ -637,7 +638,7 @@ def _verge(pl: _Placer, s: _Street, sgn: float, i: int, walk, setback, wl, gap) 
     if setback > 0.7 and u_ < st.hedge_share:
         hd = min(setback - 0.2, rng.uniform(0.6, 1.4))
         q = q0 + n_out * (walk + hd / 2 + 0.15)  # hedges line the sidewalk
-        length, height = (wl + gap) * rng.uniform(0.7, 1.0), rng.uniform(1.0, 2.6)
+        length, height = (wl + gap) * rng.uniform(0.7, 1.0), rng.uniform(*st.hedge_height)
         if st.hedge_segment > 0 and length > st.hedge_segment:  # pieces that follow a curving sidewalk
             k = int(math.ceil(length / st.hedge_segment))
             for a in (np.arange(k) + 0.5) * (length / k) - length / 2:
