@@ -189,17 +189,7 @@ class LidarSimulator:
         o1, o2, o3 = (int(v) for v in rng.integers(0, self._pool_n, 3))
         M = np.asarray(velo2world[:3, :3], np.float32)
         o = np.asarray(velo2world[:3, 3], np.float32)
-        d0, tmp, rays = self._dirs[ph], self._tmp, self._rays
-        for r_ in range(3):
-            col = rays[:, 3 + r_]  # world direction component r_, written in place
-            np.multiply(d0[0], M[r_, 0], out=col)
-            np.multiply(d0[1], M[r_, 1], out=tmp)
-            col += tmp
-            np.multiply(d0[2], M[r_, 2], out=tmp)
-            col += tmp
-            rays[:, r_] = o[r_]
-            if self._dz is not None:
-                rays[:, r_] += self._dz * M[r_, 2]
+        d0, rays = self._dirs[ph], self._world_rays(ph, M, o)
         ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(rays), nthreads=self.nthreads)
         t = ans["t_hit"].numpy()
         n = len(t)
@@ -215,28 +205,62 @@ class LidarSimulator:
         th = np.take(t, idx) + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
         gid = np.take(ans["geometry_ids"].numpy(), idx)
         cls = np.take(self.cls_lut, gid)
+        self._ground_classes(cls, idx, gid, th, rays, o, o4, o5)
+        label = self._instance_labels(cls, idx, gid, ans)
+        if sp.unlabelled_share > 0:
+            label[self._uniform[o5:o5 + m] < np.float32(sp.unlabelled_share)] = 0
+        out = np.empty((m, 4), np.float32)
+        for r_ in range(3):
+            np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
+        if self._dz is not None:
+            out[:, 2] += np.take(self._dz, idx)
+        out[:, 3] = self._reflectance(cls, th, o3, o4)
+        return out, label
+
+    def _world_rays(self, ph: int, M: np.ndarray, o: np.ndarray) -> np.ndarray:
+        """The (n, 6) ray buffer: origins (the lasers, or the sensor origin) and world directions of phase ``ph``."""
+        d0, tmp, rays = self._dirs[ph], self._tmp, self._rays
+        for r_ in range(3):
+            col = rays[:, 3 + r_]  # world direction component r_, written in place
+            np.multiply(d0[0], M[r_, 0], out=col)
+            np.multiply(d0[1], M[r_, 1], out=tmp)
+            col += tmp
+            np.multiply(d0[2], M[r_, 2], out=tmp)
+            col += tmp
+            rays[:, r_] = o[r_]
+            if self._dz is not None:
+                rays[:, r_] += self._dz * M[r_, 2]
+        return rays
+
+    def _ground_classes(self, cls, idx, gid, th, rays, o, o4: int, o5: int) -> None:
+        """Ground hits (geometry 0) take the raster's class where they land (``label_jitter``: nearby), in place."""
+        sp = self.spec
         ground = np.flatnonzero(gid == 0)
-        if len(ground):
-            gi = idx[ground]
-            tg = th[ground]
-            if self._dz is None:
-                gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
-                gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
-            else:  # rays leave the lasers, above the origin
-                gx = rays[gi, 0] - self._r_origin[0] + rays[gi, 3] * tg
-                gy = rays[gi, 1] - self._r_origin[1] + rays[gi, 4] * tg
-            if sp.label_jitter > 0:  # the annotator's boundary: where the class is read, not where the point is
-                k = len(gi)
-                gx = gx + self._normal[o4:o4 + k] * np.float32(sp.label_jitter)
-                gy = gy + self._normal[o5:o5 + k] * np.float32(sp.label_jitter)
-            ix = (gx * self._r_inv).astype(np.int32)
-            iy = (gy * self._r_inv).astype(np.int32)
-            H, W = self.world.raster.shape
-            np.clip(ix, 0, W - 1, out=ix)
-            np.clip(iy, 0, H - 1, out=iy)
-            iy *= W
-            iy += ix
-            cls[ground] = np.take(self._raster_flat, iy)
+        if not len(ground):
+            return
+        gi = idx[ground]
+        tg = th[ground]
+        if self._dz is None:
+            gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
+            gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
+        else:  # rays leave the lasers, above the origin
+            gx = rays[gi, 0] - self._r_origin[0] + rays[gi, 3] * tg
+            gy = rays[gi, 1] - self._r_origin[1] + rays[gi, 4] * tg
+        if sp.label_jitter > 0:  # the annotator's boundary: where the class is read, not where the point is
+            k = len(gi)
+            gx = gx + self._normal[o4:o4 + k] * np.float32(sp.label_jitter)
+            gy = gy + self._normal[o5:o5 + k] * np.float32(sp.label_jitter)
+        ix = (gx * self._r_inv).astype(np.int32)
+        iy = (gy * self._r_inv).astype(np.int32)
+        H, W = self.world.raster.shape
+        np.clip(ix, 0, W - 1, out=ix)
+        np.clip(iy, 0, H - 1, out=iy)
+        iy *= W
+        iy += ix
+        cls[ground] = np.take(self._raster_flat, iy)
+
+    def _instance_labels(self, cls, idx, gid, ans) -> np.ndarray:
+        """SemanticKITTI labels: class | instance << 16 for hits on cars and persons."""
         label = cls.copy()
         prim = None
         for g_id, lut in enumerate(self.inst_luts):
@@ -247,23 +271,22 @@ class LidarSimulator:
                 if prim is None:
                     prim = ans["primitive_ids"].numpy()
                 label[sel] |= lut[prim[idx[sel]]] << 16
-        if sp.unlabelled_share > 0:
-            label[self._uniform[o5:o5 + m] < np.float32(sp.unlabelled_share)] = 0
-        # reflectance: the class's mean and spread, dimmed a little with range
+        return label
+
+    def _reflectance(self, cls, th, o3: int, o4: int) -> np.ndarray:
+        """Reflectance per return: the class's mean and spread, dimmed a little with range (``kitti``: and
+        KITTI's returns of reflectance 0)."""
+        sp = self.spec
+        m = len(cls)
         if sp.reflectance_model == "kitti":
             r = self.kref_mean[cls] + self.kref_std[cls] * self._normal[o3:o3 + m]
         else:
             r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
-        out = np.empty((m, 4), np.float32)
-        for r_ in range(3):
-            np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
-        if self._dz is not None:
-            out[:, 2] += np.take(self._dz, idx)
-        np.clip(r, 0.0, 0.99, out=out[:, 3])
+        np.clip(r, 0.0, 0.99, out=r)
         if sp.reflectance_model == "kitti":
             z = self.kref_zero[cls]
             far = np.where(self._asphalt[cls], 0.95 * np.clip((th - 24.0) / 14.0, 0, 1), 0.8 * np.clip((th - 30.0) / 60.0, 0, 1))
             z = z + (1 - z) * far.astype(np.float32)
-            out[self._uniform[o4:o4 + m] < z, 3] = 0.0
-        return out, label
+            r[self._uniform[o4:o4 + m] < z] = 0.0
+        return r
