@@ -69,7 +69,6 @@ KITTI_SCENERY = {
     "moving_pedestrians_per_100m": 0.4,
     "filler_share": 0.5,
     "hedge_segment": 4.0,
-    "keep_out": 2.2,  # parked cars from 3.1 m beside the path, as on 00 (their near side 2.5 m away; clean: 2.4 m)
 }
 
 # kitti-random: each parameter drawn uniformly from its range per world ("section.field": (low, high))
