@@ -15,15 +15,33 @@ compensated), so no deskewing is needed.
 
 from __future__ import annotations
 
+from typing import ClassVar, Literal
+
 import numpy as np
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from kitti_lang.synth.scenery import INSTANCE_CLASSES, World
+
+# fields added after generator synth-1 (left out of records and cache keys while at their default)
+_LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "reflectance_model", "label_jitter", "unlabelled_share",
+                           "laser_z_offset"})
 
 # (mean, std) reflectance per class, measured on SemanticKITTI 00 scans 0-2 (kitti-lang ../shared/kitti)
 REFLECTANCE = {40: (0.21, 0.11), 44: (0.24, 0.11), 48: (0.30, 0.08), 60: (0.45, 0.15), 72: (0.31, 0.12),
                50: (0.43, 0.15), 51: (0.33, 0.14), 70: (0.33, 0.13), 71: (0.31, 0.14), 10: (0.15, 0.19),
                30: (0.25, 0.12), 80: (0.20, 0.17), 81: (0.55, 0.22)}
+REFLECTANCE.update({252: REFLECTANCE[10], 254: REFLECTANCE[30]})  # moving car / person: as their static twins
+
+# reflectance_model "kitti": (mean, std) of the non-zero reflectance and the share of returns read as 0 within
+# 20 m, per class, measured on the same real scans; beyond, asphalt at grazing incidence reads 0 more and more
+# (real 00: road 10 % zero within 20 m, 18 % at 20-30 m, 85 % at 30-40 m) and so do far objects (26 % at 40-60 m)
+KITTI_REFLECTANCE = {40: (0.246, 0.085, 0.104), 44: (0.31, 0.07, 0.006), 48: (0.308, 0.069, 0.013),
+                     60: (0.40, 0.159, 0.022), 72: (0.371, 0.072, 0.01), 50: (0.454, 0.138, 0.022),
+                     51: (0.316, 0.113, 0.01), 70: (0.366, 0.102, 0.008), 71: (0.379, 0.115, 0.01),
+                     10: (0.245, 0.194, 0.512), 30: (0.25, 0.12, 0.05), 80: (0.272, 0.143, 0.255),
+                     81: (0.308, 0.12, 0.022)}
+KITTI_REFLECTANCE.update({252: KITTI_REFLECTANCE[10], 254: KITTI_REFLECTANCE[30]})
+_ASPHALT = (40, 44, 60)
 
 
 class LidarSpec(BaseModel):
@@ -44,8 +62,34 @@ class LidarSpec(BaseModel):
     laser_el_jitter: float = 0.03
     seed: int = 64
     phases: int = 8  # sweep start angles (fractions of an azimuth step) drawn per frame
+    # --- KITTI-like sensor effects (off in the clean profile)
+    elevations_deg: tuple[float, ...] | None = Field(
+        None, description="per-laser elevations (deg, top first), e.g. measured on real scans; replaces upper/lower")
+    laser_z_offset: tuple[float, float] | None = Field(
+        None, description="height (m) of the upper / lower block's lasers above the sensor origin: a laser's returns "
+                          "then appear at a range-dependent elevation, as KITTI's do")
+    body_blind: tuple[float, float, float, float] | None = Field(
+        None, description="the ego car's body as a box in the sensor frame (x_min, x_max, y_half, z_top, m): rays "
+                          "that reach z_top inside its footprint hit the car and return nothing")
+    reflectance_model: Literal["class", "kitti"] = Field(
+        "class", description="class: per-class (mean, std) incl. zeros; kitti: non-zero (mean, std) per class and "
+                             "KITTI's returns of reflectance 0 (per class, more on far asphalt)")
+    label_jitter: float = Field(0.0, ge=0, description="std (m) of where a ground return's class is looked up: "
+                                                        "annotation noise at class boundaries")
+    unlabelled_share: float = Field(0.0, ge=0, le=1, description="returns labelled unlabeled (0), as annotators leave some")
+
+    later_fields: ClassVar[frozenset] = _LATER_FIELDS
+
+    @model_validator(mode="after")
+    def _elevation_count(self):
+        if self.elevations_deg is not None and len(self.elevations_deg) != 2 * self.beams_per_block:
+            raise ValueError(f"elevations_deg has {len(self.elevations_deg)} values; the sensor has "
+                             f"{2 * self.beams_per_block} lasers (2 x beams_per_block)")
+        return self
 
     def elevations(self) -> np.ndarray:
+        if self.elevations_deg is not None:
+            return np.asarray(self.elevations_deg, np.float64)
         return np.r_[np.linspace(*self.upper, self.beams_per_block), np.linspace(*self.lower, self.beams_per_block)]
 
     @property
@@ -93,6 +137,12 @@ class LidarSimulator:
         self._dirs = [np.ascontiguousarray(np.stack([ce * np.cos(A + ph), ce * np.sin(A + ph), np.sin(E)]), np.float32)
                       for ph in (np.arange(spec.phases) + 0.5) * (2 * np.pi / spec.columns / spec.phases)]
         self._d0 = self._dirs[0]
+        if spec.laser_z_offset is not None:  # per ray (laser-major order), float32
+            per_laser = np.repeat(np.asarray(spec.laser_z_offset, np.float32), spec.beams_per_block)
+            self._dz = np.ascontiguousarray(np.repeat(per_laser, spec.columns), np.float32)
+        else:
+            self._dz = None
+        self._blind = [self._body_mask(d) for d in self._dirs] if spec.body_blind is not None else None
         self._tmp = np.empty(self._d0.shape[1], np.float32)
         self._rays = np.empty((self._d0.shape[1], 6), np.float32)
         self.refl_mean = np.zeros(256, np.float32)
@@ -100,6 +150,12 @@ class LidarSimulator:
         for c, (mu, sd) in REFLECTANCE.items():
             self.refl_mean[c], self.refl_std[c] = mu, sd
         self.refl_mean[0], self.refl_std[0] = 0.3, 0.1
+        self.kref_mean, self.kref_std, self.kref_zero = (np.zeros(256, np.float32) for _ in range(3))
+        for c, (mu, sd, z0) in KITTI_REFLECTANCE.items():
+            self.kref_mean[c], self.kref_std[c], self.kref_zero[c] = mu, sd, z0
+        self.kref_mean[0], self.kref_std[0] = 0.3, 0.1
+        self._asphalt = np.zeros(256, bool)
+        self._asphalt[list(_ASPHALT)] = True
         # noise pools (drawn once from the spec seed); each sweep reads them at offsets drawn from its own key.
         # Drawing 2 x 130k normals per sweep would cost more than a quarter of the numpy time.
         n = self._d0.shape[1]
@@ -110,6 +166,15 @@ class LidarSimulator:
         self._r_origin = np.array(g0, np.float32)
         self._r_inv = np.float32(1.0 / world.raster_res)
         self._raster_flat = np.ascontiguousarray(world.raster).ravel()
+
+    def _body_mask(self, d: np.ndarray) -> np.ndarray:
+        """Rays (sensor frame, (3, N)) that hit the ego car's body: they reach ``z_top`` inside its footprint."""
+        x0, x1, yh, zt = self.spec.body_blind
+        down = d[2] < -1e-6
+        top = zt - (self._dz if self._dz is not None else 0.0)  # the drop from the laser to the body's top
+        s = np.where(down, top / np.where(down, d[2], -1.0), np.inf)
+        x, y = d[0] * s, d[1] * s
+        return down & (x > x0) & (x < x1) & (np.abs(y) < yh)
 
     def directions(self, phase: int = 0) -> np.ndarray:
         """Unit ray directions (64*columns, 3) in the sensor frame for sweep start angle number ``phase``."""
@@ -124,6 +189,36 @@ class LidarSimulator:
         o1, o2, o3 = (int(v) for v in rng.integers(0, self._pool_n, 3))
         M = np.asarray(velo2world[:3, :3], np.float32)
         o = np.asarray(velo2world[:3, 3], np.float32)
+        d0, rays = self._dirs[ph], self._world_rays(ph, M, o)
+        ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(rays), nthreads=self.nthreads)
+        t = ans["t_hit"].numpy()
+        n = len(t)
+        # dropout grows linearly with range: keep if u > dropout + far_dropout * t / max_range
+        keep = (t < sp.max_range) & (t > sp.min_range)
+        keep &= self._uniform[o1:o1 + n] > np.float32(sp.dropout) + np.float32(sp.far_dropout / sp.max_range) * t
+        if self._blind is not None:
+            keep &= ~self._blind[ph]
+        kitti_like = sp.label_jitter > 0 or sp.reflectance_model == "kitti" or sp.unlabelled_share > 0
+        o4, o5 = (int(v) for v in rng.integers(0, self._pool_n, 2)) if kitti_like else (0, 0)
+        idx = np.flatnonzero(keep)
+        m = len(idx)
+        th = np.take(t, idx) + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
+        gid = np.take(ans["geometry_ids"].numpy(), idx)
+        cls = np.take(self.cls_lut, gid)
+        self._ground_classes(cls, idx, gid, th, rays, o, o4, o5)
+        label = self._instance_labels(cls, idx, gid, ans)
+        if sp.unlabelled_share > 0:
+            label[self._uniform[o5:o5 + m] < np.float32(sp.unlabelled_share)] = 0
+        out = np.empty((m, 4), np.float32)
+        for r_ in range(3):
+            np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
+        if self._dz is not None:
+            out[:, 2] += np.take(self._dz, idx)
+        out[:, 3] = self._reflectance(cls, th, o3, o4)
+        return out, label
+
+    def _world_rays(self, ph: int, M: np.ndarray, o: np.ndarray) -> np.ndarray:
+        """The (n, 6) ray buffer: origins (the lasers, or the sensor origin) and world directions of phase ``ph``."""
         d0, tmp, rays = self._dirs[ph], self._tmp, self._rays
         for r_ in range(3):
             col = rays[:, 3 + r_]  # world direction component r_, written in place
@@ -133,29 +228,39 @@ class LidarSimulator:
             np.multiply(d0[2], M[r_, 2], out=tmp)
             col += tmp
             rays[:, r_] = o[r_]
-        ans = self.scene.cast_rays(self._o3c.Tensor.from_numpy(rays), nthreads=self.nthreads)
-        t = ans["t_hit"].numpy()
-        n = len(t)
-        # dropout grows linearly with range: keep if u > dropout + far_dropout * t / max_range
-        keep = (t < sp.max_range) & (t > sp.min_range)
-        keep &= self._uniform[o1:o1 + n] > np.float32(sp.dropout) + np.float32(sp.far_dropout / sp.max_range) * t
-        idx = np.flatnonzero(keep)
-        m = len(idx)
-        th = np.take(t, idx) + self._normal[o2:o2 + m] * np.float32(sp.range_noise)
-        gid = np.take(ans["geometry_ids"].numpy(), idx)
-        cls = np.take(self.cls_lut, gid)
+            if self._dz is not None:
+                rays[:, r_] += self._dz * M[r_, 2]
+        return rays
+
+    def _ground_classes(self, cls, idx, gid, th, rays, o, o4: int, o5: int) -> None:
+        """Ground hits (geometry 0) take the raster's class where they land (``label_jitter``: nearby), in place."""
+        sp = self.spec
         ground = np.flatnonzero(gid == 0)
-        if len(ground):
-            gi = idx[ground]
-            tg = th[ground]
-            ix = ((o[0] - self._r_origin[0] + rays[gi, 3] * tg) * self._r_inv).astype(np.int32)
-            iy = ((o[1] - self._r_origin[1] + rays[gi, 4] * tg) * self._r_inv).astype(np.int32)
-            H, W = self.world.raster.shape
-            np.clip(ix, 0, W - 1, out=ix)
-            np.clip(iy, 0, H - 1, out=iy)
-            iy *= W
-            iy += ix
-            cls[ground] = np.take(self._raster_flat, iy)
+        if not len(ground):
+            return
+        gi = idx[ground]
+        tg = th[ground]
+        if self._dz is None:
+            gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
+            gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
+        else:  # rays leave the lasers, above the origin
+            gx = rays[gi, 0] - self._r_origin[0] + rays[gi, 3] * tg
+            gy = rays[gi, 1] - self._r_origin[1] + rays[gi, 4] * tg
+        if sp.label_jitter > 0:  # the annotator's boundary: where the class is read, not where the point is
+            k = len(gi)
+            gx = gx + self._normal[o4:o4 + k] * np.float32(sp.label_jitter)
+            gy = gy + self._normal[o5:o5 + k] * np.float32(sp.label_jitter)
+        ix = (gx * self._r_inv).astype(np.int32)
+        iy = (gy * self._r_inv).astype(np.int32)
+        H, W = self.world.raster.shape
+        np.clip(ix, 0, W - 1, out=ix)
+        np.clip(iy, 0, H - 1, out=iy)
+        iy *= W
+        iy += ix
+        cls[ground] = np.take(self._raster_flat, iy)
+
+    def _instance_labels(self, cls, idx, gid, ans) -> np.ndarray:
+        """SemanticKITTI labels: class | instance << 16 for hits on cars and persons."""
         label = cls.copy()
         prim = None
         for g_id, lut in enumerate(self.inst_luts):
@@ -166,11 +271,22 @@ class LidarSimulator:
                 if prim is None:
                     prim = ans["primitive_ids"].numpy()
                 label[sel] |= lut[prim[idx[sel]]] << 16
-        # reflectance: the class's mean and spread, dimmed a little with range
-        r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
+        return label
+
+    def _reflectance(self, cls, th, o3: int, o4: int) -> np.ndarray:
+        """Reflectance per return: the class's mean and spread, dimmed a little with range (``kitti``: and
+        KITTI's returns of reflectance 0)."""
+        sp = self.spec
+        m = len(cls)
+        if sp.reflectance_model == "kitti":
+            r = self.kref_mean[cls] + self.kref_std[cls] * self._normal[o3:o3 + m]
+        else:
+            r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
-        out = np.empty((m, 4), np.float32)
-        for r_ in range(3):
-            np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
-        np.clip(r, 0.0, 0.99, out=out[:, 3])
-        return out, label
+        np.clip(r, 0.0, 0.99, out=r)
+        if sp.reflectance_model == "kitti":
+            z = self.kref_zero[cls]
+            far = np.where(self._asphalt[cls], 0.95 * np.clip((th - 24.0) / 14.0, 0, 1), 0.8 * np.clip((th - 30.0) / 60.0, 0, 1))
+            z = z + (1 - z) * far.astype(np.float32)
+            r[self._uniform[o4:o4 + m] < z] = 0.0
+        return r
