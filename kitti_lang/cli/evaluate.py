@@ -31,20 +31,40 @@ def register(app: typer.Typer) -> None:
         jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
         root: Path = root_option(),
         out: Path = typer.Option(Path("reports"), help="Folder for table6.md, table6.csv, table6.png."),
+        label_noise: str = typer.Option("", "--label-noise", help="Realism axis: shares (0-1) of the map's "
+                                        "class-boundary voxels given a neighbour's class, e.g. 0.1,0.3."),
+        map_every: str = typer.Option("", "--map-every", help="Realism axis: maps from every n-th scan only, e.g. 2,4."),
+        map_poses: str = typer.Option("", "--map-poses", help="Realism axis: maps registered with these pose sources "
+                                      "instead of ground truth: kiss-icp (and/or semantickitti)."),
     ) -> None:
         """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
         waypoint and judge it (correct branch). Writes CSV, a Markdown table with the paper's row beside
         ours and 95 % confidence intervals, and a PNG plot.
 
+        Realism axes (--label-noise, --map-every, --map-poses) add map conditions, each varied alone beside
+        the clean map; their rows go to table6-axes.csv / table6-axes.md, and table6.* hold the clean map's
+        rows exactly as without them.
+
         Example: kitti-lang sweep --seqs 00,01,02,03 --jobs 2
+        Example: kitti-lang sweep --jobs 2 --label-noise 0.1,0.3 --map-every 4 --map-poses kiss-icp
         """
         from kitti_lang.eval.report import sweep_markdown, sweep_plot
-        from kitti_lang.eval.sweep import SweepSettings, run_sweep, summarise
+        from pydantic import ValidationError
 
-        st = SweepSettings(seqs=_csv_list(seqs), angles=[float(a) for a in _csv_list(angles)],
-                           lateral=[float(a) for a in _csv_list(lateral)], models=_csv_list(models), seeds=seeds, seed=seed)
+        from kitti_lang.errors import ConfigError
+        from kitti_lang.eval.sweep import SweepSettings, axes_markdown, run_sweep, split_conditions, summarise, summarise_conditions
+
+        try:
+            st = SweepSettings(seqs=_csv_list(seqs), angles=[float(a) for a in _csv_list(angles)],
+                               lateral=[float(a) for a in _csv_list(lateral)], models=_csv_list(models), seeds=seeds,
+                               seed=seed, label_noise=[float(x) for x in _csv_list(label_noise)],
+                               map_every=[int(x) for x in _csv_list(map_every)], map_poses=_csv_list(map_poses))
+        except (ValidationError, ValueError) as e:
+            msg = e.errors()[0] if isinstance(e, ValidationError) else {"loc": ("option",), "msg": str(e)}
+            raise ConfigError(f"sweep: {'.'.join(str(x) for x in msg['loc'])}: {msg['msg']}") from None
         with progress_bar() as prog:
             df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog)
+        df, axes = split_conditions(df)
         for k, v in sources.items():
             console.print(f"sequence {k}: {v['kind']} at {v['root']}")
         out.mkdir(parents=True, exist_ok=True)
@@ -57,6 +77,18 @@ def register(app: typer.Typer) -> None:
         for model in st.models:
             g = allrows[allrows["model"] == model].sort_values("angle")
             console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+        if axes is not None:
+            axes.to_csv(out / "table6-axes.csv", index=False)
+            sc = summarise_conditions(df, axes)
+            from kitti_lang.eval.sweep import condition_notes
+
+            notes = condition_notes(st, str(root) if root else None)
+            (out / "table6-axes.md").write_text(axes_markdown(sc, _command(), st.model_dump(mode="json"), sources, notes))
+            for name in sc["map"].unique():
+                for model in st.models:
+                    g = sc[(sc["map"] == name) & (sc["model"] == model)].sort_values("angle")
+                    console.print(f"{name:24s} {model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+            console.print(f"wrote {out / 'table6-axes.md'}, {out / 'table6-axes.csv'}")
         from kitti_lang.eval.report import write_summary
 
         console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}, {write_summary(out)}")

@@ -17,7 +17,7 @@ import zlib
 from dataclasses import dataclass
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 PAPER_TABLE_VI = {0: 100.0, 10: 95.8, 20: 93.3, 30: 88.3, 40: 85.0, 50: 79.1, 60: 79.1}
 
@@ -32,6 +32,75 @@ class SweepSettings(BaseModel):
     seeds: int = Field(2, ge=1, description="decision-point placements per junction")
     before_m: tuple[float, float] = Field((8.0, 18.0), description="range of distances before the junction centre")
     seed: int = 0
+    # realism axes: each value is one more map condition beside the clean map (ground-truth poses, every scan,
+    # the labels as simulated), varied alone; none by default (the sweep of Table VI)
+    label_noise: list[float] = Field([], description="shares (0-1) of the map's class-boundary voxels whose class is "
+                                     "flipped to a neighbour's")
+    map_every: list[int] = Field([], description="maps registered from every n-th present scan only")
+    map_poses: list[str] = Field([], description="maps registered with these pose sources instead of ground truth "
+                                 "(kiss-icp); the car is localised in that map relative to its nearest scan")
+
+    @field_validator("label_noise")
+    @classmethod
+    def _shares(cls, v):
+        bad = [x for x in v if not 0.0 < x <= 1.0]
+        if bad:
+            raise ValueError(f"label noise shares must be in (0, 1], got {bad}")
+        return v
+
+    @field_validator("map_every")
+    @classmethod
+    def _every(cls, v):
+        bad = [x for x in v if x < 2]
+        if bad:
+            raise ValueError(f"map_every values must be >= 2 (1 is the clean map), got {bad}")
+        return v
+
+    @field_validator("map_poses")
+    @classmethod
+    def _poses(cls, v):
+        bad = [x for x in v if x not in ("kiss-icp", "semantickitti")]
+        if bad:
+            raise ValueError(f"map_poses must be kiss-icp or semantickitti (gt is the clean map), got {bad}")
+        return v
+
+
+@dataclass(frozen=True)
+class MapCondition:
+    """How the sweep's map is made: pose source, scan spacing and label noise (the default is the clean map)."""
+
+    poses: str = "gt"
+    every: int = 1
+    label_noise: float = 0.0
+
+    @property
+    def is_clean(self) -> bool:
+        return self == MapCondition()
+
+    @property
+    def name(self) -> str:
+        if self.is_clean:
+            return "clean map"
+        parts = []
+        if self.poses != "gt":
+            parts.append(f"{self.poses} poses")
+        if self.every != 1:
+            parts.append(f"every {self.every} scans")
+        if self.label_noise:
+            parts.append(f"label noise {self.label_noise:g}")
+        return ", ".join(parts)
+
+    def as_dict(self) -> dict:
+        return {"map_poses": self.poses, "map_every": self.every, "label_noise": self.label_noise}
+
+
+def map_conditions(settings: SweepSettings) -> list[MapCondition]:
+    """The clean map first, then one condition per realism-axis value."""
+    out = [MapCondition()]
+    out += [MapCondition(label_noise=float(x)) for x in settings.label_noise]
+    out += [MapCondition(every=int(n)) for n in settings.map_every]
+    out += [MapCondition(poses=p) for p in settings.map_poses]
+    return list(dict.fromkeys(out))
 
 
 @dataclass(frozen=True)
@@ -46,6 +115,7 @@ class DecisionPoint:
     yaw: float
     before_m: float
     seed: int
+    frame: int = -1  # the recorded frame the car is placed at
 
 
 def decision_points(seq: str, ann, velo2world: np.ndarray, graph, settings: SweepSettings) -> list[DecisionPoint]:
@@ -69,7 +139,7 @@ def decision_points(seq: str, ann, velo2world: np.ndarray, graph, settings: Swee
                 fi = int(np.searchsorted(s, s[fj] - d))
                 fi = max(route.start_frame, min(fi, fj))
                 out.append(DecisionPoint(seq, route.id, i, wp.token, wp.junction, float(P[fi, 0]), float(P[fi, 1]),
-                                         float(yaw[fi]), round(float(s[fj] - s[fi]), 2), k))
+                                         float(yaw[fi]), round(float(s[fj] - s[fi]), 2), k, fi))
     return out
 
 
@@ -80,17 +150,22 @@ def perturbed(dp: DecisionPoint, angle_deg: float, lateral_m: float) -> tuple[fl
     return x, y, dp.yaw + math.radians(angle_deg)
 
 
-def evaluate_points(db, graph, predictor, points: list[DecisionPoint], settings: SweepSettings, model: str) -> list[dict]:
+def evaluate_points(db, graph, predictor, points: list[DecisionPoint], settings: SweepSettings, model: str,
+                    condition: MapCondition | None = None, to_map=None) -> list[dict]:
+    """Judged rows of every perturbed pose of ``points``. ``to_map(pose, frame)`` turns a ground-truth pose into
+    the pose the map is queried at (a map registered with other poses); the judgement stays in the true world."""
     from kitti_lang.waypoint.metrics import judge
 
     rows = []
     occ = predictor.input_kind != "semantic"
+    extra = {} if condition is None or condition.is_clean else {"map": condition.name, **condition.as_dict()}
     for dp in points:
         for a in settings.angles:
             for sign in ((1,) if a == 0 else (1, -1)):
                 for lat in settings.lateral:
                     pose = perturbed(dp, sign * a, lat)
-                    view = db.occupancy(*pose, predictor.spec) if occ else db.bev(*pose, predictor.spec)
+                    q = pose if to_map is None else to_map(pose, dp.frame)
+                    view = db.occupancy(*q, predictor.spec) if occ else db.bev(*q, predictor.spec)
                     pred = predictor.predict(view, dp.token)
                     j = judge(graph, pose, dp.token, pred.waypoint_ego, heading=dp.yaw, spec=predictor.spec)
                     if j is None:
@@ -100,7 +175,8 @@ def evaluate_points(db, graph, predictor, points: list[DecisionPoint], settings:
                                  "angle": a, "sign": sign, "lateral_m": lat, "correct": bool(j.correct),
                                  "decision": j.decision, "option": j.option, "pred_label": j.pred_label,
                                  "distance_m": round(j.distance_m, 3),
-                                 "wp_x": round(float(pred.waypoint_ego[0]), 3), "wp_y": round(float(pred.waypoint_ego[1]), 3)})
+                                 "wp_x": round(float(pred.waypoint_ego[0]), 3), "wp_y": round(float(pred.waypoint_ego[1]), 3),
+                                 **extra})
     return rows
 
 
@@ -117,9 +193,8 @@ def road_graph_for(seq_obj, info):
 
 
 def sweep_job(job: tuple[str, str, dict, str | None]) -> tuple[list[dict], dict]:
-    """One (sequence, model): returns the judged rows and the data source description."""
+    """One (sequence, model): returns the judged rows (every map condition) and the data source description."""
     seq, model, settings_json, root = job
-    from kitti_lang.mapdb import MapDB
     from kitti_lang.replay.annotations import load_annotations
     from kitti_lang.sources import open_sequence
     from kitti_lang.waypoint import WaypointPredictor
@@ -128,21 +203,119 @@ def sweep_job(job: tuple[str, str, dict, str | None]) -> tuple[list[dict], dict]
     sq, info = open_sequence(seq, root)
     graph = road_graph_for(sq, info)
     v2w = sq.velo2world("gt")
-    db = MapDB.for_sequence(sq, info, poses="gt")
     predictor = WaypointPredictor.load(model)
     points = decision_points(sq.seq, load_annotations(sq.seq), v2w, graph, settings)
-    return evaluate_points(db, graph, predictor, points, settings, model), info.as_dict()
+    rows = []
+    for cond in map_conditions(settings):
+        db, to_map = condition_map(sq, info, cond, settings.seed)
+        rows += evaluate_points(db, graph, predictor, points, settings, model, cond, to_map)
+    return rows, info.as_dict()
+
+
+def condition_map(sq, info, cond: MapCondition, seed: int = 0, progress=None):
+    """``(MapDB, to_map)`` of a map condition: the database (built into the cache on first use) and the function
+    taking a ground-truth pose at a frame to the pose the car has in that map (None: the same pose)."""
+    from kitti_lang.mapdb import MapDB
+
+    frames = None if cond.every == 1 else sq.frames[::cond.every]
+    db = MapDB.for_sequence(sq, info, poses=cond.poses, frames=frames, progress=progress)
+    if cond.label_noise:
+        db = with_label_noise(db, cond.label_noise, seed)
+    to_map = None
+    if cond.poses != "gt":
+        to_map = localiser(sq.velo2world("gt"), sq.velo2world(cond.poses), db.frames)
+    return db, to_map
+
+
+def localiser(gt: np.ndarray, est: np.ndarray, frames: np.ndarray):
+    """``to_map(pose, frame)``: a ground-truth planar pose near ``frame`` in the frame of the estimated poses,
+    through the nearest registered frame ``k``: ``est[k] @ inv(gt[k]) @ pose`` (the car knows where it is
+    relative to the scan it last matched, and the map's drift up to that scan is the map's)."""
+    from kitti_lang.frames import invert, se2_to_se3, se3_to_se2
+
+    frames = np.asarray(frames, np.int64)
+    corr = {}
+
+    def to_map(pose, frame):
+        k = int(frames[np.argmin(np.abs(frames - int(frame)))])
+        C = corr.get(k)
+        if C is None:
+            C = corr[k] = est[k] @ invert(gt[k])
+        T = se2_to_se3(*pose, z=float(gt[k][2, 3]))
+        return se3_to_se2(C @ T)
+
+    return to_map
+
+
+def with_label_noise(db, share: float, seed: int = 0):
+    """A copy of the map whose voxels at class boundaries take, with probability ``share``, the class of a
+    neighbouring voxel of another BEV channel (4-neighbours at the same height), like SemanticKITTI's
+    annotation errors at object and ground borders. Deterministic in (map, share, seed)."""
+    from kitti_lang.data.labels import default_taxonomy
+
+    xyz, cls, _ = db.points_world()
+    cls = np.asarray(cls)
+    vs = db.settings.voxel_size
+    q = np.floor(np.asarray(xyz, np.float64) / vs).astype(np.int64) + (1 << 20)
+    key = (q[:, 0] << 42) | (q[:, 1] << 21) | q[:, 2]
+    order = np.argsort(key, kind="stable")
+    ks = key[order]
+    ch = default_taxonomy().class_to_channel_lut[cls]
+    rng = np.random.default_rng([int(seed), int(round(share * 1e6)), len(cls)])
+    pick = np.full(len(cls), -1, np.int64)  # the neighbour whose class a boundary voxel would take
+    n_diff = np.zeros(len(cls), np.int64)
+    for off in rng.permutation([1 << 42, -(1 << 42), 1 << 21, -(1 << 21)]):
+        nk = key + off
+        pos = np.minimum(np.searchsorted(ks, nk), len(ks) - 1)
+        nb = order[pos]
+        diff = (ks[pos] == nk) & (ch[nb] != ch)
+        n_diff += diff
+        # reservoir choice among the differing neighbours: each is kept with probability 1 / (its count)
+        take = diff & (rng.random(len(cls)) * n_diff < 1.0)
+        pick[take] = nb[take]
+    boundary = pick >= 0
+    flip = boundary & (rng.random(len(cls)) < share)
+    new = cls.copy()
+    new[flip] = cls[pick[flip]]
+    note = (f"label noise {share:g} (seed {seed}): {int(flip.sum())} of {int(boundary.sum())} boundary voxels "
+            f"({boundary.mean():.1%} of the map) flipped")
+    return db.with_classes(new, note)
+
+
+def condition_notes(settings: SweepSettings, root: str | None = None) -> dict[str, str]:
+    """What each degraded map is, per sequence: the scans it holds, the flipped labels, the pose drift."""
+    from kitti_lang.sources import open_sequence
+
+    notes = {}
+    for seq in settings.seqs:
+        sq, info = open_sequence(seq, root)
+        for cond in map_conditions(settings)[1:]:
+            db, _ = condition_map(sq, info, cond, settings.seed)
+            parts = [f"{len(db.frames)} scans ({info.kind})"]
+            if cond.label_noise:
+                parts.append(str(db.meta["classes_replaced"]))
+            if cond.poses == "kiss-icp":
+                from kitti_lang.data.poses import kiss_icp_poses
+
+                _, rep = kiss_icp_poses(sq)
+                if rep is not None:
+                    parts.append(f"KISS-ICP over the present scans: ATE {rep.ate_rmse_m:.2f} m, drift "
+                                 f"{rep.translation_pct:.1f} % / {rep.rotation_deg_per_100m:.2f} deg per 100 m over "
+                                 f"{rep.path_length_m:.0f} m")
+            notes[f"{seq}, {cond.name}"] = "; ".join(parts)
+    return notes
 
 
 def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
     """Build the worlds and databases once, before workers start (they would race on the cache)."""
-    from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
 
     for seq in settings.seqs:
         sq, info = open_sequence(seq, root, progress=progress)
         road_graph_for(sq, info)
-        MapDB.for_sequence(sq, info, poses="gt", progress=progress)
+        for cond in map_conditions(settings):
+            if not cond.label_noise:
+                condition_map(sq, info, cond, settings.seed, progress)
 
 
 def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, progress=None):
@@ -179,3 +352,56 @@ def summarise(df) -> "pd.DataFrame":
         out.append({"model": model, "angle": angle, "lateral_m": lat, "n": n, "correct": k, "acc": 100 * k / n,
                     "lo": 100 * lo, "hi": 100 * hi})
     return pd.DataFrame(out)
+
+
+def split_conditions(df):
+    """(rows of the clean map, rows of the other map conditions or None): the clean rows are exactly those of a
+    sweep without realism axes (same columns, same values)."""
+    if "map" not in df.columns:
+        return df, None
+    clean = df[df["map"].isna()].drop(columns=["map", "map_poses", "map_every", "label_noise"])
+    return clean.reset_index(drop=True), df[df["map"].notna()].reset_index(drop=True)
+
+
+def summarise_conditions(clean, axes) -> "pd.DataFrame":
+    """Accuracy (%) with Wilson 95 % CI per map condition, model and angle (the clean map first)."""
+    import pandas as pd
+
+    from kitti_lang.eval.stats import wilson_interval
+
+    out = []
+    parts = [("clean map", clean)] + ([(m, g) for m, g in axes.groupby("map", sort=False)] if axes is not None else [])
+    for name, d in parts:
+        for (model, angle), g in d.groupby(["model", "angle"]):
+            k, n = int(g["correct"].sum()), len(g)
+            lo, hi = wilson_interval(k, n)
+            out.append({"map": name, "model": model, "angle": angle, "n": n, "correct": k, "acc": 100 * k / n,
+                        "lo": 100 * lo, "hi": 100 * hi})
+    return pd.DataFrame(out)
+
+
+def axes_markdown(summary, command: str, settings: dict, sources: dict, notes: dict | None = None) -> str:
+    """Table VI on degraded maps: one row per (map condition, model), the clean map first."""
+    from kitti_lang.eval.report import provenance
+
+    angles = sorted({int(a) for a in summary["angle"]})
+    lines = ["# Table VI on degraded maps: correct waypoints (%) per map condition", "",
+             "The same decision points, perturbations and judge as `table6.md`; only the map the BEVs are read from "
+             "changes, one realism axis at a time: **label noise** (a share of the voxels at class boundaries takes "
+             "a neighbour's class), **map sparsity** (every n-th scan only), **KISS-ICP poses** (the map registered "
+             "with KISS-ICP odometry; the car is placed in that map relative to its nearest scan, and judged in the "
+             "true world).", "",
+             "| map | model | " + " | ".join(f"{a}°" for a in angles) + " |", "|---|---|" + "---|" * len(angles),
+             "| paper (KITTI) | CNN-D | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles) + " |"]
+    for name in summary["map"].unique():
+        for model in [m for m in ("cnn-d", "ed", "ed-nosem") if m in set(summary["model"])]:
+            g = summary[(summary["map"] == name) & (summary["model"] == model)].set_index("angle")
+            if g.empty:
+                continue
+            lines.append(f"| {name} | {model} | " + " | ".join(
+                f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}]" if a in g.index else "–"
+                for a in angles) + " |")
+    if notes:
+        lines += ["", "Maps:", ""] + [f"- {k}: {v}" for k, v in notes.items()]
+    lines += ["", provenance(command, settings, sources)]
+    return "\n".join(lines)

@@ -171,6 +171,15 @@ class MapDB:
         """All registered points: (xyz (N, 3) float32 world, class (N,) uint16, zrel (N,) float32), memory-mapped."""
         return self._a["xyz"], self._a["cls"], self._a["zrel"]
 
+    def with_classes(self, cls: np.ndarray, note: str = "") -> "MapDB":
+        """The same map with other per-point classes (same geometry and index), held in memory: e.g. a map
+        with label noise (:func:`kitti_lang.eval.sweep.with_label_noise`). ``note`` goes into its meta."""
+        cls = np.asarray(cls)
+        if cls.shape != self._a["cls"].shape:
+            raise KittiLangError(f"with_classes: expected {self._a['cls'].shape} classes (one per point), got {cls.shape}")
+        meta = {**self.meta, "classes_replaced": note or True}
+        return MapDB(self.path, meta, {**self._a, "cls": cls.astype(np.uint16)})
+
     # ---- spatial index -----------------------------------------------------------------------------------
     def tile_ranges(self, x: float, y: float, yaw: float, spec: BevSpec) -> tuple[np.ndarray, np.ndarray]:
         """Tile index ranges ``[lo, hi)`` (one per tile row) whose tiles cover the grid at pose (x, y, yaw)."""
