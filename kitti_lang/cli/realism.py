@@ -68,6 +68,12 @@ def register(app: typer.Typer) -> None:
             sel = sel[(sel - sel[0]) % (sl.step or 1) == 0] if len(sel) else sel
         if len(sel) == 0:
             raise ConfigError(f"--frames {frames}: selects no frame with a real scan under {root}")
+        if twin_root is not None:
+            from kitti_lang.eval.realism import twin_profile_of
+
+            built = twin_profile_of(twin_root, seq)
+            if built != profiles[0]:
+                raise ConfigError(f"--twin-root {twin_root} was built with profile {built!r}, not --profile {profiles[0]!r}")
         results, twins = {}, {}
         with progress_bar() as prog:
             for p in profiles:

@@ -502,6 +502,18 @@ def twin_profiles() -> tuple[str, ...]:
     return tuple(PROFILES)
 
 
+def twin_profile_of(root: str | Path, seq: str) -> str:
+    """The realism profile a synthetic world under ``root`` was built with (``synth.json``; older worlds: clean)."""
+    import json
+
+    meta = Path(root) / "sequences" / seq / "synth.json"
+    try:
+        p = json.loads(meta.read_text()).get("profile", "clean")
+    except (OSError, ValueError):
+        raise KittiLangError(f"{meta}: not a synthetic world written by kitti-lang (no readable synth.json)") from None
+    return str(p.get("name", "clean") if isinstance(p, dict) else p)
+
+
 def twin_for_frames(seq: str, frames: Sequence[int], profile: str = "clean", seed: int = 0,
                     progress: Progress | None = None) -> Path:
     """The data root of ``seq``'s digital twin with scans at exactly ``frames`` (every one of them, unlike the
@@ -526,11 +538,12 @@ def twin_for_frames(seq: str, frames: Sequence[int], profile: str = "clean", see
     takes_profile = "profile" in inspect.signature(sb.build_twin).parameters
     if profile != "clean" and not takes_profile:
         raise ConfigError(f"--profile {profile!r}: build_twin of this version takes no profile")
-    key = {"twin": sb.twin_key(seq, 1, seed), "frames": fr}
+    # the profile is always named when the generator takes one: an unnamed one would follow $KITTI_LANG_PROFILE
+    kw = {"profile": profile} if takes_profile else {}
+    key = {"twin": sb.twin_key(seq, 1, seed, **kw), "frames": fr}
     if profile != "clean":
         key["profile"] = profile
     final = cache_dir() / "twins" / f"{seq}-frames-{stable_hash(key)}"
-    kw = {"profile": profile} if profile != "clean" else {}
 
     def build(tmp: Path):
         sb.build_twin(seq, tmp, slice(fr[0], fr[-1] + 1, step), seed, progress, **kw)
