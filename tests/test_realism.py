@@ -11,7 +11,7 @@ import pytest
 from kitti_lang.data.kitti import KittiSequence
 from kitti_lang.errors import KittiLangError
 from kitti_lang.eval.realism import (HDL64_ELEVATIONS, ScanSide, hist_distances, realism_summary, ring_of,
-                                     twin_for_frames, w1_samples)
+                                     rings_from_order, twin_for_frames, w1_samples)
 from kitti_lang.mapdb import MapDB, MapDBSettings, build_db
 
 from tests.conftest import SHARED_KITTI
@@ -19,11 +19,11 @@ from tests.conftest import SHARED_KITTI
 DRIVE00 = SHARED_KITTI / "drive00"
 FRAMES = [0, 1, 2]
 
-# The clean twin of 00 against drive00 at frames 0-2, measured at commit 46ccdef (the clean profile is
+# The clean twin of 00 against drive00 at frames 0-2, measured at commit 46ccdef (rings: after the ring-order change) (the clean profile is
 # byte-identical by rule, so these only move when the measurement changes). Bounds: the measured value
 # with a small margin; a twin that gets *less* real fails.
 CLEAN_00_FRAMES_0_2 = {
-    "points_per_scan": 0.016, "range": 2.07, "rings": 0.19, "near_3m": 0.0005, "reflectance": 0.025,
+    "points_per_scan": 0.016, "range": 2.07, "rings": 0.093, "near_3m": 0.0005, "reflectance": 0.025,
     "class_points": 0.447, "single_scan_road_iou": 0.634, "single_scan_class_l1": 0.261, "map_bev_road_iou": 0.561,
     "map_bev_class_l1": 0.473, "occupancy_share_l1": 0.414,
 }
@@ -123,9 +123,20 @@ def test_rings_from_elevation():
     pts = np.stack([(r * np.cos(el)).ravel(), np.zeros(3 * 64), (r * np.sin(el)).ravel()], 1)
     assert ring_of(pts).tolist() == list(range(64)) * 3
     assert ring_of(np.array([[10.0, 0.0, 5.0], [10.0, 0.0, -9.0]])).tolist() == [0, 63]  # beyond the ends
-    real = KittiSequence(DRIVE00, "00").scan(0)
+    seq = KittiSequence(DRIVE00, "00")
+    real = seq.scan(0)
     counts = np.bincount(ring_of(real), minlength=64)
     assert (counts > 200).sum() >= 60  # a real HDL-64E scan: returns on (nearly) every ring
+    # the elevation table is what the real scans' own ring order gives, and elevation binning agrees with it
+    for f in (0, 50, 100):
+        p = seq.scan(f)
+        order = rings_from_order(p)
+        assert order is not None
+        el = np.degrees(np.arctan2(p[:, 2], np.hypot(p[:, 0], p[:, 1])))
+        med = np.array([np.median(el[order == r]) for r in range(64)])
+        assert np.abs(med - HDL64_ELEVATIONS).max() < 0.3, f
+        # elevation binning of real returns is blurred by the lasers' offsets from the origin: a ring or so off
+        assert np.abs(ring_of(p) - order).mean() < 1.5
 
 
 def test_clean_twin_is_within_the_recorded_bounds(clean):
@@ -138,6 +149,9 @@ def test_clean_twin_is_within_the_recorded_bounds(clean):
     # the issue's observation: the twin's map is far more vegetation than the real one
     m = {x["measure"]: x for x in clean["measures"]}
     assert m["map_bev_class_l1"]["shares_twin"]["vegetation"] > 2 * m["map_bev_class_l1"]["shares_real"]["vegetation"]
+    # KITTI's scans and the twin's are stored ring by ring: every ring comes from the point order
+    assert "real: 3 of 3 scans by point order" in m["rings"]["summary"]
+    assert "twin: 3 of 3 scans by point order" in m["rings"]["summary"]
 
 
 def test_twin_for_frames_reuses_the_default_twins_scans(twin):

@@ -14,8 +14,10 @@ per scan (every frame of ``frames`` present on both sides)
     ``points_per_scan``    returns per scan: W1 between the per-frame counts, relative to the real median
     ``range``              range of every return: W1 (m) between the pooled distributions (KS and the L1
                            of 1 m histograms as well)
-    ``rings``              returns per laser ring, the ring derived from the elevation angle (nearest of the
-                           64 nominal HDL-64E elevations): L1 between the two mean ring profiles (shares)
+    ``rings``              returns per laser ring: from the point order where a scan is stored ring by ring
+                           as KITTI's are (exact), else from the elevation angle (nearest of the 64 HDL-64E
+                           laser elevations measured on real KITTI 00; exact for a simulator casting from the
+                           sensor origin): L1 between the two mean ring profiles (shares)
     ``near_3m``            share of returns closer than 3 m per scan: W1 between the per-frame shares
     ``reflectance``        reflectance of every return: W1 (KS, L1 of 0.02 histograms)
     ``class_points``       per-class point shares (SemanticKITTI ids) on the labelled frames: L1
@@ -51,9 +53,17 @@ from kitti_lang.errors import ConfigError, KittiLangError
 
 Progress = Callable[[int, int, str], None]
 
-#: nominal HDL-64E elevations (deg), top laser first: the KITTI car's two blocks of 32 lasers (the same
-#: table as :class:`kitti_lang.synth.lidar.LidarSpec`, which simulates them)
-HDL64_ELEVATIONS = np.r_[np.linspace(2.0, -8.33, 32), np.linspace(-8.87, -24.8, 32)]
+#: elevation (deg) of each of the 64 lasers of KITTI's HDL-64E, top first, measured on the real scans of 00
+#: (drive00 frames 0, 5, .., 100): a KITTI scan stores its points ring by ring, each ring counter-clockwise
+#: from azimuth 0, so the scan order gives every point's ring (:func:`rings_from_order`); the value is the
+#: median over the 21 scans of each ring's median elevation (spread between scans <= 0.11 deg).
+#: The spec sheet's nominal +2.0 .. -24.8 deg differs by up to 0.9 deg.
+HDL64_ELEVATIONS = np.array([
+    2.71, 2.36, 2.11, 1.68, 1.39, 1.00, 0.73, 0.34, 0.01, -0.40, -0.70, -1.02, -1.40, -1.75, -2.08, -2.44,
+    -2.75, -3.12, -3.38, -3.76, -4.06, -4.41, -4.75, -5.07, -5.50, -5.81, -6.13, -6.41, -6.77, -7.15, -7.37,
+    -7.75, -8.35, -8.87, -9.32, -9.70, -10.17, -10.78, -11.27, -11.69, -12.14, -12.56, -13.09, -13.61, -14.17,
+    -14.61, -15.11, -15.47, -16.10, -16.62, -17.18, -17.63, -18.14, -18.57, -18.99, -19.55, -20.06, -20.70,
+    -21.17, -21.60, -22.04, -22.68, -23.15, -23.68])
 NEAR_M = 3.0
 HEADINGS_DEG = (0.0, -30.0, 30.0, -60.0, 60.0)
 #: the issue's targets (single-scan BEV, averaged over the labelled frames)
@@ -138,7 +148,7 @@ def class_shares(img: np.ndarray, n: int = len(BEV_CHANNELS)) -> np.ndarray:
 # per scan
 def ring_of(points: np.ndarray, elevations: np.ndarray = HDL64_ELEVATIONS) -> np.ndarray:
     """Laser ring (0 = top) of each point, from its elevation angle seen from the sensor origin: the nearest
-    of the nominal elevations (points above the top or below the bottom laser go to that laser)."""
+    of the laser elevations (points above the top or below the bottom laser go to that laser)."""
     P = np.asarray(points)
     el = np.degrees(np.arctan2(P[:, 2], np.hypot(P[:, 0], P[:, 1])))
     e = np.asarray(elevations, np.float64)
@@ -146,6 +156,26 @@ def ring_of(points: np.ndarray, elevations: np.ndarray = HDL64_ELEVATIONS) -> np
     es = e[order]
     cut = (es[1:] + es[:-1]) / 2
     return order[np.searchsorted(cut, el)]
+
+
+def rings_from_order(points: np.ndarray, min_ring: int | None = None) -> np.ndarray | None:
+    """Ring of each point of a scan stored as KITTI stores them (ring by ring, each counter-clockwise from
+    azimuth 0): a new ring starts where the azimuth crosses 0 upwards, at least ``min_ring`` points (default:
+    a fifth of an average ring) after the last start. None when that does not give 64 rings."""
+    P = np.asarray(points)
+    if min_ring is None:
+        min_ring = max(50, len(P) // (5 * len(HDL64_ELEVATIONS)))
+    az = np.arctan2(P[:, 1], P[:, 0])
+    cand = np.flatnonzero((az[:-1] < 0) & (az[1:] >= 0) & (az[:-1] > -0.5)) + 1
+    starts, last = [], 0
+    for c in cand.tolist():
+        if c - last >= min_ring and len(P) - c >= min_ring:  # no sliver of a ring at either end
+            starts.append(c)
+            last = c
+    ring = np.zeros(len(P), np.int64)
+    ring[starts] = 1
+    ring = np.cumsum(ring)
+    return ring if len(starts) == len(HDL64_ELEVATIONS) - 1 else None
 
 
 @dataclass
@@ -160,6 +190,7 @@ class ScanSide:
     refl_hist: np.ndarray = field(default_factory=lambda: np.zeros(int(1.0 / _REFL_FINE) + 1, np.int64))
     class_counts: dict[int, int] = field(default_factory=dict)
     labelled_frames: list[int] = field(default_factory=list)
+    ring_by_order: int = 0  # scans whose rings came from the point order (the others: from elevation)
 
     def add(self, frame: int, scan: np.ndarray, sem: np.ndarray | None = None) -> None:
         P = np.asarray(scan)
@@ -167,7 +198,9 @@ class ScanSide:
         self.frames.append(int(frame))
         self.n_points.append(len(P))
         self.near_share.append(float(np.mean(r < NEAR_M)) if len(P) else float("nan"))
-        self.rings.append(np.bincount(ring_of(P), minlength=len(HDL64_ELEVATIONS)))
+        ring = rings_from_order(P)
+        self.ring_by_order += ring is not None
+        self.rings.append(np.bincount(ring_of(P) if ring is None else ring, minlength=len(HDL64_ELEVATIONS)))
         self.range_hist += np.bincount(np.minimum((r / _RANGE_FINE).astype(np.int64), len(self.range_hist) - 1),
                                        minlength=len(self.range_hist))
         refl = np.clip(P[:, 3].astype(np.float64), 0.0, 1.0)
@@ -223,9 +256,11 @@ def scan_measures(real: ScanSide, twin: ScanSide) -> list[Measure]:
     pr, pt = np.mean(real.rings, 0), np.mean(twin.rings, 0)
     d = share_l1(pr, pt)
     worst = int(np.argmax(np.abs(pr / max(pr.sum(), 1) - pt / max(pt.sum(), 1))))
+    how = "; ".join(f"{side}: {k} of {n} scans by point order, the rest by elevation" for side, k, n in
+                    (("real", real.ring_by_order, len(real.frames)), ("twin", twin.ring_by_order, len(twin.frames))))
     out.append(Measure("rings", "scan", "rings with >= 1 % of the returns", float(np.sum(pr > 0.01 * pr.sum())),
                        float(np.sum(pt > 0.01 * pt.sum())), d, "L1 of mean returns-per-ring shares",
-                       f"returns per ring (ring from elevation): L1 {d:.3f} between the ring profiles; largest gap at "
+                       f"returns per ring ({how}): L1 {d:.3f} between the ring profiles; largest gap at "
                        f"ring {worst} ({HDL64_ELEVATIONS[worst]:+.1f} deg): real {pr[worst]:,.0f}, twin {pt[worst]:,.0f} "
                        "returns a scan", {"ks": ks_samples(np.repeat(np.arange(64), np.round(pr).astype(int)),
                                                            np.repeat(np.arange(64), np.round(pt).astype(int)))}))

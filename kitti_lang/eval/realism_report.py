@@ -98,10 +98,12 @@ def markdown(results: dict[str, dict], info: dict) -> str:
               "- Per scan: every return of every frame; W1 (Wasserstein-1) and KS from the pooled distributions "
               "(0.05 m and 0.002 bins), histogram L1 from 1 m / 0.02 bins. Points per scan and the share closer "
               "than 3 m compare the per-frame values (W1 over frames).",
-              "- Rings: the ring of a return is the nearest of the 64 nominal HDL-64E elevations to its elevation "
-              "angle from the sensor origin. Real lasers sit a few centimetres off that origin, so a near real "
-              "return can land one ring off (and returns above +2 deg count to the top ring); the twin casts from "
-              "the origin. The ring distance therefore has a floor above 0 even for a perfect twin.",
+              "- Rings: a real KITTI scan stores its points ring by ring, each counter-clockwise from azimuth 0, so "
+              "the point order gives every return's ring exactly. Where a scan does not (a simulated scan whose "
+              "sparse rings defeat that split) the ring is the nearest of the 64 laser elevations measured on "
+              "drive00's scans to the return's elevation angle, which is exact for a simulator casting from the "
+              "sensor origin. (Elevation binning of real returns is not: the lasers sit centimetres off the origin, "
+              "and about half the real returns land a ring off.) The summary line says which method each side used.",
               "- Per-class point shares: SemanticKITTI ids of the labelled frames, L1 between share vectors (0..2).",
               "- BEV class shares: share of all 128 x 128 cells per channel, unlabelled (sidewalks, unseen) included; "
               "L1 between the two vectors (0..2). IoU per channel; a channel absent on both sides is left out.",
