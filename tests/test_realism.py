@@ -11,7 +11,7 @@ import pytest
 from kitti_lang.data.kitti import KittiSequence
 from kitti_lang.errors import KittiLangError
 from kitti_lang.eval.realism import (HDL64_ELEVATIONS, ScanSide, hist_distances, realism_summary, ring_of,
-                                     rings_from_order, twin_for_frames, w1_samples)
+                                     rings_from_elevation_clusters, rings_from_order, twin_for_frames, w1_samples)
 from kitti_lang.mapdb import MapDB, MapDBSettings, build_db
 
 from tests.conftest import SHARED_KITTI
@@ -137,6 +137,16 @@ def test_rings_from_elevation():
         assert np.abs(med - HDL64_ELEVATIONS).max() < 0.3, f
         # elevation binning of real returns is blurred by the lasers' offsets from the origin: a ring or so off
         assert np.abs(ring_of(p) - order).mean() < 1.5
+        assert rings_from_elevation_clusters(p) is None  # no sharp clusters in a real scan
+    # a simulated scan: the twin's elevation clusters are its lasers, the same rings as its point order
+    twin = KittiSequence(twin_for_frames("00", FRAMES, "clean"), "00").scan(0)
+    shuffled = twin[np.random.default_rng(0).permutation(len(twin))]
+    assert rings_from_order(shuffled) is None
+    by_cluster = rings_from_elevation_clusters(shuffled)
+    order = rings_from_order(twin)
+    assert by_cluster is not None and order is not None
+    # (the order split sits at azimuth 0, the simulator's lasers start a few hundredths of a degree off it)
+    assert np.abs(np.bincount(by_cluster, minlength=64) - np.bincount(order, minlength=64)).sum() < 1e-3 * len(twin)
 
 
 def test_clean_twin_is_within_the_recorded_bounds(clean):
@@ -150,8 +160,7 @@ def test_clean_twin_is_within_the_recorded_bounds(clean):
     m = {x["measure"]: x for x in clean["measures"]}
     assert m["map_bev_class_l1"]["shares_twin"]["vegetation"] > 2 * m["map_bev_class_l1"]["shares_real"]["vegetation"]
     # KITTI's scans and the twin's are stored ring by ring: every ring comes from the point order
-    assert "real: 3 of 3 scans by point order" in m["rings"]["summary"]
-    assert "twin: 3 of 3 scans by point order" in m["rings"]["summary"]
+    assert "real: 3 by point order; twin: 3 by point order" in m["rings"]["summary"]
 
 
 def test_twin_for_frames_reuses_the_default_twins_scans(twin):

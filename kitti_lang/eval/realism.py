@@ -15,9 +15,9 @@ per scan (every frame of ``frames`` present on both sides)
     ``range``              range of every return: W1 (m) between the pooled distributions (KS and the L1
                            of 1 m histograms as well)
     ``rings``              returns per laser ring: from the point order where a scan is stored ring by ring
-                           as KITTI's are (exact), else from the elevation angle (nearest of the 64 HDL-64E
-                           laser elevations measured on real KITTI 00; exact for a simulator casting from the
-                           sensor origin): L1 between the two mean ring profiles (shares)
+                           as KITTI's are (exact), else from the 64 clusters of elevation of a scan cast from
+                           one origin (a simulator; exact), else the nearest of the 64 HDL-64E laser
+                           elevations measured on real KITTI 00: L1 between the two mean ring profiles (shares)
     ``near_3m``            share of returns closer than 3 m per scan: W1 between the per-frame shares
     ``reflectance``        reflectance of every return: W1 (KS, L1 of 0.02 histograms)
     ``class_points``       per-class point shares (SemanticKITTI ids) on the labelled frames: L1
@@ -178,6 +178,21 @@ def rings_from_order(points: np.ndarray, min_ring: int | None = None) -> np.ndar
     return ring if len(starts) == len(HDL64_ELEVATIONS) - 1 else None
 
 
+def rings_from_elevation_clusters(points: np.ndarray, gap_deg: float = 0.08) -> np.ndarray | None:
+    """Ring of each point of a scan cast from one origin (a simulated LiDAR): every laser's returns share one
+    elevation, so the sorted elevations fall into clusters separated by more than ``gap_deg``; with 64 of them,
+    the ring is the cluster's rank from the top. None otherwise (a real scan: its lasers sit off the origin)."""
+    P = np.asarray(points)
+    el = np.degrees(np.arctan2(P[:, 2], np.hypot(P[:, 0], P[:, 1])))
+    order = np.argsort(-el, kind="stable")
+    cut = np.flatnonzero(-np.diff(el[order]) > gap_deg)
+    if len(cut) != len(HDL64_ELEVATIONS) - 1:
+        return None
+    ring = np.empty(len(P), np.int64)
+    ring[order] = np.repeat(np.arange(len(cut) + 1), np.diff(np.r_[0, cut + 1, len(P)]))
+    return ring
+
+
 @dataclass
 class ScanSide:
     """Accumulated per-scan statistics of one side (real or twin)."""
@@ -190,7 +205,7 @@ class ScanSide:
     refl_hist: np.ndarray = field(default_factory=lambda: np.zeros(int(1.0 / _REFL_FINE) + 1, np.int64))
     class_counts: dict[int, int] = field(default_factory=dict)
     labelled_frames: list[int] = field(default_factory=list)
-    ring_by_order: int = 0  # scans whose rings came from the point order (the others: from elevation)
+    ring_methods: dict[str, int] = field(default_factory=dict)  # scans per ring method (order, clusters, table)
 
     def add(self, frame: int, scan: np.ndarray, sem: np.ndarray | None = None) -> None:
         P = np.asarray(scan)
@@ -198,9 +213,13 @@ class ScanSide:
         self.frames.append(int(frame))
         self.n_points.append(len(P))
         self.near_share.append(float(np.mean(r < NEAR_M)) if len(P) else float("nan"))
-        ring = rings_from_order(P)
-        self.ring_by_order += ring is not None
-        self.rings.append(np.bincount(ring_of(P) if ring is None else ring, minlength=len(HDL64_ELEVATIONS)))
+        ring, how = rings_from_order(P), "order"
+        if ring is None:
+            ring, how = rings_from_elevation_clusters(P), "clusters"
+        if ring is None:
+            ring, how = ring_of(P), "table"
+        self.ring_methods[how] = self.ring_methods.get(how, 0) + 1
+        self.rings.append(np.bincount(ring, minlength=len(HDL64_ELEVATIONS)))
         self.range_hist += np.bincount(np.minimum((r / _RANGE_FINE).astype(np.int64), len(self.range_hist) - 1),
                                        minlength=len(self.range_hist))
         refl = np.clip(P[:, 3].astype(np.float64), 0.0, 1.0)
@@ -256,8 +275,9 @@ def scan_measures(real: ScanSide, twin: ScanSide) -> list[Measure]:
     pr, pt = np.mean(real.rings, 0), np.mean(twin.rings, 0)
     d = share_l1(pr, pt)
     worst = int(np.argmax(np.abs(pr / max(pr.sum(), 1) - pt / max(pt.sum(), 1))))
-    how = "; ".join(f"{side}: {k} of {n} scans by point order, the rest by elevation" for side, k, n in
-                    (("real", real.ring_by_order, len(real.frames)), ("twin", twin.ring_by_order, len(twin.frames))))
+    names = {"order": "point order", "clusters": "elevation clusters", "table": "elevation table"}
+    how = "; ".join(f"{side}: " + ", ".join(f"{k} by {names[m]}" for m, k in sorted(sd.ring_methods.items()))
+                    for side, sd in (("real", real), ("twin", twin)))
     out.append(Measure("rings", "scan", "rings with >= 1 % of the returns", float(np.sum(pr > 0.01 * pr.sum())),
                        float(np.sum(pt > 0.01 * pt.sum())), d, "L1 of mean returns-per-ring shares",
                        f"returns per ring ({how}): L1 {d:.3f} between the ring profiles; largest gap at "

@@ -99,11 +99,11 @@ def markdown(results: dict[str, dict], info: dict) -> str:
               "(0.05 m and 0.002 bins), histogram L1 from 1 m / 0.02 bins. Points per scan and the share closer "
               "than 3 m compare the per-frame values (W1 over frames).",
               "- Rings: a real KITTI scan stores its points ring by ring, each counter-clockwise from azimuth 0, so "
-              "the point order gives every return's ring exactly. Where a scan does not (a simulated scan whose "
-              "sparse rings defeat that split) the ring is the nearest of the 64 laser elevations measured on "
-              "drive00's scans to the return's elevation angle, which is exact for a simulator casting from the "
-              "sensor origin. (Elevation binning of real returns is not: the lasers sit centimetres off the origin, "
-              "and about half the real returns land a ring off.) The summary line says which method each side used.",
+              "the point order gives every return's ring exactly. A scan in another order that was cast from one "
+              "origin (a simulator) has 64 sharp elevation clusters, one per laser: the ring is the cluster's rank. "
+              "Otherwise the ring is the nearest of the 64 laser elevations measured on drive00's scans (real "
+              "returns binned that way land a ring off about half the time: the lasers sit centimetres off the "
+              "origin). The summary line says which method each side used.",
               "- Per-class point shares: SemanticKITTI ids of the labelled frames, L1 between share vectors (0..2).",
               "- BEV class shares: share of all 128 x 128 cells per channel, unlabelled (sidewalks, unseen) included; "
               "L1 between the two vectors (0..2). IoU per channel; a channel absent on both sides is left out.",
