@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '01'
 made_by:
   command: kitti-lang annotate --seq 01 --seed 0
-  road_graph: /tmp/klcache-lead/twins/01-88fd61b48cfcd955
+  road_graph: twin 01-88fd61b48cfcd955 (cache_dir()/twins)
   poses: gt
 routes:
 - id: 01-s01

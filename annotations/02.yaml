@@ -4,8 +4,11 @@ schema: kitti-lang/annotations-1
 seq: '02'
 made_by:
   command: kitti-lang annotate --seq 02 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/02-af6315836227cee8
+  road_graph: twin 02-af6315836227cee8 (cache_dir()/twins)
   poses: gt
+  check: kitti_lang.replay.drivable.check_route
+  dropped:
+  - 02-r04
 routes:
 - id: 02-r01
   start_frame: 74
@@ -112,49 +115,6 @@ routes:
     junction: null
   turns: 1
   length_m: 423.1
-- id: 02-r04
-  start_frame: 2027
-  end_frame: 2686
-  instruction: Go down this road and skip the first four rights and take the next one.
-  encoding:
-  - NR
-  - NR
-  - NR
-  - NR
-  - R
-  waypoints:
-  - frame: 2141
-    x: 704.76
-    y: -175.56
-    token: NR
-    junction: 63
-  - frame: 2218
-    x: 608.41
-    y: -161.24
-    token: NR
-    junction: 65
-  - frame: 2266
-    x: 545.36
-    y: -151.21
-    token: NR
-    junction: 67
-  - frame: 2384
-    x: 392.01
-    y: -134.81
-    token: NR
-    junction: 72
-  - frame: 2661
-    x: 231.03
-    y: -194.18
-    token: R
-    junction: 10
-  - frame: 2686
-    x: 241.24
-    y: -175.17
-    token: null
-    junction: null
-  turns: 1
-  length_m: 735.1
 - id: 02-r05
   start_frame: 2762
   end_frame: 3368

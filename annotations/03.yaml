@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '03'
 made_by:
   command: kitti-lang annotate --seq 03 --seed 0
-  road_graph: /tmp/klcache-lead/twins/03-bb25c3d26fe0200c
+  road_graph: twin 03-bb25c3d26fe0200c (cache_dir()/twins)
   poses: gt
 routes:
 - id: 03-r01

@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '04'
 made_by:
   command: kitti-lang annotate --seq 04 --seed 0
-  road_graph: /tmp/klcache-lead/twins/04-3340de247e8ca1e4
+  road_graph: twin 04-3340de247e8ca1e4 (cache_dir()/twins)
   poses: gt
 routes:
 - id: 04-s01

@@ -4,8 +4,11 @@ schema: kitti-lang/annotations-1
 seq: '05'
 made_by:
   command: kitti-lang annotate --seq 05 --seed 0
-  road_graph: /tmp/klcache-lead/twins/05-501ef987fd8a8d74
+  road_graph: twin 05-501ef987fd8a8d74 (cache_dir()/twins)
   poses: gt
+  dropped:
+  - 05-r02
+  check: kitti_lang.replay.drivable.check_route
 routes:
 - id: 05-s01
   start_frame: 34
@@ -51,68 +54,6 @@ routes:
     junction: null
   turns: 2
   length_m: 281.7
-- id: 05-r02
-  start_frame: 850
-  end_frame: 1866
-  instruction: Turn right at the next junction, after that skip the first two rights and take the next one and then take the
-    fourth left. Stop after the turn.
-  encoding:
-  - R
-  - NR
-  - NR
-  - R
-  - NL
-  - NL
-  - NL
-  - L
-  waypoints:
-  - frame: 914
-    x: 234.64
-    y: -2.66
-    token: R
-    junction: 5
-  - frame: 968
-    x: 233.94
-    y: -44.28
-    token: NR
-    junction: 18
-  - frame: 1050
-    x: 229.51
-    y: -105.52
-    token: NR
-    junction: 20
-  - frame: 1317
-    x: 153.65
-    y: -201.83
-    token: R
-    junction: 3
-  - frame: 1579
-    x: 175.01
-    y: 17.15
-    token: NL
-    junction: 4
-  - frame: 1615
-    x: 176.0
-    y: 52.94
-    token: NL
-    junction: 25
-  - frame: 1712
-    x: 172.99
-    y: 159.84
-    token: NL
-    junction: 27
-  - frame: 1854
-    x: 158.1
-    y: 245.81
-    token: L
-    junction: 7
-  - frame: 1866
-    x: 149.57
-    y: 247.2
-    token: null
-    junction: null
-  turns: 3
-  length_m: 789.4
 - id: 05-s05
   start_frame: 1961
   end_frame: 2026

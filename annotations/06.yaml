@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '06'
 made_by:
   command: kitti-lang annotate --seq 06 --seed 0
-  road_graph: /tmp/klcache-lead/twins/06-f9bd2d577847641e
+  road_graph: twin 06-f9bd2d577847641e (cache_dir()/twins)
   poses: gt
 routes:
 - id: 06-s01

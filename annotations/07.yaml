@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '07'
 made_by:
   command: kitti-lang annotate --seq 07 --seed 0
-  road_graph: /tmp/klcache-lead/twins/07-d03c559bad0fd15b
+  road_graph: twin 07-d03c559bad0fd15b (cache_dir()/twins)
   poses: gt
 routes:
 - id: 07-r01

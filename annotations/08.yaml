@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: 08
 made_by:
   command: kitti-lang annotate --seq 08 --seed 0
-  road_graph: /tmp/klcache-lead/twins/08-03176b4cf00b620e
+  road_graph: twin 08-03176b4cf00b620e (cache_dir()/twins)
   poses: gt
 routes:
 - id: 08-r01

@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: 09
 made_by:
   command: kitti-lang annotate --seq 09 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/09-c422ba9a64323a40
+  road_graph: twin 09-c422ba9a64323a40 (cache_dir()/twins)
   poses: gt
 routes:
 - id: 09-s01

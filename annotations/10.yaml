@@ -4,7 +4,7 @@ schema: kitti-lang/annotations-1
 seq: '10'
 made_by:
   command: kitti-lang annotate --seq 10 --seed 0
-  road_graph: /tmp/klcache-lead/twins/10-edc218831da6aa4f
+  road_graph: twin 10-edc218831da6aa4f (cache_dir()/twins)
   poses: gt
 routes:
 - id: 10-s01

@@ -12,43 +12,94 @@ from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
 def register(app: typer.Typer) -> None:
     @app.command()
     def annotate(
-        seq: str = seq_option("KITTI sequence 00-10 (its twin's road graph gives the junctions)."),
+        seq: str = typer.Option(None, "--seq", "-s", help="KITTI sequence 00-10 (its twin's road graph gives the junctions); "
+                                "with --check, default: every annotations/NN.yaml."),
         seed: int = typer.Option(0, help="Seed for route choice and wording."),
         out: Path = typer.Option(None, help="Output file (default: annotations/NN.yaml in the checkout)."),
+        check: bool = typer.Option(False, "--check", help="Check committed annotation files instead of writing one: every "
+                                   "route drivable as written (each junction passage and each turn of the drive "
+                                   "between the start and the destination named by a token). Exit 1 on a problem."),
+        file: Path = typer.Option(None, "--file", help="With --check: the annotation file to check (default: "
+                                  "annotations/NN.yaml)."),
     ) -> None:
         """Make route annotations (start/end frames, instruction, encoding, ground-truth waypoints) from
         the ground-truth trajectory and the twin's road graph: routes of 1-3 turns, plus straight routes past
-        junctions where the drive hardly turns. Review the file before committing it.
+        junctions where the drive hardly turns. Routes that are not drivable as written (a junction passage or a
+        turn no token names; see kitti_lang/replay/drivable.py) are dropped and listed. Review the file before
+        committing it.
 
-        Example: kitti-lang annotate --seq 00
+        Example: kitti-lang annotate --seq 00;  kitti-lang annotate --check
         """
+        from kitti_lang.errors import KittiLangError
         from kitti_lang.replay.annotations import (Annotations, annotations_dir, generate_routes, generate_skip_routes,
-                                                   save_annotations)
-        from kitti_lang.sources import open_sequence
-        from kitti_lang.synth.roadgraph import RoadGraph
+                                                   load_annotations, save_annotations)
+        from kitti_lang.replay.drivable import check_annotations, check_route, twin_drive
 
-        with progress_bar() as prog:
-            twin, info = open_sequence(seq, None, progress=prog)
-        if info.kind == "kitti":
-            from kitti_lang.synth.build import ensure_twin
+        if check:
+            try:
+                if file is not None:
+                    import yaml
 
-            twin_root = ensure_twin(twin.seq)
-        else:
-            twin_root = twin.root
-        graph = RoadGraph.load(twin_root / "sequences" / twin.seq / "roadgraph.json")
-        xy = twin.velo2world("gt")[:, :2, 3]
-        routes = generate_routes(twin.seq, xy, graph, seed=seed)
+                    raw = yaml.safe_load(file.read_text()) if file.is_file() else None
+                    name = seq or (raw or {}).get("seq")
+                    if name is None:
+                        raise KittiLangError(f"{file}: no such annotation file, or it names no seq")
+                    files = [(str(name), file)]
+                else:
+                    seqs = [seq] if seq else sorted(p.stem for p in annotations_dir().glob("*.yaml"))
+                    files = [(q, annotations_dir() / f"{q}.yaml") for q in seqs]
+                bad = total = 0
+                for q, path in files:
+                    ann = load_annotations(q, path)
+                    problems = check_annotations(ann)
+                    total += len(ann.routes)
+                    routes = sorted({p.route for p in problems})
+                    bad += len(routes)
+                    console.print(f"{path}: {len(ann.routes) - len(routes)}/{len(ann.routes)} routes drivable as written")
+                    for p in problems:
+                        console.print(f"  {path}: {p}")
+            except KittiLangError as e:
+                typer.secho(f"error: {e}", err=True, fg="red")
+                raise typer.Exit(1)
+            console.print(f"{total - bad}/{total} routes drivable as written")
+            if bad:
+                raise typer.Exit(1)
+            return
+        if seq is None:
+            typer.secho("error: --seq is required (or --check)", err=True, fg="red")
+            raise typer.Exit(2)
+        from kitti_lang.synth.build import TWIN_SEQUENCES, twin_key
+
+        seq = f"{int(seq):02d}" if seq.isdigit() else seq
+        if seq not in TWIN_SEQUENCES:
+            typer.secho(f"error: --seq {seq}: annotations are made for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} "
+                        "(their twins' road graphs give the junctions)", err=True, fg="red")
+            raise typer.Exit(1)
+        xy, graph = twin_drive(seq)  # the twin's road graph, derived as the twin build derives it (no scans needed)
+        routes = generate_routes(seq, xy, graph, seed=seed)
         if len(routes) < 3:  # a drive that hardly turns (01 is a motorway): add straight routes past junctions
-            skips = generate_skip_routes(twin.seq, xy, graph, seed=seed)
+            skips = generate_skip_routes(seq, xy, graph, seed=seed)
             used = [(r.start_frame, r.end_frame) for r in routes]
             routes += [r for r in skips if all(r.end_frame < a or r.start_frame > b for a, b in used)][: 6]
             routes.sort(key=lambda r: r.start_frame)
-        ann = Annotations(seq=twin.seq, made_by={"command": f"kitti-lang annotate --seq {twin.seq} --seed {seed}",
-                                                  "road_graph": str(twin_root), "poses": "gt"}, routes=routes)
-        path = save_annotations(ann, out or annotations_dir() / f"{twin.seq}.yaml")
+        kept = []
         for r in routes:
+            problems = check_route(r, xy, graph)
+            if problems:
+                console.print(f"[yellow]dropped[/yellow] {r.id} ({' '.join(r.encoding)}): not drivable as written")
+                for p in problems:
+                    console.print(f"  {p}")
+            else:
+                kept.append(r)
+        dropped = [r.id for r in routes if r not in kept]
+        ann = Annotations(seq=seq, made_by={"command": f"kitti-lang annotate --seq {seq} --seed {seed}",
+                                             "road_graph": f"twin {seq}-{twin_key(seq, 10, 0)} (cache_dir()/twins)",
+                                                  "poses": "gt", "check": "kitti_lang.replay.drivable.check_route",
+                                                  "dropped": dropped}, routes=kept)
+        path = save_annotations(ann, out or annotations_dir() / f"{seq}.yaml")
+        for r in kept:
             console.print(f"{r.id}  frames {r.start_frame}-{r.end_frame}  {r.length_m:6.0f} m  {' '.join(r.encoding):<16s} {r.instruction}")
-        console.print(f"wrote {len(routes)} routes to {path}")
+        console.print(f"wrote {len(kept)} routes to {path}" + (f" (dropped, not drivable: {', '.join(dropped)})" if dropped else ""))
 
     @app.command()
     def replay(
