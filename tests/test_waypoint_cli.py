@@ -60,3 +60,44 @@ def test_held_out_worlds_are_refused_as_training_worlds(tmp_path):
     r = _run("train", "wgn", "--model", "cnn-d", "--finetune", "05,01", "--out", str(tmp_path / "ck"))
     assert r.exit_code == 1 and "--finetune: 01 is a test world" in r.output
     assert not (tmp_path / "ck").exists()
+
+
+def test_selection_paths_refuse_test_worlds(tmp_path):
+    """No selection path reads a test world: training, wgn eval --select and the replay-settings selection refuse
+    them before building anything, with one line naming the option (issue 14)."""
+    from kitti_lang.eval.select_replay import check_worlds
+    from kitti_lang.waypoint.select import check_selection_worlds, default_selection_worlds
+
+    check_selection_worlds(default_selection_worlds())  # the validation worlds are the default and allowed
+    assert set(default_selection_worlds()) >= {"04", "08", "09", "10", "town1-seed7", "town2-seed23"}
+    check_worlds(["04", "08", "09", "10", "town1-seed11"])
+    for bad in ("00", "01", "02", "03", "town2", "town1-seed31", "town2-seed42", "town1-seed2"):
+        with pytest.raises(ConfigError, match=f"{bad} is a test world"):
+            check_selection_worlds(["09", bad])
+        with pytest.raises(ConfigError, match=f"{bad} is a test world"):
+            check_worlds(["04", bad])
+    r = _run("wgn", "eval", "--select", "--worlds", "09,town2", "--out", str(tmp_path / "e.json"))
+    assert r.exit_code == 1 and "--worlds: town2 is a test world" in r.output and len(r.output.strip().splitlines()) == 1
+    r = _run("wgn", "eval", "--select", "--checkpoint", str(tmp_path), "--worlds", "03", "--out", str(tmp_path / "e.json"))
+    assert r.exit_code == 1 and "03 is a test world" in r.output
+    r = _run("select-replay", "--worlds", "04,00", "--out", str(tmp_path / "s.json"))
+    assert r.exit_code == 1 and "--worlds: 00 is a test world" in r.output
+    r = _run("train", "wgn", "--model", "ed", "--worlds", "town1,02", "--out", str(tmp_path / "ck"))
+    assert r.exit_code == 1 and "02 is a test world" in r.output
+    assert not (tmp_path / "e.json").exists() and not (tmp_path / "s.json").exists()
+
+
+def test_selection_ranks_by_the_fixed_criterion():
+    from kitti_lang.waypoint.select import select
+
+    def model(dec, allc):
+        return {"worlds": {"09": {"by_yaw_decision": {0: (dec[0], 1.0, 100), 60: (dec[1], 1.0, 50)},
+                                  "by_yaw_all": {0: (allc, 1.0, 200), 60: (allc, 1.0, 200)}}}}
+
+    res = {"worlds": ["09"], "models": {"a": model((100.0, 80.0), 90.0), "b": model((95.0, 90.0), 80.0),
+                                        "c": model((90.0, 95.0), 95.0)}}
+    sel = select(res)
+    assert sel["ranking"] == ["c", "b", "a"] and sel["chosen"] == "c"  # mean over yaws 92.5 = 92.5 > 90; tie -> all
+    assert sel["scores"]["a"]["score"] == pytest.approx(90.0)
+    with pytest.raises(ConfigError, match="00 is a test world"):
+        select({**res, "worlds": ["09", "00"]})

@@ -153,7 +153,8 @@ def register(app: typer.Typer) -> None:
     def evaluate(
         models: str = typer.Option("cnn-d,ed,ed-nosem", "--models", help="Shipped models to evaluate (comma-separated)."),
         checkpoint: Optional[list[Path]] = typer.Option(None, "--checkpoint", help="Evaluate these checkpoint folders instead (repeatable)."),
-        worlds: str = typer.Option(DEFAULT_EVAL_WORLDS, "--worlds", help="Held-out worlds (never trained on)."),
+        worlds: Optional[str] = typer.Option(None, "--worlds", help="Worlds to evaluate on (default: the test worlds "
+                                             f"{DEFAULT_EVAL_WORLDS}; with --select: the validation worlds)."),
         poses: int = typer.Option(300, "--poses", min=1, help="Base poses per world (each at every yaw)."),
         yaws: str = typer.Option("0,10,20,30,40,50,60", "--yaws", help="|Yaw perturbations| in degrees."),
         out: Path = typer.Option(Path("outputs/wgn/eval.json"), "--out", "-o", help="Results JSON."),
@@ -161,9 +162,23 @@ def register(app: typer.Typer) -> None:
         title: Optional[str] = typer.Option(None, "--title", help="Heading of these results in the report."),
         no_snap: bool = typer.Option(False, "--no-snap", help="Also evaluate each CNN-D without road snapping "
                                      "(the network's own mean; an ablation, listed as '<name> (no snap)')."),
+        select: bool = typer.Option(False, "--select", help="Choose among the models / checkpoints: evaluate on "
+                                    "validation worlds only (test worlds are refused), rank them by the fixed "
+                                    "criterion of kitti_lang/waypoint/select.py and record the choice in the results."),
     ) -> None:
-        """Branch accuracy and waypoint distance per model, world, token and yaw perturbation."""
+        """Branch accuracy and waypoint distance per model, world, token and yaw perturbation.
+
+        Selection (choosing a checkpoint, an epoch, a setting): --select, on validation worlds only.
+        Example: kitti-lang wgn eval --select --checkpoint outputs/wgn/a --checkpoint outputs/wgn/b --out outputs/wgn/select.json
+        """
         try:
+            if select:
+                from kitti_lang.waypoint.select import check_selection_worlds, default_selection_worlds
+
+                world_list = _split(worlds) if worlds else default_selection_worlds()
+                check_selection_worlds(world_list)
+            else:
+                world_list = _split(worlds or DEFAULT_EVAL_WORLDS)
             from kitti_lang.waypoint.pipeline import evaluate as run_eval, save_results
             from kitti_lang.waypoint.predictor import WaypointPredictor
 
@@ -186,9 +201,13 @@ def register(app: typer.Typer) -> None:
                         preds[f"{name} (no snap)"] = raw
             yy = tuple(int(float(v)) for v in _split(yaws))
             with progress_bar() as prog:
-                res = run_eval(preds, _split(worlds), poses, yy, prog, log=lambda s: err_console.print(s))
+                res = run_eval(preds, world_list, poses, yy, prog, log=lambda s: err_console.print(s))
             res["command"] = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
             res["title"] = title
+            if select:
+                from kitti_lang.waypoint.select import select as rank
+
+                res["selection"] = rank(res)
             save_results(res, out)
             if report:
                 from kitti_lang.waypoint.report import write_report
@@ -197,6 +216,13 @@ def register(app: typer.Typer) -> None:
         except (KittiLangError, ValueError) as e:
             typer.secho(f"error: {e}", err=True, fg="red")
             raise typer.Exit(1)
+        if select:
+            sel = res["selection"]
+            console.print(f"selection on {', '.join(sel['worlds'])} ({sel['criterion']}):")
+            for k, name in enumerate(sel["ranking"]):
+                sc = sel["scores"][name]
+                console.print(f"  {k + 1}. {name}: {sc['score']:.2f} (all cases {sc['all']:.2f}; "
+                              f"{sc['n_decision']} decision pairs)" + ("  <- chosen" if name == sel["chosen"] else ""))
         console.print(f"results: {out}" + (f"; report: {report}" if report else ""))
 
     @wgn.command("report")

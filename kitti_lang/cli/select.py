@@ -1,0 +1,71 @@
+"""`kitti-lang select-replay`: choose the replay's pointer / waypoint settings on validation worlds only."""
+
+from __future__ import annotations
+
+import json
+import shlex
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from kitti_lang.cli.common import console, progress_bar
+from kitti_lang.errors import KittiLangError
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("select-replay")
+    def select_replay(
+        worlds: Optional[str] = typer.Option(None, "--worlds", help="Selection worlds, comma-separated (default: the "
+                                             "validation twins 04, 08, 09, 10 and town1/town2 of the validation seeds). "
+                                             "Test worlds are refused."),
+        variants: Optional[str] = typer.Option(None, "--variants", help="Variants to compare (default: all of "
+                                               "kitti_lang/eval/select_replay.py VARIANTS)."),
+        model: str = typer.Option("cnn-d", "--model", help="Waypoint network."),
+        town_routes: str = typer.Option("8,4,2", "--town-routes", help="Benchmark routes per town with 1, 2, 3 turns."),
+        jobs: int = typer.Option(1, "--jobs", min=1, max=8, help="Worker processes (results identical for any value)."),
+        out: Path = typer.Option(Path("outputs/selection/replay.json"), "--out", "-o", help="Results JSON."),
+        report: Optional[Path] = typer.Option(None, "--report", help="Also write the markdown page here "
+                                              "(e.g. reports/selection.md)."),
+    ) -> None:
+        """Drive the routes of the validation worlds with the current replay settings and each alternative, and
+        choose the one with the most successful episodes. Never reads a test world.
+
+        Example: kitti-lang select-replay --jobs 2 --report reports/selection.md
+        """
+        from kitti_lang.eval.select_replay import VARIANTS, check_worlds, run_selection
+
+        try:
+            if worlds:
+                wl = [w.strip() for w in worlds.split(",") if w.strip()]
+            else:
+                from kitti_lang.config import validation_worlds
+
+                wl = validation_worlds()
+            check_worlds(wl)
+            vl = [v.strip() for v in variants.split(",")] if variants else list(VARIANTS)
+            try:
+                counts = {k + 1: int(n) for k, n in enumerate(town_routes.split(","))}
+            except ValueError:
+                raise KittiLangError(f"--town-routes {town_routes!r}: expected three integers like 8,4,2") from None
+            with progress_bar() as prog:
+                res = run_selection(wl, vl, model, counts, jobs, prog)
+            res["command"] = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+            from kitti_lang.provenance import git_commit, versions
+
+            res["git_commit"] = git_commit()
+            res["versions"] = versions()
+            out.parent.mkdir(parents=True, exist_ok=True)
+            out.write_text(json.dumps(res, indent=1, default=str))
+            if report:
+                from kitti_lang.eval.select_report import write_selection_report
+
+                write_selection_report(res, report)
+        except KittiLangError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        for v in vl:
+            cells = "  ".join(f"{w} {c[0]}/{c[1]}" for w, c in res["table"][v].items())
+            console.print(f"{v:16s} {res['totals'][v]:4d}  {cells}" + ("   <- chosen" if v == res["chosen"] else ""))
+        console.print(f"results: {out}" + (f"; report: {report}" if report else ""))
