@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-$(shell cat pyproject.toml | md5sum | cut -c1-12)
 DEMO_OUT ?= outputs/demo
 
-.PHONY: setup demo test bench clean sysdeps
+.PHONY: setup demo test bench reports clean sysdeps
 
 setup: sysdeps $(STAMP)
 
@@ -42,6 +42,26 @@ demo: setup
 
 test: setup
 	$(BIN)/python -m pytest tests
+
+# Every page under reports/ from the committed code and the shipped checkpoints (outputs/ holds the JSON behind
+# them). Validation first (selection.md: the replay settings chosen there), then the test pages, each reported once.
+# nle.md is written by the NLE engineer's `kitti-lang nle-eval` run and is not regenerated here.
+JOBS ?= 2
+KL := $(BIN)/kitti-lang
+reports: setup
+	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml || { echo "error: uncommitted changes under kitti_lang/, annotations/ or sequences.yaml; commit first so every page names a commit that made it"; exit 1; }
+	@start=$$(date +%s); \
+	$(KL) select-replay --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && \
+	$(KL) annotate --check && \
+	$(KL) replay-report --jobs $(JOBS) --models cnn-d,ed,ed-nosem --out reports/replay.md && \
+	$(KL) sweep --jobs $(JOBS) && \
+	$(KL) benchmark --jobs $(JOBS) && \
+	for s in 7 11 23 31 42; do $(KL) benchmark --models cnn-d --town-seed $$s --jobs $(JOBS) --out reports/unseen || exit 1; done && \
+	$(KL) wgn eval --models cnn-d,ed,ed-nosem --no-snap --out outputs/wgn/eval.json --title 'Test worlds: the three shipped networks' && \
+	$(KL) wgn eval --models cnn-d,ed,ed-nosem --worlds 04,08,09,10,town1-seed7,town2-seed7 --out outputs/wgn/eval-validation.json --title 'Validation worlds: the three shipped networks' && \
+	$(BIN)/python benchmarks/bench_wgn.py --json outputs/wgn/bench.json && \
+	$(KL) wgn report outputs/wgn/eval.json outputs/wgn/eval-validation.json --bench outputs/wgn/bench.json && \
+	echo "make reports: $$(( ($$(date +%s) - start) / 60 )) min"
 
 bench: setup
 	@for f in benchmarks/*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done

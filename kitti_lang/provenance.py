@@ -41,3 +41,49 @@ def versions() -> dict[str, str]:
         except md.PackageNotFoundError:
             pass
     return out
+
+
+def repo_root() -> Path:
+    """The checkout (or install) root holding the kitti_lang package."""
+    return Path(__file__).resolve().parents[1]
+
+
+def portable_path(p) -> str:
+    """A path as provenance records it, never naming a machine's /tmp or home: under the cache folder
+    ``cache_dir()/REL``, under the checkout ``REL`` (relative to its root), anything else ``<outside>/NAME``."""
+    if p is None:
+        return None
+    s = str(p)
+    try:
+        path = Path(s).expanduser()
+        if not path.is_absolute():
+            return s
+        path = path.resolve()
+        from kitti_lang.config import cache_dir
+
+        for base, fmt in ((cache_dir().resolve(), "cache_dir()/{}"), (repo_root(), "{}")):
+            try:
+                return fmt.format(path.relative_to(base).as_posix())
+            except ValueError:
+                continue
+    except OSError:
+        pass
+    return f"<outside>/{Path(s).name}"
+
+
+def portable_command(command: str) -> str:
+    """``command`` with every absolute path argument made :func:`portable_path` (``--opt=/abs`` too)."""
+    import shlex
+
+    try:
+        parts = shlex.split(command)
+    except ValueError:
+        return command
+    out = []
+    for a in parts:
+        if "=" in a and a.startswith("--"):
+            k, v = a.split("=", 1)
+            out.append(f"{k}={portable_path(v)}" if v.startswith(("/", "~")) else a)
+        else:
+            out.append(portable_path(a) if a.startswith(("/", "~")) else a)
+    return " ".join(shlex.quote(a) for a in out)

@@ -69,3 +69,34 @@ def register(app: typer.Typer) -> None:
             cells = "  ".join(f"{w} {c[0]}/{c[1]}" for w, c in res["table"][v].items())
             console.print(f"{v:16s} {res['totals'][v]:4d}  {cells}" + ("   <- chosen" if v == res["chosen"] else ""))
         console.print(f"results: {out}" + (f"; report: {report}" if report else ""))
+
+    @app.command("replay-report")
+    def replay_report(
+        seqs: str = typer.Option("00,01,02,03", "--seqs", help="KITTI ids whose annotated routes to drive."),
+        models: str = typer.Option("cnn-d", "--models", help="Waypoint networks, comma-separated."),
+        jobs: int = typer.Option(1, "--jobs", min=1, max=8, help="Worker processes (results identical for any value)."),
+        out: Path = typer.Option(Path("reports/replay.md"), "--out", "-o", help="The markdown page."),
+    ) -> None:
+        """Drive every annotated route of the test twins with the current (validation-selected) settings and write
+        the page. A report of test numbers: nothing is chosen from it.
+
+        Example: kitti-lang replay-report --jobs 2
+        """
+        from kitti_lang.eval.replay_report import run_replays, write_replay_report
+        from kitti_lang.provenance import git_commit
+
+        try:
+            wl = [s.strip() for s in seqs.split(",") if s.strip()]
+            res = []
+            with progress_bar() as prog:
+                for m in [m.strip() for m in models.split(",") if m.strip()]:
+                    res.append(run_replays(wl, m, jobs, prog))
+            command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+            write_replay_report(res, out, command, git_commit())
+            out.with_suffix(".json").write_text(json.dumps(res, indent=1, default=str))
+        except KittiLangError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        for r in res:
+            console.print(f"{r['model']}: {sum(x['success'] for x in r['rows'])}/{len(r['rows'])} routes")
+        console.print(f"report: {out}")

@@ -15,10 +15,13 @@ def provenance(command: str, settings: dict, sources: dict) -> str:
     from kitti_lang.waypoint.checkpoint import WGN_DIR_ENV, overrides
 
     over = overrides()
+    from kitti_lang.provenance import portable_path
+
     kinds = sorted({s["kind"] for s in sources.values()})
     lines = ["## How this was made", "", f"- command: `{command}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",
              f"- git commit: {git_commit() or 'unknown'}",
-             f"- data: {', '.join(kinds)} — " + "; ".join(f"{k}: {v['kind']} ({v['root']})" for k, v in sources.items()),
+             f"- data: {', '.join(kinds)} — " + "; ".join(f"{k}: {v['kind']} ({portable_path(v['root'])})"
+                                                        for k, v in sources.items()),
              f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
              "- waypoint checkpoints: " + ("shipped" if not over else
                                            f"from ${WGN_DIR_ENV}: " + ", ".join(f"{m} {p}" for m, p in over.items())
@@ -32,16 +35,26 @@ def sweep_markdown(summary, command: str, settings: dict, sources: dict, n_point
     allrows = summary[summary["lateral_m"].isna()] if "lateral_m" in summary else summary
     head = "| | " + " | ".join(f"{a}°" for a in angles) + " |"
     sep = "|---|" + "---|" * len(angles)
+    from kitti_lang.eval.protocol import caption, page_header
+
+    worlds = list(sources)
+    kinds = {k: v.get("kind") for k, v in sources.items()}
     lines = ["# Table VI: correct waypoints (%) under heading perturbation", "",
+             *page_header(worlds, "the waypoint networks' branch accuracy at the annotated junctions of the "
+                          "sequences below, the car placed before each junction with its heading perturbed (the "
+                          "paper's Table VI protocol, on our worlds)", source_kinds=kinds,
+                          paper="the paper's CNN-D on real KITTI (Table VI)"), "",
              f"Decision points: {', '.join(f'{k}: {v}' for k, v in n_points.items())} (annotated junctions of "
              "annotations/NN.yaml, each placed several times before the junction). Each angle is applied as +θ "
              "and −θ, at every lateral offset; a cell is the share of judged waypoints on the correct branch "
              "with its Wilson 95 % interval.", "", head, sep,
-             "| paper (KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles) + " |"]
+             "| paper CNN-D (real KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles)
+             + " |"]
     for model in sorted(allrows["model"].unique(), key=["cnn-d", "ed", "ed-nosem"].index):
         g = allrows[allrows["model"] == model].set_index("angle")
         cells = [f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}] (n={int(g.loc[a, 'n'])})" for a in angles]
         lines.append(f"| {model} ({PAPER_NAMES.get(model, model)}) | " + " | ".join(cells) + " |")
+    lines += ["", caption(worlds, paper="the paper's CNN-D on real KITTI 00-03, not these worlds", source_kinds=kinds)]
     lines += ["", "## By lateral offset (CNN-D)", "", "| offset | " + " | ".join(f"{a}°" for a in angles) + " |",
               "|---|" + "---|" * len(angles)]
     if "lateral_m" in summary:
@@ -62,7 +75,7 @@ def sweep_plot(summary, path: Path) -> None:
     allrows = summary[summary["lateral_m"].isna()] if "lateral_m" in summary else summary
     fig, ax = plt.subplots(figsize=(6, 4))
     a = sorted(PAPER_TABLE_VI)
-    ax.plot(a, [PAPER_TABLE_VI[k] for k in a], "k--o", label="paper (KITTI)")
+    ax.plot(a, [PAPER_TABLE_VI[k] for k in a], "k--o", label="paper (real KITTI)")
     for model in sorted(allrows["model"].unique()):
         g = allrows[allrows["model"] == model].sort_values("angle")
         ax.errorbar(g["angle"], g["acc"], yerr=[g["acc"] - g["lo"], g["hi"] - g["acc"]], marker="o", capsize=3,
@@ -79,11 +92,18 @@ def sweep_plot(summary, path: Path) -> None:
 
 def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: float | None = None,
                        jobs: int | None = None) -> str:
+    from kitti_lang.eval.protocol import caption, page_header
+
+    kinds = {k: v.get("kind") for k, v in sources.items()}
+    towns = sorted(df["town"].unique())
     lines = ["# Tables IV/V: route benchmark in procedural towns", "",
+             *page_header(towns, "closed-loop route following (instruction -> NLE -> waypoint network -> RRT*) in "
+                          "procedural towns, the paper's Tables IV/V protocol on our worlds",
+                          paper="the paper's results in CARLA Town1 / Town2 (Tables IV/V)"), "",
              "Successes out of the routes with 1 / 2 / 3 turns (the paper: 40 / 20 / 10 per town). Every episode "
              "runs the full loop: NLE on the natural-language instruction, then the waypoint network and RRT* "
              "closed-loop on the town's map database. Paper numbers (CARLA Town1 / Town2) beside ours.", ""]
-    for town in sorted(df["town"].unique()):
+    for town in towns:
         base = town.split("-seed")[0]
         lines += [f"## {town}", "", "| model | 1 turn | 2 turns | 3 turns | all | paper (1/2/3) |", "|---|---|---|---|---|---|"]
         g = df[df["town"] == town]
@@ -98,6 +118,8 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
             paper = PAPER_TABLES_IV_V.get(base, {}).get(model)
             lines.append(f"| {model} ({PAPER_NAMES[model]}) | " + " | ".join(cells) +
                          f" | {int(gm['success'].sum())}/{len(gm)} | {'/'.join(map(str, paper)) if paper else '-'} |")
+        lines += ["", caption([town], paper=f"CARLA {base.capitalize()} (the paper), not this town" if base in
+                              PAPER_TABLES_IV_V else None, source_kinds=kinds)]
         fails = g[~g["success"]].groupby(["model", "failure"]).size()
         if len(fails):
             lines += ["", "Failure reasons: " + "; ".join(f"{m}: {f} ×{n}" for (m, f), n in fails.items())]
@@ -118,23 +140,33 @@ def write_summary(reports: Path) -> Path:
     """reports/summary.md from whatever reproduced tables exist there (rewritten by sweep and benchmark)."""
     import pandas as pd
 
+    from kitti_lang.eval.protocol import caption, page_header
+
+    t6, t45 = reports / "table6.csv", reports / "tables4-5.csv"
+    seeded = sorted([*reports.glob("tables4-5-seed*.csv"), *reports.glob("unseen/tables4-5-seed*.csv")],
+                    key=lambda p: (len(p.stem), p.stem))
+    seqs = sorted(f"{int(s):02d}" for s in pd.read_csv(t6)["seq"].unique()) if t6.is_file() else []
+    towns = sorted(pd.read_csv(t45)["town"].unique()) if t45.is_file() else []
+    seeded_towns = sorted({t for p in seeded for t in pd.read_csv(p)["town"].unique()})
     lines = ["# kitti-lang: reproduced results", "",
+             *page_header([*seqs, *towns, *seeded_towns], "the reproduced tables in brief: Table VI (waypoint "
+                          "branch accuracy under heading perturbation) and Tables IV/V (route benchmark), each "
+                          "with its page", paper="real KITTI for Table VI, CARLA Town1 / Town2 for Tables IV/V"), "",
              "Each table is written by a command that records how it was made (command, settings and seeds, "
              "versions, data source) at the bottom of its page. This page is rewritten by `kitti-lang sweep` "
              "and `kitti-lang benchmark` from their CSV files.", ""]
-    t6 = reports / "table6.csv"
     if t6.is_file():
         df = pd.read_csv(t6)
         lines += ["## Table VI (heading perturbation) — [table6.md](table6.md)", "",
                   "| model | " + " | ".join(f"{int(a)}°" for a in sorted(df['angle'].unique())) + " |",
                   "|---|" + "---|" * df["angle"].nunique(),
-                  "| paper | " + " | ".join(f"{PAPER_TABLE_VI.get(int(a), float('nan')):.1f}" for a in sorted(df['angle'].unique())) + " |"]
+                  "| paper CNN-D (real KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(int(a), float('nan')):.1f}"
+                                                           for a in sorted(df['angle'].unique())) + " |"]
         for model, g in df.groupby("model"):
             cells = [f"{100 * ga['correct'].mean():.1f}" for _, ga in g.groupby("angle")]
             lines.append(f"| {model} | " + " | ".join(cells) + " |")
-        lines += ["", f"Sequences: {', '.join(sorted(map(lambda s: f'{int(s):02d}', df['seq'].unique())))}; "
-                  f"{len(df)} judged waypoints.", ""]
-    t45 = reports / "tables4-5.csv"
+        lines += ["", caption(seqs, paper="the paper's CNN-D on real KITTI 00-03, not these worlds"), "",
+                  f"Sequences: {', '.join(seqs)}; {len(df)} judged waypoints.", ""]
     if t45.is_file():
         df = pd.read_csv(t45)
         lines += ["## Tables IV/V (route benchmark) — [tables4-5.md](tables4-5.md)", "",
@@ -143,11 +175,9 @@ def write_summary(reports: Path) -> Path:
             cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
             paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
             lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
-        lines.append("")
-    seeded = sorted([*reports.glob("tables4-5-seed*.csv"), *reports.glob("unseen/tables4-5-seed*.csv")],
-                    key=lambda p: (len(p.stem), p.stem))
+        lines += ["", caption(towns, paper="the paper's results in CARLA Town1 / Town2, not these towns"), ""]
     if seeded:
-        lines += ["## Route benchmark in towns from unseen seeds", "",
+        lines += ["## Route benchmark in towns of other seeds (never trained on; seeds 7, 11, 23: validation, 31, 42: test)", "",
                   "| town | model | 1 turn | 2 turns | 3 turns | page |", "|---|---|---|---|---|---|"]
         for p in seeded:
             df = pd.read_csv(p)
@@ -155,8 +185,9 @@ def write_summary(reports: Path) -> Path:
             for (town, model), g in df.groupby(["town", "model"]):
                 cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
                 lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | [{link}]({link}) |")
-        lines.append("")
-    for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks")):
+        lines += ["", caption(seeded_towns), ""]
+    for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks"),
+                        ("selection.md", "Selection on validation worlds")):
         if (reports / name).is_file():
             lines += [f"## {title} — [{name}]({name})", ""]
     path = reports / "summary.md"

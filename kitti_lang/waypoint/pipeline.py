@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from kitti_lang.errors import ConfigError
-from kitti_lang.provenance import git_commit
+from kitti_lang.provenance import git_commit, portable_command, portable_path
 from kitti_lang.waypoint import checkpoint
 from kitti_lang.waypoint.dataset import WgnData, cached_world_data, open_world
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings, WgnSettings
@@ -34,7 +34,7 @@ def _world_data(names, n: int, sampling: SamplingSettings, labels: LabelSettings
         t0 = time.time()
         d, key = cached_world_data(w, n, sampling, labels, spec, seed + k, yaws, lateral, progress)
         record.append({"world": w.name, "source": w.source.get("kind"), "samples": len(d), "base_poses": n,
-                       "seed": seed + k, "dataset_key": key, "cache": d.meta.get("cache"),
+                       "seed": seed + k, "dataset_key": key, "cache": portable_path(d.meta.get("cache")),
                        "build_s": d.meta.get("seconds"), "load_s": round(time.time() - t0, 1)})
         if log:
             log(f"data {w.describe()}: {len(d)} samples ({key}) {d.summary()['labels_by_option']}")
@@ -70,7 +70,7 @@ def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = N
     if settings.finetune is not None:
         check_training_worlds(settings.finetune.worlds, "--finetune")
     base, base_rec = _world_data(d.worlds, d.sampling.poses, d.sampling, d.labels, spec, d.seed, progress, log)
-    record: dict = {"model": settings.model.name, "command": command, "git_commit": git_commit(short=False),
+    record: dict = {"model": settings.model.name, "command": portable_command(command), "git_commit": git_commit(short=False),
                     "torch": torch.__version__, "threads": settings.train.threads, "data": base_rec,
                     "bev_spec": spec.as_dict()}
     if init is not None:
@@ -80,7 +80,7 @@ def train(settings: WgnSettings, out: str | Path, *, init: str | Path | None = N
                               f"{settings.model.name}")
         net = build(settings.model, spec.shape)
         net.load_state_dict(state)
-        record["init"] = {"path": str(init), "record": rec0}
+        record["init"] = {"path": portable_path(init), "record": rec0}
         if log:
             log(f"base weights from {init}")
     else:
@@ -115,6 +115,7 @@ def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, lo
     first = next(iter(predictors.values()))
     labels = first.settings.data.labels
     results = {"worlds": list(worlds), "base_poses_per_world": n, "yaws_deg": list(yaws), "seed": EVAL_SEED,
+               "git_commit": git_commit(),
                "labels": labels.model_dump(mode="json"), "models": {}}
     opened: dict = {}
     per_world = {}
@@ -144,7 +145,7 @@ def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, lo
                 log(f"{name} on {wname}: decision {s['decision']:.1f}% ({s['n_decision']}), in junction "
                     f"{s['in_junction']:.1f}% ({s['n_in_junction']}), all {s['all']:.1f}% ({s['n_all']}), "
                     f"median dist {s['dist_m']:.2f} m")
-        results["models"][name] = {"checkpoint": str(p.path), "record": _brief_record(p.record), "worlds": rows}
+        results["models"][name] = {"checkpoint": portable_path(p.path), "record": _brief_record(p.record), "worlds": rows}
     return results
 
 

@@ -1,0 +1,71 @@
+"""Reports say what they measure (data kind, realism profile, roles, worlds seen, what the paper column is), and
+provenance never names /tmp or a path outside the repository (issue 14)."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+from kitti_lang.eval.protocol import caption, page_header, world_label
+from kitti_lang.provenance import portable_command, portable_path, repo_root
+
+MODELS = repo_root() / "kitti_lang" / "resources" / "models"
+
+
+def test_world_labels_name_kind_and_role():
+    assert world_label("00") == "synthetic twin of KITTI 00 (test)"
+    assert world_label("09") == "synthetic twin of KITTI 09 (validation)"
+    assert world_label("05") == "synthetic twin of KITTI 05 (finetune)"
+    assert world_label("town2") == "procedural town town2 (test)"
+    assert world_label("town1-seed7") == "procedural town town1-seed7 (validation)"
+    assert world_label("00", source_kind="kitti") == "real KITTI 00 (test)"
+
+
+def test_page_header_and_caption_say_what_is_measured():
+    text = "\n".join(page_header(["00", "01", "town2", "town1-seed7"], "a test page",
+                                 paper="the paper's CNN-D on real KITTI (Table VI)"))
+    for words in ("twins of KITTI 00, 01 (test)", "towns town2 (test)", "towns town1-seed7 (validation)",
+                  "Realism profile:** clean", "No real KITTI scan", "Paper column:** the paper's CNN-D on real KITTI",
+                  "CNN-D: trained on towns town1", "fine-tuned on twins of KITTI 05, 06, 07 (finetune)", "Commit:"):
+        assert words in text, words
+    c = caption(["town1", "town2"], paper="CARLA Town1 / Town2")
+    assert c.startswith("_Data: synthetic") and "realism profile clean" in c and "CARLA" in c
+
+
+def test_summary_page_has_the_header_and_captions(tmp_path):
+    from kitti_lang.eval.report import write_summary
+
+    for name in ("table6.csv", "tables4-5.csv"):
+        shutil.copy(repo_root() / "reports" / name, tmp_path / name)
+    text = write_summary(tmp_path).read_text()
+    assert text.index("**What this page measures.**") < text.index("## Table VI")
+    assert "| paper CNN-D (real KITTI) |" in text
+    assert text.count("_Data: synthetic") == 2 and "CARLA Town1 / Town2" in text
+
+
+def test_portable_paths():
+    from kitti_lang.config import cache_dir
+
+    assert portable_path(cache_dir() / "datasets" / "town1-abc") == "cache_dir()/datasets/town1-abc"
+    assert portable_path(repo_root() / "kitti_lang" / "resources") == "kitti_lang/resources"
+    assert portable_path("/tmp/lead/v8.json") == "<outside>/v8.json"
+    assert portable_path("outputs/wgn/a") == "outputs/wgn/a"
+    assert portable_command("kitti-lang train wgn --config /tmp/x/v.json --out=outputs/a") == \
+        "kitti-lang train wgn --config '<outside>/v.json' --out=outputs/a"
+
+
+def test_shipped_checkpoints_carry_config_and_selection_and_no_outside_paths():
+    bad = re.compile(r'"(/tmp|/root|/home|/work|~)[^"]*"|--\S+ (/tmp|/root|/home|/work)')
+    for d in sorted((MODELS / "wgn").iterdir()):
+        cfg = json.loads((d / "config.json").read_text())
+        assert "settings" in cfg and cfg["settings"]["data"]["worlds"], d
+        sel = json.loads((d / "selection.json").read_text())
+        assert "worlds" in sel and "note" in sel, d
+    for p in MODELS.rglob("*.json"):
+        text = p.read_text()
+        assert "/tmp" not in text, p
+        assert not bad.search(text), (p, bad.search(text).group(0))
