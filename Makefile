@@ -51,7 +51,7 @@ KL := $(BIN)/kitti-lang
 reports: setup
 	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml || { echo "error: uncommitted changes under kitti_lang/, annotations/ or sequences.yaml; commit first so every page names a commit that made it"; exit 1; }
 	@start=$$(date +%s); \
-	$(KL) select-replay --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && \
+	$(KL) select-replay --worlds 04,08,09,10,town1-seed7,town2-seed7 --variants current,branch-steps-1,no-snap --town-routes 6,3,2 --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && \
 	$(KL) annotate --check && \
 	$(KL) replay-report --jobs $(JOBS) --models cnn-d,ed,ed-nosem --out reports/replay.md && \
 	$(KL) sweep --jobs $(JOBS) && \
