@@ -9,8 +9,9 @@ from pathlib import Path
 
 def run_replays(worlds: list[str], model: str = "cnn-d", jobs: int = 1, progress=None) -> dict:
     from kitti_lang.eval.parallel import run_jobs
-    from kitti_lang.eval.select_replay import episode_job, world_tasks
+    from kitti_lang.eval.select_replay import episode_job, prebuild, world_tasks
 
+    prebuild(worlds, progress)
     work = [(w, "current", model, rj, None if xy is None else xy.tolist())
             for w in worlds for rj, xy in world_tasks(w, {1: 0})]
     t0 = time.time()

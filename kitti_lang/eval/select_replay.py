@@ -63,6 +63,17 @@ def _world(name: str):
     return sq, info, MapDB.for_sequence(sq, info, poses="gt")
 
 
+def prebuild(worlds, progress=None) -> None:
+    """Build (or find in the cache) each world and its map database in this process: worker processes of
+    :func:`run_jobs` cannot start the twin build's own scan workers."""
+    from kitti_lang.mapdb import MapDB
+    from kitti_lang.sources import open_sequence
+
+    for w in worlds:
+        sq, info = open_sequence(w, progress=progress)
+        MapDB.for_sequence(sq, info, poses="gt", progress=progress)
+
+
 @lru_cache(maxsize=4)
 def _predictor(model: str, snap: bool):
     from kitti_lang.waypoint import WaypointPredictor
@@ -138,6 +149,7 @@ def run_selection(worlds: list[str], variants: list[str], model: str = "cnn-d", 
     for v in variants:
         variant_settings(v)
     town_counts = town_counts or {1: 8, 2: 4, 3: 2}
+    prebuild(worlds, progress)
     work = []
     for w in worlds:
         for route_json, xy in world_tasks(w, town_counts):
