@@ -22,7 +22,7 @@ PROFILE_WORDS = {"clean": "clean (the generator's default worlds: uniform street
 def active_profile() -> str:
     """The realism profile the synthetic worlds are built with now (``clean`` where the tree has no profiles)."""
     try:
-        from kitti_lang.synth.profile import resolve_profile_name
+        from kitti_lang.synth.profiles import resolve_profile_name
     except ImportError:
         return "clean"
     return resolve_profile_name()
