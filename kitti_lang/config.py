@@ -144,6 +144,8 @@ def read_yaml(path: str | Path):
         return yaml.safe_load(path.read_text())
     except OSError as e:
         raise ConfigError(f"{path}: cannot read ({e.strerror or e})") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path}: not a UTF-8 text file (expected YAML or JSON)") from None
     except yaml.YAMLError as e:
         raise ConfigError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
 
@@ -179,14 +181,22 @@ def resolve_root(root: str | Path | None = None, sequences: SequencesFile | None
 
 
 def cache_dir() -> Path:
-    """Per-user cache: $KITTI_LANG_CACHE, else $XDG_CACHE_HOME/kitti-lang, else ~/.cache/kitti-lang."""
+    """Per-user cache: $KITTI_LANG_CACHE, else $XDG_CACHE_HOME/kitti-lang, else ~/.cache/kitti-lang.
+
+    Created on first use; a path that is a file, cannot be created or is not writable is a ConfigError
+    naming the variable it came from."""
     env = os.environ.get(CACHE_ENV)
     if env:
-        base = Path(env).expanduser()
+        base, what = Path(env).expanduser(), f"${CACHE_ENV}"
     else:
-        base = Path(os.environ.get("XDG_CACHE_HOME", "~/.cache")).expanduser() / "kitti-lang"
-    base.mkdir(parents=True, exist_ok=True)
-    return base
+        xdg = os.environ.get("XDG_CACHE_HOME")
+        base = Path(xdg or "~/.cache").expanduser() / "kitti-lang"
+        what = "$XDG_CACHE_HOME/kitti-lang" if xdg else "the cache folder ~/.cache/kitti-lang"
+    if base.is_dir() and os.access(base, os.W_OK | os.X_OK):
+        return base
+    from kitti_lang.safeio import check_output_dir
+
+    return check_output_dir(base, what)
 
 
 def bundled_kitti_dir() -> Path:

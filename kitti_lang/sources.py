@@ -54,6 +54,30 @@ def synthetic_kind(root: Path, seq: str) -> str | None:
     return "town" if kind == "town" else "twin"
 
 
+def refuse_incomplete(root: Path, seq: str) -> None:
+    """An interrupted kitti-lang build (marker file ``incomplete``) is never read as data."""
+    from kitti_lang.synth.writer import INCOMPLETE
+
+    marker = root / "sequences" / seq / INCOMPLETE
+    if marker.exists():
+        raise DataError(marker, "this sequence is an unfinished kitti-lang build (interrupted or still running); "
+                                "it is not data. Rebuild it with `kitti-lang twin`/`kitti-lang town`, or delete it")
+
+
+def check_frame_count(sequence: KittiSequence, seqs) -> None:
+    """sequences.yaml's frame count of a KITTI sequence must match its times.txt (a wrong count would make
+    every frame bound in the project wrong)."""
+    entry = seqs.kitti.get(sequence.seq)
+    if entry is None:
+        return
+    n = sequence.n_frames
+    if entry.frames != n:
+        from kitti_lang.config import sequences_path
+
+        raise DataError(sequences_path(), f"kitti.{sequence.seq}.frames is {entry.frames}, but "
+                                          f"{sequence.times_file.path} has {n} frames; fix one of them")
+
+
 def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: bool = True,
                   progress=None) -> tuple[KittiSequence, SourceInfo]:
     """Open ``seq`` (``"00"``.. or a town name) from real data if present, else its synthetic world.
@@ -61,11 +85,15 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
     ``root`` given explicitly must hold the sequence: an explicit root never silently falls back."""
     seqs = load_sequences()
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
+    if root is not None:
+        refuse_incomplete(Path(root).expanduser().resolve(), seq)
     if root is not None and has_real_scans(Path(root).expanduser().resolve(), seq):
         r = Path(root).expanduser().resolve()
         kind = synthetic_kind(r, seq)
-        return KittiSequence(r, seq), SourceInfo(kind or "kitti", seq, r, "--root",
-                                                 "written by kitti-lang's synthetic worlds" if kind else "")
+        sequence = KittiSequence(r, seq)
+        check_frame_count(sequence, seqs)
+        return sequence, SourceInfo(kind or "kitti", seq, r, "--root",
+                                    "written by kitti-lang's synthetic worlds" if kind else "")
     from kitti_lang.config import town_entry
 
     if town_entry(seq, seqs) is not None:
@@ -74,9 +102,12 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
         town_root = ensure_town(seq, progress=progress)
         return KittiSequence(town_root, seq), SourceInfo("town", seq, town_root, "cache")
     data_root, root_from = resolve_root(root, seqs)
+    refuse_incomplete(data_root, seq)
     if has_real_scans(data_root, seq):
         kind = synthetic_kind(data_root, seq) or "kitti"
-        return KittiSequence(data_root, seq), SourceInfo(kind, seq, data_root, root_from)
+        sequence = KittiSequence(data_root, seq)
+        check_frame_count(sequence, seqs)
+        return sequence, SourceInfo(kind, seq, data_root, root_from)
     if root_from == "--root" or not synthetic_ok:
         raise DataError(data_root / "sequences" / seq / "velodyne", "no scans for this sequence under the given root")
     if seq not in seqs.kitti:
@@ -86,4 +117,6 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
 
     twin_root = ensure_twin(seq, progress=progress)
     note = f"no real scans under {data_root}"
-    return KittiSequence(twin_root, seq), SourceInfo("twin", seq, twin_root, "cache", note)
+    sequence = KittiSequence(twin_root, seq)
+    check_frame_count(sequence, seqs)
+    return sequence, SourceInfo("twin", seq, twin_root, "cache", note)

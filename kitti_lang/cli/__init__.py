@@ -40,14 +40,45 @@ def _register() -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
+    """Run the app; every failure ends in one line on stderr and a non-zero exit code, never a traceback
+    (set KITTI_LANG_DEBUG=1 to see the traceback of an unexpected error)."""
+    import os
+
     from kitti_lang.errors import KittiLangError
 
     _register()
     try:
         app(args=argv, standalone_mode=True)
-    except KittiLangError as e:
-        typer.secho(f"error: {e}", err=True, fg="red")
-        sys.exit(1)
+    except SystemExit as e:
+        if e.code == 130:  # typer turns Ctrl-C into exit code 130 without a word
+            typer.secho("interrupted", err=True)
+        raise
     except KeyboardInterrupt:
         typer.secho("interrupted", err=True)
         sys.exit(130)
+    except KittiLangError as e:
+        typer.secho(f"error: {e}", err=True, fg="red")
+        sys.exit(1)
+    except Exception as e:  # noqa: BLE001 - the last line of defence against a traceback
+        if os.environ.get("KITTI_LANG_DEBUG"):
+            raise
+        typer.secho(f"error: {_describe(e)}", err=True, fg="red")
+        sys.exit(1)
+
+
+def _describe(e: Exception) -> str:
+    """One line for an exception that library code did not turn into a KittiLangError."""
+    from pydantic import ValidationError
+
+    if isinstance(e, ValidationError):
+        err = e.errors()[0]
+        where = ".".join(str(p) for p in err["loc"]) or e.title
+        return f"{e.title}: {where}: {err['msg']}"
+    if isinstance(e, UnicodeDecodeError):
+        return f"a file is not UTF-8 text ({e.reason} at byte {e.start})"
+    if isinstance(e, OSError):
+        name = f"{e.filename}: " if e.filename else ""
+        return f"{name}{e.strerror or e}"
+    msg = str(e).strip().splitlines()[0] if str(e).strip() else ""
+    return (f"unexpected {e.__class__.__name__}" + (f": {msg}" if msg else "")
+            + " (a bug in kitti-lang; rerun with KITTI_LANG_DEBUG=1 for the traceback)")

@@ -28,6 +28,7 @@ import numpy as np
 
 from kitti_lang.config import bundled_kitti_dir, cache_dir, load_sequences, stable_hash
 from kitti_lang.errors import ConfigError, DataError
+from kitti_lang.synth.writer import claim_output, require_same_build
 
 GENERATOR_VERSION = "synth-1"
 TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
@@ -71,13 +72,33 @@ def _frame_list(n: int, frames: slice | None, default_step: int) -> list[int]:
 _FORK_WORLD = None  # the world handed to forked scan workers (inherited, not pickled)
 
 
-def _scan_worker(k: int, workers: int, frames: list[int], poses: np.ndarray, seq_dir: str, lidar, queue, world=None):
+def _die_with_parent(parent: int) -> None:
+    """Linux: have the kernel kill this worker when the parent dies (even by SIGKILL); elsewhere the
+    per-scan parent check in :func:`_scan_worker` stops it."""
+    try:
+        import ctypes
+        import signal
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:  # the parent died before prctl took effect
+        os._exit(1)
+
+
+def _scan_worker(k: int, workers: int, frames: list[int], poses: np.ndarray, seq_dir: str, lidar, queue, world=None,
+                 parent: int | None = None):
     from kitti_lang.synth.lidar import LidarSimulator, LidarSpec
 
+    if parent is not None:
+        _die_with_parent(parent)
     try:
         sim = LidarSimulator(world if world is not None else _FORK_WORLD, lidar or LidarSpec(), nthreads=1)
         vel, lab = Path(seq_dir) / "velodyne", Path(seq_dir) / "labels"
         for f in frames[k::workers]:
+            if parent is not None and os.getppid() != parent:
+                os._exit(1)  # nobody is waiting for these scans any more
             pts, lbl = sim.scan(poses[f], f)
             pts.tofile(vel / f"{f:06d}.bin")
             lbl.tofile(lab / f"{f:06d}.label")
@@ -117,7 +138,7 @@ def _simulate(world, poses: np.ndarray, frames: list[int], writer, progress: Pro
     queue = ctx.Queue()
     _FORK_WORLD = world
     procs = [ctx.Process(target=_scan_worker, args=(k, workers, frames, poses, str(writer.seq_dir), lidar, queue,
-                                                     None if method == "fork" else world), daemon=True)
+                                                     None if method == "fork" else world, os.getpid()), daemon=True)
              for k in range(workers)]
     try:
         for p in procs:
@@ -174,10 +195,14 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
         raise ConfigError(f"--seq {seq}: digital twins exist for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} (they need ground-truth poses)")
     st, sc = settings or TwinSettings(), scenery or ScenerySettings()
     files = _bundled(seq)
+    existing = claim_output(out_root, seq)  # before any work: refuse a root holding data we did not write
     t0 = time.perf_counter()
     cam2world = read_poses(files["poses"], "ground-truth poses")
     velo2cam = read_calib(files["calib"])["Tr"]
     velo2world = cam2world_to_velo2world(cam2world, velo2cam)
+    sel = _frame_list(len(cam2world), frames, 10)
+    models = _models({"twin": st, "scenery": sc}, lidar)
+    require_same_build(Path(out_root), existing, _identity("twin", seq, seed, len(cam2world), sel, models))
     meta = {"kind": "twin", "seq": seq, "seed": seed, "generator": GENERATOR_VERSION,
             "note": "digital twin of KITTI %s: roads follow the real ground-truth trajectory" % seq}
     if progress:
@@ -190,13 +215,16 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
         progress(2, 2, f"twin {seq}: building the world")
     t2 = time.perf_counter()
     sim_poses, shift = sensor_on_ground(velo2world, ground)
-    sel = _frame_list(len(cam2world), frames, 10)
     w = SequenceWriter(out_root, seq)
-    w.copy_calib(files["calib"])
-    w.copy_times(files["times"])
-    w.copy_poses(files["poses"])
-    graph.save(w.seq_dir / "roadgraph.json")
-    t_cast = _simulate(world, sim_poses, sel, w, progress, f"twin {seq}: simulating scans", lidar, workers)
+    try:
+        w.copy_calib(files["calib"])
+        w.copy_times(files["times"])
+        w.copy_poses(files["poses"])
+        graph.save(w.seq_dir / "roadgraph.json")
+        t_cast = _simulate(world, sim_poses, sel, w, progress, f"twin {seq}: simulating scans", lidar, workers)
+    except BaseException:
+        w.abort()
+        raise
     t3 = time.perf_counter()
     a = np.abs(shift)
     extra = {"sensor_height_shift_m": {"median": round(float(np.median(a)), 3), "p99": round(float(np.percentile(a, 99)), 3),
@@ -205,7 +233,7 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
                                                "SENSOR_HEIGHT above the one ground all passes share; KITTI ground truth z "
                                                "disagrees between passes over the same street. poses/NN.txt is unchanged."}}
     return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
-                   {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel, extra)
+                   models, seed, sel, extra)
 
 
 def build_town(name: str, out_root: str | Path, town=None, frames: slice | None = None,
@@ -216,10 +244,14 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
     from kitti_lang.synth.writer import SequenceWriter, format_poses, parse_poses
 
     st, sc = town or TownSettings(), scenery or ScenerySettings()
+    existing = claim_output(out_root, name)  # before any work: refuse a root holding data we did not write
+    models = _models({"town": st, "scenery": sc}, lidar)
     t0 = time.perf_counter()
     if progress:
         progress(0, 2, f"town {name}: building the world")
     graph, ground, velo2world, poly = make_town(st, name)
+    sel = _frame_list(len(velo2world), frames, TOWN_FRAMES_STEP)
+    require_same_build(Path(out_root), existing, _identity("town", name, st.seed, len(velo2world), sel, models))
     graph.meta.update({"kind": "town", "seq": name, "generator": GENERATOR_VERSION})
     t1 = time.perf_counter()
     world = build_world(graph, ground, sc, st.seed, keep_xy=poly)
@@ -236,16 +268,19 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
     from kitti_lang.frames import cam2world_to_velo2world
 
     velo2world = cam2world_to_velo2world(parse_poses(text), velo2cam)
-    sel = _frame_list(len(cam2world), frames, TOWN_FRAMES_STEP)
     w = SequenceWriter(out_root, name)
-    w.copy_calib(files["calib"])
-    w.write_times(np.arange(len(cam2world)) / st.rate_hz)
-    (w.root / "poses" / f"{name}.txt").write_text(text)
-    graph.save(w.seq_dir / "roadgraph.json")
-    t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar, workers)
+    try:
+        w.copy_calib(files["calib"])
+        w.write_times(np.arange(len(cam2world)) / st.rate_hz)
+        (w.root / "poses" / f"{name}.txt").write_text(text)
+        graph.save(w.seq_dir / "roadgraph.json")
+        t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar, workers)
+    except BaseException:
+        w.abort()
+        raise
     t3 = time.perf_counter()
     return _finish(w, "town", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
-                   {"town": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, st.seed, sel, {})
+                   models, st.seed, sel, {})
 
 
 def sensor_on_ground(velo2world: np.ndarray, ground) -> tuple[np.ndarray, np.ndarray]:
@@ -259,21 +294,43 @@ def sensor_on_ground(velo2world: np.ndarray, ground) -> tuple[np.ndarray, np.nda
     return out, shift
 
 
-def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra) -> BuildReport:
+def _models(models: dict, lidar) -> dict:
     from kitti_lang.synth.lidar import LidarSpec
 
-    if "lidar" not in models:
-        models["lidar"] = LidarSpec()
+    return {**models, "lidar": lidar or LidarSpec()}
+
+
+def _frames_info(n_frames: int, sel: list[int]) -> dict:
+    return {"total": n_frames, "with_scans": len(sel), "first": sel[0], "last": sel[-1],
+            "step": (sel[1] - sel[0]) if len(sel) > 1 else 1}
+
+
+def _identity(kind: str, seq: str, seed: int, n_frames: int, sel: list[int], models: dict) -> dict:
+    """What makes two builds the same (compared with the synth.json of a sequence already in the output root)."""
+    return {"generator": GENERATOR_VERSION, "kind": kind, "seq": seq, "seed": seed, "settings": _settings_dump(**models),
+            "frames": _frames_info(n_frames, sel)}
+
+
+def _finish(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra) -> BuildReport:
+    try:
+        return _write_info(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra)
+    except BaseException:
+        w.abort()
+        raise
+
+
+def _write_info(w, kind, n_frames, graph, world, seconds, models, seed, sel, extra) -> BuildReport:
     pts = np.array(w.points)
     rep = BuildReport(w.root, w.seq, kind, n_frames, sel, (int(pts.min()), int(np.median(pts)), int(pts.max())),
                       graph.summary(), {k: round(v, 2) for k, v in seconds.items()})
     info = {"generator": GENERATOR_VERSION, "kind": kind, "seq": w.seq, "seed": seed, "settings": _settings_dump(**models),
-            "frames": {"total": n_frames, "with_scans": len(sel), "first": sel[0], "last": sel[-1],
-                       "step": (sel[1] - sel[0]) if len(sel) > 1 else 1},
+            "frames": _frames_info(n_frames, sel),
             "points_per_scan": {"min": rep.points_per_scan[0], "median": rep.points_per_scan[1], "max": rep.points_per_scan[2]},
             "road_graph": rep.graph, "world": world.stats, **extra,
             "note": "ground truth road graph in roadgraph.json: for labels, annotations and metrics only; the replay loop must not read it"}
     w.write_json("synth.json", info)
+    w.commit()
+    rep.root = w.root
     rep.files = [str(p) for p in (w.seq_dir / "velodyne", w.seq_dir / "labels", w.seq_dir / "calib.txt", w.seq_dir / "times.txt",
                                   w.root / "poses" / f"{w.seq}.txt", w.seq_dir / "roadgraph.json", w.seq_dir / "synth.json")]
     return rep
