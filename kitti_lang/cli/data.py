@@ -92,29 +92,36 @@ def register_cache(app: typer.Typer) -> None:
         older_than: float = typer.Option(0.0, "--older-than", help="Only entries not modified for this many days."),
     ) -> None:
         """List the cache (twins, towns, map databases, KISS-ICP poses, datasets) with sizes; --clean removes
-        entries, e.g. the stale ones left by older generator versions.
+        the entries listed as kitti-lang's (e.g. the stale ones left by older generator versions) and says
+        which. Anything in the cache folder that kitti-lang did not write is listed and never removed.
 
         Example: kitti-lang cache --clean --older-than 7
         """
-        import shutil
-        import time
-
+        from kitti_lang.cachetool import check_older_than, remove, scan_cache
         from kitti_lang.config import cache_dir
 
+        check_older_than(older_than)
         root = cache_dir()
-        now = time.time()
+        entries = scan_cache(root, older_than)
         total = freed = 0
-        for kind in sorted(p for p in root.iterdir() if p.is_dir()):
-            for entry in sorted(kind.iterdir()):
-                age_days = (now - entry.stat().st_mtime) / 86400
-                # a .tmp- folder is a build in progress (or an interrupted one): only clean it once it is a day old
-                age_ok = age_days >= (max(older_than, 1.0) if entry.name.startswith(".tmp-") else older_than)
-                size = sum(f.stat().st_size for f in entry.rglob("*") if f.is_file()) if entry.is_dir() else entry.stat().st_size
-                total += size
-                mark = ""
-                if clean and age_ok:
-                    shutil.rmtree(entry, ignore_errors=True) if entry.is_dir() else entry.unlink()
-                    freed += size
-                    mark = "  removed"
-                console.print(f"{kind.name + '/' + entry.name:<60s} {size / 2**20:10.1f} MiB{mark}")
-        console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else ""))
+        foreign = 0
+        for e in entries:
+            mark = ""
+            if e.state == "foreign":
+                foreign += 1
+                mark = "  left alone: not written by kitti-lang"
+            else:
+                total += e.size
+                if clean and e.removable:
+                    try:
+                        remove(e)
+                    except OSError as err:
+                        mark = f"  not removed ({err.strerror or err})"
+                    else:
+                        freed += e.size
+                        mark = "  removed"
+                elif e.state == "tmp":
+                    mark = f"  ({e.why})"
+            console.print(f"{e.rel(root):<60s} {e.size / 2**20:10.1f} MiB{mark}")
+        console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else "")
+                      + (f"; {foreign} foreign item(s) left alone" if foreign else ""))

@@ -384,7 +384,12 @@ def _cached_build(final: Path, build: Callable[[Path], object]) -> Path:
     if (final / "sequences").is_dir() and any(final.glob("sequences/*/synth.json")):
         return final
     final.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{final.name}-", dir=final.parent))
+    from kitti_lang.synth.writer import stale_tmp
+
+    for old in final.parent.glob(f".tmp-{final.name}-*"):  # interrupted builds of this entry (process gone)
+        if old.is_dir() and stale_tmp(old):
+            shutil.rmtree(old, ignore_errors=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{final.name}-p{os.getpid()}-", dir=final.parent))
     try:
         build(tmp)
         try:
