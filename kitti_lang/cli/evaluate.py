@@ -11,8 +11,67 @@ import typer
 from kitti_lang.cli.common import console, progress_bar, root_option
 
 
-def _csv_list(s: str) -> list[str]:
-    return [x.strip() for x in s.split(",") if x.strip()]
+def _csv_list(s: str, option: str | None = None) -> list[str]:
+    items = [x.strip() for x in s.split(",") if x.strip()]
+    if option is not None:
+        from kitti_lang.errors import ConfigError
+
+        if not items:
+            raise ConfigError(f"{option} {s!r}: expected a comma-separated list, got nothing")
+        dup = sorted({x for x in items if items.count(x) > 1})
+        if dup:
+            raise ConfigError(f"{option} {s!r}: {', '.join(dup)} given more than once")
+    return items
+
+
+def _numbers(s: str, option: str) -> list[float]:
+    import math
+
+    from kitti_lang.errors import ConfigError
+
+    out = []
+    for x in _csv_list(s, option):
+        try:
+            v = float(x)
+        except ValueError:
+            raise ConfigError(f"{option} {s!r}: {x!r} is not a number") from None
+        if not math.isfinite(v):
+            raise ConfigError(f"{option} {s!r}: {x!r} is not a finite number")
+        out.append(v)
+    return out
+
+
+def _models(s: str) -> list[str]:
+    from kitti_lang.errors import ConfigError
+    from kitti_lang.waypoint.settings import MODEL_NAMES
+
+    models = _csv_list(s, "--models")
+    bad = [m for m in models if m not in MODEL_NAMES]
+    if bad:
+        raise ConfigError(f"--models {s!r}: unknown model {bad[0]!r}; models are {', '.join(MODEL_NAMES)}")
+    return models
+
+
+def _jobs(jobs: int) -> int:
+    from kitti_lang.errors import ConfigError
+
+    if jobs < 1:
+        raise ConfigError(f"--jobs {jobs}: expected at least 1 worker process")
+    return jobs
+
+
+def _settings(model, options: dict[str, str], **kw):
+    """``model(**kw)``; a validation error becomes one line naming the option."""
+    from pydantic import ValidationError
+
+    from kitti_lang.errors import ConfigError
+
+    try:
+        return model(**kw)
+    except ValidationError as e:
+        err = e.errors()[0]
+        field = str(err["loc"][0]) if err["loc"] else ""
+        raise ConfigError(f"{options.get(field, field)} {kw.get(field)!r}: {err['msg']}") from None
 
 
 def _command() -> str:
@@ -40,19 +99,31 @@ def register(app: typer.Typer) -> None:
         """
         from kitti_lang.eval.report import sweep_markdown, sweep_plot
         from kitti_lang.eval.sweep import SweepSettings, run_sweep, summarise
+        from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
 
-        st = SweepSettings(seqs=_csv_list(seqs), angles=[float(a) for a in _csv_list(angles)],
-                           lateral=[float(a) for a in _csv_list(lateral)], models=_csv_list(models), seeds=seeds, seed=seed)
+        seq_ids = [f"{int(x):02d}" if x.isdigit() else x for x in _csv_list(seqs, "--seqs")]
+        _csv_list(",".join(seq_ids), "--seqs")  # 0 and 00 are the same sequence
+        st = _settings(SweepSettings, {"seqs": "--seqs", "angles": "--angles", "lateral": "--lateral", "models": "--models",
+                                       "seeds": "--seeds", "seed": "--seed"},
+                       seqs=seq_ids, angles=_numbers(angles, "--angles"), lateral=_numbers(lateral, "--lateral"),
+                       models=_models(models), seeds=seeds, seed=seed)
+        _jobs(jobs)
+        check_output_dir(out, "--out")  # before any work
         with progress_bar() as prog:
             df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog)
         for k, v in sources.items():
             console.print(f"sequence {k}: {v['kind']} at {v['root']}")
-        out.mkdir(parents=True, exist_ok=True)
-        df.to_csv(out / "table6.csv", index=False)
+        if df.empty:
+            from kitti_lang.errors import KittiLangError
+
+            raise KittiLangError(f"no decision point could be judged on {', '.join(st.seqs)}; nothing written to {out}")
+        with atomic_path(out / "table6.csv") as tmp:
+            df.to_csv(tmp, index=False)
         summ = summarise(df)
         n_points = {s: int(df[(df["seq"] == s) & (df["model"] == st.models[0])].groupby(["route", "waypoint"]).ngroups) for s in st.seqs}
-        (out / "table6.md").write_text(sweep_markdown(summ, _command(), st.model_dump(mode="json"), sources, n_points))
-        sweep_plot(summ, out / "table6.png")
+        atomic_write_text(out / "table6.md", sweep_markdown(summ, _command(), st.model_dump(mode="json"), sources, n_points))
+        with atomic_path(out / "table6.png") as tmp:
+            sweep_plot(summ, tmp)
         allrows = summ[summ["lateral_m"].isna()]
         for model in st.models:
             g = allrows[allrows["model"] == model].sort_values("angle")
@@ -77,18 +148,30 @@ def register(app: typer.Typer) -> None:
         """
         from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmark, table
         from kitti_lang.eval.report import benchmark_markdown
+        from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
 
-        st = BenchmarkSettings(towns=_csv_list(towns), models=_csv_list(models), town_seed=town_seed, route_seed=route_seed)
+        st = _settings(BenchmarkSettings, {"towns": "--towns", "models": "--models", "town_seed": "--town-seed",
+                                           "route_seed": "--route-seed"},
+                       towns=_csv_list(towns, "--towns"), models=_models(models), town_seed=town_seed, route_seed=route_seed)
+        _jobs(jobs)
+        check_output_dir(out, "--out")  # before any work (the episodes take minutes)
+        from kitti_lang.config import town_entry
+        from kitti_lang.errors import ConfigError
+        from kitti_lang.eval.benchmark import town_name
+
+        for t in st.towns:
+            if town_entry(town_name(st, t)) is None:
+                raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
         import time
 
         t0 = time.perf_counter()
         with progress_bar() as prog:
             df, sources = run_benchmark(st, jobs=jobs, progress=prog)
         wall_s = time.perf_counter() - t0
-        out.mkdir(parents=True, exist_ok=True)
         name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
-        df.to_csv(out / f"{name}.csv", index=False)
-        (out / f"{name}.md").write_text(benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources, wall_s, jobs))
+        with atomic_path(out / f"{name}.csv") as tmp:
+            df.to_csv(tmp, index=False)
+        atomic_write_text(out / f"{name}.md", benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources, wall_s, jobs))
         console.print(f"{len(df)} episodes in {wall_s / 60:.1f} min")
         console.print(table(df).to_string(index=False))
         from kitti_lang.eval.report import write_summary

@@ -24,8 +24,12 @@ def register(app: typer.Typer) -> None:
         """
         from kitti_lang.replay.annotations import (Annotations, annotations_dir, generate_routes, generate_skip_routes,
                                                    save_annotations)
+        from kitti_lang.safeio import check_output_file
         from kitti_lang.sources import open_sequence
         from kitti_lang.synth.roadgraph import RoadGraph
+
+        if out is not None:
+            check_output_file(out, "--out", (".yaml", ".yml"))  # before any work
 
         with progress_bar() as prog:
             twin, info = open_sequence(seq, None, progress=prog)
@@ -43,6 +47,10 @@ def register(app: typer.Typer) -> None:
             used = [(r.start_frame, r.end_frame) for r in routes]
             routes += [r for r in skips if all(r.end_frame < a or r.start_frame > b for a, b in used)][: 6]
             routes.sort(key=lambda r: r.start_frame)
+        if not routes:
+            from kitti_lang.errors import KittiLangError
+
+            raise KittiLangError(f"sequence {twin.seq}: no route found along the drive (seed {seed}); nothing written")
         ann = Annotations(seq=twin.seq, made_by={"command": f"kitti-lang annotate --seq {twin.seq} --seed {seed}",
                                                   "road_graph": str(twin_root), "poses": "gt"}, routes=routes)
         path = save_annotations(ann, out or annotations_dir() / f"{twin.seq}.yaml")

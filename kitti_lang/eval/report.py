@@ -65,7 +65,10 @@ def sweep_plot(summary, path: Path) -> None:
     ax.plot(a, [PAPER_TABLE_VI[k] for k in a], "k--o", label="paper (KITTI)")
     for model in sorted(allrows["model"].unique()):
         g = allrows[allrows["model"] == model].sort_values("angle")
-        ax.errorbar(g["angle"], g["acc"], yerr=[g["acc"] - g["lo"], g["hi"] - g["acc"]], marker="o", capsize=3,
+        # clipped at 0: at 100 % the Wilson upper bound comes out a hair below 1.0 (rounding), and matplotlib
+        # refuses negative error bars
+        yerr = [(g["acc"] - g["lo"]).clip(lower=0), (g["hi"] - g["acc"]).clip(lower=0)]
+        ax.errorbar(g["angle"], g["acc"], yerr=yerr, marker="o", capsize=3,
                     label=f"{model} ({PAPER_NAMES.get(model, model)})")
     ax.set_xlabel("heading perturbation (deg)")
     ax.set_ylabel("correct waypoints (%)")
@@ -73,7 +76,7 @@ def sweep_plot(summary, path: Path) -> None:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, format="png")
     plt.close(fig)
 
 
@@ -159,6 +162,6 @@ def write_summary(reports: Path) -> Path:
     for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks")):
         if (reports / name).is_file():
             lines += [f"## {title} — [{name}]({name})", ""]
-    path = reports / "summary.md"
-    path.write_text("\n".join(lines) + "\n")
-    return path
+    from kitti_lang.safeio import atomic_write_text
+
+    return atomic_write_text(reports / "summary.md", "\n".join(lines) + "\n")

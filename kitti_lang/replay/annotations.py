@@ -84,6 +84,12 @@ class Route(_Strict):
         toks = [w.token for w in self.waypoints[:-1]]
         if toks != self.encoding:
             raise ValueError(f"route {self.id}: waypoint tokens {toks} differ from the encoding {self.encoding}")
+        for w in self.waypoints:
+            if not (self.start_frame < w.frame <= self.end_frame):
+                raise ValueError(f"route {self.id}: waypoint frame {w.frame} is outside the route "
+                                 f"(frames {self.start_frame}-{self.end_frame})")
+        if any(b.frame < a.frame for a, b in zip(self.waypoints, self.waypoints[1:])):
+            raise ValueError(f"route {self.id}: waypoint frames {[w.frame for w in self.waypoints]} are not in driving order")
         return self
 
 
@@ -91,9 +97,18 @@ class Annotations(_Strict):
     schema_: str = Field(SCHEMA, alias="schema")
     seq: str
     made_by: dict = {}
-    routes: list[Route]
+    routes: list[Route] = Field(min_length=1)
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+    @model_validator(mode="after")
+    def _unique_ids(self):
+        seen = set()
+        for r in self.routes:
+            if r.id in seen:
+                raise ValueError(f"route id {r.id!r} appears twice (its outputs would overwrite each other)")
+            seen.add(r.id)
+        return self
 
     def route(self, route_id: str) -> Route:
         for r in self.routes:
@@ -112,7 +127,33 @@ def load_annotations(seq: str, path: str | Path | None = None) -> Annotations:
         raise ConfigError(f"{path}: no annotations for sequence {seq} (make them with: kitti-lang annotate --seq {seq})")
     from kitti_lang.config import read_yaml, validate
 
-    return validate(Annotations, read_yaml(path), path)
+    raw = read_yaml(path)
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{path}: expected a mapping (schema, seq, routes) at the top level")
+    ann = validate(Annotations, raw, path)
+    if ann.seq != seq:
+        raise ConfigError(f"{path}: seq is {ann.seq!r}, but the file is used for sequence {seq!r}")
+    return ann
+
+
+WAYPOINT_TOLERANCE_M = 5.0
+
+
+def check_against_drive(ann: Annotations, path: str | Path | None, xy: np.ndarray, what: str = "ground-truth poses") -> None:
+    """Frames must lie within the sequence (``xy``: its drive, one row per frame) and every waypoint's x, y
+    within ``WAYPOINT_TOLERANCE_M`` of the drive at its frame (the file records where the car was)."""
+    path = path or f"annotations/{ann.seq}.yaml"
+    n = len(xy)
+    for r in ann.routes:
+        for name, f in (("end_frame", r.end_frame), *(("waypoint frame", w.frame) for w in r.waypoints)):
+            if f >= n:
+                raise ConfigError(f"{path}: route {r.id}: {name} {f} is beyond the {n} frames of sequence {ann.seq}")
+        for w in r.waypoints:
+            d = float(np.hypot(w.x - xy[w.frame, 0], w.y - xy[w.frame, 1]))
+            if not d <= WAYPOINT_TOLERANCE_M:
+                raise ConfigError(f"{path}: route {r.id}: waypoint at frame {w.frame} (x {w.x:g}, y {w.y:g}) is "
+                                  f"{d:.3g} m from the drive at that frame ({what}); expected within "
+                                  f"{WAYPOINT_TOLERANCE_M:g} m")
 
 
 def save_annotations(ann: Annotations, path: str | Path) -> Path:
@@ -121,8 +162,9 @@ def save_annotations(ann: Annotations, path: str | Path) -> Path:
     data = ann.model_dump(mode="json", by_alias=True)
     header = ("# Route annotations for KITTI sequence %s: made by `kitti-lang annotate`, then reviewed.\n"
               "# Frames index the KITTI sequence; x, y are world coordinates (velodyne frame of frame 0).\n" % ann.seq)
-    path.write_text(header + yaml.safe_dump(data, sort_keys=False, width=120))
-    return path
+    from kitti_lang.safeio import atomic_write_text
+
+    return atomic_write_text(path, header + yaml.safe_dump(data, sort_keys=False, width=120))
 
 
 # ---- generation ------------------------------------------------------------------------------------------

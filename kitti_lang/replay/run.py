@@ -12,7 +12,7 @@ import numpy as np
 
 from kitti_lang.errors import KittiLangError
 from kitti_lang.provenance import git_commit, versions
-from kitti_lang.replay.annotations import Route, load_annotations
+from kitti_lang.replay.annotations import Route, check_against_drive, load_annotations
 from kitti_lang.replay.loop import EpisodeResult, ReplaySettings, RouteTask, run_episode
 
 
@@ -41,22 +41,66 @@ def task_from_route(route: Route, velo2world: np.ndarray) -> RouteTask:
                      wps, [w.token for w in route.waypoints])
 
 
+MAX_INSTRUCTION_CHARS = 2000
+
+
 def out_dir(base: str | None, seq: str) -> Path:
-    root = Path(base) if base else Path("outputs") / "replay"
+    """A new run folder ``BASE/NN-<time>`` (BASE checked writable); ``latest`` moves only when the run
+    completes (:func:`mark_latest`)."""
+    from kitti_lang.safeio import check_output_dir
+
+    root = check_output_dir(Path(base) if base else Path("outputs") / "replay", "--out")
     d = root / f"{seq}-{time.strftime('%Y%m%d-%H%M%S')}"
     i = 1
     while d.exists():
         d = root / f"{seq}-{time.strftime('%Y%m%d-%H%M%S')}-{i}"
         i += 1
     d.mkdir(parents=True)
-    latest = root / "latest"
+    return d
+
+
+def mark_latest(d: Path) -> None:
+    """Point ``latest`` beside ``d`` at it (a complete run)."""
+    latest = d.parent / "latest"
     try:
-        if latest.is_symlink() or latest.exists():
-            latest.unlink()
-        latest.symlink_to(d.name)
+        tmp = d.parent / f".latest-{d.name}.tmp"
+        if tmp.is_symlink() or tmp.exists():
+            tmp.unlink()
+        tmp.symlink_to(d.name)
+        if latest.exists() and not latest.is_symlink():
+            tmp.unlink()  # a real file or folder named latest is the user's: leave it
+            return
+        tmp.replace(latest)
     except OSError:
         pass
-    return d
+
+
+def check_request(req: ReplayRequest) -> None:
+    """Contradictory or out-of-range options, refused before any work."""
+    if req.instruction is not None:
+        if req.route or req.all_routes:
+            raise KittiLangError("--instruction drives your own instruction; it cannot be combined with "
+                                 f"{'--route' if req.route else '--all'} (annotated routes)")
+        if not req.instruction.strip():
+            raise KittiLangError("--instruction is empty")
+        if len(req.instruction) > MAX_INSTRUCTION_CHARS:
+            raise KittiLangError(f"--instruction is {len(req.instruction):,} characters long; at most "
+                                 f"{MAX_INSTRUCTION_CHARS:,} are accepted (one drive's instruction)")
+        if req.start_frame is None or req.end_frame is None:
+            raise KittiLangError("--instruction needs --start-frame and --end-frame (the drive it should follow, for judging)")
+        if req.start_frame < 0 or req.end_frame < 0:
+            raise KittiLangError(f"--start-frame {req.start_frame} / --end-frame {req.end_frame}: frames are >= 0")
+        if req.end_frame <= req.start_frame:
+            raise KittiLangError(f"--end-frame {req.end_frame} must be after --start-frame {req.start_frame}")
+    else:
+        if req.start_frame is not None or req.end_frame is not None:
+            raise KittiLangError("--start-frame/--end-frame only apply with --instruction (annotated routes have their own)")
+        if req.route and req.all_routes:
+            raise KittiLangError(f"give either --route {req.route} or --all, not both")
+    if req.rerun:
+        from kitti_lang.safeio import check_output_file
+
+        check_output_file(req.rerun, "--rerun", (".rrd",))
 
 
 def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=None, say=print) -> tuple[Path, list[EpisodeResult]]:
@@ -65,9 +109,22 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     from kitti_lang.waypoint import WaypointPredictor
 
     settings = settings or ReplaySettings()
+    check_request(req)
+    if req.out is not None:
+        from kitti_lang.safeio import check_output_dir
+
+        check_output_dir(req.out, "--out")  # before any work
     seq, info = open_sequence(req.seq, req.root, progress=progress)
     say(info.describe())
     v2w = seq.velo2world(req.poses)
+    if req.instruction is not None and req.end_frame >= len(v2w):
+        raise KittiLangError(f"--end-frame {req.end_frame} is beyond the {len(v2w)} frames of sequence {seq.seq} "
+                             f"(0..{len(v2w) - 1})")
+    if req.instruction is None:
+        ann = load_annotations(seq.seq)  # checked before the map and networks load
+        check_against_drive(ann, None, seq.velo2world("gt")[:, :2, 3])
+        if req.route and not req.all_routes:
+            ann.route(req.route)  # an unknown id is refused now, not after loading everything
     db = MapDB.for_sequence(seq, info, poses=req.poses, progress=progress)
     predictor = WaypointPredictor.load(req.model)
     from kitti_lang.language.encode import NaturalLanguageEncoder
@@ -84,7 +141,6 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
                          P[req.start_frame:req.end_frame + 1], P[[req.end_frame]], [None])
         tasks = [task]
     else:
-        ann = load_annotations(seq.seq)
         routes = [ann.route(req.route)] if req.route and not req.all_routes else ann.routes
         tasks = []
         for r in routes:
@@ -103,24 +159,33 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
         logger.log_map(np.asarray(xyz), np.asarray(cls))
     results = []
     offset = 0
-    for i, task in enumerate(tasks):
+    try:
+        for i, task in enumerate(tasks):
+            if logger is not None:
+                logger.log_route(task.gt_route_xy, task.route_id)
+            res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
+            offset += res.steps + 10
+            results.append(res)
+            if progress:
+                progress(i + 1, len(tasks), "routes")
         if logger is not None:
-            logger.log_route(task.gt_route_xy, task.route_id)
-        res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
-        offset += res.steps + 10
-        results.append(res)
-        if progress:
-            progress(i + 1, len(tasks), "routes")
-    if logger is not None:
-        from kitti_lang.viz import verify_recording
+            from kitti_lang.viz import verify_recording
 
-        logger.close()
-        verify_recording(Path(req.rerun))  # `rerun rrd verify`; raises with its output on failure
+            logger.close()
+            verify_recording(Path(req.rerun))  # `rerun rrd verify`; raises with its output on failure
+    except BaseException as e:  # Ctrl-C or a failure: keep the finished routes, mark the run partial
+        why = "interrupted" if isinstance(e, KeyboardInterrupt) else f"{e.__class__.__name__}: {e}"
+        write_outputs(out, req, settings, info, results, status=f"partial ({len(results)} of {len(tasks)} routes; {why})")
+        say(f"run partial: {len(results)} of {len(tasks)} routes finished and kept in {out} "
+            f"(summary.json status: partial; 'latest' not moved)")
+        raise
     write_outputs(out, req, settings, info, results)
+    mark_latest(out)
     return out, results
 
 
-def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult]) -> None:
+def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult],
+                  status: str = "complete") -> None:
     import pandas as pd
 
     from kitti_lang.waypoint.checkpoint import default_dir
@@ -141,5 +206,8 @@ def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info,
         "results": [r.row() for r in results],
         "success_rate": (sum(r.success for r in results) / len(results)) if results else None,
         "pointer_events": {r.route_id: r.pointer_events for r in results},
+        "status": status,
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
+    from kitti_lang.safeio import atomic_write_text
+
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, default=str))  # written last
