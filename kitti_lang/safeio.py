@@ -71,9 +71,10 @@ def check_output_file(path: str | Path, option: str, suffixes: tuple[str, ...] |
 
 @contextmanager
 def atomic_path(path: str | Path):
-    """Yields a temporary path beside ``path``; on success it replaces ``path``, on failure it is removed."""
+    """Yields a temporary path beside ``path`` (``.<stem>.tmp-<random><suffix>``: writers that go by the suffix,
+    like matplotlib, still see it); on success it replaces ``path``, on failure it is removed."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.tmp-", suffix=path.suffix, dir=path.parent)
     os.close(fd)
     os.chmod(tmp, 0o666 & ~_umask())  # the permissions a plain open() would give
     try:

@@ -30,6 +30,10 @@ def progress_bar():
 
     try:
         yield update
+    except BaseException:
+        if tasks:  # a failed command leaves its one error line, not a half-full bar
+            prog.live.transient = True
+        raise
     finally:
         if tasks:
             prog.stop()

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
+from kitti_lang.cli.common import console, err_console, progress_bar, root_option, seq_option
 
 
 def register(app: typer.Typer) -> None:
@@ -31,7 +31,9 @@ def register(app: typer.Typer) -> None:
 
         with progress_bar() as prog:
             sequence, info = open_sequence(seq, root, progress=prog)
-        s = check_sequence(sequence)
+            s = check_sequence(sequence, progress=prog)
+        for w in s.warnings:
+            err_console.print(f"[yellow]warning: {w}[/yellow]")
         if as_json:
             console.print_json(json.dumps({"source": info.as_dict(), **s.as_dict()}))
             return
@@ -65,7 +67,11 @@ def register(app: typer.Typer) -> None:
         import numpy as np
 
         from kitti_lang.data.poses import kiss_icp_poses, velo2world_from_source
+        from kitti_lang.safeio import atomic_path, check_output_file
         from kitti_lang.sources import open_sequence
+
+        if out:
+            check_output_file(out, "--out")  # before KISS-ICP runs
 
         with progress_bar() as prog:
             sequence, info = open_sequence(seq, root, progress=prog)
@@ -80,8 +86,8 @@ def register(app: typer.Typer) -> None:
         if report is not None:
             console.print(f"drift vs ground truth: {report.describe()}")
         if out:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            np.savetxt(out, T[frames][:, :3, :].reshape(len(frames), 12), fmt="%.6e")
+            with atomic_path(out) as tmp:
+                np.savetxt(tmp, T[frames][:, :3, :].reshape(len(frames), 12), fmt="%.6e")
             console.print(f"wrote {out}")
 
 

@@ -6,6 +6,7 @@ torch is imported inside the command bodies only, so ``--help`` stays instant.
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Optional
@@ -16,6 +17,7 @@ from kitti_lang.cli.train_group import get_train_app
 from kitti_lang.errors import DataError, KittiLangError
 
 DEFAULT_TRAIN_OUT = Path("outputs/nle")
+MAX_INSTRUCTION_CHARS = 2000  # as replay --instruction (kitti_lang.replay.run.MAX_INSTRUCTION_CHARS)
 
 
 def _fail(e: KittiLangError) -> None:
@@ -50,6 +52,11 @@ def encode(
         if not items:
             raise KittiLangError('no instruction given; pass them as arguments (kitti-lang encode "take the '
                                  'second left") or with --file FILE')
+        for i, text in enumerate(items, 1):
+            if len(text) > MAX_INSTRUCTION_CHARS:
+                where = f"line {i} of {file}" if file is not None and i > len(texts or []) else f"instruction {i}"
+                raise KittiLangError(f"{where} is {len(text):,} characters long; at most {MAX_INSTRUCTION_CHARS:,} "
+                                     "are accepted (one drive's instruction)")
         from kitti_lang.language.encode import NaturalLanguageEncoder
 
         nle = NaturalLanguageEncoder.load(checkpoint, engine=engine, beam=beam)  # type: ignore[arg-type]
@@ -103,6 +110,9 @@ def train_nle(
             upd["max_steps"] = max_steps
         cfg = NLETrainConfig(**(cfg.model_dump() | {k: (v.model_dump() if hasattr(v, "model_dump") else v)
                                                       for k, v in upd.items()}))
+        from kitti_lang.safeio import check_output_dir
+
+        check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
     except KittiLangError as e:
         _fail(e)
         return
@@ -156,6 +166,16 @@ def nle_eval(
         from kitti_lang.language.encode import default_checkpoint_dir
         from kitti_lang.language.train import evaluate_all, record_metrics
 
+        if record:
+            from kitti_lang.safeio import check_output_dir
+
+            ck = Path(checkpoint or default_checkpoint_dir())
+            if not ck.exists():
+                raise DataError(ck, "checkpoint folder not found")
+            check_output_dir(ck if ck.is_dir() else ck.parent, "--record (the checkpoint folder)", create=False)
+            cfg_json = (ck if ck.is_dir() else ck.parent) / "config.json"
+            if cfg_json.exists() and (not cfg_json.is_file() or not os.access(cfg_json, os.W_OK)):
+                raise DataError(cfg_json, "--record: cannot write the metrics into this file")
         metrics = evaluate_all(checkpoint or default_checkpoint_dir(), beam=beam)
         if record:
             record_metrics(checkpoint or default_checkpoint_dir(), metrics)

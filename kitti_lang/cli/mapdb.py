@@ -38,6 +38,10 @@ def _open_db(seq, root, poses, frames, cache_dir, voxel, max_range, workers, for
     from kitti_lang.sources import open_sequence
 
     settings = _settings(voxel, max_range)
+    if cache_dir is not None:
+        from kitti_lang.safeio import check_output_dir
+
+        check_output_dir(cache_dir, "--cache-dir")  # before any work
     with progress_bar() as prog:
         sequence, info = open_sequence(seq, root, progress=prog)
         console.print(f"[bold]{info.describe()}[/bold]")
@@ -119,9 +123,27 @@ def register(app: typer.Typer) -> None:
 
         if size < 8:
             raise ConfigError(f"--size {size}: the BEV needs at least 8 cells on a side")
+        for opt, v in (("--dx", dx), ("--dy", dy), ("--yaw-offset", yaw_offset), ("--resolution", resolution)):
+            if not math.isfinite(v):
+                raise ConfigError(f"{opt} {v}: expected a finite number")
+        if resolution <= 0:
+            raise ConfigError(f"--resolution {resolution}: the cell size must be positive (metres)")
+        from kitti_lang.safeio import check_output_file
+
+        if png is not None:
+            check_output_file(png, "--png", (".png",))  # before any work
+        if npy is not None:
+            check_output_file(npy, "--npy", (".npy",))  # np.save would append .npy to any other name
         spec = BevSpec(resolution=resolution, rows=size, cols=size, ego_row=round(size * 13 / 16), ego_col=size // 2)
         db, _, info = _open_db(seq, root, poses, frames, cache_dir, 0.2, 40.0, 2)
         pose = perturb(db.frame_pose2d(frame), dx, dy, math.radians(yaw_offset))
+        bx0, by0, bx1, by1 = db.bounds
+        reach = max(spec.rows, spec.cols) * spec.resolution  # farther than this outside the map: an empty BEV
+        off = math.hypot(max(bx0 - pose[0], 0.0, pose[0] - bx1), max(by0 - pose[1], 0.0, pose[1] - by1))
+        if off > reach:
+            raise ConfigError(f"--dx {dx:g} / --dy {dy:g}: the query pose (x {pose[0]:.6g}, y {pose[1]:.6g}) is "
+                              f"{off:.3g} m outside the map of sequence {db.seq} (x {bx0:.0f}..{bx1:.0f}, "
+                              f"y {by0:.0f}..{by1:.0f} m); the BEV would be empty")
         if not (db.frames.min() <= frame <= db.frames.max()):
             console.print(f"[yellow]note: frame {frame} is outside the registered frames {db.frames.min()}..{db.frames.max()}; "
                           "the map may not cover its pose[/yellow]")
@@ -129,7 +151,8 @@ def register(app: typer.Typer) -> None:
         title = (f"{info.kind} {db.seq} frame {frame} ({db.poses} poses)"
                  + (f", perturbed dx {dx:+.1f} dy {dy:+.1f} m yaw {yaw_offset:+.0f} deg" if (dx or dy or yaw_offset) else ""))
         if png is None and npy is None:
-            png = Path("outputs") / "bev" / f"{db.seq}-{frame:06d}{'-occ' if occupancy else ''}.png"
+            png = check_output_file(Path("outputs") / "bev" / f"{db.seq}-{frame:06d}{'-occ' if occupancy else ''}.png", "--png")
+        from kitti_lang.safeio import atomic_path
         if occupancy:
             from kitti_lang.bev.render import render_occupancy_png
 
@@ -137,10 +160,11 @@ def register(app: typer.Typer) -> None:
             console.print(f"{where}; free {occ[0].mean():.1%}, occupied {occ[1].mean():.1%}, "
                           f"unobserved {1 - occ.sum(0).mean():.1%} of {size}x{size} cells at {resolution} m")
             if npy:
-                npy.parent.mkdir(parents=True, exist_ok=True)
-                np.save(npy, occ)
+                with atomic_path(npy) as tmp, open(tmp, "wb") as fh:
+                    np.save(fh, occ)
             if png:
-                render_occupancy_png(occ, png, spec, title + ", occupancy")
+                with atomic_path(png) as tmp:
+                    render_occupancy_png(occ, tmp, spec, title + ", occupancy")
         else:
             from kitti_lang.bev.render import render_bev_png
 
@@ -148,10 +172,11 @@ def register(app: typer.Typer) -> None:
             frac = np.bincount(img.ravel(), minlength=len(BEV_CHANNELS)) / img.size
             console.print(f"{where}; " + ", ".join(f"{n} {f:.1%}" for n, f in zip(BEV_CHANNELS, frac) if f > 0))
             if npy:
-                npy.parent.mkdir(parents=True, exist_ok=True)
-                np.save(npy, one_hot(img))
+                with atomic_path(npy) as tmp, open(tmp, "wb") as fh:
+                    np.save(fh, one_hot(img))
             if png:
-                render_bev_png(img, png, spec, title)
+                with atomic_path(png) as tmp:
+                    render_bev_png(img, tmp, spec, title)
         for p in (png, npy):
             if p:
                 console.print(f"wrote {p}")

@@ -43,7 +43,12 @@ def register(app: typer.Typer) -> None:
         Example: kitti-lang twin --seq 00 --out outputs/twins --frames 0:500:10
         """
         sl = parse_frames(frames)
+        from kitti_lang.safeio import check_output_dir
         from kitti_lang.synth.build import build_twin
+        from kitti_lang.synth.writer import claim_output
+
+        claim_output(out, f"{int(seq):02d}" if seq.isdigit() else seq)  # refuses data we did not write, first
+        check_output_dir(out, "--out")
 
         with progress_bar() as prog:
             rep = build_twin(seq, out, sl, seed, prog)
@@ -75,12 +80,22 @@ def register(app: typer.Typer) -> None:
         else:
             st = TownSettings(seed=seed)
             name = f"seed{seed}"
+        from kitti_lang.safeio import check_output_dir
+        from kitti_lang.synth.writer import claim_output
+
+        claim_output(out, name)  # refuses data we did not write, first
+        check_output_dir(out, "--out")
         upd = {k: v for k, v in (("size_m", size), ("traffic_light_share", traffic_light_share)) if v is not None}
         if upd:
+            from pydantic import ValidationError
+
             try:
                 st = TownSettings(**{**st.model_dump(), **upd})
-            except ValueError as e:
-                raise ConfigError(f"invalid town option: {str(e).splitlines()[-1]}") from None
+            except ValidationError as e:
+                err = e.errors()[0]
+                field = str(err["loc"][0]) if err["loc"] else ""
+                opt = {"size_m": "--size", "traffic_light_share": "--traffic-light-share"}.get(field, field)
+                raise ConfigError(f"{opt} {upd.get(field, '')}: {err['msg']}") from None
         with progress_bar() as prog:
             rep = build_town(name, out, st, sl, prog)
         _summary(rep)

@@ -106,6 +106,9 @@ def train_wgn(
         settings = _settings(model, config, poses, epochs, seed, dense_width, worlds, finetune, threads, skew_share,
                              skew_min_deg)
         out = out or Path("outputs/wgn") / model
+        from kitti_lang.safeio import check_output_dir
+
+        check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
         from kitti_lang.waypoint.pipeline import train
 
         command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
@@ -164,8 +167,13 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Branch accuracy and waypoint distance per model, world, token and yaw perturbation."""
         try:
+            from kitti_lang.safeio import check_output_file
             from kitti_lang.waypoint.pipeline import evaluate as run_eval, save_results
             from kitti_lang.waypoint.predictor import WaypointPredictor
+
+            check_output_file(out, "--out", (".json",))  # before the evaluation
+            if report:
+                check_output_file(report, "--report", (".md",))
 
             if checkpoint:
                 preds = {}
@@ -207,11 +215,21 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Write the markdown report from evaluation results."""
         try:
+            from kitti_lang.safeio import check_output_file
             from kitti_lang.waypoint.report import write_report
 
-            res = [json.loads(p.read_text()) for p in results]
+            check_output_file(out, "--out", (".md",))
+            res = []
+            for p in results:
+                try:
+                    res.append(json.loads(p.read_text()))
+                except (ValueError, UnicodeDecodeError):
+                    raise ConfigError(f"{p}: not a results JSON of `kitti-lang wgn eval`") from None
             write_report(res, out, bench=json.loads(bench.read_text()) if bench else None)
         except OSError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        except KittiLangError as e:
             typer.secho(f"error: {e}", err=True, fg="red")
             raise typer.Exit(1)
         console.print(f"report: {out}")

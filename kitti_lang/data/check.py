@@ -31,6 +31,7 @@ class CheckSummary:
     poses: dict = field(default_factory=dict)  # source -> {"count", "file", "bundled", "length_m"}
     class_mix: dict = field(default_factory=dict)  # class name -> share, over the first labelled scan
     class_mix_frame: int | None = None
+    warnings: list = field(default_factory=list)  # things that are usable but probably not what the user wants
 
     @property
     def partial(self) -> bool:
@@ -42,17 +43,35 @@ class CheckSummary:
         return d
 
 
-def check_sequence(seq: KittiSequence) -> CheckSummary:
+def check_sequence(seq: KittiSequence, progress=None) -> CheckSummary:
+    """Validate every file of ``seq`` (every scan is read in full: NaN or infinite coordinates are refused)."""
+    from kitti_lang.data.labels import SEMANTIC_KITTI_CLASSES
+
+    from kitti_lang.synth.writer import INCOMPLETE, read_synth_json
+
+    if (seq.root / "sequences" / seq.seq / INCOMPLETE).exists():
+        raise DataError(seq.root / "sequences" / seq.seq / INCOMPLETE, "an unfinished kitti-lang build, not data")
     frames = seq.frames  # raises on no scans / stray names / frames beyond times.txt
     sizes = []
-    for f in frames:
+    for k, f in enumerate(frames):
         p = seq.scan_path(f)
         s = p.stat().st_size
         if s % 16:
             raise DataError(p, f"size {s} bytes is not a multiple of 16 (4 float32 per point); the file is truncated or not a KITTI scan")
         if s == 0:
             raise DataError(p, "empty scan")
+        seq.scan(f)  # full read: refuses NaN / infinite coordinates
         sizes.append(s // 16)
+        if progress:
+            progress(k + 1, len(frames), "check scans")
+    warnings = []
+    synth = read_synth_json(seq.root / "sequences" / seq.seq)
+    if synth:
+        want = (synth.get("frames") or {}).get("with_scans")
+        if want is not None and want != len(frames):
+            raise DataError(seq.root / "sequences" / seq.seq / "synth.json",
+                            f"records {want} scans, but {len(frames)} are present: the folder mixes builds or lost files")
+    unknown: dict[int, int] = {}
     n_labels = 0
     first_labelled = None
     if seq.labels_dir.is_dir():
@@ -68,11 +87,17 @@ def check_sequence(seq: KittiSequence) -> CheckSummary:
             n_labels += 1
             if first_labelled is None:
                 first_labelled = int(f)
+            sem, _ = seq.labels(f)
+            for cid in np.unique(sem).tolist():
+                if cid not in SEMANTIC_KITTI_CLASSES:
+                    unknown.setdefault(int(cid), int(f))
         stray = sorted(p for p in seq.labels_dir.glob("*.label") if not seq.scan_path(int(p.stem) if p.stem.isdigit() else -1).is_file())
         if stray:
             raise DataError(stray[0], "label file without a matching scan")
-    # Full read of one scan validates its contents, not only its size.
-    scan0 = seq.scan(frames[0])
+    if unknown:
+        cid, f = min(unknown.items())
+        more = f"; unknown ids in all: {', '.join(map(str, sorted(unknown)))}" if len(unknown) > 1 else ""
+        warnings.append(f"{seq.label_path(f)}: class id {cid} is not a SemanticKITTI class; it maps to unlabelled{more}")
     calib = seq.calib  # raises on missing Tr
     assert calib["Tr"].shape == (4, 4)
     t = seq.times
@@ -92,10 +117,9 @@ def check_sequence(seq: KittiSequence) -> CheckSummary:
         order = np.argsort(-counts)
         mix = {class_name(ids[i]): round(float(counts[i]) / len(sem), 4) for i in order}
         mix_frame = first_labelled
-    del scan0
     return CheckSummary(
         seq=seq.seq, root=str(seq.root), n_frames=seq.n_frames, n_scans=len(frames), n_labels=n_labels,
         points_min=int(min(sizes)), points_median=int(np.median(sizes)), points_max=int(max(sizes)),
         calib_file=str(seq.calib_file.path), calib_bundled=seq.calib_file.bundled,
-        time_span_s=float(t[-1] - t[0]), poses=poses, class_mix=mix, class_mix_frame=mix_frame,
+        time_span_s=float(t[-1] - t[0]), poses=poses, class_mix=mix, class_mix_frame=mix_frame, warnings=warnings,
     )
