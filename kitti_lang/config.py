@@ -196,7 +196,7 @@ def cache_dir() -> Path:
         return base
     from kitti_lang.safeio import check_output_dir
 
-    return check_output_dir(base, what)
+    return check_output_dir(base, what, create=True)
 
 
 def bundled_kitti_dir() -> Path:

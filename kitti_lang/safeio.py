@@ -20,9 +20,10 @@ def _why(e: OSError) -> str:
     return e.strerror or e.__class__.__name__
 
 
-def check_output_dir(path: str | Path, option: str, create: bool = True) -> Path:
+def check_output_dir(path: str | Path, option: str, create: bool = False) -> Path:
     """``path`` as an output folder: refused (ConfigError naming ``option``) if it is a file, cannot be
-    created or is not writable. Created (with parents) when ``create``."""
+    created or is not writable. Created (with parents) when ``create``; otherwise nothing is made (a refused
+    command leaves no empty folder behind)."""
     p = Path(path).expanduser()
     if p.exists() and not p.is_dir():
         raise ConfigError(f"{option} {p}: exists and is not a folder")
@@ -55,7 +56,7 @@ def _probe(folder: Path, option: str, shown: Path) -> None:
 
 def check_output_file(path: str | Path, option: str, suffixes: tuple[str, ...] | None = None) -> Path:
     """``path`` as an output file: refused if it is a folder, has the wrong suffix, or its folder cannot be
-    created or written. Its parent folder is created."""
+    created or written (nothing is created here)."""
     p = Path(path).expanduser()
     if str(path).endswith(os.sep) or p.is_dir():
         raise ConfigError(f"{option} {p}: is a folder; give a file name" +
@@ -74,6 +75,7 @@ def atomic_path(path: str | Path):
     """Yields a temporary path beside ``path`` (``.<stem>.tmp-<random><suffix>``: writers that go by the suffix,
     like matplotlib, still see it); on success it replaces ``path``, on failure it is removed."""
     path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.tmp-", suffix=path.suffix, dir=path.parent)
     os.close(fd)
     os.chmod(tmp, 0o666 & ~_umask())  # the permissions a plain open() would give
