@@ -394,6 +394,26 @@ def test_scan_workers_die_with_their_parent():
     assert stale_tmp(Path(".tmp-04-p999999999-x")) and not stale_tmp(Path(f".tmp-04-p{os.getpid()}-x"))
 
 
+def test_a_scan_rewritten_in_place_is_not_a_stale_cache_hit(real_copy):
+    """Same size, mtime restored: the map database key still changes (inode + ctime are part of it)."""
+    import time
+
+    from kitti_lang.data.kitti import KittiSequence
+    from kitti_lang.mapdb.build import db_path, plan_for_sequence
+
+    before = db_path(plan_for_sequence(KittiSequence(real_copy, "00"), "gt"))
+    p = real_copy / "sequences" / "00" / "velodyne" / "000001.bin"  # a labelled frame: in the database
+    st = p.stat()
+    time.sleep(0.05)  # ctime has a coarse clock (a few ms)
+    a = np.fromfile(p, np.float32)
+    a[:400] = a[400:800]
+    with open(p, "r+b") as fh:
+        fh.write(a.tobytes())
+    os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))
+    assert p.stat().st_size == st.st_size and p.stat().st_mtime_ns == st.st_mtime_ns
+    assert db_path(plan_for_sequence(KittiSequence(real_copy, "00"), "gt")) != before
+
+
 # ---- check: bad data ---------------------------------------------------------------------------------------
 def _poison(root: Path, frame: int, value: float, col: int = 0) -> None:
     p = root / "sequences" / "00" / "velodyne" / f"{frame:06d}.bin"

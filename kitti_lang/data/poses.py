@@ -66,6 +66,7 @@ def kiss_icp_poses(seq, frames: np.ndarray | None = None, max_range: float = 100
     key = stable_hash({
         "v": 1, "root": str(seq.root.resolve()), "seq": seq.seq, "frames": frames.tolist(),
         "sizes": [p.stat().st_size for p in files], "mtimes": [int(p.stat().st_mtime) for p in files],
+        "changed": [[p.stat().st_ino, p.stat().st_ctime_ns] for p in files],  # a same-size rewrite with mtime restored
         "max_range": max_range, "voxel": voxel_size,
     })
     cdir = cache_dir() / "poses" / "kiss-icp"

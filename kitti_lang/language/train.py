@@ -435,7 +435,6 @@ def record_metrics(checkpoint: str | Path, metrics: dict) -> Path:
     cfg_json = (p if p.is_dir() else p.parent) / CONFIG_NAME
     meta = json.loads(cfg_json.read_text()) if cfg_json.is_file() else {}
     meta["metrics"] = metrics
-    tmp = cfg_json.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(meta, indent=2) + "\n")
-    tmp.replace(cfg_json)
-    return cfg_json
+    from kitti_lang.safeio import atomic_write_text
+
+    return atomic_write_text(cfg_json, json.dumps(meta, indent=2) + "\n")  # no stray config.json.tmp on failure

@@ -443,8 +443,10 @@ def _frames_of(seq, frames: slice | Sequence[int] | np.ndarray | None) -> np.nda
 
 
 def _file_sig(p: Path) -> list:
+    """Size, mtime, inode and ctime: a file rewritten in place with the same size and a restored mtime still
+    changes its ctime (which no tool can set back), so the database is not a stale hit."""
     st = p.stat()
-    return [st.st_size, st.st_mtime_ns]
+    return [st.st_size, st.st_mtime_ns, st.st_ino, st.st_ctime_ns]
 
 
 def plan_for_sequence(seq, poses: str = "gt", frames: slice | Sequence[int] | None = None,
