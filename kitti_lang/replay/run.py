@@ -75,6 +75,30 @@ def mark_latest(d: Path) -> None:
         pass
 
 
+MAP_REACH_M = 30.0
+
+
+def _outside_map(db, tasks) -> dict[str, str]:
+    """Routes whose start or end is farther than MAP_REACH_M from every registered scan (a partial download:
+    the map is empty there, and the planner can only report 'no plan')."""
+    try:
+        frames = np.asarray(db.frames)
+        reg = np.array([db.frame_pose2d(int(f))[:2] for f in frames])
+    except (AttributeError, KittiLangError, TypeError):
+        return {}
+    if not len(reg):
+        return {}
+    out = {}
+    for t in tasks:
+        for what, xy in (("start", t.start[:2]), ("end", t.gt_route_xy[-1])):
+            d = float(np.min(np.hypot(reg[:, 0] - xy[0], reg[:, 1] - xy[1])))
+            if d > MAP_REACH_M:
+                out[t.route_id] = (f"its {what} is {d:.0f} m from the nearest registered scan: the map is empty there "
+                                   f"(scans of frames {int(frames.min())}..{int(frames.max())} are mapped)")
+                break
+    return out
+
+
 def check_request(req: ReplayRequest) -> None:
     """Contradictory or out-of-range options, refused before any work."""
     if req.instruction is not None:
@@ -148,6 +172,12 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
             tasks.append(RouteTask(t.route_id, t.instruction, list(enc.encode(r.instruction)), t.start, t.gt_route_xy,
                                    t.gt_waypoints_xy, t.gt_tokens))
 
+    uncovered = _outside_map(db, tasks)
+    for tid, why in uncovered.items():
+        say(f"warning: route {tid}: {why}")
+    if tasks and len(uncovered) == len(tasks):
+        raise KittiLangError(f"sequence {seq.seq}: every route lies outside the map database ({next(iter(uncovered.values()))}); "
+                             "nothing to drive")
     out = out_dir(req.out, seq.seq)
     logger = None
     if req.rerun:
@@ -164,6 +194,8 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
             if logger is not None:
                 logger.log_route(task.gt_route_xy, task.route_id)
             res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
+            if task.route_id in uncovered and not res.success:
+                res.failure = f"{res.failure} ({uncovered[task.route_id]})"
             offset += res.steps + 10
             results.append(res)
             if progress:
