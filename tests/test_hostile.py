@@ -265,7 +265,8 @@ def test_twin_refuses_a_real_kitti_root_and_leaves_it_byte_identical(capsys, rea
     assert sorted(p.name for p in real_copy.iterdir()) == ["poses", "sequences"]
 
 
-@pytest.mark.parametrize("stray", ["notes.txt", "sequences/07/velodyne/000000.bin", "poses/99.txt", "data/x.bin"])
+@pytest.mark.parametrize("stray", ["notes.txt", "sequences/07/velodyne/000000.bin", "poses/99.txt", "data/x.bin",
+                                   ".tmp-thesis/draft.tex", ".tmp-04-p999999999-x/thesis.tex"])
 def test_twin_refuses_roots_holding_foreign_files(capsys, tmp_path, stray):
     root = fake_twin(tmp_path / "root", "04")
     p = root / stray

@@ -21,7 +21,8 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Validate a sequence (scans, labels, calib, times, poses) and print a summary.
 
-        Exits 1 with one line naming the file and the problem on bad data. A partial sequence (fewer
+        Every scan and label file is read in full (NaN or infinite coordinates are refused; class ids that
+        are not SemanticKITTI's are reported). Exits 1 with one line naming the file and the problem on bad data. A partial sequence (fewer
         scans than frames in times.txt) is reported and usable.
 
         Example: kitti-lang check --seq 00 --root ../shared/kitti/scans

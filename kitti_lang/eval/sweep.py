@@ -139,6 +139,11 @@ def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
 
+    from kitti_lang.replay.annotations import check_against_drive, load_annotations
+
+    for seq in settings.seqs:  # annotations first: a bad file is refused before any world is built
+        sq, info = open_sequence(seq, root, progress=progress)
+        check_against_drive(load_annotations(sq.seq), None, sq.velo2world("gt")[:, :2, 3])
     for seq in settings.seqs:
         sq, info = open_sequence(seq, root, progress=progress)
         road_graph_for(sq, info)

@@ -58,6 +58,17 @@ def stale_tmp(path: Path) -> bool:
     return pid is not None and pid != os.getpid() and not _pid_alive(pid)
 
 
+def _own_tmp(entry: Path) -> bool:
+    """A temporary build folder this writer makes: ``.tmp-<seq>-p<pid>-*`` holding only sequences/ and poses/."""
+    if not (entry.name.startswith(TMP_PREFIX) and entry.is_dir() and not entry.is_symlink()
+            and tmp_owner_pid(entry.name) is not None):
+        return False
+    try:
+        return all(c.name in ("sequences", "poses", "replaced") for c in entry.iterdir())
+    except OSError:
+        return False
+
+
 def read_synth_json(seq_dir: Path) -> dict | None:
     p = seq_dir / "synth.json"
     if not p.is_file():
@@ -81,7 +92,7 @@ def claim_output(root: str | Path, seq: str) -> dict | None:
     foreign = []
     ours = set()
     for entry in sorted(root.iterdir()):
-        if entry.name.startswith(TMP_PREFIX) and entry.is_dir():
+        if _own_tmp(entry):
             if stale_tmp(entry):
                 shutil.rmtree(entry, ignore_errors=True)
             continue
