@@ -819,6 +819,20 @@ def test_output_paths_checked_before_work(capsys, tmp_path, a_file, monkeypatch,
     assert not list(tmp_path.rglob("*.tmp"))
 
 
+@pytest.mark.parametrize("cmd,name", [(["train", "wgn"], "notes.md"), (["train", "wgn"], "config.json"),
+                                      (["train", "nle"], "config.json")])
+def test_training_refuses_to_overwrite_a_folder_it_did_not_write(capsys, tmp_path, monkeypatch, cmd, name):
+    import kitti_lang.waypoint.pipeline as pipeline
+
+    monkeypatch.setattr(pipeline, "train", lambda *a, **k: pytest.fail("training started"))
+    d = tmp_path / "mine"
+    d.mkdir()
+    (d / name).write_text("my own file\n")
+    code, out, err = run_cli(capsys, *cmd, "--out", d, *(["--max-steps", "1", "--no-eval"] if cmd[1] == "nle" else []))
+    assert_refused(code, out, err, "--out", str(d))
+    assert (d / name).read_text() == "my own file\n" and len(list(d.iterdir())) == 1
+
+
 CONFIG_BAD = [
     (["train", "nle", "--config", "{bin}"], "not a UTF-8 text file"),
     (["train", "wgn", "--config", "{bin}"], "not a UTF-8 text file"),

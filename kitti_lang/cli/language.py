@@ -113,6 +113,9 @@ def train_nle(
         from kitti_lang.safeio import check_output_dir
 
         check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
+        if (out / "config.json").exists() and not (out / "nle.pt").is_file():
+            raise KittiLangError(f"--out {out}: holds a config.json that is not an NLE checkpoint's (no nle.pt); "
+                                 "training would overwrite it. Give a new folder")
     except KittiLangError as e:
         _fail(e)
         return

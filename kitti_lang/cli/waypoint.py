@@ -109,6 +109,9 @@ def train_wgn(
         from kitti_lang.safeio import check_output_dir
 
         check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
+        if out.is_dir() and any(out.iterdir()) and not ((out / "model.pt").is_file() and (out / "config.json").is_file()):
+            raise ConfigError(f"--out {out}: the folder holds files that are not a waypoint checkpoint (model.pt, "
+                              "config.json); saving replaces the whole folder, so it is refused. Give a new folder")
         from kitti_lang.waypoint.pipeline import train
 
         command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
