@@ -615,52 +615,52 @@ def test_replay_refuses_bad_options_before_work(capsys, tmp_path, a_file, args, 
 
 
 @pytest.mark.parametrize("start,beyond", [(0, 10_000), (5, 0), (5, 1)])
-def test_replay_end_frame_beyond_the_sequence(capsys, tmp_path, small_town_root, start, beyond):
+def test_replay_end_frame_beyond_the_sequence(capsys, tmp_path, real_copy, start, beyond):
     from kitti_lang.data.kitti import KittiSequence
 
-    end = KittiSequence(small_town_root, "small").n_frames + beyond
-    code, out, err = run_cli(capsys, "replay", "--seq", "small", "--root", small_town_root, "--instruction",
+    end = KittiSequence(real_copy, "00").n_frames + beyond
+    code, out, err = run_cli(capsys, "replay", "--seq", "00", "--root", real_copy, "--instruction",
                              "Turn right at the next junction.", "--start-frame", start, "--end-frame", end,
                              "--out", tmp_path / "runs")
     assert_refused(code, out, err, f"--end-frame {end}", "beyond")
-    assert not any((tmp_path / "runs").glob("small-*"))
+    assert not any((tmp_path / "runs").glob("00-*"))
 
 
-def _small_annotations(root: Path, edit=None):
+def _fake_annotations(root: Path, edit=None):
     from kitti_lang.data.kitti import KittiSequence
     from kitti_lang.replay.annotations import Annotations, Route, Waypoint
 
-    xy = KittiSequence(root, "small").velo2world("gt")[:, :2, 3]
+    xy = KittiSequence(root, "00").velo2world("gt")[:, :2, 3]
 
     def route(i, a, b):
         m = (a + b) // 2
         wps = [Waypoint(frame=m, x=xy[m, 0], y=xy[m, 1], token="L"), Waypoint(frame=b, x=xy[b, 0], y=xy[b, 1])]
-        return Route(id=f"small-r{i:02d}", start_frame=a, end_frame=b, instruction="Take the first left.",
+        return Route(id=f"00-r{i:02d}", start_frame=a, end_frame=b, instruction="Take the first left.",
                      encoding=["L"], waypoints=wps, turns=1, length_m=10.0)
 
-    return Annotations(seq="small", routes=[route(1, 0, 20), route(2, 30, 50), route(3, 60, 80)])
+    return Annotations(seq="00", routes=[route(1, 0, 20), route(2, 30, 50), route(3, 60, 80)])
 
 
-@pytest.mark.parametrize("case,frag", [("unknown-route", "no route 'small-r99'"), ("far-waypoint", "from the drive"),
+@pytest.mark.parametrize("case,frag", [("unknown-route", "no route '00-r99'"), ("far-waypoint", "from the drive"),
                                        ("beyond", "beyond the")])
-def test_replay_bad_annotations_refused_before_loading(capsys, tmp_path, monkeypatch, small_town_root, case, frag):
+def test_replay_bad_annotations_refused_before_loading(capsys, tmp_path, monkeypatch, real_copy, case, frag):
     import kitti_lang.mapdb as mapdb
     import kitti_lang.replay.run as run
     from kitti_lang.data.kitti import KittiSequence
 
-    ann = _small_annotations(small_town_root)
+    ann = _fake_annotations(real_copy)
     if case == "far-waypoint":
         ann.routes[1].waypoints[0].x = 1e9
     if case == "beyond":
-        n = KittiSequence(small_town_root, "small").n_frames
+        n = KittiSequence(real_copy, "00").n_frames
         ann.routes[2].end_frame = n + 3
         ann.routes[2].waypoints[-1].frame = n + 3
     monkeypatch.setattr(run, "load_annotations", lambda seq: ann)
     monkeypatch.setattr(mapdb.MapDB, "for_sequence", lambda *a, **k: pytest.fail("the map was loaded"))
-    extra = ["--route", "small-r99"] if case == "unknown-route" else []
-    code, out, err = run_cli(capsys, "replay", "--seq", "small", "--root", small_town_root, *extra, "--out", tmp_path / "runs")
+    extra = ["--route", "00-r99"] if case == "unknown-route" else []
+    code, out, err = run_cli(capsys, "replay", "--seq", "00", "--root", real_copy, *extra, "--out", tmp_path / "runs")
     assert_refused(code, out, err, frag)
-    assert not any((tmp_path / "runs").glob("small-*"))
+    assert not any((tmp_path / "runs").glob("00-*"))
 
 
 def test_latest_moves_only_for_complete_runs(tmp_path):
@@ -677,14 +677,14 @@ def test_latest_moves_only_for_complete_runs(tmp_path):
     assert not list(tmp_path.glob(".latest-*"))
 
 
-def test_interrupted_replay_keeps_finished_routes(capsys, tmp_path, monkeypatch, small_town_root):
+def test_interrupted_replay_keeps_finished_routes(capsys, tmp_path, monkeypatch, real_copy):
     """Ctrl-C during a run: the finished routes and a summary marked partial are kept; latest stays put."""
     import kitti_lang.replay.run as run
     from kitti_lang.data.kitti import KittiSequence
     from kitti_lang.replay.annotations import Annotations, Route, Waypoint
     from kitti_lang.replay.loop import EpisodeResult
 
-    ann = _small_annotations(small_town_root)
+    ann = _fake_annotations(real_copy)
     monkeypatch.setattr(run, "load_annotations", lambda seq: ann)
     calls = []
 
@@ -699,14 +699,14 @@ def test_interrupted_replay_keeps_finished_routes(capsys, tmp_path, monkeypatch,
     runs = tmp_path / "runs"
     runs.mkdir()
     (runs / "latest").symlink_to("previous-run")
-    code, out, err = run_cli(capsys, "replay", "--seq", "small", "--root", small_town_root, "--out", runs)
+    code, out, err = run_cli(capsys, "replay", "--seq", "00", "--root", real_copy, "--out", runs)
     assert code == 130 and "interrupted" in err and "Traceback" not in err, out + err
     assert "run partial: 1 of 3 routes" in out
-    (d,) = [p for p in runs.iterdir() if p.name.startswith("small-")]
+    (d,) = [p for p in runs.iterdir() if p.name.startswith("00-")]
     summary = json.loads((d / "summary.json").read_text())
     assert summary["status"] == "partial (1 of 3 routes; interrupted)"
-    assert [r["route"] for r in summary["results"]] == ["small-r01"]
-    assert (d / "trajectory_small-r01.csv").is_file() and (d / "results.csv").is_file()
+    assert [r["route"] for r in summary["results"]] == ["00-r01"]
+    assert (d / "trajectory_00-r01.csv").is_file() and (d / "results.csv").is_file()
     assert os.readlink(runs / "latest") == "previous-run"
     assert not [p for p in d.iterdir() if ".tmp" in p.name]
 
@@ -718,7 +718,7 @@ def _no_map(monkeypatch):
     monkeypatch.setattr(mapdb.MapDB, "for_sequence", classmethod(lambda cls, *a, **k: object()))
 
 
-def test_failed_replay_is_marked_partial_and_complete_run_moves_latest(capsys, tmp_path, monkeypatch, small_town_root):
+def test_failed_replay_is_marked_partial_and_complete_run_moves_latest(capsys, tmp_path, monkeypatch, real_copy):
     import kitti_lang.replay.run as run
     from kitti_lang.errors import KittiLangError
     from kitti_lang.replay.loop import EpisodeResult
@@ -729,11 +729,11 @@ def test_failed_replay_is_marked_partial_and_complete_run_moves_latest(capsys, t
     monkeypatch.setattr(run, "run_episode", failing)
     _no_map(monkeypatch)
     runs = tmp_path / "runs"
-    argv = ["replay", "--seq", "small", "--root", small_town_root, "--instruction", "Turn right at the next junction.",
+    argv = ["replay", "--seq", "00", "--root", real_copy, "--instruction", "Turn right at the next junction.",
             "--start-frame", "0", "--end-frame", "40", "--out", runs]
     code, out, err = run_cli(capsys, *argv)
     assert_refused(code, out, err, "planner exploded")
-    (d,) = [p for p in runs.iterdir() if p.name.startswith("small-")]
+    (d,) = [p for p in runs.iterdir() if p.name.startswith("00-")]
     assert json.loads((d / "summary.json").read_text())["status"].startswith("partial (0 of 1 routes; KittiLangError")
     assert not (runs / "latest").exists()
 
