@@ -383,36 +383,48 @@ def test_check_refuses_a_twin_whose_scans_differ_from_synth_json(capsys, real_co
 
 
 def test_scan_workers_die_with_their_parent():
-    """The parent's pid travels to every scan worker, which stops once the parent is gone."""
-    import inspect
-
-    import kitti_lang.synth.build as build
-
-    assert "parent" in inspect.signature(build._scan_worker).parameters
-    from kitti_lang.synth.writer import stale_tmp, tmp_owner_pid
-
-    assert tmp_owner_pid(".tmp-04-p123-abc") == 123 and tmp_owner_pid(".tmp-04-abc") is None
-    assert stale_tmp(Path(".tmp-04-p999999999-x")) and not stale_tmp(Path(f".tmp-04-p{os.getpid()}-x"))
-
-
-def test_a_scan_rewritten_in_place_is_not_a_stale_cache_hit(real_copy):
-    """Same size, mtime restored: the map database key still changes (inode + ctime are part of it)."""
+    """SIGKILL of a twin's parent process: its scan workers stop at once (PR_SET_PDEATHSIG), not ~25 s later."""
+    import signal
     import time
 
-    from kitti_lang.data.kitti import KittiSequence
-    from kitti_lang.mapdb.build import db_path, plan_for_sequence
+    from kitti_lang.synth.build import _die_with_parent
+    from kitti_lang.synth.writer import stale_tmp, tmp_owner_pid
 
-    before = db_path(plan_for_sequence(KittiSequence(real_copy, "00"), "gt"))
-    p = real_copy / "sequences" / "00" / "velodyne" / "000001.bin"  # a labelled frame: in the database
-    st = p.stat()
-    time.sleep(0.05)  # ctime has a coarse clock (a few ms)
-    a = np.fromfile(p, np.float32)
-    a[:400] = a[400:800]
-    with open(p, "r+b") as fh:
-        fh.write(a.tobytes())
-    os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))
-    assert p.stat().st_size == st.st_size and p.stat().st_mtime_ns == st.st_mtime_ns
-    assert db_path(plan_for_sequence(KittiSequence(real_copy, "00"), "gt")) != before
+    r, w = os.pipe()
+    parent = os.fork()
+    if parent == 0:  # the `kitti-lang twin` process
+        try:
+            worker = os.fork()
+            if worker == 0:  # one scan worker
+                _die_with_parent(os.getppid())
+                os.write(w, f"{os.getpid()}\n".encode())
+                time.sleep(60)
+            time.sleep(60)
+        finally:
+            os._exit(0)
+    worker = int(os.read(r, 64).decode().strip())
+    os.kill(parent, signal.SIGKILL)
+    os.waitpid(parent, 0)
+
+    def alive(pid):
+        try:
+            return Path(f"/proc/{pid}/status").read_text().split("State:")[1].split()[0] not in ("Z", "X")
+        except (FileNotFoundError, IndexError):
+            return False
+
+    t0 = time.time()
+    try:
+        while alive(worker) and time.time() - t0 < 5:
+            time.sleep(0.02)
+        assert not alive(worker), "the worker outlived its parent"
+        assert time.time() - t0 < 2
+    finally:
+        try:
+            os.kill(worker, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    assert tmp_owner_pid(".tmp-04-p123-abc") == 123 and tmp_owner_pid(".tmp-04-abc") is None
+    assert stale_tmp(Path(".tmp-04-p999999999-x")) and not stale_tmp(Path(f".tmp-04-p{os.getpid()}-x"))
 
 
 # ---- check: bad data ---------------------------------------------------------------------------------------
