@@ -869,7 +869,7 @@ def test_binary_and_absurd_inputs(capsys, tmp_path, argv, frag):
 
 
 # ---- reports ----------------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("n", [1, 2, 3, 7, 11, 48, 122, 250, 399])
+@pytest.mark.parametrize("n", [1, 4, 10, 14, 33, 50, 122, 250, 399])
 def test_sweep_plot_with_a_100_percent_cell(tmp_path, n):
     import pandas as pd
 
