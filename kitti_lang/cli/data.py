@@ -128,7 +128,7 @@ def register_cache(app: typer.Typer) -> None:
                         freed += e.size
                         mark = "  removed"
                 elif e.state == "tmp":
-                    mark = f"  ({e.why})"
+                    mark = f"  {e.why}"
             console.print(f"{e.rel(root):<60s} {e.size / 2**20:10.1f} MiB{mark}")
         console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else "")
                       + (f"; {foreign} foreign item(s) left alone" if foreign else ""))
