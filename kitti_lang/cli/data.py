@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
+from kitti_lang.cli.common import console, err_console, progress_bar, root_option, seq_option
 
 
 def register(app: typer.Typer) -> None:
@@ -21,7 +21,8 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Validate a sequence (scans, labels, calib, times, poses) and print a summary.
 
-        Exits 1 with one line naming the file and the problem on bad data. A partial sequence (fewer
+        Every scan and label file is read in full (NaN or infinite coordinates are refused; class ids that
+        are not SemanticKITTI's are reported). Exits 1 with one line naming the file and the problem on bad data. A partial sequence (fewer
         scans than frames in times.txt) is reported and usable.
 
         Example: kitti-lang check --seq 00 --root ../shared/kitti/scans
@@ -31,7 +32,9 @@ def register(app: typer.Typer) -> None:
 
         with progress_bar() as prog:
             sequence, info = open_sequence(seq, root, progress=prog)
-        s = check_sequence(sequence)
+            s = check_sequence(sequence, progress=prog)
+        for w in s.warnings:
+            err_console.print(f"[yellow]warning: {w}[/yellow]")
         if as_json:
             console.print_json(json.dumps({"source": info.as_dict(), **s.as_dict()}))
             return
@@ -65,7 +68,11 @@ def register(app: typer.Typer) -> None:
         import numpy as np
 
         from kitti_lang.data.poses import kiss_icp_poses, velo2world_from_source
+        from kitti_lang.safeio import atomic_path, check_output_file
         from kitti_lang.sources import open_sequence
+
+        if out:
+            check_output_file(out, "--out")  # before KISS-ICP runs
 
         with progress_bar() as prog:
             sequence, info = open_sequence(seq, root, progress=prog)
@@ -80,8 +87,8 @@ def register(app: typer.Typer) -> None:
         if report is not None:
             console.print(f"drift vs ground truth: {report.describe()}")
         if out:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            np.savetxt(out, T[frames][:, :3, :].reshape(len(frames), 12), fmt="%.6e")
+            with atomic_path(out) as tmp:
+                np.savetxt(tmp, T[frames][:, :3, :].reshape(len(frames), 12), fmt="%.6e")
             console.print(f"wrote {out}")
 
 
@@ -92,29 +99,36 @@ def register_cache(app: typer.Typer) -> None:
         older_than: float = typer.Option(0.0, "--older-than", help="Only entries not modified for this many days."),
     ) -> None:
         """List the cache (twins, towns, map databases, KISS-ICP poses, datasets) with sizes; --clean removes
-        entries, e.g. the stale ones left by older generator versions.
+        the entries listed as kitti-lang's (e.g. the stale ones left by older generator versions) and says
+        which. Anything in the cache folder that kitti-lang did not write is listed and never removed.
 
         Example: kitti-lang cache --clean --older-than 7
         """
-        import shutil
-        import time
-
+        from kitti_lang.cachetool import check_older_than, remove, scan_cache
         from kitti_lang.config import cache_dir
 
+        check_older_than(older_than)
         root = cache_dir()
-        now = time.time()
+        entries = scan_cache(root, older_than)
         total = freed = 0
-        for kind in sorted(p for p in root.iterdir() if p.is_dir()):
-            for entry in sorted(kind.iterdir()):
-                age_days = (now - entry.stat().st_mtime) / 86400
-                # a .tmp- folder is a build in progress (or an interrupted one): only clean it once it is a day old
-                age_ok = age_days >= (max(older_than, 1.0) if entry.name.startswith(".tmp-") else older_than)
-                size = sum(f.stat().st_size for f in entry.rglob("*") if f.is_file()) if entry.is_dir() else entry.stat().st_size
-                total += size
-                mark = ""
-                if clean and age_ok:
-                    shutil.rmtree(entry, ignore_errors=True) if entry.is_dir() else entry.unlink()
-                    freed += size
-                    mark = "  removed"
-                console.print(f"{kind.name + '/' + entry.name:<60s} {size / 2**20:10.1f} MiB{mark}")
-        console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else ""))
+        foreign = 0
+        for e in entries:
+            mark = ""
+            if e.state == "foreign":
+                foreign += 1
+                mark = "  left alone: not written by kitti-lang"
+            else:
+                total += e.size
+                if clean and e.removable:
+                    try:
+                        remove(e)
+                    except OSError as err:
+                        mark = f"  not removed ({err.strerror or err})"
+                    else:
+                        freed += e.size
+                        mark = "  removed"
+                elif e.state == "tmp":
+                    mark = f"  {e.why}"
+            console.print(f"{e.rel(root):<60s} {e.size / 2**20:10.1f} MiB{mark}")
+        console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else "")
+                      + (f"; {foreign} foreign item(s) left alone" if foreign else ""))

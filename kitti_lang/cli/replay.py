@@ -35,6 +35,7 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.replay.annotations import (Annotations, annotations_dir, generate_routes, generate_skip_routes,
                                                    load_annotations, save_annotations)
         from kitti_lang.replay.drivable import check_annotations, check_route, twin_drive
+        from kitti_lang.safeio import check_output_file
 
         if check:
             try:
@@ -76,6 +77,8 @@ def register(app: typer.Typer) -> None:
             typer.secho(f"error: --seq {seq}: annotations are made for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} "
                         "(their twins' road graphs give the junctions)", err=True, fg="red")
             raise typer.Exit(1)
+        if out is not None:
+            check_output_file(out, "--out", (".yaml", ".yml"))  # before any work
         xy, graph = twin_drive(seq)  # the twin's road graph, derived as the twin build derives it (no scans needed)
         routes = generate_routes(seq, xy, graph, seed=seed)
         if len(routes) < 3:  # a drive that hardly turns (01 is a motorway): add straight routes past junctions
@@ -83,6 +86,8 @@ def register(app: typer.Typer) -> None:
             used = [(r.start_frame, r.end_frame) for r in routes]
             routes += [r for r in skips if all(r.end_frame < a or r.start_frame > b for a, b in used)][: 6]
             routes.sort(key=lambda r: r.start_frame)
+        if not routes:
+            raise KittiLangError(f"sequence {seq}: no route found along the drive (seed {seed}); nothing written")
         kept = []
         for r in routes:
             problems = check_route(r, xy, graph)

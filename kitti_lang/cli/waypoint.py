@@ -106,6 +106,12 @@ def train_wgn(
         settings = _settings(model, config, poses, epochs, seed, dense_width, worlds, finetune, threads, skew_share,
                              skew_min_deg)
         out = out or Path("outputs/wgn") / model
+        from kitti_lang.safeio import check_output_dir
+
+        check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
+        if out.is_dir() and any(out.iterdir()) and not ((out / "model.pt").is_file() and (out / "config.json").is_file()):
+            raise ConfigError(f"--out {out}: the folder holds files that are not a waypoint checkpoint (model.pt, "
+                              "config.json); saving replaces the whole folder, so it is refused. Give a new folder")
         from kitti_lang.waypoint.pipeline import train
 
         command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
@@ -179,8 +185,13 @@ def register(app: typer.Typer) -> None:
                 check_selection_worlds(world_list)
             else:
                 world_list = _split(worlds or DEFAULT_EVAL_WORLDS)
+            from kitti_lang.safeio import check_output_file
             from kitti_lang.waypoint.pipeline import evaluate as run_eval, save_results
             from kitti_lang.waypoint.predictor import WaypointPredictor
+
+            check_output_file(out, "--out", (".json",))  # before the evaluation
+            if report:
+                check_output_file(report, "--report", (".md",))
 
             if checkpoint:
                 preds = {}
@@ -233,11 +244,21 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Write the markdown report from evaluation results."""
         try:
+            from kitti_lang.safeio import check_output_file
             from kitti_lang.waypoint.report import write_report
 
-            res = [json.loads(p.read_text()) for p in results]
+            check_output_file(out, "--out", (".md",))
+            res = []
+            for p in results:
+                try:
+                    res.append(json.loads(p.read_text()))
+                except (ValueError, UnicodeDecodeError):
+                    raise ConfigError(f"{p}: not a results JSON of `kitti-lang wgn eval`") from None
             write_report(res, out, bench=json.loads(bench.read_text()) if bench else None)
         except OSError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1)
+        except KittiLangError as e:
             typer.secho(f"error: {e}", err=True, fg="red")
             raise typer.Exit(1)
         console.print(f"report: {out}")
