@@ -38,7 +38,7 @@ $(STAMP): pyproject.toml
 # cache on first use), with a rerun recording. Uses real KITTI instead when KITTI_ROOT holds sequence 00.
 demo: setup
 	$(BIN)/kitti-lang replay --seq 00 --out $(DEMO_OUT) --rerun $(DEMO_OUT)/replay-00.rrd
-	@echo "outputs: $(DEMO_OUT)/latest (results.csv, steps.csv, trajectories, summary.json); recording: $(DEMO_OUT)/replay-00.rrd (open with: $(BIN)/rerun $(DEMO_OUT)/replay-00.rrd)"
+	@echo "open the recording with: $(BIN)/kitti-lang view $(DEMO_OUT)/latest  (add --web to view it in a browser)"
 
 test: setup
 	$(BIN)/python -m pytest tests

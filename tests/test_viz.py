@@ -14,11 +14,13 @@ from kitti_lang.planning import scenarios as S
 from kitti_lang.viz import (
     BEV_CLASS_OFFSET, NullLogger, ReplayLogger, RerunLogger, VizError, annotation_classes, verify_recording,
 )
-from kitti_lang.viz.recording import rerun_cli, voxel_downsample
+from kitti_lang.viz.recording import VIEWER_COLOURS, rerun_cli, voxel_downsample
 
-ENTITIES = ["/world/map", "/world/route/gt", "/world/trajectory", "/world/ego", "/world/ego/car",
-            "/world/ego/path", "/world/ego/waypoint", "/bev/semantic", "/bev/path", "/bev/waypoint", "/token",
-            "/info", "/metrics/plan_ms"]
+ENTITIES = ["/world/map", "/world/routes/gt/gt", "/world/routes/gt/waypoints",
+            "/world/routes/gt/trajectory", "/world/routes/gt/outcome", "/world/routes/later/gt", "/world/ego",
+            "/world/ego/car", "/world/ego/path", "/world/ego/waypoint", "/bev/semantic", "/bev/gt", "/bev/path",
+            "/bev/waypoint", "/text/route", "/text/pointer", "/text/step", "/events", "/metrics/plan/plan_ms",
+            "/metrics/judge/dist_to_route_m", "/metrics/judge/tokens_consumed"]
 
 
 def _map_points(bev: np.ndarray):
@@ -32,24 +34,32 @@ def _map_points(bev: np.ndarray):
     return np.column_stack([xy, np.full(len(xy), -1.73)]), ids
 
 
-def _replay(logger: ReplayLogger, steps: int = 4) -> list[tuple[float, float, float]]:
-    """A tiny closed loop on the straight-road BEV: plan to a waypoint, advance 2 m, repeat."""
+def _replay(logger: ReplayLogger, steps: int = 4, failure: str = "wrong turn") -> list[tuple[float, float, float]]:
+    """A tiny closed loop on the straight-road BEV: plan to a waypoint, advance 2 m, repeat; the route ends in
+    ``failure`` ("" = success). A second route is logged up front and never runs."""
     bev = S.straight()
     pts, ids = _map_points(bev)
     logger.log_map(pts, ids)
-    logger.log_route(np.column_stack([np.linspace(0, 30, 31), np.zeros(31)]), "gt")
+    gt = np.column_stack([np.linspace(0, 30, 31), np.zeros(31)])
+    logger.log_route(gt, "gt", np.array([[12.0, 0.0], [30.0, 0.0]]))
+    logger.log_route(gt + [0.0, 20.0], "later")
+    logger.begin_route(1, "gt", "go straight", ["NL", "NR"])
     pose = (0.0, 0.0, 0.0)
     poses = [pose]
-    for step in range(steps):
+    for step in range(1, steps + 1):
         wp = np.array([18.0, 0.5])
         r = plan(bev, wp)
-        logger.log_step(step, pose, bev, wp, r.path, "straight" if step < 2 else None,
-                        {"plan_ms": r.ms, "status": r.status, "iterations": r.iterations})
+        consumed = 0 if step < 2 else 1 if step < 3 else 2
+        logger.log_step(step, pose, bev, wp, r.path, "NL" if step < 3 else None,
+                        {"step": step, "route_step": step, "plan_ms": r.ms, "status": r.status,
+                         "iterations": r.iterations, "tokens_consumed": consumed, "gt_waypoints_passed": step // 3,
+                         "dist_to_route_m": 0.1 * step, "pointer_event": "straight (consumed NL)" if step == 2 else ""})
         dx, dy, dyaw = advance_along(r.path, 2.0)
         (wx, wy), = ego2world_points_2d(np.array([[dx, dy]]), *pose)
         pose = (float(wx), float(wy), pose[2] + dyaw)
         poses.append(pose)
         logger.log_trajectory(np.array([p[:2] for p in poses]))
+    logger.end_route(steps, "gt", failure == "", failure, pose)
     logger.close()
     return poses
 
@@ -77,6 +87,40 @@ def test_recording_verifies_and_holds_the_entity_tree(tmp_path):
     for entity in ENTITIES + ["/"]:
         assert f"\n{entity}:" in text, f"{entity} missing from the recording"
     assert "\nstep:" in text
+    # the outcome, the failure and the pointer's end state are in the recording as text
+    dump = subprocess.run([rerun_cli(), "rrd", "print", "-vvv", str(out)], capture_output=True, text=True, timeout=120)
+    assert dump.returncode == 0, dump.stderr
+    for needle in ("gt: wrong turn", "failed: wrong turn", "All 2 tokens consumed", "route gt begins",
+                   "pointer: straight (consumed NL)", "go straight"):
+        assert needle in dump.stdout, f"{needle!r} not in the recording"
+    assert "gt: success" not in dump.stdout
+
+
+def test_pointer_text_names_the_state_and_the_end():
+    from kitti_lang.viz.recording import pointer_text
+
+    assert pointer_text(["L", "NR", "R"], 1, "NR") == ("Tokens: ~~L~~ **[NR]** R\n\nCurrent token **NR** (2 of 3); "
+                                                       "1 consumed.")
+    end = pointer_text(["L", "R"], 2, "NL")
+    assert "All 2 tokens consumed" in end and "`NL`" in end and "**[" not in end
+    assert "No tokens" in pointer_text([], 0, "NL")
+
+
+def test_viewer_colours_tell_the_bev_classes_apart():
+    """Pedestrian (255, 30, 30) and traffic light (255, 0, 0) share a red in SemanticKITTI; the viewer's
+    AnnotationContext must give every BEV channel (and the overlay colours) a clearly different colour."""
+    from kitti_lang.viz.recording import COLOURS
+
+    by_name = {label: np.array(rgb, float) for _, label, rgb in annotation_classes()}
+    bev = {n: by_name[f"bev:{n}"] for n in BEV_CHANNELS}
+    for a in BEV_CHANNELS:
+        for b in BEV_CHANNELS:
+            if a < b:
+                assert np.linalg.norm(bev[a] - bev[b]) > 70, (a, b, bev[a], bev[b])
+    assert np.linalg.norm(by_name["person"] - by_name["traffic-sign"]) > 150
+    for key in ("path", "trajectory", "ego"):
+        for n in ("road", "pedestrian", "traffic_light"):
+            assert np.linalg.norm(np.array(COLOURS[key], float) - bev[n]) > 70, (key, n)
 
 
 def test_annotation_context_covers_both_id_spaces():
@@ -85,9 +129,10 @@ def test_annotation_context_covers_both_id_spaces():
     assert len(ids) == len(set(ids))
     by_id = {c[0]: c for c in classes}
     for cid, (name, rgb) in SEMANTIC_KITTI_CLASSES.items():
-        assert by_id[cid][1:] == (name, rgb)
+        assert by_id[cid][1:] == (name, VIEWER_COLOURS.get(name, rgb))
     for i, name in enumerate(BEV_CHANNELS):
-        assert by_id[BEV_CLASS_OFFSET + i] == (BEV_CLASS_OFFSET + i, f"bev:{name}", CHANNEL_COLOURS[name])
+        assert by_id[BEV_CLASS_OFFSET + i] == (BEV_CLASS_OFFSET + i, f"bev:{name}",
+                                               VIEWER_COLOURS.get(name, CHANNEL_COLOURS[name]))
     assert max(SEMANTIC_KITTI_CLASSES) < BEV_CLASS_OFFSET
 
 

@@ -28,7 +28,7 @@ def _register() -> None:
         return
     import importlib
 
-    for name in ("data", "synth", "mapdb", "language", "waypoint", "replay", "evaluate"):  # pipeline order
+    for name in ("data", "synth", "mapdb", "language", "waypoint", "replay", "view", "evaluate"):  # pipeline order
         try:
             mod = importlib.import_module(f"kitti_lang.cli.{name}")
         except ModuleNotFoundError as e:

@@ -67,13 +67,12 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Drive annotated routes closed-loop: map query -> BEV -> waypoint network -> RRT* -> advance,
         with the token pointer moving as turns are executed. Uses the built-in twin when NN has no real
-        scans, and says so. Prints a results table and writes results.csv, steps.csv, trajectories and
-        summary.json (config, seed, data source).
+        scans, and says so. Prints a results table and writes results.csv, steps.csv, trajectory_<route>.csv
+        and summary.json (config, seed, data source, start/end time); the README documents every column.
+        --rerun adds a recording: `kitti-lang view RUN_DIR` opens it.
 
         Example: kitti-lang replay --seq 00 --rerun outputs/replay-00.rrd
         """
-        from rich.table import Table
-
         from kitti_lang.replay.loop import ReplaySettings
         from kitti_lang.replay.run import ReplayRequest, replay as run_replay
 
@@ -82,13 +81,45 @@ def register(app: typer.Typer) -> None:
                             poses=poses, rerun=str(rerun) if rerun else None, out=str(out) if out else None)
         with progress_bar() as prog:
             out_path, results = run_replay(req, ReplaySettings(seed=seed), progress=prog, say=console.print)
-        t = Table(title=f"replay of sequence {seq} with {model}")
-        for c in ("route", "instruction", "tokens", "success", "failure", "steps", "distance_m"):
-            t.add_column(c, overflow="fold")
-        for r in results:
-            row = r.row()
-            t.add_row(row["route"], row["instruction"], row["tokens"], "yes" if r.success else "no", row["failure"],
-                      str(row["steps"]), f"{row['distance_m']:.0f}")
-        console.print(t, width=max(console.width, 180))
+        print_results(results, f"replay of sequence {seq} with {model}")
         ok = sum(r.success for r in results)
-        console.print(f"{ok}/{len(results)} routes succeeded; outputs in {out_path}" + (f"; recording {rerun}" if rerun else ""))
+        line = f"{ok}/{len(results)} routes succeeded; outputs in {out_path}"
+        if rerun:
+            line += f"; recording {rerun} (open it with: kitti-lang view {out_path})"
+        console.print(line, highlight=False)
+
+
+RESULT_HEADER = ("route", "success", "failure", "steps", "distance_m", "tokens", "consumed", "instruction")
+
+
+def _result_cells(r) -> tuple[str, ...]:
+    row = r.row()
+    return (row["route"], "yes" if r.success else "no", row["failure"] or "-", str(row["steps"]),
+            f"{row['distance_m']:.0f}", row["tokens"] or "-", row["tokens_consumed"], row["instruction"])
+
+
+def print_results(results, title: str, out=None) -> None:
+    """The results table. On a terminal: a rich table as wide as the terminal, the instruction wrapping
+    between words. Elsewhere (a pipe, a CI log): plain aligned columns, one line per route, the instruction
+    last and whole (never wrapped or cut)."""
+    out = out or console
+    rows = [_result_cells(r) for r in results]
+    if out.is_terminal:
+        from rich.table import Table
+
+        t = Table(title=title)
+        for c in RESULT_HEADER:
+            if c == "instruction":
+                t.add_column(c, min_width=24, overflow="fold", ratio=1)
+            else:
+                t.add_column(c, no_wrap=True, justify="right" if c in ("steps", "distance_m") else "left")
+        for cells in rows:
+            t.add_row(*cells)
+        out.print(t)
+        return
+    widths = [max([len(h)] + [len(c[i]) for c in rows]) for i, h in enumerate(RESULT_HEADER[:-1])]
+    lines = [title]
+    for cells in [RESULT_HEADER] + rows:
+        lines.append("  ".join(c.ljust(w) for c, w in zip(cells[:-1], widths)) + "  " + cells[-1])
+    for line in lines:
+        out.print(line, markup=False, highlight=False, soft_wrap=True, crop=False)

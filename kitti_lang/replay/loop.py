@@ -202,7 +202,10 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
     """Drive one route closed-loop. The map database (``db.bev`` / ``db.occupancy`` at the virtual pose) is
     the only view of the world. The planner always plans on the semantic BEV (drivable = road + lane
     marking); a network without semantics (``ed-nosem``) reads the occupancy BEV. ``step_offset`` shifts the
-    recording's step timeline so several routes can share one recording."""
+    global step index (``step`` of the records and the recording's timeline; ``route_step`` counts from 1 per
+    route) so several routes can share one recording. The logger sees the route begin, every step after the
+    judge has ruled on it (so the step's record holds ``gt_waypoints_passed``, ``dist_to_route_m`` and
+    ``failure``), the trajectory as it grows, and the outcome; what it logs never feeds back into the loop."""
     from kitti_lang.viz import NullLogger
 
     logger = logger or NullLogger()
@@ -220,6 +223,8 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
     step = 0
     committed = None  # (token, world x, world y, steps): the waypoint kept through a junction
     armed = True  # a new commitment needs the junction out of commit range first
+    logger.begin_route(step_offset + 1, task.route_id, task.instruction, list(task.tokens), task.gt_route_xy,
+                       task.gt_waypoints_xy)
     for step in range(1, max_steps + 1):
         t0 = time.perf_counter()
         bev = db.bev(x, y, yaw, spec)
@@ -267,24 +272,29 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         free = free_space(bev, s.planner, spec)
         res = plan(bev, goal, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)
         t3 = time.perf_counter()
-        rec = {"step": step, "x": x, "y": y, "yaw": yaw, "token": token, "wp_x": float(pred.waypoint_ego[0]),
-               "wp_y": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
+        # one row of steps.csv (keys = its columns, documented in the README): the pose at the start of the
+        # step (where the BEV was queried), world frame; waypoint, hold and commit points in the ego frame
+        rec = {"step": step_offset + step, "route_step": step, "x_world_m": x, "y_world_m": y, "yaw_world_rad": yaw,
+               "token": token, "tokens_consumed": pointer.index, "wp_x_ego_m": float(pred.waypoint_ego[0]),
+               "wp_y_ego_m": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
                "plan_len_m": res.length_m, "ms_bev": 1e3 * (t1 - t0), "ms_wgn": 1e3 * (t2 - t1),
                "ms_plan": 1e3 * (t3 - t2), "plan_notes": "; ".join(res.notes), **{f"scene_{k}": v for k, v in pred.scene.as_dict().items()}}
         if commit is not None:
-            rec["commit_x"], rec["commit_y"] = round(float(commit[0]), 2), round(float(commit[1]), 2)
+            rec["commit_x_ego_m"], rec["commit_y_ego_m"] = round(float(commit[0]), 2), round(float(commit[1]), 2)
         if held:
-            rec["hold_x"], rec["hold_y"] = round(float(goal[0]), 2), round(float(goal[1]), 2)
+            rec["hold_x_ego_m"], rec["hold_y_ego_m"] = round(float(goal[0]), 2), round(float(goal[1]), 2)
         if choice is not None:
             rec["choice_left_m"], rec["choice_right_m"] = round(choice[0], 2), round(choice[1], 2)
         if ev is not None:
             rec["pointer_event"] = f"{ev.manoeuvre} ({'consumed ' + ev.token if ev.consumed else 'kept ' + str(ev.token)})"
-        logger.log_step(step_offset + step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
+        rec["failure"] = ""
         if res.status == "failed":
             fails += 1
             records.append(rec)
             if fails >= s.max_plan_failures:
-                failure = "no plan"
+                failure = rec["failure"] = "no plan"
+            logger.log_step(step_offset + step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
+            if failure == "no plan":
                 break
             continue
         fails = 0
@@ -302,19 +312,28 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
         off = float(distance_to(task.gt_route_xy, p)[0])
         rec["dist_to_route_m"] = off
         records.append(rec)
+        verdict = None  # the judge: None = drive on, "" = success, else the failure
         if k == len(task.gt_waypoints_xy):
-            failure = ""
+            verdict = ""
+        elif off > s.off_route_m:
+            verdict = "wrong turn"
+        elif not getattr(db, "observed_near", lambda *a: True)(x, y):
+            verdict = "off map"
+        elif stuck >= s.stuck_steps:
+            verdict = "stuck"
+        elif step == max_steps:
+            verdict = "step limit"
+        if verdict is not None:
+            failure = rec["failure"] = verdict
+        # logged after the judge, so the recording holds gt_waypoints_passed, dist_to_route_m and the failure
+        pose = (rec["x_world_m"], rec["y_world_m"], rec["yaw_world_rad"])  # the step's start (x, y moved on)
+        logger.log_step(step_offset + step, pose, bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
+        logger.log_trajectory(np.array(traj)[:, :2])
+        if verdict is not None:
             break
-        if off > s.off_route_m:
-            failure = "wrong turn"
-            break
-        if not getattr(db, "observed_near", lambda *a: True)(x, y):
-            failure = "off map"
-            break
-        if stuck >= s.stuck_steps:
-            failure = "stuck"
-            break
-    logger.log_trajectory(np.array(traj)[:, :2])
+    if records and records[-1]["failure"] != failure:  # a step limit reached on a failed plan
+        records[-1]["failure"] = failure
+    logger.end_route(step_offset + step, task.route_id, failure == "", failure, traj[-1])
     return EpisodeResult(
         route_id=task.route_id, instruction=task.instruction, tokens=list(task.tokens), success=failure == "",
         failure=failure, steps=step, distance_m=dist, waypoints_passed=k, waypoints_total=len(task.gt_waypoints_xy),

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
@@ -65,6 +66,7 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     from kitti_lang.waypoint import WaypointPredictor
 
     settings = settings or ReplaySettings()
+    started = utc_now()
     seq, info = open_sequence(req.seq, req.root, progress=progress)
     say(info.describe())
     v2w = seq.velo2world(req.poses)
@@ -101,13 +103,13 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
                              spec=predictor.spec)
         xyz, cls, _ = db.points_world()
         logger.log_map(np.asarray(xyz), np.asarray(cls))
+        for task in tasks:  # every route's ground truth from the start (dimmed until it runs)
+            logger.log_route(task.gt_route_xy, task.route_id, task.gt_waypoints_xy)
     results = []
-    offset = 0
+    offset = 0  # global step index: the routes follow each other on one step timeline, without gaps
     for i, task in enumerate(tasks):
-        if logger is not None:
-            logger.log_route(task.gt_route_xy, task.route_id)
         res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
-        offset += res.steps + 10
+        offset += res.steps
         results.append(res)
         if progress:
             progress(i + 1, len(tasks), "routes")
@@ -116,30 +118,63 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
 
         logger.close()
         verify_recording(Path(req.rerun))  # `rerun rrd verify`; raises with its output on failure
-    write_outputs(out, req, settings, info, results)
+    write_outputs(out, req, settings, info, results, started_utc=started)
     return out, results
 
 
-def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult]) -> None:
+# steps.csv: these columns first, in this order (the rest follow as the loop wrote them); the README documents
+# every column
+STEP_COLUMNS = ("route", "step", "route_step", "x_world_m", "y_world_m", "yaw_world_rad", "token", "tokens_consumed",
+                "wp_x_ego_m", "wp_y_ego_m", "plan_status", "plan_reason", "plan_len_m", "gt_waypoints_passed",
+                "dist_to_route_m", "failure", "pointer_event")
+RESULT_COLUMNS = ("route", "instruction", "tokens", "gt_tokens", "success", "failure", "steps", "distance_m",
+                  "waypoints", "tokens_consumed", "tokens_left", "first_step", "last_step")
+
+
+def result_rows(results: list[EpisodeResult]) -> list[dict]:
+    """One results.csv row per route: ``EpisodeResult.row()`` plus ``tokens_left`` (tokens the pointer had not
+    consumed when the episode ended; a success can leave some, see the README) and the route's first and last
+    global step (the recording's ``step`` timeline)."""
+    rows = []
+    for r in results:
+        row = r.row()
+        row["tokens_left"] = len(r.tokens) - r.tokens_consumed
+        row["first_step"] = r.records[0]["step"] if r.records else None
+        row["last_step"] = r.records[-1]["step"] if r.records else None
+        rows.append({k: row[k] for k in RESULT_COLUMNS} | {k: v for k, v in row.items() if k not in RESULT_COLUMNS})
+    return rows
+
+
+def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info, results: list[EpisodeResult],
+                  started_utc: str | None = None) -> None:
     import pandas as pd
 
     from kitti_lang.waypoint.checkpoint import default_dir
 
-    pd.DataFrame([r.row() for r in results]).to_csv(out / "results.csv", index=False)  # tokens = NLE output
-    recs = []
+    rows = result_rows(results)
+    pd.DataFrame(rows).to_csv(out / "results.csv", index=False)  # tokens = NLE output
+    recs = [{"route": r.route_id, **rec} for r in results for rec in r.records]
+    steps = pd.DataFrame(recs)
+    if len(steps):
+        steps = steps[[c for c in STEP_COLUMNS if c in steps] + [c for c in steps if c not in STEP_COLUMNS]]
+    steps.to_csv(out / "steps.csv", index=False)
     for r in results:
-        for rec in r.records:
-            recs.append({"route": r.route_id, **rec})
-    pd.DataFrame(recs).to_csv(out / "steps.csv", index=False)
-    for r in results:
-        np.savetxt(out / f"trajectory_{r.route_id}.csv", r.trajectory, delimiter=",", header="x,y,yaw", comments="", fmt="%.4f")
+        np.savetxt(out / f"trajectory_{r.route_id}.csv", r.trajectory, delimiter=",",
+                   header="x_world_m,y_world_m,yaw_world_rad", comments="", fmt="%.4f")
     summary = {
         "command": "kitti-lang replay " + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in req.__dict__.items() if v not in (None, False)),
+        "started_utc": started_utc, "finished_utc": utc_now(),
         "request": req.__dict__, "settings": settings.model_dump(mode="json"), "seed": settings.seed,
         "data_source": info.as_dict(), "versions": versions(), "git": git_commit(),
         "wgn_checkpoint": str(default_dir(req.model)),
-        "results": [r.row() for r in results],
+        "recording": str(Path(req.rerun).resolve()) if req.rerun else None,
+        "results": rows,
         "success_rate": (sum(r.success for r in results) / len(results)) if results else None,
         "pointer_events": {r.route_id: r.pointer_events for r in results},
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
+
+
+def utc_now() -> str:
+    """The current time, UTC, ISO 8601 to the second (``2026-12-17T07:21:35+00:00``)."""
+    return datetime.now(timezone.utc).replace(microsecond=0).isoformat()
