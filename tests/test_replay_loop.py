@@ -53,8 +53,33 @@ def test_wrong_instruction_is_a_wrong_turn(small_town, wgn):
     db, graph = small_town
     route, xy = town_routes("small", graph, seed=3, counts={1: 1})[0]
     flipped = ["L" if t == "R" else "R" if t == "L" else t for t in route.encoding]
-    res = run_episode(db, wgn, route_task(route, xy, flipped), ReplaySettings(seed=5))
+    calls = _CallLog()
+    res = run_episode(db, wgn, route_task(route, xy, flipped), ReplaySettings(seed=5), logger=calls, step_offset=100)
     assert not res.success and res.failure in ("wrong turn", "no plan", "off map", "stuck")
+    # what the logger and steps.csv see: the failure on the step where it happened, global step indices, the
+    # judge's distance on the logged step, and the outcome after the last step
+    assert [r["failure"] for r in res.records] == [""] * (len(res.records) - 1) + [res.failure]
+    assert [r["step"] for r in res.records] == [100 + r["route_step"] for r in res.records]
+    assert [r["route_step"] for r in res.records] == list(range(1, res.steps + 1))
+    names = [c[0] for c in calls.calls]
+    assert names[0] == "begin_route" and names[-1] == "end_route" and names.count("log_step") == res.steps
+    assert calls.calls[0][1][:2] == (101, route.id)
+    assert calls.calls[-1][1][:4] == (100 + res.steps, route.id, False, res.failure)
+    logged = [c[1][6] for c in calls.calls if c[0] == "log_step"]
+    assert logged[-1]["failure"] == res.failure and "dist_to_route_m" in logged[-1]
+    assert np.allclose(calls.calls[-1][1][4][:2], res.trajectory[-1][:2])
+
+
+class _CallLog:
+    """A replay logger that keeps its calls (name, args)."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __getattr__(self, name):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        return lambda *args, **kw: self.calls.append((name, tuple(dict(a) if isinstance(a, dict) else a for a in args)))
 
 
 def test_pure_pursuit_turns_in_early():

@@ -99,9 +99,9 @@ def _result_cells(r) -> tuple[str, ...]:
 
 
 def print_results(results, title: str, out=None) -> None:
-    """The results table. On a terminal: a rich table as wide as the terminal, the instruction wrapping
-    between words. Elsewhere (a pipe, a CI log): plain aligned columns, one line per route, the instruction
-    last and whole (never wrapped or cut)."""
+    """The results table. On a terminal wide enough: a rich table as wide as the terminal, the instruction
+    wrapping between words. Elsewhere (a pipe, a CI log, a narrow terminal): plain aligned columns, one line
+    per route, the instruction last and whole (never cut; only a terminal may wrap it)."""
     out = out or console
     rows = [_result_cells(r) for r in results]
     if out.is_terminal:
@@ -110,13 +110,17 @@ def print_results(results, title: str, out=None) -> None:
         t = Table(title=title)
         for c in RESULT_HEADER:
             if c == "instruction":
-                t.add_column(c, min_width=24, overflow="fold", ratio=1)
+                t.add_column(c, min_width=24, overflow="fold")
             else:
                 t.add_column(c, no_wrap=True, justify="right" if c in ("steps", "distance_m") else "left")
         for cells in rows:
             t.add_row(*cells)
-        out.print(t)
-        return
+        fixed = [max([len(h)] + [len(c[i]) for c in rows]) for i, h in enumerate(RESULT_HEADER[:-1])]
+        need = sum(w + 2 for w in fixed) + (24 + 2) + len(RESULT_HEADER) + 1  # cells + padding, borders
+        if need <= out.width:
+            out.print(t, width=out.width)
+            return
+        # a terminal too narrow for the table: the plain lines below, which the terminal wraps
     widths = [max([len(h)] + [len(c[i]) for c in rows]) for i, h in enumerate(RESULT_HEADER[:-1])]
     lines = [title]
     for cells in [RESULT_HEADER] + rows:
