@@ -191,14 +191,16 @@ class RerunLogger:
                          active_tab=0, name="metrics")
         return rrb.Blueprint(
             rrb.Horizontal(
-                rrb.Vertical(rrb.Spatial3DView(origin="world", name="world", background=rrb.BackgroundKind.GradientDark),
+                rrb.Vertical(rrb.Spatial3DView(origin="world", name="world (camera follows the car)",
+                                               background=rrb.BackgroundKind.GradientDark,
+                                               eye_controls=rrb.EyeControls3D(tracking_entity="world/ego")),
                              plots, row_shares=[3, 2]),
                 rrb.Vertical(rrb.Spatial2DView(origin="bev", name="BEV (network input)"),
                              rrb.TextDocumentView(origin="text/route", name="route"),
                              rrb.TextDocumentView(origin="text/pointer", name="token pointer"),
                              rrb.TextLogView(origin="events", name="events"),
                              rrb.TextDocumentView(origin="text/step", name="step record"),
-                             row_shares=[4, 1.8, 1.3, 1.6, 2.2]),
+                             row_shares=[4, 1.6, 1.3, 2.0, 2.0]),
                 column_shares=[3, 2]),
             collapse_panels=True)
 
