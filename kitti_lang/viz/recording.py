@@ -184,8 +184,16 @@ class RerunLogger:
             static=True)
 
     @staticmethod
-    def _blueprint():
+    def _blueprint(start: tuple[float, float, float] | None = None, ground_z: float = 0.0):
+        """The layout; with ``start`` (the first route's start pose) the 3D camera begins 25 m behind and 30 m
+        above the car, looking at it, and follows it."""
         import rerun.blueprint as rrb
+
+        eye = rrb.EyeControls3D(tracking_entity="world/ego")
+        if start is not None:
+            x, y, yaw = start
+            eye = rrb.EyeControls3D(position=[x - 25 * math.cos(yaw), y - 25 * math.sin(yaw), ground_z + 30],
+                                    look_target=[x, y, ground_z], tracking_entity="world/ego")
 
         plots = rrb.Tabs(*[rrb.TimeSeriesView(origin=f"metrics/{g}", name=f"metrics: {g}") for g in METRIC_GROUPS],
                          active_tab=0, name="metrics")
@@ -193,7 +201,7 @@ class RerunLogger:
             rrb.Horizontal(
                 rrb.Vertical(rrb.Spatial3DView(origin="world", name="world (camera follows the car)",
                                                background=rrb.BackgroundKind.GradientDark,
-                                               eye_controls=rrb.EyeControls3D(tracking_entity="world/ego")),
+                                               eye_controls=eye),
                              plots, row_shares=[3, 2]),
                 rrb.Vertical(rrb.Spatial2DView(origin="bev", name="BEV (network input)"),
                              rrb.TextDocumentView(origin="text/route", name="route"),
@@ -240,6 +248,10 @@ class RerunLogger:
             if gt_route_xy is None:
                 raise VizError(f"route {name!r}: no ground truth logged (call log_route first or pass gt_route_xy)")
             self.log_route(gt_route_xy, name, gt_waypoints_xy)
+        if not any(r["begun"] for r in self._routes.values()):  # the first route: put the camera behind the car
+            gt = self._routes[name]["gt"]
+            yaw = math.atan2(*(gt[min(5, len(gt) - 1)] - gt[0])[::-1]) if len(gt) > 1 else 0.0
+            self.rec.send_blueprint(self._blueprint((float(gt[0, 0]), float(gt[0, 1]), yaw), self.ground_z))
         self._set_step(step)
         r = self._routes[name]
         r.update(tokens=list(tokens), instruction=instruction, begun=True, first_step=int(step))
