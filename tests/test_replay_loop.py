@@ -117,6 +117,14 @@ def test_replay_cli_with_own_instruction_writes_outputs_and_recording(small_town
     summary = json.loads((run / "summary.json").read_text())
     assert summary["data_source"]["kind"] == "town" and summary["results"][0]["tokens"] == "R"
     assert (run / "steps.csv").stat().st_size > 0 and (tmp_path / "r.rrd").stat().st_size > 10_000
+    # every column written is documented in the README
+    import pandas as pd
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    for name in ("steps.csv", "results.csv"):
+        for col in pd.read_csv(run / name).columns:
+            assert f"`{col}`" in readme, f"{name} column {col} is not documented in README.md"
 
 
 def test_choice_ignores_waypoints_collapsed_onto_the_car():

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import io
 import json
+import socket
+import time
 import urllib.request
 from datetime import datetime
 from pathlib import Path
@@ -140,4 +142,8 @@ def test_web_viewer_serves_on_loopback(tmp_path):
         assert "rerun" in page.lower()
         with pytest.raises(VizError, match="already in use"):
             WebViewer(rrd, web_port=server.web_port).start()
-    assert server.proc.poll() is not None  # stopped on leaving the block
+    assert server.proc.poll() is not None  # stopped on leaving the block, the rerun binary too:
+    time.sleep(0.5)
+    for port in (server.web_port, server.grpc_port):
+        with socket.socket() as s:
+            assert s.connect_ex(("127.0.0.1", port)) != 0, f"port {port} still served after stop()"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import subprocess
 from pathlib import Path
 
@@ -36,6 +37,10 @@ def register(app: typer.Typer) -> None:
             cmd = native_command(rrd)
             console.print(f"opening {rrd} in the rerun viewer")
             raise typer.Exit(subprocess.call(cmd))
+        def interrupted(signum, frame):
+            raise KeyboardInterrupt
+
+        signal.signal(signal.SIGTERM, interrupted)  # `kill` / `timeout` stop the server as Ctrl-C does
         server = WebViewer(rrd, web_port=port, grpc_port=grpc_port).start()
         try:
             console.print(f"serving {rrd} on 127.0.0.1 only; open in a browser:", highlight=False)

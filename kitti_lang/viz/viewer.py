@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -99,7 +100,9 @@ class WebViewer:
                 raise VizError(f"port {port} on {LOOPBACK} is already in use; pick another with --port / --grpc-port")
         out = open(self.log_path, "w") if self.log_path else subprocess.DEVNULL
         try:
-            self.proc = subprocess.Popen(self.command(), stdout=out, stderr=subprocess.STDOUT)
+            # its own process group: the venv's `rerun` is a Python wrapper that starts the rerun binary as a
+            # child, and stop() must end both
+            self.proc = subprocess.Popen(self.command(), stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
         finally:
             if self.log_path:
                 out.close()
@@ -122,19 +125,39 @@ class WebViewer:
         return self.proc.wait()
 
     def stop(self) -> None:
-        if self.proc is not None and self.proc.poll() is None:
-            self.proc.terminate()
+        """End the server: its whole process group (the wrapper and the rerun binary)."""
+        if self.proc is None:
+            return
+        for sig, wait_s in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
             try:
-                self.proc.wait(10)
+                os.killpg(self.proc.pid, sig)
+            except ProcessLookupError:
+                break  # the group is gone
+            try:
+                self.proc.wait(wait_s)
             except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+                continue
+            if not _group_alive(self.proc.pid):
+                break
+            time.sleep(0.2)
+        if self.proc.poll() is None:
+            self.proc.wait()
 
     def __enter__(self) -> "WebViewer":
         return self.start() if self.proc is None else self
 
     def __exit__(self, *exc) -> None:
         self.stop()
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+        return True
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
 
 
 def _listening(port: int) -> bool:
