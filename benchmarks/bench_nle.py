@@ -31,7 +31,7 @@ def main() -> None:
 
     from kitti_lang.language.corpus import generate
     from kitti_lang.language.encode import NaturalLanguageEncoder
-    from kitti_lang.language.train import NLETrainConfig
+    from kitti_lang.language.settings import NLETrainConfig
 
     torch.set_num_threads(args.threads)
     load0 = _load()

@@ -14,8 +14,11 @@ from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError,
 from kitti_lang.language.corpus import generate  # noqa: E402
 from kitti_lang.language.model import GreedyOne, NLEModelConfig  # noqa: E402
 from kitti_lang.language.people import PEOPLE_DEV  # noqa: E402
-from kitti_lang.language.train import (NLETrainConfig, decay_start, decode_texts, load_checkpoint, score,  # noqa: E402
-                                      train)
+from kitti_lang.language.checkpoint import load_checkpoint  # noqa: E402
+from kitti_lang.language.decode import decode_texts  # noqa: E402
+from kitti_lang.language.evaluate import score  # noqa: E402
+from kitti_lang.language.settings import NLETrainConfig  # noqa: E402
+from kitti_lang.language.train import decay_start, train  # noqa: E402
 
 from tests.test_language_rules import PAPER  # noqa: E402
 

@@ -6,6 +6,7 @@ torch is imported inside the command bodies only, so ``--help`` stays instant.
 from __future__ import annotations
 
 import json
+import shlex
 import sys
 from pathlib import Path
 from typing import Optional
@@ -16,6 +17,10 @@ from kitti_lang.cli.train_group import get_train_app
 from kitti_lang.errors import DataError, KittiLangError
 
 DEFAULT_TRAIN_OUT = Path("outputs/nle")
+
+
+def _command() -> str:
+    return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
 
 
 def _fail(e: KittiLangError) -> None:
@@ -86,7 +91,7 @@ def train_nle(
     try:
         from kitti_lang.language.corpus import CorpusConfig
         from kitti_lang.language.model import NLEModelConfig
-        from kitti_lang.language.train import NLETrainConfig, check_config_file
+        from kitti_lang.language.settings import NLETrainConfig, check_config_file
 
         cfg = check_config_file(config) if config is not None else NLETrainConfig()
         upd: dict = {}
@@ -110,7 +115,8 @@ def train_nle(
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from kitti_lang.language.train import evaluate_all, train
+    from kitti_lang.language.evaluate import evaluate_all
+    from kitti_lang.language.train import train
 
     console = Console(stderr=True)
     console.print(f"training NLE: seed {cfg.seed}, model {cfg.model.embedding_dim}/{cfg.model.hidden_size} "
@@ -130,14 +136,14 @@ def train_nle(
             bar.update(task, completed=d["step"], total=total, info=info)
 
         try:
-            summary = train(cfg, out, progress)
+            summary = train(cfg, out, progress, command=_command())
         except KittiLangError as e:
             _fail(e)
             return
     console.print(f"saved {out / 'nle.pt'} ({summary['parameters']:,} parameters, vocabulary {summary['vocab_size']}, "
                   f"weights {summary['chosen_weights']}, {summary['train_seconds']:.0f} s)")
     if evaluate:
-        from kitti_lang.language.train import record_metrics
+        from kitti_lang.language.checkpoint import record_metrics
 
         metrics = evaluate_all(out)
         record_metrics(out, metrics)
@@ -154,7 +160,8 @@ def nle_eval(
     templates, no-behaviour, hand-written), on the corpus regenerated from the checkpoint's config."""
     try:
         from kitti_lang.language.encode import default_checkpoint_dir
-        from kitti_lang.language.train import evaluate_all, record_metrics
+        from kitti_lang.language.checkpoint import record_metrics
+        from kitti_lang.language.evaluate import evaluate_all
 
         metrics = evaluate_all(checkpoint or default_checkpoint_dir(), beam=beam)
         if record:

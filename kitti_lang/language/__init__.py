@@ -1,18 +1,27 @@
 """Language stage: instruction corpus, NLE seq2seq model, rule-based reference parser, encode.
 
-Modules (torch is imported only by ``model`` and, through it, ``train``; ``encode`` loads it lazily):
+Modules (torch is imported by ``model`` and the modules that use it: ``checkpoint``, ``decode``,
+``settings``, ``train``; ``encode`` and ``evaluate`` load it lazily):
 
-    tokens   the eight Table I tokens and every convention for producing them
-    text     normalisation shared by parser and model (numerals, typos, <unk>)
-    corpus   seeded instruction generator with a held-out template split
-    rules    rule-based reference parser (baseline and no-behaviour check)
-    model    two-layer LSTM encoder-decoder with Luong local attention (torch)
-    train    training, checkpoint I/O, evaluation
-    encode   NaturalLanguageEncoder: instruction -> tokens, or a NoBehaviourError
-    people   a small hand-written check set outside the templates
+    tokens         the eight Table I tokens and every convention for producing them
+    text           normalisation shared by parser and model (numerals, typos, <unk>)
+    constructions  repetitions, ordinals as numbers, passed-turn lists, "without turning" (some held out)
+    corpus         seeded instruction generator: templates + constructions, held-out and long-plan splits
+    rules          rule-based reference parser (baseline, no-behaviour check, disagreement signal)
+    model          two-layer LSTM encoder-decoder with Luong local attention (torch), numpy greedy decoder
+    settings       NLETrainConfig
+    checkpoint     the source vocabulary, checkpoint I/O
+    decode         batched torch decoding
+    train          training
+    evaluate       metrics per split, model and rules, disagreement
+    report         reports/nle.md from the metrics
+    encode         NaturalLanguageEncoder: instruction -> tokens, or a refusal (no behaviour / too long)
+    people         a small hand-written check set, written with the generator
+    handwritten    hand-written test set v2 (170+ instructions), written independently of the generator
 """
 
-from kitti_lang.language.encode import EncodeResult, NaturalLanguageEncoder, NoBehaviourError
+from kitti_lang.language.encode import EncodeResult, InstructionTooLongError, NaturalLanguageEncoder, NoBehaviourError
 from kitti_lang.language.tokens import MEANING, TOKENS, Step, steps_to_tokens
 
-__all__ = ["MEANING", "TOKENS", "EncodeResult", "NaturalLanguageEncoder", "NoBehaviourError", "Step", "steps_to_tokens"]
+__all__ = ["MEANING", "TOKENS", "EncodeResult", "InstructionTooLongError", "NaturalLanguageEncoder", "NoBehaviourError",
+           "Step", "steps_to_tokens"]

@@ -23,9 +23,12 @@ from __future__ import annotations
 import random
 import re
 from dataclasses import dataclass, field
+from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from kitti_lang.language.constructions import (CONSTRUCTIONS, HELDOUT_CONSTRUCTIONS, PASS_VERBS, PASS_VERBS_JUNC,
+                                               applicable, pass_list, pass_list_junc)
 from kitti_lang.language.text import split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN, Step, steps_to_tokens
 
@@ -45,11 +48,14 @@ class CorpusConfig(BaseModel):
     n_val: int = Field(2500, ge=1)
     n_test: int = Field(2500, ge=1)
     n_heldout: int = Field(2500, ge=1)
+    n_heldout_constructions: int = Field(2500, ge=1, description="instructions with a held-out construction")
+    n_long: int = Field(1000, ge=1, description="instructions with 10-15 tokens (LONG_PLAN_TOKENS)")
+    main_long_share: float = Field(0.03, ge=0, le=1, description="share of long plans in train/val/test")
     n_null_train: int = Field(600, ge=0, description="no-behaviour examples mixed into training")
     n_null_eval: int = Field(300, ge=0)
     heldout_every: int = Field(5, ge=2, description="every Nth template of a family is held out")
     typo_rate: float = Field(0.012, ge=0, le=0.2, description="chance per word (4+ letters) of a typo")
-    max_words: int = 50
+    max_words: int = Field(140, ge=1, description="longest instruction, in words")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -390,7 +396,7 @@ class _Realiser:
             return ORD_NUM[n - 1] if r.random() < 0.25 else ORD[n - 1]
         if name in ("kc", "nc"):
             v = k if name == "kc" else n
-            if v == 2 and r.random() < 0.08:
+            if v == 2 and name == "kc" and r.random() < 0.08:  # "a couple of lefts", never "number a couple of"
                 return "a couple of"
             return str(v) if r.random() < 0.25 else COUNT[v - 1]
         if name == "firstk":
@@ -407,37 +413,108 @@ class _Realiser:
             return self.choice(LEX[name], held)
         if name in LEX:
             return r.choice(LEX[name])
+        return self.construction_slot(name, ctx)
+
+    def construction_slot(self, name: str, ctx: dict) -> str:
+        """The slots of :mod:`kitti_lang.language.constructions`."""
+        r = self.rng
+        k, n = ctx.get("k", 1), ctx.get("n", 1)
+        if name == "rc":
+            return str(k) if r.random() < 0.2 else COUNT[k - 1]
+        if name == "passlist":
+            return pass_list(SIDE_WORD[ctx["side"]], n, r.choice)
+        if name == "passlistj":
+            return pass_list_junc(n, r.choice(LEX["junc1"]), r.choice(LEX["juncs"]), r.choice)
+        if name == "placek":
+            return r.choice(LEX["sig1"] if ctx.get("signal") else LEX["junc1"])
+        if name == "placesk":
+            return self.slot("sigk" if ctx.get("signal") else "junck", ctx, None)
+        if name == "passv":
+            return r.choice(PASS_VERBS)
+        if name == "passvj":
+            return r.choice(PASS_VERBS_JUNC)
         raise KeyError(f"template slot {{{name}}} has no filler")
 
 
-PLAN_STEPS_WEIGHTS = (32, 38, 20, 8, 2)  # how often a plan has 1, 2, .. 5 decisions
-#: the share of plans with 3 to 5 decisions rises from 30 % to 60 %: long plans are where a model slips
+PLAN_STEPS_WEIGHTS = (30, 34, 18, 9, 4, 2, 2, 1)  # how often a plan has 1, 2, .. 8 decisions (before repeats)
+#: "medium" plans: 3 to 5 decisions 60 % of the time: long plans are where a model slips
 LONG_PLAN_STEPS_WEIGHTS = (16, 24, 32, 20, 8)
+#: long plans (the ``long`` split and part of the training data) have this many tokens
+LONG_PLAN_TOKENS = (10, 15)
+REPEAT_RATE = 0.12  # chance that a first turn is said (and done) again 1-3 more times: "turn left twice"
+PlanKind = Literal["main", "medium", "long"]
 
 
-def _sample_plan(r: random.Random, steps_weights: tuple[int, ...] = PLAN_STEPS_WEIGHTS) -> list[Step]:
-    m = r.choices([1, 2, 3, 4, 5], weights=steps_weights)[0]
-    steps: list[Step] = []
-    for _ in range(m):
-        side = r.choice(["L", "R"])
-        signal = r.random() < 0.3
-        if r.random() < 0.78:
-            n = r.choices([1, 2, 3, 4, 5], weights=[48, 27, 15, 7, 3])[0]
-            steps.append(Step("turn", side, n - 1, signal))
-        else:
-            c = r.choices([1, 2, 3], weights=[62, 28, 10])[0]
-            steps.append(Step("straight", side if r.random() < 0.3 else None, c, signal))
-    # "skip the first left, then take the second left" would clash with convention 3 (absolute ordinals
-    # after a skip of the same side): after a named-side skip, a same-side turn is the next one
-    # Likewise "go through the first junction, then turn left at the second" counts from the start, while
-    # "... then take the second left" may be read either way: after any straight step, a turn of the same
-    # kind (signal or not) is the next one; the absolute readings are single templates of "turnn"/"sign".
+def _sample_step(r: random.Random, turn_weights=(48, 27, 15, 7, 3)) -> Step:
+    side = r.choice(["L", "R"])
+    signal = r.random() < 0.3
+    if r.random() < 0.78:
+        n = r.choices([1, 2, 3, 4, 5], weights=turn_weights)[0]
+        return Step("turn", side, n - 1, signal)
+    c = r.choices([1, 2, 3], weights=[62, 28, 10])[0]
+    return Step("straight", side if r.random() < 0.3 else None, c, signal)
+
+
+def _fix_plan(steps: list[Step]) -> list[Step]:
+    """"skip the first left, then take the second left" would clash with convention 3 (absolute
+    ordinals after a skip of the same side): after a named-side skip, a same-side turn is the next one.
+    Likewise "go through the first junction, then turn left at the second" counts from the start, while
+    "... then take the second left" may be read either way: after any straight step, a turn of the same
+    kind (signal or not) is the next one; the absolute readings are single templates of "turnn"/"sign"."""
+    steps = list(steps)
     for i in range(1, len(steps)):
         a, b = steps[i - 1], steps[i]
         if a.kind == "straight" and b.kind == "turn" and a.side in (None, b.side) and b.signal == a.signal \
                 and b.skips > 0:
             steps[i] = Step("turn", b.side, 0, b.signal)
     return steps
+
+
+def _with_repeats(r: random.Random, steps: list[Step]) -> list[Step]:
+    out: list[Step] = []
+    for st in steps:
+        out.append(st)
+        if st.kind == "turn" and st.skips == 0 and r.random() < REPEAT_RATE:
+            out += [st] * r.choices([1, 2, 3], weights=[70, 22, 8])[0]
+    return out
+
+
+def _sample_plan(r: random.Random, kind: PlanKind = "main") -> list[Step]:
+    if kind == "long":
+        return _sample_long_plan(r)
+    weights = PLAN_STEPS_WEIGHTS if kind == "main" else LONG_PLAN_STEPS_WEIGHTS
+    m = r.choices(range(1, len(weights) + 1), weights=weights)[0]
+    return _fix_plan(_with_repeats(r, [_sample_step(r) for _ in range(m)]))
+
+
+def _sample_long_plan(r: random.Random) -> list[Step]:
+    """A plan of LONG_PLAN_TOKENS tokens: mostly first turns, as people chain them ("left, then right, ...")."""
+    lo, hi = LONG_PLAN_TOKENS
+    want = r.randint(lo, hi)
+    for _ in range(100):
+        steps: list[Step] = []
+        while len(steps_to_tokens(steps)) < want:
+            steps.append(_sample_step(r, turn_weights=(70, 20, 7, 3, 0)))
+        steps = _fix_plan(_with_repeats(r, steps))
+        if lo <= len(steps_to_tokens(steps)) <= hi:
+            return steps
+    raise RuntimeError("cannot draw a long plan")  # not reached: 100 draws always find one
+
+
+def _plant_held_construction(r: random.Random, plan: list[Step]) -> tuple[list[Step], int, str] | None:
+    """Put a decision that a held-out construction can say into ``plan``: (plan, index, construction)."""
+    name = r.choice(sorted(HELDOUT_CONSTRUCTIONS))
+    j = r.randrange(len(plan))
+    side = r.choice(["L", "R"])
+    if name == "repeat_signal":
+        new = [Step("turn", side, 0, True)] * r.choices([2, 3, 4], weights=[60, 30, 10])[0]
+    elif name == "side_number":
+        new = [Step("turn", side, r.choices([1, 2, 3, 4], weights=[40, 35, 15, 10])[0], False)]
+    else:
+        new = [Step("turn", side, r.choice([2, 3]), False)]
+    plan = _fix_plan(plan[:j] + new + plan[j + 1 :])
+    ok = [i for i in range(len(plan)) if any(c.name == name for c, _ in applicable(plan, i, True))]
+    return (plan, ok[0], name) if ok else None
 
 
 def _family(st: Step) -> tuple[str, int, int]:
@@ -528,26 +605,80 @@ def _surface(text: str, r: random.Random, typo_rate: float) -> str:
     return text
 
 
-def realise(plan: list[Step], r: random.Random, every: int, held_step: int | None,
-            allow_held: bool) -> tuple[str, tuple[str, ...]]:
-    """Phrase a plan. ``held_step``: index of the step that must use a held-out template (None: none).
-    ``allow_held``: whether other parts may use held-out material (False for train/val/test)."""
+DISCOURSE = ["um", "uh", "erm", "like", "you know", "I mean", "basically", "so", "okay", "hmm", "yeah"]
+CONSTRUCTION_RATE = 0.35  # chance that a decision some construction can say is said with one
+
+
+@dataclass
+class _Plan:
+    """What :func:`realise` needs besides the plan: which step must use held-out material."""
+
+    held_step: int | None = None  # index of the step that must use a held-out template
+    held_cx: str | None = None  # ... or this held-out construction (at held_step)
+    allow_held: bool = False  # other parts may use held-out material (the held-out template split)
+
+
+def _connector(re_: _Realiser, i: int, n_steps: int, np_ok: bool, base: bool | None) -> tuple[str, bool]:
+    """The words joining decision i to the previous one, and whether the next phrase is a noun phrase."""
+    r = re_.rng
+    if np_ok and r.random() < 0.3:
+        conn, np_form = re_.choice(CONNECT_NP, base), True
+    elif i == n_steps - 1 and n_steps > 2 and r.random() < 0.3:
+        conn, np_form = re_.choice(CONNECT_LAST, base), False
+    else:
+        conn, np_form = re_.choice(CONNECT_VP, base), False
+    if r.random() < 0.06:  # discourse filler: ", then um, turn left"
+        conn = conn.rstrip() + " " + r.choice(DISCOURSE) + (", " if r.random() < 0.5 else " ")
+    return conn, np_form
+
+
+def _construction_phrase(re_: _Realiser, plan: list[Step], i: int, spec: _Plan, base: bool | None):
+    """(phrase, template id, steps covered) when step i is said with a construction, else None."""
+    r = re_.rng
+    if spec.held_cx is not None and spec.held_step == i:
+        options = [(c, k) for c, k in applicable(plan, i, True) if c.name == spec.held_cx]
+    elif spec.held_step == i or r.random() >= CONSTRUCTION_RATE:
+        return None
+    else:
+        options = applicable(plan, i, False)  # held-out constructions only where spec.held_cx says
+    if not options:
+        return None
+    c, covered = r.choice(options)
+    st = plan[i]
+    if c.name.startswith("repeat"):
+        k = covered  # how many times the turn is made
+    elif st.kind == "straight":
+        k = st.skips  # how many junctions are passed
+    else:
+        k = max(st.skips, 1)
+    ctx = {"side": st.side, "n": st.skips + 1, "k": k, "signal": st.signal}
+    ok = [t for t in c.templates if _tag_ok((_TAG.match(t).group(1) if _TAG.match(t) else None), k)]
+    if not ok:
+        return None
+    t = r.choice(ok)
+    return re_.fill(_TAG.sub("", t), ctx, base), f"cx/{c.name}#{t}", covered
+
+
+def realise(plan: list[Step], r: random.Random, every: int, held_step: int | None = None,
+            allow_held: bool = False, held_cx: str | None = None) -> tuple[str, tuple[str, ...]]:
+    """Phrase a plan. ``held_step``: index of the step that must use a held-out template (or, with
+    ``held_cx``, that held-out construction); ``allow_held``: whether other parts may use held-out
+    templates (False for train/val/test). Held-out constructions are used only where ``held_cx`` says."""
+    spec = _Plan(held_step, held_cx, allow_held)
     re_ = _Realiser(r, every)
     base = None if allow_held else False
     parts: list[str] = []
     used: list[str] = []
     bare = len(plan) == 1 and plan[0].kind == "straight" and plan[0].side is None and plan[0].skips == 1 \
         and not plan[0].signal and r.random() < 0.08
-    skip_next = False
-    for i, st in enumerate(plan):
-        if skip_next:
-            skip_next = False
-            continue
+    i = 0
+    while i < len(plan):
+        st = plan[i]
         fam, n, k = _family(st)
-        held = True if held_step == i else base
+        held = True if held_step == i and held_cx is None else base
         nxt = plan[i + 1] if i + 1 < len(plan) else None
         if (fam in ("straight", "sigstraight") and k == 1 and nxt is not None and nxt.kind == "turn"
-                and nxt.skips == 0 and not nxt.signal and held_step != i + 1 and r.random() < 0.2):
+                and nxt.skips == 0 and not nxt.signal and held_step not in (i, i + 1) and r.random() < 0.2):
             # "turn left after the lights": this step and the next one in one phrase
             if i > 0:
                 parts.append(re_.choice(CONNECT_VP, base))
@@ -555,38 +686,51 @@ def realise(plan: list[Step], r: random.Random, every: int, held_step: int | Non
             t = _pick_template(re_, PAIR_FAMILIES[pair], 1, held)
             used.append(f"pair/{pair}#{t}")
             parts.append(re_.fill(t, {"side": nxt.side, "n": 1, "k": 1}, held))
-            skip_next = True
+            i += 2
             continue
+        cx = None if bare else _construction_phrase(re_, plan, i, spec, base)
         np_form = False
-        ctx = {"side": st.side, "n": n, "k": k}
         if i > 0:
-            if fam in NP_FAMILIES and r.random() < 0.3:
-                conn = re_.choice(CONNECT_NP, base)
-                np_form = True
-            elif i == len(plan) - 1 and len(plan) > 2 and r.random() < 0.3:
-                conn = re_.choice(CONNECT_LAST, base)
-            else:
-                conn = re_.choice(CONNECT_VP, base)
+            conn, np_form = _connector(re_, i, len(plan), fam in NP_FAMILIES and cx is None, base)
             parts.append(conn)
-        if bare:
-            fam = "bare_straight"
-        tmpls = NP_FAMILIES[fam] if np_form else FAMILIES[fam]
-        t = _pick_template(re_, tmpls, k, held)
-        used.append(f"{'np' if np_form else 'vp'}/{fam}#{t}")
-        body = re_.fill(_TAG.sub("", t), ctx, held)
-        if not np_form and st.kind == "turn" and not st.signal and r.random() < 0.1:
-            body = re_.fill("{travel}", ctx, base) + r.choice([" and ", ", then ", " then ", ", "]) + body
-        if not np_form and r.random() < 0.05:
-            mid = r.choice(LEX["mid"])
-            body = body + (" " + mid if mid else "")
-        parts.append(body)
-    text = "".join(parts)
+        if cx is not None:
+            body, tid, covered = cx
+            used.append(tid)
+            parts.append(body)
+            i += covered
+            continue
+        parts.append(_step_phrase(re_, st, "bare_straight" if bare else fam, n, k, np_form, held, base, used))
+        i += 1
+    return _frame(re_, "".join(parts), base), tuple(used)
+
+
+def _step_phrase(re_: _Realiser, st: Step, fam: str, n: int, k: int, np_form: bool, held, base, used: list) -> str:
+    """One decision with a template of its family (a verb phrase, or a noun phrase after "followed by")."""
+    r = re_.rng
+    ctx = {"side": st.side, "n": n, "k": k}
+    tmpls = NP_FAMILIES[fam] if np_form else FAMILIES[fam]
+    t = _pick_template(re_, tmpls, k, held)
+    used.append(f"{'np' if np_form else 'vp'}/{fam}#{t}")
+    body = re_.fill(_TAG.sub("", t), ctx, held)
+    if not np_form and st.kind == "turn" and not st.signal and r.random() < 0.1:
+        body = re_.fill("{travel}", ctx, base) + r.choice([" and ", ", then ", " then ", ", "]) + body
+    if not np_form and r.random() < 0.05:
+        mid = r.choice(LEX["mid"])
+        body = body + (" " + mid if mid else "")
+    return body
+
+
+def _frame(re_: _Realiser, text: str, base: bool | None) -> str:
+    """Politeness or a discourse word before, arrival filler after."""
+    r = re_.rng
     if r.random() < 0.3 and not re.match(r"^(left|right)\b", text):
         text = re_.fill("{polite}", {}, base) + " " + text
+    elif r.random() < 0.04:
+        text = r.choice(DISCOURSE) + (", " if r.random() < 0.6 else " ") + text
     if r.random() < 0.2:
         side = r.choice(["L", "R"])
         text = text + r.choice([", ", " ", ". ", " and "]) + re_.fill("{suffix}", {"side": side}, base)
-    return text, tuple(used)
+    return text
 
 
 def _null_example(r: random.Random, typo_rate: float) -> str:
@@ -608,29 +752,56 @@ def _key(text: str) -> str:
     return " ".join(w for w in split_words(text) if w.isalpha() or w.startswith("<"))
 
 
-def _make(r: random.Random, cfg: CorpusConfig, n: int, split: str, heldout: bool, seen: set[str],
-          long_share: float = 0.0) -> list[Example]:
-    """n examples with texts unique against (and added to) ``seen``; ``heldout``: one step per
-    instruction uses a held-out template, otherwise none does. ``long_share``: the share of plans drawn
-    with :data:`LONG_PLAN_STEPS_WEIGHTS` (0 for the corpus splits)."""
+Mode = Literal["plain", "heldout_templates", "heldout_constructions"]
+
+
+def _draw(r: random.Random, cfg: CorpusConfig, mode: Mode, kinds: dict[str, float]):
+    """One (plan, realisation) or None (no template fits; draw again). ``kinds``: share of plans of
+    each :data:`PlanKind` other than "main"."""
+    u, kind = r.random(), "main"
+    for k, share in kinds.items():
+        if u < share:
+            kind = k
+            break
+        u -= share
+    plan = _sample_plan(r, kind)  # type: ignore[arg-type]
+    held_step, held_cx = None, None
+    if mode == "heldout_constructions":
+        planted = _plant_held_construction(r, plan)
+        if planted is None:
+            return None
+        plan, held_step, held_cx = planted
+    elif mode == "heldout_templates":
+        held_step = r.randrange(len(plan))
+    toks = steps_to_tokens(plan)
+    if not 1 <= len(toks) <= MAX_ENCODING_LEN:
+        return None
+    try:
+        text, used = realise(plan, r, cfg.heldout_every, held_step, mode == "heldout_templates", held_cx)
+    except _NoTemplate:
+        return None
+    if held_cx is not None and not any(u.startswith(f"cx/{held_cx}#") for u in used):
+        return None
+    return toks, _surface(text, r, cfg.typo_rate), used
+
+
+def _make(r: random.Random, cfg: CorpusConfig, n: int, split: str, mode: Mode, seen: set[str],
+          kinds: dict[str, float] | None = None) -> list[Example]:
+    """n examples with texts unique against (and added to) ``seen``. ``mode``: "heldout_templates":
+    one step per instruction uses a held-out template; "heldout_constructions": one uses a held-out
+    construction; "plain": neither. ``kinds``: the share of plans drawn "medium" or "long" (see
+    :func:`_sample_plan`; the rest "main")."""
     out: list[Example] = []
     tries = 0
     while len(out) < n:
         tries += 1
         if tries > 50 * n + 1000:
             raise RuntimeError(f"corpus generator cannot find {n} unique {split} instructions")
-        plan = _sample_plan(r, LONG_PLAN_STEPS_WEIGHTS) if long_share and r.random() < long_share else _sample_plan(r)
-        toks = steps_to_tokens(plan)
-        if not 1 <= len(toks) <= MAX_ENCODING_LEN:
+        got = _draw(r, cfg, mode, kinds or {})
+        if got is None:
             continue
-        held_step = r.randrange(len(plan)) if heldout else None
-        try:
-            text, used = realise(plan, r, cfg.heldout_every, held_step, allow_held=heldout)
-        except _NoTemplate:
-            continue
-        text = _surface(text, r, cfg.typo_rate)
-        nw = len(text.split())
-        if nw > cfg.max_words:
+        toks, text, used = got
+        if len(text.split()) > cfg.max_words:
             continue
         key = _key(text)
         if key in seen:
@@ -640,38 +811,49 @@ def _make(r: random.Random, cfg: CorpusConfig, n: int, split: str, heldout: bool
     return out
 
 
+#: the evaluated splits besides train / val / test, and the corpus config field giving each one's size
+EXTRA_SPLITS = {"heldout": "n_heldout", "heldout_constructions": "n_heldout_constructions", "long": "n_long"}
+
+
 def generate(config: CorpusConfig | None = None) -> Corpus:
     """Generate all splits. Same config (seed included) -> identical corpus.
 
-    Texts are unique across train/val/test/heldout after normalisation (lower-case, no punctuation),
-    so no test instruction is a re-cased copy of a training one."""
+    Texts are unique across all splits after normalisation (lower-case, no punctuation), so no test
+    instruction is a re-cased copy of a training one."""
     cfg = config or CorpusConfig()
     r = random.Random(cfg.seed)
     seen: set[str] = set()
-    main = _make(r, cfg, cfg.n_train + cfg.n_val + cfg.n_test, "main", False, seen)
+    main = _make(r, cfg, cfg.n_train + cfg.n_val + cfg.n_test, "main", "plain", seen, {"long": cfg.main_long_share})
     r.shuffle(main)
     a, b = cfg.n_train, cfg.n_train + cfg.n_val
     splits = {
         "train": [Example(e.text, e.tokens, "train", e.templates) for e in main[:a]],
         "val": [Example(e.text, e.tokens, "val", e.templates) for e in main[a:b]],
         "test": [Example(e.text, e.tokens, "test", e.templates) for e in main[b:]],
-        "heldout": _make(r, cfg, cfg.n_heldout, "heldout", True, seen),
+        "heldout": _make(r, cfg, cfg.n_heldout, "heldout", "heldout_templates", seen),
     }
     nulls = [Example(_null_example(r, cfg.typo_rate), (), "null") for _ in range(cfg.n_null_train + cfg.n_null_eval)]
     splits["null_train"] = [Example(e.text, (), "null_train") for e in nulls[: cfg.n_null_train]]
     splits["null_eval"] = [Example(e.text, (), "null_eval") for e in nulls[cfg.n_null_train :]]
+    # drawn after the original splits, from their own streams
+    rc = random.Random(f"{cfg.seed}/heldout_constructions")
+    splits["heldout_constructions"] = _make(rc, cfg, cfg.n_heldout_constructions, "heldout_constructions",
+                                            "heldout_constructions", seen)
+    splits["long"] = _make(random.Random(f"{cfg.seed}/long"), cfg, cfg.n_long, "long", "plain", seen, {"long": 1.0})
     return Corpus(cfg, splits)
 
 
-def fresh_training_examples(corpus: Corpus, n: int, round_: int, long_share: float = 0.0) -> list[Example]:
+def fresh_training_examples(corpus: Corpus, n: int, round_: int, long_share: float = 0.0,
+                            long_plan_share: float = 0.0) -> list[Example]:
     """``n`` new training instructions for training round ``round_`` (>= 1): drawn like the train split
-    (training templates only; ``long_share`` of the plans with more decisions, see :func:`_make`) from
-    their own seeded stream, and never equal (after normalisation) to a text of any split of
-    ``corpus``, so val / test / held-out stay unseen. Same corpus, round and share -> same examples."""
+    (training templates and constructions only; ``long_share`` of the plans "medium", with 3-5
+    decisions more often, and ``long_plan_share`` "long", with 10-15 tokens) from their own seeded
+    stream, and never equal (after normalisation) to a text of any evaluated split of ``corpus``, so
+    val / test / held-out / long stay unseen. Same corpus, round and shares -> same examples."""
     cfg = corpus.config
     r = random.Random(f"{cfg.seed}/fresh/{round_}")
-    seen = {_key(e.text) for split in ("val", "test", "heldout", "null_eval") for e in corpus[split]}
-    return _make(r, cfg, n, "train", False, seen, long_share)
+    seen = {_key(e.text) for split in ("val", "test", "null_eval", *EXTRA_SPLITS) for e in corpus[split]}
+    return _make(r, cfg, n, "train", "plain", seen, {"medium": long_share, "long": long_plan_share})
 
 
 def heldout_templates(every: int = 5) -> set[str]:
@@ -692,6 +874,7 @@ def lexicon_words() -> set[str]:
     for v in LEX.values():
         texts += v
     texts += ATJ1 + CONNECT_VP + CONNECT_LAST + CONNECT_NP + NULL_TEXT + ORD + ORD_NUM + COUNT + ["left", "right"]
+    texts += [t for c in CONSTRUCTIONS for t in c.templates] + PASS_VERBS + PASS_VERBS_JUNC + DISCOURSE
     words: set[str] = set()
     for t in texts:
         t = re.sub(r"\{\w+\}|\[[^\]]*\]", " ", t).replace("(", " ").replace(")", " ").replace("|", " ")

@@ -12,6 +12,15 @@ An instruction that names no behaviour is refused (:class:`NoBehaviourError`, or
   "straight", no skip, no junction it passes) -- gibberish, chit-chat, "your destination is on the left";
 * the model itself answers with an empty encoding (it was trained to, on such instructions).
 
+An instruction that is too long is refused too (:class:`InstructionTooLongError`, ``error_kind``
+"too_long"), never cut: more than :data:`MAX_INSTRUCTION_WORDS` words, or more than
+:data:`~kitti_lang.language.tokens.MAX_ENCODING_LEN` junction decisions (read by the rule parser, or
+by the model, which decodes one token past the limit to see it).
+
+Every result carries the rule parser's encoding too; :attr:`EncodeResult.disagrees` flags an
+instruction where model and rules differ (``kitti-lang encode --json`` prints it as
+``disagrees_with_rules``; the replay records it).
+
 ``engine="rules"`` uses the rule parser instead of the model (a reference, not the paper's method).
 """
 
@@ -25,8 +34,12 @@ from typing import Literal
 from kitti_lang.errors import KittiLangError
 from kitti_lang.language import rules
 from kitti_lang.language.text import split_words
+from kitti_lang.language.tokens import MAX_ENCODING_LEN
 
 Engine = Literal["model", "rules"]
+
+#: longest instruction the NLE reads, in words and punctuation marks (:func:`~kitti_lang.language.text.split_words`)
+MAX_INSTRUCTION_WORDS = 200
 
 
 class NoBehaviourError(KittiLangError):
@@ -35,9 +48,22 @@ class NoBehaviourError(KittiLangError):
     def __init__(self, instruction: str, reason: str):
         self.instruction = instruction
         self.reason = reason
-        shown = instruction if len(instruction) <= 60 else instruction[:57] + "..."
-        super().__init__(f"no driving behaviour found in {shown!r} ({reason}); say which turn to take, "
+        super().__init__(f"no driving behaviour found in {_shown(instruction)!r} ({reason}); say which turn to take, "
                          "e.g. 'take the second left' or 'go straight at the junction, then turn right'")
+
+
+class InstructionTooLongError(KittiLangError):
+    """The instruction is longer than the encoder reads, or describes more decisions than an encoding holds."""
+
+    def __init__(self, instruction: str, reason: str):
+        self.instruction = instruction
+        self.reason = reason
+        super().__init__(f"instruction {_shown(instruction)!r} is too long: {reason}; split the route into "
+                         f"instructions of at most {MAX_ENCODING_LEN} junction decisions")
+
+
+def _shown(text: str) -> str:
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 @dataclass(frozen=True)
@@ -47,15 +73,26 @@ class EncodeResult:
     error: str | None = None
     #: the model's probability of its whole output sequence (None for the rule engine / errors)
     confidence: float | None = None
+    #: the rule parser's encoding of the same instruction (the reference the model is checked against)
+    rules_encoding: tuple[str, ...] | None = None
+    #: "no_behaviour" or "too_long" when the instruction was refused
+    error_kind: str | None = None
 
     @property
     def ok(self) -> bool:
         return self.error is None
 
+    @property
+    def disagrees(self) -> bool:
+        """True when the model's encoding differs from the rule parser's: a sign to check the instruction
+        (one of the two is wrong). Refused instructions never disagree: both refuse them."""
+        return self.ok and self.rules_encoding is not None and tuple(self.rules_encoding) != tuple(self.encoding or ())
+
     def as_json(self) -> dict:
         if self.error is not None:
             return {"instruction": self.instruction, "error": self.error}
-        return {"instruction": self.instruction, "encoding": list(self.encoding or ())}
+        return {"instruction": self.instruction, "encoding": list(self.encoding or ()),
+                "rules_encoding": list(self.rules_encoding or ()), "disagrees_with_rules": self.disagrees}
 
 
 def default_checkpoint_dir() -> Path:
@@ -63,7 +100,8 @@ def default_checkpoint_dir() -> Path:
 
 
 class NaturalLanguageEncoder:
-    """The NLE: the trained seq2seq model (default) or the rule parser, plus the no-behaviour check."""
+    """The NLE: the trained seq2seq model (default) or the rule parser, plus the refusal checks
+    (no behaviour, too long) and the model-vs-rules disagreement flag."""
 
     def __init__(self, model=None, vocab=None, meta: dict | None = None, engine: Engine = "model", beam: int = 1):
         if engine == "model" and (model is None or vocab is None):
@@ -80,45 +118,63 @@ class NaturalLanguageEncoder:
             return cls(engine="rules", beam=beam)
         import torch
 
-        from kitti_lang.language.train import load_checkpoint
+        from kitti_lang.language.checkpoint import load_checkpoint
 
         torch.set_num_threads(threads)
         model, vocab, meta = load_checkpoint(checkpoint or default_checkpoint_dir())
         return cls(model, vocab, meta, engine="model", beam=beam)
 
     def encode(self, instruction: str) -> tuple[str, ...]:
-        """One instruction -> tokens; raises :class:`NoBehaviourError`."""
+        """One instruction -> tokens; raises :class:`NoBehaviourError` or :class:`InstructionTooLongError`."""
         r = self.encode_many([instruction])[0]
+        if r.error_kind == "too_long":
+            raise InstructionTooLongError(instruction, r.error or "")
         if r.error is not None:
             raise NoBehaviourError(instruction, r.error)
         return r.encoding or ()
 
     def encode_many(self, instructions: list[str]) -> list[EncodeResult]:
         results: list[EncodeResult | None] = [None] * len(instructions)
-        todo: list[int] = []
-        parsed: list[rules.ParseResult | None] = [None] * len(instructions)
+        parsed: dict[int, rules.ParseResult] = {}
         for i, text in enumerate(instructions):
-            words = split_words(text)
-            if not any(w.isalpha() for w in words):
-                results[i] = EncodeResult(text, None, "the instruction has no words")
-                continue
-            parsed[i] = rules.parse_words(words)  # = rules.parse(text), without splitting the text again
-            if not parsed[i].mentions_behaviour:
-                results[i] = EncodeResult(text, None, "it names no turn, side or junction to pass")
-            else:
-                todo.append(i)
+            results[i] = self._check(i, text, parsed)
+        todo = [i for i in parsed if results[i] is None]
         if self.engine == "rules":
             for i in todo:
-                toks = parsed[i].tokens  # type: ignore[union-attr]
-                results[i] = EncodeResult(instructions[i], toks, None if toks else "the rule parser found no behaviour")
+                toks = parsed[i].tokens
+                results[i] = EncodeResult(instructions[i], toks, None if toks else "the rule parser found no behaviour",
+                                          rules_encoding=toks, error_kind=None if toks else "no_behaviour")
         elif todo:
-            decoded = self._decode([instructions[i] for i in todo])
-            for i, (toks, d) in zip(todo, decoded):
-                if toks:
-                    results[i] = EncodeResult(instructions[i], toks, None, d.prob)
-                else:
-                    results[i] = EncodeResult(instructions[i], None, "the model found no behaviour")
+            for i, (toks, d) in zip(todo, self._decode([instructions[i] for i in todo])):
+                results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens)
         return [r for r in results if r is not None]
+
+    @staticmethod
+    def _check(i: int, text: str, parsed: dict) -> EncodeResult | None:
+        """The refusals that come before the model; fills ``parsed[i]`` with the rule parse when it gets that far."""
+        words = split_words(text)
+        if not any(w.isalpha() for w in words):
+            return EncodeResult(text, None, "the instruction has no words", error_kind="no_behaviour")
+        if len(words) > MAX_INSTRUCTION_WORDS:
+            return EncodeResult(text, None, f"{len(words)} words and marks, the encoder reads at most "
+                                f"{MAX_INSTRUCTION_WORDS}", error_kind="too_long")
+        p = parsed[i] = rules.parse_words(words)  # = rules.parse(text), without splitting the text again
+        if not p.mentions_behaviour:
+            return EncodeResult(text, None, "it names no turn, side or junction to pass", error_kind="no_behaviour")
+        if len(p.tokens) > MAX_ENCODING_LEN:
+            return EncodeResult(text, None, f"it describes {len(p.tokens)} junction decisions (rule parser), an "
+                                f"encoding holds at most {MAX_ENCODING_LEN}", rules_encoding=p.tokens, error_kind="too_long")
+        return None
+
+    @staticmethod
+    def _model_result(text: str, toks: tuple[str, ...], prob: float, rules_toks: tuple[str, ...]) -> EncodeResult:
+        if not toks:
+            return EncodeResult(text, None, "the model found no behaviour", rules_encoding=rules_toks,
+                                error_kind="no_behaviour")
+        if len(toks) > MAX_ENCODING_LEN:
+            return EncodeResult(text, None, f"the model reads more than {MAX_ENCODING_LEN} junction decisions in it",
+                                rules_encoding=rules_toks, error_kind="too_long")
+        return EncodeResult(text, toks, None, prob, rules_encoding=rules_toks)
 
     #: up to this many instructions are decoded one by one in numpy (GreedyOne); more go through torch
     #: in batches, which is cheaper per instruction from about this size on
@@ -127,10 +183,10 @@ class NaturalLanguageEncoder:
     def _decode(self, texts: list[str]):
         """-> (tokens, Decoded) per text. Greedy decoding of a few texts uses the numpy decoder (same
         encodings as the torch one, without torch's per-op overhead); beams and batches use torch."""
+        from kitti_lang.language.decode import decode_texts
         from kitti_lang.language.model import TGT_ITOS, GreedyOne
-        from kitti_lang.language.train import decode_texts
 
-        if self.beam > 1 or len(texts) > self.ONE_BY_ONE_MAX or not self.model.cfg.input_feeding:
+        if self.beam > 1 or len(texts) > self.ONE_BY_ONE_MAX:
             return decode_texts(self.model, self.vocab, texts, beam=self.beam)
         if self._one is None:
             self._one = GreedyOne(self.model)

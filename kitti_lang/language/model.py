@@ -30,11 +30,14 @@ import torch
 from pydantic import BaseModel, ConfigDict, Field
 from torch import Tensor, nn
 
-from kitti_lang.language.tokens import TOKENS
+from kitti_lang.language.tokens import MAX_ENCODING_LEN, TOKENS
 
 PAD, UNK = 0, 1  # source specials
 TGT_PAD, BOS, EOS = 0, 1, 2  # target specials
 TGT_ITOS: tuple[str, ...] = ("<pad>", "<bos>", "<eos>") + TOKENS
+#: decoding steps: one more token than an encoding may have, plus <eos>, so that an over-long plan is
+#: seen as one (and refused by the encoder) instead of being cut at the limit
+DECODE_STEPS = MAX_ENCODING_LEN + 2
 
 
 class NLEModelConfig(BaseModel):
@@ -48,13 +51,16 @@ class NLEModelConfig(BaseModel):
     dropout: float = Field(0.2, ge=0, lt=1)
     attention: Literal["local-p", "local-m", "global"] = "local-p"
     window: int = Field(8, ge=1, description="D: half width of the local attention window, in words")
-    input_feeding: bool = True
+    #: feed the previous attentional state into the next decoder step (Luong's input feeding); off by
+    #: default: the decoder is then one LSTM call over the whole target in training, a third faster
+    input_feeding: bool = False
     #: OpenNMT's "brnn": each direction has hidden_size / 2 units, concatenated; learns markedly faster here
     bidirectional_encoder: bool = True
 
     @classmethod
     def paper(cls) -> "NLEModelConfig":
-        return cls(embedding_dim=500, hidden_size=1024, num_layers=2, dropout=0.3, bidirectional_encoder=False)
+        return cls(embedding_dim=500, hidden_size=1024, num_layers=2, dropout=0.3, bidirectional_encoder=False,
+                   input_feeding=True)
 
 
 @contextmanager
@@ -171,7 +177,7 @@ class Seq2Seq(nn.Module):
 
     # ---------------------------------------------------------------- decoding
     @torch.inference_mode()
-    def greedy(self, src: Tensor, lengths: Tensor, max_len: int = 16) -> list[Decoded]:
+    def greedy(self, src: Tensor, lengths: Tensor, max_len: int = DECODE_STEPS) -> list[Decoded]:
         with _native_lstm():
             return self._greedy(src, lengths, max_len)
 
@@ -204,7 +210,7 @@ class Seq2Seq(nn.Module):
         return out
 
     @torch.inference_mode()
-    def beam(self, src: Tensor, lengths: Tensor, beam_size: int = 4, max_len: int = 16) -> list[Decoded]:
+    def beam(self, src: Tensor, lengths: Tensor, beam_size: int = 4, max_len: int = DECODE_STEPS) -> list[Decoded]:
         """Beam search, one instruction at a time (its beams form the batch)."""
         results = []
         with _native_lstm():
@@ -327,9 +333,8 @@ class GreedyOne:
 
     def __init__(self, model: Seq2Seq):
         cfg = model.cfg
-        if not cfg.input_feeding:
-            raise ValueError("GreedyOne needs a model with input feeding")
         self.cfg = cfg
+        self.feed = cfg.input_feeding
         H, L, E = cfg.hidden_size, cfg.num_layers, cfg.embedding_dim
         self.H, self.L = H, L
         f32 = lambda t: np.ascontiguousarray(t.detach().float().numpy(), dtype=np.float32)  # noqa: E731
@@ -357,7 +362,9 @@ class GreedyOne:
             b = _lstm_rows(getattr(dec, f"bias_ih_l{layer}") + getattr(dec, f"bias_hh_l{layer}"), H)
             if layer == 0:
                 self.tgt_table = np.ascontiguousarray(f32(model.tgt_emb.weight) @ w_ih[:, :E].T + b)  # (V, 4H)
-                self.dec_layers.append((np.ascontiguousarray(np.concatenate([w_ih[:, E:], w_hh], 1)), None))
+                # with input feeding, layer 0 also reads the previous attentional state (w_ih[:, E:])
+                w0 = np.concatenate([w_ih[:, E:], w_hh], 1) if self.feed else w_hh
+                self.dec_layers.append((np.ascontiguousarray(w0), None))
             else:
                 self.dec_layers.append((np.ascontiguousarray(np.concatenate([w_ih, w_hh], 1)), b))
         at = model.attn
@@ -411,7 +418,7 @@ class GreedyOne:
             finals.append((hs, cs))  # [forward final; backward final] = torch's concatenated state
         return np.ascontiguousarray(x), finals
 
-    def decode(self, ids: list[int], max_len: int = 16) -> Decoded:
+    def decode(self, ids: list[int], max_len: int = DECODE_STEPS) -> Decoded:
         """Source ids of one instruction (no padding) -> the greedy encoding, like Seq2Seq.greedy."""
         with _OneBlasThread():
             return self._decode(ids, max_len)
@@ -437,7 +444,7 @@ class GreedyOne:
             x = feed  # unused for layer 0
             for layer, (w, b) in enumerate(self.dec_layers):
                 if layer == 0:
-                    g = self.tgt_table[y] + w @ np.concatenate([feed, hs[0]])
+                    g = self.tgt_table[y] + w @ (np.concatenate([feed, hs[0]]) if self.feed else hs[0])
                 else:
                     g = w @ np.concatenate([x, hs[layer]]) + b
                 hs[layer], cs[layer] = self._cell(g, cs[layer], H)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
 from kitti_lang.language.text import COMMON_WORDS, COUNT_WORDS, ORDINAL_WORDS, SpellFixer, split_words
 from kitti_lang.language.tokens import Step, steps_to_tokens
@@ -59,6 +60,8 @@ class ParseResult:
 
 def _prepare(words: list[str]) -> list[str]:
     """Typo repair, compound nouns, and leading discourse words ("right, so", "ok")."""
+    if not words:
+        return []
     fixed = []
     for w in words:
         f = _FIXER.fix(w)
@@ -75,6 +78,64 @@ def _prepare(words: list[str]) -> list[str]:
         i += 1
     if out[:3] == ["right", ",", "so"] or out[:2] == ["right", "so"]:
         out = out[2:] if out[1] == "so" else out[3:]
+    out = [("past" if w == "by" and i > 0 and out[i - 1] in ("drive", "go", "driving", "going") else w)
+           for i, w in enumerate(out)]
+    return _merge_ordinal_lists(out)
+
+
+_LIST_NOUN = set(SIDES) | JUNCTION | SIGNAL | {"turn", "turns", "t", "hand", "traffic", "set", "sets", "of", "side",
+                                               "road", "roads", "street", "streets", "turning", "turnings"}
+_LIST_GLUE = {",", "and", "the"}
+_PASSING = SKIP | NEG | STRAIGHT | {"through", "past", "by"}
+
+
+def _noun_at(words: list[str], i: int) -> list[str]:
+    j = i
+    while j < len(words) and words[j] in _LIST_NOUN and j - i < 4:
+        j += 1
+    return words[i:j]
+
+
+def _plural(noun: list[str]) -> list[str]:
+    if not noun:
+        return noun
+    last = noun[-1]
+    if last in ("left", "right", "turn", "turning", "road", "street", "junction", "intersection", "crossroad",
+                "crossing", "corner", "light", "signal", "stoplight"):
+        last += "s"
+    return noun[:-1] + [last]
+
+
+def _merge_ordinal_lists(words: list[str]) -> list[str]:
+    """After a passing word, "the first left and the second left" / "the first, second and third
+    junctions" -> "the first two lefts" / "the first three junctions" (what is passed is one skip)."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        if words[i] != "first" or not set(out[-4:]) & _PASSING:
+            out.append(words[i])
+            i += 1
+            continue
+        noun = _noun_at(words, i + 1)
+        j, count = i + 1 + len(noun), 1
+        while True:
+            k = j
+            while k < len(words) and words[k] in _LIST_GLUE:
+                k += 1
+            if k == j or k >= len(words) or ORDINAL.get(words[k]) != count + 1 or words[k] == "next":
+                break
+            nxt = _noun_at(words, k + 1)
+            if noun and nxt and nxt != noun:
+                break
+            noun = noun or nxt
+            count += 1
+            j = k + 1 + len(nxt) + (1 if k + 1 + len(nxt) < len(words) and words[k + 1 + len(nxt)] == "one" else 0)
+        if count == 1:
+            out.append(words[i])
+            i += 1
+            continue
+        out += ["first", COUNT_WORDS[count - 1]] + _plural(noun)
+        i = j
     return out
 
 
@@ -151,8 +212,8 @@ def _ordinal(ws: list[str]) -> int | None:
             if w == "first" and i + 1 < len(ws) and ws[i + 1] in COUNT and ws[i + 1] != "one":
                 continue
             v = ORDINAL[w]
-            if w == "next" and i > 0 and ws[i - 1] == "the" and i >= 2 and ws[i - 2] == "after":
-                v = 2  # "the left after the next one"
+            if w == "next" and ((i > 0 and ws[i - 1] == "after") or (i >= 2 and ws[i - 2 : i] == ["after", "the"])):
+                v = 2  # "the left after the next one", "the light after next"
             if w == "first" and i >= 2 and ws[i - 1] == "the" and ws[i - 2] == "after":
                 v = 2  # "the left after the first one"
             if w == "first" and i >= 1 and ws[i - 1] == "not" and "but" not in ws:
@@ -226,124 +287,218 @@ def _skip_count(ws: list[str]) -> int:
     return 1
 
 
-def parse_words(words: list[str]) -> ParseResult:
-    words = _prepare(words)
-    steps: list[Step] = []
-    mentions = False
-    bare_straight = False
-    pending: dict | None = None  # place named by a travel/"at the ..." clause, for the next decision
-    last_skip: tuple[str | None, bool, int] | None = None  # (side, signal, count) of the previous skip
+def _repeat_count(ws: list[str]) -> int:
+    """How many times a turn clause's turn is made: "twice", "three times", "take two lefts", "at the
+    next two lights", "at each of the next three junctions" (1 when none). Counts after "number" are
+    ordinals and counts after "after" / "past" name junctions passed before the turn."""
+    for i, w in enumerate(ws):
+        if w == "twice":
+            return 2
+        prev = ws[i - 1] if i > 0 else ""
+        if w in COUNT and COUNT[w] > 1 and prev not in ("number", "count", "after", "past"):
+            if w == "couple" and prev == "a":
+                return 2
+            return COUNT[w] if COUNT[w] <= MAX_REPEAT else 1  # "ten times" is a typo ("tehn" -> "ten")
+    return 1
 
-    def last_signal() -> bool:
-        return steps[-1].signal if steps else False
 
-    for ws in _clauses(words):
+class _Parser:
+    """The state of one instruction's parse: the decisions so far, and what the next clause may refer to."""
+
+    def __init__(self):
+        self.steps: list[Step] = []
+        self.mentions = False
+        self.bare_straight = False
+        self.pending: dict | None = None  # place named by a travel/"at the ..." clause, for the next decision
+        self.last_skip: tuple[str | None, bool, int] | None = None  # (side, signal, count) of the previous skip
+
+    def last_signal(self) -> bool:
+        return self.steps[-1].signal if self.steps else False
+
+    def clause(self, ws: list[str]) -> None:
         sides = [(i, s) for i in range(len(ws)) if (s := _side_at(ws, i)) is not None]
         if ws in (["next"], ["first"], ["now"], ["ok"]) or _is_filler(ws, sides):
-            continue
-        if "straight" in ws or sides or set(ws) & SKIP:
-            mentions = True
-        has_junc = any(w in JUNCTION for w in ws)
-        sig = any(w in SIGNAL for w in ws)
-        place = has_junc or sig
-        neg_pos = min([i for i, w in enumerate(ws) if w in NEG or (w in SKIP and _skips_something(ws, i))] or [len(ws)])
-        n = _ordinal(ws)
-        bare_ordinal = n is not None and any(
+            return
+        if "straight" in ws or sides or set(ws) & SKIP or "without" in ws:
+            self.mentions = True
+        c = _Clause(ws, sides)
+        if "without" in ws and (c.place or "straight" in ws or set(ws) & (STRAIGHT | MOTION)):
+            self.without(c)
+        elif sides and c.neg_pos < sides[0][0]:
+            self.skip(c)
+        elif sides and self.continues_pass_list(c):
+            return
+        elif sides:
+            self.turn(c)
+        else:
+            self.sideless(c)
+
+    def without(self, c: "_Clause") -> None:
+        """"go through the next two junctions without turning (right)": straight steps."""
+        ws = c.ws
+        w = ws.index("without")
+        side = next((s for i, s in c.sides if i > w), None)
+        signal = c.sig or (self.pending is not None and self.pending["signal"])
+        k = _skip_count(ws)
+        self.steps.append(Step("straight", side, k, signal))
+        self.last_skip, self.pending = (side, signal, k), None
+
+    def continues_pass_list(self, c: "_Clause") -> bool:
+        """"go past the first left, the second left, and turn at the third": a verbless "the second left"
+        right after a skip of the first one extends that skip."""
+        ws, ls = c.ws, self.last_skip
+        if ls is None or ls[0] is None or set(ws) & (TURN_VERBS | MOTION | {"turn", "at"}) or c.n is None:
+            return False
+        if c.sides[0][1] != ls[0] or c.n != ls[2] + 1 or not self.steps or self.steps[-1].kind != "straight":
+            return False
+        prev = self.steps[-1]
+        self.steps[-1] = Step("straight", prev.side, prev.skips + 1, prev.signal)
+        self.last_skip = (ls[0], ls[1], ls[2] + 1)
+        return True
+
+    def skip(self, c: "_Clause") -> None:
+        """A skip: "ignore the first two lefts", "don't turn left at the lights", "not right"."""
+        ws, side = c.ws, c.sides[0][1]
+        if len(ws) <= 3 and ws[0] == "not" and self.steps and self.steps[-1].kind == "straight":
+            prev = self.steps[-1]
+            self.steps[-1] = Step("straight", side, prev.skips, prev.signal)  # "go straight at the light, not right"
+            return
+        k = _skip_count(ws)
+        signal = c.sig or (self.pending is not None and self.pending["signal"])
+        self.steps.append(Step("straight", side, k, signal))
+        self.last_skip, self.pending = (side, signal, k), None
+        # "don't take the first left, take the second" said without a comma
+        sp = c.sides[0][0]
+        pos = [i for i, w in enumerate(ws) if w in _TAKE_AFTER_SKIP and i > sp and not (i == sp + 1 and w == "turn")]
+        if pos:
+            m = _ordinal(ws[pos[0] :])
+            skips = max(m - k - 1, 0) if m is not None and "next" not in ws[pos[0] :] else 0
+            self.steps.append(Step("turn", side, skips, signal))
+            self.last_skip = None
+
+    def turn(self, c: "_Clause") -> None:
+        """A turn: "take the third right", "left at the second light", "turn right after the lights"."""
+        ws, side, n, pending = c.ws, c.sides[0][1], c.n, self.pending
+        signal = c.sig or (pending is not None and pending["signal"] and not c.has_junc)
+        if not c.place and c.refers_back and self.steps:
+            signal = self.last_signal()
+        if n is None and pending is not None and pending.get("n"):
+            n = pending["n"]
+        after = _after_place(ws)
+        if after is not None:
+            _, a_sig, a_n = after
+            self.steps.append(Step("straight", None, a_n, a_sig))
+            signal = c.sig and not a_sig
+        skips = (n or 1) - 1
+        ls = self.last_skip
+        # after passing junctions of the same kind (a named side, or none), ordinals count from the start
+        if ls is not None and ls[0] in (side, None) \
+                and ls[1] == signal and n is not None and "next" not in ws:
+            skips = max(n - ls[2] - 1, 0)  # ordinals after a skip count from the start
+        if len(c.sides) > 1 and n is None and all(w in SIDES or w in ("a", "turn", "take", "go", "then") for w in ws):
+            self.steps += [Step("turn", s, 0, signal) for _, s in c.sides]  # "left right left"
+        else:
+            reps = _repeat_count(ws) if (n or 1) == 1 and after is None else 1
+            if reps == 1 and pending is not None and (n or 1) == 1:
+                reps = pending.get("reps", 1)
+            self.steps += [Step("turn", side, skips, signal)] * reps
+        self.last_skip, self.pending = None, None
+
+    def sideless(self, c: "_Clause") -> None:
+        """A clause that names no side: "and again", "take the next one" after a skip, "cross two
+        junctions", "at the second junction, ...", "go straight"."""
+        ws, n, place, sig = c.ws, c.n, c.place, c.sig
+        if "again" in ws and self.steps and self.steps[-1].kind == "straight" and not place:
+            prev = self.steps[-1]
+            self.steps[-1] = Step("straight", prev.side, prev.skips + 1, prev.signal)  # "..., and again at the one after"
+            return
+        if self.turn_after_skip(c) or self.repeats_last_turn(ws):
+            return
+        if not place and ("not" in ws or "don't" in ws):
+            return  # "..., not the first one" / "don't turn"
+        if place and not _is_travel(ws):
+            if set(ws) & (STRAIGHT | SKIP | MOTION | NEG):
+                k = _skip_count(ws)
+                self.steps.append(Step("straight", None, k, sig))
+                self.mentions = True
+                self.last_skip, self.pending = (None, sig, k), None
+            else:  # "at the second junction, ..." / "when you get to the lights, ..." / "at the next two lights, ..."
+                self.pending, self.last_skip = {"signal": sig, "n": n, "reps": _repeat_count(ws)}, None
+            return
+        if place:  # travel: "drive to the second signal and ..."
+            self.pending, self.last_skip = {"signal": sig, "n": n if n and n > 1 else None}, None
+            return
+        self.straight_on(ws)
+
+    def repeats_last_turn(self, ws: list[str]) -> bool:
+        """"..., two times" / ", twice": the previous turn is made again."""
+        reps = _repeat_count(ws)
+        if reps < 2 or not self.steps or self.steps[-1].kind != "turn" or \
+                set(ws) - _REPEAT_WORDS - set(COUNT):
+            return False
+        self.steps += [self.steps[-1]] * (reps - 1)
+        return True
+
+    def turn_after_skip(self, c: "_Clause") -> bool:
+        """"... and take the next one" / "take the second" after a skip."""
+        ws, n, ls = c.ws, c.n, self.last_skip
+        refers_one = "one" in ws and not c.place
+        if ls is None or ls[0] is None or "not" in ws or not (c.refers_back or refers_one or (n is not None and not c.place)):
+            return False
+        side, s_sig, k = ls
+        side = side or next((s.side for s in reversed(self.steps) if s.kind == "turn"), None)
+        if side is None:
+            return False
+        skips = 0 if ("next" in ws or n is None) else max(n - k - 1, 0)
+        self.steps.append(Step("turn", side, skips, s_sig or c.sig))
+        self.last_skip, self.pending = None, None
+        return True
+
+    def straight_on(self, ws: list[str]) -> None:
+        if self.pending is not None and set(ws) & MOTION and not _is_travel(ws) and not set(ws) & {"for", "a"}:
+            self.steps.append(Step("straight", None, 1, self.pending["signal"]))  # "at the lights, keep going"
+            self.pending = None
+        elif "straight" in ws and not _is_travel(ws) and not set(ws) & {"for", "meters", "a"}:
+            if self.pending is not None:
+                self.steps.append(Step("straight", None, 1, self.pending["signal"]))
+                self.pending = None
+            else:
+                self.bare_straight = True
+
+    def result(self) -> ParseResult:
+        steps = self.steps
+        if not steps and self.bare_straight:
+            steps = [Step("straight", None, 1, False)]  # convention 5: the whole instruction is "go straight"
+        toks = steps_to_tokens(steps) if steps else ()
+        return ParseResult(toks, steps, self.mentions or bool(toks))
+
+
+_REPEAT_WORDS = {"twice", "times", "in", "a", "row", "please", "over", "again", "that's", "it"}
+_TAKE_AFTER_SKIP = {"take", "turn", "pick", "grab", "make", "but", "get", "do", "hang", "veer", "swing", "bear", "steer"}
+
+
+class _Clause:
+    """The facts about one clause that the parse rules look at."""
+
+    def __init__(self, ws: list[str], sides: list[tuple[int, str]]):
+        self.ws, self.sides = ws, sides
+        self.has_junc = any(w in JUNCTION for w in ws)
+        self.sig = any(w in SIGNAL for w in ws)
+        self.place = self.has_junc or self.sig
+        self.neg_pos = min([i for i, w in enumerate(ws) if w in NEG or (w in SKIP and _skips_something(ws, i))]
+                           or [len(ws)])
+        self.n = _ordinal(ws)
+        self.bare_ordinal = self.n is not None and any(
             w in ORDINAL and (i + 1 == len(ws) or ws[i + 1] in ("one", ",")) for i, w in enumerate(ws))
         # "at the next one", "at the second": the place is the kind of junction named just before
-        refers_back = "at" in ws and ("one" in ws or ws[-1:] == ["next"] or bare_ordinal) and not place
+        self.refers_back = "at" in ws and ("one" in ws or ws[-1:] == ["next"] or self.bare_ordinal) and not self.place
 
-        if sides and neg_pos < sides[0][0]:
-            # a skip: "ignore the first two lefts", "don't turn left at the lights", "not right"
-            side = sides[0][1]
-            if len(ws) <= 3 and ws[0] == "not" and steps and steps[-1].kind == "straight":
-                prev = steps[-1]
-                steps[-1] = Step("straight", side, prev.skips, prev.signal)  # "go straight at the light, not right"
-                continue
-            k = _skip_count(ws)
-            signal = sig or (pending is not None and pending["signal"])
-            steps.append(Step("straight", side, k, signal))
-            last_skip, pending = (side, signal, k), None
-            # "don't take the first left, take the second" said without a comma
-            sp = sides[0][0]
-            pos = [i for i, w in enumerate(ws) if w in ("take", "turn", "pick", "grab", "make", "but", "get", "do")
-                   and i > sp and not (i == sp + 1 and w == "turn")]
-            if pos:
-                m = _ordinal(ws[pos[0] :])
-                skips = max(m - k - 1, 0) if m is not None and "next" not in ws[pos[0] :] else 0
-                steps.append(Step("turn", side, skips, signal))
-                last_skip = None
-            continue
 
-        if sides:
-            # a turn: "take the third right", "left at the second light", "turn right after the lights"
-            side = sides[0][1]
-            signal = sig or (pending is not None and pending["signal"] and not has_junc)
-            if not place and refers_back and steps:
-                signal = last_signal()
-            if n is None and pending is not None and pending.get("n"):
-                n = pending["n"]
-            after = _after_place(ws)
-            if after is not None:
-                _, a_sig, a_n = after
-                steps.append(Step("straight", None, a_n, a_sig))
-                signal = sig and not a_sig
-            skips = (n or 1) - 1
-            if last_skip is not None and last_skip[0] in (side, None if bare_ordinal else side) \
-                    and last_skip[1] == signal and n is not None and "next" not in ws:
-                skips = max(n - last_skip[2] - 1, 0)  # ordinals after a skip count from the start
-            if len(sides) > 1 and n is None and all(w in SIDES or w in ("a", "turn", "take", "go", "then") for w in ws):
-                steps += [Step("turn", s, 0, signal) for _, s in sides]  # "left right left"
-            else:
-                steps.append(Step("turn", side, skips, signal))
-            last_skip, pending = None, None
-            continue
-
-        # no side named
-        if "again" in ws and steps and steps[-1].kind == "straight" and not place:
-            prev = steps[-1]
-            steps[-1] = Step("straight", prev.side, prev.skips + 1, prev.signal)  # "..., and again at the one after"
-            continue
-        refers_one = "one" in ws and not place
-        if last_skip is not None and last_skip[0] is not None and (refers_back or refers_one or (n is not None and not place)) \
-                and "not" not in ws:
-            # "... and take the next one" / "take the second" after a skip
-            side, s_sig, k = last_skip
-            side = side or next((s.side for s in reversed(steps) if s.kind == "turn"), None)
-            if side is not None:
-                skips = 0 if ("next" in ws or n is None) else max(n - k - 1, 0)
-                steps.append(Step("turn", side, skips, s_sig or sig))
-                last_skip, pending = None, None
-                continue
-        if not place and ("not" in ws or "don't" in ws):
-            continue  # "..., not the first one" / "don't turn"
-        if place and not _is_travel(ws):
-            moving = set(ws) & (STRAIGHT | SKIP | MOTION | NEG) or "without" in ws
-            if moving:
-                k = _skip_count(ws)
-                steps.append(Step("straight", None, k, sig))
-                mentions = True
-                last_skip, pending = (None, sig, k), None
-            else:  # "at the second junction, ..." / "when you get to the lights, ..."
-                pending, last_skip = {"signal": sig, "n": n}, None
-            continue
-        if place:  # travel: "drive to the second signal and ..."
-            pending, last_skip = {"signal": sig, "n": n if n and n > 1 else None}, None
-            continue
-        if pending is not None and not sides and set(ws) & MOTION and not _is_travel(ws) and not set(ws) & {"for", "a"}:
-            steps.append(Step("straight", None, 1, pending["signal"]))  # "at the lights, keep going"
-            pending = None
-            continue
-        if "straight" in ws and not _is_travel(ws) and not set(ws) & {"for", "meters", "a"}:
-            if pending is not None:
-                steps.append(Step("straight", None, 1, pending["signal"]))
-                pending = None
-            else:
-                bare_straight = True
-    if not steps and bare_straight:
-        steps = [Step("straight", None, 1, False)]  # convention 5: the whole instruction is "go straight"
-    toks = steps_to_tokens(steps) if steps else ()
-    return ParseResult(toks, steps, mentions or bool(toks))
+def parse_words(words: list[str]) -> ParseResult:
+    p = _Parser()
+    for ws in _clauses(_prepare(words)):
+        p.clause(ws)
+    return p.result()
 
 
 def parse(text: str) -> ParseResult:

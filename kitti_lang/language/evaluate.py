@@ -1,0 +1,103 @@
+"""Evaluation of the NLE: exact match and token accuracy per split, for the model and the rule parser,
+and how often the two disagree.
+
+Metrics: *exact match* = the whole predicted encoding equals the gold one; *token accuracy* = matching
+positions / max(len(gold), len(predicted)), summed over the split. An instruction the encoder refuses
+(no behaviour found, too long) counts as an empty prediction. *Disagreement* = the share of
+instructions where the model's encoding differs from the rule parser's (see
+:attr:`~kitti_lang.language.encode.EncodeResult.disagrees`).
+
+Splits: the generated test split (templates and constructions seen in training), held-out templates,
+held-out constructions, long plans (10-15 tokens), generated no-behaviour instructions, and the two
+hand-written sets (:mod:`kitti_lang.language.people`, written with the generator, and
+:mod:`kitti_lang.language.handwritten`, written independently of it), each with its no-behaviour list.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+from kitti_lang.errors import ModelError
+from kitti_lang.language.corpus import Corpus, Example, generate
+
+
+def score(gold: Sequence[Sequence[str]], pred: Sequence[Sequence[str] | None]) -> dict[str, float]:
+    """Exact match and token accuracy (see module docstring); ``None`` predictions count as empty."""
+    em = 0
+    hit = 0
+    tot = 0
+    for g, p in zip(gold, pred):
+        p = tuple(p or ())
+        g = tuple(g)
+        em += p == g
+        hit += sum(a == b for a, b in zip(g, p))
+        tot += max(len(g), len(p), 1)
+    n = max(len(gold), 1)
+    return {"exact_match": em / n, "token_accuracy": hit / max(tot, 1), "n": len(gold)}
+
+
+def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> dict:
+    """The bare model (no refusal checks) on generated examples: used for validation while training."""
+    from kitti_lang.language.decode import decode_texts
+
+    dec = decode_texts(model, vocab, [e.text for e in examples], beam)
+    return score([e.tokens for e in examples], [d[0] for d in dec])
+
+
+def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
+    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold."""
+    from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
+    from kitti_lang.language.people import NO_BEHAVIOUR, PEOPLE_DEV
+
+    return {
+        "test": [(e.text, e.tokens) for e in corpus["test"]],
+        "heldout_templates": [(e.text, e.tokens) for e in corpus["heldout"]],
+        "heldout_constructions": [(e.text, e.tokens) for e in corpus["heldout_constructions"]],
+        "long_plans": [(e.text, e.tokens) for e in corpus["long"]],
+        "no_behaviour": [(e.text, ()) for e in corpus["null_eval"]],
+        "handwritten": [(t, tuple(g.split())) for t, g in PEOPLE_DEV],
+        "handwritten_no_behaviour": [(t, ()) for t in NO_BEHAVIOUR],
+        "handwritten_v2": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V2],
+        "handwritten_v2_no_behaviour": [(t, ()) for t in HANDWRITTEN_V2_NO_BEHAVIOUR],
+    }
+
+
+def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dict:
+    """Model (through :class:`~kitti_lang.language.encode.NaturalLanguageEncoder`, i.e. with the
+    refusal checks) and rule parser on every split of :func:`evaluation_sets`. The corpus is
+    regenerated from the checkpoint's recorded config (same seed -> same splits)."""
+    import torch
+
+    from kitti_lang.language.encode import NaturalLanguageEncoder
+    from kitti_lang.language.settings import NLETrainConfig
+    from kitti_lang.provenance import git_commit
+
+    torch.set_num_threads(threads)
+    model_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads)
+    rules_enc = NaturalLanguageEncoder.load(engine="rules")
+    if "config" not in model_enc.meta:
+        raise ModelError(f"{checkpoint}: config.json with the training config is missing; cannot regenerate the corpus")
+    cfg = NLETrainConfig(**model_enc.meta["config"])
+    out: dict = {"checkpoint": str(checkpoint), "beam": beam, "threads": threads, "splits": {},
+                 "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
+    timing = 0.0
+    for name, pairs in evaluation_sets(generate(cfg.corpus)).items():
+        texts = [t for t, _ in pairs]
+        gold = [g for _, g in pairs]
+        t0 = time.perf_counter()
+        pm = model_enc.encode_many(texts)
+        dt = time.perf_counter() - t0
+        if name == "test":
+            timing = 1000 * dt / max(len(texts), 1)
+        pr = rules_enc.encode_many(texts)
+        out["splits"][name] = {"model": score(gold, [r.encoding for r in pm]),
+                               "rules": score(gold, [r.encoding for r in pr]),
+                               "disagreement": sum(r.disagrees for r in pm) / max(len(pm), 1),
+                               "errors": [{"instruction": t, "gold": " ".join(g), "model": r.as_json().get(
+                                   "encoding", r.error), "rules": " ".join(q.encoding or ())}
+                                          for t, g, r, q in zip(texts, gold, pm, pr)
+                                          if tuple(r.encoding or ()) != g][:40]}
+    out["ms_per_instruction"] = timing
+    return out

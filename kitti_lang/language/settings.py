@@ -1,0 +1,51 @@
+"""The training config of the NLE (:class:`NLETrainConfig`), dumped next to every checkpoint."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from kitti_lang.language.corpus import CorpusConfig
+from kitti_lang.language.model import NLEModelConfig
+
+
+class NLETrainConfig(BaseModel):
+    """Everything ``kitti-lang train nle`` depends on; dumped next to the checkpoint."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    seed: int = 0
+    corpus: CorpusConfig = CorpusConfig()
+    model: NLEModelConfig = NLEModelConfig()
+    epochs: int = Field(18, ge=1)
+    batch_size: int = Field(64, ge=1)
+    lr: float = Field(2e-3, gt=0)
+    lr_decay_start: int = Field(13, ge=1, description="halve the learning rate every epoch from this one on "
+                                "(earlier on a slow machine, see train.decay_start)")
+    clip: float = Field(5.0, gt=0)
+    fresh_data: bool = Field(True, description="from epoch 2 on, train each epoch on n_train new generated "
+                             "instructions (training templates only, none equal to an evaluated text)")
+    fresh_long_share: float = Field(0.3, ge=0, le=1, description="share of the fresh instructions drawn with "
+                                    "3-5 decisions more often (corpus.LONG_PLAN_STEPS_WEIGHTS)")
+    fresh_long_plan_share: float = Field(0.1, ge=0, le=1, description="share of the fresh instructions with "
+                                         "10-15 tokens (corpus.LONG_PLAN_TOKENS)")
+    label_smoothing: float = Field(0.0, ge=0, lt=1)
+    word_dropout: float = Field(0.1, ge=0, lt=1, description="chance a non-keyword source word becomes <unk>")
+    min_word_count: int = Field(2, ge=1)
+    canonical_nouns: bool = Field(True, description="merge junction / signal noun phrases before the model")
+    threads: int = Field(1, ge=1, description="torch CPU threads; 1 is fastest on a shared machine")
+    max_minutes: float = Field(14.0, gt=0, description="no new epoch is started when, at the pace of the last "
+                               "one, it would end after this wall time (minutes since the start)")
+    max_steps: int | None = Field(None, ge=1, description="stop after this many updates (smoke tests)")
+
+
+def check_config_file(path: str | Path) -> NLETrainConfig:
+    """Read a training config (YAML or JSON) -> NLETrainConfig; errors name the file."""
+    from kitti_lang.config import read_yaml, validate
+
+    p = Path(path)
+    raw = read_yaml(p)
+    if isinstance(raw, dict) and "config" in raw and "provenance" in raw:
+        raw = raw["config"]  # a config.json written next to a checkpoint
+    return validate(NLETrainConfig, raw or {}, p)
