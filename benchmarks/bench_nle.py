@@ -25,6 +25,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--checkpoint", default=None)
+    ap.add_argument("--json", default=None, help="also write the table as JSON (for kitti-lang nle-eval --bench)")
     args = ap.parse_args()
 
     import torch
@@ -79,6 +80,16 @@ def main() -> None:
     print(f"{'decoder':<14} {'batch':>6} {'wall ms/instr':>20} {'cpu ms/instr':>20}")
     for name, b, (ms, ms_min, cpu, cpu_min) in rows:
         print(f"{name:<14} {b:>6} {ms:>9.3f} [{ms_min:>7.3f}] {cpu:>9.3f} [{cpu_min:>7.3f}]")
+    if args.json:
+        import json
+        import sys
+
+        out = {"command": "python " + " ".join(sys.argv), "n": len(texts), "mean_words": words,
+               "threads": args.threads, "repeat": args.repeat, "load_before": load0, "load_after": _load(),
+               "rows": [{"decoder": name, "batch": b, "wall_ms": ms, "wall_ms_min": ms_min, "cpu_ms": cpu,
+                         "cpu_ms_min": cpu_min} for name, b, (ms, ms_min, cpu, cpu_min) in rows]}
+        with open(args.json, "w") as f:
+            json.dump(out, f, indent=2)
 
 
 def _load() -> str:

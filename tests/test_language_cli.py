@@ -34,8 +34,8 @@ def test_encode_json_and_file(tmp_path):
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert lines == [
         {"instruction": "skip the first right and take the next one, take a right at the traffic signal",
-         "encoding": ["NR", "R", "TR"]},
-        {"instruction": "turn left", "encoding": ["L"]},
+         "encoding": ["NR", "R", "TR"], "rules_encoding": ["NR", "R", "TR"], "disagrees_with_rules": False},
+        {"instruction": "turn left", "encoding": ["L"], "rules_encoding": ["L"], "disagrees_with_rules": False},
     ]
 
 
@@ -86,3 +86,14 @@ def test_train_nle_smoke(tmp_path):
     assert r.exit_code == 0, r.output
     meta = json.loads((tmp_path / "m" / "config.json").read_text())
     assert meta["config"]["seed"] == 5 and meta["config"]["corpus"]["seed"] == 5
+
+
+def test_encode_refuses_instructions_longer_than_an_encoding():
+    twenty = ", ".join(["turn left", "turn right"] * 10)
+    for engine in ("rules", "model"):
+        r = _run("encode", "--engine", engine, "--json", twenty, "x " * 50_000 + "turn left")
+        assert r.exit_code == 1, r.output
+        a, b = [json.loads(x) for x in r.stdout.splitlines()]
+        assert "encoding" not in a and "20 junction decisions" in a["error"], a
+        assert "encoding" not in b and "at most 200" in b["error"], b["error"]
+        assert "Traceback" not in r.output

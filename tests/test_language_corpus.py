@@ -9,7 +9,8 @@ from kitti_lang.language.corpus import (CorpusConfig, FAMILIES, fresh_training_e
 from kitti_lang.language.text import normalise, split_words, SpellFixer
 from kitti_lang.language.tokens import MAX_ENCODING_LEN, TOKENS, Step, check_encoding, steps_to_tokens
 
-SMALL = CorpusConfig(seed=3, n_train=400, n_val=50, n_test=50, n_heldout=150, n_null_train=20, n_null_eval=20)
+SMALL = CorpusConfig(seed=3, n_train=400, n_val=50, n_test=50, n_heldout=150, n_heldout_constructions=150, n_long=60,
+                     n_null_train=20, n_null_eval=20)
 
 
 def test_nth_turn_is_skips_then_turn():
@@ -52,7 +53,7 @@ def test_corpus_sizes_lengths_and_vocabulary():
         for e in c[split]:
             assert 1 <= len(e.tokens) <= MAX_ENCODING_LEN
             assert set(e.tokens) <= set(TOKENS)
-            assert len(e.text.split()) <= 50
+            assert len(e.text.split()) <= SMALL.max_words
     assert all(e.tokens == () for e in c["null_train"] + c["null_eval"])
     # real variety: numerals, skipping, signal words, sequencing words all occur
     text = " ".join(e.text.lower() for e in c["train"])
@@ -99,3 +100,51 @@ def test_fresh_training_examples_are_new_seeded_and_never_evaluation_texts():
         assert key(e) not in evaluation, e.text
         assert not set(e.templates) & held, e.text
         assert 1 <= len(e.tokens) <= MAX_ENCODING_LEN and e.split == "train"
+
+
+def test_heldout_constructions_never_reach_training_and_fill_their_split():
+    from kitti_lang.language.constructions import HELDOUT_CONSTRUCTIONS
+
+    c = generate(SMALL)
+
+    def constructions(e):
+        return {t.split("#")[0][3:] for t in e.templates if t.startswith("cx/")}
+
+    used_in_training = set()
+    for split in ("train", "val", "test", "heldout", "long"):
+        for e in c[split]:
+            assert not constructions(e) & HELDOUT_CONSTRUCTIONS, (split, e.text)
+            used_in_training |= constructions(e)
+    assert len(c["heldout_constructions"]) == SMALL.n_heldout_constructions
+    seen = set()
+    for e in c["heldout_constructions"]:
+        assert constructions(e) & HELDOUT_CONSTRUCTIONS, e.text
+        seen |= constructions(e) & HELDOUT_CONSTRUCTIONS
+    assert seen == HELDOUT_CONSTRUCTIONS
+    # the training splits do use the other constructions (repetitions, lists of passed turns, ...)
+    assert {"repeat_twice", "repeat_times", "repeat_plural", "pass_list", "without_turning"} <= used_in_training
+    for e in fresh_training_examples(c, 300, 1, 0.3, 0.2):
+        assert not constructions(e) & HELDOUT_CONSTRUCTIONS, e.text
+
+
+def test_long_plan_split_has_10_to_15_tokens():
+    c = generate(SMALL)
+    assert len(c["long"]) == SMALL.n_long
+    assert all(10 <= len(e.tokens) <= MAX_ENCODING_LEN for e in c["long"])
+    assert max(len(e.tokens) for e in c["long"]) == MAX_ENCODING_LEN
+    assert all(len(e.text.split()) <= SMALL.max_words for e in c["long"])
+
+
+def test_repetitions_expand_to_repeated_tokens():
+    import random
+
+    from kitti_lang.language.corpus import realise
+
+    plan = [Step("turn", "L", 0, False)] * 3 + [Step("turn", "R", 0, True)]
+    texts = set()
+    for seed in range(200):
+        text, used = realise(plan, random.Random(seed), 5)
+        if any(u.startswith("cx/repeat") for u in used):
+            texts.add(text.lower())
+    assert steps_to_tokens(plan) == ("L", "L", "L", "TR")
+    assert any("three times" in t or "3 times" in t or "three lefts" in t for t in texts), texts

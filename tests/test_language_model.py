@@ -108,6 +108,26 @@ def test_numpy_greedy_decoder_matches_torch(nle, corpus):
     assert [r.encoding for r in nle.encode_many(few)] == [nle.encode_many([t])[0].encoding for t in few]
 
 
+@pytest.mark.parametrize("feeding", [False, True])
+def test_numpy_greedy_decoder_matches_torch_with_and_without_input_feeding(feeding):
+    """GreedyOne follows the torch decoder for both decoder wirings (random weights, so every step's
+    argmax is a near tie: a stricter check than a trained model)."""
+    from kitti_lang.language.model import Seq2Seq
+
+    torch.manual_seed(3)
+    m = Seq2Seq(NLEModelConfig(embedding_dim=24, hidden_size=32, input_feeding=feeding), 50).eval()
+    for p in m.parameters():
+        p.data.mul_(3.0)  # sharper outputs: fewer exact ties between tokens
+    one = GreedyOne(m)
+    g = torch.Generator().manual_seed(0)
+    for n in (1, 5, 17, 40):
+        ids = torch.randint(2, 50, (n,), generator=g).tolist()
+        [ref] = m.greedy(torch.tensor([ids]), torch.tensor([n]))
+        got = one.decode(ids)
+        assert got.ids == ref.ids, n
+        assert got.prob == pytest.approx(ref.prob, rel=1e-3)
+
+
 def test_missing_checkpoint_is_a_model_error(tmp_path):
     with pytest.raises(ModelError, match="kitti-lang train nle"):
         load_checkpoint(tmp_path / "nope")

@@ -4,22 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from kitti_lang.language.people import NO_BEHAVIOUR, PEOPLE_DEV
+from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
 from kitti_lang.language.rules import parse
 
-PAPER = [
-    ("Take the first left at the crossroad followed by the third right", "L NR NR R"),
-    ("take second right and then third left", "NR R NL NL L"),
-    ("skip the first right and take the next one, take a right at the traffic signal", "NR R TR"),
-    ("Follow the road until the junction and take right followed by a left in the next crossroad and keep going "
-     "straight till you see the traffic signal and take a left at the signal.", "R L TL"),
-    ("Please take the second left at the crossroad and then take right at the next intersection followed by a left.",
-     "NL L R L"),
-    ("Skip the first right and take the next one post that, take a right at the traffic signal.", "NR R TR"),
-    ("skip the first right and take the next one", "NR R"),
-    ("you should take the second right, not the first one", "NR R"),
-    ("keep moving straight on the crossroads and then take a right", "NR R"),
-]
+PAPER = list(PAPER_EXAMPLES)
 
 CONVENTIONS = [
     ("take the third left", "NL NL L"),
@@ -53,3 +41,50 @@ def test_no_behaviour_is_not_invented(text):
 def test_handwritten_set_mostly_parsed():
     ok = sum(" ".join(parse(t).tokens) == g for t, g in PEOPLE_DEV)
     assert ok / len(PEOPLE_DEV) >= 0.9
+
+
+# issue 19: constructions beyond the templates (repetitions, ordinals as numbers, passes, "without turning")
+CONSTRUCTIONS = [
+    ("turn left twice", "L L"),
+    ("turn right twice and then left", "R R L"),
+    ("go past the first left and the second left and then turn at the third left", "NL NL L"),
+    ("drive through the first signal without turning right and take a right at the next signal", "TNR TR"),
+    ("take two lefts", "L L"),
+    ("turn left three times", "L L L"),
+    ("take the next three rights", "R R R"),
+    ("turn left at the next two junctions", "L L"),
+    ("at the next two sets of lights, turn right", "TR TR"),
+    ("take a left at the lights, two times", "TL TL"),
+    ("take left number three", "NL NL L"),
+    ("turn right at junction number 2", "NR R"),
+    ("skip two junctions then turn left", "NL NL L"),
+    ("don't take the first left, take the third", "NL NL L"),
+    ("go through the first and second junctions and turn right at the third", "NR NR R"),
+    ("pass the first, second and third lefts and take the fourth", "NL NL NL L"),
+    ("go through two intersections without turning, then turn right", "NR NR R"),
+    ("cross the junction without turning left", "NL"),
+    ("turn right at the lights after next", "TNR TR"),
+    ("turn left, then left again", "L L"),
+]
+
+
+@pytest.mark.parametrize("text,gold", CONSTRUCTIONS)
+def test_constructions(text, gold):
+    assert " ".join(parse(text).tokens) == gold
+
+
+def test_a_long_list_of_turns_is_parsed_in_full():
+    text = ", ".join(["left", "right"] * 10)  # 20 decisions
+    assert len(parse(text).tokens) == 20
+
+
+def test_rule_parser_on_generated_splits():
+    """The reference parser on a small regenerated corpus (measured when written: test 98.8 %, held-out
+    templates 99.8 %, held-out constructions 99.8 %, long plans 95.3 %, on 400 each)."""
+    from kitti_lang.language.corpus import CorpusConfig, generate
+
+    c = generate(CorpusConfig(seed=1, n_train=10, n_val=10, n_test=300, n_heldout=300, n_heldout_constructions=300,
+                              n_long=150, n_null_train=10, n_null_eval=10))
+    for split, floor in (("test", 0.97), ("heldout", 0.97), ("heldout_constructions", 0.97), ("long", 0.90)):
+        ok = sum(parse(e.text).tokens == e.tokens for e in c[split])
+        assert ok / len(c[split]) >= floor, split

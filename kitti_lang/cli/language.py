@@ -38,8 +38,10 @@ def encode(
 ) -> None:
     """Translate instructions into Table I tokens (L R NL NR TL TR TNL TNR), one line each.
 
-    An instruction that names no behaviour gets an error line (an "error" key with --json) and the
-    command exits with status 1 after all lines are written."""
+    An instruction that names no behaviour, or more junction decisions than an encoding holds (15),
+    gets an error line (an "error" key with --json) and the command exits with status 1 after all
+    lines are written. With --json each encoded line also carries the rule parser's encoding and
+    "disagrees_with_rules" (model and rule parser differ: worth a look)."""
     try:
         if engine not in ("model", "rules"):
             raise KittiLangError(f"--engine {engine!r}: expected 'model' or 'rules'")
@@ -70,10 +72,14 @@ def encode(
             typer.echo(" ".join(r.encoding or ()))
         else:
             shown = r.instruction if len(r.instruction) <= 60 else r.instruction[:57] + "..."
-            typer.echo(f"error: no driving behaviour found in {shown!r} ({r.error})")
+            if r.error_kind == "too_long":
+                typer.echo(f"error: instruction {shown!r} is too long ({r.error})")
+            else:
+                typer.echo(f"error: no driving behaviour found in {shown!r} ({r.error})")
         failed += not r.ok
     if failed:
-        typer.secho(f"error: {failed} of {len(results)} instruction(s) name no driving behaviour", err=True, fg="red")
+        typer.secho(f"error: {failed} of {len(results)} instruction(s) refused (no driving behaviour, or too long)",
+                    err=True, fg="red")
         raise typer.Exit(1)
 
 
@@ -155,17 +161,32 @@ def nle_eval(
     beam: int = typer.Option(1, "--beam", min=1, max=16),
     as_json: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
     record: bool = typer.Option(False, "--record", help="Also store them in the checkpoint's config.json."),
+    report: Optional[Path] = typer.Option(None, "--report", help="Write the report page (e.g. reports/nle.md)."),
+    bench: Optional[Path] = typer.Option(None, "--bench", help="JSON of benchmarks/bench_nle.py --json, for the report."),
 ) -> None:
-    """Exact match and token accuracy of the model and the rule parser, per split (test, held-out
-    templates, no-behaviour, hand-written), on the corpus regenerated from the checkpoint's config."""
+    """Exact match and token accuracy of the model and the rule parser, and their disagreement, per split
+    (test, held-out templates, held-out constructions, long plans, no-behaviour, the paper's examples,
+    hand-written v1 and v2), on the corpus regenerated from the checkpoint's config."""
     try:
-        from kitti_lang.language.encode import default_checkpoint_dir
         from kitti_lang.language.checkpoint import record_metrics
+        from kitti_lang.language.encode import default_checkpoint_dir
         from kitti_lang.language.evaluate import evaluate_all
 
-        metrics = evaluate_all(checkpoint or default_checkpoint_dir(), beam=beam)
+        ckpt = checkpoint or default_checkpoint_dir()
+        bench_data = None
+        if bench is not None:
+            try:
+                bench_data = json.loads(bench.read_text())
+            except (OSError, ValueError) as e:
+                raise DataError(bench, f"cannot read the benchmark JSON ({e})") from None
+        metrics = evaluate_all(ckpt, beam=beam)
         if record:
-            record_metrics(checkpoint or default_checkpoint_dir(), metrics)
+            record_metrics(ckpt, metrics)
+        if report is not None:
+            from kitti_lang.language.report import write_report
+
+            meta = json.loads((Path(ckpt) / "config.json").read_text())
+            write_report(metrics, meta, report, bench_data)
     except KittiLangError as e:
         _fail(e)
         return
@@ -181,12 +202,12 @@ def _print_eval(metrics: dict, console) -> None:
     from rich.table import Table
 
     t = Table(title=f"NLE evaluation ({metrics['checkpoint']}, beam {metrics['beam']})")
-    for c in ("split", "n", "model exact", "model token acc", "rules exact", "rules token acc"):
+    for c in ("split", "n", "model exact", "model token acc", "rules exact", "disagree"):
         t.add_column(c, justify="right" if c != "split" else "left")
     for name, m in metrics["splits"].items():
         t.add_row(name, str(m["model"]["n"]), f"{100 * m['model']['exact_match']:.2f} %",
                   f"{100 * m['model']['token_accuracy']:.2f} %", f"{100 * m['rules']['exact_match']:.2f} %",
-                  f"{100 * m['rules']['token_accuracy']:.2f} %")
+                  f"{100 * m['disagreement']:.2f} %")
     console.print(t)
     console.print(f"inference: {metrics['ms_per_instruction']:.3f} ms/instruction (batched, {metrics['threads']} thread)")
 

@@ -641,6 +641,8 @@ def _construction_phrase(re_: _Realiser, plan: list[Step], i: int, spec: _Plan, 
         return None
     else:
         options = applicable(plan, i, False)  # held-out constructions only where spec.held_cx says
+        if spec.held_step is not None:  # never swallow the step that must use a held-out template
+            options = [(c, k) for c, k in options if not i < spec.held_step < i + k]
     if not options:
         return None
     c, covered = r.choice(options)

@@ -49,9 +49,10 @@ def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> 
 def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
     """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold."""
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
-    from kitti_lang.language.people import NO_BEHAVIOUR, PEOPLE_DEV
+    from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
 
     return {
+        "paper_examples": [(t, tuple(g.split())) for t, g in PAPER_EXAMPLES],
         "test": [(e.text, e.tokens) for e in corpus["test"]],
         "heldout_templates": [(e.text, e.tokens) for e in corpus["heldout"]],
         "heldout_constructions": [(e.text, e.tokens) for e in corpus["heldout_constructions"]],

@@ -45,8 +45,8 @@ class NLEModelConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    embedding_dim: int = Field(96, ge=8)
-    hidden_size: int = Field(128, ge=8)
+    embedding_dim: int = Field(64, ge=8)
+    hidden_size: int = Field(96, ge=8)
     num_layers: int = Field(2, ge=1)
     dropout: float = Field(0.2, ge=0, lt=1)
     attention: Literal["local-p", "local-m", "global"] = "local-p"

@@ -8,6 +8,21 @@ out-of-template generalisation, not a substitute for instructions collected from
 
 from __future__ import annotations
 
+#: the paper's examples (Section III.A, Table II) with their Table I encodings
+PAPER_EXAMPLES: tuple[tuple[str, str], ...] = (
+    ("Take the first left at the crossroad followed by the third right", "L NR NR R"),
+    ("take second right and then third left", "NR R NL NL L"),
+    ("skip the first right and take the next one, take a right at the traffic signal", "NR R TR"),
+    ("Follow the road until the junction and take right followed by a left in the next crossroad and keep going "
+     "straight till you see the traffic signal and take a left at the signal.", "R L TL"),
+    ("Please take the second left at the crossroad and then take right at the next intersection followed by a left.",
+     "NL L R L"),
+    ("Skip the first right and take the next one post that, take a right at the traffic signal.", "NR R TR"),
+    ("skip the first right and take the next one", "NR R"),
+    ("you should take the second right, not the first one", "NR R"),
+    ("keep moving straight on the crossroads and then take a right", "NR R"),
+)
+
 PEOPLE_DEV: tuple[tuple[str, str], ...] = (
     ("Turn left at the lights.", "TL"),
     ("Take the second right.", "NR R"),

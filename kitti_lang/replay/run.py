@@ -92,6 +92,8 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
             tasks.append(RouteTask(t.route_id, t.instruction, list(enc.encode(r.instruction)), t.start, t.gt_route_xy,
                                    t.gt_waypoints_xy, t.gt_tokens))
 
+    # issue 19 (nle branch): per route, the NLE's and the rule parser's encodings and whether they disagree
+    nle_check = {t.route_id: enc.encode_many([t.instruction])[0].as_json() for t in tasks}
     out = out_dir(req.out, seq.seq)
     logger = None
     if req.rerun:
@@ -117,6 +119,7 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
         logger.close()
         verify_recording(Path(req.rerun))  # `rerun rrd verify`; raises with its output on failure
     write_outputs(out, req, settings, info, results)
+    (out / "nle.json").write_text(json.dumps(nle_check, indent=2))  # issue 19: the disagreement flags
     return out, results
 
 

@@ -1,0 +1,137 @@
+"""``reports/nle.md`` from the metrics of ``kitti-lang nle-eval`` and the checkpoint's ``config.json``
+(and, when given, the JSON of ``benchmarks/bench_nle.py``).
+
+Everything between ``<!-- notes:start -->`` and ``<!-- notes:end -->`` in an existing report is kept when
+the report is regenerated (the hand-written analysis, which names no measured number); the rest is made
+from the results.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+NOTES_RE = re.compile(r"<!-- notes:start -->.*?<!-- notes:end -->", re.S)
+
+#: split -> (what it is, target exact match or None)
+SPLITS: dict[str, tuple[str, float | None]] = {
+    "test": ("generated, templates and constructions seen in training", 0.997),
+    "heldout_templates": ("generated, one step template per instruction never used in training", None),
+    "heldout_constructions": ("generated, one construction per instruction never used in training "
+                              "(repeat at signals, 'left number three', lists of passed junctions)", 0.97),
+    "long_plans": ("generated, 10-15 tokens per instruction", 0.97),
+    "no_behaviour": ("generated, names no behaviour (must be refused)", None),
+    "paper_examples": ("the paper's examples (Section III.A, Table II)", 1.0),
+    "handwritten": ("hand-written v1 (written with the generator, `language/people.py`)", None),
+    "handwritten_no_behaviour": ("hand-written v1, no behaviour (must be refused)", None),
+    "handwritten_v2": ("hand-written v2 (written independently of the generator, `language/handwritten.py`)", 0.98),
+    "handwritten_v2_no_behaviour": ("hand-written v2, no behaviour (must be refused)", None),
+}
+
+
+def _pct(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:.2f} %"
+
+
+def _how_made(metrics: dict, meta: dict) -> list[str]:
+    prov = meta.get("provenance", {})
+    cfg = meta.get("config", {})
+    model = cfg.get("model", {})
+    L = ["## How these numbers were made", ""]
+    L.append(f"- Checkpoint `{metrics['checkpoint']}`: made by `{prov.get('command')}` at commit "
+             f"`{prov.get('git_commit')}` ({prov.get('created')}, {prov.get('platform')}); python "
+             f"{prov.get('python')}, torch {prov.get('torch')}.")
+    L.append(f"- Training: {meta.get('train_seconds')} s wall, {meta.get('train_cpu_seconds')} s CPU, "
+             f"{meta.get('threads')} thread, on a machine shared with other jobs; {len([h for h in meta.get('history', []) if isinstance(h.get('epoch'), int)])} "
+             f"of {cfg.get('epochs')} epochs (stopped by: {meta.get('stopped')}), learning-rate decay from epoch "
+             f"{meta.get('lr_decay_from_epoch')}; kept weights: {meta.get('chosen_weights')} (validation exact match "
+             f"{_pct(meta.get('val_exact_match'))}).")
+    L.append(f"- Model: embedding {model.get('embedding_dim')}, hidden {model.get('hidden_size')}, "
+             f"{model.get('num_layers')} layers, {'bidirectional' if model.get('bidirectional_encoder') else 'unidirectional'} "
+             f"encoder, attention {model.get('attention')} (D = {model.get('window')}), input feeding "
+             f"{'on' if model.get('input_feeding') else 'off'}; {meta.get('parameters'):,} parameters, vocabulary "
+             f"{meta.get('vocab_size')} words.")
+    L.append(f"- Evaluation: `kitti-lang nle-eval` at commit `{metrics.get('git_commit')}`, greedy (beam "
+             f"{metrics['beam']}), corpus regenerated from the checkpoint's config (seed {metrics['corpus_seed']}).")
+    L.append("")
+    return L
+
+
+def _accuracy_table(metrics: dict) -> list[str]:
+    L = ["## Accuracy", "",
+         "Measured on **generated** instructions (the corpus generator's test, held-out and long-plan splits) and on "
+         "**hand-written** instructions (two sets, never read by training). Exact match = the whole encoding is right; "
+         "token accuracy = matching positions / max(len(gold), len(predicted)); a refused instruction counts as an "
+         "empty prediction, so on the no-behaviour rows exact match is the share correctly refused. Disagreement = "
+         "the share of instructions where the model's encoding differs from the rule parser's (the flag "
+         "`disagrees_with_rules` of `kitti-lang encode --json`, recorded by the replay).", "",
+         "| split | what | n | model EM | model token acc | rules EM | disagreement | target |",
+         "|---|---|---:|---:|---:|---:|---:|---|"]
+    for name, m in metrics["splits"].items():
+        what, target = SPLITS.get(name, ("", None))
+        em = m["model"]["exact_match"]
+        tgt = "–" if target is None else f"≥ {_pct(target)}: {'met' if em >= target - 1e-12 else '**not met**'}"
+        L.append(f"| {name} | {what} | {m['model']['n']} | **{_pct(em)}** | {_pct(m['model']['token_accuracy'])} | "
+                 f"{_pct(m['rules']['exact_match'])} | {_pct(m.get('disagreement'))} | {tgt} |")
+    L.append("")
+    return L
+
+
+def _errors(metrics: dict) -> list[str]:
+    L = ["## Model errors", "",
+         "Every model error on the hand-written sets and the paper's examples, and the first ones of the generated "
+         "splits (instruction, gold, model, rule parser).", ""]
+    for name, m in metrics["splits"].items():
+        errs = m.get("errors", [])
+        if not errs:
+            continue
+        shown = errs if name.startswith(("handwritten", "paper")) else errs[:8]
+        L.append(f"### {name} ({len(errs)}{'+' if len(errs) >= 40 else ''} errors)")
+        L.append("")
+        L.append("| instruction | gold | model | rules |")
+        L.append("|---|---|---|---|")
+        for e in shown:
+            model = " ".join(e["model"]) if isinstance(e["model"], list) else f"refused: {e['model']}"
+            L.append(f"| {e['instruction'].replace('|', '/')} | {e['gold']} | {model} | {e['rules']} |")
+        L.append("")
+    return L
+
+
+def _history(meta: dict) -> list[str]:
+    L = ["## Training history", "", "| epoch | train loss | val EM | elapsed |", "|---|---:|---:|---:|"]
+    for h in meta.get("history", []):
+        loss = f"{h['train_loss']:.4f}" if "train_loss" in h else "–"
+        el = f"{h['elapsed_s']:.0f} s" if "elapsed_s" in h else "–"
+        L.append(f"| {h['epoch']} | {loss} | {_pct(h.get('val_exact_match'))} | {el} |")
+    L.append("")
+    return L
+
+
+def _bench(bench: dict | None) -> list[str]:
+    if not bench:
+        return ["## Inference", "", "_(no benchmark given: `kitti-lang nle-eval --report ... --bench FILE` with the "
+                "JSON of `python benchmarks/bench_nle.py --json FILE`)_", ""]
+    L = ["## Inference (benchmarks/bench_nle.py)", "", f"`{bench['command']}`: {bench['n']} test instructions (mean "
+         f"{bench['mean_words']:.1f} words), {bench['threads']} thread, load average before {bench['load_before']}, "
+         f"after {bench['load_after']}; median of {bench['repeat']} passes [fastest].", "",
+         "| decoder | batch | wall ms/instr | CPU ms/instr |", "|---|---:|---:|---:|"]
+    for r in bench["rows"]:
+        L.append(f"| {r['decoder']} | {r['batch']} | {r['wall_ms']:.3f} [{r['wall_ms_min']:.3f}] | "
+                 f"{r['cpu_ms']:.3f} [{r['cpu_ms_min']:.3f}] |")
+    L.append("")
+    return L
+
+
+def write_report(metrics: dict, meta: dict, path: str | Path, bench: dict | None = None) -> Path:
+    path = Path(path)
+    old = path.read_text() if path.is_file() else ""
+    m = NOTES_RE.search(old)
+    notes = m.group(0) if m else "<!-- notes:start -->\n_(analysis to be written)_\n<!-- notes:end -->"
+    L = ["# Natural Language Encoder: measured results", "",
+         "Generated by `kitti-lang nle-eval --report reports/nle.md` from the shipped checkpoint and its "
+         "`config.json`; the notes section at the end is hand-written.", ""]
+    L += _how_made(metrics, meta) + _accuracy_table(metrics) + _bench(bench) + _errors(metrics) + _history(meta)
+    L += ["## Notes", "", notes, ""]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(L))
+    return path
