@@ -128,6 +128,81 @@ def test_numpy_greedy_decoder_matches_torch_with_and_without_input_feeding(feedi
         assert got.prob == pytest.approx(ref.prob, rel=1e-3)
 
 
+ISSUE_19 = [
+    ("turn left twice", "L L"),
+    ("turn right twice and then left", "R R L"),
+    ("go past the first left and the second left and then turn at the third left", "NL NL L"),
+    ("drive through the first signal without turning right and take a right at the next signal", "TNR TR"),
+]
+
+
+@pytest.mark.parametrize("text,gold", ISSUE_19)
+def test_issue_19_examples(nle, text, gold):
+    assert " ".join(nle.encode(text)) == gold
+
+
+def test_annotated_routes_come_out_right(nle):
+    """The replay encodes the KITTI route annotations with the shipped NLE: every one must be right."""
+    from kitti_lang.replay.annotations import annotations_dir, load_annotations
+
+    n = 0
+    for f in sorted(annotations_dir().glob("*.yaml")):
+        for r in load_annotations(f.stem).routes:
+            assert list(nle.encode(r.instruction)) == r.encoding, (f.stem, r.id, r.instruction)
+            n += 1
+    assert n >= 40
+
+
+def test_town_route_instructions_come_out_right(nle):
+    """The route benchmark phrases its routes with replay.annotations.render_instruction / render_skips."""
+    import random
+
+    from kitti_lang.replay.annotations import render_instruction, render_skips
+
+    r = random.Random(0)
+    texts, gold = [], []
+    for _ in range(300):
+        groups = [(r.choice("LR"), r.randint(1, 5), r.random() < 0.3) for _ in range(r.randint(1, 3))]
+        texts.append(render_instruction(groups, r))
+        gold.append(tuple(t for side, n, sig in groups
+                          for t in [("T" if sig else "") + "N" + side] * (n - 1) + [("T" if sig else "") + side]))
+    for _ in range(40):
+        side, n = r.choice("LR"), r.randint(1, 4)
+        texts.append(render_skips(side, n, r))
+        gold.append(("N" + side,) * n)
+    got = [res.encoding for res in nle.encode_many(texts)]
+    wrong = [(t, g, p) for t, g, p in zip(texts, gold, got) if tuple(p or ()) != g]
+    assert not wrong, wrong[:5]
+
+
+def test_long_plans_are_encoded_in_full(nle):
+    text = ("Turn left, then right, then left at the lights, then right at the next lights, then take the second "
+            "left, then the second right, then left twice, then right twice, and finally left.")
+    assert nle.encode(text) == ("L", "R", "TL", "TR", "NL", "L", "NR", "R", "L", "L", "R", "R", "L")
+    fifteen = ", then ".join(["turn left", "turn right", "turn left"] * 5)
+    assert len(nle.encode(fifteen)) == 15
+
+
+def test_disagreement_flag_compares_model_and_rules(nle):
+    from kitti_lang.language.encode import EncodeResult
+
+    assert EncodeResult("x", ("L",), rules_encoding=("L", "L")).disagrees
+    assert not EncodeResult("x", ("L",), rules_encoding=("L",)).disagrees
+    assert not EncodeResult("x", None, "refused", rules_encoding=("L",)).disagrees
+    [r] = nle.encode_many(["take the second left"])
+    assert r.rules_encoding == ("NL", "L") and r.disagrees == (r.encoding != ("NL", "L"))
+    assert r.as_json()["disagrees_with_rules"] is r.disagrees
+
+
+def test_handwritten_v2_is_never_a_training_text(corpus):
+    from kitti_lang.language.corpus import _key, fresh_training_examples
+    from kitti_lang.language.handwritten import HANDWRITTEN_V2
+
+    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
+    train |= {_key(e.text) for e in fresh_training_examples(corpus, 15000, 1, 0.3, 0.1)}
+    assert not {_key(t) for t, _ in HANDWRITTEN_V2} & train
+
+
 def test_missing_checkpoint_is_a_model_error(tmp_path):
     with pytest.raises(ModelError, match="kitti-lang train nle"):
         load_checkpoint(tmp_path / "nope")

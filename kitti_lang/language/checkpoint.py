@@ -10,7 +10,8 @@ from pathlib import Path
 
 from kitti_lang.errors import ModelError
 from kitti_lang.language.model import UNK, NLEModelConfig, Seq2Seq
-from kitti_lang.language.text import COMMON_WORDS, UNK as UNK_WORD, SpellFixer, canonicalise, count_words, normalise, split_words
+from kitti_lang.language.text import COMMON_WORDS, SpellFixer, canonicalise, count_words, normalise, split_words
+from kitti_lang.language.text import UNK as UNK_WORD
 
 CHECKPOINT_NAME = "nle.pt"
 CONFIG_NAME = "config.json"

@@ -27,8 +27,15 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from kitti_lang.language.constructions import (CONSTRUCTIONS, HELDOUT_CONSTRUCTIONS, PASS_VERBS, PASS_VERBS_JUNC,
-                                               applicable, pass_list, pass_list_junc)
+from kitti_lang.language.constructions import (
+    CONSTRUCTIONS,
+    HELDOUT_CONSTRUCTIONS,
+    PASS_VERBS,
+    PASS_VERBS_JUNC,
+    applicable,
+    pass_list,
+    pass_list_junc,
+)
 from kitti_lang.language.text import split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN, Step, steps_to_tokens
 
@@ -824,7 +831,7 @@ def generate(config: CorpusConfig | None = None) -> Corpus:
     instruction is a re-cased copy of a training one."""
     cfg = config or CorpusConfig()
     r = random.Random(cfg.seed)
-    seen: set[str] = set()
+    seen = handwritten_keys()  # no generated text equals a hand-written evaluation one
     main = _make(r, cfg, cfg.n_train + cfg.n_val + cfg.n_test, "main", "plain", seen, {"long": cfg.main_long_share})
     r.shuffle(main)
     a, b = cfg.n_train, cfg.n_train + cfg.n_val
@@ -835,7 +842,8 @@ def generate(config: CorpusConfig | None = None) -> Corpus:
         "heldout": _make(r, cfg, cfg.n_heldout, "heldout", "heldout_templates", seen),
     }
     nulls = [Example(_null_example(r, cfg.typo_rate), (), "null") for _ in range(cfg.n_null_train + cfg.n_null_eval)]
-    splits["null_train"] = [Example(e.text, (), "null_train") for e in nulls[: cfg.n_null_train]]
+    hand = handwritten_keys()
+    splits["null_train"] = [Example(e.text, (), "null_train") for e in nulls[: cfg.n_null_train] if _key(e.text) not in hand]
     splits["null_eval"] = [Example(e.text, (), "null_eval") for e in nulls[cfg.n_null_train :]]
     # drawn after the original splits, from their own streams
     rc = random.Random(f"{cfg.seed}/heldout_constructions")
@@ -855,7 +863,19 @@ def fresh_training_examples(corpus: Corpus, n: int, round_: int, long_share: flo
     cfg = corpus.config
     r = random.Random(f"{cfg.seed}/fresh/{round_}")
     seen = {_key(e.text) for split in ("val", "test", "null_eval", *EXTRA_SPLITS) for e in corpus[split]}
+    seen |= handwritten_keys()
     return _make(r, cfg, n, "train", "plain", seen, {"medium": long_share, "long": long_plan_share})
+
+
+def handwritten_keys() -> set[str]:
+    """Normalised texts of every hand-written evaluation instruction (the paper's examples, hand-written
+    v1 and v2 with their no-behaviour lists): the generator never writes one of them, so training never
+    reads them."""
+    from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
+    from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
+
+    texts = [t for t, _ in HANDWRITTEN_V2 + PEOPLE_DEV + PAPER_EXAMPLES] + list(HANDWRITTEN_V2_NO_BEHAVIOUR + NO_BEHAVIOUR)
+    return {_key(t) for t in texts}
 
 
 def heldout_templates(every: int = 5) -> set[str]:

@@ -19,7 +19,8 @@ class NLETrainConfig(BaseModel):
     corpus: CorpusConfig = CorpusConfig()
     model: NLEModelConfig = NLEModelConfig()
     epochs: int = Field(18, ge=1)
-    batch_size: int = Field(64, ge=1)
+    batch_size: int = Field(32, ge=1, description="small batches: more updates for the same CPU time (training "
+                            "is compute-bound, not bound by per-batch overhead)")
     lr: float = Field(2e-3, gt=0)
     lr_decay_start: int = Field(13, ge=1, description="halve the learning rate every epoch from this one on "
                                 "(earlier on a slow machine, see train.decay_start)")
@@ -36,7 +37,10 @@ class NLETrainConfig(BaseModel):
     canonical_nouns: bool = Field(True, description="merge junction / signal noun phrases before the model")
     threads: int = Field(1, ge=1, description="torch CPU threads; 1 is fastest on a shared machine")
     max_minutes: float = Field(14.0, gt=0, description="no new epoch is started when, at the pace of the last "
-                               "one, it would end after this wall time (minutes since the start)")
+                               "one, it would end after this much CPU time of the training process (minutes): "
+                               "the wall time of the same run on an idle machine, whatever the load")
+    max_wall_minutes: float | None = Field(45.0, gt=0, description="and none that would end after this wall time "
+                                           "(minutes since the start): a bound on a heavily shared machine")
     max_steps: int | None = Field(None, ge=1, description="stop after this many updates (smoke tests)")
 
 

@@ -38,18 +38,54 @@ KEYWORDS = frozenset(
     "take make at red set sets twice times without each row again another".split())
 
 
-def decay_start(config: NLETrainConfig, epoch: int, elapsed_s: float, epoch_s: float) -> bool:
+def decay_start(config: NLETrainConfig, epoch: int, elapsed_s: float, epoch_s: float,
+                budget_s: float | None = None) -> bool:
     """Whether the learning-rate decay starts at ``epoch`` (1-based), ``elapsed_s`` after the start of
-    training, when the last epoch took ``epoch_s``. It starts at ``config.lr_decay_start``, or earlier
-    when, at that pace, the planned decay epochs (``lr_decay_start`` .. ``epochs``) would no longer fit
-    in ``max_minutes``: on a slow (shared) machine the run then still ends with low-learning-rate epochs
-    instead of being cut by the time guard at a high learning rate."""
+    training, when the last epoch took ``epoch_s`` (``budget_s``: the time allowed, by default
+    ``max_minutes``). It starts at ``config.lr_decay_start``, or earlier when, at that pace, the planned
+    decay epochs (``lr_decay_start`` .. ``epochs``) would no longer fit in the budget: on a slow (shared)
+    machine the run then still ends with low-learning-rate epochs instead of being cut by the time guard
+    at a high learning rate."""
     if epoch >= config.lr_decay_start:
         return True
     if epoch <= 2 or epoch_s <= 0:  # the first epoch's pace includes warm-up
         return False
+    budget = 60 * config.max_minutes if budget_s is None else budget_s
     n_decay = config.epochs - config.lr_decay_start + 1
-    return elapsed_s + n_decay * epoch_s > 60 * config.max_minutes
+    return elapsed_s + n_decay * epoch_s > budget
+
+
+class _Clock:
+    """The two time guards: CPU time of this process (``max_minutes``) and wall time (``max_wall_minutes``)."""
+
+    def __init__(self, config: NLETrainConfig):
+        self.config = config
+        self.wall0, self.cpu0 = time.perf_counter(), time.process_time()
+        self.epoch_wall = self.epoch_cpu = 0.0
+        self._e_wall = self._e_cpu = 0.0
+
+    def elapsed(self) -> tuple[float, float]:
+        return time.perf_counter() - self.wall0, time.process_time() - self.cpu0
+
+    def epoch_started(self) -> None:
+        self._e_wall, self._e_cpu = time.perf_counter(), time.process_time()
+
+    def epoch_ended(self) -> None:
+        self.epoch_wall, self.epoch_cpu = time.perf_counter() - self._e_wall, time.process_time() - self._e_cpu
+
+    def guards(self):
+        """(elapsed, last epoch's duration, budget) per guard, in seconds."""
+        wall, cpu = self.elapsed()
+        out = [(cpu, self.epoch_cpu, 60 * self.config.max_minutes)]
+        if self.config.max_wall_minutes is not None:
+            out.append((wall, self.epoch_wall, 60 * self.config.max_wall_minutes))
+        return out
+
+    def next_epoch_fits(self) -> bool:
+        return all(el + ep <= budget for el, ep, budget in self.guards())
+
+    def decay_now(self, epoch: int) -> bool:
+        return any(decay_start(self.config, epoch, el, ep, budget) for el, ep, budget in self.guards())
 
 
 def _tgt_ids(tokens: Sequence[str]) -> list[int]:
@@ -136,9 +172,9 @@ def _train_epoch(run: _Run, epoch: int, items, kw_by_item, loss_fn, progress, st
     return tot_loss / max(tot_tok, 1)
 
 
-def _set_learning_rate(run: _Run, epoch: int, epoch_s: float) -> None:
+def _set_learning_rate(run: _Run, epoch: int, clock: _Clock) -> None:
     cfg = run.config
-    if run.decay_from is None and decay_start(cfg, epoch, time.perf_counter() - run.t0, epoch_s):
+    if run.decay_from is None and clock.decay_now(epoch):
         run.decay_from = epoch
     if run.decay_from is not None:
         for g in run.opt.param_groups:
@@ -149,7 +185,7 @@ def _after_epoch(run: _Run, epoch: int, loss: float, progress, steps_total: int)
     """Validate, remember the best weights and the decaying epochs' weights."""
     val = evaluate_model(run.model, run.vocab, run.corpus["val"][:2500])
     run.history.append({"epoch": epoch, "train_loss": loss, "val_exact_match": val["exact_match"],
-                        "elapsed_s": round(time.perf_counter() - run.t0, 1)})
+                        "elapsed_s": round(time.perf_counter() - run.t0, 1), "cpu_s": round(time.process_time(), 1)})
     if progress:
         progress({"phase": "val", "epoch": epoch, "step": run.step, "steps": steps_total, "loss": loss,
                   "val_exact_match": val["exact_match"], "elapsed_s": time.perf_counter() - run.t0})
@@ -183,7 +219,8 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
     """Train and (if ``out_dir``) save. ``progress`` receives dicts: {"phase", "epoch", "step", "steps",
     "loss", "val_exact_match", "elapsed_s"}. ``command``: how the run was started, for the provenance.
     Returns the summary written to config.json."""
-    t0, c0 = time.perf_counter(), time.process_time()
+    clock = _Clock(config)
+    t0 = clock.wall0
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
     corpus = corpus or generate(config.corpus)
@@ -194,23 +231,22 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
                random.Random(config.seed), t0)
     loss_fn = nn.CrossEntropyLoss(ignore_index=TGT_PAD, reduction="sum", label_smoothing=config.label_smoothing)
     steps_total = math.ceil((len(corpus["train"]) + len(corpus["null_train"])) / config.batch_size) * config.epochs
-    epoch_s = 0.0
     for epoch in range(1, config.epochs + 1):
-        e0 = time.perf_counter()
-        if epoch > 1 and (e0 - t0 + epoch_s) / 60 > config.max_minutes:
+        if epoch > 1 and not clock.next_epoch_fits():
             run.stopped = "max_minutes"
             break
+        clock.epoch_started()
         items, kw_by_item = run.epoch_items(epoch)
-        _set_learning_rate(run, epoch, epoch_s)
+        _set_learning_rate(run, epoch, clock)
         run.last = epoch
         loss = _train_epoch(run, epoch, items, kw_by_item, loss_fn, progress, steps_total)
         _after_epoch(run, epoch, loss, progress, steps_total)
         if config.max_steps is not None and run.step >= config.max_steps:
             run.stopped = "max_steps"
             break
-        epoch_s = time.perf_counter() - e0
+        clock.epoch_ended()
     chosen = _choose_weights(run)
-    summary = _summary(run, chosen, time.perf_counter() - t0, time.process_time() - c0, command)
+    summary = _summary(run, chosen, *clock.elapsed(), command)
     if out_dir is not None:
         save_checkpoint(model, vocab, config.model, summary, out_dir)
     return summary
