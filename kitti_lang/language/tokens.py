@@ -40,7 +40,16 @@ Conventions (shared by the corpus generator, the rule parser and so by the train
    stop", "please", "thanks". Sides named there are not turns.
 7. An instruction that names no behaviour at all (empty, gibberish, only filler or travel) is an error,
    never an invented route (see :func:`kitti_lang.language.encode.NaturalLanguageEncoder`).
-8. Encodings have 1 to 15 tokens (the paper's range); longer plans are rejected by the generator.
+8. Encodings have 1 to 15 tokens (the paper's range; one token = one junction decision). The generator
+   writes no longer plan, and the encoder refuses an instruction with more decisions (or more than 200
+   words) with an error, never a cut encoding.
+9. Repetition repeats the whole decision: "turn left twice" / "take two lefts" / "left three times" =
+   L L (L); "turn right at the next two sets of lights" = TR TR; "turn left, then left again" = L L.
+10. A list of passed turns is one skip: "go past the first left and the second left and then turn at the
+    third left" = NL NL L (the ordinal after it counts from the start, rule 3); "go through the first and
+    second junctions and turn right at the third" = NR NR R. "Without turning" goes straight: "drive
+    through the first signal without turning right" = TNR; "go through two junctions without turning"
+    = N? N? (side by rule 4). "Left number three" = "junction number three, left" = the third left.
 """
 
 from __future__ import annotations
