@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import shlex
 import sys
 from pathlib import Path
 from typing import Optional
@@ -18,6 +19,10 @@ from kitti_lang.errors import DataError, KittiLangError
 
 DEFAULT_TRAIN_OUT = Path("outputs/nle")
 MAX_INSTRUCTION_CHARS = 2000  # as replay --instruction (kitti_lang.replay.run.MAX_INSTRUCTION_CHARS)
+
+
+def _command() -> str:
+    return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
 
 
 def _fail(e: KittiLangError) -> None:
@@ -35,8 +40,10 @@ def encode(
 ) -> None:
     """Translate instructions into Table I tokens (L R NL NR TL TR TNL TNR), one line each.
 
-    An instruction that names no behaviour gets an error line (an "error" key with --json) and the
-    command exits with status 1 after all lines are written."""
+    An instruction that names no behaviour, or more junction decisions than an encoding holds (15),
+    gets an error line (an "error" key with --json) and the command exits with status 1 after all
+    lines are written. With --json each encoded line also carries the rule parser's encoding and
+    "disagrees_with_rules" (model and rule parser differ: worth a look)."""
     try:
         if engine not in ("model", "rules"):
             raise KittiLangError(f"--engine {engine!r}: expected 'model' or 'rules'")
@@ -72,10 +79,14 @@ def encode(
             typer.echo(" ".join(r.encoding or ()))
         else:
             shown = r.instruction if len(r.instruction) <= 60 else r.instruction[:57] + "..."
-            typer.echo(f"error: no driving behaviour found in {shown!r} ({r.error})")
+            if r.error_kind == "too_long":
+                typer.echo(f"error: instruction {shown!r} is too long ({r.error})")
+            else:
+                typer.echo(f"error: no driving behaviour found in {shown!r} ({r.error})")
         failed += not r.ok
     if failed:
-        typer.secho(f"error: {failed} of {len(results)} instruction(s) name no driving behaviour", err=True, fg="red")
+        typer.secho(f"error: {failed} of {len(results)} instruction(s) refused (no driving behaviour, or too long)",
+                    err=True, fg="red")
         raise typer.Exit(1)
 
 
@@ -93,7 +104,7 @@ def train_nle(
     try:
         from kitti_lang.language.corpus import CorpusConfig
         from kitti_lang.language.model import NLEModelConfig
-        from kitti_lang.language.train import NLETrainConfig, check_config_file
+        from kitti_lang.language.settings import NLETrainConfig, check_config_file
 
         cfg = check_config_file(config) if config is not None else NLETrainConfig()
         upd: dict = {}
@@ -123,7 +134,8 @@ def train_nle(
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from kitti_lang.language.train import evaluate_all, train
+    from kitti_lang.language.evaluate import evaluate_all
+    from kitti_lang.language.train import train
 
     console = Console(stderr=True)
     console.print(f"training NLE: seed {cfg.seed}, model {cfg.model.embedding_dim}/{cfg.model.hidden_size} "
@@ -143,14 +155,14 @@ def train_nle(
             bar.update(task, completed=d["step"], total=total, info=info)
 
         try:
-            summary = train(cfg, out, progress)
+            summary = train(cfg, out, progress, command=_command())
         except KittiLangError as e:
             _fail(e)
             return
     console.print(f"saved {out / 'nle.pt'} ({summary['parameters']:,} parameters, vocabulary {summary['vocab_size']}, "
                   f"weights {summary['chosen_weights']}, {summary['train_seconds']:.0f} s)")
     if evaluate:
-        from kitti_lang.language.train import record_metrics
+        from kitti_lang.language.checkpoint import record_metrics
 
         metrics = evaluate_all(out)
         record_metrics(out, metrics)
@@ -162,26 +174,46 @@ def nle_eval(
     beam: int = typer.Option(1, "--beam", min=1, max=16),
     as_json: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
     record: bool = typer.Option(False, "--record", help="Also store them in the checkpoint's config.json."),
+    report: Optional[Path] = typer.Option(None, "--report", help="Write the report page (e.g. reports/nle.md)."),
+    bench: Optional[Path] = typer.Option(None, "--bench", help="JSON of benchmarks/bench_nle.py --json, for the report."),
 ) -> None:
-    """Exact match and token accuracy of the model and the rule parser, per split (test, held-out
-    templates, no-behaviour, hand-written), on the corpus regenerated from the checkpoint's config."""
+    """Exact match and token accuracy of the model and the rule parser, and their disagreement, per split
+    (test, held-out templates, held-out constructions, long plans, no-behaviour, the paper's examples,
+    hand-written v1 and v2), on the corpus regenerated from the checkpoint's config."""
     try:
+        from kitti_lang.language.checkpoint import record_metrics
         from kitti_lang.language.encode import default_checkpoint_dir
-        from kitti_lang.language.train import evaluate_all, record_metrics
+        from kitti_lang.language.evaluate import evaluate_all
 
+        ckpt = checkpoint or default_checkpoint_dir()
         if record:
             from kitti_lang.safeio import check_output_dir
 
-            ck = Path(checkpoint or default_checkpoint_dir())
+            ck = Path(ckpt)
             if not ck.exists():
                 raise DataError(ck, "checkpoint folder not found")
             check_output_dir(ck if ck.is_dir() else ck.parent, "--record (the checkpoint folder)", create=False)
             cfg_json = (ck if ck.is_dir() else ck.parent) / "config.json"
             if cfg_json.exists() and (not cfg_json.is_file() or not os.access(cfg_json, os.W_OK)):
                 raise DataError(cfg_json, "--record: cannot write the metrics into this file")
-        metrics = evaluate_all(checkpoint or default_checkpoint_dir(), beam=beam)
+        if report is not None:
+            from kitti_lang.safeio import check_output_file
+
+            check_output_file(report, "--report", (".md",))  # before the evaluation
+        bench_data = None
+        if bench is not None:
+            try:
+                bench_data = json.loads(bench.read_text())
+            except (OSError, ValueError) as e:
+                raise DataError(bench, f"cannot read the benchmark JSON ({e})") from None
+        metrics = evaluate_all(ckpt, beam=beam)
         if record:
-            record_metrics(checkpoint or default_checkpoint_dir(), metrics)
+            record_metrics(ckpt, metrics)
+        if report is not None:
+            from kitti_lang.language.report import write_report
+
+            meta = json.loads((Path(ckpt) / "config.json").read_text())
+            write_report(metrics, meta, report, bench_data)
     except KittiLangError as e:
         _fail(e)
         return
@@ -197,12 +229,12 @@ def _print_eval(metrics: dict, console) -> None:
     from rich.table import Table
 
     t = Table(title=f"NLE evaluation ({metrics['checkpoint']}, beam {metrics['beam']})")
-    for c in ("split", "n", "model exact", "model token acc", "rules exact", "rules token acc"):
+    for c in ("split", "n", "model exact", "model token acc", "rules exact", "disagree"):
         t.add_column(c, justify="right" if c != "split" else "left")
     for name, m in metrics["splits"].items():
         t.add_row(name, str(m["model"]["n"]), f"{100 * m['model']['exact_match']:.2f} %",
                   f"{100 * m['model']['token_accuracy']:.2f} %", f"{100 * m['rules']['exact_match']:.2f} %",
-                  f"{100 * m['rules']['token_accuracy']:.2f} %")
+                  f"{100 * m['disagreement']:.2f} %")
     console.print(t)
     console.print(f"inference: {metrics['ms_per_instruction']:.3f} ms/instruction (batched, {metrics['threads']} thread)")
 

@@ -184,6 +184,7 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     if tasks and len(uncovered) == len(tasks):
         raise KittiLangError(f"sequence {seq.seq}: every route lies outside the map database ({next(iter(uncovered.values()))}); "
                              "nothing to drive")
+    nle_check = {t.route_id: enc.encode_many([t.instruction])[0].as_json() for t in tasks}  # NLE vs rule parser per route
     out = out_dir(req.out, seq.seq)
     logger = None
     if req.rerun:
@@ -219,6 +220,7 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
             f"(summary.json status: partial; 'latest' not moved)")
         raise
     write_outputs(out, req, settings, info, results, ann_file, started_utc=started)
+    (out / "nle.json").write_text(json.dumps(nle_check, indent=2))  # per route: NLE and rule-parser encodings, disagreement
     mark_latest(out)
     return out, results
 
