@@ -1,8 +1,9 @@
 """Where a sequence's data comes from: real KITTI under the data root, or a built-in synthetic world.
 
 ``open_sequence("00")`` returns the real sequence when its scans are under the resolved root
-(``--root`` > ``$KITTI_ROOT`` > ``sequences.yaml``); otherwise, for KITTI 00-10, the digital twin of that
-sequence (built into the cache on first use); for a town name in ``sequences.yaml``, that town.
+(``--root`` > ``$KITTI_ROOT`` > ``sequences.yaml``); otherwise, for KITTI 00-21, the digital twin of that
+sequence (built into the cache on first use; the twins of 11-21 follow SemanticKITTI's SuMa poses, not
+ground truth, and their source note says so); for a town name in ``sequences.yaml``, that town.
 Every command reports ``SourceInfo.describe()`` so a user always knows which data was used.
 """
 
@@ -84,6 +85,8 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
         raise DataError(data_root / "sequences" / seq, f"no data and no built-in world for sequence {seq!r} (known: {known})")
     from kitti_lang.synth.build import ensure_twin
 
+    from kitti_lang.synth.build import twin_pose_note
+
     twin_root = ensure_twin(seq, progress=progress)
-    note = f"no real scans under {data_root}"
+    note = f"no real scans under {data_root}" + (f"; {twin_pose_note(seq)}" if twin_pose_note(seq) else "")
     return KittiSequence(twin_root, seq), SourceInfo("twin", seq, twin_root, "cache", note)

@@ -57,3 +57,13 @@ def seq_option(help: str = "KITTI sequence id (00-21) or a town name from sequen
 
 def root_option() -> typer.Option:
     return typer.Option(None, "--root", help="KITTI data root (overrides $KITTI_ROOT and sequences.yaml).")
+
+
+def executor_option() -> typer.Option:
+    return typer.Option("local", "--executor", help="local: --jobs worker processes on this machine; ray: Ray tasks "
+                        "(a private local Ray instance, or the cluster at --address). Same results either way.")
+
+
+def address_option() -> typer.Option:
+    return typer.Option(None, "--address", help="With --executor ray: the cluster to join (auto, HOST:PORT or "
+                        "ray://HOST:PORT); default: start a local Ray instance for this command.")

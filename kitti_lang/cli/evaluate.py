@@ -8,11 +8,20 @@ from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import console, progress_bar, root_option
+from kitti_lang.cli.common import address_option, console, executor_option, progress_bar, root_option
 
 
 def _csv_list(s: str) -> list[str]:
     return [x.strip() for x in s.split(",") if x.strip()]
+
+
+def sweep_seqs(spec: str) -> list[str]:
+    """``--seqs``: comma-separated ids, or ``all`` (every KITTI sequence in sequences.yaml, 00-21)."""
+    if spec.strip() == "all":
+        from kitti_lang.config import load_sequences
+
+        return sorted(load_sequences().kitti)
+    return _csv_list(spec)
 
 
 def _command() -> str:
@@ -22,13 +31,17 @@ def _command() -> str:
 def register(app: typer.Typer) -> None:
     @app.command()
     def sweep(
-        seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins)."),
+        seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins), or all "
+                                  "(00-21; the twins of 11-21 follow SemanticKITTI's SuMa poses, not ground truth)."),
         angles: str = typer.Option("0,10,20,30,40,50,60", help="Heading perturbations (deg); each as +θ and −θ."),
         lateral: str = typer.Option("0,-1.5,1.5", help="Lateral offsets (m, + = left), a second axis."),
         models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
         seeds: int = typer.Option(2, help="Placements of each decision point before its junction."),
         seed: int = typer.Option(0, help="Base seed of the placements."),
-        jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
+        jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
+                                 "results are identical for any number."),
+        executor: str = executor_option(),
+        address: str = address_option(),
         root: Path = root_option(),
         out: Path = typer.Option(Path("reports"), help="Folder for table6.md, table6.csv, table6.png."),
     ) -> None:
@@ -41,10 +54,14 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.eval.report import sweep_markdown, sweep_plot
         from kitti_lang.eval.sweep import SweepSettings, run_sweep, summarise
 
-        st = SweepSettings(seqs=_csv_list(seqs), angles=[float(a) for a in _csv_list(angles)],
+        from kitti_lang.eval.parallel import check_executor
+
+        check_executor(executor, address)
+        st = SweepSettings(seqs=sweep_seqs(seqs), angles=[float(a) for a in _csv_list(angles)],
                            lateral=[float(a) for a in _csv_list(lateral)], models=_csv_list(models), seeds=seeds, seed=seed)
         with progress_bar() as prog:
-            df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog)
+            df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
+                                    executor=executor, address=address)
         for k, v in sources.items():
             console.print(f"sequence {k}: {v['kind']} at {v['root']}")
         out.mkdir(parents=True, exist_ok=True)
@@ -67,7 +84,10 @@ def register(app: typer.Typer) -> None:
         models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
         town_seed: int = typer.Option(None, help="Generate the towns from this seed instead (unseen towns)."),
         route_seed: int = typer.Option(0, help="Seed of the route generator."),
-        jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
+        jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
+                                 "results are identical for any number."),
+        executor: str = executor_option(),
+        address: str = address_option(),
         out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
     ) -> None:
         """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
@@ -78,12 +98,15 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmark, table
         from kitti_lang.eval.report import benchmark_markdown
 
+        from kitti_lang.eval.parallel import check_executor
+
+        check_executor(executor, address)
         st = BenchmarkSettings(towns=_csv_list(towns), models=_csv_list(models), town_seed=town_seed, route_seed=route_seed)
         import time
 
         t0 = time.perf_counter()
         with progress_bar() as prog:
-            df, sources = run_benchmark(st, jobs=jobs, progress=prog)
+            df, sources = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
         wall_s = time.perf_counter() - t0
         out.mkdir(parents=True, exist_ok=True)
         name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"

@@ -12,7 +12,7 @@ from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
 def register(app: typer.Typer) -> None:
     @app.command()
     def annotate(
-        seq: str = seq_option("KITTI sequence 00-10 (its twin's road graph gives the junctions)."),
+        seq: str = seq_option("KITTI sequence 00-21 (its twin's road graph gives the junctions; 11-21 follow SuMa poses)."),
         seed: int = typer.Option(0, help="Seed for route choice and wording."),
         out: Path = typer.Option(None, help="Output file (default: annotations/NN.yaml in the checkout)."),
     ) -> None:
@@ -43,8 +43,13 @@ def register(app: typer.Typer) -> None:
             used = [(r.start_frame, r.end_frame) for r in routes]
             routes += [r for r in skips if all(r.end_frame < a or r.start_frame > b for a, b in used)][: 6]
             routes.sort(key=lambda r: r.start_frame)
-        ann = Annotations(seq=twin.seq, made_by={"command": f"kitti-lang annotate --seq {twin.seq} --seed {seed}",
-                                                  "road_graph": str(twin_root), "poses": "gt"}, routes=routes)
+        from kitti_lang.synth.build import twin_pose_note
+
+        made_by = {"command": f"kitti-lang annotate --seq {twin.seq} --seed {seed}", "road_graph": str(twin_root),
+                   "poses": "gt"}
+        if twin_pose_note(twin.seq):  # 11-21: the twin's poses/NN.txt is SemanticKITTI's SuMa estimate
+            made_by.update(poses="semantickitti", note=twin_pose_note(twin.seq))
+        ann = Annotations(seq=twin.seq, made_by=made_by, routes=routes)
         path = save_annotations(ann, out or annotations_dir() / f"{twin.seq}.yaml")
         for r in routes:
             console.print(f"{r.id}  frames {r.start_frame}-{r.end_frame}  {r.length_m:6.0f} m  {' '.join(r.encoding):<16s} {r.instruction}")

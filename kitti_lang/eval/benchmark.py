@@ -108,7 +108,8 @@ def episode_job(job) -> dict:
             "distance_m": round(res.distance_m, 1), "waypoints": f"{res.waypoints_passed}/{res.waypoints_total}"}
 
 
-def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None):
+def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None, executor: str = "local",
+                  address: str | None = None):
     import pandas as pd
 
     from kitti_lang.eval.parallel import run_jobs
@@ -122,7 +123,8 @@ def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None):
         for route, xy in make_routes(name, settings):
             for model in settings.models:
                 work.append((name, model, route.model_dump(mode="json"), xy, settings.replay.model_dump(mode="json")))
-    rows = run_jobs(episode_job, work, n_jobs=jobs, progress=progress, what="episodes")
+    rows = run_jobs(episode_job, work, n_jobs=jobs, progress=progress, what="episodes", executor=executor,
+                    address=address)
     return pd.DataFrame(rows), sources
 
 

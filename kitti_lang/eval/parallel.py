@@ -1,17 +1,31 @@
-"""Run independent jobs in worker processes with results identical for any ``--jobs``.
+"""Run independent jobs in worker processes with results identical for any ``--jobs`` and executor.
 
-Every job carries its own seed and is computed from its inputs alone, so the order and the process it
-runs in do not matter; results are returned in job order. ``jobs=1`` runs in this process."""
+Every job carries its own seed and is computed from its inputs alone, so the order and the process (or
+machine) it runs in do not matter; results are returned in job order. ``jobs=1`` runs in this process.
+
+Executors: ``local`` (``n_jobs`` spawned worker processes on this machine) and ``ray`` (Ray tasks on a
+private local Ray instance or a cluster at ``address``; see :mod:`kitti_lang.eval.ray_backend`, the only
+module that imports ray)."""
 
 from __future__ import annotations
 
 import multiprocessing as mp
 from typing import Callable, Sequence
 
+from kitti_lang.errors import ConfigError
+
+EXECUTORS = ("local", "ray")
+
 
 def run_jobs(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Callable | None = None,
-             initargs: tuple = (), progress: Callable[[int, int, str], None] | None = None, what: str = "jobs") -> list:
+             initargs: tuple = (), progress: Callable[[int, int, str], None] | None = None, what: str = "jobs",
+             executor: str = "local", address: str | None = None) -> list:
     jobs = list(jobs)
+    check_executor(executor, address)
+    if executor == "ray":
+        from kitti_lang.eval.ray_backend import run_jobs_ray
+
+        return run_jobs_ray(fn, jobs, n_jobs, initializer, initargs, progress, what, address)
     out = [None] * len(jobs)
     if n_jobs <= 1 or len(jobs) <= 1:
         if initializer:
@@ -30,7 +44,14 @@ def run_jobs(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Callabl
     return out
 
 
+def check_executor(executor: str, address: str | None) -> None:
+    """One-line ConfigError for an unknown ``--executor`` or an ``--address`` without ``--executor ray``."""
+    if executor not in EXECUTORS:
+        raise ConfigError(f"--executor {executor!r}: expected one of {', '.join(EXECUTORS)}")
+    if address is not None and executor != "ray":
+        raise ConfigError(f"--address {address}: only used with --executor ray")
+
+
 def _indexed(arg):
     fn, i, job = arg
     return i, fn(job)
-

@@ -65,7 +65,9 @@ def sweep_plot(summary, path: Path) -> None:
     ax.plot(a, [PAPER_TABLE_VI[k] for k in a], "k--o", label="paper (KITTI)")
     for model in sorted(allrows["model"].unique()):
         g = allrows[allrows["model"] == model].sort_values("angle")
-        ax.errorbar(g["angle"], g["acc"], yerr=[g["acc"] - g["lo"], g["hi"] - g["acc"]], marker="o", capsize=3,
+        # clip: a Wilson bound of k = n is 1 - 1e-16, just below the accuracy (matplotlib refuses yerr < 0)
+        yerr = [(g["acc"] - g["lo"]).clip(lower=0), (g["hi"] - g["acc"]).clip(lower=0)]
+        ax.errorbar(g["angle"], g["acc"], yerr=yerr, marker="o", capsize=3,
                     label=f"{model} ({PAPER_NAMES.get(model, model)})")
     ax.set_xlabel("heading perturbation (deg)")
     ax.set_ylabel("correct waypoints (%)")

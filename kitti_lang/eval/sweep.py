@@ -145,15 +145,18 @@ def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
         MapDB.for_sequence(sq, info, poses="gt", progress=progress)
 
 
-def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, progress=None):
-    """All (sequence, model) jobs; returns (DataFrame of judged rows, {seq: data source})."""
+def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, progress=None, executor: str = "local",
+              address: str | None = None):
+    """All (sequence, model) jobs (``executor``/``address``: see :func:`kitti_lang.eval.parallel.run_jobs`);
+    returns (DataFrame of judged rows, {seq: data source})."""
     import pandas as pd
 
     from kitti_lang.eval.parallel import run_jobs
 
     prepare(settings, root, progress)
     work = [(seq, m, settings.model_dump(mode="json"), root) for seq in settings.seqs for m in settings.models]
-    results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)")
+    results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)",
+                       executor=executor, address=address)
     rows, sources = [], {}
     for (seq, _, _, _), (r, src) in zip(work, results):
         rows.extend(r)

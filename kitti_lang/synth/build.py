@@ -1,4 +1,4 @@
-"""Build synthetic sequences in KITTI layout: digital twins of KITTI 00-10 and procedural towns.
+"""Build synthetic sequences in KITTI layout: digital twins of KITTI 00-21 and procedural towns.
 
 ``ensure_twin(seq)`` / ``ensure_town(name)`` return a data ROOT (``ROOT/sequences/<seq>/...``,
 ``ROOT/poses/<seq>.txt``), built on first use into ``cache_dir()/twins/<seq>-<hash>/`` or
@@ -12,6 +12,11 @@ one correction: KITTI's ground-truth height disagrees between passes over the sa
 0.7 m on 00 and 3 m on 08), and a world has one ground, so each scan is cast with the sensor moved
 vertically to sit ``SENSOR_HEIGHT`` above that ground (see ``sensor_height_shift_m`` in synth.json). Scans
 registered with the ground-truth poses then disagree in height between passes, as real KITTI scans do.
+
+KITTI publishes no ground truth for 11-21: their twins follow SemanticKITTI's SuMa poses (bundled, camera-0
+frame like the ground truth), which are a SLAM estimate, not ground truth. The twin's ``poses/NN.txt`` is a
+byte copy of them (within the twin it is the exact drive the scans were cast at), and ``synth.json``, the
+source description of every command (:func:`twin_pose_note`) and the annotations say so.
 """
 
 from __future__ import annotations
@@ -31,7 +36,10 @@ from kitti_lang.errors import ConfigError, DataError
 
 GENERATOR_VERSION = "synth-1"
 TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
-TWIN_SEQUENCES = tuple(f"{i:02d}" for i in range(11))
+TWIN_SEQUENCES = tuple(f"{i:02d}" for i in range(22))
+GT_SEQUENCES = tuple(f"{i:02d}" for i in range(11))  # KITTI's ground truth exists for these; 11-21 use SuMa poses
+SUMA_NOTE = ("trajectory from SemanticKITTI's SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no "
+             "ground truth for 11-21)")
 
 Progress = Callable[[int, int, str], None]
 
@@ -149,9 +157,20 @@ def _simulate(world, poses: np.ndarray, frames: list[int], writer, progress: Pro
     return time.perf_counter() - t0
 
 
+def twin_pose_source(seq: str) -> str:
+    """Where the drive of ``seq``'s twin comes from: ``gt`` (KITTI ground truth, 00-10) or ``semantickitti``."""
+    return "gt" if seq in GT_SEQUENCES else "semantickitti"
+
+
+def twin_pose_note(seq: str) -> str:
+    """'' for a twin on ground truth; the not-ground-truth warning for the twins of 11-21."""
+    return "" if twin_pose_source(seq) == "gt" else SUMA_NOTE
+
+
 def _bundled(seq: str) -> dict[str, Path]:
     b = bundled_kitti_dir()
-    files = {"poses": b / "poses" / f"{seq}.txt", "calib": b / "sequences" / seq / "calib.txt",
+    poses = b / "poses" / f"{seq}.txt" if twin_pose_source(seq) == "gt" else b / "sequences" / seq / "semantickitti_poses.txt"
+    files = {"poses": poses, "calib": b / "sequences" / seq / "calib.txt",
              "times": b / "sequences" / seq / "times.txt"}
     for p in files.values():
         if not p.is_file():
@@ -162,7 +181,7 @@ def _bundled(seq: str) -> dict[str, Path]:
 def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed: int = 0,
                progress: Progress | None = None, settings=None, scenery=None, lidar=None,
                workers: int | None = None) -> BuildReport:
-    """Write the digital twin of KITTI ``seq`` (00-10) under ``out_root`` (KITTI layout)."""
+    """Write the digital twin of KITTI ``seq`` (00-21; 11-21 follow the SuMa poses) under ``out_root`` (KITTI layout)."""
     from kitti_lang.data.kitti import read_calib, read_poses
     from kitti_lang.frames import cam2world_to_velo2world
     from kitti_lang.synth.scenery import GroundModel, ScenerySettings, build_world
@@ -171,15 +190,19 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
 
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
     if seq not in TWIN_SEQUENCES:
-        raise ConfigError(f"--seq {seq}: digital twins exist for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} (they need ground-truth poses)")
+        raise ConfigError(f"--seq {seq}: digital twins exist for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]}")
     st, sc = settings or TwinSettings(), scenery or ScenerySettings()
     files = _bundled(seq)
     t0 = time.perf_counter()
-    cam2world = read_poses(files["poses"], "ground-truth poses")
+    gt = twin_pose_source(seq) == "gt"
+    cam2world = read_poses(files["poses"], "ground-truth poses" if gt else "SemanticKITTI poses")
     velo2cam = read_calib(files["calib"])["Tr"]
     velo2world = cam2world_to_velo2world(cam2world, velo2cam)
     meta = {"kind": "twin", "seq": seq, "seed": seed, "generator": GENERATOR_VERSION,
             "note": "digital twin of KITTI %s: roads follow the real ground-truth trajectory" % seq}
+    if not gt:
+        meta["note"] = f"digital twin of KITTI {seq}: roads follow the real drive, {SUMA_NOTE}"
+        meta["poses"] = "semantickitti"
     if progress:
         progress(0, 2, f"twin {seq}: building the world")
     graph = twin_road_graph(velo2world, st, seed, meta)
@@ -204,6 +227,9 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
                                        "note": "scans are cast with the sensor moved vertically by this much so that it sits "
                                                "SENSOR_HEIGHT above the one ground all passes share; KITTI ground truth z "
                                                "disagrees between passes over the same street. poses/NN.txt is unchanged."}}
+    if not gt:
+        extra["poses"] = {"source": "semantickitti", "file": str(files["poses"].name),
+                          "note": f"poses/{seq}.txt is a byte copy of SemanticKITTI's SuMa poses: {SUMA_NOTE}"}
     return _finish(w, "twin", len(cam2world), graph, world, {"graph": t1 - t0, "world": t2 - t1, "scans": t3 - t2, "simulate": t_cast},
                    {"twin": st, "scenery": sc, **({"lidar": lidar} if lidar else {})}, seed, sel, extra)
 
@@ -348,7 +374,7 @@ def ensure_twin(seq: str, progress: Progress | None = None, frames_step: int = 1
     """The data root of KITTI ``seq``'s digital twin (scans every ``frames_step``-th frame), built on first use."""
     seq = f"{int(seq):02d}" if str(seq).isdigit() else str(seq)
     if seq not in TWIN_SEQUENCES:
-        raise ConfigError(f"sequence {seq!r}: digital twins exist for KITTI 00-10 only")
+        raise ConfigError(f"sequence {seq!r}: digital twins exist for KITTI {TWIN_SEQUENCES[0]}-{TWIN_SEQUENCES[-1]} only")
     if frames_step < 1:
         raise ConfigError(f"frames_step must be >= 1, got {frames_step}")
     final = cache_dir() / "twins" / f"{seq}-{twin_key(seq, frames_step, seed)}"

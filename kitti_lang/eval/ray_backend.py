@@ -1,0 +1,154 @@
+"""The Ray executor of :func:`kitti_lang.eval.parallel.run_jobs` (the only module that imports ray).
+
+The jobs are the same jobs as with local worker processes: every job carries its own seed and is computed
+from its inputs alone, so the results (returned in job order) are byte-identical to ``--jobs 1``.
+
+- ``address=None``: start a private Ray instance on this machine (loopback only, no dashboard, ``n_jobs``
+  CPUs) and stop it when the jobs are done, also on an error or Ctrl-C: no process outlives the command.
+- ``address="auto"`` (a cluster started with ``ray start`` on this machine), ``"HOST:PORT"`` (the head's GCS
+  port, default 6379) or ``"ray://HOST:PORT"`` (Ray Client, default port 10001): join that cluster; on leaving
+  only this driver disconnects, the cluster keeps running. An address that cannot be reached within
+  ``CONNECT_TIMEOUT_S`` is a one-line :class:`ClusterError`.
+- If Ray is already initialised in this process (a test fixture, a notebook), that instance is used and left
+  running.
+
+Large read-only inputs travel once: the initializer's arguments are put in Ray's object store and each
+worker process runs the initializer once; map databases, worlds and checkpoints are read by the workers from
+the cache folder and the package (``KITTI_LANG_CACHE``, ``KITTI_ROOT``, ``KITTI_LANG_SEQUENCES`` and
+``KITTI_LANG_WGN_DIR`` are passed to the workers), so on a cluster that folder should be on shared storage;
+a worker that finds no cache entry builds it (cache entries are deterministic and written atomically).
+Every task asks for one CPU; ``n_jobs`` caps the tasks in flight (``<= 0``: all CPUs of the cluster).
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import uuid
+from typing import Callable, Sequence
+
+from kitti_lang.errors import KittiLangError
+
+CONNECT_TIMEOUT_S = 5.0
+LOCAL_OBJECT_STORE_BYTES = 200 * 1024 * 1024  # the private instance: our objects are small (job arguments)
+FORWARDED_ENV = ("KITTI_LANG_CACHE", "KITTI_ROOT", "KITTI_LANG_SEQUENCES", "KITTI_LANG_WGN_DIR", "XDG_CACHE_HOME")
+
+
+class ClusterError(KittiLangError):
+    """The Ray cluster cannot be reached or Ray cannot start."""
+
+
+_INITIALISED: set[str] = set()  # per worker process: the run ids whose initializer ran here
+
+
+def _call(fn: Callable, index: int, job, run_id: str, initializer: Callable | None, initargs):
+    if initializer is not None and run_id not in _INITIALISED:
+        initializer(*initargs)
+        _INITIALISED.add(run_id)
+    return index, fn(job)
+
+
+def _host_port(address: str, default_port: int) -> tuple[str, int]:
+    rest = address.split("://", 1)[-1]
+    host, _, port = rest.rpartition(":")
+    if not host:
+        host, port = rest, str(default_port)
+    try:
+        return host.strip("[]"), int(port)
+    except ValueError:
+        raise ClusterError(f"--address {address!r}: expected auto, HOST:PORT or ray://HOST:PORT") from None
+
+
+def _check_reachable(address: str) -> None:
+    """Fail fast with one line when nothing listens at the address (Ray itself would retry for a minute)."""
+    host, port = _host_port(address, 10001 if address.startswith("ray://") else 6379)
+    try:
+        with socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S):
+            pass
+    except OSError as e:
+        why = "timed out" if isinstance(e, socket.timeout) else (e.strerror or str(e))
+        raise ClusterError(f"--address {address}: cannot reach a Ray cluster at {host}:{port} ({why} within "
+                           f"{CONNECT_TIMEOUT_S:.0f} s); start one with `ray start --head` or check the address") from None
+
+
+def _runtime_env() -> dict:
+    env = {k: os.environ[k] for k in FORWARDED_ENV if os.environ.get(k)}
+    return {"env_vars": env} if env else {}
+
+
+def connect(address: str | None, n_jobs: int):
+    """Initialise Ray for ``address``; returns ``(ray module, whether this call started/joined it)``."""
+    import ray
+
+    if ray.is_initialized():
+        return ray, False
+    kw = dict(include_dashboard=False, log_to_driver=True, logging_level="ERROR", runtime_env=_runtime_env() or None)
+    if address is None:
+        kw.update(address="local", num_cpus=max(1, n_jobs if n_jobs > 0 else (os.cpu_count() or 1)),
+                  _node_ip_address="127.0.0.1", object_store_memory=LOCAL_OBJECT_STORE_BYTES)
+    else:
+        if address != "auto":
+            _check_reachable(address)
+        kw["address"] = address
+        if address.startswith("ray://"):
+            kw.pop("include_dashboard")
+            kw.pop("logging_level")
+    try:
+        ray.init(**kw)
+    except ConnectionError as e:
+        raise ClusterError(f"--address {address}: cannot connect to the Ray cluster ({str(e).splitlines()[0]}); "
+                           "start one with `ray start --head` or check the address") from None
+    except (RuntimeError, ValueError) as e:
+        if ray.is_initialized():
+            ray.shutdown()
+        raise ClusterError(f"Ray could not start{' at --address ' + address if address else ''}: "
+                           f"{str(e).splitlines()[0]}") from None
+    return ray, True
+
+
+def run_jobs_ray(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Callable | None = None,
+                 initargs: tuple = (), progress: Callable[[int, int, str], None] | None = None, what: str = "jobs",
+                 address: str | None = None) -> list:
+    """``fn(job)`` for every job as Ray tasks; results in job order (see the module docstring)."""
+    jobs = list(jobs)
+    out = [None] * len(jobs)
+    if not jobs:
+        return out
+    ray, owned = connect(address, n_jobs)
+    pending: list = []
+    try:
+        limit = n_jobs if n_jobs > 0 else max(1, int(ray.cluster_resources().get("CPU", 1)))
+        task = ray.remote(num_cpus=1, max_retries=0)(_call)
+        fn_ref = ray.put(fn)
+        init_ref = ray.put(tuple(initargs)) if initializer is not None else None
+        run_id = uuid.uuid4().hex
+        todo = list(enumerate(jobs))[::-1]
+        done = 0
+        while todo or pending:
+            while todo and len(pending) < limit:
+                i, job = todo.pop()
+                pending.append(task.remote(fn_ref, i, job, run_id, initializer, init_ref))
+            ready, pending = ray.wait(pending, num_returns=1)
+            for ref in ready:
+                try:
+                    i, res = ray.get(ref)
+                except ray.exceptions.RayTaskError as e:
+                    cause = getattr(e, "cause", None)
+                    if isinstance(cause, Exception):
+                        raise cause from None
+                    raise ClusterError(f"a Ray task of {what} failed: {str(e).splitlines()[0]}") from None
+                except ray.exceptions.RayError as e:  # a worker or node died
+                    raise ClusterError(f"a Ray task of {what} was lost: {str(e).splitlines()[0]}") from None
+                out[i] = res
+                done += 1
+                if progress:
+                    progress(done, len(jobs), what)
+        return out
+    finally:
+        for ref in pending:  # an error or Ctrl-C: stop what is still running
+            try:
+                ray.cancel(ref, force=True)
+            except Exception:
+                pass
+        if owned:
+            ray.shutdown()
