@@ -190,7 +190,7 @@ def cache_dir() -> Path:
 
 
 def bundled_kitti_dir() -> Path:
-    """KITTI files shipped in the package: poses 00-10, calib/times/SemanticKITTI poses 00-10 (see NOTICE)."""
+    """KITTI files shipped in the package: poses 00-10, calib/times/SemanticKITTI poses 00-21 (see NOTICE)."""
     return Path(str(resources.files("kitti_lang") / "resources" / "kitti"))
 
 

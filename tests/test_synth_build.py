@@ -144,7 +144,7 @@ def test_cli_twin_writes_and_reports(tmp_path, capsys):
 def test_cli_refuses_bad_options(tmp_path, capsys):
     from kitti_lang.cli import main
 
-    for argv, msg in ((["twin", "--seq", "12", "--out", str(tmp_path)], "digital twins exist for KITTI 00-10"),
+    for argv, msg in ((["twin", "--seq", "22", "--out", str(tmp_path)], "digital twins exist for KITTI 00-21"),
                       (["town", "--out", str(tmp_path)], "exactly one of --name"),
                       (["town", "--name", "nowhere", "--out", str(tmp_path)], "no town 'nowhere'"),
                       (["twin", "--seq", "04", "--out", str(tmp_path), "--frames", "5:1"], "selects no frame")):

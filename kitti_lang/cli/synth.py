@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import console, parse_frames, progress_bar
+from kitti_lang.cli.common import address_option, console, executor_option, parse_frames, progress_bar
 
 
 def _summary(rep) -> None:
@@ -26,13 +26,31 @@ def _summary(rep) -> None:
         console.print(f"  {f}")
 
 
+def _several(names: list[str], fn, jobs_args: list, jobs: int, executor: str, address: str | None, what: str) -> None:
+    from kitti_lang.eval.builds import build_sequences
+
+    with progress_bar() as prog:
+        reps = build_sequences(fn, jobs_args, jobs, executor, address, prog, what)
+    for rep in reps:
+        _summary(rep)
+    console.print(f"built {len(reps)} {what}: {', '.join(names)}")
+
+
+def _sl(sl: slice | None):
+    return None if sl is None else (sl.start, sl.stop, sl.step)
+
+
 def register(app: typer.Typer) -> None:
     @app.command()
     def twin(
-        seq: str = typer.Option(..., "--seq", "-s", help="KITTI sequence 00-10 (the twin follows its ground-truth drive)."),
+        seq: str = typer.Option(..., "--seq", "-s", help="KITTI sequence 00-21 (the twin follows its ground-truth drive; "
+                                "11-21: SemanticKITTI's SuMa poses, not ground truth); several: 11,12 or all."),
         out: Path = typer.Option(..., "--out", help="Data root to write (KITTI layout: OUT/sequences/NN, OUT/poses/NN.txt)."),
         frames: str = typer.Option("::10", "--frames", help="Frames to simulate scans for, A:B[:STEP] (B exclusive)."),
         seed: int = typer.Option(0, "--seed", help="Seed for side streets, traffic lights and scenery."),
+        jobs: int = typer.Option(1, "--jobs", help="With several --seq: twins built at once (processes or Ray tasks)."),
+        executor: str = executor_option(),
+        address: str = address_option(),
     ) -> None:
         """Build the digital twin of a KITTI sequence: a world whose roads follow its real trajectory,
         scanned by a simulated HDL-64E at the real poses with the real calibration.
@@ -43,8 +61,18 @@ def register(app: typer.Typer) -> None:
         Example: kitti-lang twin --seq 00 --out outputs/twins --frames 0:500:10
         """
         sl = parse_frames(frames)
-        from kitti_lang.synth.build import build_twin
+        from kitti_lang.eval.parallel import check_executor
+        from kitti_lang.synth.build import TWIN_SEQUENCES, build_twin
 
+        check_executor(executor, address)
+        seqs = list(TWIN_SEQUENCES) if seq.strip() == "all" else [s.strip() for s in seq.split(",") if s.strip()]
+        if len(seqs) > 1 or executor == "ray":
+            from kitti_lang.eval.builds import twin_job
+
+            one = 1 if jobs > 1 or executor == "ray" else None  # beside other builds: one process each
+            _several(seqs, twin_job, [(s, str(out.resolve()), _sl(sl), seed, one) for s in seqs], jobs, executor,
+                     address, "twins")
+            return
         with progress_bar() as prog:
             rep = build_twin(seq, out, sl, seed, prog)
         _summary(rep)
@@ -52,11 +80,15 @@ def register(app: typer.Typer) -> None:
     @app.command()
     def town(
         out: Path = typer.Option(..., "--out", help="Data root to write (KITTI layout: OUT/sequences/NAME, OUT/poses/NAME.txt)."),
-        name: str = typer.Option(None, "--name", help="A town from sequences.yaml (town1: training, town2: held out)."),
+        name: str = typer.Option(None, "--name", help="A town from sequences.yaml (town1: training, town2: held out); "
+                                 "several: town1,town1-seed7."),
         seed: int = typer.Option(None, "--seed", help="Build a town from this seed instead (sequence folder seedS)."),
         size: float = typer.Option(None, "--size", help="Town size in metres (default: sequences.yaml, or 300 for --seed)."),
         traffic_light_share: float = typer.Option(None, "--traffic-light-share", help="Share of junctions with traffic lights (0-1)."),
         frames: str = typer.Option("::10", "--frames", help="Frames of the drive to simulate scans for, A:B[:STEP]."),
+        jobs: int = typer.Option(1, "--jobs", help="With several --name: towns built at once (processes or Ray tasks)."),
+        executor: str = executor_option(),
+        address: str = address_option(),
     ) -> None:
         """Build a procedural town and a drive that covers all its roads, in KITTI layout.
 
@@ -67,9 +99,21 @@ def register(app: typer.Typer) -> None:
         if (name is None) == (seed is None):
             raise ConfigError("give exactly one of --name (a town in sequences.yaml) or --seed")
         sl = parse_frames(frames)
+        from kitti_lang.eval.parallel import check_executor
         from kitti_lang.synth.build import _town_settings, build_town
         from kitti_lang.synth.town import TownSettings
 
+        check_executor(executor, address)
+        names = [n.strip() for n in (name or "").split(",") if n.strip()]
+        if len(names) > 1 or (names and executor == "ray"):
+            if size is not None or traffic_light_share is not None:
+                raise ConfigError("--size and --traffic-light-share apply to one town; give one --name or --seed")
+            from kitti_lang.eval.builds import town_job
+
+            one = 1 if jobs > 1 or executor == "ray" else None
+            _several(names, town_job, [(n, str(out.resolve()), _town_settings(n), _sl(sl), one) for n in names], jobs,
+                     executor, address, "towns")
+            return
         if name is not None:
             st = _town_settings(name)
         else:

@@ -13,7 +13,7 @@ from typing import Optional
 
 import typer
 
-from kitti_lang.cli.common import console, err_console, progress_bar
+from kitti_lang.cli.common import address_option, console, err_console, executor_option, progress_bar
 from kitti_lang.cli.train_group import get_train_app
 from kitti_lang.errors import ConfigError, KittiLangError
 
@@ -90,6 +90,10 @@ def train_wgn(
                                                     "(an arm > --skew-min-deg off its chord; default 0: none). Base worlds only."),
     skew_min_deg: Optional[float] = typer.Option(None, "--skew-min-deg", min=0.0, max=90.0,
                                                  help="Arm skew (deg) that makes a junction skewed for --skew-share (default 15)."),
+    jobs: int = typer.Option(1, "--jobs", help="Build the training datasets of several worlds at once first (processes "
+                             "or Ray tasks); training then reads them from the cache. Same checkpoint."),
+    executor: str = executor_option(),
+    address: str = address_option(),
 ) -> None:
     """Train a waypoint network on the towns' BEVs (and fine-tune it on KITTI twins) into a checkpoint folder
     (model.pt, config.json, record.json).
@@ -106,7 +110,20 @@ def train_wgn(
         settings = _settings(model, config, poses, epochs, seed, dense_width, worlds, finetune, threads, skew_share,
                              skew_min_deg)
         out = out or Path("outputs/wgn") / model
+        from kitti_lang.eval.parallel import check_executor
         from kitti_lang.waypoint.pipeline import train
+
+        check_executor(executor, address)
+        if jobs > 1 or executor == "ray":
+            from kitti_lang.bev import BevSpec
+            from kitti_lang.eval.builds import build_datasets, train_data_requests
+            from kitti_lang.waypoint.pipeline import check_training_worlds
+
+            check_training_worlds(settings.data.worlds, "--worlds")
+            if settings.finetune is not None:
+                check_training_worlds(settings.finetune.worlds, "--finetune")
+            with progress_bar() as prog:
+                build_datasets(train_data_requests(settings, BevSpec()), jobs, executor, address, prog)
 
         command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
         with progress_bar() as prog:
@@ -130,15 +147,31 @@ def register(app: typer.Typer) -> None:
         poses: int = typer.Option(8000, "--poses", min=1, help="Base poses per world."),
         seed: int = typer.Option(0, "--seed"),
         yaws: Optional[str] = typer.Option(None, "--yaws", help="Evaluation layout: every base pose at each |yaw| (deg), e.g. 0,30,60."),
+        jobs: int = typer.Option(1, "--jobs", help="Worlds sampled at once (processes or Ray tasks); same datasets."),
+        executor: str = executor_option(),
+        address: str = address_option(),
     ) -> None:
         """Build (or load from the cache) a waypoint dataset and print its summary."""
         try:
             from kitti_lang.bev import BevSpec
+            from kitti_lang.eval.parallel import check_executor
             from kitti_lang.waypoint.dataset import cached_world_data, open_world
             from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
 
+            check_executor(executor, address)
             st = SamplingSettings(poses=poses)
             yy = tuple(float(v) for v in _split(yaws)) if yaws else None
+            if jobs > 1 or executor == "ray":
+                from kitti_lang.eval.builds import build_datasets
+
+                reqs = [(name, poses, st, LabelSettings(), BevSpec(), seed + k, yy, yy is None)
+                        for k, name in enumerate(_split(worlds))]
+                with progress_bar() as prog:
+                    done = build_datasets(reqs, jobs, executor, address, prog)
+                for r in done:
+                    console.print(f"[bold]{r['describe']}[/bold] {r['key']}: {json.dumps(r['summary'])} "
+                                  f"(built in {r['seconds']} s; {r['cache']})")
+                return
             with progress_bar() as prog:
                 for k, name in enumerate(_split(worlds)):
                     w = open_world(name, progress=prog)

@@ -45,11 +45,16 @@ def run_jobs(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Callabl
 
 
 def check_executor(executor: str, address: str | None) -> None:
-    """One-line ConfigError for an unknown ``--executor`` or an ``--address`` without ``--executor ray``."""
+    """One-line error for an unknown ``--executor``, an ``--address`` without ``--executor ray``, or an address
+    where nothing listens (checked in a few seconds, before the command does any work)."""
     if executor not in EXECUTORS:
         raise ConfigError(f"--executor {executor!r}: expected one of {', '.join(EXECUTORS)}")
     if address is not None and executor != "ray":
         raise ConfigError(f"--address {address}: only used with --executor ray")
+    if address is not None and address != "auto":  # fail before any work when the cluster cannot be reached
+        from kitti_lang.eval.ray_backend import check_reachable
+
+        check_reachable(address)
 
 
 def _indexed(arg):

@@ -25,12 +25,14 @@ from __future__ import annotations
 import os
 import socket
 import uuid
+import warnings
 from typing import Callable, Sequence
 
 from kitti_lang.errors import KittiLangError
 
 CONNECT_TIMEOUT_S = 5.0
 LOCAL_OBJECT_STORE_BYTES = 200 * 1024 * 1024  # the private instance: our objects are small (job arguments)
+CLIENT_TIMEOUTS = {"RAY_CLIENT_INITIAL_CONNECTION_TIMEOUT_S": "4", "RAY_CLIENT_MAX_CONNECTION_TIMEOUT_S": "4"}  # 3 tries
 FORWARDED_ENV = ("KITTI_LANG_CACHE", "KITTI_ROOT", "KITTI_LANG_SEQUENCES", "KITTI_LANG_WGN_DIR", "XDG_CACHE_HOME")
 
 
@@ -59,7 +61,7 @@ def _host_port(address: str, default_port: int) -> tuple[str, int]:
         raise ClusterError(f"--address {address!r}: expected auto, HOST:PORT or ray://HOST:PORT") from None
 
 
-def _check_reachable(address: str) -> None:
+def check_reachable(address: str) -> None:
     """Fail fast with one line when nothing listens at the address (Ray itself would retry for a minute)."""
     host, port = _host_port(address, 10001 if address.startswith("ray://") else 6379)
     try:
@@ -78,6 +80,10 @@ def _runtime_env() -> dict:
 
 def connect(address: str | None, n_jobs: int):
     """Initialise Ray for ``address``; returns ``(ray module, whether this call started/joined it)``."""
+    if address is not None and address != "auto":
+        check_reachable(address)
+    for k, v in CLIENT_TIMEOUTS.items():  # read by Ray Client at import; a user's own setting wins
+        os.environ.setdefault(k, v)
     import ray
 
     if ray.is_initialized():
@@ -87,14 +93,14 @@ def connect(address: str | None, n_jobs: int):
         kw.update(address="local", num_cpus=max(1, n_jobs if n_jobs > 0 else (os.cpu_count() or 1)),
                   _node_ip_address="127.0.0.1", object_store_memory=LOCAL_OBJECT_STORE_BYTES)
     else:
-        if address != "auto":
-            _check_reachable(address)
         kw["address"] = address
         if address.startswith("ray://"):
             kw.pop("include_dashboard")
             kw.pop("logging_level")
     try:
-        ray.init(**kw)
+        with warnings.catch_warnings():  # Ray Client warns before it raises; the error below says it in one line
+            warnings.simplefilter("ignore")
+            ray.init(**kw)
     except ConnectionError as e:
         raise ClusterError(f"--address {address}: cannot connect to the Ray cluster ({str(e).splitlines()[0]}); "
                            "start one with `ray start --head` or check the address") from None
@@ -152,3 +158,29 @@ def run_jobs_ray(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Cal
                 pass
         if owned:
             ray.shutdown()
+
+
+def start_local(n_cpus: int = 2) -> str:
+    """Start a private local Ray instance in this process (loopback, no dashboard) and return its session
+    folder; for tests and notebooks, which then call :func:`shutdown`."""
+    ray, _ = connect(None, n_cpus)
+    return session_dir()
+
+
+def session_dir() -> str:
+    """The session folder of the Ray instance this process is connected to ('' when none); every process of
+    a local instance has it on its command line."""
+    import ray
+
+    if not ray.is_initialized():
+        return ""
+    node = getattr(ray._private.worker, "_global_node", None)
+    return str(node.get_session_dir_path()) if node is not None else ""
+
+
+def shutdown() -> None:
+    """Disconnect from Ray; a local instance started by this process stops with all its processes."""
+    import ray
+
+    if ray.is_initialized():
+        ray.shutdown()

@@ -1,0 +1,118 @@
+"""The Ray executor of run_jobs: the same results as --jobs 1 (a tiny Table VI sweep, byte for byte), job errors,
+progress, one-line errors for a cluster that cannot be reached, and no Ray process left after shutdown.
+
+Ray takes 15-30 s to start, so the tests share one local instance (loopback, 2 CPUs, no dashboard)."""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import pytest
+
+from kitti_lang.errors import ConfigError
+from kitti_lang.eval import ray_backend as rb
+from kitti_lang.eval.parallel import run_jobs
+
+
+def run_cli(capsys, *args) -> tuple[int, str, str]:
+    from kitti_lang.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main(list(args))
+    out = capsys.readouterr()
+    return exc.value.code, out.out, out.err
+
+
+# ---- no Ray instance needed ----------------------------------------------------------------------------------
+
+def test_unreachable_cluster_is_a_quick_one_line_error(capsys):
+    t0 = time.perf_counter()
+    with pytest.raises(rb.ClusterError, match=r"--address 127\.0\.0\.1:1: cannot reach a Ray cluster at 127\.0\.0\.1:1"):
+        run_jobs(abs, [1, 2], 2, executor="ray", address="127.0.0.1:1")
+    with pytest.raises(rb.ClusterError, match=r"cannot reach a Ray cluster at 127\.0\.0\.1:1 "):
+        run_jobs(abs, [1, 2], 2, executor="ray", address="ray://127.0.0.1:1")
+    assert time.perf_counter() - t0 < 2 * rb.CONNECT_TIMEOUT_S
+    code, _, err = run_cli(capsys, "sweep", "--seqs", "04", "--executor", "ray", "--address", "127.0.0.1:1")
+    assert code == 1 and err.strip().count("\n") == 0 and err.startswith("error: --address 127.0.0.1:1: cannot reach")
+
+
+def test_executor_options_are_checked(capsys):
+    code, _, err = run_cli(capsys, "sweep", "--seqs", "04", "--executor", "dask")
+    assert code == 1 and "--executor 'dask': expected one of local, ray" in err
+    code, _, err = run_cli(capsys, "benchmark", "--address", "auto")
+    assert code == 1 and "--address auto: only used with --executor ray" in err
+    with pytest.raises(rb.ClusterError, match="expected auto, HOST:PORT or ray://HOST:PORT"):
+        rb.connect("ray://head:port", 1)
+
+
+# ---- one local Ray instance for the rest ---------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def ray_session():
+    session = rb.start_local(2)
+    yield session
+    rb.shutdown()
+
+
+_FACTOR = None
+
+
+def _set_factor(k: int) -> None:
+    global _FACTOR
+    _FACTOR = k
+
+
+def _scaled(x: int) -> tuple[int, int]:
+    if x == 13:
+        raise ConfigError("job 13: a bad input (raised in a Ray worker)")
+    return x * _FACTOR, os.getpid()
+
+
+def test_results_in_job_order_with_initializer_and_progress(ray_session):
+    seen = []
+    out = run_jobs(_scaled, list(range(8)), 2, initializer=_set_factor, initargs=(3,), executor="ray",
+                   progress=lambda d, n, w: seen.append((d, n, w)), what="tiny")
+    assert [v for v, _ in out] == [3 * x for x in range(8)]
+    assert all(pid != os.getpid() for _, pid in out)  # ran in Ray workers, not here
+    assert seen == [(k, 8, "tiny") for k in range(1, 9)]
+
+
+def test_a_job_error_reaches_the_caller_as_itself(ray_session):
+    with pytest.raises(ConfigError, match="job 13: a bad input"):
+        run_jobs(_scaled, [1, 13, 2], 2, initializer=_set_factor, initargs=(1,), executor="ray")
+
+
+@pytest.mark.slow
+def test_tiny_sweep_on_ray_is_byte_identical_to_one_job(ray_session, tmp_path, capsys):
+    args = ["sweep", "--seqs", "04", "--angles", "0,40", "--lateral", "0,1.5", "--models", "cnn-d,ed", "--seeds", "1"]
+    code, _, err = run_cli(capsys, *args, "--jobs", "1", "--out", str(tmp_path / "local"))
+    assert code == 0, err
+    code, out, err = run_cli(capsys, *args, "--jobs", "2", "--executor", "ray", "--out", str(tmp_path / "ray"))
+    assert code == 0, err
+    a, b = (tmp_path / "local" / "table6.csv").read_bytes(), (tmp_path / "ray" / "table6.csv").read_bytes()
+    assert len(a.splitlines()) > 8 and a == b
+    assert "sweep (sequence x model)" in err  # the progress bar, as locally
+
+
+def test_shutdown_leaves_no_ray_process(ray_session):
+    assert ray_session and Path(ray_session).is_dir()
+
+    def ray_processes() -> list[int]:
+        found = []
+        for p in Path("/proc").iterdir():
+            if p.name.isdigit() and int(p.name) != os.getpid():
+                try:
+                    if ray_session.encode() in (p / "cmdline").read_bytes():
+                        found.append(int(p.name))
+                except OSError:
+                    pass
+        return found
+
+    assert ray_processes(), "the local instance runs its processes with the session folder on the command line"
+    rb.shutdown()
+    deadline = time.time() + 20
+    while ray_processes() and time.time() < deadline:
+        time.sleep(0.5)
+    assert ray_processes() == []
