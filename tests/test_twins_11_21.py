@@ -110,3 +110,13 @@ def test_cli_builds_several_twins_like_one_at_a_time(tmp_path, capsys, twin17):
         assert (tmp_path / "both/sequences/17" / f).read_bytes() == (twin17 / "sequences/17" / f).read_bytes()
     assert (tmp_path / "both/sequences/14/velodyne/000010.bin").is_file()
     assert sweep_seqs("all") == [f"{i:02d}" for i in range(22)]
+
+
+def test_rule_parser_reads_every_annotated_instruction_of_11_21():
+    from kitti_lang.language.encode import NaturalLanguageEncoder
+    from kitti_lang.replay.annotations import load_annotations
+
+    enc = NaturalLanguageEncoder.load(engine="rules")
+    for seq in SEQS:
+        for r in load_annotations(seq).routes:
+            assert list(enc.encode(r.instruction)) == r.encoding, (seq, r.id, r.instruction)

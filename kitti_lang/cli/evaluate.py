@@ -63,7 +63,9 @@ def register(app: typer.Typer) -> None:
             df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
                                     executor=executor, address=address)
         for k, v in sources.items():
-            console.print(f"sequence {k}: {v['kind']} at {v['root']}")
+            from kitti_lang.synth.build import SUMA_NOTE
+
+            console.print(f"sequence {k}: {v['kind']} at {v['root']}" + (f"; {SUMA_NOTE}" if SUMA_NOTE in v.get("note", "") else ""))
         out.mkdir(parents=True, exist_ok=True)
         df.to_csv(out / "table6.csv", index=False)
         summ = summarise(df)

@@ -10,6 +10,14 @@ from kitti_lang.eval.benchmark import PAPER_NAMES, PAPER_TABLES_IV_V
 from kitti_lang.eval.sweep import PAPER_TABLE_VI
 
 
+def suma_lines(sources: dict) -> list[str]:
+    """The provenance line for twins on SemanticKITTI's SuMa poses (11-21), which are not ground truth."""
+    from kitti_lang.synth.build import SUMA_NOTE
+
+    suma = [k for k, v in sources.items() if SUMA_NOTE in v.get("note", "")]
+    return [f"- poses of the twins of {', '.join(suma)}: {SUMA_NOTE}"] if suma else []
+
+
 def provenance(command: str, settings: dict, sources: dict) -> str:
     from kitti_lang.provenance import git_commit, versions
     from kitti_lang.waypoint.checkpoint import WGN_DIR_ENV, overrides
@@ -19,6 +27,7 @@ def provenance(command: str, settings: dict, sources: dict) -> str:
     lines = ["## How this was made", "", f"- command: `{command}`", f"- date: {time.strftime('%Y-%m-%d %H:%M %Z')}",
              f"- git commit: {git_commit() or 'unknown'}",
              f"- data: {', '.join(kinds)} — " + "; ".join(f"{k}: {v['kind']} ({v['root']})" for k, v in sources.items()),
+             *suma_lines(sources),
              f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
              "- waypoint checkpoints: " + ("shipped" if not over else
                                            f"from ${WGN_DIR_ENV}: " + ", ".join(f"{m} {p}" for m, p in over.items())
