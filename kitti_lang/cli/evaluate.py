@@ -65,7 +65,8 @@ def register(app: typer.Typer) -> None:
         for k, v in sources.items():
             from kitti_lang.synth.build import SUMA_NOTE
 
-            console.print(f"sequence {k}: {v['kind']} at {v['root']}" + (f"; {SUMA_NOTE}" if SUMA_NOTE in v.get("note", "") else ""))
+            suma = f"; {SUMA_NOTE}" if SUMA_NOTE in v.get("note", "") else ""
+            console.print(f"sequence {k}: {v['kind']} at {v['root']}{suma}")
         out.mkdir(parents=True, exist_ok=True)
         df.to_csv(out / "table6.csv", index=False)
         summ = summarise(df)

@@ -134,7 +134,8 @@ def run_jobs_ray(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Cal
             while todo and len(pending) < limit:
                 i, job = todo.pop()
                 pending.append(task.remote(fn_ref, i, job, run_id, initializer, init_ref))
-            ready, pending = ray.wait(pending, num_returns=1)
+            # a short timeout: the wait returns to Python now and then, so that Ctrl-C gets through
+            ready, pending = ray.wait(pending, num_returns=1, timeout=0.5)
             for ref in ready:
                 try:
                     i, res = ray.get(ref)
