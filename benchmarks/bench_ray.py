@@ -173,10 +173,12 @@ def bench_twins(a) -> None:
             rows.append((s, n, wall, cpu, la))
             print(f"twin {s}: {n} scans, {wall:.1f} s wall, {cpu:.1f} s CPU (load {la})", flush=True)
             shutil.rmtree(next(Path(cache, "twins").glob(f"{s}-*")))
-    print(f"\n{'twin':>4} {'scans':>6} {'wall s':>8} {'CPU s':>7} {'CPU/2 s':>8} {'<= 60 s':>8} {'load':>6}")
+    print(f"\n{'twin':>4} {'scans':>6} {'wall s':>8} {'CPU s':>7} {'wall <= 60 s':>13} {'CPU <= 60 s':>12} {'load':>6}")
     for s, n, wall, cpu, la in rows:
-        print(f"{s:>4} {n:>6} {wall:8.1f} {cpu:7.1f} {cpu / 2:8.1f} {'yes' if wall <= 60 else 'no':>8} {la:>6}")
-    print("CPU/2: the wall time the build would take with both cores to itself (it casts on 2 processes)")
+        print(f"{s:>4} {n:>6} {wall:8.1f} {cpu:7.1f} {'yes' if wall <= 60 else 'no':>13} "
+              f"{'yes' if cpu <= 60 else 'no':>12} {la:>6}")
+    print("On 2 free cores a build takes between CPU/2 (the scans are cast by 2 processes) and CPU seconds (the world "
+          "is built on one core), so CPU <= 60 s means <= 60 s wall without other load; wall depends on the load.")
 
 
 def main() -> None:

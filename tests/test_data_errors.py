@@ -103,10 +103,10 @@ def test_non_rigid_pose(capsys, full_root):
 
 
 def test_missing_times_for_unbundled_sequence(capsys, full_root):
-    (full_root / "sequences/00").rename(full_root / "sequences/15")
-    (full_root / "sequences/15/calib.txt").unlink()  # kitti-lang bundles calib only for 00-10
-    code, _, err = run_cli(capsys, "check", "--seq", "15", "--root", str(full_root))
-    assert_one_line_error(code, err, "sequences/15/calib.txt", "not found")
+    (full_root / "sequences/00").rename(full_root / "sequences/22")
+    (full_root / "sequences/22/calib.txt").unlink()  # kitti-lang bundles calib only for 00-21
+    code, _, err = run_cli(capsys, "check", "--seq", "22", "--root", str(full_root))
+    assert_one_line_error(code, err, "sequences/22/calib.txt", "not found")
 
 
 def test_unreadable_sequences_yaml(capsys, monkeypatch, tmp_path, full_root):
