@@ -16,6 +16,9 @@ class DataError(KittiLangError):
         self.problem = problem
         super().__init__(f"{self.path}: {problem}")
 
+    def __reduce__(self):  # picklable, so that it travels back from worker processes and Ray tasks as itself
+        return (self.__class__, (self.path, self.problem))
+
 
 class ConfigError(KittiLangError):
     """A configuration file or option is invalid."""

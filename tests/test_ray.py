@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from kitti_lang.errors import ConfigError
+from kitti_lang.errors import ConfigError, DataError
 from kitti_lang.eval import ray_backend as rb
 from kitti_lang.eval.parallel import run_jobs
 
@@ -67,6 +67,8 @@ def _set_factor(k: int) -> None:
 def _scaled(x: int) -> tuple[int, int]:
     if x == 13:
         raise ConfigError("job 13: a bad input (raised in a Ray worker)")
+    if x == 14:
+        raise DataError("/data/14.bin", "a bad file (raised in a Ray worker)")
     return x * _FACTOR, os.getpid()
 
 
@@ -82,6 +84,9 @@ def test_results_in_job_order_with_initializer_and_progress(ray_session):
 def test_a_job_error_reaches_the_caller_as_itself(ray_session):
     with pytest.raises(ConfigError, match="job 13: a bad input"):
         run_jobs(_scaled, [1, 13, 2], 2, initializer=_set_factor, initargs=(1,), executor="ray")
+    with pytest.raises(DataError, match="/data/14.bin: a bad file") as e:
+        run_jobs(_scaled, [14], 1, initializer=_set_factor, initargs=(1,), executor="ray")
+    assert e.value.path == "/data/14.bin" and e.value.problem.startswith("a bad file")
 
 
 @pytest.mark.slow
