@@ -1,8 +1,9 @@
 """Where a sequence's data comes from: real KITTI under the data root, or a built-in synthetic world.
 
 ``open_sequence("00")`` returns the real sequence when its scans are under the resolved root
-(``--root`` > ``$KITTI_ROOT`` > ``sequences.yaml``); otherwise, for KITTI 00-10, the digital twin of that
-sequence (built into the cache on first use); for a town name in ``sequences.yaml``, that town.
+(``--root`` > ``$KITTI_ROOT`` > ``sequences.yaml``); otherwise, for KITTI 00-21, the digital twin of that
+sequence (built into the cache on first use; the twins of 11-21 follow SemanticKITTI's SuMa poses, not
+ground truth, and their source note says so); for a town name in ``sequences.yaml``, that town.
 Built-in worlds are built under a realism profile (``profile=`` > ``$KITTI_LANG_PROFILE`` >
 ``sequences.yaml`` ``synthetic_profile``; see :mod:`kitti_lang.synth.profiles`), so every command that opens
 sequences (replay, sweep, benchmark, wgn, build-db, bev, ...) follows ``KITTI_LANG_PROFILE=kitti``.
@@ -137,9 +138,11 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
     from kitti_lang.synth.build import ensure_twin
     from kitti_lang.synth.profiles import resolve_profile_name
 
+    from kitti_lang.synth.build import twin_pose_note
+
     name = resolve_profile_name(profile, seqs)
     twin_root = ensure_twin(seq, progress=progress, profile=name)
-    note = f"no real scans under {data_root}"
+    note = f"no real scans under {data_root}" + (f"; {twin_pose_note(seq)}" if twin_pose_note(seq) else "")
     sequence = KittiSequence(twin_root, seq)
     check_frame_count(sequence, seqs)
     return sequence, SourceInfo("twin", seq, twin_root, "cache", note, name)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import console, progress_bar, root_option
+from kitti_lang.cli.common import address_option, console, executor_option, progress_bar, root_option
 
 
 def _csv_list(s: str, option: str | None = None) -> list[str]:
@@ -63,11 +63,14 @@ def _models(s: str) -> list[str]:
     return models
 
 
-def _jobs(jobs: int) -> int:
+def _jobs(jobs: int, executor: str = "local") -> int:
     from kitti_lang.errors import ConfigError
 
+    if executor == "ray" and jobs == 0:
+        return jobs  # Ray: every CPU of the cluster
     if jobs < 1:
-        raise ConfigError(f"--jobs {jobs}: expected at least 1 worker process")
+        raise ConfigError(f"--jobs {jobs}: expected at least 1 worker process" + (" (or 0 with --executor ray: every CPU "
+                                                                                  "of the cluster)" if executor == "ray" else ""))
     return jobs
 
 
@@ -85,6 +88,15 @@ def _settings(model, options: dict[str, str], **kw):
         raise ConfigError(f"{options.get(field, field)} {kw.get(field)!r}: {err['msg']}") from None
 
 
+def sweep_seqs(spec: str) -> list[str]:
+    """``--seqs``: comma-separated ids, or ``all`` (every KITTI sequence in sequences.yaml, 00-21)."""
+    if spec.strip() == "all":
+        from kitti_lang.config import load_sequences
+
+        return sorted(load_sequences().kitti)
+    return _csv_list(spec, "--seqs")
+
+
 def _command() -> str:
     return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
 
@@ -92,13 +104,17 @@ def _command() -> str:
 def register(app: typer.Typer) -> None:
     @app.command()
     def sweep(
-        seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins)."),
+        seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins), or all "
+                                  "(00-21; the twins of 11-21 follow SemanticKITTI's SuMa poses, not ground truth)."),
         angles: str = typer.Option("0,10,20,30,40,50,60", help="Heading perturbations (deg); each as +θ and −θ."),
         lateral: str = typer.Option("0,-1.5,1.5", help="Lateral offsets (m, + = left), a second axis."),
         models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
         seeds: int = typer.Option(2, help="Placements of each decision point before its junction."),
         seed: int = typer.Option(0, help="Base seed of the placements."),
-        jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
+        jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
+                                 "results are identical for any number."),
+        executor: str = executor_option(),
+        address: str = address_option(),
         root: Path = root_option(),
         annotations: Path = typer.Option(None, "--annotations", help="Route annotations: an NN.yaml file (with one "
                                          "sequence) or a folder of them (default: $KITTI_LANG_ANNOTATIONS, else the "
@@ -125,7 +141,10 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.eval.sweep import SweepSettings, axes_markdown, run_sweep, split_conditions, summarise, summarise_conditions
         from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
 
-        seq_ids = [f"{int(x):02d}" if x.isdigit() else x for x in _csv_list(seqs, "--seqs")]
+        from kitti_lang.eval.parallel import check_executor
+
+        check_executor(executor, address)
+        seq_ids = [f"{int(x):02d}" if x.isdigit() else x for x in sweep_seqs(seqs)]
         _csv_list(",".join(seq_ids), "--seqs")  # 0 and 00 are the same sequence
         st = _settings(SweepSettings, {"seqs": "--seqs", "angles": "--angles", "lateral": "--lateral", "models": "--models",
                                        "seeds": "--seeds", "seed": "--seed", "label_noise": "--label-noise",
@@ -135,14 +154,18 @@ def register(app: typer.Typer) -> None:
                        label_noise=_numbers(label_noise, "--label-noise") if label_noise.strip() else [],
                        map_every=_integers(map_every, "--map-every") if map_every.strip() else [],
                        map_poses=_csv_list(map_poses, "--map-poses") if map_poses.strip() else [])
-        _jobs(jobs)
+        _jobs(jobs, executor)
         check_output_dir(out, "--out")  # before any work
         with progress_bar() as prog:
-            df, sources = run_sweep(st, jobs=jobs, root=str(root) if root else None, progress=prog,
-                                    annotations=str(annotations) if annotations else None)
+            df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
+                                    annotations=str(annotations) if annotations else None, executor=executor,
+                                    address=address)
         df, axes = split_conditions(df)
+        from kitti_lang.synth.build import SUMA_NOTE
+
         for k, v in sources.items():
-            console.print(f"sequence {k}: {v['kind']} at {v['root']}; annotations {v['annotations']['path']} "
+            suma = f"; {SUMA_NOTE}" if SUMA_NOTE in v.get("note", "") else ""
+            console.print(f"sequence {k}: {v['kind']} at {v['root']}{suma}; annotations {v['annotations']['path']} "
                           f"({v['annotations']['origin']})")
         if df.empty:
             from kitti_lang.errors import KittiLangError
@@ -182,7 +205,10 @@ def register(app: typer.Typer) -> None:
         models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
         town_seed: int = typer.Option(None, help="Generate the towns from this seed instead (unseen towns)."),
         route_seed: int = typer.Option(0, help="Seed of the route generator."),
-        jobs: int = typer.Option(1, help="Worker processes (results are identical for any number)."),
+        jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
+                                 "results are identical for any number."),
+        executor: str = executor_option(),
+        address: str = address_option(),
         out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
     ) -> None:
         """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
@@ -194,10 +220,13 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.eval.report import benchmark_markdown
         from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
 
+        from kitti_lang.eval.parallel import check_executor
+
+        check_executor(executor, address)
         st = _settings(BenchmarkSettings, {"towns": "--towns", "models": "--models", "town_seed": "--town-seed",
                                            "route_seed": "--route-seed"},
                        towns=_csv_list(towns, "--towns"), models=_models(models), town_seed=town_seed, route_seed=route_seed)
-        _jobs(jobs)
+        _jobs(jobs, executor)
         check_output_dir(out, "--out")  # before any work (the episodes take minutes)
         from kitti_lang.config import town_entry
         from kitti_lang.errors import ConfigError
@@ -210,7 +239,7 @@ def register(app: typer.Typer) -> None:
 
         t0 = time.perf_counter()
         with progress_bar() as prog:
-            df, sources = run_benchmark(st, jobs=jobs, progress=prog)
+            df, sources = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
         wall_s = time.perf_counter() - t0
         name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
         with atomic_path(out / f"{name}.csv") as tmp:

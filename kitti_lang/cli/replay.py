@@ -12,8 +12,8 @@ from kitti_lang.cli.common import console, progress_bar, root_option, seq_option
 def register(app: typer.Typer) -> None:
     @app.command()
     def annotate(
-        seq: str = typer.Option(None, "--seq", "-s", help="KITTI sequence 00-10 (its twin's road graph gives the junctions); "
-                                "with --check, default: every annotations/NN.yaml."),
+        seq: str = typer.Option(None, "--seq", "-s", help="KITTI sequence 00-21 (its twin's road graph gives the junctions; "
+                                "11-21 follow SuMa poses); with --check, default: every annotations/NN.yaml."),
         seed: int = typer.Option(0, help="Seed for route choice and wording."),
         out: Path = typer.Option(None, help="Output file (default: annotations/NN.yaml in the current folder; "
                                             "in a checkout's top folder, the packaged source)."),
@@ -98,10 +98,14 @@ def register(app: typer.Typer) -> None:
             else:
                 kept.append(r)
         dropped = [r.id for r in routes if r not in kept]
-        ann = Annotations(seq=seq, made_by={"command": f"kitti-lang annotate --seq {seq} --seed {seed}",
-                                             "road_graph": f"twin {seq}-{twin_key(seq, 10, 0)} (cache_dir()/twins)",
-                                                  "poses": "gt", "check": "kitti_lang.replay.drivable.check_route",
-                                                  "dropped": dropped}, routes=kept)
+        from kitti_lang.synth.build import twin_pose_note
+
+        made_by = {"command": f"kitti-lang annotate --seq {seq} --seed {seed}",
+                   "road_graph": f"twin {seq}-{twin_key(seq, 10, 0)} (cache_dir()/twins)", "poses": "gt",
+                   "check": "kitti_lang.replay.drivable.check_route", "dropped": dropped}
+        if twin_pose_note(seq):  # 11-21: the twin's poses/NN.txt is SemanticKITTI's SuMa estimate
+            made_by.update(poses="semantickitti", note=twin_pose_note(seq))
+        ann = Annotations(seq=seq, made_by=made_by, routes=kept)
         path = save_annotations(ann, out or Path("annotations") / f"{seq}.yaml")
         for r in kept:
             console.print(f"{r.id}  frames {r.start_frame}-{r.end_frame}  {r.length_m:6.0f} m  {' '.join(r.encoding):<16s} {r.instruction}")

@@ -330,8 +330,9 @@ def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
 
 
 def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, progress=None,
-              annotations: str | None = None):
-    """All (sequence, model) jobs; returns (DataFrame of judged rows, {seq: data source and annotations file}).
+              annotations: str | None = None, executor: str = "local", address: str | None = None):
+    """All (sequence, model) jobs (``executor``/``address``: see :func:`kitti_lang.eval.parallel.run_jobs`);
+    returns (DataFrame of judged rows, {seq: data source and annotations file}).
     ``annotations``: --annotations FILE_OR_DIR (see :func:`kitti_lang.replay.annotations.resolve_annotations`)."""
     import pandas as pd
 
@@ -339,7 +340,8 @@ def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, p
 
     prepare(settings, root, progress)
     work = [(seq, m, settings.model_dump(mode="json"), root, annotations) for seq in settings.seqs for m in settings.models]
-    results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)")
+    results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)",
+                       executor=executor, address=address)
     rows, sources = [], {}
     for (seq, *_), (r, src) in zip(work, results):
         rows.extend(r)
