@@ -692,8 +692,6 @@ def test_latest_moves_only_for_complete_runs(tmp_path):
 def test_interrupted_replay_keeps_finished_routes(capsys, tmp_path, monkeypatch, real_copy):
     """Ctrl-C during a run: the finished routes and a summary marked partial are kept; latest stays put."""
     import kitti_lang.replay.run as run
-    from kitti_lang.data.kitti import KittiSequence
-    from kitti_lang.replay.annotations import Annotations, Route, Waypoint
     from kitti_lang.replay.loop import EpisodeResult
 
     ann = _fake_annotations(real_copy)

@@ -6,9 +6,7 @@ from __future__ import annotations
 import json
 import re
 import shutil
-from pathlib import Path
 
-import pytest
 
 from kitti_lang.eval.protocol import caption, page_header, world_label
 from kitti_lang.provenance import portable_command, portable_path, repo_root

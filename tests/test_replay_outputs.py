@@ -9,7 +9,6 @@ import socket
 import time
 import urllib.request
 from datetime import datetime
-from pathlib import Path
 
 import numpy as np
 import pandas as pd

@@ -254,7 +254,7 @@ def register(app: typer.Typer) -> None:
                 res["selection"] = rank(res)
             save_results(res, out)
             if report:
-                from kitti_lang.waypoint.report import write_report
+                from kitti_lang.eval.wgn_report import write_report
 
                 write_report([res], report)
         except (KittiLangError, ValueError) as e:
@@ -278,7 +278,7 @@ def register(app: typer.Typer) -> None:
         """Write the markdown report from evaluation results."""
         try:
             from kitti_lang.safeio import check_output_file
-            from kitti_lang.waypoint.report import write_report
+            from kitti_lang.eval.wgn_report import write_report
 
             check_output_file(out, "--out", (".md",))
             res = []

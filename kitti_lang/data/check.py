@@ -47,7 +47,7 @@ def check_sequence(seq: KittiSequence, progress=None) -> CheckSummary:
     """Validate every file of ``seq`` (every scan is read in full: NaN or infinite coordinates are refused)."""
     from kitti_lang.data.labels import SEMANTIC_KITTI_CLASSES
 
-    from kitti_lang.synth.writer import INCOMPLETE, read_synth_json
+    from kitti_lang.data.kitti import INCOMPLETE, read_synth_json
 
     if (seq.root / "sequences" / seq.seq / INCOMPLETE).exists():
         raise DataError(seq.root / "sequences" / seq.seq / INCOMPLETE, "an unfinished kitti-lang build, not data")

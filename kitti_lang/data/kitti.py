@@ -302,3 +302,22 @@ class KittiSequence:
 
     def __repr__(self) -> str:
         return f"KittiSequence(root={str(self.root)!r}, seq={self.seq!r})"
+
+
+# A KITTI-layout sequence written by kitti-lang's synthetic worlds carries synth.json beside its scans; while
+# it is being written (or when the build was interrupted) also this marker file. Readers never take such a
+# sequence for data.
+INCOMPLETE = "incomplete"
+
+
+def read_synth_json(seq_dir: Path) -> dict | None:
+    """The ``synth.json`` of a sequence folder written by kitti-lang (None: none there; {}: unreadable)."""
+    import json
+
+    p = seq_dir / "synth.json"
+    if not p.is_file():
+        return None
+    try:
+        return json.loads(p.read_text())
+    except (OSError, ValueError, UnicodeDecodeError):
+        return {}

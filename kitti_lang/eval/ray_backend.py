@@ -26,7 +26,7 @@ import os
 import socket
 import uuid
 import warnings
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from kitti_lang.errors import KittiLangError
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import datetime, UTC
 from pathlib import Path
 
 import numpy as np
@@ -285,4 +285,4 @@ def write_outputs(out: Path, req: ReplayRequest, settings: ReplaySettings, info,
 
 def utc_now() -> str:
     """The current time, UTC, ISO 8601 to the second (``2026-12-17T07:21:35+00:00``)."""
-    return datetime.now(timezone.utc).replace(microsecond=0).isoformat()
+    return datetime.now(UTC).replace(microsecond=0).isoformat()

@@ -30,7 +30,8 @@ import numpy as np
 
 from kitti_lang.errors import DataError
 
-INCOMPLETE = "incomplete"  # marker file in a sequence folder that is still being written
+from kitti_lang.data.kitti import INCOMPLETE, read_synth_json  # noqa: F401 (re-exported: the writer's markers)
+
 TMP_PREFIX = ".tmp-"
 
 
@@ -67,16 +68,6 @@ def _own_tmp(entry: Path) -> bool:
         return all(c.name in ("sequences", "poses", "replaced") for c in entry.iterdir())
     except OSError:
         return False
-
-
-def read_synth_json(seq_dir: Path) -> dict | None:
-    p = seq_dir / "synth.json"
-    if not p.is_file():
-        return None
-    try:
-        return json.loads(p.read_text())
-    except (OSError, ValueError, UnicodeDecodeError):
-        return {}
 
 
 def claim_output(root: str | Path, seq: str) -> dict | None:
