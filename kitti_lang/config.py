@@ -104,11 +104,28 @@ def town_entry(name: str, sequences: "SequencesFile | None" = None) -> "TownEntr
     return None
 
 
+WORLD_PROFILE_SEP = "@"
+
+
+def split_world(name: str) -> tuple[str, str | None]:
+    """``'04@kitti'`` -> ``('04', 'kitti')``; ``'town1-seed13'`` -> ``('town1-seed13', None)``. A world name may
+    carry the realism profile it is built under (the waypoint stage's ``--worlds``, ``--finetune``, training
+    configs), so one command can train on KITTI-like towns and fine-tune on KITTI-like twins; without a suffix
+    the world follows ``--profile`` / ``$KITTI_LANG_PROFILE``. The profile name is checked where the world is
+    opened (:func:`kitti_lang.waypoint.dataset.parse_world`)."""
+    base, sep, prof = str(name).partition(WORLD_PROFILE_SEP)
+    if sep and not (base and prof):
+        raise ConfigError(f"world {name!r}: expected NAME or NAME@PROFILE, e.g. 04@kitti")
+    return base, (prof if sep else None)
+
+
 def world_role(name: str, sequences: "SequencesFile | None" = None) -> str:
     """The protocol role of a world: a KITTI sequence id (its twin or the real sequence), a named town, or
-    ``<town>-seedS``. Roles: ``train``, ``finetune``, ``validation``, ``test``, ``available``. A seed of a test
-    town (town2's seed 2) is ``test`` for every base town, since it shares most of that town's grid."""
+    ``<town>-seedS``, with or without a realism profile (``04@kitti`` has the role of ``04``). Roles:
+    ``train``, ``finetune``, ``validation``, ``test``, ``available``. A seed of a test town (town2's seed 2) is
+    ``test`` for every base town, since it shares most of that town's grid."""
     seqs = sequences or load_sequences()
+    name = split_world(name)[0]
     if name in seqs.kitti:
         return seqs.kitti[name].role
     if name in seqs.towns:

@@ -204,6 +204,12 @@ def register(app: typer.Typer) -> None:
         select: bool = typer.Option(False, "--select", help="Choose among the models / checkpoints: evaluate on "
                                     "validation worlds only (test worlds are refused), rank them by the fixed "
                                     "criterion of kitti_lang/waypoint/select.py and record the choice in the results."),
+        incumbent: Optional[Path] = typer.Option(None, "--incumbent", help="With --select: the shipped checkpoint "
+                                                 "(one of --checkpoint); another is chosen only if it is at least as "
+                                                 "good on the clean selection worlds (the gate in select.py)."),
+        record: Optional[Path] = typer.Option(None, "--record", help="With --select: write the choice as a "
+                                              "selection.json (criterion, scores, command, the chosen checkpoint's "
+                                              "earlier selection) to this file."),
     ) -> None:
         """Branch accuracy and waypoint distance per model, world, token and yaw perturbation.
 
@@ -225,6 +231,10 @@ def register(app: typer.Typer) -> None:
             check_output_file(out, "--out", (".json",))  # before the evaluation
             if report:
                 check_output_file(report, "--report", (".md",))
+            if (incumbent or record) and not select:
+                raise ConfigError("--incumbent and --record are options of --select")
+            if record:
+                check_output_file(record, "--record", (".json",))
 
             if checkpoint:
                 preds = {}
@@ -249,9 +259,11 @@ def register(app: typer.Typer) -> None:
             res["command"] = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
             res["title"] = title
             if select:
-                from kitti_lang.waypoint.select import select as rank
+                from kitti_lang.waypoint.select import incumbent_name, select as rank, selection_record
 
-                res["selection"] = rank(res)
+                res["selection"] = rank(res, incumbent_name(preds, incumbent) if incumbent else None)
+                if record:
+                    record.write_text(json.dumps(selection_record(res, preds, out), indent=1) + "\n")
             save_results(res, out)
             if report:
                 from kitti_lang.eval.wgn_report import write_report
@@ -265,8 +277,10 @@ def register(app: typer.Typer) -> None:
             console.print(f"selection on {', '.join(sel['worlds'])} ({sel['criterion']}):")
             for k, name in enumerate(sel["ranking"]):
                 sc = sel["scores"][name]
+                gate = (f"; clean worlds {sel['gate_scores'][name]:.2f}"
+                        + ("" if name in sel["eligible"] else ", below the incumbent: not eligible")) if "gate" in sel else ""
                 console.print(f"  {k + 1}. {name}: {sc['score']:.2f} (all cases {sc['all']:.2f}; "
-                              f"{sc['n_decision']} decision pairs)" + ("  <- chosen" if name == sel["chosen"] else ""))
+                              f"{sc['n_decision']} decision pairs{gate})" + ("  <- chosen" if name == sel["chosen"] else ""))
         console.print(f"results: {out}" + (f"; report: {report}" if report else ""))
 
     @wgn.command("report")

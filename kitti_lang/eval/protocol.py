@@ -19,6 +19,15 @@ PROFILE_WORDS = {"clean": "clean (the generator's default worlds: uniform street
                  "kitti-random": "kitti-random (KITTI-like with its parameters drawn per world)"}
 
 
+def profile_words(profile: str) -> str:
+    """What a profile means, in words; ``'clean, kitti'`` (a page with rows of both) names each."""
+    names = [p.strip() for p in profile.split(",") if p.strip()]
+    if len(names) > 1:
+        return "rows of each of " + ", ".join(f"**{p}**" for p in names) + " (named in every table): " + "; ".join(
+            PROFILE_WORDS.get(p, p) for p in names)
+    return PROFILE_WORDS.get(profile, profile)
+
+
 def active_profile() -> str:
     """The realism profile the synthetic worlds are built with now (``clean`` where the tree has no profiles)."""
     try:
@@ -37,9 +46,11 @@ def world_kind(name: str, source_kind: str | None = None) -> str:
     """'synthetic twin of KITTI 00', 'procedural town town2', 'real KITTI 00'."""
     from kitti_lang.config import load_sequences
 
+    from kitti_lang.config import split_world
+
     if source_kind == "kitti":
         return f"real KITTI {name}"
-    if name in load_sequences().kitti:
+    if split_world(name)[0] in load_sequences().kitti:
         return f"synthetic twin of KITTI {name}"
     return f"procedural town {name}"
 
@@ -57,10 +68,12 @@ def _group(names: list[str]) -> str:
     """'twins of KITTI 00, 01 (test); towns town1-seed7 (validation)': worlds grouped by kind and role."""
     from kitti_lang.config import load_sequences, world_role
 
+    from kitti_lang.config import split_world
+
     kitti = load_sequences().kitti
     groups: dict[tuple[str, str], list[str]] = {}
     for n in names:
-        groups.setdefault(("twins of KITTI" if n in kitti else "towns", world_role(n)), []).append(n)
+        groups.setdefault(("twins of KITTI" if split_world(n)[0] in kitti else "towns", world_role(n)), []).append(n)
     return "; ".join(f"{k} {', '.join(v)} ({role})" for (k, role), v in groups.items())
 
 
@@ -95,6 +108,10 @@ def seen_lines(models=("cnn-d", "ed", "ed-nosem")) -> list[str]:
         sel = p["selection"]
         if sel is None:
             sel_txt = "selection not recorded"
+        elif sel.get("worlds") and sel.get("protocol_ok") is False and sel.get("previous"):
+            sel_txt = (f"re-selected on {_group(sel['worlds'])}, but first chosen on "
+                       f"{_group(sel['previous'].get('worlds', []))} (**test worlds: these test numbers are not clean "
+                       "test numbers**)")
         elif sel.get("worlds"):
             sel_txt = f"selected on {_group(sel['worlds'])}"
             if sel.get("protocol_ok") is False:
@@ -120,7 +137,7 @@ def page_header(worlds: list[str], what: str, commit: str | None = None, profile
     profile = profile or active_profile()
     lines = [f"> **What this page measures.** {what}.", ">",
              f"> - **Data:** {data}: {_group(worlds)}." + ("" if real else " No real KITTI scan is involved."),
-             f"> - **Realism profile:** {PROFILE_WORDS.get(profile, profile)}.",
+             f"> - **Realism profile:** {profile_words(profile)}.",
              "> - **Protocol** (sequences.yaml): train = towns, fine-tune = twins of 05-07, validation = twins of 04, "
              "08, 09, 10 and the towns of seeds 7, 11, 23 (every selection and tuning), test = twins of 00-03, town2 "
              "and the towns of seeds 31, 42 (reported once, never used to choose)."]

@@ -44,14 +44,86 @@ def _fmt(x, nd=1):
     return "–" if x is None or (isinstance(x, float) and np.isnan(x)) else f"{x:.{nd}f}"
 
 
-def _groups(res: dict) -> list[tuple[str, list[str]]]:
-    worlds = res["worlds"]
-    towns = [w for w in worlds if not w.isdigit()]
-    twins = [w for w in worlds if w.isdigit()]
-    g = [(w, [w]) for w in towns]
+def world_profile(name: str) -> str:
+    """The realism profile of an evaluated world: its ``@profile`` suffix, else the active profile."""
+    from kitti_lang.config import split_world
+    from kitti_lang.eval.protocol import active_profile
+
+    return split_world(name)[1] or active_profile()
+
+
+def _groups(res: dict) -> list[tuple[str, list[tuple[str, list[str]]]]]:
+    """Tables of a results file: each town, and the twins together; in each, one row set per realism profile
+    (KITTI-like rows beside the clean ones): [(title, [(profile, worlds), ...]), ...]."""
+    from kitti_lang.config import split_world
+
+    towns: dict[str, dict[str, list[str]]] = {}
+    twins: dict[str, list[str]] = {}
+    for w in res["worlds"]:
+        base = split_world(w)[0]
+        if base.isdigit():
+            twins.setdefault(world_profile(w), []).append(w)
+        else:
+            towns.setdefault(base, {}).setdefault(world_profile(w), []).append(w)
+    g = [(t, list(per.items())) for t, per in towns.items()]
     if twins:
-        g.append(("twins " + ", ".join(twins), twins))
+        bases = list(dict.fromkeys(split_world(w)[0] for ws in twins.values() for w in ws))
+        g.append(("twins " + ", ".join(bases), list(twins.items())))
     return g
+
+
+def _rows(names: list[str], per_profile: list[tuple[str, list[str]]]):
+    """(row label, model name, worlds) of a table: every model, under each profile of the group."""
+    several = len(per_profile) > 1
+    for n in names:
+        for prof, ws in per_profile:
+            yield (_label(n) + (f" — {prof}" if several else ""), n, ws)
+
+
+def _group_tables(models: dict, names: list[str], gname: str, per_profile, yaws, caption) -> list[str]:
+    """The accuracy tables of one group of worlds (a town, or the twins), KITTI-like rows beside clean ones."""
+    all_ws = [w for _, ws in per_profile for w in ws]
+    profiles = ", ".join(p for p, _ in per_profile)
+    L = [f"## Branch accuracy vs yaw perturbation: {gname} (decision cases, %; realism profile {profiles})", ""]
+    L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
+    L.append("|---|" + "---|" * len(yaws))
+    for label, n, ws in _rows(names, per_profile):
+        t = _pooled(models[n]["worlds"], ws, "by_yaw_decision")
+        L.append(f"| {label} | " + " | ".join(_fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
+    L.append("| paper CNN-D, real KITTI (Table VI) | " + " | ".join(_fmt(PAPER_TABLE_VI.get(y)) for y in yaws) + " |")
+    for prof, ws in per_profile:
+        n0 = _pooled(models[names[0]]["worlds"], ws, "by_yaw_decision")
+        L.append(f"| _pairs per column{' — ' + prof if len(per_profile) > 1 else ''}_ | "
+                 + " | ".join(str(n0.get(str(y), n0.get(y, (0, 0, 0)))[2]) for y in yaws) + " |")
+    L += ["", caption(all_ws, profile=profiles, paper="the paper's CNN-D on real KITTI 00-03 (other data, other "
+                                                       "protocol)"), ""]
+    L += ["In the junction (ego < 6 m before the centre), decision cases, %:", ""]
+    L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
+    L.append("|---|" + "---|" * len(yaws))
+    for label, n, ws in _rows(names, per_profile):
+        if "by_yaw_in_junction" not in models[n]["worlds"][ws[0]]:
+            continue
+        t = _pooled(models[n]["worlds"], ws, "by_yaw_in_junction")
+        L.append(f"| {label} | " + " | ".join(_fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
+    L += ["", "All cases (incl. road ahead), % / median distance to the GT waypoint (m):", ""]
+    L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
+    L.append("|---|" + "---|" * len(yaws))
+    for label, n, ws in _rows(names, per_profile):
+        t = _pooled(models[n]["worlds"], ws, "by_yaw_all")
+        L.append(f"| {label} | " + " | ".join(
+            f"{_fmt(t[k][0])} / {_fmt(t[k][1], 2)}" if (k := (str(y) if str(y) in t else y)) in t else "–"
+            for y in yaws) + " |")
+    L.append("")
+    for key, title in (("by_token_decision_0", "0°"), ("by_token_decision_60", f"{max(yaws)}°")):
+        L += [f"Per token, decision cases at {title} (% correct / median distance m / pairs):", ""]
+        L.append("| model | " + " | ".join(TOKENS) + " |")
+        L.append("|---|" + "---|" * len(TOKENS))
+        for label, n, ws in _rows(names, per_profile):
+            t = _pooled(models[n]["worlds"], ws, key)
+            L.append(f"| {label} | " + " | ".join(
+                f"{_fmt(t[k][0])} / {_fmt(t[k][1], 1)} / {t[k][2]}" if k in t else "–" for k in TOKENS) + " |")
+        L.append("")
+    return L
 
 
 def write_report(results: list[dict], path: str | Path, bench: dict | None = None) -> Path:
@@ -64,9 +136,10 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
     all_worlds = list(dict.fromkeys(w for res in results for w in res["worlds"]))
     commits = sorted({res.get("git_commit") for res in results if res.get("git_commit")})
     L: list[str] = ["# Waypoint Generation Network (CNN-D) and the two baselines", ""]
+    profiles = ", ".join(dict.fromkeys(world_profile(w) for w in all_worlds))
     L += page_header(all_worlds, "single-BEV waypoint accuracy of the waypoint networks (is the waypoint for each "
                      "token on the right branch's carriageway), per world and yaw perturbation, from map-database BEVs "
-                     "at sampled poses", commit=", ".join(commits) or None,
+                     "at sampled poses", commit=", ".join(commits) or None, profile=profiles,
                      paper="the paper's CNN-D on real KITTI (Table VI)")
     L.append("")
     L.append("Generated by `kitti-lang wgn eval ... --report` / `kitti-lang wgn report` from the results below; "
@@ -109,52 +182,8 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
                  "crossing road and the travel direction is not recoverable from the map; **all** rows add the "
                  "road-ahead cases.")
         L.append("")
-        for gname, ws in _groups(res):
-            L.append(f"## Branch accuracy vs yaw perturbation: {gname} (decision cases, %)")
-            L.append("")
-            yaws = res["yaws_deg"]
-            L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
-            L.append("|---|" + "---|" * len(yaws))
-            for n in names:
-                t = _pooled(models[n]["worlds"], ws, "by_yaw_decision")
-                L.append(f"| {_label(n)} | " + " | ".join(_fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
-            L.append("| paper CNN-D, real KITTI (Table VI) | " + " | ".join(_fmt(PAPER_TABLE_VI.get(y)) for y in yaws) + " |")
-            n0 = _pooled(models[names[0]]["worlds"], ws, "by_yaw_decision")
-            L.append("| _pairs per column_ | " + " | ".join(str(n0.get(str(y), n0.get(y, (0, 0, 0)))[2]) for y in yaws) + " |")
-            L.append("")
-            L.append(caption(ws, paper="the paper's CNN-D on real KITTI 00-03 (other data, other protocol)"))
-            L.append("")
-            L.append("In the junction (ego < 6 m before the centre), decision cases, %:")
-            L.append("")
-            L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
-            L.append("|---|" + "---|" * len(yaws))
-            for n in names:
-                if "by_yaw_in_junction" not in models[n]["worlds"][ws[0]]:
-                    continue
-                t = _pooled(models[n]["worlds"], ws, "by_yaw_in_junction")
-                L.append(f"| {_label(n)} | " + " | ".join(
-                    _fmt(t.get(str(y), t.get(y, (None,)))[0]) for y in yaws) + " |")
-            L.append("")
-            L.append("All cases (incl. road ahead), % / median distance to the GT waypoint (m):")
-            L.append("")
-            L.append("| model | " + " | ".join(f"{y}°" for y in yaws) + " |")
-            L.append("|---|" + "---|" * len(yaws))
-            for n in names:
-                t = _pooled(models[n]["worlds"], ws, "by_yaw_all")
-                L.append(f"| {_label(n)} | " + " | ".join(
-                    f"{_fmt(t[k][0])} / {_fmt(t[k][1], 2)}" if (k := (str(y) if str(y) in t else y)) in t else "–"
-                    for y in yaws) + " |")
-            L.append("")
-            for key, title in (("by_token_decision_0", "0°"), ("by_token_decision_60", f"{max(yaws)}°")):
-                L.append(f"Per token, decision cases at {title} (% correct / median distance m / pairs):")
-                L.append("")
-                L.append("| model | " + " | ".join(TOKENS) + " |")
-                L.append("|---|" + "---|" * len(TOKENS))
-                for n in names:
-                    t = _pooled(models[n]["worlds"], ws, key)
-                    L.append(f"| {_label(n)} | " + " | ".join(
-                        f"{_fmt(t[k][0])} / {_fmt(t[k][1], 1)} / {t[k][2]}" if k in t else "–" for k in TOKENS) + " |")
-                L.append("")
+        for gname, per_profile in _groups(res):
+            L += _group_tables(models, names, gname, per_profile, res["yaws_deg"], caption)
         L.append("## Scene head (what the replay's token pointer reads)")
         L.append("")
         L.append("Accuracy at threshold 0.5 over all perturbations: junction in view (all BEVs); left / straight / right "

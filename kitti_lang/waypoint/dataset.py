@@ -28,7 +28,7 @@ import numpy as np
 
 from kitti_lang.config import cache_dir, stable_hash
 from kitti_lang.data.labels import CHANNEL_INDEX
-from kitti_lang.errors import DataError, KittiLangError
+from kitti_lang.errors import ConfigError, DataError, KittiLangError
 from kitti_lang.waypoint.inputs import occupancy_code
 from kitti_lang.waypoint.roads import OPTIONS, TOKENS, RoadsError, goal_of, local_roads, resolve_option, scene_of
 from kitti_lang.waypoint.goalmap import dedupe
@@ -58,13 +58,34 @@ class World:
         return f"{self.name} ({self.source.get('kind', '?')})"
 
 
+def parse_world(name: str) -> tuple[str, str | None]:
+    """``'town1@kitti-random'`` -> ``('town1', 'kitti-random')``, ``'05'`` -> ``('05', None)`` (no suffix: the
+    profile of ``$KITTI_LANG_PROFILE`` / sequences.yaml); an unknown profile is a one-line ConfigError."""
+    from kitti_lang.config import split_world
+    from kitti_lang.synth.profiles import PROFILES
+
+    base, prof = split_world(name)
+    if prof is not None and prof not in PROFILES:
+        raise ConfigError(f"world {name!r}: unknown realism profile {prof!r} (profiles: {', '.join(PROFILES)})")
+    return base, prof
+
+
+def world_name(seq: str, profile: str | None) -> str:
+    """The name a world's samples, datasets and records carry: the sequence or town, with ``@profile`` unless
+    the world is clean (clean names, and so the clean datasets' cache keys, are those from before profiles)."""
+    return seq if profile in (None, "clean") else f"{seq}@{profile}"
+
+
 def open_world(name: str, progress=None) -> World:
-    """A town or the twin of a KITTI sequence: road graph + map database (built into the cache on first use)."""
+    """A town or the twin of a KITTI sequence, ``NAME`` or ``NAME@PROFILE`` (:func:`parse_world`): road graph +
+    map database (built into the cache on first use). ``World.name`` names the profile it was built under
+    (:func:`world_name`), also when the profile came from ``$KITTI_LANG_PROFILE``."""
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
     from kitti_lang.synth.roadgraph import RoadGraph
 
-    seq, info = open_sequence(name, progress=progress)
+    base, prof = parse_world(name)
+    seq, info = open_sequence(base, progress=progress, profile=prof)
     if info.kind == "kitti":
         raise DataError(info.root / "sequences" / info.seq, "real KITTI has no road graph to label waypoints with; "
                         "the waypoint datasets use the synthetic towns and twins (unset KITTI_ROOT or --root)")
@@ -73,7 +94,7 @@ def open_world(name: str, progress=None) -> World:
     meta = getattr(db, "meta", {}) or {}
     key = stable_hash({"db": str(getattr(db, "path", "")), "graph": graph.summary(), "meta": meta.get("key", "")})
     src = {**info.as_dict(), "mapdb": str(getattr(db, "path", ""))}
-    return World(info.seq, graph, db.bev, db.occupancy, src, key)
+    return World(world_name(info.seq, info.profile), graph, db.bev, db.occupancy, src, key)
 
 
 def toy_world(seed: int = 0, **kw) -> World:

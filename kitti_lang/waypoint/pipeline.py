@@ -46,9 +46,13 @@ def check_training_worlds(names, what: str = "--worlds", sequences=None) -> None
     """Refuse to train on a held-out world: a KITTI sequence or town whose protocol role
     (:func:`kitti_lang.config.world_role`) is ``test`` (the twins of 00-03, town2, test seeds, any
     ``<town>-seed2``) or ``validation`` (the twins of 04, 08-10, validation seeds). Train towns, other seeds
-    and the fine-tuning twins are allowed."""
+    and the fine-tuning twins are allowed, under any realism profile (``town1@kitti-random``, ``05@kitti``:
+    :func:`kitti_lang.waypoint.dataset.parse_world`); an unknown profile is refused too."""
     from kitti_lang.config import refuse_test_worlds
+    from kitti_lang.waypoint.dataset import parse_world
 
+    for n in names:
+        parse_world(n)
     refuse_test_worlds(names, what, "training", sequences, also_validation=True)
 
 
