@@ -4,42 +4,14 @@ schema: kitti-lang/annotations-1
 seq: '11'
 made_by:
   command: kitti-lang annotate --seq 11 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/11-9c3c00eab40a8899
+  road_graph: twin 11-9c3c00eab40a8899 (cache_dir()/twins)
   poses: semantickitti
+  check: kitti_lang.replay.drivable.check_route
+  dropped:
+  - 11-r01
   note: 'trajectory from SemanticKITTI''s SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no ground truth for
     11-21)'
 routes:
-- id: 11-r01
-  start_frame: 0
-  end_frame: 650
-  instruction: Turn left at the third opportunity. That's it.
-  encoding:
-  - NL
-  - NL
-  - L
-  waypoints:
-  - frame: 62
-    x: 29.63
-    y: 21.8
-    token: NL
-    junction: 10
-  - frame: 367
-    x: 234.09
-    y: 175.44
-    token: NL
-    junction: 16
-  - frame: 638
-    x: 367.86
-    y: 104.65
-    token: L
-    junction: 3
-  - frame: 650
-    x: 374.91
-    y: 97.75
-    token: null
-    junction: null
-  turns: 1
-  length_m: 510.4
 - id: 11-s05
   start_frame: 860
   end_frame: 906

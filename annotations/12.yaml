@@ -4,8 +4,10 @@ schema: kitti-lang/annotations-1
 seq: '12'
 made_by:
   command: kitti-lang annotate --seq 12 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/12-86074efb6b2250c9
+  road_graph: twin 12-86074efb6b2250c9 (cache_dir()/twins)
   poses: semantickitti
+  check: kitti_lang.replay.drivable.check_route
+  dropped: []
   note: 'trajectory from SemanticKITTI''s SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no ground truth for
     11-21)'
 routes:

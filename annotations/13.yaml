@@ -4,97 +4,15 @@ schema: kitti-lang/annotations-1
 seq: '13'
 made_by:
   command: kitti-lang annotate --seq 13 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/13-94533adfc82765f8
+  road_graph: twin 13-94533adfc82765f8 (cache_dir()/twins)
   poses: semantickitti
+  check: kitti_lang.replay.drivable.check_route
+  dropped:
+  - 13-r01
+  - 13-r02
   note: 'trajectory from SemanticKITTI''s SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no ground truth for
     11-21)'
 routes:
-- id: 13-r01
-  start_frame: 0
-  end_frame: 899
-  instruction: Go down this road and turn right at the second opportunity, after that take the fourth right, and you're there.
-  encoding:
-  - NR
-  - R
-  - NR
-  - NR
-  - NR
-  - R
-  waypoints:
-  - frame: 109
-    x: 111.68
-    y: 5.04
-    token: NR
-    junction: 17
-  - frame: 173
-    x: 141.74
-    y: -1.1
-    token: R
-    junction: 1
-  - frame: 405
-    x: 127.05
-    y: -152.26
-    token: NR
-    junction: 21
-  - frame: 656
-    x: 10.87
-    y: -184.1
-    token: NR
-    junction: 56
-  - frame: 683
-    x: -19.8
-    y: -164.25
-    token: NR
-    junction: 9
-  - frame: 867
-    x: -15.75
-    y: -126.93
-    token: R
-    junction: 3
-  - frame: 899
-    x: -14.16
-    y: -148.69
-    token: null
-    junction: null
-  turns: 2
-  length_m: 710.9
-- id: 13-r02
-  start_frame: 1178
-  end_frame: 2171
-  instruction: Please turn left at the second set of lights and then skip the first right and take the next one.
-  encoding:
-  - TNL
-  - TL
-  - NR
-  - R
-  waypoints:
-  - frame: 1919
-    x: -37.7
-    y: -119.44
-    token: TNL
-    junction: 60
-  - frame: 1990
-    x: -12.28
-    y: -104.43
-    token: TL
-    junction: 3
-  - frame: 2038
-    x: -15.42
-    y: -68.14
-    token: NR
-    junction: 35
-  - frame: 2137
-    x: -8.04
-    y: -0.03
-    token: R
-    junction: 6
-  - frame: 2171
-    x: 14.25
-    y: 0.62
-    token: null
-    junction: null
-  turns: 2
-  length_m: 835.9
 - id: 13-r03
   start_frame: 2380
   end_frame: 3204

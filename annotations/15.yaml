@@ -4,8 +4,11 @@ schema: kitti-lang/annotations-1
 seq: '15'
 made_by:
   command: kitti-lang annotate --seq 15 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/15-360695b04e796507
+  road_graph: twin 15-360695b04e796507 (cache_dir()/twins)
   poses: semantickitti
+  check: kitti_lang.replay.drivable.check_route
+  dropped:
+  - 15-r02
   note: 'trajectory from SemanticKITTI''s SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no ground truth for
     11-21)'
 routes:
@@ -53,43 +56,6 @@ routes:
     junction: null
   turns: 0
   length_m: 49.9
-- id: 15-r02
-  start_frame: 816
-  end_frame: 1213
-  instruction: Go down this road and turn left at the second opportunity and then turn right at the second opportunity.
-  encoding:
-  - NL
-  - L
-  - NR
-  - R
-  waypoints:
-  - frame: 873
-    x: -18.48
-    y: -233.24
-    token: NL
-    junction: 28
-  - frame: 956
-    x: -69.08
-    y: -240.11
-    token: L
-    junction: 5
-  - frame: 1016
-    x: -74.14
-    y: -295.99
-    token: NR
-    junction: 30
-  - frame: 1184
-    x: -172.21
-    y: -296.32
-    token: R
-    junction: 7
-  - frame: 1213
-    x: -171.86
-    y: -274.15
-    token: null
-    junction: null
-  turns: 2
-  length_m: 302.5
 - id: 15-s08
   start_frame: 1270
   end_frame: 1416

@@ -4,8 +4,10 @@ schema: kitti-lang/annotations-1
 seq: '19'
 made_by:
   command: kitti-lang annotate --seq 19 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/19-c43bbf8561c58735
+  road_graph: twin 19-c43bbf8561c58735 (cache_dir()/twins)
   poses: semantickitti
+  check: kitti_lang.replay.drivable.check_route
+  dropped: []
   note: 'trajectory from SemanticKITTI''s SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no ground truth for
     11-21)'
 routes:

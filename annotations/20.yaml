@@ -4,8 +4,10 @@ schema: kitti-lang/annotations-1
 seq: '20'
 made_by:
   command: kitti-lang annotate --seq 20 --seed 0
-  road_graph: /root/.cache/kitti-lang/twins/20-5c47fdca43c0d8b0
+  road_graph: twin 20-5c47fdca43c0d8b0 (cache_dir()/twins)
   poses: semantickitti
+  check: kitti_lang.replay.drivable.check_route
+  dropped: []
   note: 'trajectory from SemanticKITTI''s SuMa poses (a SLAM estimate, NOT ground truth: KITTI publishes no ground truth for
     11-21)'
 routes:

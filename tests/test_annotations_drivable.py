@@ -20,7 +20,7 @@ def drive00():
 
 
 def test_every_committed_route_is_drivable_as_written():
-    assert len(SEQS) == 11
+    assert len(SEQS) == 22  # 00-10 and the twins of 11-21 (SuMa poses)
     problems = []
     for seq in SEQS:
         problems += [f"{seq}: {p}" for p in check_annotations(load_annotations(seq))]

@@ -98,6 +98,9 @@ def register(app: typer.Typer) -> None:
             else:
                 kept.append(r)
         dropped = [r.id for r in routes if r not in kept]
+        if not kept:
+            raise KittiLangError(f"sequence {seq}: none of the {len(routes)} routes found (seed {seed}) is drivable as "
+                                 f"written ({', '.join(dropped)}); nothing written; try another --seed")
         from kitti_lang.synth.build import twin_pose_note
 
         made_by = {"command": f"kitti-lang annotate --seq {seq} --seed {seed}",
