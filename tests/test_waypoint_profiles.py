@@ -154,3 +154,93 @@ def test_wgn_report_puts_kitti_like_rows_beside_clean_ones(tmp_path):
     assert "realism profile clean, kitti" in text
     assert "| CNN-D (WGN) — clean | 95.0 |" in text and "| CNN-D (WGN) — kitti | 70.0 |" in text
     assert text.index("— clean | 95.0") < text.index("— kitti | 70.0") < text.index("paper CNN-D, real KITTI")
+
+
+# ---- report pages with rows of several profiles (sweep / benchmark / replay-report --profiles) ----------------
+
+def test_parse_profiles_and_under_profile(monkeypatch):
+    import os
+
+    from kitti_lang.eval.profiles import parse_profiles, profiled_name, under_profile
+
+    monkeypatch.delenv("KITTI_LANG_PROFILE", raising=False)
+    assert parse_profiles("") == ["clean"] and parse_profiles("clean, kitti") == ["clean", "kitti"]
+    with pytest.raises(ConfigError, match="unknown realism profile 'kiti'"):
+        parse_profiles("clean,kiti")
+    with pytest.raises(ConfigError, match="given more than once"):
+        parse_profiles("kitti,kitti")
+    with under_profile("kitti"):
+        assert os.environ["KITTI_LANG_PROFILE"] == "kitti" and parse_profiles(None) == ["kitti"]
+    assert "KITTI_LANG_PROFILE" not in os.environ
+    assert profiled_name("00", "kitti") == "00@kitti" and profiled_name("00", "clean") == "00"
+
+
+def test_world_caches_of_the_benchmark_and_replay_key_on_the_profile(monkeypatch):
+    """A run per profile in one process (jobs 1) must not reuse the previous profile's world."""
+    import kitti_lang.eval.benchmark as bench
+    import kitti_lang.eval.select_replay as sr
+    import kitti_lang.mapdb as mapdb
+    import kitti_lang.sources as sources
+    import kitti_lang.synth.roadgraph as roadgraph
+    from kitti_lang.eval.profiles import under_profile
+
+    asked = []
+    monkeypatch.setattr(sources, "open_sequence", lambda name, profile=None, **kw: (
+        asked.append((name, profile)) or types.SimpleNamespace(root=Path("/x"), seq=name), profile))
+    monkeypatch.setattr(mapdb.MapDB, "for_sequence", classmethod(lambda cls, sq, info, **kw: info))
+    monkeypatch.setattr(roadgraph.RoadGraph, "load", staticmethod(lambda path: None))
+    bench._world_under.cache_clear()
+    sr._world_under.cache_clear()
+    for prof in ("clean", "kitti", "clean"):
+        with under_profile(prof):
+            assert bench._world("town9")[0] == prof and sr._world("09")[2] == prof
+    assert asked == [("town9", "clean"), ("09", "clean"), ("town9", "kitti"), ("09", "kitti")]
+    bench._world_under.cache_clear()
+    sr._world_under.cache_clear()
+
+
+def _sweep_rows(profile, acc):
+    return [{"seq": "00", "model": "cnn-d", "route": "00-r01", "waypoint": k, "angle": a, "lateral_m": 0.0,
+             "correct": k < acc, "profile": profile} for a in (0, 60) for k in range(10)]
+
+
+def test_table6_and_tables45_put_kitti_like_rows_beside_clean_ones(tmp_path):
+    import pandas as pd
+
+    from kitti_lang.eval.report import benchmark_markdown, sweep_markdown, write_summary
+    from kitti_lang.eval.sweep import summarise
+
+    df = pd.DataFrame(_sweep_rows("clean", 10) + _sweep_rows("kitti", 7))
+    summ = summarise(df)
+    assert set(summ["profile"]) == {"clean", "kitti"}
+    src = {"00": {"kind": "twin", "root": str(tmp_path)}, "00@kitti": {"kind": "twin", "root": str(tmp_path)}}
+    text = sweep_markdown(summ, "kitti-lang sweep --profiles clean,kitti", {}, src, {"00": 1})
+    assert "| cnn-d (Ours (CNN-D)) — clean | 100.0" in text and "| cnn-d (Ours (CNN-D)) — kitti | 70.0" in text
+    assert "twins of KITTI 00, 00@kitti (test)" in text and "**clean**, **kitti**" in text
+    assert "realism profile clean, kitti" in text and "| +0.0 m — kitti | 70.0 | 70.0 |" in text
+    rows = [{"town": "town2", "model": "cnn-d", "route": f"r{k}", "turns": 1, "success": k < ok, "failure": "" if k < ok
+             else "wrong turn", "gt_tokens": "L", "waypoints": "0/1", "nle_exact": True, "profile": prof}
+            for prof, ok in (("clean", 4), ("kitti", 2)) for k in range(4)]
+    bdf = pd.DataFrame(rows)
+    btext = benchmark_markdown(bdf, "kitti-lang benchmark --profiles clean,kitti", {},
+                               {"town2": {"kind": "town", "root": str(tmp_path)}, "town2@kitti": {"kind": "town", "root": str(tmp_path)}})
+    assert "| cnn-d (Ours (CNN-D)) — clean | 4/4 |" in btext and "| cnn-d (Ours (CNN-D)) — kitti | 2/4 |" in btext
+    assert "Failure reasons (kitti): cnn-d: wrong turn ×2" in btext and "towns town2, town2@kitti (test)" in btext
+    df.to_csv(tmp_path / "table6.csv", index=False)
+    bdf.to_csv(tmp_path / "tables4-5.csv", index=False)
+    summary = write_summary(tmp_path).read_text()
+    assert "| cnn-d — kitti | 70.0 | 70.0 |" in summary and "| town2 | cnn-d — kitti | 2/4 |" in summary
+
+
+def test_replay_page_names_the_profile_of_each_row(tmp_path):
+    from kitti_lang.eval.replay_report import write_replay_report
+
+    def res(prof, ok):
+        return {"worlds": ["00", "01"], "model": "cnn-d", "profile": prof, "seconds": 1.0,
+                "rows": [{"world": w, "route": f"{w}-r01", "turns": 1, "success": ok, "failure": "" if ok else "off road",
+                          "steps": 5} for w in ("00", "01")]}
+
+    text = write_replay_report([res("clean", True), res("kitti", False)], tmp_path / "r.md", "kitti-lang replay-report",
+                               "abc").read_text()
+    assert "| cnn-d — clean | 1/1 | 1/1 | 2/2 |" in text and "| cnn-d — kitti | 0/1 | 0/1 | 0/2 |" in text
+    assert "twins of KITTI 00, 01, 00@kitti, 01@kitti (test)" in text and "## cnn-d — kitti: every route" in text

@@ -125,6 +125,8 @@ def register(app: typer.Typer) -> None:
         map_every: str = typer.Option("", "--map-every", help="Realism axis: maps from every n-th scan only, e.g. 2,4."),
         map_poses: str = typer.Option("", "--map-poses", help="Realism axis: maps registered with these pose sources "
                                       "instead of ground truth: kiss-icp (and/or semantickitti)."),
+        profiles: str = typer.Option("", "--profiles", help="Realism profiles, e.g. clean,kitti: the sweep runs on the "
+                                     "twins of each (default: $KITTI_LANG_PROFILE, else sequences.yaml), rows side by side."),
     ) -> None:
         """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
         waypoint and judge it (correct branch). Writes CSV, a Markdown table with the paper's row beside
@@ -155,12 +157,27 @@ def register(app: typer.Typer) -> None:
                        map_every=_integers(map_every, "--map-every") if map_every.strip() else [],
                        map_poses=_csv_list(map_poses, "--map-poses") if map_poses.strip() else [])
         _jobs(jobs, executor)
+        from kitti_lang.eval.profiles import parse_profiles, profiled_name, under_profile
+
+        profs = parse_profiles(profiles)
+        if len(profs) > 1 and (st.label_noise or st.map_every or st.map_poses):
+            from kitti_lang.errors import ConfigError
+
+            raise ConfigError(f"--profiles {profiles}: the realism axes (--label-noise, --map-every, --map-poses) "
+                              "take one profile per run")
         check_output_dir(out, "--out")  # before any work
+        import pandas as pd
+
+        parts, sources = [], {}
         with progress_bar() as prog:
-            df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
-                                    annotations=str(annotations) if annotations else None, executor=executor,
-                                    address=address)
-        df, axes = split_conditions(df)
+            for prof in profs:
+                with under_profile(prof):
+                    d, src = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
+                                       annotations=str(annotations) if annotations else None, executor=executor,
+                                       address=address)
+                parts.append(d.assign(profile=prof))
+                sources.update({profiled_name(k, prof): v for k, v in src.items()})
+        df, axes = split_conditions(pd.concat(parts, ignore_index=True))
         from kitti_lang.synth.build import SUMA_NOTE
 
         for k, v in sources.items():
@@ -179,9 +196,10 @@ def register(app: typer.Typer) -> None:
         with atomic_path(out / "table6.png") as tmp:
             sweep_plot(summ, tmp)
         allrows = summ[summ["lateral_m"].isna()]
-        for model in st.models:
-            g = allrows[allrows["model"] == model].sort_values("angle")
-            console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+        for prof in profs:
+            for model in st.models:
+                g = allrows[(allrows["model"] == model) & (allrows["profile"] == prof)].sort_values("angle")
+                console.print(f"{model:9s} {prof:12s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
         if axes is not None:
             with atomic_path(out / "table6-axes.csv") as tmp:
                 axes.to_csv(tmp, index=False)
@@ -210,6 +228,8 @@ def register(app: typer.Typer) -> None:
         executor: str = executor_option(),
         address: str = address_option(),
         out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
+        profiles: str = typer.Option("", "--profiles", help="Realism profiles, e.g. clean,kitti: the towns of each "
+                                     "(default: $KITTI_LANG_PROFILE, else sequences.yaml), rows side by side."),
     ) -> None:
         """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
         language instruction, driven by the full loop (NLE -> WGN -> RRT*) for every model.
@@ -237,9 +257,20 @@ def register(app: typer.Typer) -> None:
                 raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
         import time
 
+        import pandas as pd
+
+        from kitti_lang.eval.profiles import parse_profiles, profiled_name, under_profile
+
+        profs = parse_profiles(profiles)
         t0 = time.perf_counter()
+        parts, sources = [], {}
         with progress_bar() as prog:
-            df, sources = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
+            for prof in profs:
+                with under_profile(prof):
+                    d, src = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
+                parts.append(d.assign(profile=prof))
+                sources.update({profiled_name(k, prof): v for k, v in src.items()})
+        df = pd.concat(parts, ignore_index=True)
         wall_s = time.perf_counter() - t0
         name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
         with atomic_path(out / f"{name}.csv") as tmp:

@@ -76,6 +76,8 @@ def register(app: typer.Typer) -> None:
         models: str = typer.Option("cnn-d", "--models", help="Waypoint networks, comma-separated."),
         jobs: int = typer.Option(1, "--jobs", min=1, max=8, help="Worker processes (results identical for any value)."),
         out: Path = typer.Option(Path("reports/replay.md"), "--out", "-o", help="The markdown page."),
+        profiles: str = typer.Option("", "--profiles", help="Realism profiles, e.g. clean,kitti: the routes are driven "
+                                     "in the twins of each (default: $KITTI_LANG_PROFILE, else sequences.yaml)."),
     ) -> None:
         """Drive every annotated route of the test twins with the current (validation-selected) settings and write
         the page. A report of test numbers: nothing is chosen from it.
@@ -86,11 +88,15 @@ def register(app: typer.Typer) -> None:
         from kitti_lang.provenance import git_commit
 
         try:
+            from kitti_lang.eval.profiles import parse_profiles, under_profile
+
             wl = [s.strip() for s in seqs.split(",") if s.strip()]
             res = []
             with progress_bar() as prog:
-                for m in [m.strip() for m in models.split(",") if m.strip()]:
-                    res.append(run_replays(wl, m, jobs, prog))
+                for prof in parse_profiles(profiles):
+                    with under_profile(prof):
+                        for m in [m.strip() for m in models.split(",") if m.strip()]:
+                            res.append({**run_replays(wl, m, jobs, prog), "profile": prof})
             command = "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
             write_replay_report(res, out, command, git_commit())
             out.with_suffix(".json").write_text(json.dumps(res, indent=1, default=str))
@@ -98,5 +104,5 @@ def register(app: typer.Typer) -> None:
             typer.secho(f"error: {e}", err=True, fg="red")
             raise typer.Exit(1)
         for r in res:
-            console.print(f"{r['model']}: {sum(x['success'] for x in r['rows'])}/{len(r['rows'])} routes")
+            console.print(f"{r['model']} ({r['profile']}): {sum(x['success'] for x in r['rows'])}/{len(r['rows'])} routes")
         console.print(f"report: {out}")

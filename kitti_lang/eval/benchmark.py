@@ -42,14 +42,20 @@ class BenchmarkSettings(BaseModel):
     replay: ReplaySettings = Field(default_factory=ReplaySettings)
 
 
-@lru_cache(maxsize=4)
 def _world(town: str):
-    """(MapDB, RoadGraph, data root) of a town, cached per worker process."""
+    """(MapDB, RoadGraph, data root) of a town under the active realism profile, cached per worker process."""
+    from kitti_lang.synth.profiles import resolve_profile_name
+
+    return _world_under(town, resolve_profile_name())
+
+
+@lru_cache(maxsize=4)
+def _world_under(town: str, profile: str):
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
     from kitti_lang.synth.roadgraph import RoadGraph
 
-    sq, info = open_sequence(town)
+    sq, info = open_sequence(town, profile=profile)
     graph = RoadGraph.load(sq.root / "sequences" / sq.seq / "roadgraph.json")
     return MapDB.for_sequence(sq, info, poses="gt"), graph, info
 

@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from kitti_lang.eval.benchmark import PAPER_NAMES, PAPER_TABLES_IV_V
+from kitti_lang.eval.profiles import profiled_name, row_label
 from kitti_lang.eval.sweep import PAPER_TABLE_VI
 
 
@@ -42,6 +43,20 @@ def provenance(command: str, settings: dict, sources: dict) -> str:
     return "\n".join(lines)
 
 
+def _profiles(df) -> list[str]:
+    """The realism profiles of a results table's rows, in order (empty: rows of older tables carry none)."""
+    return list(dict.fromkeys(df["profile"])) if "profile" in df.columns else []
+
+
+def _by_profile(df, profiles: list[str]):
+    """(profile, rows) for each profile of ``profiles`` (one (None, df) when the table has no profile column)."""
+    if not profiles:
+        yield None, df
+        return
+    for p in profiles:
+        yield p, df[df["profile"] == p]
+
+
 def sweep_markdown(summary, command: str, settings: dict, sources: dict, n_points: dict) -> str:
     angles = sorted({int(a) for a in summary["angle"]})
     allrows = summary[summary["lateral_m"].isna()] if "lateral_m" in summary else summary
@@ -51,10 +66,12 @@ def sweep_markdown(summary, command: str, settings: dict, sources: dict, n_point
 
     worlds = list(sources)
     kinds = {k: v.get("kind") for k, v in sources.items()}
+    profiles = _profiles(summary)
     lines = ["# Table VI: correct waypoints (%) under heading perturbation", "",
              *page_header(worlds, "the waypoint networks' branch accuracy at the annotated junctions of the "
                           "sequences below, the car placed before each junction with its heading perturbed (the "
                           "paper's Table VI protocol, on our worlds)", source_kinds=kinds,
+                          profile=", ".join(profiles) or None,
                           paper="the paper's CNN-D on real KITTI (Table VI)"), "",
              f"Decision points: {', '.join(f'{k}: {v}' for k, v in n_points.items())} (annotated junctions of "
              "annotations/NN.yaml, each placed several times before the junction). Each angle is applied as +θ "
@@ -63,17 +80,23 @@ def sweep_markdown(summary, command: str, settings: dict, sources: dict, n_point
              "| paper CNN-D (real KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles)
              + " |"]
     for model in sorted(allrows["model"].unique(), key=["cnn-d", "ed", "ed-nosem"].index):
-        g = allrows[allrows["model"] == model].set_index("angle")
-        cells = [f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}] (n={int(g.loc[a, 'n'])})" for a in angles]
-        lines.append(f"| {model} ({PAPER_NAMES.get(model, model)}) | " + " | ".join(cells) + " |")
-    lines += ["", caption(worlds, paper="the paper's CNN-D on real KITTI 00-03, not these worlds", source_kinds=kinds)]
+        for prof, g in _by_profile(allrows[allrows["model"] == model], profiles):
+            g = g.set_index("angle")
+            cells = [f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}] (n={int(g.loc[a, 'n'])})"
+                     if a in g.index else "–" for a in angles]
+            lines.append(f"| {row_label(f'{model} ({PAPER_NAMES.get(model, model)})', prof, profiles)} | "
+                         + " | ".join(cells) + " |")
+    lines += ["", caption(worlds, paper="the paper's CNN-D on real KITTI 00-03, not these worlds", source_kinds=kinds,
+                          profile=", ".join(profiles) if profiles else None)]
     lines += ["", "## By lateral offset (CNN-D)", "", "| offset | " + " | ".join(f"{a}°" for a in angles) + " |",
               "|---|" + "---|" * len(angles)]
     if "lateral_m" in summary:
         lat = summary[(summary["model"] == "cnn-d") & summary["lateral_m"].notna()]
-        for off in sorted(lat["lateral_m"].unique()):
-            g = lat[lat["lateral_m"] == off].set_index("angle")
-            lines.append(f"| {off:+.1f} m | " + " | ".join(f"{g.loc[a, 'acc']:.1f}" for a in angles if a in g.index) + " |")
+        for prof, gp in _by_profile(lat, profiles):
+            for off in sorted(gp["lateral_m"].unique()):
+                g = gp[gp["lateral_m"] == off].set_index("angle")
+                lines.append(f"| {row_label(f'{off:+.1f} m', prof, profiles)} | "
+                             + " | ".join(f"{g.loc[a, 'acc']:.1f}" for a in angles if a in g.index) + " |")
     lines += ["", "![Table VI plot](table6.png)", "", provenance(command, settings, sources)]
     return "\n".join(lines)
 
@@ -88,13 +111,16 @@ def sweep_plot(summary, path: Path) -> None:
     fig, ax = plt.subplots(figsize=(6, 4))
     a = sorted(PAPER_TABLE_VI)
     ax.plot(a, [PAPER_TABLE_VI[k] for k in a], "k--o", label="paper (real KITTI)")
+    profiles = _profiles(allrows)
     for model in sorted(allrows["model"].unique()):
-        g = allrows[allrows["model"] == model].sort_values("angle")
-        # clipped at 0: at 100 % the Wilson upper bound comes out a hair below 1.0 (rounding), and matplotlib
-        # refuses negative error bars
-        yerr = [(g["acc"] - g["lo"]).clip(lower=0), (g["hi"] - g["acc"]).clip(lower=0)]
-        ax.errorbar(g["angle"], g["acc"], yerr=yerr, marker="o", capsize=3,
-                    label=f"{model} ({PAPER_NAMES.get(model, model)})")
+        for k, (prof, g) in enumerate(_by_profile(allrows[allrows["model"] == model], profiles)):
+            g = g.sort_values("angle")
+            # clipped at 0: at 100 % the Wilson upper bound comes out a hair below 1.0 (rounding), and matplotlib
+            # refuses negative error bars
+            yerr = [(g["acc"] - g["lo"]).clip(lower=0), (g["hi"] - g["acc"]).clip(lower=0)]
+            ax.errorbar(g["angle"], g["acc"], yerr=yerr, marker="o" if k == 0 else "s", capsize=3,
+                        linestyle="-" if k == 0 else ":",
+                        label=row_label(f"{model} ({PAPER_NAMES.get(model, model)})", prof, profiles))
     ax.set_xlabel("heading perturbation (deg)")
     ax.set_ylabel("correct waypoints (%)")
     ax.set_ylim(0, 102)
@@ -111,10 +137,13 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
 
     kinds = {k: v.get("kind") for k, v in sources.items()}
     towns = sorted(df["town"].unique())
+    profiles = _profiles(df)
+    worlds = list(sources) if profiles else towns
     lines = ["# Tables IV/V: route benchmark in procedural towns", "",
-             *page_header(towns, "closed-loop route following (instruction -> NLE -> waypoint network -> RRT*) in "
+             *page_header(worlds, "closed-loop route following (instruction -> NLE -> waypoint network -> RRT*) in "
                           "procedural towns, the paper's Tables IV/V protocol on our worlds",
-                          paper="the paper's results in CARLA Town1 / Town2 (Tables IV/V)"), "",
+                          paper="the paper's results in CARLA Town1 / Town2 (Tables IV/V)",
+                          profile=", ".join(profiles) or None), "",
              "Successes out of the routes with 1 / 2 / 3 turns (the paper: 40 / 20 / 10 per town). Every episode "
              "runs the full loop: NLE on the natural-language instruction, then the waypoint network and RRT* "
              "closed-loop on the town's map database. Paper numbers (CARLA Town1 / Town2) beside ours.", ""]
@@ -123,25 +152,28 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
         lines += [f"## {town}", "", "| model | 1 turn | 2 turns | 3 turns | all | paper (1/2/3) |", "|---|---|---|---|---|---|"]
         g = df[df["town"] == town]
         for model in ["cnn-d", "ed", "ed-nosem"]:
-            gm = g[g["model"] == model]
-            if gm.empty:
-                continue
-            cells = []
-            for t in (1, 2, 3):
-                gt = gm[gm["turns"] == t]
-                cells.append(f"{int(gt['success'].sum())}/{len(gt)}")
-            paper = PAPER_TABLES_IV_V.get(base, {}).get(model)
-            lines.append(f"| {model} ({PAPER_NAMES[model]}) | " + " | ".join(cells) +
-                         f" | {int(gm['success'].sum())}/{len(gm)} | {'/'.join(map(str, paper)) if paper else '-'} |")
-        lines += ["", caption([town], paper=f"CARLA {base.capitalize()} (the paper), not this town" if base in
-                              PAPER_TABLES_IV_V else None, source_kinds=kinds)]
-        fails = g[~g["success"]].groupby(["model", "failure"]).size()
-        if len(fails):
-            lines += ["", "Failure reasons: " + "; ".join(f"{m}: {f} ×{n}" for (m, f), n in fails.items())]
-            bad = g[(~g["success"]) & (g["model"] == "cnn-d")]
-            if len(bad):
-                lines += ["", "CNN-D failures: " + "; ".join(
-                    f"{r.route} ({r.gt_tokens}: {r.failure}, waypoints {r.waypoints})" for r in bad.itertuples())]
+            for prof, gm in _by_profile(g[g["model"] == model], profiles):
+                if gm.empty:
+                    continue
+                cells = []
+                for t in (1, 2, 3):
+                    gt = gm[gm["turns"] == t]
+                    cells.append(f"{int(gt['success'].sum())}/{len(gt)}")
+                paper = PAPER_TABLES_IV_V.get(base, {}).get(model)
+                lines.append(f"| {row_label(f'{model} ({PAPER_NAMES[model]})', prof, profiles)} | " + " | ".join(cells) +
+                             f" | {int(gm['success'].sum())}/{len(gm)} | {'/'.join(map(str, paper)) if paper else '-'} |")
+        town_worlds = [profiled_name(town, p) for p in profiles] if profiles else [town]
+        lines += ["", caption(town_worlds, paper=f"CARLA {base.capitalize()} (the paper), not this town" if base in
+                              PAPER_TABLES_IV_V else None, source_kinds=kinds, profile=", ".join(profiles) or None)]
+        for prof, gp in _by_profile(g, profiles):
+            fails = gp[~gp["success"]].groupby(["model", "failure"]).size()
+            where = f" ({prof})" if len(profiles) > 1 else ""
+            if len(fails):
+                lines += ["", f"Failure reasons{where}: " + "; ".join(f"{m}: {f} ×{n}" for (m, f), n in fails.items())]
+                bad = gp[(~gp["success"]) & (gp["model"] == "cnn-d")]
+                if len(bad):
+                    lines += ["", f"CNN-D failures{where}: " + "; ".join(
+                        f"{r.route} ({r.gt_tokens}: {r.failure}, waypoints {r.waypoints})" for r in bad.itertuples())]
         nle = g.drop_duplicates("route")
         lines += ["", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
     if wall_s is not None:
@@ -163,10 +195,12 @@ def write_summary(reports: Path) -> Path:
     seqs = sorted(f"{int(s):02d}" for s in pd.read_csv(t6)["seq"].unique()) if t6.is_file() else []
     towns = sorted(pd.read_csv(t45)["town"].unique()) if t45.is_file() else []
     seeded_towns = sorted({t for p in seeded for t in pd.read_csv(p)["town"].unique()})
+    page_profiles = list(dict.fromkeys(p for f in (t6, t45) if f.is_file() for p in _profiles(pd.read_csv(f))))
     lines = ["# kitti-lang: reproduced results", "",
              *page_header([*seqs, *towns, *seeded_towns], "the reproduced tables in brief: Table VI (waypoint "
                           "branch accuracy under heading perturbation) and Tables IV/V (route benchmark), each "
-                          "with its page", paper="real KITTI for Table VI, CARLA Town1 / Town2 for Tables IV/V"), "",
+                          "with its page", paper="real KITTI for Table VI, CARLA Town1 / Town2 for Tables IV/V",
+                          profile=", ".join(page_profiles) or None), "",
              "Each table is written by a command that records how it was made (command, settings and seeds, "
              "versions, data source) at the bottom of its page. This page is rewritten by `kitti-lang sweep` "
              "and `kitti-lang benchmark` from their CSV files.", ""]
@@ -177,20 +211,27 @@ def write_summary(reports: Path) -> Path:
                   "|---|" + "---|" * df["angle"].nunique(),
                   "| paper CNN-D (real KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(int(a), float('nan')):.1f}"
                                                            for a in sorted(df['angle'].unique())) + " |"]
-        for model, g in df.groupby("model"):
-            cells = [f"{100 * ga['correct'].mean():.1f}" for _, ga in g.groupby("angle")]
-            lines.append(f"| {model} | " + " | ".join(cells) + " |")
-        lines += ["", caption(seqs, paper="the paper's CNN-D on real KITTI 00-03, not these worlds"), "",
+        profs = _profiles(df)
+        for model, gm in df.groupby("model"):
+            for prof, g in _by_profile(gm, profs):
+                cells = [f"{100 * ga['correct'].mean():.1f}" for _, ga in g.groupby("angle")]
+                lines.append(f"| {row_label(model, prof, profs)} | " + " | ".join(cells) + " |")
+        lines += ["", caption(seqs, paper="the paper's CNN-D on real KITTI 00-03, not these worlds",
+                              profile=", ".join(profs) or None), "",
                   f"Sequences: {', '.join(seqs)}; {len(df)} judged waypoints.", ""]
     if t45.is_file():
         df = pd.read_csv(t45)
         lines += ["## Tables IV/V (route benchmark) — [tables4-5.md](tables4-5.md)", "",
                   "| town | model | 1 turn | 2 turns | 3 turns | paper |", "|---|---|---|---|---|---|"]
-        for (town, model), g in df.groupby(["town", "model"]):
-            cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
-            paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
-            lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
-        lines += ["", caption(towns, paper="the paper's results in CARLA Town1 / Town2, not these towns"), ""]
+        profs = _profiles(df)
+        for (town, model), gm in df.groupby(["town", "model"]):
+            for prof, g in _by_profile(gm, profs):
+                cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
+                paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
+                lines.append(f"| {town} | {row_label(model, prof, profs)} | " + " | ".join(cells)
+                             + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
+        lines += ["", caption(towns, paper="the paper's results in CARLA Town1 / Town2, not these towns",
+                              profile=", ".join(profs) or None), ""]
     if seeded:
         lines += ["## Route benchmark in towns of other seeds (never trained on; seeds 7, 11, 23: validation, 31, 42: test)", "",
                   "| town | model | 1 turn | 2 turns | 3 turns | page |", "|---|---|---|---|---|---|"]

@@ -54,12 +54,19 @@ def variant_settings(name: str, base: ReplaySettings | None = None) -> tuple[Rep
     return ReplaySettings.model_validate(d), snap
 
 
-@lru_cache(maxsize=4)
 def _world(name: str):
+    """(sequence, source, MapDB) of a world under the active realism profile, cached per worker process."""
+    from kitti_lang.synth.profiles import resolve_profile_name
+
+    return _world_under(name, resolve_profile_name())
+
+
+@lru_cache(maxsize=4)
+def _world_under(name: str, profile: str):
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
 
-    sq, info = open_sequence(name)
+    sq, info = open_sequence(name, profile=profile)
     return sq, info, MapDB.for_sequence(sq, info, poses="gt")
 
 

@@ -350,22 +350,24 @@ def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, p
 
 
 def summarise(df) -> "pd.DataFrame":
-    """Accuracy (%) with Wilson 95 % CI per model and angle (both signs, all offsets and placements)."""
+    """Accuracy (%) with Wilson 95 % CI per model and angle (both signs, all offsets and placements), and per
+    realism profile when the rows carry one (``sweep --profiles``)."""
     import pandas as pd
 
     from kitti_lang.eval.stats import wilson_interval
 
+    prof = ["profile"] if "profile" in df.columns else []
     out = []
-    for (model, lat_all, angle), g in df.assign(lat_all="all").groupby(["model", "lat_all", "angle"]):
+    for keys, g in df.assign(lat_all="all").groupby([*prof, "model", "lat_all", "angle"]):
         k, n = int(g["correct"].sum()), len(g)
         lo, hi = wilson_interval(k, n)
-        out.append({"model": model, "angle": angle, "n": n, "correct": k, "acc": 100 * k / n,
-                    "lo": 100 * lo, "hi": 100 * hi})
-    for (model, lat, angle), g in df.groupby(["model", "lateral_m", "angle"]):
+        out.append({**dict(zip(prof, keys[:len(prof)])), "model": keys[-3], "angle": keys[-1], "n": n, "correct": k,
+                    "acc": 100 * k / n, "lo": 100 * lo, "hi": 100 * hi})
+    for keys, g in df.groupby([*prof, "model", "lateral_m", "angle"]):
         k, n = int(g["correct"].sum()), len(g)
         lo, hi = wilson_interval(k, n)
-        out.append({"model": model, "angle": angle, "lateral_m": lat, "n": n, "correct": k, "acc": 100 * k / n,
-                    "lo": 100 * lo, "hi": 100 * hi})
+        out.append({**dict(zip(prof, keys[:len(prof)])), "model": keys[-3], "angle": keys[-1], "lateral_m": keys[-2],
+                    "n": n, "correct": k, "acc": 100 * k / n, "lo": 100 * lo, "hi": 100 * hi})
     return pd.DataFrame(out)
 
 
