@@ -67,3 +67,27 @@ def test_shipped_checkpoints_carry_config_and_selection_and_no_outside_paths():
         text = p.read_text()
         assert "/tmp" not in text, p
         assert not bad.search(text), (p, bad.search(text).group(0))
+
+
+def test_shipped_checkpoints_name_only_configs_committed_in_the_repository():
+    """A shipped checkpoint's training commands (record.json, and the one it was initialised from) name no file
+    outside the checkout (not even as ``<outside>/NAME``), and every --config they name is a committed file whose
+    settings are the checkpoint's own config.json, or (for the base step) its base settings."""
+    for d in sorted((MODELS / "wgn").iterdir()):
+        rec = json.loads((d / "record.json").read_text())
+        text = json.dumps(rec)
+        assert "<outside>" not in text, d
+        cmds = [rec.get("command") or "", (rec.get("init") or {}).get("record", {}).get("command") or "",
+                *[c for c in rec.get("reproduce") or [] if not c.startswith("#")]]
+        for cmd in cmds:
+            m = re.search(r"--config[ =](\S+)", cmd)
+            if m:
+                cfg = repo_root() / m.group(1)
+                assert cfg.is_file(), (d, cmd)
+                assert "settings" in json.loads(cfg.read_text()) or "model" in json.loads(cfg.read_text()), cfg
+        own = json.loads((d / "config.json").read_text())["settings"]
+        m = re.search(r"--config[ =](\S+)", rec.get("command") or "")
+        if m:
+            given = json.loads((repo_root() / m.group(1)).read_text())
+            given = given.get("settings", given)
+            assert given["model"] == own["model"] and given.get("finetune") == own.get("finetune"), d

@@ -169,8 +169,13 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
             data = ", ".join(f"{d['world']} ({d['source']}, {d['samples']} BEVs, seed {d['seed']})" for d in (r.get("data") or []))
             ft = r.get("finetune")
             ftxt = f"; fine-tuned on {', '.join(ft['worlds'])} ({ft['seconds']:.0f} s)" if ft else ""
-            base = f"`{r['base_command']}`, then " if r.get("base_command") and r.get("base_command") != r.get("command") else ""
-            L.append(f"- {_label(n)} (`{models[n]['checkpoint']}`): {base}`{r.get('command')}` — trained on "
+            steps = [c for c in r.get("reproduce") or [] if not c.startswith("#")]
+            if steps:  # the record's commands to reproduce it from the tree (configs committed under configs/)
+                how = ", then ".join(f"`{c}`" for c in steps)
+            else:
+                base = f"`{r['base_command']}`, then " if r.get("base_command") and r.get("base_command") != r.get("command") else ""
+                how = f"{base}`{r.get('command')}`"
+            L.append(f"- {_label(n)} (`{models[n]['checkpoint']}`): {how} — trained on "
                      f"{data}; training {_fmt(r.get('train_seconds'), 0)} s wall, 1 CPU thread{ftxt}; commit "
                      f"`{(r.get('git_commit') or '?')[:10]}`")
         L.append("")

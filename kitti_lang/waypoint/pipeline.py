@@ -154,7 +154,7 @@ def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, lo
 
 
 def _brief_record(r: dict) -> dict:
-    out = {k: r.get(k) for k in ("model", "command", "git_commit", "total_seconds")}
+    out = {k: r.get(k) for k in ("model", "command", "git_commit", "total_seconds", "reproduce")}
     out["data"] = r.get("data")
     base = r.get("init", {}).get("record", r)
     if "train" in base:
