@@ -52,18 +52,23 @@ test: lint
 # them). Validation first (selection.md: the replay settings chosen there), then the test pages, each reported once.
 # nle.md is written by the NLE engineer's `kitti-lang nle-eval` run and is not regenerated here.
 JOBS ?= 2
+# waypoint-network pages: clean worlds and their KITTI-like twins / towns (profile kitti) side by side
+comma := ,
+TEST_WORLDS := town2,00,01,02,03,town2@kitti,00@kitti,01@kitti,02@kitti,03@kitti
+VAL_CLEAN := 04,08,09,10,town1-seed7,town2-seed7,town1-seed11,town2-seed11,town1-seed23,town2-seed23
+VAL_WORLDS := $(VAL_CLEAN),$(subst $(comma),@kitti$(comma),$(VAL_CLEAN))@kitti
 KL := $(BIN)/kitti-lang
 reports: setup
 	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml || { echo "error: uncommitted changes under kitti_lang/, annotations/ or sequences.yaml; commit first so every page names a commit that made it"; exit 1; }
 	@start=$$(date +%s); \
 	$(KL) select-replay --worlds 04,08,09,10,town1-seed7,town2-seed7 --variants current,branch-steps-1,no-snap --town-routes 6,3,2 --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && \
 	$(KL) annotate --check && \
-	$(KL) replay-report --jobs $(JOBS) --models cnn-d,ed,ed-nosem --out reports/replay.md && \
-	$(KL) sweep --jobs $(JOBS) && \
-	$(KL) benchmark --jobs $(JOBS) && \
+	$(KL) replay-report --jobs $(JOBS) --models cnn-d,ed,ed-nosem --profiles clean,kitti --out reports/replay.md && \
+	$(KL) sweep --jobs $(JOBS) --profiles clean,kitti && \
+	$(KL) benchmark --jobs $(JOBS) --profiles clean,kitti && \
 	for s in 7 11 23 31 42; do $(KL) benchmark --models cnn-d --town-seed $$s --jobs $(JOBS) --out reports/unseen || exit 1; done && \
-	$(KL) wgn eval --models cnn-d,ed,ed-nosem --no-snap --out outputs/wgn/eval.json --title 'Test worlds: the three shipped networks' && \
-	$(KL) wgn eval --models cnn-d,ed,ed-nosem --worlds 04,08,09,10,town1-seed7,town2-seed7 --out outputs/wgn/eval-validation.json --title 'Validation worlds: the three shipped networks' && \
+	$(KL) wgn eval --models cnn-d,ed,ed-nosem --no-snap --worlds $(TEST_WORLDS) --out outputs/wgn/eval.json --title 'Test worlds: the three shipped networks' && \
+	$(KL) wgn eval --models cnn-d,ed,ed-nosem --worlds $(VAL_WORLDS) --out outputs/wgn/eval-validation.json --title 'Validation worlds: the three shipped networks' && \
 	$(BIN)/python benchmarks/bench_wgn.py --json outputs/wgn/bench.json && \
 	$(KL) wgn report outputs/wgn/eval.json outputs/wgn/eval-validation.json --bench outputs/wgn/bench.json && \
 	echo "make reports: $$(( ($$(date +%s) - start) / 60 )) min"
