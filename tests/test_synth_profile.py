@@ -128,3 +128,45 @@ def test_kitti_town_has_moving_objects_the_database_drops(tmp_path):
     _, cls, *_ = db.points_world()
     assert not np.isin(cls, (MOVING_CAR, MOVING_PERSON)).any()
     assert {10, 40, 50} <= set(np.unique(cls).tolist())  # parked cars, road, buildings stay
+
+
+def test_fit_path_heights_makes_passes_agree_and_follows_the_drive():
+    from kitti_lang.synth.scenery import fit_path_heights
+
+    x = np.arange(0.0, 100.0, 2.0)
+    rng = np.random.default_rng(0)
+    # one street (2 % up) driven twice, out and back after a 314 m loop over a hill (no kinks); the recorded
+    # z drifts 0.8 m over the loop
+    a = np.linspace(np.pi, 3 * np.pi, 158)[1:-1]
+    t = (a - np.pi) / (2 * np.pi)
+    loop = np.c_[148 + 50 * np.cos(a), 0.25 + 50 * np.sin(a), 1.96 + 0.8 * t + 1.745 * np.sin(np.pi * t)]
+    P = np.concatenate([np.c_[x, 0 * x, 0.02 * x], loop, np.c_[x[::-1], 0 * x + 0.5, 0.02 * x[::-1] + 0.8]])
+    P[:, 2] += rng.normal(0, 0.05, len(P))
+    z = fit_path_heights(P)
+    n, m = len(x), len(loop)
+    gap = np.abs(z[:n] - z[n + m:][::-1])
+    assert gap.max() < 0.15 < 0.8 - 0.2  # the passes meet (recorded: 0.8 m apart)
+    assert abs(np.polyfit(x, z[:n], 1)[0] - 0.02) < 0.005  # the slope of the street is kept
+    assert np.abs(np.diff(z[:n], 2)).max() < 0.02 < np.abs(np.diff(P[:n, 2], 2)).max()  # the noise is gone
+    flat = np.c_[x, 0 * x, 0 * x + 3.0]
+    assert np.allclose(fit_path_heights(flat), 3.0, atol=1e-6)  # a level drive stays where it was
+
+
+def test_mount_pitch_levels_the_sensor_on_the_ground_then_pitches_it():
+    from kitti_lang.synth.build import sensor_on_ground
+    from kitti_lang.synth.scenery import SENSOR_HEIGHT, GroundModel
+
+    ground = GroundModel(-50.0, -50.0, 4.0, np.full((30, 30), 0.3) + 0.01 * np.arange(30)[None, :] * 4.0)  # 1 % up in +x
+    T = np.tile(np.eye(4), (3, 1, 1))
+    T[:, 0, 3] = [0.0, 5.0, 10.0]
+    T[:, :3, :3] = np.array([[np.cos(0.05), 0, np.sin(0.05)], [0, 1, 0], [-np.sin(0.05), 0, np.cos(0.05)]])  # 2.9 deg nose down
+    same, _ = sensor_on_ground(T, ground)
+    assert np.allclose(same[:, :3, :3], T[:, :3, :3])  # None: the pose's orientation (clean)
+    out, shift = sensor_on_ground(T, ground, 0.5)
+    slope = out[:, 2, 0] / np.hypot(out[:, 0, 0], out[:, 1, 0])
+    assert np.allclose(slope, np.tan(np.arctan(0.01) - np.radians(0.5)), atol=2e-4)  # the road's slope, 0.5 deg nose down
+    foot = out[:, :3, 3] - SENSOR_HEIGHT * out[:, :3, 2]
+    assert np.allclose(foot[:, 2], ground.height(foot[:, :2]), atol=0.01)
+    assert np.allclose(shift, out[:, 2, 3] - T[:, 2, 3])
+    for M in out[:, :3, :3]:
+        assert np.allclose(M.T @ M, np.eye(3), atol=1e-9)

@@ -21,6 +21,7 @@ source description of every command (:func:`twin_pose_note`) and the annotations
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import tempfile
@@ -259,12 +260,12 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
         progress(0, 2, f"twin {seq}: building the world")
     graph = twin_road_graph(velo2world, st, seed, meta)
     t1 = time.perf_counter()
-    ground = GroundModel.from_poses(velo2world, graph.bounds(margin=sc.ground_reach + 20))
+    ground = GroundModel.from_poses(velo2world, graph.bounds(margin=sc.ground_reach + 20), fit=sc.ground_fit)
     world = build_world(graph, ground, sc, seed, keep_xy=velo2world[:, :2, 3])
     if progress:
         progress(2, 2, f"twin {seq}: building the world")
     t2 = time.perf_counter()
-    sim_poses, shift = sensor_on_ground(velo2world, ground)
+    sim_poses, shift = sensor_on_ground(velo2world, ground, getattr(lidar, "mount_pitch", None))
     w = SequenceWriter(out_root, seq)
     try:
         w.copy_calib(files["calib"])
@@ -341,15 +342,32 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
                    models, st.seed, sel, {}, prof)
 
 
-def sensor_on_ground(velo2world: np.ndarray, ground) -> tuple[np.ndarray, np.ndarray]:
-    """Poses moved vertically so the sensor is SENSOR_HEIGHT above ``ground`` along the car's up axis; and the shift."""
+def sensor_on_ground(velo2world: np.ndarray, ground, mount_pitch: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Poses moved vertically so the sensor is SENSOR_HEIGHT above ``ground`` along the car's up axis; and the shift.
+
+    ``mount_pitch`` (deg, + = nose down; LidarSpec.mount_pitch): the sensor is instead levelled on ``ground``
+    (pitch and roll of its slope over the car's base, as the towns' poses are) and pitched by this much. KITTI's
+    ground-truth pitch disagrees with the slope of its own trajectory by about 1 % (00, 05, 07: the pose's
+    forward axis climbs 1.0-1.4 % less than the path over every 50 m) while the real scans see the road at a
+    steady slope in the sensor frame, so a twin cast with the pose's pitch sees its road climb ~2 % ahead
+    (real 00: 0.7 %), which moves every ground ring. The vertical shift returned is that of the sensor."""
     from kitti_lang.synth.scenery import SENSOR_HEIGHT
 
-    contact = velo2world[:, :3, 3] - SENSOR_HEIGHT * velo2world[:, :3, 2]
-    shift = ground.height(contact[:, :2]) - contact[:, 2]
-    out = velo2world.copy()
-    out[:, 2, 3] += shift
-    return out, shift
+    if mount_pitch is None:
+        contact = velo2world[:, :3, 3] - SENSOR_HEIGHT * velo2world[:, :3, 2]
+        shift = ground.height(contact[:, :2]) - contact[:, 2]
+        out = velo2world.copy()
+        out[:, 2, 3] += shift
+        return out, shift
+    from kitti_lang.synth.town import poses_on_ground
+
+    fwd = velo2world[:, :3, 0]
+    out = poses_on_ground(velo2world[:, :2, 3], np.arctan2(fwd[:, 1], fwd[:, 0]), ground)
+    th = math.radians(mount_pitch)
+    X, Z = out[:, :3, 0].copy(), out[:, :3, 2].copy()
+    out[:, :3, 0] = math.cos(th) * X - math.sin(th) * Z
+    out[:, :3, 2] = math.sin(th) * X + math.cos(th) * Z
+    return out, out[:, 2, 3] - velo2world[:, 2, 3]
 
 
 def _models(models: dict, lidar) -> dict:

@@ -24,7 +24,7 @@ from kitti_lang.synth.scenery import INSTANCE_CLASSES, World
 
 # fields added after generator synth-1 (left out of records and cache keys while at their default)
 _LATER_FIELDS = frozenset({"elevations_deg", "body_blind", "reflectance_model", "label_jitter", "unlabelled_share",
-                           "laser_z_offset"})
+                           "laser_z_offset", "mount_pitch"})
 
 # (mean, std) reflectance per class, measured on SemanticKITTI 00 scans 0-2 (kitti-lang ../shared/kitti)
 REFLECTANCE = {40: (0.21, 0.11), 44: (0.24, 0.11), 48: (0.30, 0.08), 60: (0.45, 0.15), 72: (0.31, 0.12),
@@ -77,6 +77,11 @@ class LidarSpec(BaseModel):
     label_jitter: float = Field(0.0, ge=0, description="std (m) of where a ground return's class is looked up: "
                                                         "annotation noise at class boundaries")
     unlabelled_share: float = Field(0.0, ge=0, le=1, description="returns labelled unlabeled (0), as annotators leave some")
+    mount_pitch: float | None = Field(
+        None, ge=-5, le=5, description="twins: pitch (deg, + = nose down) of the sensor's forward axis against the road "
+                                       "under it; the scans are then cast with the sensor levelled on the twin's ground "
+                                       "(pitch and roll of its slope) and pitched by this much, not with the pose's "
+                                       "orientation. None: the pose's orientation (clean)")
 
     later_fields: ClassVar[frozenset] = _LATER_FIELDS
 

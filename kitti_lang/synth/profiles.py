@@ -59,11 +59,14 @@ KITTI_LIDAR = {
     "unlabelled_share": 0.015,
     "range_noise": 0.025,
     "min_range": 1.2,
+    "mount_pitch": 0.11,  # fitted on real 00 (frames 0-100, every 5th): per-ring median ground range ahead, rms log error 1.7 % (0) -> 1.3 %
     "dropout": 0.005,  # real 00: ~121k returns a scan (the clean sensor's 2 % dropout gives ~119k here)
 }
 
 # Scenery common to every street type under the KITTI-like profiles (a street profile overrides these)
 KITTI_SCENERY = {
+    "ground_fit": True,
+    "mid_roughness": 0.01,
     "forecourt": 4.0,
     "moving_cars_per_100m": 0.8,
     "moving_pedestrians_per_100m": 0.4,

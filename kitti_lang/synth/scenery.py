@@ -58,6 +58,7 @@ _LATER_FIELDS = frozenset({
     "filler_tree_share", "filler_bush_share", "filler_share", "mast_arm_share", "pedestrian_height",
     "forecourt", "forecourt_class", "moving_cars_per_100m", "moving_pedestrians_per_100m", "lot_building_share",
     "carriageway_parking_class", "street_tree_crown", "hedge_segment", "hedge_height", "garden_bushes_per_10m", "garden_bush_size",
+    "mid_roughness", "ground_fit",
 })
 
 
@@ -129,6 +130,10 @@ class ScenerySettings(BaseModel):
     garden_bushes_per_10m: float = Field(0.0, description="bushes in the front gardens between sidewalk and facade "
                                                           "(per 10 m of frontage; their own generator)")
     garden_bush_size: tuple[float, float] = Field((0.6, 1.5), description="garden bush radius range (m)")
+    mid_roughness: float = Field(0.03, ge=0, description="std (m) of the ground's mid-scale undulation (4 m correlation)")
+    ground_fit: bool = Field(False, description="twins: one smooth ground fitted to the trajectory's heights (passes over "
+                                                "the same place agree, bounded vertical curvature, tilted only sideways "
+                                                "with the car); False: tilted like the car, blended between poses")
     lot_building_share: float = Field(1.0, description="non-park lots that get a building (else a yard: verge only)")
     # --- KITTI-like profile only (off in clean)
     forecourt: float = Field(0.0, description="paved band beyond the sidewalk (m), labelled forecourt_class")
@@ -140,6 +145,45 @@ class ScenerySettings(BaseModel):
 
 # ---------------------------------------------------------------------------------------------------------
 # ground height
+
+
+def fit_path_heights(P: np.ndarray, sigma_gps: float = 0.5, sigma_meet: float = 0.03, sigma_bend: float = 0.01,
+                     meet_radius: float = 3.0, min_gap: int = 10) -> np.ndarray:
+    """Heights for path samples ``P`` (n, 3; about 2 m apart, in drive order) that follow the recorded z
+    (std ``sigma_gps``), agree where two passes meet (each sample and the nearest one within ``meet_radius`` m that is
+    more than ``min_gap`` samples away along the path: std ``sigma_meet``) and bend smoothly (second difference std
+    ``sigma_bend`` m: a 0.5 % change of slope per 2 m), by sparse least squares."""
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import spsolve
+
+    n = len(P)
+    if n < 3:
+        return P[:, 2].copy()
+    rows, cols, vals, rhs = [], [], [], []
+
+    def eq(idx, coef, b, w):
+        r = len(rhs)
+        rows.extend([r] * len(idx))
+        cols.extend(idx)
+        vals.extend(c * w for c in coef)
+        rhs.append(b * w)
+
+    for i in range(n):
+        eq([i], [1.0], P[i, 2], 1.0 / sigma_gps)
+    for i in range(1, n - 1):
+        eq([i - 1, i, i + 1], [1.0, -2.0, 1.0], 0.0, 1.0 / sigma_bend)
+    # each sample meets the nearest sample of another pass (not every one within reach: on a slope, samples
+    # a few metres apart along the street do not share a height)
+    dist, nb = cKDTree(P[:, :2]).query(P[:, :2], k=min(12, n), distance_upper_bound=meet_radius)
+    other = np.isfinite(dist) & (np.abs(nb - np.arange(n)[:, None]) > min_gap)
+    pairs = set()
+    for i in np.nonzero(other.any(1))[0].tolist():
+        j = int(nb[i, np.argmax(other[i])])
+        pairs.add((min(i, j), max(i, j)))
+    for i, j in sorted(pairs):
+        eq([i, j], [1.0, -1.0], 0.0, 1.0 / sigma_meet)
+    A = sp.csr_matrix((vals, (rows, cols)), shape=(len(rhs), n))
+    return np.asarray(spsolve((A.T @ A).tocsc(), A.T @ np.asarray(rhs)), np.float64)
 
 
 @dataclass
@@ -162,14 +206,28 @@ class GroundModel:
 
     @classmethod
     def from_poses(cls, velo2world: np.ndarray, bounds, res: float = 4.0, sensor_height: float = SENSOR_HEIGHT,
-                   lateral_cap: float = 25.0) -> "GroundModel":
+                   lateral_cap: float = 25.0, fit: bool = False) -> "GroundModel":
         """Ground that passes ``sensor_height`` below every pose, tilted like the car, blended between poses
-        (inverse-distance weights over the 8 nearest samples of the path)."""
+        (inverse-distance weights over the 8 nearest samples of the path).
+
+        ``fit``: the heights under the path are :func:`fit_path_heights` (passes over the same place agree, the
+        path bends vertically no more than a street does) and the ground is tilted only sideways with the car.
+        KITTI's ground-truth heights disagree between passes over one street and its pitch disagrees with the
+        slope of its own trajectory by ~1 % (00, 05, 07), so planes tilted like the car and blended at the
+        poses' heights undulate and step under the sensor (twin 00, frames 0-100 every 5th: sensor height std
+        7.7 cm, slope std 1.5 %; real scans 2.4 cm, 0.6 %)."""
         P = velo2world[:, :3, 3]
         d = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P[:, :2], axis=0), axis=1))]
         pick = np.unique(np.searchsorted(d, np.arange(0.0, d[-1] + 1e-9, 2.0)).clip(0, len(P) - 1))
         up = velo2world[pick, :3, 2]
         g = P[pick] - sensor_height * up
+        if fit:
+            fwd = velo2world[pick, :3, 0].copy()
+            fwd[:, 2] = 0.0
+            fwd /= np.maximum(np.linalg.norm(fwd, axis=1, keepdims=True), 1e-9)
+            up = up - (up * fwd).sum(1, keepdims=True) * fwd  # keep the roll, drop the pitch
+            up /= np.linalg.norm(up, axis=1, keepdims=True)
+            g = np.c_[P[pick, :2], fit_path_heights(P[pick])] - sensor_height * up
         x0, y0, x1, y1 = bounds
         nx, ny = int(math.ceil((x1 - x0) / res)) + 2, int(math.ceil((y1 - y0) / res)) + 2
         gx, gy = np.meshgrid(x0 + res * np.arange(nx), y0 + res * np.arange(ny))
@@ -498,7 +556,7 @@ def _ground_mesh(raster, ground: GroundModel, fr: _Frame, st: ScenerySettings, r
     mid = ndi.gaussian_filter(rng.standard_normal(gx.shape), 4.0)
     mid /= max(mid.std(), 1e-9)
     road_like = np.isin(coarse, (ROAD, LANE, PARKING, _KERB_PARKING))
-    rough = np.where(road_like, st.road_roughness, st.verge_roughness) * fine + 0.03 * mid
+    rough = np.where(road_like, st.road_roughness, st.verge_roughness) * fine + st.mid_roughness * mid
     lift = np.where(np.isin(coarse, (SIDEWALK, _FORECOURT)), st.kerb_height,
                     np.where(coarse == TERRAIN, st.kerb_height + 0.03, 0.0))
     Zg = base + rough + lift
