@@ -76,7 +76,7 @@ def profile(a) -> dict:
     for seq in st.seqs:
         for m in st.models:
             t0 = time.perf_counter()
-            r, _ = sweep_job((seq, m, st.model_dump(mode="json"), None))
+            r, _ = sweep_job((seq, m, st.model_dump(mode="json"), None, None))
             jobs.append((f"{seq}/{m}", time.perf_counter() - t0, len(r)))
             rows.extend(r)
     t0 = time.perf_counter()

@@ -84,3 +84,35 @@ def test_version_option_prints_the_installed_version(capsys):
         main(["--version"])
     assert e.value.code == 0
     assert capsys.readouterr().out.strip() == f"kitti-lang {version('kitti-lang')}"
+
+
+def test_sweep_checks_the_annotations_it_was_given(tmp_path, monkeypatch):
+    """sweep --annotations: the file the jobs will read is the one checked against the drive before any work
+    (not the packaged one), and the refusal names it."""
+    import yaml
+
+    import kitti_lang.sources as sources
+    from kitti_lang.config import bundled_kitti_dir
+    from kitti_lang.data.kitti import read_calib, read_poses
+    from kitti_lang.eval.sweep import SweepSettings, prepare
+    from kitti_lang.frames import cam2world_to_velo2world
+
+    b = bundled_kitti_dir()
+    v2w = cam2world_to_velo2world(read_poses(b / "poses" / "04.txt"), read_calib(b / "sequences" / "04" / "calib.txt")["Tr"])
+
+    class Drive:  # the drive of 04 without building its twin
+        seq = "04"
+
+        def velo2world(self, which):
+            assert which == "gt"
+            return v2w
+
+    monkeypatch.setattr(sources, "open_sequence", lambda seq, root=None, progress=None: (Drive(), None))
+    mine = _copy(tmp_path / "mine", "04")
+    raw = yaml.safe_load(mine.read_text())
+    raw["routes"][0]["waypoints"][0]["x"] = 1e9
+    mine.write_text(yaml.safe_dump(raw, sort_keys=False))
+    with pytest.raises(ConfigError) as e:
+        prepare(SweepSettings(seqs=["04"], models=["cnn-d"]), None, annotations=str(tmp_path / "mine"))
+    msg = str(e.value)
+    assert str(mine.resolve()) in msg and "from the drive" in msg, msg

@@ -157,7 +157,6 @@ CACHE_USERS = [
     ["check", "--seq", "04"],
     ["replay", "--seq", "04", "--out", "{tmp}/runs"],
     ["bev", "--seq", "04", "--frame", "0", "--png", "{tmp}/b.png"],
-    ["annotate", "--seq", "04", "--out", "{tmp}/a.yaml"],
     ["sweep", "--seqs", "04", "--out", "{tmp}/rep"],
     ["build-db", "--seq", "04"],
     ["poses", "--seq", "04", "--poses", "gt"],
@@ -174,6 +173,17 @@ def test_cache_env_pointing_at_a_file(capsys, monkeypatch, tmp_path, a_file, arg
     code, out, err = run_cli(capsys, *[a.format(tmp=tmp_path) for a in argv])
     assert_refused(code, out, err, "KITTI_LANG_CACHE", str(a_file))
     assert tree_md5(a_file) == before
+
+
+@pytest.mark.parametrize("shape", ["file", "below-a-file"])
+def test_annotate_reads_no_cache_and_leaves_a_bad_cache_env_alone(capsys, monkeypatch, tmp_path, a_file, shape):
+    """annotate derives the twin's road graph from the bundled poses (no scans, no cache entry): a cache
+    variable naming a file is no reason to refuse it, and the file is not touched."""
+    monkeypatch.setenv("KITTI_LANG_CACHE", str(a_file if shape == "file" else a_file / "cache"))
+    before = tree_md5(a_file)
+    code, out, err = run_cli(capsys, "annotate", "--seq", "04", "--out", tmp_path / "a.yaml")
+    assert code == 0 and "Traceback" not in out + err, out + err
+    assert (tmp_path / "a.yaml").is_file() and tree_md5(a_file) == before
 
 
 def _cache_tree(root: Path) -> None:
@@ -298,7 +308,7 @@ def test_synthetic_out_that_is_a_file(capsys, a_file, cmd, shape):
 
 
 TWIN_BAD = [
-    (["--seq", "12"], "digital twins exist for KITTI 00-10"),
+    (["--seq", "22"], "digital twins exist for KITTI 00-21"),
     (["--seq", "town1"], "digital twins exist"),
     (["--frames", "5:1"], "selects no frame"),
     (["--frames", "a:b"], "--frames"),
@@ -534,15 +544,15 @@ ANN_BAD = [
     ("duplicate-id", _dup, "appears twice"),
     ("empty-routes", lambda r: r.update(routes=[]), "routes"),
     ("no-routes-key", lambda r: r.pop("routes"), "routes"),
-    ("seq-mismatch", lambda r: r.update(seq="05"), "seq is '05'"),
+    ("seq-mismatch", lambda r: r.update(seq="05"), "annotations of sequence 05, not 04"),
     ("frame-beyond-sequence", _route(end_frame=5000), "beyond the 271 frames"),
     ("waypoint-frame-beyond", lambda r: (r["routes"][0]["waypoints"][-1].update(frame=400),
                                          r["routes"][0].update(end_frame=400)), "beyond the 271 frames"),
     ("waypoint-far-off", _wp(x=1e9, y=1e9), "from the drive"),
     ("waypoint-nan", _wp(x=float("nan")), "from the drive"),
-    ("waypoint-outside-route", _wp(frame=100), "outside the route"),
-    ("waypoint-at-start", _wp(frame=130), "outside the route"),
-    ("end-before-start", _route(end_frame=120), "not after start_frame"),
+    ("waypoint-outside-route", lambda r: _wp(frame=r["routes"][0]["end_frame"] + 1)(r), "outside the route"),
+    ("waypoint-at-start", lambda r: _wp(frame=r["routes"][0]["start_frame"])(r), "outside the route"),
+    ("end-before-start", lambda r: _route(end_frame=r["routes"][0]["start_frame"])(r), "not after start_frame"),
     ("unknown-token", _route(encoding=["XX"]), "unknown token"),
     ("negative-frame", _route(start_frame=-4), "start_frame"),
     ("extra-key", _route(colour="red"), "colour"),
@@ -590,10 +600,15 @@ def test_the_shipped_annotations_pass_the_new_checks():
     from kitti_lang.frames import cam2world_to_velo2world
     from kitti_lang.replay.annotations import annotations_dir, check_against_drive, load_annotations
 
+    from kitti_lang.synth.build import twin_pose_source
+
     b = bundled_kitti_dir()
-    for f in sorted(annotations_dir().glob("*.yaml")):
-        s = f.stem
-        xy = cam2world_to_velo2world(read_poses(b / "poses" / f"{s}.txt"), read_calib(b / "sequences" / s / "calib.txt")["Tr"])
+    files = sorted(annotations_dir().glob("*.yaml"))
+    assert [f.stem for f in files] == [f"{i:02d}" for i in range(22)]
+    for f in files:
+        s = f.stem  # 00-10 on KITTI ground truth, 11-21 on the SemanticKITTI (SuMa) poses their twins follow
+        poses = b / "poses" / f"{s}.txt" if twin_pose_source(s) == "gt" else b / "sequences" / s / "semantickitti_poses.txt"
+        xy = cam2world_to_velo2world(read_poses(poses), read_calib(b / "sequences" / s / "calib.txt")["Tr"])
         check_against_drive(load_annotations(s), f, xy[:, :2, 3])
 
 
@@ -667,7 +682,7 @@ def test_replay_bad_annotations_refused_before_loading(capsys, tmp_path, monkeyp
         n = KittiSequence(real_copy, "00").n_frames
         ann.routes[2].end_frame = n + 3
         ann.routes[2].waypoints[-1].frame = n + 3
-    monkeypatch.setattr(run, "load_annotations", lambda seq: ann)
+    monkeypatch.setattr(run, "load_annotations", lambda seq, path=None: ann)
     monkeypatch.setattr(mapdb.MapDB, "for_sequence", lambda *a, **k: pytest.fail("the map was loaded"))
     extra = ["--route", "00-r99"] if case == "unknown-route" else []
     code, out, err = run_cli(capsys, "replay", "--seq", "00", "--root", real_copy, *extra, "--out", tmp_path / "runs")
@@ -695,7 +710,7 @@ def test_interrupted_replay_keeps_finished_routes(capsys, tmp_path, monkeypatch,
     from kitti_lang.replay.loop import EpisodeResult
 
     ann = _fake_annotations(real_copy)
-    monkeypatch.setattr(run, "load_annotations", lambda seq: ann)
+    monkeypatch.setattr(run, "load_annotations", lambda seq, path=None: ann)
     calls = []
 
     def episode(db, predictor, task, settings, **k):

@@ -110,7 +110,7 @@ def test_the_build_backend_warns_about_nothing_deprecated(installed):
 def test_sdist_and_wheel_carry_annotations_config_and_licences(installed):
     top = (REPO / "annotations")
     want = sorted(p.name for p in top.glob("*.yaml"))
-    assert len(want) == 11
+    assert want == [f"{i:02d}.yaml" for i in range(22)]  # 00-21
     with tarfile.open(installed["sdist"]) as tf:
         members = {m.name: m for m in tf.getmembers()}
         pre = f"kitti_lang-{VERSION}/"

@@ -89,11 +89,17 @@ def test_train_nle_smoke(tmp_path):
 
 
 def test_encode_refuses_instructions_longer_than_an_encoding():
+    """Per instruction: more decisions than an encoding holds, more words than the NLE reads (200; 251 words fit
+    in the 2,000 characters the command accepts at all, see test_hostile); each gets its JSON error line."""
     twenty = ", ".join(["turn left", "turn right"] * 10)
+    many_words = "x " * 250 + "turn left"
+    assert len(many_words) <= 2000
     for engine in ("rules", "model"):
-        r = _run("encode", "--engine", engine, "--json", twenty, "x " * 50_000 + "turn left")
+        r = _run("encode", "--engine", engine, "--json", twenty, many_words)
         assert r.exit_code == 1, r.output
         a, b = [json.loads(x) for x in r.stdout.splitlines()]
         assert "encoding" not in a and "20 junction decisions" in a["error"], a
         assert "encoding" not in b and "at most 200" in b["error"], b["error"]
         assert "Traceback" not in r.output
+    r = _run("encode", "--json", "turn left", "x " * 50_000 + "turn left")  # beyond 2,000 characters: refused whole
+    assert r.exit_code == 1 and not r.stdout and "at most 2,000" in r.output, r.output

@@ -75,8 +75,8 @@ def test_source_note_of_a_twin_11_21_says_not_ground_truth(monkeypatch, tmp_path
     import kitti_lang.synth.build as build
     from kitti_lang.sources import open_sequence
 
-    def small_twin(seq, progress=None):  # the default twin casts 50 scans: 2 are enough here
-        assert seq == "17"
+    def small_twin(seq, progress=None, profile=None):  # the default twin casts 50 scans: 2 are enough here
+        assert seq == "17" and profile == "clean"
         return twin17
 
     monkeypatch.setattr(build, "ensure_twin", small_twin)

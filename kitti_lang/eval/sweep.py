@@ -312,15 +312,17 @@ def condition_notes(settings: SweepSettings, root: str | None = None) -> dict[st
     return notes
 
 
-def prepare(settings: SweepSettings, root: str | None, progress=None) -> None:
-    """Build the worlds and databases once, before workers start (they would race on the cache)."""
+def prepare(settings: SweepSettings, root: str | None, progress=None, annotations: str | None = None) -> None:
+    """Build the worlds and databases once, before workers start (they would race on the cache).
+    ``annotations``: --annotations FILE_OR_DIR, the same files the jobs read (checked here, before any work)."""
     from kitti_lang.sources import open_sequence
 
-    from kitti_lang.replay.annotations import check_against_drive, load_annotations
+    from kitti_lang.replay.annotations import check_against_drive, load_annotations, resolve_annotations
 
     for seq in settings.seqs:  # annotations first: a bad file is refused before any world is built
         sq, info = open_sequence(seq, root, progress=progress)
-        check_against_drive(load_annotations(sq.seq), None, sq.velo2world("gt")[:, :2, 3])
+        ref = resolve_annotations(sq.seq, annotations)
+        check_against_drive(load_annotations(sq.seq, ref), ref.path, sq.velo2world("gt")[:, :2, 3])
     for seq in settings.seqs:
         sq, info = open_sequence(seq, root, progress=progress)
         road_graph_for(sq, info)
@@ -338,7 +340,7 @@ def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, p
 
     from kitti_lang.eval.parallel import run_jobs
 
-    prepare(settings, root, progress)
+    prepare(settings, root, progress, annotations)
     work = [(seq, m, settings.model_dump(mode="json"), root, annotations) for seq in settings.seqs for m in settings.models]
     results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)",
                        executor=executor, address=address)
