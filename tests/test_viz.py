@@ -96,6 +96,24 @@ def test_recording_verifies_and_holds_the_entity_tree(tmp_path):
     assert "gt: success" not in dump.stdout
 
 
+def test_series_of_a_metrics_view_have_distinct_colours():
+    """Each time series of a view gets its own colour (rerun's hashed defaults made dist_to_route_m and
+    gt_waypoints_passed the same red in 'metrics: judge')."""
+    from kitti_lang.viz.recording import SERIES_COLOURS, metric_group
+
+    cols = np.array(SERIES_COLOURS, float)
+    d = np.linalg.norm(cols[:, None] - cols[None], axis=2)
+    assert (d[np.triu_indices(len(cols), 1)] > 60).all()
+    from kitti_lang.replay.run import STEP_COLUMNS
+
+    groups: dict[str, int] = {}
+    for c in STEP_COLUMNS:
+        g = metric_group(c)
+        if g is not None:
+            groups[g] = groups.get(g, 0) + 1
+    assert groups["judge"] == 3 and max(groups.values()) <= len(SERIES_COLOURS), groups
+
+
 def test_pointer_text_names_the_state_and_the_end():
     from kitti_lang.viz.recording import pointer_text
 

@@ -75,6 +75,10 @@ COLOURS = {  # fixed overlay colours (not classes), chosen apart from the class 
 # steps.csv columns that are not plotted (the pose is drawn in 3D; step counters are the timeline)
 _NOT_PLOTTED = {"step", "route_step", "x_world_m", "y_world_m"}
 METRIC_GROUPS = ("judge", "scene", "plan", "pose", "timing")
+# line colours of the series in one time-series view, in order of first appearance (rerun would pick them from
+# a hash of the entity path, and gave dist_to_route_m and gt_waypoints_passed two near-identical reds)
+SERIES_COLOURS = ((230, 60, 60), (40, 200, 80), (60, 140, 255), (255, 190, 0), (200, 90, 255), (0, 210, 210),
+                  (255, 120, 170), (170, 170, 170), (150, 110, 40), (120, 255, 160))
 
 
 def metric_group(key: str) -> str | None:
@@ -162,6 +166,7 @@ class RerunLogger:
         self._step: int | None = None
         self._routes: dict[str, dict] = {}  # route id -> gt xy, waypoints, tokens, poses, passed
         self._current: str | None = None
+        self._series: dict[str, list[str]] = {}  # metric group -> its series, in order of first appearance
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as e:
@@ -332,12 +337,22 @@ class RerunLogger:
             group = metric_group(key)
             if (group is not None and isinstance(value, (bool, int, float, np.integer, np.floating))
                     and math.isfinite(float(value))):
+                self._series_style(group, key)
                 log(f"metrics/{group}/{key}", rr.Scalars(float(value)))
         log("text/step", rr.TextDocument("\n".join(lines)))
         if info.get("pointer_event"):
             log("events", rr.TextLog(f"step {step}: pointer: {info['pointer_event']}", level="INFO"))
         if info.get("plan_status") == "failed":
             log("events", rr.TextLog(f"step {step}: no plan ({info.get('plan_reason', '')})", level="WARN"))
+
+    def _series_style(self, group: str, key: str) -> None:
+        """Name and colour a metric's line once (static): each series of a view gets the next colour."""
+        seen = self._series.setdefault(group, [])
+        if key in seen:
+            return
+        seen.append(key)
+        rgb = SERIES_COLOURS[(len(seen) - 1) % len(SERIES_COLOURS)]
+        self.rec.log(f"metrics/{group}/{key}", self._rr.SeriesLines(colors=[rgb], names=[key]), static=True)
 
     def log_trajectory(self, xy_world: np.ndarray) -> None:
         """The current route's executed trajectory so far, at the last logged step (a route of its own,
