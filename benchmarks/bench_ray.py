@@ -5,6 +5,8 @@ With --twins, also the build time of every twin 00-21 (every 10th frame, from an
     python benchmarks/bench_ray.py                      # sweep of 00-03 (the Table VI command), 4 runs + profile
     python benchmarks/bench_ray.py --seqs 04 --quick    # a small sweep (angles 0,30; one lateral offset)
     python benchmarks/bench_ray.py --twins              # only the twin build times (00-21)
+    python benchmarks/bench_ray.py --record reports/bench-ray.md   # also write the output there, with the commit
+
 
 Every sweep run is the real command (`kitti-lang sweep ...`) in a fresh process, timed from outside, so Ray's
 start-up and the workers' imports are counted as a user sees them; the worlds and map databases are in the
@@ -191,13 +193,67 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="angles 0,30 and one lateral offset")
     ap.add_argument("--twins", action="store_true", help="only the twin build times")
     ap.add_argument("--twin-seqs", default="all", help="with --twins: which twins (default all, 00-21)")
+    ap.add_argument("--record", default=None, help="also write the output (a markdown page naming the command, "
+                    "commit, versions and load) to this file")
     a = ap.parse_args()
     if a.quick:
         a.angles, a.lateral = "0,30", "0"
-    if a.twins:
-        bench_twins(a)
-    else:
-        bench_sweep(a)
+    if a.record:
+        from kitti_lang.safeio import check_output_file
+
+        check_output_file(Path(a.record), "--record", (".md",))  # before the runs
+    tee = _Tee(sys.stdout)
+    sys.stdout = tee
+    started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    try:
+        if a.twins:
+            bench_twins(a)
+        else:
+            bench_sweep(a)
+    finally:
+        sys.stdout = tee.out
+    if a.record:
+        record(Path(a.record), tee.text(), started)
+
+
+class _Tee:
+    """stdout that also keeps what was printed (for --record)."""
+
+    def __init__(self, out):
+        self.out, self._parts = out, []
+
+    def write(self, s):
+        self._parts.append(s)
+        return self.out.write(s)
+
+    def flush(self):
+        self.out.flush()
+
+    def text(self) -> str:
+        return "".join(self._parts)
+
+
+def record(path: Path, text: str, started: str) -> None:
+    from kitti_lang.provenance import git_commit, versions
+    from kitti_lang.safeio import atomic_write_text
+
+    v = versions()
+    cmd = "python benchmarks/bench_ray.py " + " ".join(sys.argv[1:])
+    page = (f"# Ray scale-out benchmark (`benchmarks/bench_ray.py`)\n\n"
+            f"Written by `{cmd}` at commit `{git_commit() or 'unknown'}`, started {started}, on {os.cpu_count()} "
+            f"CPUs (load average before each run in the table: the machine may have been shared). Versions: "
+            + ", ".join(f"{k} {v[k]}" for k in v) + f"; ray {_ray_version()}.\n\n```\n{text.rstrip()}\n```\n")
+    atomic_write_text(path, page)
+    print(f"recorded in {path}")
+
+
+def _ray_version() -> str:
+    try:
+        import ray
+
+        return ray.__version__
+    except ImportError:
+        return "not installed"
 
 
 if __name__ == "__main__":
