@@ -197,7 +197,8 @@ def validate(model: type[BaseModel], raw, path: str | Path):
     except ValidationError as e:
         err = e.errors()[0]
         where = ".".join(str(p) for p in err["loc"])
-        raise ConfigError(f"{path}: {where}: {err['msg']}") from None
+        msg = err["msg"].removeprefix("Value error, ")  # a validator's own sentence, not pydantic's label
+        raise ConfigError(f"{path}: {where}: {msg}" if where else f"{path}: {msg}") from None
 
 
 def load_sequences(path: str | Path | None = None) -> SequencesFile:

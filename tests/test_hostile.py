@@ -578,6 +578,7 @@ def test_bad_annotation_files(tmp_path, name, edit, frag):
         check_against_drive(load_annotations("04", p), p, xy)
     msg = str(e.value)
     assert str(p) in msg and frag in msg and "\n" not in msg
+    assert ": :" not in msg and "Value error" not in msg, msg  # the validator's sentence, not pydantic's labels
     assert tree_md5(p) == before
 
 
