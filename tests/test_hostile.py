@@ -744,6 +744,33 @@ def _no_map(monkeypatch):
     monkeypatch.setattr(mapdb.MapDB, "for_sequence", classmethod(lambda cls, *a, **k: object()))
 
 
+def test_replay_interrupted_while_the_recording_starts_leaves_a_partial_summary(capsys, tmp_path, monkeypatch, real_copy):
+    """Ctrl-C after the run folder exists but before a route ran (writing the map into the recording takes
+    seconds): the folder holds a summary marked partial (0 routes), not nothing; latest stays put."""
+    import kitti_lang.replay.run as run
+    import kitti_lang.viz as viz
+
+    ann = _fake_annotations(real_copy)
+    monkeypatch.setattr(run, "load_annotations", lambda seq, path=None: ann)
+
+    class Interrupted:
+        def __init__(self, *a, **k):
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(viz, "RerunLogger", Interrupted)
+    monkeypatch.setattr(run, "run_episode", lambda *a, **k: pytest.fail("a route ran"))
+    _no_map(monkeypatch)
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    (runs / "latest").symlink_to("previous-run")
+    code, out, err = run_cli(capsys, "replay", "--seq", "00", "--root", real_copy, "--out", runs,
+                             "--rerun", tmp_path / "rec.rrd")
+    assert code == 130 and "interrupted" in err and "Traceback" not in err, out + err
+    (d,) = [p for p in runs.iterdir() if p.name.startswith("00-")]
+    assert json.loads((d / "summary.json").read_text())["status"] == "partial (0 of 3 routes; interrupted)"
+    assert os.readlink(runs / "latest") == "previous-run"
+
+
 def test_failed_replay_is_marked_partial_and_complete_run_moves_latest(capsys, tmp_path, monkeypatch, real_copy):
     import kitti_lang.replay.run as run
     from kitti_lang.errors import KittiLangError

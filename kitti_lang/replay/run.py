@@ -187,18 +187,18 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     nle_check = {t.route_id: enc.encode_many([t.instruction])[0].as_json() for t in tasks}  # NLE vs rule parser per route
     out = out_dir(req.out, seq.seq)
     logger = None
-    if req.rerun:
-        from kitti_lang.viz import RerunLogger
-
-        logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq.seq}",
-                             spec=predictor.spec)
-        xyz, cls, _ = db.points_world()
-        logger.log_map(np.asarray(xyz), np.asarray(cls))
-        for task in tasks:  # every route's ground truth from the start (dimmed until it runs)
-            logger.log_route(task.gt_route_xy, task.route_id, task.gt_waypoints_xy)
     results = []
     offset = 0  # global step index: the routes follow each other on one step timeline, without gaps
-    try:
+    try:  # from the run folder's creation on, an interruption leaves a summary saying what was done
+        if req.rerun:
+            from kitti_lang.viz import RerunLogger
+
+            logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq.seq}",
+                                 spec=predictor.spec)
+            xyz, cls, _ = db.points_world()
+            logger.log_map(np.asarray(xyz), np.asarray(cls))
+            for task in tasks:  # every route's ground truth from the start (dimmed until it runs)
+                logger.log_route(task.gt_route_xy, task.route_id, task.gt_waypoints_xy)
         for i, task in enumerate(tasks):
             res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
             if task.route_id in uncovered and not res.success:
