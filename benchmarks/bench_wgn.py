@@ -31,7 +31,7 @@ def main(argv=None) -> int:
 
     from kitti_lang.bev import BevSpec
     from kitti_lang.waypoint import WaypointPredictor
-    from kitti_lang.waypoint.roads import TOKENS
+    from kitti_lang.language.tokens import TOKENS
     from kitti_lang.waypoint.toy import ToyRenderer, grid_town, lane_poses
 
     spec = BevSpec()

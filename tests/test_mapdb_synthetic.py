@@ -21,7 +21,7 @@ WORLDS = {"twin": "00", "town": "town2"}
 def twin(request, tmp_path_factory):
     build = pytest.importorskip("kitti_lang.synth.build", reason="the synthetic worlds (kitti_lang.synth) are not built yet")
     from kitti_lang.sources import SourceInfo
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth.roadgraph import RoadGraph
 
     kind, name = request.param, WORLDS[request.param]
     root = tmp_path_factory.mktemp(kind)

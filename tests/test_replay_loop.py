@@ -16,7 +16,7 @@ from kitti_lang.sources import SourceInfo
 @pytest.fixture(scope="module")
 def small_town(small_town_root):
     from kitti_lang.mapdb import MapDB
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth.roadgraph import RoadGraph
 
     root = small_town_root
     seq = KittiSequence(root, "small")
@@ -55,7 +55,7 @@ def test_wrong_instruction_is_a_wrong_turn(small_town, wgn):
     flipped = ["L" if t == "R" else "R" if t == "L" else t for t in route.encoding]
     calls = _CallLog()
     res = run_episode(db, wgn, route_task(route, xy, flipped), ReplaySettings(seed=5), logger=calls, step_offset=100)
-    assert not res.success and res.failure in ("wrong turn", "no plan", "off map", "stuck")
+    assert not res.success and res.failure in ("wrong turn", "no plan", "stuck")
     # what the logger and steps.csv see: the failure on the step where it happened, global step indices, the
     # judge's distance on the logged step, and the outcome after the last step
     assert [r["failure"] for r in res.records] == [""] * (len(res.records) - 1) + [res.failure]
@@ -97,7 +97,7 @@ def test_replay_cli_with_own_instruction_writes_outputs_and_recording(small_town
     import json
 
     from kitti_lang.cli import main
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth.roadgraph import RoadGraph
 
     seq = KittiSequence(small_town_root, "small")
     xy = seq.velo2world("gt")[:, :2, 3]

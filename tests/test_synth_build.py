@@ -14,7 +14,7 @@ from kitti_lang.data.check import check_sequence
 from kitti_lang.data.kitti import KittiSequence
 from kitti_lang.frames import transform_points
 from kitti_lang.synth.build import build_town, build_twin, ensure_twin
-from kitti_lang.synth.roadgraph import RoadGraph
+from kitti_lang.truth.roadgraph import RoadGraph
 from kitti_lang.synth.town import TownSettings
 
 SMALL_TOWN = TownSettings(seed=11, size_m=160)

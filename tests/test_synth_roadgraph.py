@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from kitti_lang.errors import DataError
-from kitti_lang.synth.roadgraph import RoadGraph, point_at_distance
+from kitti_lang.truth.polyline import point_at_distance
+from kitti_lang.truth.roadgraph import RoadGraph
 from kitti_lang.synth.town import TownSettings, coverage_route, make_town, town_road_graph
 
 

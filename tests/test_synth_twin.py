@@ -11,7 +11,7 @@ from kitti_lang.config import bundled_kitti_dir
 from kitti_lang.data.kitti import KittiSequence, read_calib, read_poses
 from kitti_lang.frames import cam2world_to_velo2world
 from kitti_lang.synth.build import build_twin
-from kitti_lang.synth.roadgraph import RoadGraph
+from kitti_lang.truth.roadgraph import RoadGraph
 from kitti_lang.synth.scenery import SENSOR_HEIGHT, GroundModel
 from kitti_lang.synth.twin import TwinSettings, twin_road_graph
 

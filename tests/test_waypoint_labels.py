@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 
 from kitti_lang.bev import BevSpec
-from kitti_lang.synth.roadgraph import Node, Road, RoadGraph
+from kitti_lang.truth.roadgraph import Node, Road, RoadGraph
 from kitti_lang.waypoint.metrics import judge, judge_roads
-from kitti_lang.waypoint.roads import TOKENS, goal_of, local_roads, resolve_option, scene_of
+from kitti_lang.language.tokens import TOKENS
+from kitti_lang.truth.labels import goal_of, local_roads, resolve_option, scene_of
 
 SPEC = BevSpec()
 

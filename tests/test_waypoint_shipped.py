@@ -21,7 +21,7 @@ def unseen(small_town_root):
     from kitti_lang.data.kitti import KittiSequence
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import SourceInfo
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth.roadgraph import RoadGraph
 
     root = small_town_root
     db = MapDB.for_sequence(KittiSequence(root, "small"), SourceInfo("town", "small", root, "--root"), poses="gt",

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from kitti_lang.bev import BevSpec
-from kitti_lang.synth.roadgraph import Node, Road, RoadGraph
+from kitti_lang.truth.roadgraph import Node, Road, RoadGraph
 from kitti_lang.waypoint.dataset import (World, _lanes, dataset_key, junction_skew_deg, sample_world, skewed_lanes,
                                          toy_world)
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings

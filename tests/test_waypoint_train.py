@@ -13,7 +13,7 @@ from kitti_lang.waypoint import checkpoint
 from kitti_lang.waypoint.dataset import WgnData, cached_world_data, sample_world, toy_world
 from kitti_lang.waypoint.evaluate import judge_dataset
 from kitti_lang.waypoint.predictor import Prediction, SceneInfo, WaypointPredictor
-from kitti_lang.waypoint.roads import TOKENS
+from kitti_lang.language.tokens import TOKENS
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings, preset
 from kitti_lang.waypoint.train import train_net
 

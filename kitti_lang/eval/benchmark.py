@@ -47,10 +47,10 @@ def _world(town: str):
     """(MapDB, RoadGraph, data root) of a town, cached per worker process."""
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth import load_road_graph
 
     sq, info = open_sequence(town)
-    graph = RoadGraph.load(sq.root / "sequences" / sq.seq / "roadgraph.json")
+    graph = load_road_graph(sq)
     return MapDB.for_sequence(sq, info, poses="gt"), graph, info
 
 

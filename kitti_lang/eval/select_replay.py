@@ -103,10 +103,10 @@ def world_tasks(name: str, town_counts: dict[int, int], route_seed: int = 0) -> 
         return [(r.model_dump(mode="json"), None) for r in load_annotations(name).routes]
     from kitti_lang.eval.routes import town_routes
     from kitti_lang.sources import open_sequence
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth import load_road_graph
 
     sq, _ = open_sequence(name)
-    graph = RoadGraph.load(sq.root / "sequences" / sq.seq / "roadgraph.json")
+    graph = load_road_graph(sq)
     return [(r.model_dump(mode="json"), xy) for r, xy in town_routes(name, graph, seed=route_seed, counts=town_counts)]
 
 

@@ -186,14 +186,14 @@ def evaluate_points(db, graph, predictor, points: list[DecisionPoint], settings:
 
 def road_graph_for(seq_obj, info):
     """The twin road graph of a sequence (the twin itself when the data is synthetic)."""
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth import load_road_graph
 
-    root = seq_obj.root
     if info.kind == "kitti":
+        from kitti_lang.data.kitti import KittiSequence
         from kitti_lang.synth.build import ensure_twin
 
-        root = ensure_twin(seq_obj.seq)
-    return RoadGraph.load(root / "sequences" / seq_obj.seq / "roadgraph.json")
+        seq_obj = KittiSequence(ensure_twin(seq_obj.seq), seq_obj.seq)
+    return load_road_graph(seq_obj)
 
 
 def sweep_job(job: tuple[str, str, dict, str | None, str | None]) -> tuple[list[dict], dict]:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kitti_lang.waypoint.roads import TOKENS
+from kitti_lang.language.tokens import TOKENS
 
 PAPER_TABLE_VI = {0: 100.0, 10: 95.8, 20: 93.3, 30: 88.3, 40: 85.0, 50: 79.1, 60: 79.1}
 NOTES_RE = re.compile(r"<!-- notes:start -->.*?<!-- notes:end -->", re.S)

@@ -103,6 +103,20 @@ def strip_signal(token: str) -> str:
     return token[1:] if token.startswith("T") else token
 
 
+SIDE: dict[str, str] = {"L": "left", "NL": "left", "R": "right", "NR": "right"}  # the side a token is about
+ASKS_FOR: dict[str, str] = {"L": "left", "R": "right", "NL": "straight", "NR": "straight"}  # the branch it takes
+
+
+def side_of(token: str) -> str:
+    """The side (``left`` / ``right``) a token is about: the side turned to (L, TR) or passed (NL, TNR)."""
+    return SIDE[strip_signal(token)]
+
+
+def branch_asked(token: str) -> str:
+    """The branch a token takes at a junction that offers its side: ``left`` / ``right`` (turns) or ``straight``."""
+    return ASKS_FOR[strip_signal(token)]
+
+
 def _tok(side: str, straight: bool, signal: bool) -> str:
     return ("T" if signal else "") + ("N" if straight else "") + side
 

@@ -10,10 +10,10 @@ step is kept in the world and followed through the junction (``commit_steps``, `
 the car the scene head loses the junction and the waypoint can flip to another branch.
 
 The loop sees only the map database (scans + labels + poses) and the instruction's tokens. The ground
-truth (route polyline and waypoints from the annotation) is used only by the judge, to end an episode:
-success when every ground-truth waypoint has been passed in order (the last one is the destination);
-failures ``wrong turn`` (further than ``off_route_m`` from the ground-truth route), ``off map`` (no
-observed map around the ego), ``no plan`` (the planner failed ``max_plan_failures`` steps in a row),
+truth (route polyline and waypoints from the annotation) is read only by the judge
+(:mod:`kitti_lang.replay.judge`), to end an episode: success when every ground-truth waypoint has been
+passed in order (the last one is the destination); failures ``wrong turn`` (further than ``off_route_m``
+from the ground-truth route), ``no plan`` (the planner failed ``max_plan_failures`` steps in a row),
 ``stuck`` (no progress for ``stuck_steps`` steps) and ``step limit``.
 """
 
@@ -30,8 +30,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from kitti_lang.frames import world2ego_points_2d
 from kitti_lang.language.tokens import strip_signal
 from kitti_lang.planning import PlannerSettings, advance_along, free_space, plan
+from kitti_lang.replay.judge import Judge
 from kitti_lang.replay.pointer import Perception, PointerSettings, TokenPointer
-from kitti_lang.waypoint.roads import distance_to
 
 FINAL_TOKEN = "NL"  # after the last token: keep going straight to the destination
 
@@ -198,6 +198,150 @@ def _ego2world(x, y, yaw, dx, dy, dyaw):
     return x + c * dx - s * dy, y + s * dx + c * dy, (yaw + dyaw + math.pi) % (2 * math.pi) - math.pi
 
 
+@dataclass
+class Commitment:
+    """The waypoint kept in the world through a junction: for ``token``, at world (x, y), kept ``steps`` steps."""
+
+    token: str
+    x: float
+    y: float
+    steps: int = 0
+
+
+@dataclass
+class EpisodeState:
+    """What the loop carries from one step to the next (the judge keeps its own)."""
+
+    x: float
+    y: float
+    yaw: float
+    trajectory: list = field(default_factory=list)  # (x, y, yaw) after every move, the start first
+    distance_m: float = 0.0
+    plan_failures: int = 0  # failed plans in a row
+    failure: str = "step limit"
+    records: list = field(default_factory=list)
+    committed: Commitment | None = None
+    armed: bool = True  # a new commitment needs the junction out of commit range first
+
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        return self.x, self.y, self.yaw
+
+
+@dataclass(frozen=True)
+class Decision:
+    """Where the car plans to this step and why: the token, the network's prediction for it, the goal (ego
+    frame), whether the car holds its lane, the committed point, the choice distances and the pointer event."""
+
+    token: str
+    pred: object
+    goal: np.ndarray
+    held: bool
+    commit: np.ndarray | None
+    choice: tuple[float, float] | None
+    event: object
+
+
+PLANNER_SEED_STRIDE = 100_003  # a prime above any episode's step count: no two (seed, step) pairs share a seed
+
+
+def planner_seed(seed: int, step: int) -> int:
+    """The RRT* seed of one step: fixed by the replay seed and the step, so a replay repeats exactly."""
+    return seed * PLANNER_SEED_STRIDE + step
+
+
+def _perceive(db, predictor, st: EpisodeState) -> tuple[np.ndarray, np.ndarray]:
+    """The map database at the pose: the semantic BEV (the planner's) and the network's input (the same BEV,
+    or the occupancy BEV for a network without semantics)."""
+    spec = predictor.spec
+    bev = db.bev(st.x, st.y, st.yaw, spec)
+    net_in = db.occupancy(st.x, st.y, st.yaw, spec) if predictor.input_kind != "semantic" else bev
+    return bev, net_in
+
+
+def _choose_goal(predictor, pointer: TokenPointer, net_in, st: EpisodeState, step: int, s: ReplaySettings) -> Decision:
+    """The pointer sees where the car is and what the scene head says here (a consumed token means the waypoint
+    is predicted again for the next one: rare, once per junction); then the goal of this step: the network's
+    waypoint, held in the lane on the approach to a turn, or the point committed to through a junction."""
+    token = pointer.current or FINAL_TOKEN
+    pred = predictor.predict(net_in, token)
+    seen = _perception(pred.scene)
+    choice = alts = None
+    wants_choice = pointer.wants_choice(seen)
+    if wants_choice or _holding(pred, token, s):
+        alts = _alternatives(predictor, net_in)
+    if wants_choice:
+        # is there a choice to make here? the network's waypoints for turning and for the other tokens
+        seen, choice = _with_choices(seen, alts, s.pointer.choice_min_wp_m)
+    ev = pointer.update(step, st.x, st.y, st.yaw, seen)
+    if ev is not None and (pointer.current or FINAL_TOKEN) != token:
+        token = pointer.current or FINAL_TOKEN
+        pred = predictor.predict(net_in, token)
+    goal, held = _approach_goal(predictor, net_in, pred, token, s, alts)
+    commit = _commitment(st, pred, token, held, s)
+    if commit is not None and not held:
+        goal = commit
+    return Decision(token, pred, goal, held, commit, choice, ev)
+
+
+def _commitment(st: EpisodeState, pred, token: str, held: bool, s: ReplaySettings) -> np.ndarray | None:
+    """Through a junction: the waypoint of the step where the junction centre came within ``commit_m``, kept in
+    the world (the network's waypoint flips between branches while the car is inside the junction). Returns
+    the kept point in the ego frame while it holds (None otherwise); updates ``st.committed`` / ``st.armed``."""
+    if s.commit_m is None:
+        return None
+    wp = np.asarray(pred.waypoint_ego, np.float64)
+    commit = None
+    near = pred.scene.junction_ahead >= s.pointer.junction_prob and float(pred.scene.junction_dist_m) <= s.commit_m
+    kept = st.committed
+    if kept is not None:
+        c = world2ego_points_2d(np.array([[kept.x, kept.y]]), st.x, st.y, st.yaw)[0]
+        if kept.token != token or c[0] < s.commit_min_ahead_m or kept.steps >= s.commit_steps:
+            st.committed = None
+        else:
+            kept.steps += 1
+            commit = c
+    elif near and st.armed and not held and float(wp[0]) >= s.commit_min_ahead_m:
+        wx, wy, _ = _ego2world(st.x, st.y, st.yaw, float(wp[0]), float(wp[1]), 0.0)
+        st.committed, st.armed = Commitment(token, wx, wy, 0), False
+    if not near and st.committed is None:
+        st.armed = True
+    return commit
+
+
+def _record(st: EpisodeState, step: int, step_offset: int, pointer: TokenPointer, d: Decision, res, ms) -> dict:
+    """One row of steps.csv (keys = its columns, documented in the README): the pose at the start of the step
+    (where the BEV was queried), world frame; waypoint, hold and commit points in the ego frame."""
+    pred = d.pred
+    rec = {"step": step_offset + step, "route_step": step, "x_world_m": st.x, "y_world_m": st.y, "yaw_world_rad": st.yaw,
+           "token": d.token, "tokens_consumed": pointer.index, "wp_x_ego_m": float(pred.waypoint_ego[0]),
+           "wp_y_ego_m": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
+           "plan_len_m": res.length_m, "ms_bev": ms[0], "ms_wgn": ms[1],
+           "ms_plan": ms[2], "plan_notes": "; ".join(res.notes), **{f"scene_{k}": v for k, v in pred.scene.as_dict().items()}}
+    if d.commit is not None:
+        rec["commit_x_ego_m"], rec["commit_y_ego_m"] = round(float(d.commit[0]), 2), round(float(d.commit[1]), 2)
+    if d.held:
+        rec["hold_x_ego_m"], rec["hold_y_ego_m"] = round(float(d.goal[0]), 2), round(float(d.goal[1]), 2)
+    if d.choice is not None:
+        rec["choice_left_m"], rec["choice_right_m"] = round(d.choice[0], 2), round(d.choice[1], 2)
+    if d.event is not None:
+        ev = d.event
+        rec["pointer_event"] = f"{ev.manoeuvre} ({'consumed ' + ev.token if ev.consumed else 'kept ' + str(ev.token)})"
+    rec["failure"] = ""
+    return rec
+
+
+def _move(st: EpisodeState, res, free, s: ReplaySettings) -> float:
+    """Drive ``step_m`` along the plan (pure pursuit); returns the distance moved."""
+    dx, dy, dyaw = pure_pursuit(res.path, s.step_m, s.lookahead_m, free)
+    nx, ny, nyaw = _ego2world(st.x, st.y, st.yaw, dx, dy, dyaw)
+    moved = math.hypot(nx - st.x, ny - st.y)
+    st.distance_m += moved
+    st.x, st.y, st.yaw = nx, ny, nyaw
+    st.trajectory.append((st.x, st.y, st.yaw))
+    return moved
+
+
 def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger=None, step_offset: int = 0) -> EpisodeResult:
     """Drive one route closed-loop. The map database (``db.bev`` / ``db.occupancy`` at the virtual pose) is
     the only view of the world. The planner always plans on the semantic BEV (drivable = road + lane
@@ -205,138 +349,62 @@ def run_episode(db, predictor, task: RouteTask, settings: ReplaySettings, logger
     global step index (``step`` of the records and the recording's timeline; ``route_step`` counts from 1 per
     route) so several routes can share one recording. The logger sees the route begin, every step after the
     judge has ruled on it (so the step's record holds ``gt_waypoints_passed``, ``dist_to_route_m`` and
-    ``failure``), the trajectory as it grows, and the outcome; what it logs never feeds back into the loop."""
+    ``failure``), the trajectory as it grows, and the outcome; what it logs never feeds back into the loop.
+
+    Each step: perceive (map -> BEV) -> choose the goal (network, pointer, hold / commit) -> plan (RRT*) ->
+    move (pure pursuit) -> the judge rules (:class:`~kitti_lang.replay.judge.Judge`)."""
     from kitti_lang.viz import NullLogger
 
     logger = logger or NullLogger()
     spec = predictor.spec
-    occupancy_input = predictor.input_kind != "semantic"
     s = settings
     pointer = TokenPointer(list(task.tokens), s.pointer, require_choice=True)
-    x, y, yaw = task.start
-    traj = [(x, y, yaw)]
-    length = float(np.linalg.norm(np.diff(task.gt_route_xy, axis=0), axis=1).sum())
-    max_steps = int(s.step_budget_factor * length / s.step_m) + 20
-    k = 0  # next ground-truth waypoint
-    fails = stuck = 0
-    failure, records, dist = "step limit", [], 0.0
+    judge = Judge(task, s)
+    st = EpisodeState(*task.start)
+    st.trajectory.append(st.pose)
     step = 0
-    committed = None  # (token, world x, world y, steps): the waypoint kept through a junction
-    armed = True  # a new commitment needs the junction out of commit range first
     logger.begin_route(step_offset + 1, task.route_id, task.instruction, list(task.tokens), task.gt_route_xy,
                        task.gt_waypoints_xy)
-    for step in range(1, max_steps + 1):
+    for step in range(1, judge.max_steps + 1):
         t0 = time.perf_counter()
-        bev = db.bev(x, y, yaw, spec)
-        net_in = db.occupancy(x, y, yaw, spec) if occupancy_input else bev
+        bev, net_in = _perceive(db, predictor, st)
         t1 = time.perf_counter()
-        token = pointer.current or FINAL_TOKEN
-        pred = predictor.predict(net_in, token)
-        # the pointer sees where the car is and what the scene head says here; a consumed token means the
-        # waypoint is predicted again for the next one (rare: once per junction)
-        seen = _perception(pred.scene)
-        choice = alts = None
-        wants_choice = pointer.wants_choice(seen)
-        if wants_choice or _holding(pred, token, s):
-            alts = _alternatives(predictor, net_in)
-        if wants_choice:
-            # is there a choice to make here? the network's waypoints for turning and for the other tokens
-            seen, choice = _with_choices(seen, alts, s.pointer.choice_min_wp_m)
-        ev = pointer.update(step, x, y, yaw, seen)
-        if ev is not None and (pointer.current or FINAL_TOKEN) != token:
-            token = pointer.current or FINAL_TOKEN
-            pred = predictor.predict(net_in, token)
-        goal, held = _approach_goal(predictor, net_in, pred, token, s, alts)
-        # through a junction: the waypoint of the step where the junction centre came within commit_m, kept in
-        # the world (the network's waypoint flips between branches while the car is inside the junction)
-        wp = np.asarray(pred.waypoint_ego, np.float64)
-        commit = None
-        if s.commit_m is not None:
-            near = (pred.scene.junction_ahead >= s.pointer.junction_prob
-                    and float(pred.scene.junction_dist_m) <= s.commit_m)
-            if committed is not None:
-                c = world2ego_points_2d(np.array([committed[1:3]]), x, y, yaw)[0]
-                if committed[0] != token or c[0] < s.commit_min_ahead_m or committed[3] >= s.commit_steps:
-                    committed = None
-                else:
-                    committed = (*committed[:3], committed[3] + 1)
-                    commit = c
-            elif near and armed and not held and float(wp[0]) >= s.commit_min_ahead_m:
-                wx, wy, _ = _ego2world(x, y, yaw, float(wp[0]), float(wp[1]), 0.0)
-                committed, armed = (token, wx, wy, 0), False
-            if not near and committed is None:
-                armed = True
-        if commit is not None and not held:
-            goal = commit
+        d = _choose_goal(predictor, pointer, net_in, st, step, s)
         t2 = time.perf_counter()
         free = free_space(bev, s.planner, spec)
-        res = plan(bev, goal, settings=s.planner, spec=spec, seed=s.seed * 100_003 + step, free=free)
+        res = plan(bev, d.goal, settings=s.planner, spec=spec, seed=planner_seed(s.seed, step), free=free)
         t3 = time.perf_counter()
-        # one row of steps.csv (keys = its columns, documented in the README): the pose at the start of the
-        # step (where the BEV was queried), world frame; waypoint, hold and commit points in the ego frame
-        rec = {"step": step_offset + step, "route_step": step, "x_world_m": x, "y_world_m": y, "yaw_world_rad": yaw,
-               "token": token, "tokens_consumed": pointer.index, "wp_x_ego_m": float(pred.waypoint_ego[0]),
-               "wp_y_ego_m": float(pred.waypoint_ego[1]), "plan_status": res.status, "plan_reason": res.reason,
-               "plan_len_m": res.length_m, "ms_bev": 1e3 * (t1 - t0), "ms_wgn": 1e3 * (t2 - t1),
-               "ms_plan": 1e3 * (t3 - t2), "plan_notes": "; ".join(res.notes), **{f"scene_{k}": v for k, v in pred.scene.as_dict().items()}}
-        if commit is not None:
-            rec["commit_x_ego_m"], rec["commit_y_ego_m"] = round(float(commit[0]), 2), round(float(commit[1]), 2)
-        if held:
-            rec["hold_x_ego_m"], rec["hold_y_ego_m"] = round(float(goal[0]), 2), round(float(goal[1]), 2)
-        if choice is not None:
-            rec["choice_left_m"], rec["choice_right_m"] = round(choice[0], 2), round(choice[1], 2)
-        if ev is not None:
-            rec["pointer_event"] = f"{ev.manoeuvre} ({'consumed ' + ev.token if ev.consumed else 'kept ' + str(ev.token)})"
-        rec["failure"] = ""
+        rec = _record(st, step, step_offset, pointer, d, res, (1e3 * (t1 - t0), 1e3 * (t2 - t1), 1e3 * (t3 - t2)))
+        wp = np.asarray(d.pred.waypoint_ego)
         if res.status == "failed":
-            fails += 1
-            records.append(rec)
-            if fails >= s.max_plan_failures:
-                failure = rec["failure"] = "no plan"
-            logger.log_step(step_offset + step, (x, y, yaw), bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
-            if failure == "no plan":
+            st.plan_failures += 1
+            st.records.append(rec)
+            if st.plan_failures >= s.max_plan_failures:
+                st.failure = rec["failure"] = "no plan"
+            logger.log_step(step_offset + step, st.pose, bev, wp, res.path, d.token, rec)
+            if st.failure == "no plan":
                 break
             continue
-        fails = 0
-        dx, dy, dyaw = pure_pursuit(res.path, s.step_m, s.lookahead_m, free)
-        nx, ny, nyaw = _ego2world(x, y, yaw, dx, dy, dyaw)
-        moved = math.hypot(nx - x, ny - y)
-        dist += moved
-        x, y, yaw = nx, ny, nyaw
-        traj.append((x, y, yaw))
-        stuck = stuck + 1 if moved < 0.2 * s.step_m else 0
-        p = np.array([x, y])
-        while k < len(task.gt_waypoints_xy) and np.linalg.norm(p - task.gt_waypoints_xy[k]) <= s.waypoint_radius_m:
-            k += 1
-        rec["gt_waypoints_passed"] = k
-        off = float(distance_to(task.gt_route_xy, p)[0])
-        rec["dist_to_route_m"] = off
-        records.append(rec)
-        verdict = None  # the judge: None = drive on, "" = success, else the failure
-        if k == len(task.gt_waypoints_xy):
-            verdict = ""
-        elif off > s.off_route_m:
-            verdict = "wrong turn"
-        elif not getattr(db, "observed_near", lambda *a: True)(x, y):
-            verdict = "off map"
-        elif stuck >= s.stuck_steps:
-            verdict = "stuck"
-        elif step == max_steps:
-            verdict = "step limit"
-        if verdict is not None:
-            failure = rec["failure"] = verdict
+        st.plan_failures = 0
+        moved = _move(st, res, free, s)
+        ruling = judge.rule(step, st.x, st.y, moved)
+        rec["gt_waypoints_passed"] = ruling.waypoints_passed
+        rec["dist_to_route_m"] = ruling.dist_to_route_m
+        st.records.append(rec)
+        if ruling.verdict is not None:
+            st.failure = rec["failure"] = ruling.verdict
         # logged after the judge, so the recording holds gt_waypoints_passed, dist_to_route_m and the failure
         pose = (rec["x_world_m"], rec["y_world_m"], rec["yaw_world_rad"])  # the step's start (x, y moved on)
-        logger.log_step(step_offset + step, pose, bev, np.asarray(pred.waypoint_ego), res.path, token, rec)
-        logger.log_trajectory(np.array(traj)[:, :2])
-        if verdict is not None:
+        logger.log_step(step_offset + step, pose, bev, wp, res.path, d.token, rec)
+        logger.log_trajectory(np.array(st.trajectory)[:, :2])
+        if ruling.verdict is not None:
             break
-    if records and records[-1]["failure"] != failure:  # a step limit reached on a failed plan
-        records[-1]["failure"] = failure
-    logger.end_route(step_offset + step, task.route_id, failure == "", failure, traj[-1])
+    if st.records and st.records[-1]["failure"] != st.failure:  # a step limit reached on a failed plan
+        st.records[-1]["failure"] = st.failure
+    logger.end_route(step_offset + step, task.route_id, st.failure == "", st.failure, st.trajectory[-1])
     return EpisodeResult(
-        route_id=task.route_id, instruction=task.instruction, tokens=list(task.tokens), success=failure == "",
-        failure=failure, steps=step, distance_m=dist, waypoints_passed=k, waypoints_total=len(task.gt_waypoints_xy),
-        tokens_consumed=pointer.index, trajectory=np.array(traj), records=records,
-        gt_tokens=[t for t in task.gt_tokens if t],
+        route_id=task.route_id, instruction=task.instruction, tokens=list(task.tokens), success=st.failure == "",
+        failure=st.failure, steps=step, distance_m=st.distance_m, waypoints_passed=judge.passed,
+        waypoints_total=judge.waypoints_total, tokens_consumed=pointer.index, trajectory=np.array(st.trajectory),
+        records=st.records, gt_tokens=[t for t in task.gt_tokens if t],
         pointer_events=[ev.__dict__ for ev in pointer.events])

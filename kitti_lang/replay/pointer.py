@@ -60,7 +60,7 @@ from dataclasses import dataclass, field
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from kitti_lang.language.tokens import strip_signal
+from kitti_lang.language.tokens import branch_asked, side_of, strip_signal
 
 
 class PointerSettings(BaseModel):
@@ -72,10 +72,14 @@ class PointerSettings(BaseModel):
                                   "steps of the passage: a single flicker of a branch under the car (the scene head "
                                   "close to the junction centre) is not a branch")
     enter_m: float = Field(20.0, description="open a passage when a junction is perceived this close ahead")
+    behind_m: float = Field(4.0, ge=0, description="... or at most this far behind the ego (the scene head still "
+                            "sees the junction centre just after the car has passed it)")
     exit_m: float = Field(12.0, description="close it this far past the last close sighting")
     exit_steps: int = Field(4, description="... or after this many steps without a junction in view")
     turn_deg: float = Field(45.0, description="heading change that makes a passage a turn")
     settled_deg: float = Field(4.0, description="heading change per step below which a turn is complete")
+    straight_deg: float = Field(10.0, ge=0, description="a passage that has turned less than this in all is not "
+                                "halfway into a bend, and may close once the junction is out of view")
     turn_exit_m: float = Field(8.0, description="a turn is not complete while the junction is perceived this close ahead")
     choice_m: float = Field(10.0, description="a turn waypoint this far from another token's waypoint shows a choice")
     choice_min_wp_m: float = Field(8.0, ge=0, description="... where both waypoints lie at least this far from the ego: "
@@ -88,6 +92,8 @@ class PointerSettings(BaseModel):
     choice_turned_deg: float = Field(20.0, description="... while the heading is within this of the opening one")
     choice_ahead_m: float = Field(8.0, description="... or the junction is still this far ahead (an approach road that "
                                   "bends into the junction turns the car before it gets there)")
+    bearing_min_m: float = Field(4.0, ge=0, description="a sighting votes for the branch followed only once the car "
+                                 "is this far from where it was made (nearer, the direction to the car is noise)")
     branch_band_deg: tuple[float, float] | None = Field(
         (20.0, 70.0), description="a heading change inside this band is ambiguous (a shallow junction, a bend in "
         "the road straight on): the manoeuvre is the branch whose approach waypoint the car drove toward "
@@ -140,6 +146,9 @@ class PointerEvent:
     choices: tuple[int, int, int] | None = None  # approach sightings, those with a left / right choice (None: not computed)
 
 
+UNKNOWN_RATE_DEG = 180.0  # the heading change per step on a passage's first step (no previous heading): not settled
+
+
 def _angle_diff(a: float, b: float) -> float:
     return (a - b + math.pi) % (2 * math.pi) - math.pi
 
@@ -169,7 +178,7 @@ class TokenPointer:
     def update(self, step: int, x: float, y: float, yaw: float, seen: Perception) -> PointerEvent | None:
         """Feed one step (pose after the step, perception at that pose); returns the closed passage, if any."""
         s = self.settings
-        close = seen.junction >= s.junction_prob and -4.0 <= seen.junction_dist_m <= s.enter_m
+        close = seen.junction >= s.junction_prob and -s.behind_m <= seen.junction_dist_m <= s.enter_m
         if self.passage is None:
             if close:
                 self.passage = Passage((x, y), yaw, (x, y))
@@ -184,9 +193,9 @@ class TokenPointer:
             p.unseen_steps += 1
         past = math.hypot(x - p.last_close_xy[0], y - p.last_close_xy[1])
         turned = abs(math.degrees(_angle_diff(yaw, p.start_yaw)))
-        rate = abs(math.degrees(_angle_diff(yaw, p.last_yaw))) if p.last_yaw is not None else 180.0
+        rate = abs(math.degrees(_angle_diff(yaw, p.last_yaw))) if p.last_yaw is not None else UNKNOWN_RATE_DEG
         p.last_yaw = yaw
-        settled = (turned < 10 or turned > s.turn_deg) and rate < s.settled_deg  # not halfway into a bend
+        settled = (turned < s.straight_deg or turned > s.turn_deg) and rate < s.settled_deg  # not halfway into a bend
         # a completed turn closes at once (the next junction may already be in view), but not while the
         # junction is still perceived just ahead: a diagonal line through a wide junction settles briefly
         # at about 45 degrees halfway through the turn
@@ -221,7 +230,7 @@ class TokenPointer:
         votes = {"left": 0, "straight": 0, "right": 0}
         n = 0
         for sx, sy, bl, bnl, br, bnr in self.passage.branch_bearings:
-            if math.hypot(x - sx, y - sy) < 4.0:
+            if math.hypot(x - sx, y - sy) < self.settings.bearing_min_m:
                 continue
             d = math.atan2(y - sy, x - sx)
             off = {"left": abs(_angle_diff(d, bl)), "right": abs(_angle_diff(d, br)),
@@ -241,7 +250,7 @@ class TokenPointer:
             # straight on)? A branch against the token does not override the heading change
             followed = self._branch_followed(x, y)
             side = "left" if dyaw > 0 else "right"
-            wanted = {"L": "left", "R": "right", "NL": "straight", "NR": "straight"}.get(strip_signal(self.current or ""))
+            wanted = branch_asked(self.current) if self.current else None
             if followed == wanted and followed in ("straight", side):
                 manoeuvre = followed
         offered = tuple(b for b in ("left", "straight", "right") if getattr(p, b) >= s.branch_prob
@@ -252,7 +261,7 @@ class TokenPointer:
         chose = True
         if self.require_choice and token is not None:
             # the side the token is about: the turn executed (L / R), or the side passed (NL / NR)
-            side = {"L": "left", "NL": "left", "R": "right", "NR": "right"}[strip_signal(token)]
+            side = side_of(token)
             chose = p.sightings >= s.choice_min_sightings and \
                 choices[1 if side == "left" else 2] > s.choice_share * p.sightings
         consumed = token is not None and chose and self._matches(token, manoeuvre, offered, signal)
@@ -267,7 +276,7 @@ class TokenPointer:
     def _matches(token: str, manoeuvre: str, offered: tuple[str, ...], signal: bool) -> bool:
         at_signal = token.startswith("T")
         core = strip_signal(token)
-        side = {"L": "left", "R": "right", "NL": "left", "NR": "right"}[core]
+        side = side_of(token)
         if core in ("L", "R"):
             # An executed turn consumes TL/TR too: the network only turns under TL at a signal it sees,
             # and a missed signal sighting must not leave the pointer behind the car.

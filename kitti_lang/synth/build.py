@@ -34,6 +34,7 @@ import numpy as np
 from kitti_lang.config import bundled_kitti_dir, cache_dir, load_sequences, stable_hash
 from kitti_lang.errors import ConfigError, DataError
 from kitti_lang.synth.writer import claim_output, require_same_build
+from kitti_lang.truth.roadgraph import FILE_NAME as ROAD_GRAPH_FILE
 
 GENERATOR_VERSION = "synth-1"
 TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
@@ -270,7 +271,7 @@ def build_twin(seq: str, out_root: str | Path, frames: slice | None = None, seed
         w.copy_calib(files["calib"])
         w.copy_times(files["times"])
         w.copy_poses(files["poses"])
-        graph.save(w.seq_dir / "roadgraph.json")
+        graph.save(w.seq_dir / ROAD_GRAPH_FILE)
         t_cast = _simulate(world, sim_poses, sel, w, progress, f"twin {seq}: simulating scans", lidar, workers)
     except BaseException:
         w.abort()
@@ -331,7 +332,7 @@ def build_town(name: str, out_root: str | Path, town=None, frames: slice | None 
         w.copy_calib(files["calib"])
         w.write_times(np.arange(len(cam2world)) / st.rate_hz)
         (w.root / "poses" / f"{name}.txt").write_text(text)
-        graph.save(w.seq_dir / "roadgraph.json")
+        graph.save(w.seq_dir / ROAD_GRAPH_FILE)
         t_cast = _simulate(world, velo2world, sel, w, progress, f"town {name}: simulating scans", lidar, workers)
     except BaseException:
         w.abort()
@@ -390,7 +391,7 @@ def _write_info(w, kind, n_frames, graph, world, seconds, models, seed, sel, ext
     w.commit()
     rep.root = w.root
     rep.files = [str(p) for p in (w.seq_dir / "velodyne", w.seq_dir / "labels", w.seq_dir / "calib.txt", w.seq_dir / "times.txt",
-                                  w.root / "poses" / f"{w.seq}.txt", w.seq_dir / "roadgraph.json", w.seq_dir / "synth.json")]
+                                  w.root / "poses" / f"{w.seq}.txt", w.seq_dir / ROAD_GRAPH_FILE, w.seq_dir / "synth.json")]
     return rep
 
 

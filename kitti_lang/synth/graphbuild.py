@@ -1,5 +1,5 @@
 """A mutable road-graph builder (nodes, polyline roads, splitting, crossings, side streets), frozen into a
-:class:`~kitti_lang.synth.roadgraph.RoadGraph` by :meth:`GraphBuilder.finish`. Used by the town and twin
+:class:`~kitti_lang.truth.roadgraph.RoadGraph` by :meth:`GraphBuilder.finish`. Used by the town and twin
 generators; nothing outside ``synth`` needs it."""
 
 from __future__ import annotations
@@ -8,19 +8,8 @@ import math
 
 import numpy as np
 
-from kitti_lang.synth.roadgraph import Node, Road, RoadGraph, polyline_length, resample_polyline
-
-
-def _project(P: np.ndarray, q: np.ndarray) -> tuple[int, float, np.ndarray, float]:
-    """Nearest point on polyline P to q: (segment index, fraction, foot, distance)."""
-    a, b = P[:-1], P[1:]
-    ab = b - a
-    L2 = np.maximum((ab**2).sum(1), 1e-12)
-    t = np.clip(((q - a) * ab).sum(1) / L2, 0.0, 1.0)
-    foot = a + t[:, None] * ab
-    d = np.linalg.norm(foot - q, axis=1)
-    i = int(np.argmin(d))
-    return i, float(t[i]), foot[i], float(d[i])
+from kitti_lang.truth.polyline import nearest_on_polyline, polyline_length, resample_polyline
+from kitti_lang.truth.roadgraph import Node, Road, RoadGraph
 
 
 def _seg_intersections(A0, A1, B0, B1):
@@ -85,7 +74,8 @@ class GraphBuilder:
         """Split a road at the point nearest ``xy``; returns the node there (an end node if within ``snap``)."""
         r = self.roads[road_id]
         P = r["pts"]
-        i, t, foot, _ = _project(P, np.asarray(xy, dtype=np.float64))
+        f = nearest_on_polyline(P, np.asarray(xy, dtype=np.float64))
+        i, t, foot = f.segment, f.t, f.point
         s_all = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
         s_here = s_all[i] + t * (s_all[i + 1] - s_all[i])
         if node is None:
@@ -200,7 +190,7 @@ class GraphBuilder:
                     self.split(ka, self.nodes[n], node=n)
             # road kb may have been re-numbered if ka == kb; find the road that still crosses near p
             cands = [k for k in self.roads if n not in (self.roads[k]["u"], self.roads[k]["v"])
-                     and _project(self.roads[k]["pts"], p)[3] < 1.0]
+                     and nearest_on_polyline(self.roads[k]["pts"], p).distance < 1.0]
             for k in cands[:1]:
                 self.split(k, self.nodes[n], node=n)
         return added

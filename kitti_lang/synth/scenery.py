@@ -39,7 +39,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from scipy.spatial import cKDTree
 
 from kitti_lang.data.labels import class_name
-from kitti_lang.synth.roadgraph import PARKING_WIDTH, RoadGraph, resample_polyline
+from kitti_lang.truth.polyline import resample_polyline
+from kitti_lang.truth.roadgraph import PARKING_WIDTH, RoadGraph
 
 SENSOR_HEIGHT = 1.73  # HDL-64E mount height above the ground on the KITTI car (m)
 

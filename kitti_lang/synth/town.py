@@ -22,7 +22,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from kitti_lang.errors import KittiLangError
 from kitti_lang.frames import se2, se3_to_se2
 from kitti_lang.synth.graphbuild import GraphBuilder
-from kitti_lang.synth.roadgraph import RoadGraph
+from kitti_lang.truth.roadgraph import RoadGraph
 from kitti_lang.synth.scenery import SENSOR_HEIGHT, GroundModel
 
 

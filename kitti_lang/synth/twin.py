@@ -25,8 +25,9 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 from scipy.ndimage import gaussian_filter1d
 
-from kitti_lang.synth.graphbuild import GraphBuilder, _project
-from kitti_lang.synth.roadgraph import RoadGraph, resample_polyline
+from kitti_lang.synth.graphbuild import GraphBuilder
+from kitti_lang.truth.polyline import nearest_on_polyline, resample_polyline
+from kitti_lang.truth.roadgraph import RoadGraph
 
 
 class TwinSettings(BaseModel):
@@ -162,7 +163,8 @@ def _attach(gb: GraphBuilder, p: np.ndarray, exclude_tail_of: int | None = None,
             if keep.sum() < 2:
                 continue
             P = P[keep]
-        i, t, foot, d = _project(P, p)
+        f = nearest_on_polyline(P, p)
+        d, foot = f.distance, f.point
         if d < max_d and (best is None or d < best[0]):
             best = (d, k, foot)
     if best is None:
@@ -170,7 +172,7 @@ def _attach(gb: GraphBuilder, p: np.ndarray, exclude_tail_of: int | None = None,
     _, k, foot = best
     n = gb.nearest_node(foot, snap)
     if n is not None:
-        if gb.degree(n) and n not in (gb.roads[k]["u"], gb.roads[k]["v"]) and _project(gb.roads[k]["pts"], gb.nodes[n])[3] < snap:
+        if gb.degree(n) and n not in (gb.roads[k]["u"], gb.roads[k]["v"]) and nearest_on_polyline(gb.roads[k]["pts"], gb.nodes[n]).distance < snap:
             gb.split(k, gb.nodes[n], node=n)
         return n
     return gb.split(k, foot, snap=snap)

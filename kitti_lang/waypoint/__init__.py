@@ -15,7 +15,8 @@ Public API::
 from __future__ import annotations
 
 from kitti_lang.waypoint.metrics import Judgement, judge, judge_roads
-from kitti_lang.waypoint.roads import TOKENS, goal_of, local_roads, resolve_option, scene_of
+from kitti_lang.language.tokens import TOKENS
+from kitti_lang.truth.labels import goal_of, local_roads, resolve_option, scene_of
 from kitti_lang.waypoint.settings import MODEL_NAMES, WgnSettings, preset
 
 __all__ = ["MODEL_NAMES", "TOKENS", "Judgement", "Prediction", "SceneInfo", "WaypointPredictor", "WgnSettings",

@@ -3,7 +3,7 @@ there exactly as the replay queries it (``MapDB.bev`` / ``MapDB.occupancy``), an
 
 One sample = one pose and its BEV (semantic and occupancy), with for each of the 8 tokens the ground-truth
 waypoint (ego frame), whether it is defined, its label and whether it is a branch decision
-(:mod:`kitti_lang.waypoint.roads`); the goal point of every option (the encoder-decoder's "all plausible
+(:mod:`kitti_lang.truth.labels`); the goal point of every option (the encoder-decoder's "all plausible
 goals"); and the scene labels. Pose sampling (:class:`SamplingSettings`): a lane of the road graph
 (weighted by length, both directions), a position on it (a share ``junction_share`` within
 ``junction_zone_m`` before a junction), a lateral offset and a yaw perturbation. A pose whose BEV shows
@@ -30,7 +30,8 @@ from kitti_lang.config import cache_dir, stable_hash
 from kitti_lang.data.labels import CHANNEL_INDEX
 from kitti_lang.errors import DataError, KittiLangError
 from kitti_lang.waypoint.inputs import occupancy_code
-from kitti_lang.waypoint.roads import OPTIONS, TOKENS, RoadsError, goal_of, local_roads, resolve_option, scene_of
+from kitti_lang.language.tokens import TOKENS
+from kitti_lang.truth.labels import OPTIONS, RoadsError, goal_of, local_roads, resolve_option, scene_of
 from kitti_lang.waypoint.goalmap import dedupe
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
 
@@ -62,13 +63,13 @@ def open_world(name: str, progress=None) -> World:
     """A town or the twin of a KITTI sequence: road graph + map database (built into the cache on first use)."""
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth import load_road_graph
 
     seq, info = open_sequence(name, progress=progress)
     if info.kind == "kitti":
         raise DataError(info.root / "sequences" / info.seq, "real KITTI has no road graph to label waypoints with; "
                         "the waypoint datasets use the synthetic towns and twins (unset KITTI_ROOT or --root)")
-    graph = RoadGraph.load(info.root / "sequences" / info.seq / "roadgraph.json")
+    graph = load_road_graph(seq)
     db = MapDB.for_sequence(info.seq, info, poses="gt", progress=progress)
     meta = getattr(db, "meta", {}) or {}
     key = stable_hash({"db": str(getattr(db, "path", "")), "graph": graph.summary(), "meta": meta.get("key", "")})
@@ -206,7 +207,7 @@ def skewed_lanes(graph, lanes, min_deg: float) -> np.ndarray:
 
 def _lane_pose(graph, road: int, from_node: int, s: float, lateral: float) -> tuple[np.ndarray, float]:
     """World point at arc ``s`` along the right lane of ``road`` driven from ``from_node`` (+ lateral, left)."""
-    from kitti_lang.waypoint.roads import arc_lengths, point_at
+    from kitti_lang.truth.polyline import arc_lengths, point_at
 
     r = graph.roads[road]
     P = r.oriented(from_node)

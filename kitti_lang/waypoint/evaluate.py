@@ -23,7 +23,8 @@ import numpy as np
 
 from kitti_lang.waypoint.dataset import WgnData
 from kitti_lang.waypoint.metrics import judge_roads
-from kitti_lang.waypoint.roads import TOKENS, local_roads
+from kitti_lang.language.tokens import TOKENS
+from kitti_lang.truth.labels import local_roads
 from kitti_lang.waypoint.settings import LabelSettings
 
 APPROACH_M = 6.0

@@ -2,7 +2,7 @@
 the ground-truth waypoint. Reused by the evaluation stage (the Table VI sweep calls :func:`judge` at
 annotated decision points with perturbed yaw). No torch here.
 
-The ground truth (:func:`kitti_lang.waypoint.roads.goal_of`) is either a **branch decision** (the GT point
+The ground truth (:func:`kitti_lang.truth.labels.goal_of`) is either a **branch decision** (the GT point
 lies on the option's branch lane, past the junction exit) or not (the branch is not in view yet: the GT
 point lies on the road ahead, or inside the junction on the way into the option).
 
@@ -28,9 +28,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kitti_lang.waypoint.roads import (BRANCHES, LocalRoads, distance_to, ego_to_world, goal_of, local_roads, project,
-                                       resolve_option)
-from kitti_lang.waypoint.settings import LabelSettings
+from kitti_lang.truth.labels import BRANCHES, LabelSettings, LocalRoads, ego_to_world, goal_of, local_roads, resolve_option
+from kitti_lang.truth.polyline import distance_to, nearest_on_polyline
 
 MIN_AHEAD_M = 2.0
 TIE_M = 0.75
@@ -86,7 +85,7 @@ def judge_roads(roads: LocalRoads, pose, token: str, waypoint_ego, spec,
         ok = (off <= st.on_branch_tol_m or on_road) and off <= dists[pred_label] + TIE_M
         if ok and goal.label == "ahead":
             route = roads.routes[option]
-            arc, _ = project(route.points, route.s, pw[0])
+            arc = nearest_on_polyline(route.points, pw[0], route.s).arc
             ok = arc >= min(MIN_AHEAD_M, goal.arc - 0.5)
         if ok:
             pred_label = goal.label

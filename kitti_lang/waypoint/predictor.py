@@ -22,7 +22,7 @@ import numpy as np
 from kitti_lang.errors import ModelError
 from kitti_lang.waypoint import checkpoint, goalmap
 from kitti_lang.waypoint.inputs import InputError, as_index_batch, pooled
-from kitti_lang.waypoint.roads import TOKENS, token_parts
+from kitti_lang.language.tokens import TOKENS
 from kitti_lang.waypoint.snap import RoadSnapper, SnapSettings
 
 TOKEN_INDEX = {t: i for i, t in enumerate(TOKENS)}
@@ -61,10 +61,8 @@ class Prediction:
 
 
 def _check_token(token: str) -> str:
-    try:
-        token_parts(token)
-    except Exception:
-        raise InputError(f"unknown behaviour token {token!r}; expected one of {' '.join(TOKENS)}") from None
+    if token not in TOKENS:
+        raise InputError(f"unknown behaviour token {token!r}; expected one of {' '.join(TOKENS)}")
     return token
 
 

@@ -14,24 +14,14 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from kitti_lang.truth.labels import LabelSettings
+
 ModelName = Literal["cnn-d", "ed", "ed-nosem"]
 MODEL_NAMES: tuple[str, ...] = ("cnn-d", "ed", "ed-nosem")
 
 
 class Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class LabelSettings(Strict):
-    """How a ground-truth waypoint is read off the road graph (see :mod:`kitti_lang.waypoint.roads`)."""
-
-    exit_offset_m: float = Field(6.0, gt=0, description="GT waypoint: this far past the junction exit, on the branch")
-    ahead_m: float = Field(40.0, gt=0, description="GT waypoint this far along the road when no junction is ahead "
-                           "(walked back into view: by default as far as the BEV shows)")
-    horizon_m: float = Field(40.0, gt=0, description="look this far along the road for the next junction")
-    view_margin_m: float = Field(1.5, ge=0, description="GT waypoints are kept this far inside the BEV border")
-    min_exit_m: float = Field(1.0, ge=0, description="a GT point this far onto a branch makes it a branch decision")
-    on_branch_tol_m: float = Field(3.5, gt=0, description="judging: a waypoint farther than this from the branch is off it")
 
 
 class SamplingSettings(Strict):

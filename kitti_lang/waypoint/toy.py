@@ -21,7 +21,7 @@ def grid_town(nx: int = 4, ny: int = 4, block_m: float = 60.0, drop: float = 0.2
               stub_m: float = 45.0, seed: int = 0):
     """A grid of ``nx`` x ``ny`` nodes ``block_m`` apart; a share ``drop`` of inner roads removed (T-junctions,
     bends); outer nodes get stubs so the border has junctions too. Returns a :class:`RoadGraph`."""
-    from kitti_lang.synth.roadgraph import Node, Road, RoadGraph
+    from kitti_lang.truth.roadgraph import Node, Road, RoadGraph
 
     rng = np.random.default_rng(seed)
     pos = {(i, j): np.array([i * block_m, j * block_m]) for i in range(nx) for j in range(ny)}

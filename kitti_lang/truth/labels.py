@@ -35,13 +35,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pydantic import BaseModel, ConfigDict, Field
+
 from kitti_lang.errors import KittiLangError
 from kitti_lang.frames import ego2world_points_2d, world2ego_points_2d
-from kitti_lang.waypoint.settings import LabelSettings
+from kitti_lang.language.tokens import TOKENS, side_of, strip_signal
+from kitti_lang.truth.polyline import arc_lengths, distance_to, nearest_on_polyline, point_at
 
 OPTIONS: tuple[str, ...] = ("ahead", "left", "straight", "right")
 BRANCHES: tuple[str, ...] = ("left", "straight", "right")
-TOKENS: tuple[str, ...] = ("L", "R", "NL", "NR", "TL", "TR", "TNL", "TNR")  # Table I (kitti_lang.language.tokens)
 CORNER_M = 7.0  # RoadGraph.route_polyline's default corner radius: where a route leaves / joins a lane
 STEP_M = 0.25
 
@@ -50,43 +52,18 @@ class RoadsError(KittiLangError):
     """The road graph cannot answer for this pose (off road, unknown road...)."""
 
 
-# ---- polylines -------------------------------------------------------------------------------------------
+class LabelSettings(BaseModel):
+    """How a ground-truth waypoint is read off the road graph (see the module docstring)."""
 
-def arc_lengths(P: np.ndarray) -> np.ndarray:
-    return np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))]
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
-
-def point_at(P: np.ndarray, s_arr: np.ndarray, s: float) -> np.ndarray:
-    s = float(np.clip(s, s_arr[0], s_arr[-1]))
-    return np.array([np.interp(s, s_arr, P[:, 0]), np.interp(s, s_arr, P[:, 1])])
-
-
-def project(P: np.ndarray, s_arr: np.ndarray, q: np.ndarray, s_max: float | None = None) -> tuple[float, float]:
-    """(arc, distance) of the point of polyline P nearest to q, optionally among arcs <= s_max."""
-    a, b = P[:-1], P[1:]
-    ab = b - a
-    L2 = np.maximum((ab ** 2).sum(1), 1e-12)
-    t = np.clip(((q - a) * ab).sum(1) / L2, 0.0, 1.0)
-    foot = a + t[:, None] * ab
-    d = np.linalg.norm(foot - q, axis=1)
-    arc = s_arr[:-1] + t * np.sqrt(L2)
-    if s_max is not None:
-        d = np.where(s_arr[:-1] <= s_max, d, np.inf)
-    i = int(np.argmin(d))
-    return float(arc[i]), float(d[i])
-
-
-def distance_to(P: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Distance of points q (N, 2) to polyline P (M, 2)."""
-    q = np.atleast_2d(q)
-    if len(P) == 1:
-        return np.linalg.norm(q - P[0], axis=1)
-    a, b = P[:-1][None], P[1:][None]
-    ab = b - a
-    L2 = np.maximum((ab ** 2).sum(-1), 1e-12)
-    t = np.clip(((q[:, None] - a) * ab).sum(-1) / L2, 0.0, 1.0)
-    foot = a + t[..., None] * ab
-    return np.linalg.norm(foot - q[:, None], axis=-1).min(1)
+    exit_offset_m: float = Field(6.0, gt=0, description="GT waypoint: this far past the junction exit, on the branch")
+    ahead_m: float = Field(40.0, gt=0, description="GT waypoint this far along the road when no junction is ahead "
+                           "(walked back into view: by default as far as the BEV shows)")
+    horizon_m: float = Field(40.0, gt=0, description="look this far along the road for the next junction")
+    view_margin_m: float = Field(1.5, ge=0, description="GT waypoints are kept this far inside the BEV border")
+    min_exit_m: float = Field(1.0, ge=0, description="a GT point this far onto a branch makes it a branch decision")
+    on_branch_tol_m: float = Field(3.5, gt=0, description="judging: a waypoint farther than this from the branch is off it")
 
 
 # ---- the local road structure ----------------------------------------------------------------------------
@@ -101,7 +78,7 @@ class LanePosition:
 
 
 @dataclass(frozen=True)
-class Route:
+class OptionRoute:
     """A drive from the ego through the next junction into one option (world polyline, arcs from the ego)."""
 
     option: str
@@ -139,7 +116,7 @@ class LocalRoads:
 
     lane: LanePosition
     junction: JunctionAhead | None
-    routes: dict[str, Route] = field(default_factory=dict)  # 'ahead' when no junction, else its options
+    routes: dict[str, OptionRoute] = field(default_factory=dict)  # 'ahead' when no junction, else its options
     carriageways: dict[str, tuple] = field(default_factory=dict)
 
     def on_carriageway(self, key: str, xy_world: np.ndarray, margin_m: float = 0.5) -> float:
@@ -258,7 +235,7 @@ def local_roads(graph, xy, heading: float, settings: LabelSettings | None = None
         roads_in.append(nxt[0].id)
         path.append(nxt[0].other(node.id))
         dist += nxt[0].length
-    routes: dict[str, Route] = {}
+    routes: dict[str, OptionRoute] = {}
     cw = {"ahead": tuple(_carriageway(graph, r) for r in roads_in)}
     if junction is None:
         pts = graph.route_polyline(path, step=STEP_M) if len(path) >= 2 else None
@@ -280,8 +257,8 @@ def local_roads(graph, xy, heading: float, settings: LabelSettings | None = None
         entry_pt = _lane_point(graph, roads_in[-1], junction, CORNER_M, arriving=True)
         exit_pt = graph.branch_waypoint(br, min(CORNER_M, 0.6 * br.length))
         s_node = _arc_near(pts, s_all, jn.xy)
-        s_entry, _ = project(pts, s_all, entry_pt, s_max=s_node)
-        s_exit, _ = project(pts, s_all, exit_pt, s_max=None)
+        s_entry = nearest_on_polyline(pts, entry_pt, s_all, s_max=s_node).arc
+        s_exit = nearest_on_polyline(pts, exit_pt, s_all).arc
         routes[opt] = _cut(pts, q, lane, first, s_entry, s_exit, opt, s_node=s_node)
     if not routes:
         raise RoadsError(f"junction {junction}: no branch could be routed")
@@ -313,35 +290,29 @@ def _arc_near(P: np.ndarray, s: np.ndarray, q: np.ndarray) -> float:
     return float(s[int(np.argmin(np.linalg.norm(P - q, axis=1)))])
 
 
-def _arc_near_route(route: Route, q: np.ndarray) -> float:
+def _arc_near_route(route: OptionRoute, q: np.ndarray) -> float:
     return float(route.s[int(np.argmin(np.linalg.norm(route.points - q, axis=1)))])
 
 
 def _cut(pts: np.ndarray, q: np.ndarray, lane: LanePosition, first_road, s_entry: float, s_exit: float, opt: str,
-         s_node: float | None = None) -> Route:
+         s_node: float | None = None) -> OptionRoute:
     """The route from the ego's foot point on (arcs re-based to the ego)."""
     s_all = arc_lengths(pts)
     s_max = s_node if s_node is not None else first_road.length
-    s0, _ = project(pts, s_all, q, s_max=s_max)
+    s0 = nearest_on_polyline(pts, q, s_all, s_max=s_max).arc
     keep = s_all > s0
     P = np.vstack([point_at(pts, s_all, s0), pts[keep]])
     S = np.r_[0.0, s_all[keep] - s0]
-    return Route(opt, P, S, s_entry - s0, s_exit - s0)
+    return OptionRoute(opt, P, S, s_entry - s0, s_exit - s0)
 
 
 # ---- tokens, goals, scene ----------------------------------------------------------------------------------
 
-def token_parts(token: str) -> tuple[str, bool, bool]:
-    """(side 'left'|'right', straight?, signal?) of a Table I token."""
-    if token not in TOKENS:
-        raise KittiLangError(f"unknown behaviour token {token!r}; expected one of {' '.join(TOKENS)}")
-    side = "left" if token.endswith("L") else "right"
-    return side, "N" in token, token.startswith("T")
-
-
 def resolve_option(token: str, roads: LocalRoads) -> str | None:
     """The option a token asks for here (see the module docstring); None when undefined."""
-    side, straight, signal = token_parts(token)
+    if token not in TOKENS:
+        raise KittiLangError(f"unknown behaviour token {token!r}; expected one of {' '.join(TOKENS)}")
+    side, straight, signal = side_of(token), strip_signal(token).startswith("N"), token.startswith("T")
     j = roads.junction
     if j is None:
         return "ahead"

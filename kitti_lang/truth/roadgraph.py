@@ -4,7 +4,7 @@ The graph is the world's *answer key*: it is used for training labels, route ann
 the replay loop must never read it (the loop only sees scans, poses and the map built from them).
 
 File: ``ROOT/sequences/<seq>/roadgraph.json``, written by :meth:`RoadGraph.save`, read by
-:meth:`RoadGraph.load`. Coordinates are metres in the world frame of the sequence (the velodyne frame of
+:meth:`RoadGraph.load` (:func:`load_road_graph` for a sequence). Coordinates are metres in the world frame of the sequence (the velodyne frame of
 frame 0, z up; only x, y are stored). Schema (``"schema": "kitti-lang/roadgraph-1"``)::
 
     {
@@ -49,8 +49,10 @@ from pathlib import Path
 import numpy as np
 
 from kitti_lang.errors import DataError, KittiLangError
+from kitti_lang.truth.polyline import point_at_distance, polyline_length, polyline_normals, resample_polyline
 
 SCHEMA = "kitti-lang/roadgraph-1"
+FILE_NAME = "roadgraph.json"  # beside the scans: ROOT/sequences/<seq>/roadgraph.json
 PARKING_WIDTH = 2.2
 JUNCTION_DISC = 1.4  # paved disc at a node, in widest half-widths of its roads
 TURN_LABELS = ("left", "straight", "right")
@@ -58,42 +60,6 @@ TURN_LABELS = ("left", "straight", "right")
 
 def _wrap(a):
     return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
-
-
-def polyline_length(P: np.ndarray) -> float:
-    return float(np.linalg.norm(np.diff(P, axis=0), axis=1).sum()) if len(P) > 1 else 0.0
-
-
-def resample_polyline(P: np.ndarray, step: float) -> np.ndarray:
-    """Points every ``step`` metres along a polyline (first and last point kept)."""
-    P = np.asarray(P, dtype=np.float64)
-    d = np.linalg.norm(np.diff(P, axis=0), axis=1)
-    keep = np.r_[True, d > 1e-9]
-    P, s = P[keep], np.r_[0.0, np.cumsum(d[d > 1e-9])]
-    if len(P) < 2:
-        return P.copy()
-    n = max(1, int(math.ceil(s[-1] / step)))
-    t = np.linspace(0.0, s[-1], n + 1)
-    return np.stack([np.interp(t, s, P[:, 0]), np.interp(t, s, P[:, 1])], axis=1)
-
-
-def polyline_normals(P: np.ndarray) -> np.ndarray:
-    """Unit left normals (N, 2) of a polyline (central differences)."""
-    t = np.gradient(P, axis=0)
-    t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-12)
-    return np.stack([-t[:, 1], t[:, 0]], axis=1)
-
-
-def point_at_distance(P: np.ndarray, dist: float) -> tuple[np.ndarray, float]:
-    """Point and tangent angle at arc length ``dist`` along P (clamped to its ends)."""
-    d = np.linalg.norm(np.diff(P, axis=0), axis=1)
-    s = np.r_[0.0, np.cumsum(d)]
-    dist = float(np.clip(dist, 0.0, s[-1]))
-    i = int(np.clip(np.searchsorted(s, dist, side="right") - 1, 0, len(P) - 2))
-    f = (dist - s[i]) / max(d[i], 1e-12)
-    p = P[i] + f * (P[i + 1] - P[i])
-    v = P[i + 1] - P[i]
-    return p, math.atan2(v[1], v[0])
 
 
 @dataclass(frozen=True)
@@ -183,7 +149,7 @@ class NearestRoad:
 
 
 @dataclass(frozen=True)
-class Passage:
+class JunctionPassage:
     """A junction passed by a trajectory: sample indices while inside it, roads in/out, turn taken."""
 
     node: int
@@ -485,7 +451,7 @@ class RoadGraph:
         keep = np.flatnonzero(d >= r)
         return P[keep[0]:] if len(keep) >= 2 else P[len(P) // 2:]
 
-    def junctions_passed(self, xy: np.ndarray, radius: float | None = None, min_gap: int = 3) -> list[Passage]:
+    def junctions_passed(self, xy: np.ndarray, radius: float | None = None, min_gap: int = 3) -> list[JunctionPassage]:
         """The junctions a trajectory (N, 2) passes, in order, with the turn taken.
 
         The turn is the label :meth:`classify_branches` gives the branch left by (the road right after the
@@ -531,7 +497,7 @@ class RoadGraph:
                              if br.road == r_to]
                     turn = taken[0] if taken else turn
                 if not out or out[-1].node != node.id or i - out[-1].index_out > min_gap:
-                    out.append(Passage(node.id, i, j, r_in, r_out, turn, ang))
+                    out.append(JunctionPassage(node.id, i, j, r_in, r_out, turn, ang))
             i = j + 1
         return out
 
@@ -542,3 +508,14 @@ class RoadGraph:
                 "junctions_T": sum(1 for n in self.nodes if self.degree(n) == 3),
                 "traffic_lights": sum(1 for n in self.nodes.values() if n.traffic_light),
                 "dead_ends": sum(1 for d in deg if d == 1), "road_length_m": round(self.total_length(), 1)}
+
+
+def road_graph_path(root: str | Path, seq: str) -> Path:
+    """Where the road graph of synthetic sequence ``seq`` under data root ``root`` lives."""
+    return Path(root) / "sequences" / seq / FILE_NAME
+
+
+def load_road_graph(sequence) -> RoadGraph:
+    """The ground-truth road graph of a synthetic sequence (a :class:`~kitti_lang.data.kitti.KittiSequence`, or
+    anything with its ``root`` and ``seq``); a :class:`DataError` for real KITTI, which has none."""
+    return RoadGraph.load(road_graph_path(sequence.root, sequence.seq))
