@@ -17,8 +17,9 @@ import time
 
 import numpy as np
 
+import _checkout  # noqa: F401 - the checkout's root on sys.path, for tests.fixtures
 from kitti_lang.planning import PlannerSettings, free_space, plan, reverse_length
-from kitti_lang.planning.scenarios import scenarios
+from tests.fixtures.planning_scenarios import scenarios
 
 
 def _parse_overrides(items: list[str]) -> dict:

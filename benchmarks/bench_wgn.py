@@ -32,7 +32,9 @@ def main(argv=None) -> int:
     from kitti_lang.bev import BevSpec
     from kitti_lang.waypoint import WaypointPredictor
     from kitti_lang.language.tokens import TOKENS
-    from kitti_lang.waypoint.toy import ToyRenderer, grid_town, lane_poses
+
+    import _checkout  # noqa: F401 - the checkout's root on sys.path, for tests.fixtures
+    from tests.fixtures.toy_town import ToyRenderer, grid_town, lane_poses
 
     spec = BevSpec()
     g = grid_town(nx=3, ny=3, seed=1)

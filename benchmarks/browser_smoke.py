@@ -108,8 +108,10 @@ def short_recording(path: Path) -> Path:
     from kitti_lang.bev import BevSpec
     from kitti_lang.frames import ego2world_points_2d
     from kitti_lang.planning import advance_along, plan
-    from kitti_lang.planning import scenarios as S
     from kitti_lang.viz import RerunLogger
+
+    import _checkout  # noqa: F401 - the checkout's root on sys.path, for tests.fixtures
+    from tests.fixtures import planning_scenarios as S
 
     bev = S.straight()
     xy = BevSpec().cell_centres_ego().reshape(-1, 2)

@@ -19,9 +19,9 @@ WORLDS = {"twin": "00", "town": "town2"}
 
 @pytest.fixture(scope="module", params=list(WORLDS))
 def twin(request, tmp_path_factory):
-    build = pytest.importorskip("kitti_lang.synth.build", reason="the synthetic worlds (kitti_lang.synth) are not built yet")
     from kitti_lang.sources import SourceInfo
-    from kitti_lang.truth.roadgraph import RoadGraph
+    from kitti_lang.synth import build
+    from kitti_lang.truth import load_road_graph
 
     kind, name = request.param, WORLDS[request.param]
     root = tmp_path_factory.mktemp(kind)
@@ -32,8 +32,7 @@ def twin(request, tmp_path_factory):
     seq = KittiSequence(root, name)
     info = SourceInfo(kind, name, root, "cache", f"test {kind}")
     db = MapDB.for_sequence(seq, info, poses="gt", db_root=tmp_path_factory.mktemp("mapdb"))
-    graph = RoadGraph.load(root / "sequences" / name / "roadgraph.json")
-    return db, graph
+    return db, load_road_graph(seq)
 
 
 def _agreement(db, graph, pose, spec):

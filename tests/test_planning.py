@@ -14,7 +14,7 @@ from kitti_lang.planning import (
     PlannerSettings, PlanningError, advance_along, default_goal_yaw, free_space, path_length,
     plan, reverse_length,
 )
-from kitti_lang.planning import scenarios as S
+from tests.fixtures import planning_scenarios as S
 
 SCENARIOS = {s.name: s for s in S.scenarios()}
 SETTINGS = PlannerSettings()

@@ -10,7 +10,7 @@ import textwrap
 import numpy as np
 
 from kitti_lang.planning import PlannerSettings, plan
-from kitti_lang.planning import scenarios as S
+from tests.fixtures import planning_scenarios as S
 
 from .conftest import REPO
 

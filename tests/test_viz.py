@@ -10,7 +10,7 @@ import pytest
 from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_COLOURS, CHANNEL_INDEX, SEMANTIC_KITTI_CLASSES
 from kitti_lang.frames import ego2world_points_2d
 from kitti_lang.planning import advance_along, plan
-from kitti_lang.planning import scenarios as S
+from tests.fixtures import planning_scenarios as S
 from kitti_lang.viz import (
     BEV_CLASS_OFFSET, NullLogger, ReplayLogger, RerunLogger, VizError, annotation_classes, verify_recording,
 )

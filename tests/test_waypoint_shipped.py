@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from kitti_lang.bev import BevSpec
-from kitti_lang.waypoint.dataset import World, sample_world
+from kitti_lang.waypoint.dataset import LabelWorld, sample_world
 from kitti_lang.waypoint.evaluate import judge_dataset, scene_accuracy
 from kitti_lang.waypoint.settings import MODEL_NAMES, LabelSettings, SamplingSettings
 
@@ -27,7 +27,7 @@ def unseen(small_town_root):
     db = MapDB.for_sequence(KittiSequence(root, "small"), SourceInfo("town", "small", root, "--root"), poses="gt",
                             workers=1)
     graph = RoadGraph.load(root / "sequences" / "small" / "roadgraph.json")
-    world = World("small", graph, db.bev, db.occupancy, {"kind": "town"}, "small-test")
+    world = LabelWorld("small", graph, db.bev, db.occupancy, {"kind": "town"}, "small-test")
     data = sample_world(world, 50, SamplingSettings(poses=50, junction_share=0.8), LabelSettings(), SPEC, seed=0,
                         yaws_deg=(0, 45), lateral=False)
     return world, data

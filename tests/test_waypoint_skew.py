@@ -9,10 +9,9 @@ import pytest
 
 from kitti_lang.bev import BevSpec
 from kitti_lang.truth.roadgraph import Node, Road, RoadGraph
-from kitti_lang.waypoint.dataset import (World, _lanes, dataset_key, junction_skew_deg, sample_world, skewed_lanes,
-                                         toy_world)
+from kitti_lang.waypoint.dataset import LabelWorld, _lanes, dataset_key, junction_skew_deg, sample_world, skewed_lanes
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
-from kitti_lang.waypoint.toy import ToyRenderer
+from tests.fixtures.toy_town import ToyRenderer, toy_world
 
 SPEC = BevSpec()
 
@@ -37,9 +36,9 @@ def _two_junctions(bend_deg: float) -> RoadGraph:
     return RoadGraph(nodes, roads)
 
 
-def _world(g: RoadGraph, name: str) -> World:
+def _world(g: RoadGraph, name: str) -> LabelWorld:
     r = ToyRenderer(g, seed=0)
-    return World(name, g, r.bev, r.occupancy, {"kind": "toy"}, name)
+    return LabelWorld(name, g, r.bev, r.occupancy, {"kind": "toy"}, name)
 
 
 def test_skew_is_the_worst_arm_off_its_chord():

@@ -10,11 +10,12 @@ import pytest
 from kitti_lang.bev import BevSpec
 from kitti_lang.errors import ModelError
 from kitti_lang.waypoint import checkpoint
-from kitti_lang.waypoint.dataset import WgnData, cached_world_data, sample_world, toy_world
+from kitti_lang.waypoint.dataset import WgnData, cached_world_data, sample_world
 from kitti_lang.waypoint.evaluate import judge_dataset
 from kitti_lang.waypoint.predictor import Prediction, SceneInfo, WaypointPredictor
 from kitti_lang.language.tokens import TOKENS
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings, preset
+from tests.fixtures.toy_town import toy_world
 from kitti_lang.waypoint.train import train_net
 
 SPEC = BevSpec()

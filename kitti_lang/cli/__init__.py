@@ -2,7 +2,8 @@
 
 Each area registers its commands from its own module (``cli/data.py``, ``cli/synth.py``, ...). Heavy
 imports (open3d, torch, ompl, rerun) happen inside the command bodies, so ``--help`` stays instant.
-Library errors (:class:`kitti_lang.errors.KittiLangError`) become one line on stderr and exit code 1.
+Library errors (:class:`kitti_lang.errors.KittiLangError`) become one line on stderr and exit code 1, for every
+command, in one place (:class:`OneLineErrors`): commands do not catch them.
 """
 
 from __future__ import annotations
@@ -10,8 +11,30 @@ from __future__ import annotations
 import sys
 
 import typer
+from typer.core import TyperGroup
+
+
+class OneLineErrors(TyperGroup):
+    """The app's command group: a :class:`~kitti_lang.errors.KittiLangError` (or a settings validation error)
+    raised by any command becomes ``error: <message>`` on stderr and exit code 1."""
+
+    def invoke(self, ctx):
+        from pydantic import ValidationError
+
+        from kitti_lang.errors import KittiLangError
+
+        try:
+            return super().invoke(ctx)
+        except KittiLangError as e:
+            typer.secho(f"error: {e}", err=True, fg="red")
+            raise typer.Exit(1) from None
+        except ValidationError as e:
+            typer.secho(f"error: {_describe(e)}", err=True, fg="red")
+            raise typer.Exit(1) from None
+
 
 app = typer.Typer(
+    cls=OneLineErrors,
     name="kitti-lang",
     help="Replay and evaluate language-conditioned driving on KITTI, SemanticKITTI and built-in digital twins.",
     no_args_is_help=True,
@@ -45,13 +68,7 @@ def _register() -> None:
     import importlib
 
     for name in ("data", "synth", "mapdb", "language", "waypoint", "replay", "view", "evaluate", "realism", "select"):  # pipeline order
-        try:
-            mod = importlib.import_module(f"kitti_lang.cli.{name}")
-        except ModuleNotFoundError as e:
-            if e.name == f"kitti_lang.cli.{name}":
-                continue  # that area is not built yet
-            raise
-        mod.register(app)
+        importlib.import_module(f"kitti_lang.cli.{name}").register(app)
     _REGISTERED = True
 
 

@@ -1,17 +1,24 @@
-"""Shared CLI helpers: progress bars, frame ranges, console output."""
+"""Shared CLI helpers: progress bars, frame ranges, console output, the command line for provenance."""
 
 from __future__ import annotations
 
+import shlex
+import sys
 from contextlib import contextmanager
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-from kitti_lang.errors import KittiLangError
+from kitti_lang.errors import ConfigError, KittiLangError
 
 console = Console(soft_wrap=True)
 err_console = Console(stderr=True, soft_wrap=True)
+
+
+def command_line() -> str:
+    """The command as typed (``kitti-lang`` and the arguments, shell-quoted), recorded by every result."""
+    return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
 
 
 @contextmanager
@@ -53,6 +60,44 @@ def parse_frames(spec: str | None) -> slice | None:
     if len(vals) == 3 and vals[2] is not None and vals[2] <= 0:
         raise KittiLangError(f"--frames {spec!r}: STEP must be positive")
     return slice(*vals)
+
+
+def csv_list(s: str, option: str | None = None) -> list[str]:
+    """Comma-separated items; with ``option``, an empty list or a repeated item is an error naming it."""
+    items = [x.strip() for x in s.split(",") if x.strip()]
+    if option is not None:
+        if not items:
+            raise ConfigError(f"{option} {s!r}: expected a comma-separated list, got nothing")
+        dup = sorted({x for x in items if items.count(x) > 1})
+        if dup:
+            raise ConfigError(f"{option} {s!r}: {', '.join(dup)} given more than once")
+    return items
+
+
+def numbers(s: str, option: str) -> list[float]:
+    """Comma-separated finite numbers of ``option`` (each given once)."""
+    import math
+
+    out = []
+    for x in csv_list(s, option):
+        try:
+            v = float(x)
+        except ValueError:
+            raise ConfigError(f"{option} {s!r}: {x!r} is not a number") from None
+        if not math.isfinite(v):
+            raise ConfigError(f"{option} {s!r}: {x!r} is not a finite number")
+        out.append(v)
+    return out
+
+
+def integers(s: str, option: str) -> list[int]:
+    """Comma-separated whole numbers of ``option`` (each given once)."""
+    out = []
+    for x in numbers(s, option):
+        if x != int(x):
+            raise ConfigError(f"{option} {s!r}: {x:g} is not a whole number")
+        out.append(int(x))
+    return out
 
 
 def seq_option(help: str = "KITTI sequence id (00-21) or a town name from sequences.yaml.") -> typer.Option:

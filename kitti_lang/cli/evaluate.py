@@ -2,61 +2,18 @@
 
 from __future__ import annotations
 
-import shlex
-import sys
 from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import address_option, console, executor_option, progress_bar, root_option
-
-
-def _csv_list(s: str, option: str | None = None) -> list[str]:
-    items = [x.strip() for x in s.split(",") if x.strip()]
-    if option is not None:
-        from kitti_lang.errors import ConfigError
-
-        if not items:
-            raise ConfigError(f"{option} {s!r}: expected a comma-separated list, got nothing")
-        dup = sorted({x for x in items if items.count(x) > 1})
-        if dup:
-            raise ConfigError(f"{option} {s!r}: {', '.join(dup)} given more than once")
-    return items
-
-
-def _numbers(s: str, option: str) -> list[float]:
-    import math
-
-    from kitti_lang.errors import ConfigError
-
-    out = []
-    for x in _csv_list(s, option):
-        try:
-            v = float(x)
-        except ValueError:
-            raise ConfigError(f"{option} {s!r}: {x!r} is not a number") from None
-        if not math.isfinite(v):
-            raise ConfigError(f"{option} {s!r}: {x!r} is not a finite number")
-        out.append(v)
-    return out
-
-
-def _integers(s: str, option: str) -> list[int]:
-    from kitti_lang.errors import ConfigError
-
-    out = []
-    for x in _numbers(s, option):
-        if x != int(x):
-            raise ConfigError(f"{option} {s!r}: {x:g} is not a whole number")
-        out.append(int(x))
-    return out
+from kitti_lang.cli.common import address_option, command_line, console, csv_list, executor_option, integers, numbers, progress_bar, root_option
 
 
 def _models(s: str) -> list[str]:
     from kitti_lang.errors import ConfigError
     from kitti_lang.waypoint.settings import MODEL_NAMES
 
-    models = _csv_list(s, "--models")
+    models = csv_list(s, "--models")
     bad = [m for m in models if m not in MODEL_NAMES]
     if bad:
         raise ConfigError(f"--models {s!r}: unknown model {bad[0]!r}; models are {', '.join(MODEL_NAMES)}")
@@ -94,159 +51,181 @@ def sweep_seqs(spec: str) -> list[str]:
         from kitti_lang.config import load_sequences
 
         return sorted(load_sequences().kitti)
-    return _csv_list(spec, "--seqs")
+    return csv_list(spec, "--seqs")
 
 
-def _command() -> str:
-    return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+def sweep(
+    seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins), or all "
+                              "(00-21; the twins of 11-21 follow SemanticKITTI's SuMa poses, not ground truth)."),
+    angles: str = typer.Option("0,10,20,30,40,50,60", help="Heading perturbations (deg); each as +θ and −θ."),
+    lateral: str = typer.Option("0,-1.5,1.5", help="Lateral offsets (m, + = left), a second axis."),
+    models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
+    seeds: int = typer.Option(2, help="Placements of each decision point before its junction."),
+    seed: int = typer.Option(0, help="Base seed of the placements."),
+    jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
+                             "results are identical for any number."),
+    executor: str = executor_option(),
+    address: str = address_option(),
+    root: Path = root_option(),
+    annotations: Path = typer.Option(None, "--annotations", help="Route annotations: an NN.yaml file (with one "
+                                     "sequence) or a folder of them (default: $KITTI_LANG_ANNOTATIONS, else the "
+                                     "packaged ones)."),
+    out: Path = typer.Option(Path("reports"), help="Folder for table6.md, table6.csv, table6.png."),
+    label_noise: str = typer.Option("", "--label-noise", help="Realism axis: shares (0-1) of the map's "
+                                    "class-boundary voxels given a neighbour's class, e.g. 0.1,0.3."),
+    map_every: str = typer.Option("", "--map-every", help="Realism axis: maps from every n-th scan only, e.g. 2,4."),
+    map_poses: str = typer.Option("", "--map-poses", help="Realism axis: maps registered with these pose sources "
+                                  "instead of ground truth: kiss-icp (and/or semantickitti)."),
+) -> None:
+    """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
+    waypoint and judge it (correct branch). Writes CSV, a Markdown table with the paper's row beside
+    ours and 95 % confidence intervals, and a PNG plot.
+
+    Realism axes (--label-noise, --map-every, --map-poses) add map conditions, each varied alone beside
+    the clean map; their rows go to table6-axes.csv / table6-axes.md, and table6.* hold the clean map's
+    rows exactly as without them.
+
+    Example: kitti-lang sweep --seqs 00,01,02,03 --jobs 2
+    Example: kitti-lang sweep --jobs 2 --label-noise 0.1,0.3 --map-every 4 --map-poses kiss-icp
+    """
+    from kitti_lang.eval.parallel import check_executor
+    from kitti_lang.eval.report import write_summary
+    from kitti_lang.eval.sweep import run_sweep, split_conditions
+    from kitti_lang.safeio import check_output_dir
+
+    check_executor(executor, address)
+    st = _sweep_settings(seqs, angles, lateral, models, seeds, seed, label_noise, map_every, map_poses)
+    _jobs(jobs, executor)
+    check_output_dir(out, "--out")  # before any work
+    with progress_bar() as prog:
+        df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
+                                annotations=str(annotations) if annotations else None, executor=executor,
+                                address=address)
+    df, axes = split_conditions(df)
+    _print_sources(sources)
+    if df.empty:
+        from kitti_lang.errors import KittiLangError
+
+        raise KittiLangError(f"no decision point could be judged on {', '.join(st.seqs)}; nothing written to {out}")
+    _write_table6(df, st, sources, out)
+    if axes is not None:
+        _write_axes(df, axes, st, sources, out, root)
+    console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}, {write_summary(out)}")
+
+
+def _sweep_settings(seqs, angles, lateral, models, seeds, seed, label_noise, map_every, map_poses):
+    """The sweep's settings from its options; a bad value is one line naming the option."""
+    from kitti_lang.eval.sweep import SweepSettings
+
+    seq_ids = [f"{int(x):02d}" if x.isdigit() else x for x in sweep_seqs(seqs)]
+    csv_list(",".join(seq_ids), "--seqs")  # 0 and 00 are the same sequence
+    return _settings(SweepSettings, {"seqs": "--seqs", "angles": "--angles", "lateral": "--lateral", "models": "--models",
+                                     "seeds": "--seeds", "seed": "--seed", "label_noise": "--label-noise",
+                                     "map_every": "--map-every", "map_poses": "--map-poses"},
+                     seqs=seq_ids, angles=numbers(angles, "--angles"), lateral=numbers(lateral, "--lateral"),
+                     models=_models(models), seeds=seeds, seed=seed,
+                     label_noise=numbers(label_noise, "--label-noise") if label_noise.strip() else [],
+                     map_every=integers(map_every, "--map-every") if map_every.strip() else [],
+                     map_poses=csv_list(map_poses, "--map-poses") if map_poses.strip() else [])
+
+
+def _print_sources(sources: dict) -> None:
+    from kitti_lang.synth.build import SUMA_NOTE
+
+    for k, v in sources.items():
+        suma = f"; {SUMA_NOTE}" if SUMA_NOTE in v.get("note", "") else ""
+        console.print(f"sequence {k}: {v['kind']} at {v['root']}{suma}; annotations {v['annotations']['path']} "
+                      f"({v['annotations']['origin']})")
+
+
+def _write_table6(df, st, sources: dict, out: Path) -> None:
+    """table6.csv / .md / .png of the clean map, and the accuracy per angle of each model on the console."""
+    from kitti_lang.eval.report import sweep_markdown, sweep_plot
+    from kitti_lang.eval.sweep import summarise
+    from kitti_lang.safeio import atomic_path, atomic_write_text
+
+    with atomic_path(out / "table6.csv") as tmp:
+        df.to_csv(tmp, index=False)
+    summ = summarise(df)
+    n_points = {s: int(df[(df["seq"] == s) & (df["model"] == st.models[0])].groupby(["route", "waypoint"]).ngroups) for s in st.seqs}
+    atomic_write_text(out / "table6.md", sweep_markdown(summ, command_line(), st.model_dump(mode="json"), sources, n_points))
+    with atomic_path(out / "table6.png") as tmp:
+        sweep_plot(summ, tmp)
+    allrows = summ[summ["lateral_m"].isna()]
+    for model in st.models:
+        g = allrows[allrows["model"] == model].sort_values("angle")
+        console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+
+
+def _write_axes(df, axes, st, sources: dict, out: Path, root: Path | None) -> None:
+    """table6-axes.csv / .md of the realism axes, and their accuracy per angle on the console."""
+    from kitti_lang.eval.sweep import axes_markdown, condition_notes, summarise_conditions
+    from kitti_lang.safeio import atomic_path, atomic_write_text
+
+    with atomic_path(out / "table6-axes.csv") as tmp:
+        axes.to_csv(tmp, index=False)
+    sc = summarise_conditions(df, axes)
+    notes = condition_notes(st, str(root) if root else None)
+    atomic_write_text(out / "table6-axes.md", axes_markdown(sc, command_line(), st.model_dump(mode="json"), sources, notes))
+    for name in sc["map"].unique():
+        for model in st.models:
+            g = sc[(sc["map"] == name) & (sc["model"] == model)].sort_values("angle")
+            console.print(f"{name:24s} {model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+    console.print(f"wrote {out / 'table6-axes.md'}, {out / 'table6-axes.csv'}")
+
+
+def benchmark(
+    towns: str = typer.Option("town1,town2", help="Towns from sequences.yaml."),
+    models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
+    town_seed: int = typer.Option(None, help="Generate the towns from this seed instead (unseen towns)."),
+    route_seed: int = typer.Option(0, help="Seed of the route generator."),
+    jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
+                             "results are identical for any number."),
+    executor: str = executor_option(),
+    address: str = address_option(),
+    out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
+) -> None:
+    """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
+    language instruction, driven by the full loop (NLE -> WGN -> RRT*) for every model.
+
+    Example: kitti-lang benchmark --towns town1,town2 --jobs 2
+    """
+    from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmark, table
+    from kitti_lang.eval.report import benchmark_markdown
+    from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
+
+    from kitti_lang.eval.parallel import check_executor
+
+    check_executor(executor, address)
+    st = _settings(BenchmarkSettings, {"towns": "--towns", "models": "--models", "town_seed": "--town-seed",
+                                       "route_seed": "--route-seed"},
+                   towns=csv_list(towns, "--towns"), models=_models(models), town_seed=town_seed, route_seed=route_seed)
+    _jobs(jobs, executor)
+    check_output_dir(out, "--out")  # before any work (the episodes take minutes)
+    from kitti_lang.config import town_entry
+    from kitti_lang.errors import ConfigError
+    from kitti_lang.eval.benchmark import town_name
+
+    for t in st.towns:
+        if town_entry(town_name(st, t)) is None:
+            raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
+    import time
+
+    t0 = time.perf_counter()
+    with progress_bar() as prog:
+        df, sources = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
+    wall_s = time.perf_counter() - t0
+    name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
+    with atomic_path(out / f"{name}.csv") as tmp:
+        df.to_csv(tmp, index=False)
+    atomic_write_text(out / f"{name}.md", benchmark_markdown(df, command_line(), st.model_dump(mode="json"), sources, wall_s, jobs))
+    console.print(f"{len(df)} episodes in {wall_s / 60:.1f} min")
+    console.print(table(df).to_string(index=False))
+    from kitti_lang.eval.report import write_summary
+
+    console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}, {write_summary(out)}")
 
 
 def register(app: typer.Typer) -> None:
-    @app.command()
-    def sweep(
-        seqs: str = typer.Option("00,01,02,03", help="Sequences (real KITTI where present, else twins), or all "
-                                  "(00-21; the twins of 11-21 follow SemanticKITTI's SuMa poses, not ground truth)."),
-        angles: str = typer.Option("0,10,20,30,40,50,60", help="Heading perturbations (deg); each as +θ and −θ."),
-        lateral: str = typer.Option("0,-1.5,1.5", help="Lateral offsets (m, + = left), a second axis."),
-        models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
-        seeds: int = typer.Option(2, help="Placements of each decision point before its junction."),
-        seed: int = typer.Option(0, help="Base seed of the placements."),
-        jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
-                                 "results are identical for any number."),
-        executor: str = executor_option(),
-        address: str = address_option(),
-        root: Path = root_option(),
-        annotations: Path = typer.Option(None, "--annotations", help="Route annotations: an NN.yaml file (with one "
-                                         "sequence) or a folder of them (default: $KITTI_LANG_ANNOTATIONS, else the "
-                                         "packaged ones)."),
-        out: Path = typer.Option(Path("reports"), help="Folder for table6.md, table6.csv, table6.png."),
-        label_noise: str = typer.Option("", "--label-noise", help="Realism axis: shares (0-1) of the map's "
-                                        "class-boundary voxels given a neighbour's class, e.g. 0.1,0.3."),
-        map_every: str = typer.Option("", "--map-every", help="Realism axis: maps from every n-th scan only, e.g. 2,4."),
-        map_poses: str = typer.Option("", "--map-poses", help="Realism axis: maps registered with these pose sources "
-                                      "instead of ground truth: kiss-icp (and/or semantickitti)."),
-    ) -> None:
-        """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
-        waypoint and judge it (correct branch). Writes CSV, a Markdown table with the paper's row beside
-        ours and 95 % confidence intervals, and a PNG plot.
-
-        Realism axes (--label-noise, --map-every, --map-poses) add map conditions, each varied alone beside
-        the clean map; their rows go to table6-axes.csv / table6-axes.md, and table6.* hold the clean map's
-        rows exactly as without them.
-
-        Example: kitti-lang sweep --seqs 00,01,02,03 --jobs 2
-        Example: kitti-lang sweep --jobs 2 --label-noise 0.1,0.3 --map-every 4 --map-poses kiss-icp
-        """
-        from kitti_lang.eval.report import sweep_markdown, sweep_plot
-        from kitti_lang.eval.sweep import SweepSettings, axes_markdown, run_sweep, split_conditions, summarise, summarise_conditions
-        from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
-
-        from kitti_lang.eval.parallel import check_executor
-
-        check_executor(executor, address)
-        seq_ids = [f"{int(x):02d}" if x.isdigit() else x for x in sweep_seqs(seqs)]
-        _csv_list(",".join(seq_ids), "--seqs")  # 0 and 00 are the same sequence
-        st = _settings(SweepSettings, {"seqs": "--seqs", "angles": "--angles", "lateral": "--lateral", "models": "--models",
-                                       "seeds": "--seeds", "seed": "--seed", "label_noise": "--label-noise",
-                                       "map_every": "--map-every", "map_poses": "--map-poses"},
-                       seqs=seq_ids, angles=_numbers(angles, "--angles"), lateral=_numbers(lateral, "--lateral"),
-                       models=_models(models), seeds=seeds, seed=seed,
-                       label_noise=_numbers(label_noise, "--label-noise") if label_noise.strip() else [],
-                       map_every=_integers(map_every, "--map-every") if map_every.strip() else [],
-                       map_poses=_csv_list(map_poses, "--map-poses") if map_poses.strip() else [])
-        _jobs(jobs, executor)
-        check_output_dir(out, "--out")  # before any work
-        with progress_bar() as prog:
-            df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
-                                    annotations=str(annotations) if annotations else None, executor=executor,
-                                    address=address)
-        df, axes = split_conditions(df)
-        from kitti_lang.synth.build import SUMA_NOTE
-
-        for k, v in sources.items():
-            suma = f"; {SUMA_NOTE}" if SUMA_NOTE in v.get("note", "") else ""
-            console.print(f"sequence {k}: {v['kind']} at {v['root']}{suma}; annotations {v['annotations']['path']} "
-                          f"({v['annotations']['origin']})")
-        if df.empty:
-            from kitti_lang.errors import KittiLangError
-
-            raise KittiLangError(f"no decision point could be judged on {', '.join(st.seqs)}; nothing written to {out}")
-        with atomic_path(out / "table6.csv") as tmp:
-            df.to_csv(tmp, index=False)
-        summ = summarise(df)
-        n_points = {s: int(df[(df["seq"] == s) & (df["model"] == st.models[0])].groupby(["route", "waypoint"]).ngroups) for s in st.seqs}
-        atomic_write_text(out / "table6.md", sweep_markdown(summ, _command(), st.model_dump(mode="json"), sources, n_points))
-        with atomic_path(out / "table6.png") as tmp:
-            sweep_plot(summ, tmp)
-        allrows = summ[summ["lateral_m"].isna()]
-        for model in st.models:
-            g = allrows[allrows["model"] == model].sort_values("angle")
-            console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
-        if axes is not None:
-            with atomic_path(out / "table6-axes.csv") as tmp:
-                axes.to_csv(tmp, index=False)
-            sc = summarise_conditions(df, axes)
-            from kitti_lang.eval.sweep import condition_notes
-
-            notes = condition_notes(st, str(root) if root else None)
-            atomic_write_text(out / "table6-axes.md", axes_markdown(sc, _command(), st.model_dump(mode="json"), sources, notes))
-            for name in sc["map"].unique():
-                for model in st.models:
-                    g = sc[(sc["map"] == name) & (sc["model"] == model)].sort_values("angle")
-                    console.print(f"{name:24s} {model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
-            console.print(f"wrote {out / 'table6-axes.md'}, {out / 'table6-axes.csv'}")
-        from kitti_lang.eval.report import write_summary
-
-        console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}, {write_summary(out)}")
-
-    @app.command()
-    def benchmark(
-        towns: str = typer.Option("town1,town2", help="Towns from sequences.yaml."),
-        models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
-        town_seed: int = typer.Option(None, help="Generate the towns from this seed instead (unseen towns)."),
-        route_seed: int = typer.Option(0, help="Seed of the route generator."),
-        jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
-                                 "results are identical for any number."),
-        executor: str = executor_option(),
-        address: str = address_option(),
-        out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
-    ) -> None:
-        """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
-        language instruction, driven by the full loop (NLE -> WGN -> RRT*) for every model.
-
-        Example: kitti-lang benchmark --towns town1,town2 --jobs 2
-        """
-        from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmark, table
-        from kitti_lang.eval.report import benchmark_markdown
-        from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
-
-        from kitti_lang.eval.parallel import check_executor
-
-        check_executor(executor, address)
-        st = _settings(BenchmarkSettings, {"towns": "--towns", "models": "--models", "town_seed": "--town-seed",
-                                           "route_seed": "--route-seed"},
-                       towns=_csv_list(towns, "--towns"), models=_models(models), town_seed=town_seed, route_seed=route_seed)
-        _jobs(jobs, executor)
-        check_output_dir(out, "--out")  # before any work (the episodes take minutes)
-        from kitti_lang.config import town_entry
-        from kitti_lang.errors import ConfigError
-        from kitti_lang.eval.benchmark import town_name
-
-        for t in st.towns:
-            if town_entry(town_name(st, t)) is None:
-                raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
-        import time
-
-        t0 = time.perf_counter()
-        with progress_bar() as prog:
-            df, sources = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
-        wall_s = time.perf_counter() - t0
-        name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
-        with atomic_path(out / f"{name}.csv") as tmp:
-            df.to_csv(tmp, index=False)
-        atomic_write_text(out / f"{name}.md", benchmark_markdown(df, _command(), st.model_dump(mode="json"), sources, wall_s, jobs))
-        console.print(f"{len(df)} episodes in {wall_s / 60:.1f} min")
-        console.print(table(df).to_string(index=False))
-        from kitti_lang.eval.report import write_summary
-
-        console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}, {write_summary(out)}")
+    app.command()(sweep)
+    app.command()(benchmark)

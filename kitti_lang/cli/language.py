@@ -7,27 +7,18 @@ from __future__ import annotations
 
 import json
 import os
-import shlex
 import sys
 from pathlib import Path
 from typing import Optional
 
 import typer
 
+from kitti_lang.cli.common import command_line
 from kitti_lang.cli.train_group import get_train_app
 from kitti_lang.errors import DataError, KittiLangError
 
 DEFAULT_TRAIN_OUT = Path("outputs/nle")
 MAX_INSTRUCTION_CHARS = 2000  # as replay --instruction (kitti_lang.replay.run.MAX_INSTRUCTION_CHARS)
-
-
-def _command() -> str:
-    return "kitti-lang " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-
-
-def _fail(e: KittiLangError) -> None:
-    typer.secho(f"error: {e}", err=True, fg="red")
-    raise typer.Exit(1)
 
 
 def encode(
@@ -44,33 +35,29 @@ def encode(
     gets an error line (an "error" key with --json) and the command exits with status 1 after all
     lines are written. With --json each encoded line also carries the rule parser's encoding and
     "disagrees_with_rules" (model and rule parser differ: worth a look)."""
-    try:
-        if engine not in ("model", "rules"):
-            raise KittiLangError(f"--engine {engine!r}: expected 'model' or 'rules'")
-        items = list(texts or [])
-        if file is not None:
-            try:
-                raw = sys.stdin.read() if str(file) == "-" else file.read_text(encoding="utf-8")
-            except OSError as e:
-                raise DataError(file, f"cannot read ({e.strerror or e})") from None
-            except UnicodeDecodeError:
-                raise DataError(file, "not a UTF-8 text file (one instruction per line expected)") from None
-            items += [line.strip() for line in raw.splitlines() if line.strip()]
-        if not items:
-            raise KittiLangError('no instruction given; pass them as arguments (kitti-lang encode "take the '
-                                 'second left") or with --file FILE')
-        for i, text in enumerate(items, 1):
-            if len(text) > MAX_INSTRUCTION_CHARS:
-                where = f"line {i} of {file}" if file is not None and i > len(texts or []) else f"instruction {i}"
-                raise KittiLangError(f"{where} is {len(text):,} characters long; at most {MAX_INSTRUCTION_CHARS:,} "
-                                     "are accepted (one drive's instruction)")
-        from kitti_lang.language.encode import NaturalLanguageEncoder
+    if engine not in ("model", "rules"):
+        raise KittiLangError(f"--engine {engine!r}: expected 'model' or 'rules'")
+    items = list(texts or [])
+    if file is not None:
+        try:
+            raw = sys.stdin.read() if str(file) == "-" else file.read_text(encoding="utf-8")
+        except OSError as e:
+            raise DataError(file, f"cannot read ({e.strerror or e})") from None
+        except UnicodeDecodeError:
+            raise DataError(file, "not a UTF-8 text file (one instruction per line expected)") from None
+        items += [line.strip() for line in raw.splitlines() if line.strip()]
+    if not items:
+        raise KittiLangError('no instruction given; pass them as arguments (kitti-lang encode "take the '
+                             'second left") or with --file FILE')
+    for i, text in enumerate(items, 1):
+        if len(text) > MAX_INSTRUCTION_CHARS:
+            where = f"line {i} of {file}" if file is not None and i > len(texts or []) else f"instruction {i}"
+            raise KittiLangError(f"{where} is {len(text):,} characters long; at most {MAX_INSTRUCTION_CHARS:,} "
+                                 "are accepted (one drive's instruction)")
+    from kitti_lang.language.encode import NaturalLanguageEncoder
 
-        nle = NaturalLanguageEncoder.load(checkpoint, engine=engine, beam=beam)  # type: ignore[arg-type]
-        results = nle.encode_many(items)
-    except KittiLangError as e:
-        _fail(e)
-        return
+    nle = NaturalLanguageEncoder.load(checkpoint, engine=engine, beam=beam)  # type: ignore[arg-type]
+    results = nle.encode_many(items)
     failed = 0
     for r in results:
         if as_json:
@@ -101,35 +88,31 @@ def train_nle(
     evaluate: bool = typer.Option(True, "--eval/--no-eval", help="Evaluate the saved checkpoint afterwards."),
 ) -> None:
     """Train the Natural Language Encoder on the generated corpus (15,000 / 2,500 / 2,500 + held-out)."""
-    try:
-        from kitti_lang.language.corpus import CorpusConfig
-        from kitti_lang.language.model import NLEModelConfig
-        from kitti_lang.language.settings import NLETrainConfig, check_config_file
+    from kitti_lang.language.corpus import CorpusConfig
+    from kitti_lang.language.model import NLEModelConfig
+    from kitti_lang.language.settings import NLETrainConfig, check_config_file
 
-        cfg = check_config_file(config) if config is not None else NLETrainConfig()
-        upd: dict = {}
-        if seed is not None:
-            upd["seed"] = seed
-            upd["corpus"] = CorpusConfig(**(cfg.corpus.model_dump() | {"seed": seed}))
-        if paper:
-            upd["model"] = NLEModelConfig.paper()
-        if epochs is not None:
-            upd["epochs"] = epochs
-        if threads is not None:
-            upd["threads"] = threads
-        if max_steps is not None:
-            upd["max_steps"] = max_steps
-        cfg = NLETrainConfig(**(cfg.model_dump() | {k: (v.model_dump() if hasattr(v, "model_dump") else v)
-                                                      for k, v in upd.items()}))
-        from kitti_lang.safeio import check_output_dir
+    cfg = check_config_file(config) if config is not None else NLETrainConfig()
+    upd: dict = {}
+    if seed is not None:
+        upd["seed"] = seed
+        upd["corpus"] = CorpusConfig(**(cfg.corpus.model_dump() | {"seed": seed}))
+    if paper:
+        upd["model"] = NLEModelConfig.paper()
+    if epochs is not None:
+        upd["epochs"] = epochs
+    if threads is not None:
+        upd["threads"] = threads
+    if max_steps is not None:
+        upd["max_steps"] = max_steps
+    cfg = NLETrainConfig(**(cfg.model_dump() | {k: (v.model_dump() if hasattr(v, "model_dump") else v)
+                                                  for k, v in upd.items()}))
+    from kitti_lang.safeio import check_output_dir
 
-        check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
-        if (out / "config.json").exists() and not (out / "nle.pt").is_file():
-            raise KittiLangError(f"--out {out}: holds a config.json that is not an NLE checkpoint's (no nle.pt); "
-                                 "training would overwrite it. Give a new folder")
-    except KittiLangError as e:
-        _fail(e)
-        return
+    check_output_dir(out, "--out")  # before training: a checkpoint that cannot be saved is lost
+    if (out / "config.json").exists() and not (out / "nle.pt").is_file():
+        raise KittiLangError(f"--out {out}: holds a config.json that is not an NLE checkpoint's (no nle.pt); "
+                             "training would overwrite it. Give a new folder")
 
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
@@ -154,11 +137,7 @@ def train_nle(
             total = d["steps"] if cfg.max_steps is None else min(d["steps"], cfg.max_steps)
             bar.update(task, completed=d["step"], total=total, info=info)
 
-        try:
-            summary = train(cfg, out, progress, command=_command())
-        except KittiLangError as e:
-            _fail(e)
-            return
+        summary = train(cfg, out, progress, command=command_line())
     console.print(f"saved {out / 'nle.pt'} ({summary['parameters']:,} parameters, vocabulary {summary['vocab_size']}, "
                   f"weights {summary['chosen_weights']}, {summary['train_seconds']:.0f} s)")
     if evaluate:
@@ -180,43 +159,39 @@ def nle_eval(
     """Exact match and token accuracy of the model and the rule parser, and their disagreement, per split
     (test, held-out templates, held-out constructions, long plans, no-behaviour, the paper's examples,
     hand-written v1 and v2), on the corpus regenerated from the checkpoint's config."""
-    try:
-        from kitti_lang.language.checkpoint import record_metrics
-        from kitti_lang.language.encode import default_checkpoint_dir
-        from kitti_lang.language.evaluate import evaluate_all
+    from kitti_lang.language.checkpoint import record_metrics
+    from kitti_lang.language.encode import default_checkpoint_dir
+    from kitti_lang.language.evaluate import evaluate_all
 
-        ckpt = checkpoint or default_checkpoint_dir()
-        if record:
-            from kitti_lang.safeio import check_output_dir
+    ckpt = checkpoint or default_checkpoint_dir()
+    if record:
+        from kitti_lang.safeio import check_output_dir
 
-            ck = Path(ckpt)
-            if not ck.exists():
-                raise DataError(ck, "checkpoint folder not found")
-            check_output_dir(ck if ck.is_dir() else ck.parent, "--record (the checkpoint folder)", create=False)
-            cfg_json = (ck if ck.is_dir() else ck.parent) / "config.json"
-            if cfg_json.exists() and (not cfg_json.is_file() or not os.access(cfg_json, os.W_OK)):
-                raise DataError(cfg_json, "--record: cannot write the metrics into this file")
-        if report is not None:
-            from kitti_lang.safeio import check_output_file
+        ck = Path(ckpt)
+        if not ck.exists():
+            raise DataError(ck, "checkpoint folder not found")
+        check_output_dir(ck if ck.is_dir() else ck.parent, "--record (the checkpoint folder)", create=False)
+        cfg_json = (ck if ck.is_dir() else ck.parent) / "config.json"
+        if cfg_json.exists() and (not cfg_json.is_file() or not os.access(cfg_json, os.W_OK)):
+            raise DataError(cfg_json, "--record: cannot write the metrics into this file")
+    if report is not None:
+        from kitti_lang.safeio import check_output_file
 
-            check_output_file(report, "--report", (".md",))  # before the evaluation
-        bench_data = None
-        if bench is not None:
-            try:
-                bench_data = json.loads(bench.read_text())
-            except (OSError, ValueError) as e:
-                raise DataError(bench, f"cannot read the benchmark JSON ({e})") from None
-        metrics = evaluate_all(ckpt, beam=beam)
-        if record:
-            record_metrics(ckpt, metrics)
-        if report is not None:
-            from kitti_lang.language.report import write_report
+        check_output_file(report, "--report", (".md",))  # before the evaluation
+    bench_data = None
+    if bench is not None:
+        try:
+            bench_data = json.loads(bench.read_text())
+        except (OSError, ValueError) as e:
+            raise DataError(bench, f"cannot read the benchmark JSON ({e})") from None
+    metrics = evaluate_all(ckpt, beam=beam)
+    if record:
+        record_metrics(ckpt, metrics)
+    if report is not None:
+        from kitti_lang.language.report import write_report
 
-            meta = json.loads((Path(ckpt) / "config.json").read_text())
-            write_report(metrics, meta, report, bench_data)
-    except KittiLangError as e:
-        _fail(e)
-        return
+        meta = json.loads((Path(ckpt) / "config.json").read_text())
+        write_report(metrics, meta, report, bench_data)
     if as_json:
         typer.echo(json.dumps(metrics, indent=2))
     else:

@@ -86,6 +86,27 @@ def solve(free: FreeSpace, goal: tuple[float, float, float], settings: PlannerSe
 
 
 def _solve(ob, og, ou, free: FreeSpace, goal_pose, s: PlannerSettings, seed: int) -> Outcome:
+    si, space, is_valid, keep = _space_information(ob, free, s)  # noqa: F841 - keep: alive while OMPL runs
+    start = space.allocState()
+    start.setXY(0.0, 0.0)
+    start.setYaw(0.0)
+    goals = []
+    for yaw in goal_yaws(goal_pose[2], s):
+        st = space.allocState()
+        st.setXY(float(goal_pose[0]), float(goal_pose[1]))
+        st.setYaw(float(yaw))
+        goals.append(st)
+    if s.try_direct and is_valid(goals[0]):
+        for st in goals:  # nominal heading first, then alternately further off it: deterministic
+            if si.checkMotion(start, st):
+                path = og.PathGeometric(si, start, st)
+                return Outcome(_dense(si, path, s), True, "direct", 0, 0.0, [])
+    return _search(ob, og, ou, si, space, start, goals, s, seed)
+
+
+def _space_information(ob, free: FreeSpace, s: PlannerSettings):
+    """OMPL's space information on the free-space grid: (si, state space, the validity test, python objects the
+    C++ side holds and that must outlive the search)."""
     k = free.factor
     hp, wp = free.coarse.shape
     flat = free.coarse.ravel().tolist()  # python list lookups beat numpy scalar indexing in callbacks
@@ -115,30 +136,18 @@ def _solve(ob, og, ou, free: FreeSpace, goal_pose, s: PlannerSettings, seed: int
     si = ob.SpaceInformation(space)
     si.setStateValidityChecker(is_valid)
     si.setStateValidityCheckingResolution(s.step_m / si.getMaximumExtent())
-    keep = []  # python references the C++ side must not outlive
+    keep = [is_valid]
     if s.state_space == "se2":
         mv = _grid_motion_validator(ob, si, free.coarse, a, b, ax, by, s.step_m)
         si.setMotionValidator(mv)
         keep.append(mv)
     si.setup()
+    return si, space, is_valid, keep
 
-    start = space.allocState()
-    start.setXY(0.0, 0.0)
-    start.setYaw(0.0)
-    goals = []
-    for yaw in goal_yaws(goal_pose[2], s):
-        st = space.allocState()
-        st.setXY(float(goal_pose[0]), float(goal_pose[1]))
-        st.setYaw(float(yaw))
-        goals.append(st)
+
+def _search(ob, og, ou, si, space, start, goals, s: PlannerSettings, seed: int) -> Outcome:
+    """RRT* restarts until an exact solution (an approximate one joined to the goal counts), else the closest."""
     notes: list[str] = []
-
-    if s.try_direct and is_valid(goals[0]):
-        for st in goals:  # nominal heading first, then alternately further off it: deterministic
-            if si.checkMotion(start, st):
-                path = og.PathGeometric(si, start, st)
-                return Outcome(_dense(si, path, s), True, "direct", 0, 0.0, notes)
-
     deadline = time.perf_counter() + 1e-3 * s.max_wall_ms
     total = 0
     best = None  # (gap, path) of the closest approximate solution over the attempts

@@ -169,7 +169,14 @@ def plan(
                 f"exact solution after {iterations} iterations"
             return result(states, "exact", reason + f" with {settings.preferred_clearance_m:g} m clearance", method,
                           iterations, pgoal, pyaw)
+    return _plan_ompl(free, goal, yaw, settings, seed, notes, result)
 
+
+def _plan_ompl(free: FreeSpace, goal: np.ndarray, yaw: float, settings: PlannerSettings, seed: int, notes: list[str],
+               result) -> PlanResult:
+    """RRT* to (goal, yaw); else the free prefix of its path, else a straight creep in the lane, else failed.
+    ``result(path, status, reason, method, iterations, goal, yaw)`` makes the :class:`PlanResult`."""
+    start = np.zeros((1, 3))
     out = _ompl.solve(free, (goal[0], goal[1], yaw), settings, seed)
     notes.extend(out.notes)
     if out.states is not None:

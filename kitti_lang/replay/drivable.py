@@ -25,11 +25,11 @@ routes with problems; ``kitti-lang annotate --check`` runs the check over commit
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from kitti_lang.language.tokens import strip_signal
+from kitti_lang.language.tokens import side_of, strip_signal
 
 TURN_DEG = 45.0  # the replay pointer's turn_deg: a heading change above it is executed as a turn
 WINDOW_M = 15.0  # heading before / after a point, as RoadGraph.junctions_passed measures a passage's turn
@@ -106,86 +106,109 @@ def check_route(route, xy: np.ndarray, graph, turn_deg: float = TURN_DEG, window
     a, b = route.start_frame, route.end_frame
     if b >= len(xy):
         return [Problem(route.id, (a, b), f"end_frame {b} is past the drive's last frame {len(xy) - 1}")]
-    s = _arc(xy)
     seg = xy[a:b + 1]
-    passages = [p for p in graph.junctions_passed(seg)]
-    problems: list[Problem] = []
+    c = _Check(route, xy, _arc(xy), graph, [p for p in graph.junctions_passed(seg)],
+               [w for w in route.waypoints if w.token is not None])
+    matched = c.match_tokens()
+    c.untokened_passages(matched)
+    c.unnamed_turns(matched, seg, turn_deg, window_m, cover_m, junction_m)
+    return c.problems
 
-    def fr(i):  # segment index -> sequence frame
-        return int(a + i)
 
-    # match token waypoints to passages, in order
-    tok_wps = [w for w in route.waypoints if w.token is not None]
-    matched: dict[int, int] = {}  # passage index -> waypoint index
-    pi = 0
-    for wi, w in enumerate(tok_wps):
-        found = None
-        for q in range(pi, len(passages)):
-            p = passages[q]
-            if p.node == w.junction and fr(p.index_in) <= w.frame:
-                found = q
-                if fr(p.index_out) <= w.frame <= fr(p.index_out) + 60:
-                    break
-        if found is None:
-            problems.append(Problem(route.id, (a, w.frame), f"token {w.token} names junction {w.junction}, which the drive "
-                                    "does not pass after the previous token's junction"))
-            continue
-        p = passages[found]
-        want = _token_turn(w.token)
-        if p.turn != want:
-            problems.append(Problem(route.id, (fr(p.index_in), fr(p.index_out)), f"token {w.token} at junction {p.node}, "
-                                    f"but the drive goes {p.turn} there ({math.degrees(p.angle):+.0f} deg)"))
-        matched[found] = wi
-        pi = found + 1
+@dataclass
+class _Check:
+    """One route's check: the drive (``xy``, its arcs ``s``), the passages of the route's segment and the token
+    waypoints; the three checks of the module docstring append to ``problems``."""
 
-    # passages with no token: straight on, and not offering the side of the token to come
-    for q, p in enumerate(passages):
-        if q in matched:
-            continue
-        f0, f1 = fr(p.index_in), fr(p.index_out)
-        if p.turn != "straight":
-            problems.append(Problem(route.id, (f0, f1), f"the drive turns {p.turn} ({math.degrees(p.angle):+.0f} deg) at "
-                                    f"junction {p.node}, which no token names"))
-            continue
-        pending = next((tok_wps[wi] for qq, wi in sorted(matched.items()) if qq > q), None)
-        if pending is None:
-            continue
-        side = {"L": "left", "R": "right"}[strip_signal(pending.token)[-1]]
-        if pending.token.startswith("T") and not graph.nodes[p.node].traffic_light:
-            continue
-        i0 = int(np.searchsorted(s, s[f0] - 12.0))
-        hd = math.atan2(*(xy[f0] - xy[i0])[::-1]) if f0 > i0 else 0.0
-        offered = graph.classify_branches(p.node, hd, arrived_by=p.road_in)
-        if side in offered:
-            problems.append(Problem(route.id, (f0, f1), f"the drive passes junction {p.node} straight on, which offers a "
-                                    f"{side}, before the junction of token {pending.token} and with no token for it: "
-                                    f"the car would turn there"))
+    route: object
+    xy: np.ndarray
+    s: np.ndarray
+    graph: object
+    passages: list
+    tok_wps: list
+    problems: list = field(default_factory=list)
 
-    # heading changes of a turn: each must lie at a token's junction passage
-    # a turn token owns the turns peaking within cover_m of its passage (a car cutting the corner turns before
-    # the junction disc); a skip token only a bend inside its own passage (a bent road carrying straight on)
-    spans = [(s[fr(passages[q].index_in)] - (cover_m if _token_turn(tok_wps[wi].token) != "straight" else 5.0),
-              s[fr(passages[q].index_out)] + (cover_m if _token_turn(tok_wps[wi].token) != "straight" else 5.0),
-              tok_wps[wi].token) for q, wi in matched.items()]
-    passed = {p.node for p in passages}
-    J = [(n.id, np.array([n.x, n.y])) for n in graph.nodes.values() if n.is_junction]
-    for g0, g1, gp, deg in heading_turns(seg, turn_deg, window_m):
-        at = s[fr(gp)]
-        side = "left" if deg > 0 else "right"
-        if any(e0 <= at <= e1 and _token_turn(t) in (side, "straight") for e0, e1, t in spans):
-            continue
-        P = seg[g0:g1 + 1]
-        near = [j for j, c in J if float(np.min(np.linalg.norm(P - c, axis=1))) <= junction_m]
-        # a turn beside a junction the drive does not pass through its disc is a turn at that junction with the
-        # corner cut (junctions_passed does not list it, so neither the annotator nor a token saw it). A turn with
-        # no junction near is a bend (no choice: the pointer consumes no token there), and one beside a junction the
-        # drive passes is the road bending around that passage, whose token the checks above judge.
-        cut = [j for j in near if j not in passed]
-        if cut:
-            problems.append(Problem(route.id, (fr(g0), fr(g1)), f"the heading changes {deg:+.0f} deg (a {side} turn) "
-                                    f"beside junction {', '.join(map(str, cut))}, which the drive passes with the corner "
-                                    "cut, and no token names that turn"))
-    return problems
+    def fr(self, i: int) -> int:  # segment index -> sequence frame
+        return int(self.route.start_frame + i)
+
+    def match_tokens(self) -> dict[int, int]:
+        """Token waypoints matched to passages, in order (passage index -> waypoint index)."""
+        route, fr, passages = self.route, self.fr, self.passages
+        matched: dict[int, int] = {}
+        pi = 0
+        for wi, w in enumerate(self.tok_wps):
+            found = None
+            for q in range(pi, len(passages)):
+                p = passages[q]
+                if p.node == w.junction and fr(p.index_in) <= w.frame:
+                    found = q
+                    if fr(p.index_out) <= w.frame <= fr(p.index_out) + 60:
+                        break
+            if found is None:
+                self.problems.append(Problem(route.id, (route.start_frame, w.frame), f"token {w.token} names junction "
+                                             f"{w.junction}, which the drive does not pass after the previous token's junction"))
+                continue
+            p = passages[found]
+            want = _token_turn(w.token)
+            if p.turn != want:
+                self.problems.append(Problem(route.id, (fr(p.index_in), fr(p.index_out)), f"token {w.token} at junction "
+                                             f"{p.node}, but the drive goes {p.turn} there ({math.degrees(p.angle):+.0f} deg)"))
+            matched[found] = wi
+            pi = found + 1
+        return matched
+
+    def untokened_passages(self, matched: dict[int, int]) -> None:
+        """Passages with no token: straight on, and not offering the side of the token to come."""
+        route, fr, s, xy = self.route, self.fr, self.s, self.xy
+        for q, p in enumerate(self.passages):
+            if q in matched:
+                continue
+            f0, f1 = fr(p.index_in), fr(p.index_out)
+            if p.turn != "straight":
+                self.problems.append(Problem(route.id, (f0, f1), f"the drive turns {p.turn} ({math.degrees(p.angle):+.0f} "
+                                             f"deg) at junction {p.node}, which no token names"))
+                continue
+            pending = next((self.tok_wps[wi] for qq, wi in sorted(matched.items()) if qq > q), None)
+            if pending is None:
+                continue
+            side = side_of(pending.token)
+            if pending.token.startswith("T") and not self.graph.nodes[p.node].traffic_light:
+                continue
+            i0 = int(np.searchsorted(s, s[f0] - 12.0))
+            hd = math.atan2(*(xy[f0] - xy[i0])[::-1]) if f0 > i0 else 0.0
+            offered = self.graph.classify_branches(p.node, hd, arrived_by=p.road_in)
+            if side in offered:
+                self.problems.append(Problem(route.id, (f0, f1), f"the drive passes junction {p.node} straight on, which "
+                                             f"offers a {side}, before the junction of token {pending.token} and with no "
+                                             "token for it: the car would turn there"))
+
+    def unnamed_turns(self, matched: dict[int, int], seg: np.ndarray, turn_deg: float, window_m: float, cover_m: float,
+                      junction_m: float) -> None:
+        """Heading changes of a turn: each must lie at a token's junction passage. A turn token owns the turns
+        peaking within cover_m of its passage (a car cutting the corner turns before the junction disc); a skip
+        token only a bend inside its own passage (a bent road carrying straight on)."""
+        fr, s, passages, tok_wps = self.fr, self.s, self.passages, self.tok_wps
+        spans = [(s[fr(passages[q].index_in)] - (cover_m if _token_turn(tok_wps[wi].token) != "straight" else 5.0),
+                  s[fr(passages[q].index_out)] + (cover_m if _token_turn(tok_wps[wi].token) != "straight" else 5.0),
+                  tok_wps[wi].token) for q, wi in matched.items()]
+        passed = {p.node for p in passages}
+        J = [(n.id, np.array([n.x, n.y])) for n in self.graph.nodes.values() if n.is_junction]
+        for g0, g1, gp, deg in heading_turns(seg, turn_deg, window_m):
+            at = s[fr(gp)]
+            side = "left" if deg > 0 else "right"
+            if any(e0 <= at <= e1 and _token_turn(t) in (side, "straight") for e0, e1, t in spans):
+                continue
+            P = seg[g0:g1 + 1]
+            near = [j for j, c in J if float(np.min(np.linalg.norm(P - c, axis=1))) <= junction_m]
+            # a turn beside a junction the drive does not pass through its disc is a turn at that junction with the
+            # corner cut (junctions_passed does not list it, so neither the annotator nor a token saw it). A turn with
+            # no junction near is a bend (no choice: the pointer consumes no token there), and one beside a junction
+            # the drive passes is the road bending around that passage, whose token the checks above judge.
+            cut = [j for j in near if j not in passed]
+            if cut:
+                self.problems.append(Problem(self.route.id, (fr(g0), fr(g1)), f"the heading changes {deg:+.0f} deg (a "
+                                             f"{side} turn) beside junction {', '.join(map(str, cut))}, which the drive "
+                                             "passes with the corner cut, and no token names that turn"))
 
 
 def twin_drive(seq: str, seed: int = 0):

@@ -129,11 +129,16 @@ def check_request(req: ReplayRequest) -> None:
         check_output_file(req.rerun, "--rerun", (".rrd",))
 
 
-def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=None, say=print) -> tuple[Path, list[EpisodeResult]]:
+def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=None,
+           say=None) -> tuple[Path, list[EpisodeResult]]:
+    """Drive the routes of ``req`` and write their outputs into a new run folder; returns it and the results.
+    ``say(line)`` receives what a user should read (the data source, the annotations, warnings); None: nothing."""
+    from kitti_lang.language.encode import NaturalLanguageEncoder
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
     from kitti_lang.waypoint import WaypointPredictor
 
+    say = say or (lambda line: None)
     settings = settings or ReplaySettings()
     started = utc_now()
     check_request(req)
@@ -147,37 +152,11 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     if req.instruction is not None and req.end_frame >= len(v2w):
         raise KittiLangError(f"--end-frame {req.end_frame} is beyond the {len(v2w)} frames of sequence {seq.seq} "
                              f"(0..{len(v2w) - 1})")
-    ann_file: AnnotationsFile | None = None
-    if req.instruction is None:
-        ann_file = resolve_annotations(seq.seq, req.annotations)
-        say(ann_file.describe())
-        ann = load_annotations(seq.seq, ann_file)  # checked before the map and networks load
-        check_against_drive(ann, ann_file.path, seq.velo2world("gt")[:, :2, 3])
-        if req.route and not req.all_routes:
-            ann.route(req.route)  # an unknown id is refused now, not after loading everything
+    ann_file, ann = _annotations(req, seq, say) if req.instruction is None else (None, None)
     db = MapDB.for_sequence(seq, info, poses=req.poses, progress=progress)
     predictor = WaypointPredictor.load(req.model)
-    from kitti_lang.language.encode import NaturalLanguageEncoder
-
     enc = NaturalLanguageEncoder.load()  # the loop starts from words: the NLE gives the tokens
-
-    if req.instruction is not None:
-        if req.start_frame is None or req.end_frame is None:
-            raise KittiLangError("--instruction needs --start-frame and --end-frame (the drive it should follow, for judging)")
-        tokens = list(enc.encode(req.instruction))
-        P = v2w[:, :2, 3]
-        T0 = v2w[req.start_frame]
-        task = RouteTask("custom", req.instruction, tokens, (float(T0[0, 3]), float(T0[1, 3]), float(np.arctan2(T0[1, 0], T0[0, 0]))),
-                         P[req.start_frame:req.end_frame + 1], P[[req.end_frame]], [None])
-        tasks = [task]
-    else:
-        routes = [ann.route(req.route)] if req.route and not req.all_routes else ann.routes
-        tasks = []
-        for r in routes:
-            t = task_from_route(r, v2w)
-            tasks.append(RouteTask(t.route_id, t.instruction, list(enc.encode(r.instruction)), t.start, t.gt_route_xy,
-                                   t.gt_waypoints_xy, t.gt_tokens))
-
+    tasks = _tasks(req, ann, v2w, enc)
     uncovered = _outside_map(db, tasks)
     for tid, why in uncovered.items():
         say(f"warning: route {tid}: {why}")
@@ -186,27 +165,10 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
                              "nothing to drive")
     nle_check = {t.route_id: enc.encode_many([t.instruction])[0].as_json() for t in tasks}  # NLE vs rule parser per route
     out = out_dir(req.out, seq.seq)
-    logger = None
-    if req.rerun:
-        from kitti_lang.viz import RerunLogger
-
-        logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq.seq}",
-                             spec=predictor.spec)
-        xyz, cls, _ = db.points_world()
-        logger.log_map(np.asarray(xyz), np.asarray(cls))
-        for task in tasks:  # every route's ground truth from the start (dimmed until it runs)
-            logger.log_route(task.gt_route_xy, task.route_id, task.gt_waypoints_xy)
+    logger = _rerun_logger(req, seq.seq, predictor, db, tasks) if req.rerun else None
     results = []
-    offset = 0  # global step index: the routes follow each other on one step timeline, without gaps
     try:
-        for i, task in enumerate(tasks):
-            res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
-            if task.route_id in uncovered and not res.success:
-                res.failure = f"{res.failure} ({uncovered[task.route_id]})"
-            offset += res.steps
-            results.append(res)
-            if progress:
-                progress(i + 1, len(tasks), "routes")
+        _drive(db, predictor, tasks, settings, logger, uncovered, results, progress)
         if logger is not None:
             from kitti_lang.viz import verify_recording
 
@@ -223,6 +185,64 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
     (out / "nle.json").write_text(json.dumps(nle_check, indent=2))  # per route: NLE and rule-parser encodings, disagreement
     mark_latest(out)
     return out, results
+
+
+def _annotations(req: ReplayRequest, seq, say) -> tuple[AnnotationsFile, object]:
+    """The route annotations of the sequence, checked before the map and networks load."""
+    ann_file = resolve_annotations(seq.seq, req.annotations)
+    say(ann_file.describe())
+    ann = load_annotations(seq.seq, ann_file)
+    check_against_drive(ann, ann_file.path, seq.velo2world("gt")[:, :2, 3])
+    if req.route and not req.all_routes:
+        ann.route(req.route)  # an unknown id is refused now, not after loading everything
+    return ann_file, ann
+
+
+def _tasks(req: ReplayRequest, ann, v2w: np.ndarray, enc) -> list[RouteTask]:
+    """The episodes to drive: ``--instruction`` from its start to its end frame, or the annotated routes (all, or
+    ``--route``), each with the tokens the NLE gives for its instruction."""
+    if req.instruction is not None:
+        if req.start_frame is None or req.end_frame is None:
+            raise KittiLangError("--instruction needs --start-frame and --end-frame (the drive it should follow, for judging)")
+        tokens = list(enc.encode(req.instruction))
+        P = v2w[:, :2, 3]
+        T0 = v2w[req.start_frame]
+        return [RouteTask("custom", req.instruction, tokens, (float(T0[0, 3]), float(T0[1, 3]), float(np.arctan2(T0[1, 0], T0[0, 0]))),
+                          P[req.start_frame:req.end_frame + 1], P[[req.end_frame]], [None])]
+    routes = [ann.route(req.route)] if req.route and not req.all_routes else ann.routes
+    tasks = []
+    for r in routes:
+        t = task_from_route(r, v2w)
+        tasks.append(RouteTask(t.route_id, t.instruction, list(enc.encode(r.instruction)), t.start, t.gt_route_xy,
+                               t.gt_waypoints_xy, t.gt_tokens))
+    return tasks
+
+
+def _rerun_logger(req: ReplayRequest, seq: str, predictor, db, tasks: list[RouteTask]):
+    """The recording's logger with the map and every route's ground truth logged (dimmed until it runs)."""
+    from kitti_lang.viz import RerunLogger
+
+    logger = RerunLogger(Path(req.rerun), app_id="kitti-lang-replay", recording_id=f"replay-{seq}", spec=predictor.spec)
+    xyz, cls, _ = db.points_world()
+    logger.log_map(np.asarray(xyz), np.asarray(cls))
+    for task in tasks:
+        logger.log_route(task.gt_route_xy, task.route_id, task.gt_waypoints_xy)
+    return logger
+
+
+def _drive(db, predictor, tasks: list[RouteTask], settings: ReplaySettings, logger, uncovered: dict, results: list,
+           progress=None) -> None:
+    """Run the episodes one after another, appending each result to ``results`` as it finishes (so a failure or
+    Ctrl-C keeps the finished ones); the routes follow each other on one step timeline, without gaps."""
+    offset = 0
+    for i, task in enumerate(tasks):
+        res = run_episode(db, predictor, task, settings, logger=logger, step_offset=offset)
+        if task.route_id in uncovered and not res.success:
+            res.failure = f"{res.failure} ({uncovered[task.route_id]})"
+        offset += res.steps
+        results.append(res)
+        if progress:
+            progress(i + 1, len(tasks), "routes")
 
 
 # steps.csv: these columns first, in this order (the rest follow as the loop wrote them); the README documents

@@ -191,6 +191,21 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
                 "parking": park, "kind": kind}
 
     gb = GraphBuilder()
+    _trajectory_roads(gb, Q, corners, cov, attrs)
+    gb.add_crossings(snap=10.0)
+    gb.collapse_short_roads(12.0)
+    # the drive's first and last roads go on beyond the recording (no dead end right behind the car)
+    for n in sorted(gb.nodes):
+        if gb.node_kind.get(n) == "end" and gb.degree(n) == 1:
+            gb.extend_end(n, st.lead_in, st.side_street_clearance)
+    _corner_stubs(gb, rng, st, attrs)
+    _side_streets(gb, rng, st, attrs)
+    return gb.finish(rng, st.traffic_light_share, meta)
+
+
+def _trajectory_roads(gb: GraphBuilder, Q: np.ndarray, corners, cov: np.ndarray, attrs) -> None:
+    """The roads the drive runs on: each uncovered run of the centreline, split at its corners, attached to the
+    road it comes from and rejoined to the one it drives onto next."""
     edges = np.flatnonzero(np.diff(cov.astype(np.int8))) + 1
     starts, ends = np.r_[0, edges], np.r_[edges, len(Q)]
     for a, b in zip(starts, ends):
@@ -221,15 +236,11 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
             n = _attach(gb, seg[-1], exclude_tail_of=k)
             if n is not None and n != cur:
                 gb.merge_node_into(cur, n)
-    gb.add_crossings(snap=10.0)
-    gb.collapse_short_roads(12.0)
-    # the drive's first and last roads go on beyond the recording (no dead end right behind the car)
-    for n in sorted(gb.nodes):
-        if gb.node_kind.get(n) == "end" and gb.degree(n) == 1:
-            gb.extend_end(n, st.lead_in, st.side_street_clearance)
 
-    # stubs at corners: a T (one stub) or a 4-way (two)
-    # (every node where two roads meet at an angle: trajectory corners and places where runs joined)
+
+def _corner_stubs(gb: GraphBuilder, rng, st: TwinSettings, attrs) -> None:
+    """Stubs at corners: a T (one stub) or a 4-way (two) at every node where two roads meet at an angle
+    (trajectory corners and places where runs joined)."""
     for n in sorted(gb.nodes):
         if gb.degree(n) != 2:
             continue
@@ -255,7 +266,10 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
                 gb.add_road(n, e, tip[1:-1], **attrs("stub"))
                 made += 1
 
-    # side streets along straight stretches of trajectory roads
+
+
+def _side_streets(gb: GraphBuilder, rng, st: TwinSettings, attrs) -> None:
+    """Side streets along straight stretches of trajectory roads."""
     for k in sorted(list(gb.roads)):
         if k not in gb.roads or gb.roads[k]["kind"] != "trajectory":
             continue
@@ -297,4 +311,3 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
             # continue along the second half of the split road
             nxt = [q for q in gb.incident(n) if gb.roads[q]["u"] == n and gb.roads[q]["v"] == v]
             rid = nxt[0] if nxt else -1
-    return gb.finish(rng, st.traffic_light_share, meta)

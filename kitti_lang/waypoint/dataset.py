@@ -45,7 +45,7 @@ MIN_ROAD_AHEAD_M = 8.0  # no poses at the very end of a dead end
 # ---- worlds ------------------------------------------------------------------------------------------------
 
 @dataclass
-class World:
+class LabelWorld:
     """A world to sample: its road graph (labels only) and the BEV queries of its map database."""
 
     name: str
@@ -59,7 +59,7 @@ class World:
         return f"{self.name} ({self.source.get('kind', '?')})"
 
 
-def open_world(name: str, progress=None) -> World:
+def open_world(name: str, progress=None) -> LabelWorld:
     """A town or the twin of a KITTI sequence: road graph + map database (built into the cache on first use)."""
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
@@ -70,20 +70,11 @@ def open_world(name: str, progress=None) -> World:
         raise DataError(info.root / "sequences" / info.seq, "real KITTI has no road graph to label waypoints with; "
                         "the waypoint datasets use the synthetic towns and twins (unset KITTI_ROOT or --root)")
     graph = load_road_graph(seq)
-    db = MapDB.for_sequence(info.seq, info, poses="gt", progress=progress)
+    db = MapDB.for_sequence(seq, info, poses="gt", progress=progress)
     meta = getattr(db, "meta", {}) or {}
     key = stable_hash({"db": str(getattr(db, "path", "")), "graph": graph.summary(), "meta": meta.get("key", "")})
     src = {**info.as_dict(), "mapdb": str(getattr(db, "path", ""))}
-    return World(info.seq, graph, db.bev, db.occupancy, src, key)
-
-
-def toy_world(seed: int = 0, **kw) -> World:
-    """A hand-made grid town rasterised directly (tests, benchmarks)."""
-    from kitti_lang.waypoint.toy import ToyRenderer, grid_town
-
-    g = grid_town(seed=seed, **kw)
-    r = ToyRenderer(g, seed=seed)
-    return World(f"toy{seed}", g, r.bev, r.occupancy, {"kind": "toy", "seed": seed}, f"toy-{seed}-{stable_hash(kw)}")
+    return LabelWorld(info.seq, graph, db.bev, db.occupancy, src, key)
 
 
 # ---- the data --------------------------------------------------------------------------------------------
@@ -252,7 +243,7 @@ def label_pose(graph, road: int, xy: np.ndarray, heading: float, pose, spec, lab
     return roads, wp, valid, lab, dec, goals, gv, scene_of(roads, pose, spec).as_array()
 
 
-def sample_world(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+def sample_world(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                  yaws_deg: tuple[float, ...] | None = None, lateral: bool = True, progress=None) -> WgnData:
     """``n`` base poses of ``world``. With ``yaws_deg`` (evaluation), each base pose is rendered at every
     |perturbation| in the list (random sign); otherwise once with a uniform perturbation in +-max_yaw_deg."""
@@ -346,7 +337,7 @@ def _unkeyed(sampling: SamplingSettings, graph=None) -> set[str]:
     return {"poses"} | ({"skew_share", "skew_min_deg"} if inert else set())
 
 
-def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+def dataset_key(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                 yaws_deg, lateral: bool) -> str:
     return stable_hash({"v": DATASET_VERSION, "world": world.name, "world_key": world.key, "n": n,
                         "sampling": sampling.model_dump(mode="json", exclude=_unkeyed(sampling, world.graph)), "labels": labels.model_dump(mode="json"),
@@ -354,7 +345,7 @@ def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelS
                         "lateral": lateral})
 
 
-def cached_world_data(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+def cached_world_data(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                       yaws_deg=None, lateral: bool = True, progress=None, use_cache: bool = True) -> tuple[WgnData, str]:
     """:func:`sample_world` through the cache. Returns (data, key)."""
     key = dataset_key(world, n, sampling, labels, spec, seed, yaws_deg, lateral)
