@@ -49,6 +49,9 @@ def make_annotations(seq: str, seed: int = 0) -> Made:
             dropped[r.id] = (list(r.encoding), problems)
         else:
             kept.append(r)
+    if not kept:
+        raise KittiLangError(f"sequence {seq}: none of the {len(routes)} routes found (seed {seed}) is drivable as "
+                             f"written ({', '.join(dropped)}); nothing written; try another --seed")
     made_by = {"command": f"kitti-lang annotate --seq {seq} --seed {seed}",
                "road_graph": f"twin {seq}-{twin_key(seq, 10, 0)} (cache_dir()/twins)", "poses": "gt",
                "check": "kitti_lang.replay.drivable.check_route", "dropped": list(dropped)}
