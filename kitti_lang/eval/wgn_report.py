@@ -127,6 +127,8 @@ def _group_tables(models: dict, names: list[str], gname: str, per_profile, yaws,
 
 
 def write_report(results: list[dict], path: str | Path, bench: dict | None = None) -> Path:
+    """The markdown page of ``results`` (``wgn eval`` JSONs) at ``path``: its header, one section per result,
+    the inference times of ``bench`` and the hand-written notes kept from the page already there."""
     path = Path(path)
     old = path.read_text() if path.is_file() else ""
     m = NOTES_RE.search(old)
@@ -150,67 +152,12 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
         names = list(models)
         L.append(f"# {res.get('title') or 'Results: ' + ', '.join(names)}")
         L.append("")
-        L.append("## How these numbers were made")
-        L.append("")
-        L.append(f"- Evaluation: `{res.get('command', 'kitti-lang wgn eval')}`"
-                 + (f" at commit `{res['git_commit']}`" if res.get("git_commit") else ""))
-        if res.get("selection"):
-            sel = res["selection"]
-            L.append(f"- Selection (`--select`, {sel['criterion']}): " + ", ".join(
-                f"{_label(k)} {sel['scores'][k]['score']:.2f}" for k in sel["ranking"]) + f"; chosen: {_label(sel['chosen'])}")
-        L.append(f"- Worlds (never trained on): {', '.join(res['worlds'])}; {res['base_poses_per_world']} base "
-                 f"poses per world, each at |yaw| = {', '.join(str(y) for y in res['yaws_deg'])} deg (random sign, on the "
-                 f"lane centre), seed {res['seed']}. BEVs queried from each world's map database "
-                 "(`MapDB.bev` / `MapDB.occupancy`), exactly as the replay queries them.")
-        for d in res.get("data", []):
-            L.append(f"  - `{d['world']}` ({d['source']}): {d['samples']} BEVs, dataset `{d['dataset_key']}`")
-        for n in names:
-            r = models[n]["record"]
-            data = ", ".join(f"{d['world']} ({d['source']}, {d['samples']} BEVs, seed {d['seed']})" for d in (r.get("data") or []))
-            ft = r.get("finetune")
-            ftxt = f"; fine-tuned on {', '.join(ft['worlds'])} ({ft['seconds']:.0f} s)" if ft else ""
-            base = f"`{r['base_command']}`, then " if r.get("base_command") and r.get("base_command") != r.get("command") else ""
-            L.append(f"- {_label(n)} (`{models[n]['checkpoint']}`): {base}`{r.get('command')}` — trained on "
-                     f"{data}; training {_fmt(r.get('train_seconds'), 0)} s wall, 1 CPU thread{ftxt}; commit "
-                     f"`{(r.get('git_commit') or '?')[:10]}`")
-        L.append("")
-        L.append("Correct = the waypoint lies on the right branch, on that road's carriageway (see "
-                 "`kitti_lang/waypoint/metrics.py`). **Decision** rows count only (pose, token) pairs whose ground-truth "
-                 "branch is in view (a turn, or straight through a visible junction) with the ego approaching the "
-                 "junction (at least 6 m before its centre: Table VI's decision points); **in junction** rows are the "
-                 "decision pairs closer than that, where a yaw offset from the approach road is a smaller offset from the "
-                 "crossing road and the travel direction is not recoverable from the map; **all** rows add the "
-                 "road-ahead cases.")
-        L.append("")
+        L += _how_made(res)
         for gname, per_profile in _groups(res):
             L += _group_tables(models, names, gname, per_profile, res["yaws_deg"], caption)
-        L.append("## Scene head (what the replay's token pointer reads)")
-        L.append("")
-        L.append("Accuracy at threshold 0.5 over all perturbations: junction in view (all BEVs); left / straight / right "
-                 "offered and traffic light (BEVs with a junction in view); median |error| of the junction's ego-x distance.")
-        L.append("")
-        L.append("| model | world | junction | left | straight | right | light | dist err (m) | BEVs |")
-        L.append("|---|---|---|---|---|---|---|---|---|")
-        for n in names:
-            for w in res["worlds"]:
-                s = models[n]["worlds"][w]["scene"]
-                L.append(f"| {_label(n)} | {w} | " + " | ".join(
-                    _fmt(100 * s[k]) for k in ("junction", "left", "straight", "right", "traffic_light")) +
-                    f" | {_fmt(s['dist_err_m'], 2)} | {s['samples']} |")
-        L.append("")
+        L += _scene_table(res)
     if bench:
-        L.append("## Inference time (CPU)")
-        L.append("")
-        L.append(f"`{bench.get('command', 'python benchmarks/bench_wgn.py')}` on {bench.get('machine', '?')}; "
-                 f"{bench.get('threads')} torch thread(s), {bench.get('runs')} runs after warm-up, one BEV and one "
-                 "token per call (the replay's call), including input encoding and post-processing.")
-        L.append("")
-        L.append("| model | min ms | median ms | p90 ms | 8 tokens, one BEV: median ms |")
-        L.append("|---|---|---|---|---|")
-        for n, b in bench["models"].items():
-            L.append(f"| {LABEL.get(n, n)} | {_fmt(b['min_ms'], 2)} | {_fmt(b['median_ms'], 2)} | {_fmt(b['p90_ms'], 2)} | "
-                     f"{_fmt(b.get('tokens8_median_ms'), 2)} |")
-        L.append("")
+        L += _bench_section(bench)
     L.append("## Notes")
     L.append("")
     L.append(notes)
@@ -218,3 +165,75 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(L))
     return path
+
+
+def _how_made(res: dict) -> list[str]:
+    """A result's "How these numbers were made": the command, the selection, the worlds and each model's training."""
+    models = res["models"]
+    L = ["## How these numbers were made", ""]
+    L.append(f"- Evaluation: `{res.get('command', 'kitti-lang wgn eval')}`"
+             + (f" at commit `{res['git_commit']}`" if res.get("git_commit") else ""))
+    if res.get("selection"):
+        sel = res["selection"]
+        L.append(f"- Selection (`--select`, {sel['criterion']}): " + ", ".join(
+            f"{_label(k)} {sel['scores'][k]['score']:.2f}" for k in sel["ranking"]) + f"; chosen: {_label(sel['chosen'])}")
+    L.append(f"- Worlds (never trained on): {', '.join(res['worlds'])}; {res['base_poses_per_world']} base "
+             f"poses per world, each at |yaw| = {', '.join(str(y) for y in res['yaws_deg'])} deg (random sign, on the "
+             f"lane centre), seed {res['seed']}. BEVs queried from each world's map database "
+             "(`MapDB.bev` / `MapDB.occupancy`), exactly as the replay queries them.")
+    for d in res.get("data", []):
+        L.append(f"  - `{d['world']}` ({d['source']}): {d['samples']} BEVs, dataset `{d['dataset_key']}`")
+    for n in models:
+        r = models[n]["record"]
+        data = ", ".join(f"{d['world']} ({d['source']}, {d['samples']} BEVs, seed {d['seed']})" for d in (r.get("data") or []))
+        ft = r.get("finetune")
+        ftxt = f"; fine-tuned on {', '.join(ft['worlds'])} ({ft['seconds']:.0f} s)" if ft else ""
+        base = f"`{r['base_command']}`, then " if r.get("base_command") and r.get("base_command") != r.get("command") else ""
+        L.append(f"- {_label(n)} (`{models[n]['checkpoint']}`): {base}`{r.get('command')}` — trained on "
+                 f"{data}; training {_fmt(r.get('train_seconds'), 0)} s wall, 1 CPU thread{ftxt}; commit "
+                 f"`{(r.get('git_commit') or '?')[:10]}`")
+    L.append("")
+    L.append("Correct = the waypoint lies on the right branch, on that road's carriageway (see "
+             "`kitti_lang/waypoint/metrics.py`). **Decision** rows count only (pose, token) pairs whose ground-truth "
+             "branch is in view (a turn, or straight through a visible junction) with the ego approaching the "
+             "junction (at least 6 m before its centre: Table VI's decision points); **in junction** rows are the "
+             "decision pairs closer than that, where a yaw offset from the approach road is a smaller offset from the "
+             "crossing road and the travel direction is not recoverable from the map; **all** rows add the "
+             "road-ahead cases.")
+    L.append("")
+    return L
+
+
+def _scene_table(res: dict) -> list[str]:
+    """The scene head's accuracy per model and world (what the replay's token pointer reads)."""
+    models = res["models"]
+    L = ["## Scene head (what the replay's token pointer reads)", ""]
+    L.append("Accuracy at threshold 0.5 over all perturbations: junction in view (all BEVs); left / straight / right "
+             "offered and traffic light (BEVs with a junction in view); median |error| of the junction's ego-x distance.")
+    L.append("")
+    L.append("| model | world | junction | left | straight | right | light | dist err (m) | BEVs |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for n in models:
+        for w in res["worlds"]:
+            s = models[n]["worlds"][w]["scene"]
+            L.append(f"| {_label(n)} | {w} | " + " | ".join(
+                _fmt(100 * s[k]) for k in ("junction", "left", "straight", "right", "traffic_light")) +
+                f" | {_fmt(s['dist_err_m'], 2)} | {s['samples']} |")
+    L.append("")
+    return L
+
+
+def _bench_section(bench: dict) -> list[str]:
+    """Inference times of ``benchmarks/bench_wgn.py --json``."""
+    L = ["## Inference time (CPU)", ""]
+    L.append(f"`{bench.get('command', 'python benchmarks/bench_wgn.py')}` on {bench.get('machine', '?')}; "
+             f"{bench.get('threads')} torch thread(s), {bench.get('runs')} runs after warm-up, one BEV and one "
+             "token per call (the replay's call), including input encoding and post-processing.")
+    L.append("")
+    L.append("| model | min ms | median ms | p90 ms | 8 tokens, one BEV: median ms |")
+    L.append("|---|---|---|---|---|")
+    for n, b in bench["models"].items():
+        L.append(f"| {LABEL.get(n, n)} | {_fmt(b['min_ms'], 2)} | {_fmt(b['median_ms'], 2)} | {_fmt(b['p90_ms'], 2)} | "
+                 f"{_fmt(b.get('tokens8_median_ms'), 2)} |")
+    L.append("")
+    return L

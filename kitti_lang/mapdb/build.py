@@ -291,10 +291,62 @@ def build_from_plan(plan: BuildPlan, settings: MapDBSettings | None = None, *, d
 
 def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBSettings, workers: int,
                 chunk_scans: int, progress: Progress | None) -> dict:
+    """Register the scans of ``frames``, vote each voxel's class, and write the arrays into ``out``; returns the
+    database's meta (without its key)."""
     t0 = time.perf_counter()
     keyer = _ScanKeyer(settings)
     vk = keyer.vk
-    acc = _TileAccumulator(vk.s_tx)
+    acc, stats = _register(plan, frames, keyer, workers, chunk_scans, progress)
+    t_reg = time.perf_counter() - t0
+    keys, hits = _vote(acc, plan, settings, progress)
+    del acc
+    xyz, cls = _voxel_points(keys, vk)
+    # terrain-following height: z relative to the LiDAR of the nearest recorded pose
+    traj = plan.velo2world[frames][:, :3, 3]
+    zref, zorigin = _zref_raster(xyz[:, :2].min(0).astype(np.float64), xyz[:, :2].max(0).astype(np.float64), traj,
+                                 settings.zref_resolution)
+    zrel = (xyz[:, 2] - zref_lookup(zref, zorigin, settings.zref_resolution, xyz)).astype(np.float32)
+    layout = _columns_and_tiles(keys, xyz, vk)
+    del keys
+    arrays = {"xyz": xyz, "cls": cls.astype(np.uint16), "hits": hits, "zrel": zrel, **layout,
+              "velo2world": plan.velo2world.astype(np.float64), "frames": frames, "zref": zref}
+    for name, a in arrays.items():
+        np.save(out / f"{name}.npy", np.ascontiguousarray(a))
+    t_total = time.perf_counter() - t0
+    lo, hi = xyz.min(0), xyz.max(0)
+    classes, ccount = np.unique(cls, return_counts=True)
+    n_cols, n_tiles = len(layout["col_start"]) - 1, len(layout["tile_keys"])
+    return {
+        "format": DB_FORMAT,
+        "complete": True,
+        "created": datetime.now(UTC).isoformat(timespec="seconds"),
+        "seq": plan.seq,
+        "poses": plan.poses,
+        "source": plan.source,
+        "inputs": plan.inputs,
+        "settings": settings.model_dump(mode="json"),
+        "frames": {"used": int(len(frames)), "first": int(frames[0]), "last": int(frames[-1]), **plan.frame_notes},
+        **({"geometry_only": True} if settings.geometry_only else {}),
+        "stats": {
+            **{k: int(v) for k, v in stats.__dict__.items()},
+            "voxels": int(len(xyz)), "columns": int(n_cols), "tiles": int(n_tiles),
+            "classes": {int(c): int(k) for c, k in zip(classes, ccount)},
+            "register_s": round(t_reg, 3), "build_s": round(t_total, 3),
+            "scans_per_s": round(len(frames) / max(t_total, 1e-9), 1),
+        },
+        "bounds": {"min": [float(v) for v in lo], "max": [float(v) for v in hi]},
+        "tile_size_m": settings.tile_size,
+        "zref": {"origin": [float(v) for v in zorigin], "resolution": settings.zref_resolution,
+                 "shape": list(zref.shape)},
+        "arrays": list(arrays),
+    }
+
+
+def _register(plan: BuildPlan, frames: np.ndarray, keyer: _ScanKeyer, workers: int, chunk_scans: int,
+              progress: Progress | None) -> tuple[_TileAccumulator, _ChunkStats]:
+    """The voxel keys of every scan of ``frames`` (world frame), counted per tile, in chunks of ``chunk_scans``
+    on ``workers`` threads (a bounded look-ahead keeps memory flat); and the filter statistics."""
+    acc = _TileAccumulator(keyer.vk.s_tx)
     stats = _ChunkStats()
     chunks = [frames[i:i + chunk_scans] for i in range(0, len(frames), chunk_scans)]
     what = f"registering {len(frames)} scans"
@@ -306,7 +358,7 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
         pending = []  # (future, number of frames), in submission order
         for c in it:
             pending.append((ex.submit(_chunk, keyer, plan.loader, c, plan.velo2world), len(c)))
-            if len(pending) >= max(1, workers) + 1:  # bounded look-ahead keeps memory flat
+            if len(pending) >= max(1, workers) + 1:
                 break
         while pending:
             fut, nf = pending.pop(0)
@@ -319,9 +371,12 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
             done += nf
             if progress:
                 progress(done, len(frames), what)
-    t_reg = time.perf_counter() - t0
+    return acc, stats
 
-    # majority vote per voxel, tile by tile
+
+def _vote(acc: _TileAccumulator, plan: BuildPlan, settings: MapDBSettings,
+          progress: Progress | None) -> tuple[np.ndarray, np.ndarray]:
+    """Majority vote per voxel, tile by tile: the sorted voxel keys (with their winning class) and hit counts."""
     keys_out, hits_out = [], []
     n_entries, voted = max(acc.entries, 1), 0
     for k, c in acc.drain():
@@ -339,23 +394,22 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
     keys = np.concatenate(keys_out) if keys_out else np.zeros(0, np.int64)
     if len(keys) == 0:
         raise DataError(plan.inputs.get("velodyne", plan.seq), "no points left after the range and class filters")
-    hits = np.concatenate(hits_out)
-    del keys_out, hits_out
+    return keys, np.concatenate(hits_out)
+
+
+def _voxel_points(keys: np.ndarray, vk) -> tuple[np.ndarray, np.ndarray]:
+    """Voxel centres (float32) and SemanticKITTI class ids of ``keys``, unpacked in slices (bounded temporaries)."""
     xyz = np.empty((len(keys), 3), np.float32)
     cls = np.empty(len(keys), np.uint16)
-    for a in range(0, len(keys), 1 << 22):  # in slices: bounded temporaries
+    for a in range(0, len(keys), 1 << 22):
         ix, iy, iz, ccls = vk.unpack(keys[a:a + (1 << 22)])
         xyz[a:a + len(ix)] = vk.centres(ix, iy, iz)
         cls[a:a + len(ix)] = COMPACT_CLASS_IDS[ccls]
-    del ix, iy, iz, ccls
+    return xyz, cls
 
-    # terrain-following height: z relative to the LiDAR of the nearest recorded pose
-    traj = plan.velo2world[frames][:, :3, 3]
-    zref, zorigin = _zref_raster(xyz[:, :2].min(0).astype(np.float64), xyz[:, :2].max(0).astype(np.float64), traj,
-                                 settings.zref_resolution)
-    zrel = (xyz[:, 2] - zref_lookup(zref, zorigin, settings.zref_resolution, xyz)).astype(np.float32)
 
-    # columns (same x, y) and tiles
+def _columns_and_tiles(keys: np.ndarray, xyz: np.ndarray, vk) -> dict[str, np.ndarray]:
+    """The index arrays of the sorted voxels: where each column (same x, y) and each tile starts."""
     colk = keys >> vk.s_lx
     col_start = np.flatnonzero(np.r_[True, colk[1:] != colk[:-1]])
     del colk
@@ -363,45 +417,12 @@ def _build_into(out: Path, plan: BuildPlan, frames: np.ndarray, settings: MapDBS
     tk = keys >> vk.s_tx
     tile_pt = np.flatnonzero(np.r_[True, tk[1:] != tk[:-1]])
     tile_keys = tk[tile_pt]
-    del tk, keys
+    del tk
     tile_col = np.searchsorted(col_start, tile_pt)
     n = len(xyz)
-    arrays = {
-        "xyz": xyz, "cls": cls.astype(np.uint16), "hits": hits, "zrel": zrel,
-        "col_start": np.r_[col_start, n].astype(np.int64), "col_xy": col_xy,
-        "tile_keys": tile_keys.astype(np.int64), "tile_pt": np.r_[tile_pt, n].astype(np.int64),
-        "tile_col": np.r_[tile_col, len(col_start)].astype(np.int64),
-        "velo2world": plan.velo2world.astype(np.float64), "frames": frames, "zref": zref,
-    }
-    for name, a in arrays.items():
-        np.save(out / f"{name}.npy", np.ascontiguousarray(a))
-    t_total = time.perf_counter() - t0
-    lo, hi = xyz.min(0), xyz.max(0)
-    classes, ccount = np.unique(cls, return_counts=True)
-    return {
-        "format": DB_FORMAT,
-        "complete": True,
-        "created": datetime.now(UTC).isoformat(timespec="seconds"),
-        "seq": plan.seq,
-        "poses": plan.poses,
-        "source": plan.source,
-        "inputs": plan.inputs,
-        "settings": settings.model_dump(mode="json"),
-        "frames": {"used": int(len(frames)), "first": int(frames[0]), "last": int(frames[-1]), **plan.frame_notes},
-        **({"geometry_only": True} if settings.geometry_only else {}),
-        "stats": {
-            **{k: int(v) for k, v in stats.__dict__.items()},
-            "voxels": int(n), "columns": int(len(col_start)), "tiles": int(len(tile_keys)),
-            "classes": {int(c): int(k) for c, k in zip(classes, ccount)},
-            "register_s": round(t_reg, 3), "build_s": round(t_total, 3),
-            "scans_per_s": round(len(frames) / max(t_total, 1e-9), 1),
-        },
-        "bounds": {"min": [float(v) for v in lo], "max": [float(v) for v in hi]},
-        "tile_size_m": settings.tile_size,
-        "zref": {"origin": [float(v) for v in zorigin], "resolution": settings.zref_resolution,
-                 "shape": list(zref.shape)},
-        "arrays": list(arrays),
-    }
+    return {"col_start": np.r_[col_start, n].astype(np.int64), "col_xy": col_xy,
+            "tile_keys": tile_keys.astype(np.int64), "tile_pt": np.r_[tile_pt, n].astype(np.int64),
+            "tile_col": np.r_[tile_col, len(col_start)].astype(np.int64)}
 
 
 def _write_json(path: Path, obj: dict) -> None:

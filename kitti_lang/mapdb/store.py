@@ -100,21 +100,14 @@ class MapDB:
     def for_sequence(cls, seq, source_info=None, poses: str = "gt", frames=None,
                      settings: MapDBSettings | None = None, *, db_root=None, workers: int = 2,
                      progress=None) -> "MapDB":
-        """The database of a sequence, built into the cache on first use.
-
-        ``seq`` is a :class:`~kitti_lang.data.kitti.KittiSequence`, or a sequence id: then it is opened under
-        ``source_info.root`` when given, else with :func:`kitti_lang.sources.open_sequence`."""
+        """The database of ``seq`` (a :class:`~kitti_lang.data.kitti.KittiSequence`, as
+        :func:`kitti_lang.sources.open_sequence` gives it with its ``source_info``), built into the cache on first
+        use. Opening a sequence (which can build a twin) is the caller's step, not the map database's."""
         from kitti_lang.mapdb.build import build_db
 
         if isinstance(seq, (str, int)):
-            if source_info is not None:
-                from kitti_lang.data.kitti import KittiSequence
-
-                seq = KittiSequence(source_info.root, source_info.seq if source_info.seq else seq)
-            else:
-                from kitti_lang.sources import open_sequence
-
-                seq, source_info = open_sequence(str(seq), progress=progress)
+            raise TypeError(f"MapDB.for_sequence takes a sequence object (kitti_lang.sources.open_sequence), not the "
+                            f"id {seq!r}")
         return cls.open(build_db(seq, poses, frames, settings, source_info=source_info, db_root=db_root,
                                  workers=workers, progress=progress))
 

@@ -42,10 +42,10 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from kitti_lang.errors import ConfigError
+from kitti_lang.language.tokens import TOKENS
 
 SCHEMA = "kitti-lang/annotations-1"
 ANNOTATIONS_ENV = "KITTI_LANG_ANNOTATIONS"
-TOKENS = ("L", "R", "NL", "NR", "TL", "TR", "TNL", "TNR")
 
 
 class _Strict(BaseModel):

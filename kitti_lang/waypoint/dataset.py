@@ -264,6 +264,32 @@ def label_pose(graph, road: int, xy: np.ndarray, heading: float, pose, spec, lab
     return roads, wp, valid, lab, dec, goals, gv, scene_of(roads, pose, spec).as_array()
 
 
+_DTYPES = {"bev": np.uint8, "occ": np.uint8, "pose": np.float64, "heading": np.float64, "road": np.int32,
+           "dyaw": np.float32, "lateral": np.float32, "world": np.int16, "base": np.int32, "wp": np.float32,
+           "wp_valid": bool, "wp_label": np.int8, "wp_decision": bool, "goals": np.float32, "goals_valid": bool,
+           "scene": np.float32}  # the arrays of WgnData as sample_world stores them
+
+
+def _render_base(world: LabelWorld, rid: int, xy: np.ndarray, heading: float, lat: float, yaws: list[float],
+                 base: int, spec, labels: LabelSettings, rows: dict[str, list]) -> bool:
+    """Append one sample per yaw perturbation of the base pose (``xy``, ``heading`` on road ``rid``) to ``rows``;
+    False (nothing appended) when the first BEV shows too little of the map to label."""
+    g = world.graph
+    for i, dyaw in enumerate(yaws):
+        pose = (float(xy[0]), float(xy[1]), float(heading + dyaw))
+        bev = world.bev(*pose, spec)
+        if i == 0 and not observed(bev, spec):
+            return False
+        _, wp, valid, lab, dec, goals, gv, scene = label_pose(g, rid, xy, heading, pose, spec, labels)
+        occ = occupancy_code(world.occupancy(*pose, spec))
+        for k, v in (("bev", bev), ("occ", occ), ("pose", np.array(pose)), ("heading", heading), ("road", rid),
+                     ("dyaw", dyaw), ("lateral", lat), ("world", 0), ("base", base), ("wp", wp),
+                     ("wp_valid", valid), ("wp_label", lab), ("wp_decision", dec), ("goals", goals),
+                     ("goals_valid", gv), ("scene", scene)):
+            rows[k].append(v)
+    return True
+
+
 def sample_world(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                  yaws_deg: tuple[float, ...] | None = None, lateral: bool = True, progress=None) -> WgnData:
     """``n`` base poses of ``world``. With ``yaws_deg`` (evaluation), each base pose is rendered at every
@@ -315,31 +341,13 @@ def sample_world(world: LabelWorld, n: int, sampling: SamplingSettings, labels: 
             continue
         yaws = [math.radians(y) * rng.choice([-1, 1]) for y in yaws_deg] if yaws_deg else \
             [math.radians(rng.uniform(-sampling.max_yaw_deg, sampling.max_yaw_deg))]
-        first = True
-        for dyaw in yaws:
-            pose = (float(xy[0]), float(xy[1]), float(heading + dyaw))
-            bev = world.bev(*pose, spec)
-            if first and not observed(bev, spec):
-                break
-            first = False
-            _, wp, valid, lab, dec, goals, gv, scene = label_pose(g, rid, xy, heading, pose, spec, labels)
-            occ = occupancy_code(world.occupancy(*pose, spec))
-            for k, v in (("bev", bev), ("occ", occ), ("pose", np.array(pose)), ("heading", heading), ("road", rid),
-                         ("dyaw", dyaw), ("lateral", lat), ("world", 0), ("base", base), ("wp", wp),
-                         ("wp_valid", valid), ("wp_label", lab), ("wp_decision", dec), ("goals", goals),
-                         ("goals_valid", gv), ("scene", scene)):
-                rows[k].append(v)
-        if first:
+        if not _render_base(world, rid, xy, heading, lat, yaws, base, spec, labels, rows):
             continue
         have[bucket] += 1
         base += 1
         if progress is not None and (base % 50 == 0 or base == n):
             progress(base, n, f"sampling {world.name}")
-    dtypes = {"bev": np.uint8, "occ": np.uint8, "pose": np.float64, "heading": np.float64, "road": np.int32,
-              "dyaw": np.float32, "lateral": np.float32, "world": np.int16, "base": np.int32, "wp": np.float32,
-              "wp_valid": bool, "wp_label": np.int8, "wp_decision": bool, "goals": np.float32, "goals_valid": bool,
-              "scene": np.float32}
-    arrays = {k: np.asarray(v, dtype=dtypes[k]) for k, v in rows.items()}
+    arrays = {k: np.asarray(v, dtype=_DTYPES[k]) for k, v in rows.items()}
     meta = {"world": world.name, "source": world.source, "base_poses": n, "samples": int(len(arrays["bev"])),
             "tries": tries, "seconds": round(time.time() - t0, 1), "seed": seed,
             "yaws_deg": list(yaws_deg) if yaws_deg else None,
