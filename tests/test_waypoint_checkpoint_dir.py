@@ -23,9 +23,9 @@ def test_a_folder_replaces_only_the_models_it_holds(tmp_path, monkeypatch):
     assert checkpoint.default_dir("ed") == (tmp_path / "ed").resolve()
     assert checkpoint.default_dir("cnn-d") == checkpoint.shipped_dir("cnn-d")
     assert set(checkpoint.overrides()) == {"ed"}
-    from kitti_lang.eval.report import provenance
+    from kitti_lang.eval.report import how_made
 
-    text = provenance("kitti-lang sweep", {}, {})
+    text = how_made("kitti-lang sweep", {}, {})
     assert f"from ${WGN_DIR_ENV}: ed {(tmp_path / 'ed').resolve()}" in text
     from kitti_lang.waypoint import WaypointPredictor
 

@@ -159,7 +159,8 @@ def _write_table6(df, st, sources: dict, out: Path) -> None:
 
 def _write_axes(df, axes, st, sources: dict, out: Path, root: Path | None) -> None:
     """table6-axes.csv / .md of the realism axes, and their accuracy per angle on the console."""
-    from kitti_lang.eval.sweep import axes_markdown, condition_notes, summarise_conditions
+    from kitti_lang.eval.report import axes_markdown
+    from kitti_lang.eval.sweep import condition_notes, summarise_conditions
     from kitti_lang.safeio import atomic_path, atomic_write_text
 
     with atomic_path(out / "table6-axes.csv") as tmp:

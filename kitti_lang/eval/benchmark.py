@@ -24,11 +24,6 @@ if TYPE_CHECKING:
 
 from kitti_lang.replay.loop import ReplaySettings, RouteTask
 
-PAPER_TABLES_IV_V = {  # successes out of 40 / 20 / 10 routes with 1 / 2 / 3 turns
-    "town1": {"ed-nosem": (30, 7, 0), "ed": (37, 18, 7), "cnn-d": (40, 20, 8)},
-    "town2": {"ed-nosem": (27, 5, 0), "ed": (35, 17, 8), "cnn-d": (40, 19, 8)},
-}
-PAPER_NAMES = {"ed-nosem": "Baseline 1", "ed": "Baseline 2", "cnn-d": "Ours (CNN-D)"}
 
 
 class BenchmarkSettings(BaseModel):

@@ -6,8 +6,7 @@ import json
 import time
 from pathlib import Path
 
-from kitti_lang.eval.benchmark import PAPER_NAMES, PAPER_TABLES_IV_V
-from kitti_lang.eval.sweep import PAPER_TABLE_VI
+from kitti_lang.eval.paper import PAPER_NAMES, PAPER_TABLE_VI, PAPER_TABLES_IV_V
 
 
 def suma_lines(sources: dict) -> list[str]:
@@ -18,7 +17,8 @@ def suma_lines(sources: dict) -> list[str]:
     return [f"- poses of the twins of {', '.join(suma)}: {SUMA_NOTE}"] if suma else []
 
 
-def provenance(command: str, settings: dict, sources: dict) -> str:
+def how_made(command: str, settings: dict, sources: dict) -> str:
+    """The "How this was made" section of a report page: command, date, commit, data, versions, settings."""
     from kitti_lang.provenance import git_commit, versions
     from kitti_lang.waypoint.checkpoint import WGN_DIR_ENV, overrides
 
@@ -74,7 +74,7 @@ def sweep_markdown(summary, command: str, settings: dict, sources: dict, n_point
         for off in sorted(lat["lateral_m"].unique()):
             g = lat[lat["lateral_m"] == off].set_index("angle")
             lines.append(f"| {off:+.1f} m | " + " | ".join(f"{g.loc[a, 'acc']:.1f}" for a in angles if a in g.index) + " |")
-    lines += ["", "![Table VI plot](table6.png)", "", provenance(command, settings, sources)]
+    lines += ["", "![Table VI plot](table6.png)", "", how_made(command, settings, sources)]
     return "\n".join(lines)
 
 
@@ -147,7 +147,7 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
     if wall_s is not None:
         lines += [f"Wall time: {wall_s / 60:.1f} min for {len(df)} episodes"
                   + (f" with --jobs {jobs}" if jobs else "") + ".", ""]
-    lines += [provenance(command, settings, sources)]
+    lines += [how_made(command, settings, sources)]
     return "\n".join(lines)
 
 
@@ -208,3 +208,28 @@ def write_summary(reports: Path) -> Path:
     from kitti_lang.safeio import atomic_write_text
 
     return atomic_write_text(reports / "summary.md", "\n".join(lines) + "\n")
+
+
+def axes_markdown(summary, command: str, settings: dict, sources: dict, notes: dict | None = None) -> str:
+    """Table VI on degraded maps: one row per (map condition, model), the clean map first."""
+    angles = sorted({int(a) for a in summary["angle"]})
+    lines = ["# Table VI on degraded maps: correct waypoints (%) per map condition", "",
+             "The same decision points, perturbations and judge as `table6.md`; only the map the BEVs are read from "
+             "changes, one realism axis at a time: **label noise** (a share of the voxels at class boundaries takes "
+             "a neighbour's class), **map sparsity** (every n-th scan only), **KISS-ICP poses** (the map registered "
+             "with KISS-ICP odometry; the car is placed in that map relative to its nearest scan, and judged in the "
+             "true world).", "",
+             "| map | model | " + " | ".join(f"{a}°" for a in angles) + " |", "|---|---|" + "---|" * len(angles),
+             "| paper (KITTI) | CNN-D | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles) + " |"]
+    for name in summary["map"].unique():
+        for model in [m for m in ("cnn-d", "ed", "ed-nosem") if m in set(summary["model"])]:
+            g = summary[(summary["map"] == name) & (summary["model"] == model)].set_index("angle")
+            if g.empty:
+                continue
+            lines.append(f"| {name} | {model} | " + " | ".join(
+                f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}]" if a in g.index else "–"
+                for a in angles) + " |")
+    if notes:
+        lines += ["", "Maps:", ""] + [f"- {k}: {v}" for k, v in notes.items()]
+    lines += ["", how_made(command, settings, sources)]
+    return "\n".join(lines)

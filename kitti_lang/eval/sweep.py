@@ -23,8 +23,6 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 if TYPE_CHECKING:
     import pandas as pd
 
-PAPER_TABLE_VI = {0: 100.0, 10: 95.8, 20: 93.3, 30: 88.3, 40: 85.0, 50: 79.1, 60: 79.1}
-
 
 class SweepSettings(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -393,30 +391,3 @@ def summarise_conditions(clean, axes) -> "pd.DataFrame":
             out.append({"map": name, "model": model, "angle": angle, "n": n, "correct": k, "acc": 100 * k / n,
                         "lo": 100 * lo, "hi": 100 * hi})
     return pd.DataFrame(out)
-
-
-def axes_markdown(summary, command: str, settings: dict, sources: dict, notes: dict | None = None) -> str:
-    """Table VI on degraded maps: one row per (map condition, model), the clean map first."""
-    from kitti_lang.eval.report import provenance
-
-    angles = sorted({int(a) for a in summary["angle"]})
-    lines = ["# Table VI on degraded maps: correct waypoints (%) per map condition", "",
-             "The same decision points, perturbations and judge as `table6.md`; only the map the BEVs are read from "
-             "changes, one realism axis at a time: **label noise** (a share of the voxels at class boundaries takes "
-             "a neighbour's class), **map sparsity** (every n-th scan only), **KISS-ICP poses** (the map registered "
-             "with KISS-ICP odometry; the car is placed in that map relative to its nearest scan, and judged in the "
-             "true world).", "",
-             "| map | model | " + " | ".join(f"{a}°" for a in angles) + " |", "|---|---|" + "---|" * len(angles),
-             "| paper (KITTI) | CNN-D | " + " | ".join(f"{PAPER_TABLE_VI.get(a, float('nan')):.1f}" for a in angles) + " |"]
-    for name in summary["map"].unique():
-        for model in [m for m in ("cnn-d", "ed", "ed-nosem") if m in set(summary["model"])]:
-            g = summary[(summary["map"] == name) & (summary["model"] == model)].set_index("angle")
-            if g.empty:
-                continue
-            lines.append(f"| {name} | {model} | " + " | ".join(
-                f"{g.loc[a, 'acc']:.1f} [{g.loc[a, 'lo']:.1f}, {g.loc[a, 'hi']:.1f}]" if a in g.index else "–"
-                for a in angles) + " |")
-    if notes:
-        lines += ["", "Maps:", ""] + [f"- {k}: {v}" for k, v in notes.items()]
-    lines += ["", provenance(command, settings, sources)]
-    return "\n".join(lines)

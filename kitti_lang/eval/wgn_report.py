@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
+from kitti_lang.eval.paper import PAPER_TABLE_VI
 from kitti_lang.language.tokens import TOKENS
 
-PAPER_TABLE_VI = {0: 100.0, 10: 95.8, 20: 93.3, 30: 88.3, 40: 85.0, 50: 79.1, 60: 79.1}
 NOTES_RE = re.compile(r"<!-- notes:start -->.*?<!-- notes:end -->", re.S)
 LABEL = {"cnn-d": "CNN-D (WGN)", "ed": "Baseline 2 (E-D)", "ed-nosem": "Baseline 1 (E-D, no semantics)"}
 
