@@ -64,3 +64,59 @@ def test_only_the_truth_package_names_the_road_graph_file():
             if isinstance(node, ast.Constant) and node.value == "roadgraph.json":
                 places.append(str(path.relative_to(PACKAGE)))
     assert places == ["truth/roadgraph.py"]
+
+
+def import_cycles(package: str = "kitti_lang") -> list[list[str]]:
+    """The strongly connected groups of more than one module in ``package``'s import graph (every import,
+    function-level ones included), by Tarjan's algorithm on grimp's graph."""
+    import grimp
+
+    graph = grimp.build_graph(package, cache_dir=None)
+    mods = sorted(graph.modules)
+    edges = {m: sorted(set(graph.find_modules_directly_imported_by(m)) & set(mods)) for m in mods}
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    groups: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in edges[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                group.append(w)
+                if w == v:
+                    break
+            if len(group) > 1:
+                groups.append(sorted(group))
+
+    for m in mods:
+        if m not in index:
+            visit(m)
+    return groups
+
+
+def test_the_package_has_no_import_cycle():
+    assert import_cycles() == []
+
+
+def test_the_cycle_check_sees_a_cycle(tmp_path, monkeypatch):
+    pkg = tmp_path / "cyclic_pkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("def f():\n    from cyclic_pkg import b\n")  # a function-level import counts too
+    (pkg / "b.py").write_text("from cyclic_pkg import a\n")
+    (pkg / "c.py").write_text("from cyclic_pkg import a\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    assert import_cycles("cyclic_pkg") == [["cyclic_pkg.a", "cyclic_pkg.b"]]

@@ -131,7 +131,6 @@ def test_one_hot_every_cell_one_channel():
 
 
 def test_render_png_with_legend(tmp_path):
-    pytest.importorskip("matplotlib")
     from kitti_lang.bev.render import label_rgb, render_bev_png, render_occupancy_png
 
     s = BevSpec()

@@ -5,22 +5,21 @@ from __future__ import annotations
 import json
 
 import pytest
+import torch
 
-torch = pytest.importorskip("torch")
+from kitti_lang.errors import ModelError
+from kitti_lang.language.corpus import CorpusConfig
+from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError, default_checkpoint_dir
+from kitti_lang.language.corpus import generate
+from kitti_lang.language.model import GreedyOne, NLEModelConfig
+from kitti_lang.language.people import PEOPLE_DEV
+from kitti_lang.language.checkpoint import load_checkpoint
+from kitti_lang.language.decode import decode_texts
+from kitti_lang.language.evaluate import score
+from kitti_lang.language.settings import NLETrainConfig
+from kitti_lang.language.train import decay_start, train
 
-from kitti_lang.errors import ModelError  # noqa: E402
-from kitti_lang.language.corpus import CorpusConfig  # noqa: E402
-from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError, default_checkpoint_dir  # noqa: E402
-from kitti_lang.language.corpus import generate  # noqa: E402
-from kitti_lang.language.model import GreedyOne, NLEModelConfig  # noqa: E402
-from kitti_lang.language.people import PEOPLE_DEV  # noqa: E402
-from kitti_lang.language.checkpoint import load_checkpoint  # noqa: E402
-from kitti_lang.language.decode import decode_texts  # noqa: E402
-from kitti_lang.language.evaluate import score  # noqa: E402
-from kitti_lang.language.settings import NLETrainConfig  # noqa: E402
-from kitti_lang.language.train import decay_start, train  # noqa: E402
-
-from tests.test_language_rules import PAPER  # noqa: E402
+from tests.test_language_rules import PAPER
 
 
 @pytest.fixture(scope="module")
