@@ -55,7 +55,7 @@ def test_open_world_builds_each_world_under_its_own_profile(monkeypatch, tmp_pat
     keys) says the profile, except for clean worlds, whose names and keys are those from before profiles."""
     import kitti_lang.mapdb as mapdb
     import kitti_lang.sources as sources
-    import kitti_lang.synth.roadgraph as roadgraph
+    import kitti_lang.truth.roadgraph as roadgraph
     from kitti_lang.waypoint.dataset import dataset_key, open_world
     from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
     from kitti_lang.bev import BevSpec
@@ -71,7 +71,7 @@ def test_open_world_builds_each_world_under_its_own_profile(monkeypatch, tmp_pat
 
     graph = types.SimpleNamespace(summary=lambda: {"roads": 1})
     monkeypatch.setattr(sources, "open_sequence", open_sequence)
-    monkeypatch.setattr(roadgraph.RoadGraph, "load", staticmethod(lambda path: graph))
+    monkeypatch.setattr(roadgraph, "load_road_graph", lambda seq: graph)
     monkeypatch.setattr(mapdb.MapDB, "for_sequence", classmethod(lambda cls, seq, info, **kw: types.SimpleNamespace(
         path=info.root / "db", meta={"key": info.profile}, bev=None, occupancy=None)))
     w_rand, w_clean, w_default = open_world("town1@kitti-random"), open_world("town1@clean"), open_world("town1")
