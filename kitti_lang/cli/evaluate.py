@@ -76,6 +76,8 @@ def sweep(
     map_every: str = typer.Option("", "--map-every", help="Realism axis: maps from every n-th scan only, e.g. 2,4."),
     map_poses: str = typer.Option("", "--map-poses", help="Realism axis: maps registered with these pose sources "
                                   "instead of ground truth: kiss-icp (and/or semantickitti)."),
+    profiles: str = typer.Option("", "--profiles", help="Realism profiles, e.g. clean,kitti: the sweep runs on the "
+                                 "twins of each (default: $KITTI_LANG_PROFILE, else sequences.yaml), rows side by side."),
 ) -> None:
     """Table VI: at every annotated decision point, perturb the pose, query the map, predict the
     waypoint and judge it (correct branch). Writes CSV, a Markdown table with the paper's row beside
@@ -96,21 +98,45 @@ def sweep(
     check_executor(executor, address)
     st = _sweep_settings(seqs, angles, lateral, models, seeds, seed, label_noise, map_every, map_poses)
     _jobs(jobs, executor)
+    from kitti_lang.eval.profiles import parse_profiles
+
+    profs = parse_profiles(profiles)
+    if len(profs) > 1 and (st.label_noise or st.map_every or st.map_poses):
+        from kitti_lang.errors import ConfigError
+
+        raise ConfigError(f"--profiles {profiles}: the realism axes (--label-noise, --map-every, --map-poses) "
+                          "take one profile per run")
     check_output_dir(out, "--out")  # before any work
     with progress_bar() as prog:
-        df, sources = run_sweep(st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
-                                annotations=str(annotations) if annotations else None, executor=executor,
-                                address=address)
+        df, sources = _per_profile(profs, lambda: run_sweep(
+            st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
+            annotations=str(annotations) if annotations else None, executor=executor, address=address))
     df, axes = split_conditions(df)
     _print_sources(sources)
     if df.empty:
         from kitti_lang.errors import KittiLangError
 
         raise KittiLangError(f"no decision point could be judged on {', '.join(st.seqs)}; nothing written to {out}")
-    _write_table6(df, st, sources, out)
+    _write_table6(df, st, sources, out, profs)
     if axes is not None:
         _write_axes(df, axes, st, sources, out, root)
     console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}, {write_summary(out)}")
+
+
+def _per_profile(profs: list[str], run):
+    """``run()`` (a (DataFrame, sources) pair) under each realism profile: the rows with their ``profile``, the
+    sources named with it (:func:`kitti_lang.eval.profiles.profiled_name`)."""
+    import pandas as pd
+
+    from kitti_lang.eval.profiles import profiled_name, under_profile
+
+    parts, sources = [], {}
+    for prof in profs:
+        with under_profile(prof):
+            d, src = run()
+        parts.append(d.assign(profile=prof))
+        sources.update({profiled_name(k, prof): v for k, v in src.items()})
+    return pd.concat(parts, ignore_index=True), sources
 
 
 def _sweep_settings(seqs, angles, lateral, models, seeds, seed, label_noise, map_every, map_poses):
@@ -138,7 +164,7 @@ def _print_sources(sources: dict) -> None:
                       f"({v['annotations']['origin']})")
 
 
-def _write_table6(df, st, sources: dict, out: Path) -> None:
+def _write_table6(df, st, sources: dict, out: Path, profs: list[str]) -> None:
     """table6.csv / .md / .png of the clean map, and the accuracy per angle of each model on the console."""
     from kitti_lang.eval.report import sweep_markdown, sweep_plot
     from kitti_lang.eval.sweep import summarise
@@ -152,9 +178,10 @@ def _write_table6(df, st, sources: dict, out: Path) -> None:
     with atomic_path(out / "table6.png") as tmp:
         sweep_plot(summ, tmp)
     allrows = summ[summ["lateral_m"].isna()]
-    for model in st.models:
-        g = allrows[allrows["model"] == model].sort_values("angle")
-        console.print(f"{model:9s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
+    for prof in profs:
+        for model in st.models:
+            g = allrows[(allrows["model"] == model) & (allrows["profile"] == prof)].sort_values("angle")
+            console.print(f"{model:9s} {prof:12s} " + "  ".join(f"{int(a)}°: {acc:5.1f}" for a, acc in zip(g["angle"], g["acc"])))
 
 
 def _write_axes(df, axes, st, sources: dict, out: Path, root: Path | None) -> None:
@@ -185,6 +212,8 @@ def benchmark(
     executor: str = executor_option(),
     address: str = address_option(),
     out: Path = typer.Option(Path("reports"), help="Folder for tables4-5.md and tables4-5.csv."),
+    profiles: str = typer.Option("", "--profiles", help="Realism profiles, e.g. clean,kitti: the towns of each "
+                                 "(default: $KITTI_LANG_PROFILE, else sequences.yaml), rows side by side."),
 ) -> None:
     """Tables IV/V: 40 one-turn, 20 two-turn and 10 three-turn routes per town, each with a natural-
     language instruction, driven by the full loop (NLE -> WGN -> RRT*) for every model.
@@ -212,9 +241,13 @@ def benchmark(
             raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
     import time
 
+    from kitti_lang.eval.profiles import parse_profiles
+
+    profs = parse_profiles(profiles)
     t0 = time.perf_counter()
     with progress_bar() as prog:
-        df, sources = run_benchmark(st, jobs=jobs, progress=prog, executor=executor, address=address)
+        df, sources = _per_profile(profs, lambda: run_benchmark(st, jobs=jobs, progress=prog, executor=executor,
+                                                                address=address))
     wall_s = time.perf_counter() - t0
     name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
     with atomic_path(out / f"{name}.csv") as tmp:

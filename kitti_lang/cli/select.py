@@ -67,24 +67,29 @@ def replay_report(
     models: str = typer.Option("cnn-d", "--models", help="Waypoint networks, comma-separated."),
     jobs: int = typer.Option(1, "--jobs", min=1, max=8, help="Worker processes (results identical for any value)."),
     out: Path = typer.Option(Path("reports/replay.md"), "--out", "-o", help="The markdown page."),
+    profiles: str = typer.Option("", "--profiles", help="Realism profiles, e.g. clean,kitti: the routes are driven "
+                                 "in the twins of each (default: $KITTI_LANG_PROFILE, else sequences.yaml)."),
 ) -> None:
     """Drive every annotated route of the test twins with the current (validation-selected) settings and write
     the page. A report of test numbers: nothing is chosen from it.
 
     Example: kitti-lang replay-report --jobs 2
     """
+    from kitti_lang.eval.profiles import parse_profiles, under_profile
     from kitti_lang.eval.replay_report import run_replays, write_replay_report
     from kitti_lang.provenance import git_commit
 
     wl = [s.strip() for s in seqs.split(",") if s.strip()]
     res = []
     with progress_bar() as prog:
-        for m in [m.strip() for m in models.split(",") if m.strip()]:
-            res.append(run_replays(wl, m, jobs, prog))
+        for prof in parse_profiles(profiles):
+            with under_profile(prof):
+                for m in [m.strip() for m in models.split(",") if m.strip()]:
+                    res.append({**run_replays(wl, m, jobs, prog), "profile": prof})
     write_replay_report(res, out, command_line(), git_commit())
     out.with_suffix(".json").write_text(json.dumps(res, indent=1, default=str))
     for r in res:
-        console.print(f"{r['model']}: {sum(x['success'] for x in r['rows'])}/{len(r['rows'])} routes")
+        console.print(f"{r['model']} ({r['profile']}): {sum(x['success'] for x in r['rows'])}/{len(r['rows'])} routes")
     console.print(f"report: {out}")
 
 
