@@ -267,3 +267,34 @@ def test_build_db_geometry_only_command(capsys, tmp_path):
     assert np.load(npy).shape == (2, 128, 128) and "free" in out
     code, out, err = run("bev", *base, "--frame", "15", "--geometry-only")
     assert code == 1 and "add --occupancy" in err
+
+
+@pytest.fixture(scope="module")
+def kitti_like(real) -> dict:
+    return realism_summary(real, KittiSequence(twin_for_frames("00", FRAMES, "kitti"), "00"), FRAMES)
+
+
+def test_kitti_like_twin_is_closer_than_clean_where_issue_13_measures(clean, kitti_like):
+    """The KITTI-like twin of 00 at drive00's labelled frames: the class-share target met, closer than clean on
+    the class shares and the road of both BEVs (measured: single-scan road IoU 0.394, class L1 0.054; map BEV
+    class L1 0.170); bounds with a margin."""
+    t, d, c = kitti_like["targets"], kitti_like["distances"], clean["distances"]
+    assert t["single_scan_class_l1"]["met"] and t["single_scan_class_l1"]["value"] < 0.08
+    assert 0.36 < t["single_scan_road_iou"]["value"] < 0.6
+    for name in ("single_scan_class_l1", "single_scan_road_iou", "map_bev_class_l1", "map_bev_road_iou", "class_points"):
+        assert d[name] < c[name], (name, d[name], c[name])
+    assert d["map_bev_class_l1"] < 0.22
+    m = {x["measure"]: x for x in kitti_like["measures"]}
+    assert "twin: 3 by point order" in m["rings"]["summary"] and d["rings"] < 0.08  # its lowest ring is short, not lost
+
+
+def test_road_iou_diagnostics_bound_the_single_scan_road_iou(clean, kitti_like):
+    """Where both sides observed a cell they agree on road; the real scans alone, one frame apart or with the
+    sensor 2 cm higher / pitched 0.1 deg, share only ~0.5-0.6 of their road cells: the ring pattern, not the
+    street layout, keeps the single-scan road IoU low."""
+    for r in (clean, kitti_like):
+        dg = r["diagnostics"]
+        assert dg["road_iou_observed_both"] > 0.85 > r["targets"]["single_scan_road_iou"]["value"]
+        refs = dg["references"]
+        assert set(refs) == {"sensor 2 cm higher", "sensor pitched 0.1 deg", "next labelled real scan, same pose"}
+        assert all(0.4 < v < 0.65 for v in refs.values()), refs

@@ -161,21 +161,29 @@ def ring_of(points: np.ndarray, elevations: np.ndarray = HDL64_ELEVATIONS) -> np
 def rings_from_order(points: np.ndarray, min_ring: int | None = None) -> np.ndarray | None:
     """Ring of each point of a scan stored as KITTI stores them (ring by ring, each counter-clockwise from
     azimuth 0): a new ring starts where the azimuth crosses 0 upwards, at least ``min_ring`` points (default:
-    a fifth of an average ring) after the last start. None when that does not give 64 rings."""
+    a fifth of an average ring) after the last start. None when that does not give 64 rings.
+
+    A crossing counts first only from just below 0 (the last return of a ring lies within 0.5 rad of it: stray
+    returns of a real ring cross 0 elsewhere); where that does not give 64 rings (a simulated ring with no
+    return just right of azimuth 0, a top laser looking down an open street), from anywhere below 0."""
     P = np.asarray(points)
     if min_ring is None:
         min_ring = max(50, len(P) // (5 * len(HDL64_ELEVATIONS)))
     az = np.arctan2(P[:, 1], P[:, 0])
-    cand = np.flatnonzero((az[:-1] < 0) & (az[1:] >= 0) & (az[:-1] > -0.5)) + 1
-    starts, last = [], 0
-    for c in cand.tolist():
-        if c - last >= min_ring and len(P) - c >= min_ring:  # no sliver of a ring at either end
-            starts.append(c)
-            last = c
-    ring = np.zeros(len(P), np.int64)
-    ring[starts] = 1
-    ring = np.cumsum(ring)
-    return ring if len(starts) == len(HDL64_ELEVATIONS) - 1 else None
+    up = (az[:-1] < 0) & (az[1:] >= 0)
+    for cross in (up & (az[:-1] > -0.5), up):
+        starts, last = [], 0
+        for c in (np.flatnonzero(cross) + 1).tolist():
+            if c - last >= min_ring:  # no sliver of a ring at the start
+                starts.append(c)
+                last = c
+        if len(starts) > len(HDL64_ELEVATIONS) - 1 and len(P) - starts[-1] < min_ring:
+            starts.pop()  # a sliver at the end (a ring the scan only began)
+        if len(starts) == len(HDL64_ELEVATIONS) - 1:
+            ring = np.zeros(len(P), np.int64)
+            ring[starts] = 1
+            return np.cumsum(ring)
+    return None
 
 
 def rings_from_elevation_clusters(points: np.ndarray, gap_deg: float = 0.08) -> np.ndarray | None:
@@ -481,6 +489,7 @@ def realism_summary(real_seq, twin_seq, frames: Sequence[int] | None = None, *, 
         db_root = tmp.name
     try:
         bevs = _bev_pairs(real_seq, twin_seq, sel, lab, headings_deg, spec, do_occ, Path(db_root), progress)
+        diagnostics = road_iou_diagnostics(real_seq, lab, bevs["single_scan"], spec, Path(db_root))
     finally:
         if tmp is not None:
             tmp.cleanup()
@@ -501,10 +510,68 @@ def realism_summary(real_seq, twin_seq, frames: Sequence[int] | None = None, *, 
     out = {"frames": {"scan": [int(f) for f in scan_frames], "labelled": lab,
                       "occupancy": [p.frame for p in bevs["occupancy"]], "headings_deg": list(headings_deg)},
            "measures": [m.as_dict() for m in measures], "distances": {k: _r(v) for k, v in dist.items()},
-           "targets": targets, "fast": fast,
+           "targets": targets, "diagnostics": diagnostics, "fast": fast,
            "seconds": {"scan": round(t_scan, 2), "total": round(time.perf_counter() - t0, 2)}}
     if keep_bevs:
         out["bevs"] = bevs
+    return out
+
+
+def _ground_rays_moved(points: np.ndarray, height_gain: float = 0.0, pitch_deg: float = 0.0,
+                       h: float = 1.73, ground_z: float = -1.3) -> np.ndarray:
+    """``points`` with every ground return (z < ``ground_z``) moved to where its ray meets a flat road seen by a
+    sensor ``height_gain`` m higher and pitched ``pitch_deg`` nose down (the ray's depression grows by
+    ``pitch_deg * cos(azimuth)``): what a small error of the twin's sensor height or attitude does to the rings."""
+    P = np.array(points, np.float64, copy=True)
+    r = np.hypot(P[:, 0], P[:, 1])
+    g = (P[:, 2] < ground_z) & (r > 0.1)
+    dep = np.arctan2(h, r[g]) + math.radians(pitch_deg) * np.cos(np.arctan2(P[g, 1], P[g, 0]))
+    r2 = (h + height_gain) / np.tan(np.clip(dep, 1e-3, None))
+    P[g, :2] *= (r2 / r[g])[:, None]
+    return P
+
+
+def road_iou_diagnostics(real_seq, lab: list[int], pairs: list[BevPair], spec: BevSpec,
+                         db_root: Path | None = None) -> dict:
+    """Why the single-scan road IoU is what it is: the IoU of road within the cells both sides observed (where
+    each side put its road, regardless of which cells its rings hit), and three references on the real scans
+    alone (no twin): a real scan against the next labelled real scan at the same pose (one frame, ~0.85 m, on),
+    and a real scan against itself with its ground returns moved as a sensor 2 cm higher or pitched 0.1 deg
+    would see them (direct projection of the labelled points, 2-40 m, as the database keeps them)."""
+    road = CHANNEL_INDEX["road"]
+    u = CHANNEL_INDEX["unlabelled"]
+    obs = [iou((p.real == road) & (p.twin != u), (p.twin == road) & (p.real != u)) for p in pairs]
+    out: dict = {"road_iou_observed_both": _r(float(np.nanmean(obs))) if obs else None, "references": {}}
+    if not lab:
+        return out
+    from kitti_lang.bev.project import project_labels
+    from kitti_lang.data.labels import default_taxonomy
+
+    lut = default_taxonomy().class_to_channel_lut
+
+    def road_img(P, sem):
+        r = np.linalg.norm(P[:, :3], axis=1)
+        m = (r > 2.0) & (r < 40.0)
+        return project_labels(P[m, :3], lut[np.asarray(sem)[m] & 0xFFFF], spec) == road
+
+    refs: dict[str, list[float]] = {"sensor 2 cm higher": [], "sensor pitched 0.1 deg": []}
+    for f in lab:
+        P = np.asarray(real_seq.scan(f))[:, :3]
+        sem = real_seq.labels(f, len(P))[0]
+        base = road_img(P, sem)
+        refs["sensor 2 cm higher"].append(iou(base, road_img(_ground_rays_moved(P, height_gain=0.02), sem)))
+        refs["sensor pitched 0.1 deg"].append(iou(base, road_img(_ground_rays_moved(P, pitch_deg=0.1), sem)))
+    if len(lab) > 1 and db_root is not None:
+        from kitti_lang.mapdb import MapDB, build_db
+
+        nxt = []
+        for a, b in zip(lab[:-1], lab[1:]):
+            da = MapDB.open(build_db(real_seq, "gt", [a], None, db_root=db_root, workers=2))
+            db = MapDB.open(build_db(real_seq, "gt", [b], None, db_root=db_root, workers=2))
+            pose = da.frame_pose2d(a)
+            nxt.append(iou(da.bev(*pose, spec) == road, db.bev(*pose, spec) == road))
+        refs["next labelled real scan, same pose"] = nxt
+    out["references"] = {k: _r(float(np.nanmean(v))) for k, v in refs.items() if v}
     return out
 
 

@@ -70,6 +70,19 @@ def markdown(results: dict[str, dict], info: dict) -> str:
             tp = results[p]["targets"].get(name)
             cells.append("–" if tp is None else f"{tp['value']:.3f} ({'met' if tp['met'] else 'not met'})")
         lines.append(f"| {name.replace('_', ' ')} {t['target']} | " + " | ".join(cells) + " |")
+    diag = {p: results[p].get("diagnostics") or {} for p in profiles}
+    refs = next((d["references"] for d in diag.values() if d.get("references")), {})
+    if any(d.get("road_iou_observed_both") is not None for d in diag.values()):
+        lines += ["", "### Why the single-scan road IoU stays low", "",
+                  "A single scan samples the road ahead only along its rings, which lie 0.5 m apart at 10 m and 2 m at "
+                  "20 m: a cell 0.25 m wide is hit on one side and missed on the other unless the two sensors see the "
+                  "road at the same height and attitude to about a centimetre and 0.05 deg. Where both sides observed "
+                  "a cell, they mostly agree on whether it is road; the references below use the real scans alone "
+                  "and bound what any twin can reach at this grid.", "",
+                  "| | " + " | ".join(profiles) + " |", "|---|" + "---|" * len(profiles),
+                  "| road IoU within the cells both sides observed | "
+                  + " | ".join(_fmt(diag[p].get("road_iou_observed_both")) for p in profiles) + " |"]
+        lines += [f"| reference, real vs real: {k} | " + " | ".join(_fmt(v) for _ in profiles) + " |" for k, v in refs.items()]
     lines += ["", "## Distances", "",
               "| measure | statistic | real | " + " | ".join(f"twin {p}" for p in profiles) + " | distance between the "
               "distributions | " + " | ".join(f"distance, {p}" for p in profiles) + " |",

@@ -81,7 +81,9 @@ class LidarSpec(BaseModel):
         None, ge=-5, le=5, description="twins: pitch (deg, + = nose down) of the sensor's forward axis against the road "
                                        "under it; the scans are then cast with the sensor levelled on the twin's ground "
                                        "(pitch and roll of its slope) and pitched by this much, not with the pose's "
-                                       "orientation. None: the pose's orientation (clean)")
+                                       "orientation. None: the pose's orientation (every profile: with a pitch, the scans "
+                                       "disagree with poses/NN.txt by the attitude difference and a map database built "
+                                       "from them misregisters)")
 
     later_fields: ClassVar[frozenset] = _LATER_FIELDS
 

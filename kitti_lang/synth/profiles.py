@@ -59,7 +59,10 @@ KITTI_LIDAR = {
     "unlabelled_share": 0.015,
     "range_noise": 0.025,
     "min_range": 1.2,
-    "mount_pitch": 0.11,  # fitted on real 00 (frames 0-100, every 5th): per-ring median ground range ahead, rms log error 1.7 % (0) -> 1.3 %
+    # no mount_pitch: a twin cast with the sensor levelled on its ground and pitched 0.11 deg (fitted on real 00
+    # frames 0-100, per-ring median ground range ahead) stores scans that disagree with its own poses/NN.txt by
+    # the attitude difference (~1 %), so its map database misregisters: on drive00 (101 frames) occupancy
+    # share L1 0.41 vs 0.24 with the pose's orientation, single-scan road IoU 0.418 vs 0.394 (frames 0-2)
     "dropout": 0.005,  # real 00: ~121k returns a scan (the clean sensor's 2 % dropout gives ~119k here)
 }
 
