@@ -42,7 +42,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from kitti_lang.errors import ConfigError
-from kitti_lang.language.tokens import TOKENS
+from kitti_lang.language.tokens import TOKENS, side_of
 
 SCHEMA = "kitti-lang/annotations-1"
 ANNOTATIONS_ENV = "KITTI_LANG_ANNOTATIONS"
@@ -220,7 +220,7 @@ _ORD = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth"}
 
 
 def _phrase_turn(side: str, n: int, signal: bool, r: random.Random) -> str:
-    word = {"L": "left", "R": "right"}[side]
+    word = side_of(side)
     if signal:
         if n == 1:
             opts = [f"turn {word} at the traffic lights", f"take a {word} at the signal", f"go {word} at the lights"]
@@ -254,7 +254,7 @@ def render_instruction(groups: list[tuple[str, int, bool]], r: random.Random) ->
 
 def render_skips(side: str, n: int, r: random.Random) -> str:
     """Words for a straight drive past ``n`` junctions offering ``side``: 'don't take the next two rights'."""
-    word = {"L": "left", "R": "right"}[side]
+    word = side_of(side)
     many = {1: "the next", 2: "the next two", 3: "the next three", 4: "the next four"}[n]
     plural = "s" if n > 1 else ""
     opts = [f"Keep going straight and don't take {many} {word}{plural}.", f"Stay on this road, ignore {many} {word} turn{plural}.",
@@ -284,7 +284,7 @@ def generate_skip_routes(seq: str, xy: np.ndarray, graph, seed: int = 0, lead_m:
             i += 1
             continue
         side = r.choice(sides)  # the first junction of the route offers the side it names
-        word = {"L": "left", "R": "right"}[side]
+        word = side_of(side)
         want = r.randint(1, 3)
         picked, j = [], i
         while j < len(passages) and passages[j].turn == "straight" and len(picked) < want:

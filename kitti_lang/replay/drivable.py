@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from kitti_lang.language.tokens import side_of, strip_signal
+from kitti_lang.language.tokens import branch_asked, side_of
 
 TURN_DEG = 45.0  # the replay pointer's turn_deg: a heading change above it is executed as a turn
 WINDOW_M = 15.0  # heading before / after a point, as RoadGraph.junctions_passed measures a passage's turn
@@ -53,11 +53,6 @@ def _wrap(a):
 
 def _arc(xy: np.ndarray) -> np.ndarray:
     return np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))]
-
-
-def _token_turn(token: str) -> str:
-    t = strip_signal(token)
-    return "straight" if t.startswith("N") else {"L": "left", "R": "right"}[t]
 
 
 def heading_turns(xy: np.ndarray, turn_deg: float = TURN_DEG,
@@ -149,7 +144,7 @@ class _Check:
                                              f"{w.junction}, which the drive does not pass after the previous token's junction"))
                 continue
             p = passages[found]
-            want = _token_turn(w.token)
+            want = branch_asked(w.token)
             if p.turn != want:
                 self.problems.append(Problem(route.id, (fr(p.index_in), fr(p.index_out)), f"token {w.token} at junction "
                                              f"{p.node}, but the drive goes {p.turn} there ({math.degrees(p.angle):+.0f} deg)"))
@@ -188,15 +183,15 @@ class _Check:
         peaking within cover_m of its passage (a car cutting the corner turns before the junction disc); a skip
         token only a bend inside its own passage (a bent road carrying straight on)."""
         fr, s, passages, tok_wps = self.fr, self.s, self.passages, self.tok_wps
-        spans = [(s[fr(passages[q].index_in)] - (cover_m if _token_turn(tok_wps[wi].token) != "straight" else 5.0),
-                  s[fr(passages[q].index_out)] + (cover_m if _token_turn(tok_wps[wi].token) != "straight" else 5.0),
+        spans = [(s[fr(passages[q].index_in)] - (cover_m if branch_asked(tok_wps[wi].token) != "straight" else 5.0),
+                  s[fr(passages[q].index_out)] + (cover_m if branch_asked(tok_wps[wi].token) != "straight" else 5.0),
                   tok_wps[wi].token) for q, wi in matched.items()]
         passed = {p.node for p in passages}
         J = [(n.id, np.array([n.x, n.y])) for n in self.graph.nodes.values() if n.is_junction]
         for g0, g1, gp, deg in heading_turns(seg, turn_deg, window_m):
             at = s[fr(gp)]
             side = "left" if deg > 0 else "right"
-            if any(e0 <= at <= e1 and _token_turn(t) in (side, "straight") for e0, e1, t in spans):
+            if any(e0 <= at <= e1 and branch_asked(t) in (side, "straight") for e0, e1, t in spans):
                 continue
             P = seg[g0:g1 + 1]
             near = [j for j, c in J if float(np.min(np.linalg.norm(P - c, axis=1))) <= junction_m]
