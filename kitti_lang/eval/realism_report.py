@@ -43,26 +43,39 @@ def write_csv(results: dict[str, dict], path: Path) -> Path:
 
 def markdown(results: dict[str, dict], info: dict) -> str:
     """The report page. ``info``: command, real (SourceInfo dict), twins {profile: root}, seq."""
-    from kitti_lang.provenance import git_commit, versions
-
     profiles = list(results)
+    lines = _intro(results, info, profiles)
+    lines += _targets(results, profiles)
+    lines += _road_iou_diagnostics(results, profiles)
+    lines += _distances(results, profiles)
+    lines += _method(results, info, profiles)
+    return "\n".join(lines)
+
+
+def _intro(results: dict[str, dict], info: dict, profiles: list[str]) -> list[str]:
+    """The page's head: the real frames and the twins compared."""
     base = results[profiles[0]]
     fr = base["frames"]
     n_scan, lab = len(fr["scan"]), fr["labelled"]
-    lines = [f"# Realism: real KITTI {info['seq']} vs its digital twin at the same poses", "",
-             f"Real scans: `{info['real']['root']}` ({info['real']['kind']}), sequence {info['seq']}: "
-             f"**{n_scan} frames** ({_frames(fr['scan'])}) for the per-scan statistics"
-             + (f" and the occupancy BEVs ({len(fr['occupancy'])} frames)" if fr["occupancy"] else "")
-             + f", **{len(lab)} labelled frames** ({_frames(lab)}) for the semantic measures. These are few frames "
-             "of one street (the approach to 00's first junction, about 85 m): the numbers describe that street, "
-             "not KITTI at large, and the semantic measures rest on three scans.", "",
-             "Twins: " + "; ".join(f"profile **{p}** at `{info['twins'][p]}`" for p in profiles)
-             + ". Both sides use KITTI's ground-truth poses (the twin's `poses/00.txt` is a byte copy), the default "
-             "BEV grid (0.25 m, 128 x 128, 26 m ahead) and the default map settings.", "",
-             f"The first profile (**{profiles[0]}**) is the baseline: the distances of the generator before the "
-             "KITTI-like work. Every distance is >= 0 and 0 when the twin's distribution equals the real one "
-             "(the tests check that real vs real gives 0).", "",
-             "## Targets (issue 13)", "", "| target | " + " | ".join(profiles) + " |", "|---|" + "---|" * len(profiles)]
+    return [f"# Realism: real KITTI {info['seq']} vs its digital twin at the same poses", "",
+            f"Real scans: `{info['real']['root']}` ({info['real']['kind']}), sequence {info['seq']}: "
+            f"**{n_scan} frames** ({_frames(fr['scan'])}) for the per-scan statistics"
+            + (f" and the occupancy BEVs ({len(fr['occupancy'])} frames)" if fr["occupancy"] else "")
+            + f", **{len(lab)} labelled frames** ({_frames(lab)}) for the semantic measures. These are few frames "
+            "of one street (the approach to 00's first junction, about 85 m): the numbers describe that street, "
+            "not KITTI at large, and the semantic measures rest on three scans.", "",
+            "Twins: " + "; ".join(f"profile **{p}** at `{info['twins'][p]}`" for p in profiles)
+            + ". Both sides use KITTI's ground-truth poses (the twin's `poses/00.txt` is a byte copy), the default "
+            "BEV grid (0.25 m, 128 x 128, 26 m ahead) and the default map settings.", "",
+            f"The first profile (**{profiles[0]}**) is the baseline: the distances of the generator before the "
+            "KITTI-like work. Every distance is >= 0 and 0 when the twin's distribution equals the real one "
+            "(the tests check that real vs real gives 0).", ""]
+
+
+def _targets(results: dict[str, dict], profiles: list[str]) -> list[str]:
+    """Issue 13's targets, met or not, per profile."""
+    base = results[profiles[0]]
+    lines = ["## Targets (issue 13)", "", "| target | " + " | ".join(profiles) + " |", "|---|" + "---|" * len(profiles)]
     for name in base["targets"]:
         t = base["targets"][name]
         cells = []
@@ -70,6 +83,12 @@ def markdown(results: dict[str, dict], info: dict) -> str:
             tp = results[p]["targets"].get(name)
             cells.append("–" if tp is None else f"{tp['value']:.3f} ({'met' if tp['met'] else 'not met'})")
         lines.append(f"| {name.replace('_', ' ')} {t['target']} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _road_iou_diagnostics(results: dict[str, dict], profiles: list[str]) -> list[str]:
+    """Why the single-scan road IoU stays low: IoU where both sides observed, and real-vs-real references."""
+    lines: list[str] = []
     diag = {p: results[p].get("diagnostics") or {} for p in profiles}
     refs = next((d["references"] for d in diag.values() if d.get("references")), {})
     if any(d.get("road_iou_observed_both") is not None for d in diag.values()):
@@ -83,6 +102,13 @@ def markdown(results: dict[str, dict], info: dict) -> str:
                   "| road IoU within the cells both sides observed | "
                   + " | ".join(_fmt(diag[p].get("road_iou_observed_both")) for p in profiles) + " |"]
         lines += [f"| reference, real vs real: {k} | " + " | ".join(_fmt(v) for _ in profiles) + " |" for k, v in refs.items()]
+    return lines
+
+
+def _distances(results: dict[str, dict], profiles: list[str]) -> list[str]:
+    """The table of every measure: real, each twin, and the distance between the distributions."""
+    base = results[profiles[0]]
+    lines: list[str] = []
     lines += ["", "## Distances", "",
               "| measure | statistic | real | " + " | ".join(f"twin {p}" for p in profiles) + " | distance between the "
               "distributions | " + " | ".join(f"distance, {p}" for p in profiles) + " |",
@@ -98,6 +124,14 @@ def markdown(results: dict[str, dict], info: dict) -> str:
         dists = [_fmt(by_name[p].get(name, {}).get("distance")) for p in profiles]
         lines.append(f"| {name} | {m['statistic']} | {_fmt(m['real'])} | " + " | ".join(twins) + f" | {m['distance_kind']} | "
                      + " | ".join(dists) + " |")
+    return lines
+
+
+def _method(results: dict[str, dict], info: dict, profiles: list[str]) -> list[str]:
+    """One line per measure, the figure, how the measures are made and how the page was made."""
+    from kitti_lang.provenance import git_commit, versions
+
+    lines: list[str] = []
     lines += ["", "## One line per measure", ""]
     for p in profiles:
         lines += [f"### profile {p}", ""]
@@ -130,7 +164,7 @@ def markdown(results: dict[str, dict], info: dict) -> str:
               f"- versions: {', '.join(f'{k} {v}' for k, v in versions().items())}",
               "- seconds: " + ", ".join(f"{p} {results[p]['seconds']['total']:.0f}" for p in profiles),
               "- settings:", "", "```json", json.dumps(info.get("settings", {}), indent=1, default=str), "```", ""]
-    return "\n".join(lines)
+    return lines
 
 
 def _frames(frames) -> str:
