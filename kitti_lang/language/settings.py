@@ -18,11 +18,13 @@ class NLETrainConfig(BaseModel):
     seed: int = 0
     corpus: CorpusConfig = CorpusConfig()
     model: NLEModelConfig = NLEModelConfig()
-    epochs: int = Field(18, ge=1)
+    epochs: int = Field(14, ge=1, description="a step budget: 14 epochs of ~490 updates fit max_minutes with "
+                        "a margin (about 12.5 min of CPU on this 2-core machine), so the time guards do not fire and "
+                        "the checkpoint does not depend on the machine's load")
     batch_size: int = Field(32, ge=1, description="small batches: more updates for the same CPU time (training "
                             "is compute-bound, not bound by per-batch overhead)")
     lr: float = Field(2e-3, gt=0)
-    lr_decay_start: int = Field(13, ge=1, description="halve the learning rate every epoch from this one on "
+    lr_decay_start: int = Field(10, ge=1, description="halve the learning rate every epoch from this one on "
                                 "(earlier on a slow machine, see train.decay_start)")
     clip: float = Field(5.0, gt=0)
     fresh_data: bool = Field(True, description="from epoch 2 on, train each epoch on n_train new generated "
@@ -39,8 +41,9 @@ class NLETrainConfig(BaseModel):
     max_minutes: float = Field(14.0, gt=0, description="no new epoch is started when, at the pace of the last "
                                "one, it would end after this much CPU time of the training process (minutes): "
                                "the wall time of the same run on an idle machine, whatever the load")
-    max_wall_minutes: float | None = Field(45.0, gt=0, description="and none that would end after this wall time "
-                                           "(minutes since the start): a bound on a heavily shared machine")
+    max_wall_minutes: float | None = Field(None, gt=0, description="and none that would end after this wall time "
+                                           "(minutes since the start): a bound on a heavily shared machine; off by "
+                                           "default, since it makes the result depend on the load")
     max_steps: int | None = Field(None, ge=1, description="stop after this many updates (smoke tests)")
 
 
