@@ -91,7 +91,8 @@ def test_train_nle_smoke(tmp_path):
 def test_encode_refuses_instructions_longer_than_an_encoding():
     twenty = ", ".join(["turn left", "turn right"] * 10)
     for engine in ("rules", "model"):
-        r = _run("encode", "--engine", engine, "--json", twenty, "x " * 50_000 + "turn left")
+        # 301 words but under the 2,000-character limit of one instruction (a longer one is refused before)
+        r = _run("encode", "--engine", engine, "--json", twenty, "x " * 300 + "turn left")
         assert r.exit_code == 1, r.output
         a, b = [json.loads(x) for x in r.stdout.splitlines()]
         assert "encoding" not in a and "20 junction decisions" in a["error"], a

@@ -18,9 +18,9 @@ class NLETrainConfig(BaseModel):
     seed: int = 0
     corpus: CorpusConfig = CorpusConfig()
     model: NLEModelConfig = NLEModelConfig()
-    epochs: int = Field(14, ge=1, description="a step budget: 14 epochs of ~490 updates fit max_minutes with "
-                        "a margin (about 12.5 min of CPU on this 2-core machine), so the time guards do not fire and "
-                        "the checkpoint does not depend on the machine's load")
+    epochs: int = Field(14, ge=1, description="meant as a step budget that ends before max_minutes; it does "
+                        "not fit: an epoch took 77-90 s of CPU on the shared machine (2026-12-17), so the guard "
+                        "ended the shipped run after 9 and the result still depends on the load")
     batch_size: int = Field(32, ge=1, description="small batches: more updates for the same CPU time (training "
                             "is compute-bound, not bound by per-batch overhead)")
     lr: float = Field(2e-3, gt=0)
