@@ -54,12 +54,19 @@ def variant_settings(name: str, base: ReplaySettings | None = None) -> tuple[Rep
     return ReplaySettings.model_validate(d), snap
 
 
-@lru_cache(maxsize=4)
 def _world(name: str):
+    """(sequence, source, MapDB) of a world under the active realism profile, cached per worker process."""
+    from kitti_lang.synth.profiles import resolve_profile_name
+
+    return _world_under(name, resolve_profile_name())
+
+
+@lru_cache(maxsize=4)
+def _world_under(name: str, profile: str):
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
 
-    sq, info = open_sequence(name)
+    sq, info = open_sequence(name, profile=profile)
     return sq, info, MapDB.for_sequence(sq, info, poses="gt")
 
 
@@ -103,10 +110,10 @@ def world_tasks(name: str, town_counts: dict[int, int], route_seed: int = 0) -> 
         return [(r.model_dump(mode="json"), None) for r in load_annotations(name).routes]
     from kitti_lang.eval.routes import town_routes
     from kitti_lang.sources import open_sequence
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth import load_road_graph
 
     sq, _ = open_sequence(name)
-    graph = RoadGraph.load(sq.root / "sequences" / sq.seq / "roadgraph.json")
+    graph = load_road_graph(sq)
     return [(r.model_dump(mode="json"), xy) for r, xy in town_routes(name, graph, seed=route_seed, counts=town_counts)]
 
 

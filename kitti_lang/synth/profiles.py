@@ -59,11 +59,17 @@ KITTI_LIDAR = {
     "unlabelled_share": 0.015,
     "range_noise": 0.025,
     "min_range": 1.2,
+    # no mount_pitch: a twin cast with the sensor levelled on its ground and pitched 0.11 deg (fitted on real 00
+    # frames 0-100, per-ring median ground range ahead) stores scans that disagree with its own poses/NN.txt by
+    # the attitude difference (~1 %), so its map database misregisters: on drive00 (101 frames) occupancy
+    # share L1 0.41 vs 0.24 with the pose's orientation, single-scan road IoU 0.418 vs 0.394 (frames 0-2)
     "dropout": 0.005,  # real 00: ~121k returns a scan (the clean sensor's 2 % dropout gives ~119k here)
 }
 
 # Scenery common to every street type under the KITTI-like profiles (a street profile overrides these)
 KITTI_SCENERY = {
+    "ground_fit": True,
+    "mid_roughness": 0.01,
     "forecourt": 4.0,
     "moving_cars_per_100m": 0.8,
     "moving_pedestrians_per_100m": 0.4,

@@ -3,7 +3,7 @@ there exactly as the replay queries it (``MapDB.bev`` / ``MapDB.occupancy``), an
 
 One sample = one pose and its BEV (semantic and occupancy), with for each of the 8 tokens the ground-truth
 waypoint (ego frame), whether it is defined, its label and whether it is a branch decision
-(:mod:`kitti_lang.waypoint.roads`); the goal point of every option (the encoder-decoder's "all plausible
+(:mod:`kitti_lang.truth.labels`); the goal point of every option (the encoder-decoder's "all plausible
 goals"); and the scene labels. Pose sampling (:class:`SamplingSettings`): a lane of the road graph
 (weighted by length, both directions), a position on it (a share ``junction_share`` within
 ``junction_zone_m`` before a junction), a lateral offset and a yaw perturbation. A pose whose BEV shows
@@ -30,7 +30,8 @@ from kitti_lang.config import cache_dir, stable_hash
 from kitti_lang.data.labels import CHANNEL_INDEX
 from kitti_lang.errors import ConfigError, DataError, KittiLangError
 from kitti_lang.waypoint.inputs import occupancy_code
-from kitti_lang.waypoint.roads import OPTIONS, TOKENS, RoadsError, goal_of, local_roads, resolve_option, scene_of
+from kitti_lang.language.tokens import TOKENS
+from kitti_lang.truth.labels import OPTIONS, RoadsError, goal_of, local_roads, resolve_option, scene_of
 from kitti_lang.waypoint.goalmap import dedupe
 from kitti_lang.waypoint.settings import LabelSettings, SamplingSettings
 
@@ -44,7 +45,7 @@ MIN_ROAD_AHEAD_M = 8.0  # no poses at the very end of a dead end
 # ---- worlds ------------------------------------------------------------------------------------------------
 
 @dataclass
-class World:
+class LabelWorld:
     """A world to sample: its road graph (labels only) and the BEV queries of its map database."""
 
     name: str
@@ -76,34 +77,25 @@ def world_name(seq: str, profile: str | None) -> str:
     return seq if profile in (None, "clean") else f"{seq}@{profile}"
 
 
-def open_world(name: str, progress=None) -> World:
+def open_world(name: str, progress=None) -> LabelWorld:
     """A town or the twin of a KITTI sequence, ``NAME`` or ``NAME@PROFILE`` (:func:`parse_world`): road graph +
-    map database (built into the cache on first use). ``World.name`` names the profile it was built under
+    map database (built into the cache on first use). ``LabelWorld.name`` names the profile it was built under
     (:func:`world_name`), also when the profile came from ``$KITTI_LANG_PROFILE``."""
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
-    from kitti_lang.synth.roadgraph import RoadGraph
+    from kitti_lang.truth import load_road_graph
 
     base, prof = parse_world(name)
     seq, info = open_sequence(base, progress=progress, profile=prof)
     if info.kind == "kitti":
         raise DataError(info.root / "sequences" / info.seq, "real KITTI has no road graph to label waypoints with; "
                         "the waypoint datasets use the synthetic towns and twins (unset KITTI_ROOT or --root)")
-    graph = RoadGraph.load(info.root / "sequences" / info.seq / "roadgraph.json")
-    db = MapDB.for_sequence(info.seq, info, poses="gt", progress=progress)
+    graph = load_road_graph(seq)
+    db = MapDB.for_sequence(seq, info, poses="gt", progress=progress)
     meta = getattr(db, "meta", {}) or {}
     key = stable_hash({"db": str(getattr(db, "path", "")), "graph": graph.summary(), "meta": meta.get("key", "")})
     src = {**info.as_dict(), "mapdb": str(getattr(db, "path", ""))}
-    return World(world_name(info.seq, info.profile), graph, db.bev, db.occupancy, src, key)
-
-
-def toy_world(seed: int = 0, **kw) -> World:
-    """A hand-made grid town rasterised directly (tests, benchmarks)."""
-    from kitti_lang.waypoint.toy import ToyRenderer, grid_town
-
-    g = grid_town(seed=seed, **kw)
-    r = ToyRenderer(g, seed=seed)
-    return World(f"toy{seed}", g, r.bev, r.occupancy, {"kind": "toy", "seed": seed}, f"toy-{seed}-{stable_hash(kw)}")
+    return LabelWorld(world_name(info.seq, info.profile), graph, db.bev, db.occupancy, src, key)
 
 
 # ---- the data --------------------------------------------------------------------------------------------
@@ -227,7 +219,7 @@ def skewed_lanes(graph, lanes, min_deg: float) -> np.ndarray:
 
 def _lane_pose(graph, road: int, from_node: int, s: float, lateral: float) -> tuple[np.ndarray, float]:
     """World point at arc ``s`` along the right lane of ``road`` driven from ``from_node`` (+ lateral, left)."""
-    from kitti_lang.waypoint.roads import arc_lengths, point_at
+    from kitti_lang.truth.polyline import arc_lengths, point_at
 
     r = graph.roads[road]
     P = r.oriented(from_node)
@@ -272,7 +264,33 @@ def label_pose(graph, road: int, xy: np.ndarray, heading: float, pose, spec, lab
     return roads, wp, valid, lab, dec, goals, gv, scene_of(roads, pose, spec).as_array()
 
 
-def sample_world(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+_DTYPES = {"bev": np.uint8, "occ": np.uint8, "pose": np.float64, "heading": np.float64, "road": np.int32,
+           "dyaw": np.float32, "lateral": np.float32, "world": np.int16, "base": np.int32, "wp": np.float32,
+           "wp_valid": bool, "wp_label": np.int8, "wp_decision": bool, "goals": np.float32, "goals_valid": bool,
+           "scene": np.float32}  # the arrays of WgnData as sample_world stores them
+
+
+def _render_base(world: LabelWorld, rid: int, xy: np.ndarray, heading: float, lat: float, yaws: list[float],
+                 base: int, spec, labels: LabelSettings, rows: dict[str, list]) -> bool:
+    """Append one sample per yaw perturbation of the base pose (``xy``, ``heading`` on road ``rid``) to ``rows``;
+    False (nothing appended) when the first BEV shows too little of the map to label."""
+    g = world.graph
+    for i, dyaw in enumerate(yaws):
+        pose = (float(xy[0]), float(xy[1]), float(heading + dyaw))
+        bev = world.bev(*pose, spec)
+        if i == 0 and not observed(bev, spec):
+            return False
+        _, wp, valid, lab, dec, goals, gv, scene = label_pose(g, rid, xy, heading, pose, spec, labels)
+        occ = occupancy_code(world.occupancy(*pose, spec))
+        for k, v in (("bev", bev), ("occ", occ), ("pose", np.array(pose)), ("heading", heading), ("road", rid),
+                     ("dyaw", dyaw), ("lateral", lat), ("world", 0), ("base", base), ("wp", wp),
+                     ("wp_valid", valid), ("wp_label", lab), ("wp_decision", dec), ("goals", goals),
+                     ("goals_valid", gv), ("scene", scene)):
+            rows[k].append(v)
+    return True
+
+
+def sample_world(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                  yaws_deg: tuple[float, ...] | None = None, lateral: bool = True, progress=None) -> WgnData:
     """``n`` base poses of ``world``. With ``yaws_deg`` (evaluation), each base pose is rendered at every
     |perturbation| in the list (random sign); otherwise once with a uniform perturbation in +-max_yaw_deg."""
@@ -323,31 +341,13 @@ def sample_world(world: World, n: int, sampling: SamplingSettings, labels: Label
             continue
         yaws = [math.radians(y) * rng.choice([-1, 1]) for y in yaws_deg] if yaws_deg else \
             [math.radians(rng.uniform(-sampling.max_yaw_deg, sampling.max_yaw_deg))]
-        first = True
-        for dyaw in yaws:
-            pose = (float(xy[0]), float(xy[1]), float(heading + dyaw))
-            bev = world.bev(*pose, spec)
-            if first and not observed(bev, spec):
-                break
-            first = False
-            _, wp, valid, lab, dec, goals, gv, scene = label_pose(g, rid, xy, heading, pose, spec, labels)
-            occ = occupancy_code(world.occupancy(*pose, spec))
-            for k, v in (("bev", bev), ("occ", occ), ("pose", np.array(pose)), ("heading", heading), ("road", rid),
-                         ("dyaw", dyaw), ("lateral", lat), ("world", 0), ("base", base), ("wp", wp),
-                         ("wp_valid", valid), ("wp_label", lab), ("wp_decision", dec), ("goals", goals),
-                         ("goals_valid", gv), ("scene", scene)):
-                rows[k].append(v)
-        if first:
+        if not _render_base(world, rid, xy, heading, lat, yaws, base, spec, labels, rows):
             continue
         have[bucket] += 1
         base += 1
         if progress is not None and (base % 50 == 0 or base == n):
             progress(base, n, f"sampling {world.name}")
-    dtypes = {"bev": np.uint8, "occ": np.uint8, "pose": np.float64, "heading": np.float64, "road": np.int32,
-              "dyaw": np.float32, "lateral": np.float32, "world": np.int16, "base": np.int32, "wp": np.float32,
-              "wp_valid": bool, "wp_label": np.int8, "wp_decision": bool, "goals": np.float32, "goals_valid": bool,
-              "scene": np.float32}
-    arrays = {k: np.asarray(v, dtype=dtypes[k]) for k, v in rows.items()}
+    arrays = {k: np.asarray(v, dtype=_DTYPES[k]) for k, v in rows.items()}
     meta = {"world": world.name, "source": world.source, "base_poses": n, "samples": int(len(arrays["bev"])),
             "tries": tries, "seconds": round(time.time() - t0, 1), "seed": seed,
             "yaws_deg": list(yaws_deg) if yaws_deg else None,
@@ -366,7 +366,7 @@ def _unkeyed(sampling: SamplingSettings, graph=None) -> set[str]:
     return {"poses"} | ({"skew_share", "skew_min_deg"} if inert else set())
 
 
-def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+def dataset_key(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                 yaws_deg, lateral: bool) -> str:
     return stable_hash({"v": DATASET_VERSION, "world": world.name, "world_key": world.key, "n": n,
                         "sampling": sampling.model_dump(mode="json", exclude=_unkeyed(sampling, world.graph)), "labels": labels.model_dump(mode="json"),
@@ -374,7 +374,7 @@ def dataset_key(world: World, n: int, sampling: SamplingSettings, labels: LabelS
                         "lateral": lateral})
 
 
-def cached_world_data(world: World, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
+def cached_world_data(world: LabelWorld, n: int, sampling: SamplingSettings, labels: LabelSettings, spec, seed: int,
                       yaws_deg=None, lateral: bool = True, progress=None, use_cache: bool = True) -> tuple[WgnData, str]:
     """:func:`sample_world` through the cache. Returns (data, key)."""
     key = dataset_key(world, n, sampling, labels, spec, seed, yaws_deg, lateral)
