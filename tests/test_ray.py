@@ -38,6 +38,27 @@ def test_unreachable_cluster_is_a_quick_one_line_error(capsys):
     assert code == 1 and err.strip().count("\n") == 0 and err.startswith("error: --address 127.0.0.1:1: cannot reach")
 
 
+def test_a_refused_connection_names_token_authentication(monkeypatch):
+    """Ray 2.60's `ray start` turns token authentication on: a driver without RAY_AUTH_MODE=token is refused
+    ('Failed to connect to Ray cluster'), and the one-line error says what to set."""
+    import ray
+
+    def refused(**kw):
+        raise ConnectionError("Failed to connect to Ray cluster at 127.0.0.1:6379\nmore lines")
+
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "init", refused)
+    monkeypatch.delenv("RAY_AUTH_MODE", raising=False)
+    with pytest.raises(rb.ClusterError) as e:
+        rb.connect("auto", 1)
+    msg = str(e.value)
+    assert "--address auto: cannot connect" in msg and "RAY_AUTH_MODE=token" in msg and "\n" not in msg
+    monkeypatch.setenv("RAY_AUTH_MODE", "token")  # set already: no hint
+    with pytest.raises(rb.ClusterError) as e:
+        rb.connect("auto", 1)
+    assert "RAY_AUTH_MODE" not in str(e.value)
+
+
 def test_executor_options_are_checked(capsys):
     code, _, err = run_cli(capsys, "sweep", "--seqs", "04", "--executor", "dask")
     assert code == 1 and "--executor 'dask': expected one of local, ray" in err

@@ -103,8 +103,10 @@ def connect(address: str | None, n_jobs: int):
             warnings.simplefilter("ignore")
             ray.init(**kw)
     except ConnectionError as e:
+        hint = ("" if os.environ.get("RAY_AUTH_MODE") else "; a cluster started with `ray start` uses token "
+                "authentication by default: set RAY_AUTH_MODE=token (and its token) in this shell")
         raise ClusterError(f"--address {address}: cannot connect to the Ray cluster ({str(e).splitlines()[0]}); "
-                           "start one with `ray start --head` or check the address") from None
+                           f"start one with `ray start --head` or check the address{hint}") from None
     except (RuntimeError, ValueError) as e:
         if ray.is_initialized():
             ray.shutdown()
