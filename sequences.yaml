@@ -62,6 +62,11 @@ town_seeds:
 # generator), kitti (KITTI-like streets and sensor) or kitti-random (kitti, parameters drawn per world).
 # $KITTI_LANG_PROFILE and the --profile option of `twin` / `town` override it.
 synthetic_profile: clean
+# The realism profile of the digital twins of 00-21 (default: synthetic_profile): kitti, since reports/realism.md
+# shows the KITTI-like twin of 00 closer to its real scans than the clean one on most measures (class shares,
+# road and class IoUs, occupancy shares; not the range distribution, the vegetation IoU and the free-cell IoU).
+# The towns stay clean. $KITTI_LANG_PROFILE=clean (or --profile clean) gives the clean twins.
+twin_profile: kitti
 
 # Street types under the KITTI-like profiles: overrides of the twin's road graph (`twin`: TwinSettings)
 # and of the scenery (`scenery`: ScenerySettings). Priors: KITTI odometry was recorded in and around

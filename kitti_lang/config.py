@@ -73,6 +73,7 @@ class SequencesFile(Strict):
     streets: dict[str, StreetProfile] = {}
     town_street: str | None = None  # the street type of the procedural towns under a KITTI-like profile
     synthetic_profile: str = "clean"  # the realism profile of built-in worlds ($KITTI_LANG_PROFILE overrides it)
+    twin_profile: str | None = None  # that of the digital twins of 00-21 (None: synthetic_profile; $KITTI_LANG_PROFILE overrides it)
 
     @field_validator("kitti")
     @classmethod

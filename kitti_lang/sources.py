@@ -100,7 +100,8 @@ def check_frame_count(sequence: KittiSequence, seqs) -> None:
 def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: bool = True,
                   progress=None, profile: str | None = None) -> tuple[KittiSequence, SourceInfo]:
     """Open ``seq`` (``"00"``.. or a town name) from real data if present, else its synthetic world, built
-    under realism ``profile`` (None: ``$KITTI_LANG_PROFILE``, else sequences.yaml ``synthetic_profile``).
+    under realism ``profile`` (None: ``$KITTI_LANG_PROFILE``, else sequences.yaml ``twin_profile`` for a twin,
+    ``synthetic_profile`` for a town).
 
     ``root`` given explicitly must hold the sequence: an explicit root never silently falls back."""
     seqs = load_sequences()
@@ -140,7 +141,7 @@ def open_sequence(seq: str, root: str | Path | None = None, *, synthetic_ok: boo
 
     from kitti_lang.synth.build import twin_pose_note
 
-    name = resolve_profile_name(profile, seqs)
+    name = resolve_profile_name(profile, seqs, kind="twin")
     twin_root = ensure_twin(seq, progress=progress, profile=name)
     note = f"no real scans under {data_root}" + (f"; {twin_pose_note(seq)}" if twin_pose_note(seq) else "")
     sequence = KittiSequence(twin_root, seq)

@@ -21,7 +21,9 @@ def _isolated_cache(tmp_path_factory):
     old = os.environ.get("KITTI_LANG_CACHE")
     os.environ["KITTI_LANG_CACHE"] = cache
     os.environ.pop("KITTI_ROOT", None)
-    os.environ.pop("KITTI_LANG_PROFILE", None)  # built-in worlds: sequences.yaml's profile (clean)
+    # built-in worlds: clean. The tests were written on the clean worlds (the twins' default is kitti since
+    # sequences.yaml twin_profile; tests of that default clear this with monkeypatch.delenv)
+    os.environ["KITTI_LANG_PROFILE"] = "clean"
     yield Path(cache)
     if old is None:
         os.environ.pop("KITTI_LANG_CACHE", None)

@@ -25,8 +25,8 @@ def _no_profile_env(monkeypatch):
 
 def test_clean_cache_keys_are_those_of_synth_1():
     # the keys of the cached worlds (and so of the networks trained on them) before profiles existed
-    assert twin_key("00", 10, 0) == "a33c12a74b7c0b1a"
     assert twin_key("00", 10, 0, "clean") == "a33c12a74b7c0b1a"
+    assert twin_key("00", 10, 0) == twin_key("00", 10, 0, "kitti")  # the twins' default: sequences.yaml twin_profile
     assert town_key("town1", _town_settings("town1")) == "248a2a42c4f109cc"
     assert "seed_salt" not in settings_record(ScenerySettings())
     assert settings_record(ScenerySettings(seed_salt=5))["seed_salt"] == 5
@@ -55,7 +55,11 @@ def test_kitti_random_draws_per_world_within_ranges():
 
 
 def test_profile_name_resolution(monkeypatch):
-    assert resolve_profile_name(None) == "clean"  # sequences.yaml synthetic_profile
+    assert resolve_profile_name(None) == "clean"  # sequences.yaml synthetic_profile (the towns)
+    assert resolve_profile_name(None, kind="twin") == "kitti"  # sequences.yaml twin_profile
+    assert twin_profile(None, "00").name == "kitti" and town_profile(None, 1).name == "clean"
+    monkeypatch.setenv("KITTI_LANG_PROFILE", "clean")
+    assert resolve_profile_name(None, kind="twin") == "clean" and twin_profile(None, "00").is_clean
     monkeypatch.setenv("KITTI_LANG_PROFILE", "kitti")
     assert resolve_profile_name(None) == "kitti"
     assert resolve_profile_name("clean") == "clean"

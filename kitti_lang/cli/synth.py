@@ -9,7 +9,8 @@ import typer
 from kitti_lang.cli.common import address_option, console, executor_option, parse_frames, progress_bar
 
 PROFILE_HELP = ("Realism profile: clean (the synth-1 worlds), kitti (KITTI-like streets and sensor) or kitti-random "
-                "(kitti, parameters drawn per world). Default: $KITTI_LANG_PROFILE, else sequences.yaml synthetic_profile.")
+                "(kitti, parameters drawn per world). Default: $KITTI_LANG_PROFILE, else sequences.yaml twin_profile (twins: "
+                "kitti), else synthetic_profile (towns: clean).")
 
 
 def _summary(rep) -> None:

@@ -77,8 +77,10 @@ def markdown(results: dict[str, dict], info: dict) -> str:
                   "A single scan samples the road ahead only along its rings, which lie 0.5 m apart at 10 m and 2 m at "
                   "20 m: a cell 0.25 m wide is hit on one side and missed on the other unless the two sensors see the "
                   "road at the same height and attitude to about a centimetre and 0.05 deg. Where both sides observed "
-                  "a cell, they mostly agree on whether it is road; the references below use the real scans alone "
-                  "and bound what any twin can reach at this grid.", "",
+                  "a cell, they mostly agree on whether it is road. The references use the real scans alone: how "
+                  "far the measure falls for a real scan against itself one frame on, or with its ground returns "
+                  "moved as a sensor 2 cm higher or pitched 0.1 deg would see them: errors smaller than the "
+                  "frame-to-frame changes of the real ground's height and slope under the sensor.", "",
                   "| | " + " | ".join(profiles) + " |", "|---|" + "---|" * len(profiles),
                   "| road IoU within the cells both sides observed | "
                   + " | ".join(_fmt(diag[p].get("road_iou_observed_both")) for p in profiles) + " |"]

@@ -12,8 +12,10 @@
 - ``kitti-random``: ``kitti`` with the parameters in :data:`RANDOM_RANGES` drawn per world from a
   generator seeded by the world (town seed, or twin sequence and seed): for training that transfers.
 
-The profile is chosen by ``--profile`` (``twin``, ``town``), else ``$KITTI_LANG_PROFILE``, else
-``sequences.yaml`` ``synthetic_profile`` (``clean``). It is recorded in ``synth.json`` and in
+The profile is chosen by ``--profile`` (``twin``, ``town``), else ``$KITTI_LANG_PROFILE``, else, for the
+digital twins of 00-21, ``sequences.yaml`` ``twin_profile`` (``kitti``: reports/realism.md shows it closer to
+the real scans of 00 than ``clean`` on most measures), else ``sequences.yaml`` ``synthetic_profile`` (``clean``:
+the towns). It is recorded in ``synth.json`` and in
 :class:`kitti_lang.sources.SourceInfo`, and (except for ``clean``) in the cache key of the world.
 """
 
@@ -121,8 +123,9 @@ class RealismProfile(BaseModel):
         return {k: d[k] for k in _TOWN_FIELDS} if not self.is_clean else {}
 
 
-def resolve_profile_name(name: str | None = None, sequences=None) -> str:
-    """``name`` > ``$KITTI_LANG_PROFILE`` > sequences.yaml ``synthetic_profile``; a ConfigError for others."""
+def resolve_profile_name(name: str | None = None, sequences=None, kind: str = "world") -> str:
+    """``name`` > ``$KITTI_LANG_PROFILE`` > sequences.yaml ``twin_profile`` (``kind="twin"``: the digital twins of
+    00-21, when it is set) > sequences.yaml ``synthetic_profile``; a ConfigError for others."""
     if name is None:
         name = os.environ.get(PROFILE_ENV) or None
         where = f"${PROFILE_ENV}"
@@ -131,8 +134,10 @@ def resolve_profile_name(name: str | None = None, sequences=None) -> str:
     if name is None:
         from kitti_lang.config import load_sequences
 
-        name = (sequences or load_sequences()).synthetic_profile
-        where = "sequences.yaml synthetic_profile"
+        seqs = sequences or load_sequences()
+        name, where = seqs.synthetic_profile, "sequences.yaml synthetic_profile"
+        if kind == "twin" and seqs.twin_profile is not None:
+            name, where = seqs.twin_profile, "sequences.yaml twin_profile"
     if name not in PROFILES:
         raise ConfigError(f"{where}: unknown realism profile {name!r} (profiles: {', '.join(PROFILES)})")
     return name
@@ -147,12 +152,13 @@ def _build(model, base: dict, what: str):
         raise ConfigError(f"realism profile: {what}.{where}: {err['msg']}") from None
 
 
-def make_profile(name: str | None, street: str | None, world_seed: list[int], sequences=None) -> RealismProfile:
+def make_profile(name: str | None, street: str | None, world_seed: list[int], sequences=None,
+                 kind: str = "world") -> RealismProfile:
     """The profile ``name`` for a world of street type ``street`` (a key of sequences.yaml ``streets``);
     ``world_seed`` seeds the draws of ``kitti-random``."""
     from kitti_lang.config import load_sequences
 
-    name = resolve_profile_name(name, sequences)
+    name = resolve_profile_name(name, sequences, kind)
     if name == "clean":
         return RealismProfile(name="clean")
     seqs = sequences or load_sequences()
@@ -179,7 +185,7 @@ def twin_profile(name: str | None, seq: str, seed: int = 0, sequences=None) -> R
 
     seqs = sequences or load_sequences()
     e = seqs.kitti.get(seq)
-    return make_profile(name, e.street if e else None, [int(seq) if seq.isdigit() else 0, seed], seqs)
+    return make_profile(name, e.street if e else None, [int(seq) if seq.isdigit() else 0, seed], seqs, kind="twin")
 
 
 def town_profile(name: str | None, town_seed: int, sequences=None) -> RealismProfile:
