@@ -165,9 +165,11 @@ def replay(req: ReplayRequest, settings: ReplaySettings | None = None, progress=
                              "nothing to drive")
     nle_check = {t.route_id: enc.encode_many([t.instruction])[0].as_json() for t in tasks}  # NLE vs rule parser per route
     out = out_dir(req.out, seq.seq)
-    logger = _rerun_logger(req, seq.seq, predictor, db, tasks) if req.rerun else None
+    logger = None
     results = []
-    try:
+    try:  # from the run folder's creation on, an interruption leaves a summary saying what was done
+        if req.rerun:  # writing the map into the recording takes seconds
+            logger = _rerun_logger(req, seq.seq, predictor, db, tasks)
         _drive(db, predictor, tasks, settings, logger, uncovered, results, progress)
         if logger is not None:
             from kitti_lang.viz import verify_recording
