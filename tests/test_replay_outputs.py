@@ -87,10 +87,19 @@ def test_results_table_on_a_terminal_breaks_between_words():
     for word in cells.split():
         assert word.strip(",.") in words, f"{word!r}: a word broken across lines"
     assert max(len(line) for line in text.splitlines()) <= 120
-    # too narrow for the table: plain lines (nothing cropped), not a table with cut cells
-    buf = io.StringIO()
-    print_results(_results(), "replay", out=Console(file=buf, width=70, force_terminal=True, color_system=None))
-    assert INSTRUCTION in buf.getvalue().replace("\n", " ") and "│" not in buf.getvalue()
+    # too narrow for the table: plain columns (nothing cropped, no cut cells), the instruction wrapped between
+    # words by us rather than cut mid-word by the terminal ("intersecti/on"), beside the columns or below them
+    for width in (70, 90):
+        buf = io.StringIO()
+        print_results(_results(), "replay", out=Console(file=buf, width=width, force_terminal=True, color_system=None))
+        text = buf.getvalue()
+        assert "│" not in text, text
+        if width == 90:  # the columns fit: every line does (at 70 the columns alone are 72 wide)
+            assert max(len(line) for line in text.splitlines()) <= width, text
+        assert " ".join(INSTRUCTION.split()) in " ".join(text.split())
+        for word in " ".join(text.splitlines()[2:]).split():
+            assert word.strip(",.") in words | {"00-r03", "00-r04", "yes", "no", "-", "wrong", "turn", "5/6", "1/2", "instruction"} \
+                or word.replace(".", "").isdigit() or word.isupper(), f"{word!r}: a word broken across lines ({width})"
 
 
 def test_find_recording_from_run_folders(tmp_path):

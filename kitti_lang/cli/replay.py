@@ -150,10 +150,25 @@ def print_results(results, title: str, out=None) -> None:
         if need <= out.width:
             out.print(t, width=out.width)
             return
-        # a terminal too narrow for the table: the plain lines below, which the terminal wraps
+        # a terminal too narrow for the table: the plain columns, the instruction wrapped between words below
     widths = [max([len(h)] + [len(c[i]) for c in rows]) for i, h in enumerate(RESULT_HEADER[:-1])]
     lines = [title]
     for cells in [RESULT_HEADER] + rows:
-        lines.append("  ".join(c.ljust(w) for c, w in zip(cells[:-1], widths)) + "  " + cells[-1])
+        head = "  ".join(c.ljust(w) for c, w in zip(cells[:-1], widths)) + "  "
+        lines += _wrapped(head, cells[-1], out.width) if out.is_terminal else [head + cells[-1]]
     for line in lines:
         out.print(line, markup=False, highlight=False, soft_wrap=True, crop=False)
+
+
+def _wrapped(head: str, text: str, width: int) -> list[str]:
+    """``head + text`` on a terminal ``width`` wide, ``text`` wrapped between words: beside ``head`` when 20 or
+    more columns are left, else on lines of its own below, indented by 4 (a terminal would cut words)."""
+    import textwrap
+
+    if len(head) + len(text) <= width:
+        return [head + text]
+    if width - len(head) >= 20:
+        parts = textwrap.wrap(text, width - len(head), break_long_words=False, break_on_hyphens=False)
+        return [head + parts[0]] + [" " * len(head) + p for p in parts[1:]]
+    return [head.rstrip()] + textwrap.wrap(text, max(20, width - 4), initial_indent="    ", subsequent_indent="    ",
+                                           break_long_words=False, break_on_hyphens=False)
