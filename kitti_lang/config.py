@@ -73,6 +73,7 @@ class SequencesFile(Strict):
     streets: dict[str, StreetProfile] = {}
     town_street: str | None = None  # the street type of the procedural towns under a KITTI-like profile
     synthetic_profile: str = "clean"  # the realism profile of built-in worlds ($KITTI_LANG_PROFILE overrides it)
+    twin_profile: str | None = None  # that of the digital twins of 00-21 (None: synthetic_profile; $KITTI_LANG_PROFILE overrides it)
 
     @field_validator("kitti")
     @classmethod
@@ -197,7 +198,8 @@ def validate(model: type[BaseModel], raw, path: str | Path):
     except ValidationError as e:
         err = e.errors()[0]
         where = ".".join(str(p) for p in err["loc"])
-        raise ConfigError(f"{path}: {where}: {err['msg']}") from None
+        msg = err["msg"].removeprefix("Value error, ")  # a validator's own sentence, not pydantic's label
+        raise ConfigError(f"{path}: {where}: {msg}" if where else f"{path}: {msg}") from None
 
 
 def load_sequences(path: str | Path | None = None) -> SequencesFile:
