@@ -183,7 +183,7 @@ def figure(results: dict[str, dict], path: Path, occupancy_frames: int = 3) -> P
     import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
 
-    from kitti_lang.bev.render import OCCUPANCY_COLOURS, label_rgb, occupancy_rgb
+    from kitti_lang.bev.render import OCCUPANCY_COLOURS, label_rgb, occupancy_rgb, save_png
     from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_COLOURS
 
     profiles = list(results)
@@ -218,14 +218,7 @@ def figure(results: dict[str, dict], path: Path, occupancy_frames: int = 3) -> P
     handles += [Patch(facecolor=np.array(v) / 255, edgecolor="0.4", label=f"occ. {k}") for k, v in OCCUPANCY_COLOURS.items()]
     fig.legend(handles=handles, loc="center right", fontsize=7, frameon=False)
     fig.tight_layout(rect=(0, 0, 1 - 1.5 / (2.3 * ncol + 1.6), 1))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        fig.savefig(path)
-    except OSError as e:
-        raise KittiLangError(f"{path}: cannot write PNG ({e.strerror or e})") from None
-    finally:
-        plt.close(fig)
-    return path
+    return save_png((fig, plt), path)
 
 
 def write_report(results: dict[str, dict], out: Path, info: dict) -> dict[str, Path]:
