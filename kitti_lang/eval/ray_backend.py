@@ -31,6 +31,7 @@ from collections.abc import Callable, Sequence
 from kitti_lang.errors import KittiLangError
 
 CONNECT_TIMEOUT_S = 5.0
+CANCEL_WAIT_S = 10.0  # after an error: how long to wait for the cancelled tasks to end
 LOCAL_OBJECT_STORE_BYTES = 200 * 1024 * 1024  # the private instance: our objects are small (job arguments)
 CLIENT_TIMEOUTS = {"RAY_CLIENT_INITIAL_CONNECTION_TIMEOUT_S": "4", "RAY_CLIENT_MAX_CONNECTION_TIMEOUT_S": "4"}  # 3 tries
 FORWARDED_ENV = ("KITTI_LANG_CACHE", "KITTI_ROOT", "KITTI_LANG_SEQUENCES", "KITTI_LANG_WGN_DIR", "KITTI_LANG_PROFILE",
@@ -155,13 +156,25 @@ def run_jobs_ray(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Cal
                     progress(done, len(jobs), what)
         return out
     finally:
-        for ref in pending:  # an error or Ctrl-C: stop what is still running
-            try:
-                ray.cancel(ref, force=True)
-            except Exception:
-                pass
+        _cancel(ray, pending)
         if owned:
             ray.shutdown()
+
+
+def _cancel(ray, pending: list) -> None:
+    """An error or Ctrl-C: stop the tasks still in flight and wait (a few seconds at most) until Ray has seen
+    them end. A force-cancel kills the worker process; returning before Ray has noticed would let the next
+    call's first task be leased to that dying worker ("the worker died unexpectedly")."""
+    for ref in pending:
+        try:
+            ray.cancel(ref, force=True)
+        except Exception:
+            pass
+    if pending:
+        try:
+            ray.wait(pending, num_returns=len(pending), timeout=CANCEL_WAIT_S)
+        except Exception:
+            pass
 
 
 def start_local(n_cpus: int = 2) -> str:
