@@ -121,3 +121,27 @@ def test_kiss_icp_tracks_a_twin(tmp_path):
     assert travelled > 25
     assert np.linalg.norm(est[39, :3, 3] - gt[39, :3, 3]) < 0.03 * travelled
     assert rep.ate_rmse_m < 0.2
+
+
+def test_a_street_profile_keeps_the_clean_twins_road_network():
+    """The residential street of the KITTI-like profile (wider lanes, the car 1.25 m right of the centre) changes
+    the cross-section, not where the streets are: same junctions, side streets and ids as the clean twin of 08
+    (before, the 0.4 m other centre offset re-drew every side street: 42 junctions instead of 40, and annotated
+    routes such as 08-r03 named junctions that the KITTI-like twin did not have)."""
+    from kitti_lang.replay.annotations import load_annotations
+    from kitti_lang.replay.drivable import check_annotations
+
+    V = _velo2world("08")
+    clean = twin_road_graph(V, TwinSettings(), 0, {})
+    street = TwinSettings(lane_width=3.75, ego_offset=1.25, parking_share=0.95, sidewalk=(1.2, 2.0))
+    g = twin_road_graph(V, street, 0, {})
+    assert g.nodes.keys() == clean.nodes.keys() and g.junction_ids() == clean.junction_ids()
+    assert all((r.u, r.v, r.kind) == (clean.roads[k].u, clean.roads[k].v, clean.roads[k].kind) for k, r in g.roads.items())
+    moved = [math.hypot(n.x - clean.nodes[k].x, n.y - clean.nodes[k].y) for k, n in g.nodes.items()]
+    assert max(moved) <= 0.375 + 1e-6
+    xy = V[:, :2, 3]
+    # the car drives the profile's offset right of the (moved) centreline, as before
+    assert np.median(g.nearest_road(xy).offset) == pytest.approx(-1.25, abs=0.1)
+    assert np.median(clean.nearest_road(xy).offset) == pytest.approx(-1.625, abs=0.1)
+    assert [r.lane_width for r in g.roads.values()] == [3.75] * len(g.roads)
+    assert check_annotations(load_annotations("08"), xy, g) == []

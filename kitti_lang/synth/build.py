@@ -38,6 +38,9 @@ from kitti_lang.synth.writer import claim_output, require_same_build
 from kitti_lang.truth.roadgraph import FILE_NAME as ROAD_GRAPH_FILE
 
 GENERATOR_VERSION = "synth-1"
+# how a profiled twin's road network is derived (in its cache key): "clean" = the clean twin's junctions and
+# side streets, moved to the profile's centre offset (synth/twin.py)
+TWIN_ROAD_NETWORK = "clean"
 TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
 TWIN_SEQUENCES = tuple(f"{i:02d}" for i in range(22))
 GT_SEQUENCES = tuple(f"{i:02d}" for i in range(11))  # KITTI's ground truth exists for these; 11-21 use SuMa poses
@@ -431,7 +434,9 @@ def twin_key(seq: str, frames_step: int, seed: int, profile=None) -> str:
     files = _bundled(seq)
     return stable_hash({"kind": "twin", "seq": seq, "frames_step": frames_step, "seed": seed, "version": GENERATOR_VERSION,
                         "settings": _settings_dump(twin=prof.twin, scenery=prof.scenery, lidar=prof.lidar),
-                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}, **profile_key(prof)})
+                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}, **profile_key(prof),
+                        # a street profile's twin has the clean twin's road network (synth/twin.py); clean keys unchanged
+                        **({} if prof.is_clean else {"road_network": TWIN_ROAD_NETWORK})})
 
 
 def _town_settings(name: str):

@@ -14,6 +14,15 @@ Recipe (all in the velodyne frame of frame 0, the sequence's world):
 5. Every corner gets one or two stubs (a T or a 4-way junction), and straight stretches get seeded side
    streets every ``side_street_spacing`` metres, so "take the second right" has something to count.
 6. Traffic lights at a seeded share of the junctions.
+
+**One road network per sequence.** A street profile (sequences.yaml ``streets``, the KITTI-like profiles) changes
+the cross-section: lane width, how far right of the centre the car drives (``ego_offset``), parking, sidewalks. It
+does not change *where the streets are*: the graph (every junction, side street and stub, and their ids) is derived
+with the centreline offset of the clean settings (:func:`reference_offset`), and only then are the trajectory's
+roads moved to the profile's offset (:func:`shift_to_offset`). Without that, a 0.4 m different offset moved a few
+centreline samples, the seeded side streets drew from a shifted random stream, and the KITTI-like twin of 08 had
+other side streets than the clean one (42 junctions instead of 40): the annotated routes, written against the
+clean twin's junctions ("take the second right"), were not drivable as written there (08-r03, 08-r04).
 """
 
 from __future__ import annotations
@@ -70,6 +79,58 @@ def _headings(P: np.ndarray) -> np.ndarray:
     return np.unwrap(np.arctan2(g[:, 1], g[:, 0]))
 
 
+def centre_offset(st: TwinSettings) -> float:
+    """How far left of the car the road centre lies under ``st`` (m)."""
+    return st.lane_width / 2 if st.ego_offset is None else float(st.ego_offset)
+
+
+def reference_offset() -> float:
+    """The centre offset of the clean twin settings: every twin's road network is derived with it."""
+    return centre_offset(TwinSettings())
+
+
+SHIFT_FULL_M = 6.0  # graph points this close to the drive's roads move with them by the whole offset change ...
+SHIFT_FADE_M = 20.0  # ... and those farther than this (the far part of a side street) do not move
+
+
+def shift_to_offset(graph: RoadGraph, Q: np.ndarray, cov: np.ndarray, delta: float) -> RoadGraph:
+    """``graph`` with the drive's roads moved ``delta`` metres to their left (negative: right), from the centre
+    offset they were derived at to the profile's. ``Q`` (N, 2) is the derived centreline and ``cov`` the samples
+    that re-drive an earlier road (only the others made roads, so their heading says which way is left). A point
+    moves by ``delta`` along the left normal of its nearest such sample, in full within ``SHIFT_FULL_M`` of it,
+    fading to nothing at ``SHIFT_FADE_M`` (side streets bend by a fraction of ``delta`` near their base; their
+    far ends stay). Node ids, roads and junctions are unchanged."""
+    import dataclasses
+
+    from scipy.spatial import cKDTree
+
+    keep = ~np.asarray(cov, bool)
+    if abs(delta) < 1e-9 or not keep.any():
+        return graph
+    h = _headings(Q)[keep]
+    tree = cKDTree(Q[keep])
+    normal = np.stack([-np.sin(h), np.cos(h)], axis=1)
+
+    def move(P: np.ndarray) -> np.ndarray:
+        P = np.asarray(P, np.float64).reshape(-1, 2)
+        d, i = tree.query(P)
+        w = np.clip((SHIFT_FADE_M - d) / (SHIFT_FADE_M - SHIFT_FULL_M), 0.0, 1.0)
+        return P + (delta * w)[:, None] * normal[i]
+
+    nodes = {}
+    for k, n in graph.nodes.items():
+        x, y = move(np.array([n.x, n.y]))[0]
+        nodes[k] = dataclasses.replace(n, x=float(x), y=float(y))
+    roads = {}
+    for k, r in graph.roads.items():
+        c = move(r.centreline)
+        # the ends stay on their (moved) nodes
+        c[0] = (nodes[r.u].x, nodes[r.u].y)
+        c[-1] = (nodes[r.v].x, nodes[r.v].y)
+        roads[k] = dataclasses.replace(r, centreline=c)
+    return dataclasses.replace(graph, nodes=nodes, roads=roads)
+
+
 def centreline_passes(xy: np.ndarray, st: TwinSettings) -> tuple[np.ndarray, list[int]]:
     """The trajectory turned into a road-centre polyline (1 m steps) with turns replaced by corners;
     returns the polyline and the indices of its corner points."""
@@ -78,7 +139,7 @@ def centreline_passes(xy: np.ndarray, st: TwinSettings) -> tuple[np.ndarray, lis
         return P, []
     h = _headings(gaussian_filter1d(P, 2.0, axis=0, mode="nearest"))
     n_left = np.stack([-np.sin(h), np.cos(h)], axis=1)
-    off = st.lane_width / 2 if st.ego_offset is None else st.ego_offset
+    off = centre_offset(st)
     C = gaussian_filter1d(P + n_left * off, 2.0, axis=0, mode="nearest")
     hc = _headings(C)
     w = int(st.turn_window)
@@ -179,7 +240,15 @@ def _attach(gb: GraphBuilder, p: np.ndarray, exclude_tail_of: int | None = None,
 
 
 def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: dict) -> RoadGraph:
-    """The road graph of a twin from its (N, 4, 4) velodyne poses in the world (velo0) frame."""
+    """The road graph of a twin from its (N, 4, 4) velodyne poses in the world (velo0) frame: derived at the
+    clean settings' centre offset, then moved to ``st``'s (module docs: one road network per sequence)."""
+    off, ref = centre_offset(st), reference_offset()
+    derive = st if abs(off - ref) < 1e-9 else st.model_copy(update={"ego_offset": ref})
+    graph, Q, cov = _derive_graph(velo2world, derive, seed, meta)
+    return shift_to_offset(graph, Q, cov, off - ref)
+
+
+def _derive_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: dict):
     rng = np.random.default_rng([seed, 7001])
     Q, corners = centreline_passes(velo2world[:, :2, 3], st)
     cov = _coverage(Q, st)
@@ -200,7 +269,7 @@ def twin_road_graph(velo2world: np.ndarray, st: TwinSettings, seed: int, meta: d
             gb.extend_end(n, st.lead_in, st.side_street_clearance)
     _corner_stubs(gb, rng, st, attrs)
     _side_streets(gb, rng, st, attrs)
-    return gb.finish(rng, st.traffic_light_share, meta)
+    return gb.finish(rng, st.traffic_light_share, meta), Q, cov
 
 
 def _trajectory_roads(gb: GraphBuilder, Q: np.ndarray, corners, cov: np.ndarray, attrs) -> None:
