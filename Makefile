@@ -49,29 +49,64 @@ test: lint
 	$(BIN)/python -m pytest tests
 
 # Every page under reports/ from the committed code and the shipped checkpoints (outputs/ holds the JSON behind
-# them). Validation first (selection.md: the replay settings chosen there), then the test pages, each reported once.
-# nle.md is written by the NLE engineer's `kitti-lang nle-eval` run and is not regenerated here.
+# them), one target per page group so that they can be regenerated piecewise; `make reports` runs them all in
+# protocol order: validation first (selection.md: the replay settings chosen there), then the test pages, each
+# reported once. Each target refuses uncommitted changes (every page names the commit that made it) and prints
+# its minutes and the load average. nle.md is written by `kitti-lang nle-eval` and is not regenerated here;
+# realism.md by `kitti-lang realism` (make reports-realism, needs ../shared/kitti/drive00).
 JOBS ?= 2
-# waypoint-network pages: clean worlds and their KITTI-like twins / towns (profile kitti) side by side
+# waypoint-network pages: clean worlds and their KITTI-like twins / towns (profile kitti) side by side. The twins'
+# default profile is kitti (sequences.yaml twin_profile), so the clean ones are named NAME@clean.
 comma := ,
-TEST_WORLDS := town2,00,01,02,03,town2@kitti,00@kitti,01@kitti,02@kitti,03@kitti
-VAL_CLEAN := 04,08,09,10,town1-seed7,town2-seed7,town1-seed11,town2-seed11,town1-seed23,town2-seed23
-VAL_WORLDS := $(VAL_CLEAN),$(subst $(comma),@kitti$(comma),$(VAL_CLEAN))@kitti
+TEST_CLEAN := town2,00@clean,01@clean,02@clean,03@clean
+TEST_WORLDS := $(TEST_CLEAN),town2@kitti,00@kitti,01@kitti,02@kitti,03@kitti
+VAL_SEQS := 04,08,09,10
+VAL_TOWNS := town1-seed7,town2-seed7,town1-seed11,town2-seed11,town1-seed23,town2-seed23
+VAL_WORLDS := $(subst $(comma),@clean$(comma),$(VAL_SEQS))@clean,$(VAL_TOWNS),$(subst $(comma),@kitti$(comma),$(VAL_SEQS)$(comma)$(VAL_TOWNS))@kitti
 KL := $(BIN)/kitti-lang
-reports: setup
-	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml || { echo "error: uncommitted changes under kitti_lang/, annotations/ or sequences.yaml; commit first so every page names a commit that made it"; exit 1; }
-	@start=$$(date +%s); \
-	$(KL) select-replay --worlds 04,08,09,10,town1-seed7,town2-seed7 --variants current,branch-steps-1,no-snap --town-routes 6,3,2 --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && \
-	$(KL) annotate --check && \
-	$(KL) replay-report --jobs $(JOBS) --models cnn-d,ed,ed-nosem --profiles clean,kitti --out reports/replay.md && \
-	$(KL) sweep --jobs $(JOBS) --profiles clean,kitti && \
-	$(KL) benchmark --jobs $(JOBS) --profiles clean,kitti && \
-	for s in 7 11 23 31 42; do $(KL) benchmark --models cnn-d --town-seed $$s --jobs $(JOBS) --out reports/unseen || exit 1; done && \
-	$(KL) wgn eval --models cnn-d,ed,ed-nosem --no-snap --worlds $(TEST_WORLDS) --out outputs/wgn/eval.json --title 'Test worlds: the three shipped networks' && \
-	$(KL) wgn eval --models cnn-d,ed,ed-nosem --worlds $(VAL_WORLDS) --out outputs/wgn/eval-validation.json --title 'Validation worlds: the three shipped networks' && \
+# $(call timed,NAME,COMMANDS): run COMMANDS (a shell list), then print NAME's minutes and the load average
+timed = @echo "== $(1): start $$(date -u +%H:%M) UTC, load $$(cut -d' ' -f1-3 /proc/loadavg)"; start=$$(date +%s); \
+	$(2) && echo "== $(1): $$(( ($$(date +%s) - start + 30) / 60 )) min, load $$(cut -d' ' -f1-3 /proc/loadavg)"
+
+.PHONY: reports-guard reports-selection reports-replay reports-tables reports-unseen reports-wgn reports-summary reports-realism
+
+reports-guard: setup
+	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml Makefile || { echo "error: uncommitted changes under kitti_lang/, annotations/, sequences.yaml, pyproject.toml or Makefile; commit first so every page names a commit that made it"; exit 1; }
+
+# selection.md: the replay settings chosen on validation worlds; then the annotations' drivability check
+reports-selection: reports-guard
+	$(call timed,reports-selection,$(KL) select-replay --worlds 04,08,09,10,town1-seed7,town2-seed7 --variants current$(comma)branch-steps-1$(comma)no-snap --town-routes 6$(comma)3$(comma)2 --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && $(KL) annotate --check)
+
+# replay.md: every annotated route of the test twins 00-03, clean and KITTI-like
+reports-replay: reports-guard
+	$(call timed,reports-replay,$(KL) replay-report --jobs $(JOBS) --models cnn-d$(comma)ed$(comma)ed-nosem --profiles clean$(comma)kitti --out reports/replay.md)
+
+# table6.md (Table VI sweep) and tables4-5.md (route benchmark in town1 / town2); both rewrite summary.md
+reports-tables: reports-guard
+	$(call timed,reports-tables,$(KL) sweep --jobs $(JOBS) --profiles clean$(comma)kitti && $(KL) benchmark --jobs $(JOBS) --profiles clean$(comma)kitti)
+
+# reports/unseen: the route benchmark (CNN-D) in towns of other seeds (7, 11, 23 validation; 31, 42 test)
+reports-unseen: reports-guard
+	$(call timed,reports-unseen,for s in 7 11 23 31 42; do $(KL) benchmark --models cnn-d --town-seed $$s --jobs $(JOBS) --out reports/unseen || exit 1; done)
+
+# wgn.md: the three shipped networks on the validation worlds, then once on the test worlds; inference timing
+reports-wgn: reports-guard
+	$(call timed,reports-wgn,$(KL) wgn eval --models cnn-d$(comma)ed$(comma)ed-nosem --worlds $(VAL_WORLDS) --jobs $(JOBS) --out outputs/wgn/eval-validation.json --title 'Validation worlds: the three shipped networks' && \
+	$(KL) wgn eval --models cnn-d$(comma)ed$(comma)ed-nosem --no-snap --worlds $(TEST_WORLDS) --jobs $(JOBS) --out outputs/wgn/eval.json --title 'Test worlds: the three shipped networks' && \
 	$(BIN)/python benchmarks/bench_wgn.py --json outputs/wgn/bench.json && \
-	$(KL) wgn report outputs/wgn/eval.json outputs/wgn/eval-validation.json --bench outputs/wgn/bench.json && \
-	echo "make reports: $$(( ($$(date +%s) - start) / 60 )) min"
+	$(KL) wgn report outputs/wgn/eval-validation.json outputs/wgn/eval.json --bench outputs/wgn/bench.json)
+
+# summary.md alone, from the CSV files and pages already under reports/
+reports-summary: reports-guard
+	$(call timed,reports-summary,$(KL) summary)
+
+reports-realism: reports-guard
+	$(call timed,reports-realism,$(KL) realism --root ../shared/kitti/drive00 --profile clean$(comma)kitti)
+
+reports: reports-guard
+	@start=$$(date +%s); \
+	$(MAKE) --no-print-directory reports-selection reports-replay reports-tables reports-unseen reports-wgn reports-summary && \
+	echo "make reports: $$(( ($$(date +%s) - start + 30) / 60 )) min in all, load $$(cut -d' ' -f1-3 /proc/loadavg)"
 
 bench: setup
 	@for f in benchmarks/*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done

@@ -91,3 +91,80 @@ def test_shipped_checkpoints_name_only_configs_committed_in_the_repository():
             given = json.loads((repo_root() / m.group(1)).read_text())
             given = given.get("settings", given)
             assert given["model"] == own["model"] and given.get("finetune") == own.get("finetune"), d
+
+
+def test_header_says_where_cnn_d_was_first_selected_and_how_it_was_checked_again():
+    """The shipped CNN-D was first chosen on test worlds, then compared on validation worlds with one candidate and
+    kept: the header says both (from its selection.json), on every page."""
+    sel = json.loads((MODELS / "wgn" / "cnn-d" / "selection.json").read_text())
+    text = "\n".join(page_header(["00"], "a page"))
+    line = next(x for x in text.splitlines() if "CNN-D: trained on" in x)
+    assert "**first selected on test worlds** (towns town2 (test); twins of KITTI 00, 01, 02, 03 (test)" in line
+    n_other = len(sel["candidates"]) - 1
+    assert n_other == 1 and "against one candidate and kept (validation score: shipped 99.51 vs cnn-d-kr-ft 99.44)" in line
+    assert "each clean and kitti (20 worlds)" in line and "not clean test numbers" in line
+    for base in ("Baseline 2 (ED)", "Baseline 1 (ED, no semantics)"):
+        assert f"{base}: trained on towns town1 (train)" in text and "no selection (one candidate, fixed epochs)" in text
+
+
+def test_header_names_the_protocol_from_sequences_yaml_and_the_page_worlds_seen_in_training():
+    from kitti_lang.eval.protocol import protocol_line, seen_on_page
+
+    p = protocol_line()
+    assert p.startswith("train = town1 and the towns of seeds 13, 25, 34 (training towns)")
+    assert "test = twins of 00, 01, 02, 03, town2 and the towns of seeds 31, 42" in p
+    assert "validation = twins of 04, 08, 09, 10 and the towns of seeds 7, 11, 23" in p
+    s = seen_on_page(["town1", "town2", "town1@kitti"])
+    assert s.startswith("town1: training (CNN-D, Baseline 2 (ED), Baseline 1 (ED, no semantics))")
+    assert "town2: first selection (CNN-D)" in s and "not held-out results" in s
+    assert seen_on_page(["town1-seed31", "town2-seed42@kitti"]).startswith("none")
+
+
+def _benchmark_rows():
+    import pandas as pd
+
+    rows = []
+    for prof in ("clean", "kitti"):
+        for town in ("town1", "town2"):
+            for model in ("cnn-d", "ed", "ed-nosem"):
+                for k, turns in enumerate((1, 1, 2, 3)):
+                    ok = not (prof == "kitti" and model == "ed-nosem" and k == 0)
+                    rows.append({"town": town, "model": model, "route": f"{town}-{k}", "turns": turns,
+                                 "instruction": "go", "gt_tokens": "L", "nle_tokens": "L", "nle_exact": True,
+                                 "success": ok, "failure": "" if ok else "wrong turn", "steps": 3,
+                                 "distance_m": 1.0, "waypoints": "1/1", "profile": prof})
+    return pd.DataFrame(rows)
+
+
+def test_tables4_5_page_has_a_kitti_block_beside_clean_and_marks_the_paper_column_carla():
+    from kitti_lang.eval.report import benchmark_markdown
+
+    df = _benchmark_rows()
+    src = {f"{t}{'' if p == 'clean' else '@kitti'}": {"kind": "town", "root": "/x"} for p in ("clean", "kitti")
+           for t in ("town1", "town2")}
+    text = benchmark_markdown(df, "kitti-lang benchmark --profiles clean,kitti", {}, src, 60.0, 2)
+    head = text[:text.index("## town1")]
+    assert "train = town1 and the towns of seeds 13, 25, 34 (training towns)" in head
+    assert "test = twins of 00, 01, 02, 03, town2 and the towns of seeds 31, 42" in head
+    assert "town1: training" in head and "CARLA" in head and "rows of each of **clean**, **kitti**" in head
+    assert "## town1 (train town)" in text and "## town2 (test town)" in text
+    t1 = text[text.index("## town1"):text.index("## town2")]
+    assert "| model | 1 turn | 2 turns | 3 turns | all | paper, CARLA (1/2/3) |" in t1
+    rows = [r.split(" | ")[0].lstrip("| ") for r in t1.splitlines() if r.startswith("| ") and " — " in r]
+    assert rows == [f"{m} ({n}) — {p}" for p in ("clean", "kitti")
+                    for m, n in (("cnn-d", "Ours (CNN-D)"), ("ed", "Baseline 2"), ("ed-nosem", "Baseline 1"))]
+    assert "| ed-nosem (Baseline 1) — kitti | 1/2 | 1/1 | 1/1 | 3/4 | 30/7/0 |" in t1
+    assert "Failure reasons (kitti): ed-nosem: wrong turn ×1" in t1
+
+
+def test_summary_names_the_commit_of_each_page_it_summarises(tmp_path):
+    from kitti_lang.eval.report import write_summary
+
+    _benchmark_rows().to_csv(tmp_path / "tables4-5.csv", index=False)
+    (tmp_path / "tables4-5.md").write_text("# T\n\n> - **Commit:** `1234abc`.\n")
+    (tmp_path / "wgn.md").write_text("# W\n\nno commit here\n")
+    text = write_summary(tmp_path).read_text()
+    assert "From tables4-5.csv; page written at commit `1234abc`." in text
+    assert "## Waypoint networks — [wgn.md](wgn.md)\n\nPage commit not recorded on the page." in text
+    assert "| town1 (train) | cnn-d — clean |" in text and "| paper, CARLA |" in text
+    assert text.index("town1 (train) | ed-nosem — clean") < text.index("town1 (train) | cnn-d — kitti")

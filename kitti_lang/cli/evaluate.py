@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from kitti_lang.cli.common import address_option, command_line, console, csv_list, executor_option, integers, numbers, progress_bar, root_option
+from kitti_lang.cli.common import address_option, command_line, console, csv_list, err_console, executor_option, integers, numbers, progress_bar, root_option
 
 
 def _models(s: str) -> list[str]:
@@ -123,19 +123,22 @@ def sweep(
     console.print(f"wrote {out / 'table6.md'}, {out / 'table6.csv'}, {out / 'table6.png'}, {write_summary(out)}")
 
 
-def _per_profile(profs: list[str], run):
+def _per_profile(profs: list[str], run, done=None):
     """``run()`` (a (DataFrame, sources) pair) under each realism profile: the rows with their ``profile``, the
-    sources named with it (:func:`kitti_lang.eval.profiles.profiled_name`)."""
+    sources named with it (:func:`kitti_lang.eval.profiles.profiled_name`). ``done(df, sources)``, if given, is
+    called with the rows so far after each profile but the last (a page written as each profile finishes)."""
     import pandas as pd
 
     from kitti_lang.eval.profiles import profiled_name, under_profile
 
     parts, sources = [], {}
-    for prof in profs:
+    for i, prof in enumerate(profs):
         with under_profile(prof):
             d, src = run()
         parts.append(d.assign(profile=prof))
         sources.update({profiled_name(k, prof): v for k, v in src.items()})
+        if done is not None and i < len(profs) - 1:
+            done(pd.concat(parts, ignore_index=True), dict(sources))
     return pd.concat(parts, ignore_index=True), sources
 
 
@@ -244,15 +247,29 @@ def benchmark(
     from kitti_lang.eval.profiles import parse_profiles
 
     profs = parse_profiles(profiles)
+    name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
     t0 = time.perf_counter()
+
+    def write(df, sources, final: bool = True) -> None:
+        """The page and its CSV with the rows so far: after each profile, so a stopped run keeps those done."""
+        wall_s = time.perf_counter() - t0
+        with atomic_path(out / f"{name}.csv") as tmp:
+            df.to_csv(tmp, index=False)
+        page = benchmark_markdown(df, command_line(), st.model_dump(mode="json"), sources, wall_s, jobs)
+        if not final:
+            left = [p for p in profs if p not in set(df["profile"])]
+            page += (f"\n**Partial page:** written after profile(s) {', '.join(dict.fromkeys(df['profile']))}; "
+                     f"{', '.join(left)} still running (the command rewrites this page when it ends).\n")
+        atomic_write_text(out / f"{name}.md", page)
+        if not final:
+            err_console.print(f"wrote {out / (name + '.md')} with the rows of {', '.join(dict.fromkeys(df['profile']))}")
+
     with progress_bar() as prog:
         df, sources = _per_profile(profs, lambda: run_benchmark(st, jobs=jobs, progress=prog, executor=executor,
-                                                                address=address))
+                                                                address=address),
+                                   done=lambda d, s: write(d, s, final=False))
     wall_s = time.perf_counter() - t0
-    name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
-    with atomic_path(out / f"{name}.csv") as tmp:
-        df.to_csv(tmp, index=False)
-    atomic_write_text(out / f"{name}.md", benchmark_markdown(df, command_line(), st.model_dump(mode="json"), sources, wall_s, jobs))
+    write(df, sources)
     console.print(f"{len(df)} episodes in {wall_s / 60:.1f} min")
     console.print(table(df).to_string(index=False))
     from kitti_lang.eval.report import write_summary
@@ -260,6 +277,22 @@ def benchmark(
     console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}, {write_summary(out)}")
 
 
+def summary(
+    out: Path = typer.Option(Path("reports"), "--out", help="Folder of the pages (table6.csv, tables4-5.csv, ...)."),
+) -> None:
+    """Rewrite summary.md from the tables and pages already in --out (sweep and benchmark also rewrite it).
+
+    Example: kitti-lang summary
+    """
+    from kitti_lang.errors import DataError
+    from kitti_lang.eval.report import write_summary
+
+    if not out.is_dir():
+        raise DataError(out, "no such folder of report pages")
+    console.print(f"wrote {write_summary(out)}")
+
+
 def register(app: typer.Typer) -> None:
     app.command()(sweep)
     app.command()(benchmark)
+    app.command()(summary)

@@ -194,15 +194,22 @@ def wgn_eval(
     record: Optional[Path] = typer.Option(None, "--record", help="With --select: write the choice as a "
                                           "selection.json (criterion, scores, command, the chosen checkpoint's "
                                           "earlier selection) to this file."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worlds evaluated at once (processes or Ray tasks), each "
+                             "loading the same checkpoints; the same results as --jobs 1 (wall-time fields aside)."),
+    executor: str = executor_option(),
+    address: str = address_option(),
 ) -> None:
     """Branch accuracy and waypoint distance per model, world, token and yaw perturbation.
 
     Selection (choosing a checkpoint, an epoch, a setting): --select, on validation worlds only.
-    Example: kitti-lang wgn eval --select --checkpoint outputs/wgn/a --checkpoint outputs/wgn/b --out outputs/wgn/select.json
+    Example: kitti-lang wgn eval --select --checkpoint outputs/wgn/a --checkpoint outputs/wgn/b --jobs 2 --out outputs/wgn/select.json
     """
+    from kitti_lang.eval.parallel import check_executor
+    from kitti_lang.eval.wgn_eval import evaluate_worlds, predictor_spec
     from kitti_lang.safeio import check_output_file
-    from kitti_lang.waypoint.pipeline import evaluate as run_eval, save_results
+    from kitti_lang.waypoint.pipeline import load_predictors, save_results
 
+    check_executor(executor, address)
     world_list = _eval_worlds(worlds, select)
     check_output_file(out, "--out", (".json",))  # before the evaluation
     if report:
@@ -211,10 +218,11 @@ def wgn_eval(
         raise ConfigError("--incumbent and --record are options of --select")
     if record:
         check_output_file(record, "--record", (".json",))
-    preds = _predictors(checkpoint, models, no_snap)
+    spec = predictor_spec(() if checkpoint else _split(models), checkpoint or (), no_snap)
+    preds = load_predictors(*spec)
     with progress_bar() as prog:
-        res = run_eval(preds, world_list, poses, tuple(int(v) for v in numbers(yaws, "--yaws")), prog,
-                       log=lambda s: err_console.print(s))
+        res = evaluate_worlds(spec, world_list, poses, tuple(int(v) for v in numbers(yaws, "--yaws")), jobs,
+                              executor, address, prog, log=lambda s: err_console.print(s), predictors=preds)
     res["command"] = command_line()
     res["title"] = title
     if select:
@@ -242,31 +250,6 @@ def _eval_worlds(worlds: str | None, select: bool) -> list[str]:
     world_list = _split(worlds) if worlds else default_selection_worlds()
     check_selection_worlds(world_list)
     return world_list
-
-
-def _predictors(checkpoint: list[Path] | None, models: str, no_snap: bool) -> dict:
-    """The networks to evaluate by name: the checkpoints given, else the shipped models; with ``no_snap`` also
-    each snapping CNN-D without its road snapping (the network's own mean)."""
-    from kitti_lang.waypoint.predictor import WaypointPredictor
-
-    if checkpoint:
-        preds = {}
-        for p in checkpoint:
-            wp = WaypointPredictor.load(path=p)
-            preds[f"{wp.name}@{p}"] = wp
-    else:
-        preds = {m: WaypointPredictor.load(m) for m in _split(models)}
-    if no_snap:
-        import copy
-
-        from kitti_lang.waypoint.snap import SnapSettings
-
-        for name, p in list(preds.items()):
-            if p.snap.enabled:
-                raw = copy.copy(p)  # the same network, its own mean
-                raw.snap = SnapSettings(enabled=False)
-                preds[f"{name} (no snap)"] = raw
-    return preds
 
 
 def _print_selection(sel: dict) -> None:

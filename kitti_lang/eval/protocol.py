@@ -102,25 +102,129 @@ def _checkpoint_dir(model: str) -> Path:
     return Path(default_dir(model))
 
 
+def _compact(names: list[str]) -> str:
+    """Worlds grouped by kind and role with their realism profiles folded in: 'twins of KITTI 04, 08
+    (validation); towns town1-seed7 (validation); each clean and kitti (6 worlds)'."""
+    from kitti_lang.config import split_world
+
+    bases = list(dict.fromkeys(split_world(n)[0] for n in names))
+    profs = list(dict.fromkeys(split_world(n)[1] or "clean" for n in names))
+    txt = _group(bases)
+    if len(profs) > 1:
+        txt += "; each " + " and ".join(profs)
+    elif profs and profs[0] != "clean":
+        txt += f"; profile {profs[0]}"
+    return txt + (f" ({len(names)} worlds)" if len(names) != len(bases) else "")
+
+
+def _selection_text(sel: dict | None) -> str:
+    """How a shipped checkpoint was selected, from its selection.json: where it was first chosen, and where (and
+    against which candidates) it was checked again, with the outcome."""
+    if sel is None:
+        return "selection not recorded"
+    if not sel.get("worlds"):
+        return "no selection (one candidate, fixed epochs)"
+    cands = sel.get("candidates") or {}
+    chosen, inc = sel.get("chosen"), sel.get("incumbent")
+    scores = {n: c.get("score") for n, c in cands.items()}
+
+    def num(n):
+        v = scores.get(n)
+        return f"{v:.2f}" if isinstance(v, (int, float)) else "?"
+
+    def short(n):  # 'cnn-d@outputs/wgn/cnn-d-kr-ft' -> 'cnn-d-kr-ft'
+        return Path(str(cands.get(n, {}).get("checkpoint") or n)).name
+
+    others = [n for n in cands if n != inc] if inc else [n for n in cands if n != chosen]
+    if inc and others:
+        n_other = "one candidate" if len(others) == 1 else f"{len(others)} candidates"
+        vs = ", ".join(f"{short(o)} {num(o)}" for o in others)
+        verdict = (f"kept (validation score: shipped {num(inc)} vs {vs})" if chosen == inc
+                   else f"replaced by {short(chosen)} (validation score {num(chosen)} vs shipped {num(inc)})")
+        now = f"checked on validation worlds ({_compact(sel['worlds'])}) against {n_other} and {verdict}"
+    else:
+        now = f"selected on {_compact(sel['worlds'])}"
+    prev = sel.get("previous") or {}
+    if prev.get("protocol_ok") is False and prev.get("worlds"):
+        return (f"**first selected on test worlds** ({_group(prev['worlds'])}; so its test numbers are not clean "
+                f"test numbers), then re-{now}")
+    if sel.get("protocol_ok") is False:
+        return now + " (**test worlds: these test numbers are not clean test numbers**)"
+    return now
+
+
 def seen_lines(models=("cnn-d", "ed", "ed-nosem")) -> list[str]:
     lines = []
     for m, p in shipped_provenance(models).items():
-        sel = p["selection"]
-        if sel is None:
-            sel_txt = "selection not recorded"
-        elif sel.get("worlds") and sel.get("protocol_ok") is False and sel.get("previous"):
-            sel_txt = (f"re-selected on {_group(sel['worlds'])}, but first chosen on "
-                       f"{_group(sel['previous'].get('worlds', []))} (**test worlds: these test numbers are not clean "
-                       "test numbers**)")
-        elif sel.get("worlds"):
-            sel_txt = f"selected on {_group(sel['worlds'])}"
-            if sel.get("protocol_ok") is False:
-                sel_txt += " (**test worlds: these test numbers are not clean test numbers**)"
-        else:
-            sel_txt = "no selection (one candidate, fixed epochs)"
         lines.append(f"{MODEL_NAMES.get(m, m)}: trained on {_group(p['train']) or '?'}; fine-tuned on "
-                     f"{_group(p['finetune']) if p['finetune'] else 'nothing'}; {sel_txt}")
+                     f"{_group(p['finetune']) if p['finetune'] else 'nothing'}; {_selection_text(p['selection'])}")
     return lines
+
+
+def protocol_line(sequences=None) -> str:
+    """The evaluation protocol of sequences.yaml in one line: the worlds of each role."""
+    from kitti_lang.config import load_sequences
+
+    seqs = sequences or load_sequences()
+
+    def twins(role):
+        return [k for k, e in seqs.kitti.items() if e.role == role]
+
+    def towns(role):
+        return [n for n, e in seqs.towns.items() if e.role == role]
+
+    def seeds(role):
+        return getattr(seqs.town_seeds, role, [])
+
+    def part(role):
+        bits = []
+        if twins(role):
+            bits.append("twins of " + ", ".join(twins(role)))
+        if towns(role):
+            bits.append(", ".join(towns(role)))
+        if seeds(role):
+            bits.append("the towns of seeds " + ", ".join(map(str, seeds(role))))
+        return (", ".join(bits[:-1]) + " and " + bits[-1] if len(bits) > 1 else "".join(bits)) or "none"
+
+    return (f"train = {part('train')} (training towns); fine-tune = {part('finetune')}; validation = "
+            f"{part('validation')} (every selection and tuning); test = {part('test')} (reported once, never used "
+            "to choose)")
+
+
+def seen_on_page(worlds: list[str], models=("cnn-d", "ed", "ed-nosem")) -> str:
+    """Which worlds of a page the shipped networks saw in training, fine-tuning or selection (a training town's
+    rows are not held-out numbers), or that none was."""
+    from kitti_lang.config import split_world
+
+    def base(n):
+        return split_world(n)[0]
+
+    page = {base(w) for w in worlds}
+    seen: dict[str, list[str]] = {}
+    for m, p in shipped_provenance(models).items():
+        name = MODEL_NAMES.get(m, m)
+        sel = p["selection"] or {}
+        for w in p["train"]:
+            if base(w) in page:
+                seen.setdefault(f"{base(w)}: training", []).append(name)
+        for w in p["finetune"]:
+            if base(w) in page:
+                seen.setdefault(f"{base(w)}: fine-tuning", []).append(name)
+        for w in sel.get("worlds") or []:
+            if base(w) in page:
+                seen.setdefault(f"{base(w)}: selection", []).append(name)
+        for w in (sel.get("previous") or {}).get("worlds") or []:
+            if base(w) in page:
+                seen.setdefault(f"{base(w)}: first selection", []).append(name)
+    if not seen:
+        return "none (no world of this page was read by training, fine-tuning or selection)"
+    notes = []
+    if any(k.endswith((": training", ": fine-tuning")) for k in seen):
+        notes.append("the rows of a world seen in training or fine-tuning are not held-out results")
+    if any(k.endswith("first selection") for k in seen):
+        notes.append("those of a world a checkpoint was first selected on are not clean test numbers")
+    return "; ".join(f"{k} ({', '.join(dict.fromkeys(v))})" for k, v in seen.items()) + "".join(
+        f"; {n}" for n in notes)
 
 
 def page_header(worlds: list[str], what: str, commit: str | None = None, profile: str | None = DEFAULT_PROFILE,
@@ -138,9 +242,8 @@ def page_header(worlds: list[str], what: str, commit: str | None = None, profile
     lines = [f"> **What this page measures.** {what}.", ">",
              f"> - **Data:** {data}: {_group(worlds)}." + ("" if real else " No real KITTI scan is involved."),
              f"> - **Realism profile:** {profile_words(profile)}.",
-             "> - **Protocol** (sequences.yaml): train = towns, fine-tune = twins of 05-07, validation = twins of 04, "
-             "08, 09, 10 and the towns of seeds 7, 11, 23 (every selection and tuning), test = twins of 00-03, town2 "
-             "and the towns of seeds 31, 42 (reported once, never used to choose)."]
+             f"> - **Protocol** (sequences.yaml): {protocol_line()}.",
+             f"> - **Worlds of this page seen by the networks:** {seen_on_page(worlds, models)}."]
     lines += [f"> - **Seen by the shipped networks:** {s}." for s in seen_lines(models)]
     if paper:
         lines.append(f"> - **Paper column:** {paper}; not the same data, so not a like-for-like comparison.")

@@ -133,6 +133,7 @@ def sweep_plot(summary, path: Path) -> None:
 
 def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: float | None = None,
                        jobs: int | None = None) -> str:
+    from kitti_lang.config import world_role
     from kitti_lang.eval.protocol import caption, page_header
 
     kinds = {k: v.get("kind") for k, v in sources.items()}
@@ -146,13 +147,18 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
                           profile=", ".join(profiles) or None), "",
              "Successes out of the routes with 1 / 2 / 3 turns (the paper: 40 / 20 / 10 per town). Every episode "
              "runs the full loop: NLE on the natural-language instruction, then the waypoint network and RRT* "
-             "closed-loop on the town's map database. Paper numbers (CARLA Town1 / Town2) beside ours.", ""]
+             "closed-loop on the town's map database. The last column is the paper's result in **CARLA** (Town1 / "
+             "Town2, real-time simulation), not on these towns."
+             + (" Each town has a block of rows per realism profile (" + ", ".join(profiles) + "), the same routes "
+                "and instructions in each." if len(profiles) > 1 else ""), ""]
     for town in towns:
         base = town.split("-seed")[0]
-        lines += [f"## {town}", "", "| model | 1 turn | 2 turns | 3 turns | all | paper (1/2/3) |", "|---|---|---|---|---|---|"]
+        lines += [f"## {town} ({world_role(town)} town)", "",
+                  "| model | 1 turn | 2 turns | 3 turns | all | paper, CARLA (1/2/3) |", "|---|---|---|---|---|---|"]
         g = df[df["town"] == town]
-        for model in ["cnn-d", "ed", "ed-nosem"]:
-            for prof, gm in _by_profile(g[g["model"] == model], profiles):
+        for prof, gp in _by_profile(g, profiles):
+            for model in ["cnn-d", "ed", "ed-nosem"]:
+                gm = gp[gp["model"] == model]
                 if gm.empty:
                     continue
                 cells = []
@@ -183,10 +189,24 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
     return "\n".join(lines)
 
 
+def page_commit_words(page: Path) -> str:
+    """'written at commit `abc1234`' from a report page's header (or its 'at commit' line), for the summary:
+    its tables may come from pages older than the summary itself."""
+    import re
+
+    try:
+        text = page.read_text()
+    except OSError:
+        return "not found"
+    m = re.search(r"\*\*Commit:\*\* `([^`]+)`", text) or re.search(r"at commit `([0-9a-f]{7,40}[^`]*)`", text)
+    return f"written at commit `{m.group(1)}`" if m else "commit not recorded on the page"
+
+
 def write_summary(reports: Path) -> Path:
     """reports/summary.md from whatever reproduced tables exist there (rewritten by sweep and benchmark)."""
     import pandas as pd
 
+    from kitti_lang.config import world_role
     from kitti_lang.eval.protocol import caption, page_header
 
     t6, t45 = reports / "table6.csv", reports / "tables4-5.csv"
@@ -203,10 +223,12 @@ def write_summary(reports: Path) -> Path:
                           profile=", ".join(page_profiles) or None), "",
              "Each table is written by a command that records how it was made (command, settings and seeds, "
              "versions, data source) at the bottom of its page. This page is rewritten by `kitti-lang sweep` "
-             "and `kitti-lang benchmark` from their CSV files.", ""]
+             "and `kitti-lang benchmark` from their CSV files (each section names the commit of its page; the "
+             "header's commit is this summary's).", ""]
     if t6.is_file():
         df = pd.read_csv(t6)
         lines += ["## Table VI (heading perturbation) — [table6.md](table6.md)", "",
+                  f"From table6.csv; page {page_commit_words(reports / 'table6.md')}.", "",
                   "| model | " + " | ".join(f"{int(a)}°" for a in sorted(df['angle'].unique())) + " |",
                   "|---|" + "---|" * df["angle"].nunique(),
                   "| paper CNN-D (real KITTI) | " + " | ".join(f"{PAPER_TABLE_VI.get(int(a), float('nan')):.1f}"
@@ -222,14 +244,18 @@ def write_summary(reports: Path) -> Path:
     if t45.is_file():
         df = pd.read_csv(t45)
         lines += ["## Tables IV/V (route benchmark) — [tables4-5.md](tables4-5.md)", "",
-                  "| town | model | 1 turn | 2 turns | 3 turns | paper |", "|---|---|---|---|---|---|"]
+                  f"From tables4-5.csv; page {page_commit_words(reports / 'tables4-5.md')}.", "",
+                  "| town | model | 1 turn | 2 turns | 3 turns | paper, CARLA |", "|---|---|---|---|---|---|"]
         profs = _profiles(df)
-        for (town, model), gm in df.groupby(["town", "model"]):
-            for prof, g in _by_profile(gm, profs):
-                cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
-                paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
-                lines.append(f"| {town} | {row_label(model, prof, profs)} | " + " | ".join(cells)
-                             + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
+        for town, gt_ in df.groupby("town"):
+            for prof, gp in _by_profile(gt_, profs):
+                for model in [m for m in ("cnn-d", "ed", "ed-nosem") if m in set(gp["model"])]:
+                    g = gp[gp["model"] == model]
+                    cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}"
+                             for t in (1, 2, 3)]
+                    paper = PAPER_TABLES_IV_V.get(town.split("-seed")[0], {}).get(model)
+                    lines.append(f"| {town} ({world_role(town)}) | {row_label(model, prof, profs)} | " + " | ".join(cells)
+                                 + f" | {'/'.join(map(str, paper)) if paper else '-'} |")
         lines += ["", caption(towns, paper="the paper's results in CARLA Town1 / Town2, not these towns",
                               profile=", ".join(profs) or None), ""]
     if seeded:
@@ -243,9 +269,9 @@ def write_summary(reports: Path) -> Path:
                 lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | [{link}]({link}) |")
         lines += ["", caption(seeded_towns), ""]
     for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks"),
-                        ("selection.md", "Selection on validation worlds")):
+                        ("selection.md", "Selection on validation worlds"), ("replay.md", "Closed-loop replay")):
         if (reports / name).is_file():
-            lines += [f"## {title} — [{name}]({name})", ""]
+            lines += [f"## {title} — [{name}]({name})", "", f"Page {page_commit_words(reports / name)}.", ""]
     from kitti_lang.safeio import atomic_write_text
 
     return atomic_write_text(reports / "summary.md", "\n".join(lines) + "\n")
@@ -254,7 +280,13 @@ def write_summary(reports: Path) -> Path:
 def axes_markdown(summary, command: str, settings: dict, sources: dict, notes: dict | None = None) -> str:
     """Table VI on degraded maps: one row per (map condition, model), the clean map first."""
     angles = sorted({int(a) for a in summary["angle"]})
+    from kitti_lang.eval.protocol import page_header
+
+    profiles = _profiles(summary)
     lines = ["# Table VI on degraded maps: correct waypoints (%) per map condition", "",
+             *page_header(list(sources), "Table VI's branch accuracy with the map degraded along one realism axis at "
+                          "a time", source_kinds={k: v.get("kind") for k, v in sources.items()},
+                          profile=", ".join(profiles) or None, paper="the paper's CNN-D on real KITTI (Table VI)"), "",
              "The same decision points, perturbations and judge as `table6.md`; only the map the BEVs are read from "
              "changes, one realism axis at a time: **label noise** (a share of the voxels at class boundaries takes "
              "a neighbour's class), **map sparsity** (every n-th scan only), **KISS-ICP poses** (the map registered "

@@ -45,11 +45,14 @@ def _fmt(x, nd=1):
 
 
 def world_profile(name: str) -> str:
-    """The realism profile of an evaluated world: its ``@profile`` suffix, else the active profile."""
-    from kitti_lang.config import split_world
-    from kitti_lang.eval.protocol import active_profile
+    """The realism profile of an evaluated world: its ``@profile`` suffix, else the profile the world is built
+    under now (a twin of 00-21: sequences.yaml twin_profile; a town: synthetic_profile; $KITTI_LANG_PROFILE
+    overrides both)."""
+    from kitti_lang.config import load_sequences, split_world
+    from kitti_lang.synth.profiles import resolve_profile_name
 
-    return split_world(name)[1] or active_profile()
+    base, prof = split_world(name)
+    return prof or resolve_profile_name(kind="twin" if base in load_sequences().kitti else "world")
 
 
 def _groups(res: dict) -> list[tuple[str, list[tuple[str, list[str]]]]]:

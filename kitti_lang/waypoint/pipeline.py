@@ -112,45 +112,87 @@ def eval_data(worlds, n: int, labels: LabelSettings, spec, yaws=EVAL_YAWS, progr
                        lateral=False, worlds_out=worlds_out)
 
 
-def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, log=None) -> dict:
-    """Evaluate each predictor (name -> WaypointPredictor) on the same evaluation sets; JSON-ready results."""
+def evaluate_world(predictors: dict, world: str, n: int, yaws=EVAL_YAWS, progress=None, log=None) -> dict:
+    """One world of :func:`evaluate`: its evaluation set (cached) judged for every predictor. Computed from its
+    arguments alone, so worlds can be evaluated in any order or process (``wgn eval --jobs``) and
+    :func:`assemble_results` gives the same results as one pass over all worlds."""
     from kitti_lang.waypoint import evaluate as ev
 
     first = next(iter(predictors.values()))
     labels = first.settings.data.labels
+    opened: dict = {}
+    data, rec = eval_data([world], n, labels, first.spec, yaws, progress, log, worlds_out=opened)
+    graphs = {w.name: w.graph for w in opened.values()}
+    roads = ev.sample_roads(data, graphs, labels)
+    rows = {}
+    for name, p in predictors.items():
+        t0 = time.time()
+        out = p.predict_grid(data.bev if p.input_kind == "semantic" else data.occ)
+        r = ev.judge_dataset(data, out["waypoint"], graphs, p.spec, labels, roads)
+        rows[name] = {"summary": ev.summary(r),
+                      "by_yaw_decision": ev.table(r, "yaw_deg", r.approach),
+                      "by_yaw_in_junction": ev.table(r, "yaw_deg", r.in_junction),
+                      "by_yaw_all": ev.table(r, "yaw_deg"),
+                      "by_token_decision_0": ev.table(r, "token", r.approach & (r.yaw_deg == 0)),
+                      "by_token_decision_60": ev.table(r, "token", r.approach & (r.yaw_deg == max(yaws))),
+                      "by_token_all": ev.table(r, "token"),
+                      "scene": ev.scene_accuracy(data, out["scene"]),
+                      "seconds": round(time.time() - t0, 1)}
+        if log:
+            s = rows[name]["summary"]
+            log(f"{name} on {world}: decision {s['decision']:.1f}% ({s['n_decision']}), in junction "
+                f"{s['in_junction']:.1f}% ({s['n_in_junction']}), all {s['all']:.1f}% ({s['n_all']}), "
+                f"median dist {s['dist_m']:.2f} m")
+    return {"world": world, "data": rec, "rows": rows}
+
+
+def assemble_results(predictors: dict, worlds, n: int, yaws, parts: list[dict]) -> dict:
+    """The results of :func:`evaluate` from the :func:`evaluate_world` parts of ``worlds`` (any order): worlds,
+    data records and each model's rows in the order of ``worlds``."""
+    by_world = {p["world"]: p for p in parts}
+    if sorted(by_world) != sorted(worlds) or len(parts) != len(worlds):
+        raise ConfigError(f"evaluation parts of {sorted(by_world)} do not match the worlds {list(worlds)}")
+    first = next(iter(predictors.values()))
     results = {"worlds": list(worlds), "base_poses_per_world": n, "yaws_deg": list(yaws), "seed": EVAL_SEED,
                "git_commit": git_commit(),
-               "labels": labels.model_dump(mode="json"), "models": {}}
-    opened: dict = {}
-    per_world = {}
-    for wname in worlds:
-        data, rec = eval_data([wname], n, labels, first.spec, yaws, progress, log, worlds_out=opened)
-        per_world[wname] = (data, rec)
-    results["data"] = [r for _, (_, recs) in per_world.items() for r in recs]
-    graphs = {w.name: w.graph for w in opened.values()}
-    roads = {wname: ev.sample_roads(data, graphs, labels) for wname, (data, _) in per_world.items()}
+               "labels": first.settings.data.labels.model_dump(mode="json"), "models": {}}
+    results["data"] = [r for w in worlds for r in by_world[w]["data"]]
     for name, p in predictors.items():
-        rows = {}
-        for wname, (data, _) in per_world.items():
-            t0 = time.time()
-            out = p.predict_grid(data.bev if p.input_kind == "semantic" else data.occ)
-            rec = ev.judge_dataset(data, out["waypoint"], graphs, p.spec, labels, roads[wname])
-            rows[wname] = {"summary": ev.summary(rec),
-                           "by_yaw_decision": ev.table(rec, "yaw_deg", rec.approach),
-                           "by_yaw_in_junction": ev.table(rec, "yaw_deg", rec.in_junction),
-                           "by_yaw_all": ev.table(rec, "yaw_deg"),
-                           "by_token_decision_0": ev.table(rec, "token", rec.approach & (rec.yaw_deg == 0)),
-                           "by_token_decision_60": ev.table(rec, "token", rec.approach & (rec.yaw_deg == max(yaws))),
-                           "by_token_all": ev.table(rec, "token"),
-                           "scene": ev.scene_accuracy(data, out["scene"]),
-                           "seconds": round(time.time() - t0, 1)}
-            if log:
-                s = rows[wname]["summary"]
-                log(f"{name} on {wname}: decision {s['decision']:.1f}% ({s['n_decision']}), in junction "
-                    f"{s['in_junction']:.1f}% ({s['n_in_junction']}), all {s['all']:.1f}% ({s['n_all']}), "
-                    f"median dist {s['dist_m']:.2f} m")
-        results["models"][name] = {"checkpoint": portable_path(p.path), "record": _brief_record(p.record), "worlds": rows}
+        results["models"][name] = {"checkpoint": portable_path(p.path), "record": _brief_record(p.record),
+                                   "worlds": {w: by_world[w]["rows"][name] for w in worlds}}
     return results
+
+
+def evaluate(predictors: dict, worlds, n: int, yaws=EVAL_YAWS, progress=None, log=None) -> dict:
+    """Evaluate each predictor (name -> WaypointPredictor) on the same evaluation sets; JSON-ready results.
+    In this process, world by world; ``kitti_lang.eval.wgn_eval`` runs the worlds as parallel jobs."""
+    parts = [evaluate_world(predictors, w, n, yaws, progress, log) for w in worlds]
+    return assemble_results(predictors, worlds, n, yaws, parts)
+
+
+def load_predictors(models=(), checkpoints=(), no_snap: bool = False) -> dict:
+    """The networks to evaluate by name: the checkpoint folders ``checkpoints`` (named ``<model>@<folder>``),
+    else the shipped ``models``; with ``no_snap`` also each snapping CNN-D without its road snapping (the
+    network's own mean, named ``<name> (no snap)``)."""
+    import copy
+
+    from kitti_lang.waypoint.predictor import WaypointPredictor
+    from kitti_lang.waypoint.snap import SnapSettings
+
+    if checkpoints:
+        preds = {}
+        for c in checkpoints:
+            wp = WaypointPredictor.load(path=c)
+            preds[f"{wp.name}@{c}"] = wp
+    else:
+        preds = {m: WaypointPredictor.load(m) for m in models}
+    if no_snap:
+        for name, p in list(preds.items()):
+            if p.snap.enabled:
+                raw = copy.copy(p)  # the same network, its own mean
+                raw.snap = SnapSettings(enabled=False)
+                preds[f"{name} (no snap)"] = raw
+    return preds
 
 
 def _brief_record(r: dict) -> dict:
