@@ -168,3 +168,74 @@ def test_summary_names_the_commit_of_each_page_it_summarises(tmp_path):
     assert "## Waypoint networks — [wgn.md](wgn.md)\n\nPage commit not recorded on the page." in text
     assert "| town1 (train) | cnn-d — clean |" in text and "| paper, CARLA |" in text
     assert text.index("town1 (train) | ed-nosem — clean") < text.index("town1 (train) | cnn-d — kitti")
+
+
+def test_wgn_report_reads_each_worlds_profile_from_its_data_record():
+    """'04' is the clean twin in a results file made with KITTI_LANG_PROFILE=clean and the KITTI-like one under the
+    twins' default profile: the data record's name (built as) decides, not today's default."""
+    from kitti_lang.eval.wgn_report import _groups
+
+    res = {"worlds": ["04", "04@kitti", "town1-seed7"],
+           "data": [{"world": "04"}, {"world": "04@kitti"}, {"world": "town1-seed7"}]}
+    assert _groups(res) == [("town1-seed7", [("clean", ["town1-seed7"])]),
+                            ("twins 04", [("clean", ["04"]), ("kitti", ["04@kitti"])])]
+    assert _groups({"worlds": ["04"], "data": [{"world": "04@kitti"}]}) == [("twins 04", [("kitti", ["04"])])]
+    assert _groups({"worlds": ["04@clean"], "data": [{"world": "04"}]}) == [("twins 04", [("clean", ["04@clean"])])]
+
+
+def _make_var(name: str) -> str:
+    import subprocess
+
+    out = subprocess.run(["make", "-s", "--no-print-directory", "-f", "Makefile", "-f", "-", f"print-{name}"],
+                         input="print-%:\n\t@echo '$($*)'\n", capture_output=True, text=True, cwd=repo_root(),
+                         timeout=30, check=True)
+    return out.stdout.strip()
+
+
+def test_make_reports_worlds_follow_the_protocol_and_each_page_group_has_a_target():
+    import shutil
+
+    import pytest
+
+    from kitti_lang.config import split_world, validation_worlds, world_role
+    from kitti_lang.waypoint.select import check_selection_worlds
+
+    if shutil.which("make") is None:
+        pytest.skip("make is not installed")
+
+    def canon(w):  # NAME@clean is NAME built clean
+        base, prof = split_world(w)
+        return base, prof or ("kitti" if base.isdigit() else "clean")
+
+    val = _make_var("VAL_WORLDS").split(",")
+    check_selection_worlds(val)  # no test world
+    assert sorted(map(canon, val)) == sorted((w, p) for w in validation_worlds() for p in ("clean", "kitti"))
+    test = _make_var("TEST_WORLDS").split(",")
+    assert {world_role(w) for w in test} == {"test"} and len(set(map(canon, test))) == len(test) == 10
+    text = (repo_root() / "Makefile").read_text()
+    chain = next(x for x in text.splitlines() if "$(MAKE) --no-print-directory reports-" in x)
+    targets = [w for w in chain.split() if w.startswith("reports-")]
+    assert targets == ["reports-selection", "reports-replay", "reports-tables", "reports-unseen", "reports-wgn",
+                       "reports-summary"], chain
+    for t in ("selection", "replay", "tables", "unseen", "wgn", "summary"):
+        assert f"\nreports-{t}: reports-guard\n\t$(call timed,reports-{t}," in text, t
+
+
+def test_a_page_of_several_profiles_is_written_after_each_profile_and_summary_has_a_command(tmp_path):
+    import pandas as pd
+    from typer.testing import CliRunner
+
+    from kitti_lang.cli import _register, app
+    from kitti_lang.cli.evaluate import _per_profile
+
+    seen = []
+    df, src = _per_profile(["clean", "kitti"], lambda: (pd.DataFrame([{"town": "town1", "x": 1}]), {"town1": {}}),
+                           done=lambda d, s: seen.append((list(d["profile"]), sorted(s))))
+    assert seen == [(["clean"], ["town1"])]  # after the first profile, not after the last
+    assert list(df["profile"]) == ["clean", "kitti"] and sorted(src) == ["town1", "town1@kitti"]
+    _register()
+    _benchmark_rows().to_csv(tmp_path / "tables4-5.csv", index=False)
+    r = CliRunner().invoke(app, ["summary", "--out", str(tmp_path)])
+    assert r.exit_code == 0 and (tmp_path / "summary.md").is_file(), r.output
+    r = CliRunner().invoke(app, ["summary", "--out", str(tmp_path / "none")])
+    assert r.exit_code == 1 and "no such folder of report pages" in r.output

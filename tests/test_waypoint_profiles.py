@@ -229,7 +229,7 @@ def test_table6_and_tables45_put_kitti_like_rows_beside_clean_ones(tmp_path):
     df.to_csv(tmp_path / "table6.csv", index=False)
     bdf.to_csv(tmp_path / "tables4-5.csv", index=False)
     summary = write_summary(tmp_path).read_text()
-    assert "| cnn-d — kitti | 70.0 | 70.0 |" in summary and "| town2 | cnn-d — kitti | 2/4 |" in summary
+    assert "| cnn-d — kitti | 70.0 | 70.0 |" in summary and "| town2 (test) | cnn-d — kitti | 2/4 |" in summary
 
 
 def test_replay_page_names_the_profile_of_each_row(tmp_path):

@@ -44,15 +44,26 @@ def _fmt(x, nd=1):
     return "–" if x is None or (isinstance(x, float) and np.isnan(x)) else f"{x:.{nd}f}"
 
 
-def world_profile(name: str) -> str:
-    """The realism profile of an evaluated world: its ``@profile`` suffix, else the profile the world is built
-    under now (a twin of 00-21: sequences.yaml twin_profile; a town: synthetic_profile; $KITTI_LANG_PROFILE
-    overrides both)."""
+def world_profile(name: str, built_as: str | None = None) -> str:
+    """The realism profile of an evaluated world: the one it was built under, from the name its data record
+    carries (``built_as``: ``04@kitti``; a name without a suffix there is clean, see
+    :func:`kitti_lang.waypoint.dataset.world_name`), else its ``@profile`` suffix, else the profile it would be
+    built under now (a twin of 00-21: sequences.yaml twin_profile; a town: synthetic_profile)."""
     from kitti_lang.config import load_sequences, split_world
     from kitti_lang.synth.profiles import resolve_profile_name
 
+    if built_as is not None:
+        return split_world(built_as)[1] or "clean"
     base, prof = split_world(name)
     return prof or resolve_profile_name(kind="twin" if base in load_sequences().kitti else "world")
+
+
+def built_names(res: dict) -> dict[str, str]:
+    """Evaluated world (as given to --worlds) -> the name of the world it was built as (its data record)."""
+    data = res.get("data") or []
+    if len(data) != len(res["worlds"]):
+        return {}
+    return {w: d.get("world", w) for w, d in zip(res["worlds"], data)}
 
 
 def _groups(res: dict) -> list[tuple[str, list[tuple[str, list[str]]]]]:
@@ -62,12 +73,13 @@ def _groups(res: dict) -> list[tuple[str, list[tuple[str, list[str]]]]]:
 
     towns: dict[str, dict[str, list[str]]] = {}
     twins: dict[str, list[str]] = {}
+    built = built_names(res)
     for w in res["worlds"]:
         base = split_world(w)[0]
         if base.isdigit():
-            twins.setdefault(world_profile(w), []).append(w)
+            twins.setdefault(world_profile(w, built.get(w)), []).append(w)
         else:
-            towns.setdefault(base, {}).setdefault(world_profile(w), []).append(w)
+            towns.setdefault(base, {}).setdefault(world_profile(w, built.get(w)), []).append(w)
     g = [(t, list(per.items())) for t, per in towns.items()]
     if twins:
         bases = list(dict.fromkeys(split_world(w)[0] for ws in twins.values() for w in ws))
@@ -141,7 +153,8 @@ def write_report(results: list[dict], path: str | Path, bench: dict | None = Non
     all_worlds = list(dict.fromkeys(w for res in results for w in res["worlds"]))
     commits = sorted({res.get("git_commit") for res in results if res.get("git_commit")})
     L: list[str] = ["# Waypoint Generation Network (CNN-D) and the two baselines", ""]
-    profiles = ", ".join(dict.fromkeys(world_profile(w) for w in all_worlds))
+    built = {w: b for res in results for w, b in built_names(res).items()}
+    profiles = ", ".join(dict.fromkeys(world_profile(w, built.get(w)) for w in all_worlds))
     L += page_header(all_worlds, "single-BEV waypoint accuracy of the waypoint networks (is the waypoint for each "
                      "token on the right branch's carriageway), per world and yaw perturbation, from map-database BEVs "
                      "at sampled poses", commit=", ".join(commits) or None, profile=profiles,
