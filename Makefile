@@ -89,12 +89,13 @@ reports-tables: reports-guard
 reports-unseen: reports-guard
 	$(call timed,reports-unseen,for s in 7 11 23 31 42; do $(KL) benchmark --models cnn-d --town-seed $$s --jobs $(JOBS) --out reports/unseen || exit 1; done)
 
-# wgn.md: the three shipped networks on the validation worlds, then once on the test worlds; inference timing
+# wgn.md: the three shipped networks on the validation worlds, then once on the test worlds; inference timing;
+# with outputs/wgn/select-cnn-d.json (the CNN-D re-selection; its candidate checkpoint is not in the tree) first
 reports-wgn: reports-guard
 	$(call timed,reports-wgn,$(KL) wgn eval --models cnn-d$(comma)ed$(comma)ed-nosem --worlds $(VAL_WORLDS) --jobs $(JOBS) --out outputs/wgn/eval-validation.json --title 'Validation worlds: the three shipped networks' && \
 	$(KL) wgn eval --models cnn-d$(comma)ed$(comma)ed-nosem --no-snap --worlds $(TEST_WORLDS) --jobs $(JOBS) --out outputs/wgn/eval.json --title 'Test worlds: the three shipped networks' && \
 	$(BIN)/python benchmarks/bench_wgn.py --json outputs/wgn/bench.json && \
-	$(KL) wgn report outputs/wgn/eval-validation.json outputs/wgn/eval.json --bench outputs/wgn/bench.json)
+	$(KL) wgn report $(wildcard outputs/wgn/select-cnn-d.json) outputs/wgn/eval-validation.json outputs/wgn/eval.json --bench outputs/wgn/bench.json)
 
 # summary.md alone, from the CSV files and pages already under reports/
 reports-summary: reports-guard
