@@ -197,7 +197,32 @@ def _annotations(req: ReplayRequest, seq, say) -> tuple[AnnotationsFile, object]
     check_against_drive(ann, ann_file.path, seq.velo2world("gt")[:, :2, 3])
     if req.route and not req.all_routes:
         ann.route(req.route)  # an unknown id is refused now, not after loading everything
+    for line in not_drivable_here(ann, seq, None if req.all_routes else req.route):
+        say(f"warning: {line}")
     return ann_file, ann
+
+
+def not_drivable_here(ann, seq, route: str | None = None) -> list[str]:
+    """Problems of the annotated routes (all, or ``route``) in *this* world: a built-in twin's own road graph
+    (:func:`kitti_lang.replay.drivable.check_route`), so a twin whose junctions differ from those the annotations
+    were written against (another realism profile, another generator) says so before the replay, instead of
+    failing the route as a wrong turn. Answer key only, like the annotations; nothing reaches the loop. Real
+    KITTI has no road graph: nothing to check."""
+    from kitti_lang.errors import DataError
+    from kitti_lang.replay.drivable import check_route
+    from kitti_lang.truth import load_road_graph
+
+    try:
+        graph = load_road_graph(seq)
+    except (DataError, FileNotFoundError, OSError):
+        return []
+    xy = seq.velo2world("gt")[:, :2, 3]
+    out = []
+    for r in ann.routes:
+        if route is not None and r.id != route:
+            continue
+        out.extend(f"route {p} (in this world's road graph: not drivable as written here)" for p in check_route(r, xy, graph))
+    return out
 
 
 def _tasks(req: ReplayRequest, ann, v2w: np.ndarray, enc) -> list[RouteTask]:
