@@ -227,6 +227,9 @@ def test_realism_command_writes_the_report(capsys, twin, tmp_path):
     md = (out / "realism.md").read_text()
     assert "**3 frames** (0-2)" in md and "**3 labelled frames** (0-2)" in md and "few frames" in md
     assert "profile **clean**" in md and "git commit:" in md and "- command: `kitti-lang " in md
+    head = md[:md.index("Real scans:")]
+    assert "**Data:** real KITTI 00 (test) scans" in head and "**Seen by calibration:**" in head
+    assert "**Realism profile:** clean" in head and "**Commit:** `" in head
     assert "| single scan road iou >= 0.6 | 0.367 (not met) |" in md
     import csv
 

@@ -57,7 +57,20 @@ def _intro(results: dict[str, dict], info: dict, profiles: list[str]) -> list[st
     base = results[profiles[0]]
     fr = base["frames"]
     n_scan, lab = len(fr["scan"]), fr["labelled"]
-    return [f"# Realism: real KITTI {info['seq']} vs its digital twin at the same poses", "",
+    from kitti_lang.config import world_role
+    from kitti_lang.eval.protocol import profile_words
+    from kitti_lang.provenance import git_commit
+
+    seq = info["seq"]
+    head = ["> **What this page measures.** How far the digital twin's simulated scans and BEVs are from real KITTI "
+            "scans at the same poses (no waypoint network is involved).", ">",
+            f"> - **Data:** real KITTI {seq} ({world_role(seq)}) scans and the synthetic twin of KITTI {seq}.",
+            f"> - **Realism profile:** {profile_words(', '.join(profiles))}.",
+            f"> - **Seen by calibration:** the kitti profile's street parameters were calibrated on these real "
+            f"scans of {seq} (frames 0-2 labelled): a {world_role(seq)} sequence; no network was trained, "
+            "fine-tuned or selected on real scans.",
+            f"> - **Commit:** `{git_commit() or 'unknown'}`.", ""]
+    return [f"# Realism: real KITTI {info['seq']} vs its digital twin at the same poses", "", *head,
             f"Real scans: `{info['real']['root']}` ({info['real']['kind']}), sequence {info['seq']}: "
             f"**{n_scan} frames** ({_frames(fr['scan'])}) for the per-scan statistics"
             + (f" and the occupancy BEVs ({len(fr['occupancy'])} frames)" if fr["occupancy"] else "")
