@@ -49,7 +49,14 @@ def test_parts_in_any_order_give_the_results_of_one_pass(monkeypatch):
         done = {i: fn(j) for i, j in reversed(list(enumerate(jobs)))}
         return [done[i] for i in range(len(jobs))]
 
-    monkeypatch.setattr("kitti_lang.eval.parallel.run_jobs", shuffled_jobs)
+    opened: list[str] = []
+    monkeypatch.setattr("kitti_lang.waypoint.dataset.open_world", lambda w, progress=None: opened.append(w))
+
+    def shuffled_jobs_after_builds(*a, **k):
+        assert opened == worlds  # every world built in this process before any job starts
+        return shuffled_jobs(*a, **k)
+
+    monkeypatch.setattr("kitti_lang.eval.parallel.run_jobs", shuffled_jobs_after_builds)
     monkeypatch.setattr(wgn_eval, "_predictors", lambda spec: preds)
     par_log: list[str] = []
     par = wgn_eval.evaluate_worlds(("", (), False), worlds, 5, (0, 60), jobs=3, predictors=preds, log=par_log.append)

@@ -2,7 +2,8 @@
 (:func:`kitti_lang.eval.parallel.run_jobs`: processes or Ray tasks), merged into the results of one pass.
 
 Each job is one world (:func:`kitti_lang.waypoint.pipeline.evaluate_world`), computed from its arguments
-alone: the worker loads the same checkpoints (torch with 1 thread, as the command does) and reads the same
+alone: the worlds are built in the calling process first (a worker may not start processes of its own), the
+worker loads the same checkpoints (torch with 1 thread, as the command does) and reads the same
 cached evaluation set, and :func:`kitti_lang.waypoint.pipeline.assemble_results` puts the parts in the order
 of ``--worlds``. So the results are those of ``--jobs 1`` for any number of jobs and executor, except the
 wall-time fields (``seconds``, ``load_s``, ``build_s``); the report pages print none of them.
@@ -55,6 +56,12 @@ def evaluate_worlds(spec: tuple, worlds: list[str], n: int, yaws, jobs: int = 1,
     yaws = tuple(yaws)
     if jobs <= 1 and executor == "local":
         return evaluate(preds, worlds, n, yaws, progress, log)
+    from kitti_lang.waypoint.dataset import open_world
+
+    # worlds (twin or town, map database) are built here first, once each: a job runs in a daemon worker process,
+    # which may not start the build's own worker processes ("daemonic processes are not allowed to have children")
+    for w in worlds:
+        open_world(w, progress=progress)
     parts = run_jobs(world_job, [(spec, w, n, yaws) for w in worlds], n_jobs=jobs, progress=progress,
                      what="worlds", executor=executor, address=address)
     for p in parts:
