@@ -161,6 +161,29 @@ def test_lane_hold_keeps_the_heading_where_no_road_goes_straight_on():
         return SimpleNamespace(waypoint_ego=np.array([12.4, -10.1]), scene=scene)
 
     goal, held = _approach_goal(None, None, pred(0.0), "R", s, alts)
-    assert held and np.allclose(goal, [5.2, 0.0])
+    assert held and np.allclose(goal, [15.2 - s.hold_m, 0.0])
     goal, held = _approach_goal(None, None, pred(1.0), "R", s, alts)
     assert held and goal[1] > 1.0  # a road straight on: the lane through the junction, as before
+
+
+def test_a_left_turn_holds_the_lane_until_the_junction_is_near():
+    """12 m before the perceived junction centre of a left turn the car still holds its lane (a goal in its lane,
+    toward the lane through the junction), and plans to the waypoint on the branch only nearer: planned from
+    there, the turn cut across the oncoming lanes of a wide road (validation town1-seed7-t3-02, KITTI-like
+    profile: 8.9 m off the route). With hold_m 10 (before) it planned to the branch already."""
+    from types import SimpleNamespace
+
+    from kitti_lang.replay.loop import _approach_goal
+
+    s = ReplaySettings()
+    alts = {"NL": np.array([24.0, 0.5]), "NR": np.array([24.0, 0.3])}
+
+    def pred(dist):
+        scene = SimpleNamespace(junction_ahead=1.0, junction_dist_m=dist, left=1.0, straight=1.0, right=1.0,
+                                traffic_light=0.0)
+        return SimpleNamespace(waypoint_ego=np.array([18.0, 13.3]), scene=scene)
+
+    goal, held = _approach_goal(None, None, pred(12.0), "L", s, alts)
+    assert held and 4.0 <= goal[0] <= 6.0 and abs(goal[1]) < 0.5
+    goal, held = _approach_goal(None, None, pred(9.0), "L", s, alts)
+    assert not held and np.allclose(goal, [18.0, 13.3])

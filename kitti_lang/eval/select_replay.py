@@ -30,10 +30,8 @@ VARIANTS: dict[str, tuple[str, dict, bool]] = {
     "branch-steps-2": ("branch_min_steps 2 (half way)", {"pointer": {"branch_min_steps": 2}}, True),
     "no-snap": ("CNN-D's own mean, no road snapping (snapping was chosen on the Table VI sweep of test twin 00)",
                 {}, False),
-    "hold-7": ("hold the lane until the perceived junction centre is 7 m ahead (hold_m 7 instead of 10): a turn "
-               "planned from 13 m before the centre cuts a left corner across the oncoming lanes of a wide road "
-               "(validation town1-seed7-t3-02 under kitti: 8.9 m off the route, a wrong turn; 7.2 m under clean)",
-               {"hold_m": 7.0}, True),
+    "hold-10": ("hold the lane only until the perceived junction centre is 10 m ahead (hold_m 10, before the "
+                "select-replay of issue 13 chose 7 on the validation worlds under clean and kitti)", {"hold_m": 10.0}, True),
 }
 
 SELECT_CRITERION = ("most successful episodes over all selection worlds; ties: the current settings, then the "

@@ -46,8 +46,10 @@ class ReplaySettings(BaseModel):
     stuck_steps: int = Field(6, ge=1)
     max_plan_failures: int = Field(3, ge=1)
     step_budget_factor: float = Field(2.0, gt=1, description="step limit = factor x route length / step_m + 20")
-    hold_m: float | None = Field(10.0, description="turn tokens: hold the lane until the perceived junction centre is "
-                                 "this close, then plan to the waypoint (None: always plan to the waypoint)")
+    hold_m: float | None = Field(7.0, description="turn tokens: hold the lane until the perceived junction centre is "
+                                 "this close, then plan to the waypoint (None: always plan to the waypoint). 7 m: "
+                                 "chosen by select-replay on the validation worlds under both profiles (10 m before: a "
+                                 "left turn planned from 13 m before the centre cut across a wide road's oncoming lanes)")
     min_hold_m: float = Field(3.0, gt=0, description="shortest lane-holding segment worth planning")
     commit_m: float | None = Field(8.0, description="inside a junction the network's waypoint is unstable (the scene "
                                    "head loses the junction under the car): once the perceived junction centre is this "
