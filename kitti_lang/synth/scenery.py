@@ -205,6 +205,20 @@ class GroundModel:
         Z = self.Z
         return ((Z[iy, ix] * (1 - tx) + Z[iy, ix + 1] * tx) * (1 - ty) + (Z[iy + 1, ix] * (1 - tx) + Z[iy + 1, ix + 1] * tx) * ty)
 
+    def height_at(self, xy) -> np.float64:
+        """``height(xy)[0]`` of one float64 point, bit for bit: the same IEEE double operations in the same order
+        on Python floats (no arrays: ~30x faster for the one-point lookups of the scenery layers)."""
+        a = np.asarray(xy)
+        if a.dtype != np.float64 or a.shape != (2,):
+            return self.height(np.atleast_2d(a))[0]
+        Z = self.Z
+        fx = min(max((float(a[0]) - self.x0) / self.res, 0.0), Z.shape[1] - 1.000001)
+        fy = min(max((float(a[1]) - self.y0) / self.res, 0.0), Z.shape[0] - 1.000001)
+        ix, iy = int(fx), int(fy)
+        tx, ty = fx - ix, fy - iy
+        z00, z01, z10, z11 = float(Z[iy, ix]), float(Z[iy, ix + 1]), float(Z[iy + 1, ix]), float(Z[iy + 1, ix + 1])
+        return np.float64((z00 * (1 - tx) + z01 * tx) * (1 - ty) + (z10 * (1 - tx) + z11 * tx) * ty)
+
     @classmethod
     def from_poses(cls, velo2world: np.ndarray, bounds, res: float = 4.0, sensor_height: float = SENSOR_HEIGHT,
                    lateral_cap: float = 25.0, fit: bool = False) -> "GroundModel":
@@ -578,7 +592,7 @@ class _Placer:
         self._inst: dict[int, int] = {}
 
     def z(self, xy) -> float:
-        return self.ground.height(np.atleast_2d(xy))[0]
+        return self.ground.height_at(xy)
 
     def next_inst(self, c: int) -> int:
         self._inst[c] = self._inst.get(c, 0) + 1
@@ -602,7 +616,7 @@ class _Street:
         return len(self.P) - 1
 
     def at(self, sv: float, off: float, sgn: float):
-        i = int(np.clip(round(sv), 0, self.L))
+        i = min(max(round(sv), 0), self.L)
         return self.P[i] + sgn * off * self.n[i], self.yaw[i]
 
 
@@ -701,7 +715,7 @@ def _verge(pl: _Placer, s: _Street, sgn: float, i: int, walk, setback, wl, gap) 
         if st.hedge_segment > 0 and length > st.hedge_segment:  # pieces that follow a curving sidewalk
             k = int(math.ceil(length / st.hedge_segment))
             for a in (np.arange(k) + 0.5) * (length / k) - length / 2:
-                j = int(np.clip(round(i + a), 0, s.L))
+                j = min(max(round(i + a), 0), s.L)
                 qj = s.P[j] + sgn * s.n[j] * (walk + hd / 2 + 0.15)
                 pl.col.box(VEGETATION, qj[0], qj[1], pl.z(qj) - 0.2, length / k + 0.1, hd, height, s.yaw[j])
         else:
@@ -737,7 +751,7 @@ def _garden(pl: _Placer, s: _Street, sgn: float, sv: float, frontage: float, wal
     depth = max(setback, 1.0) + 1.5
     for _ in range(rng.poisson(st.garden_bushes_per_10m * frontage / 10)):
         a = sv + rng.uniform(0, frontage)
-        i = int(np.clip(round(a), 0, s.L))
+        i = min(max(round(a), 0), s.L)
         rb = rng.uniform(*st.garden_bush_size)
         q = s.P[i] + sgn * s.n[i] * (walk + 0.2 + rng.uniform(0, depth) + rb * 0.5)
         _bush(pl.col, rng, q, pl.z(q), rb)
@@ -755,7 +769,7 @@ def _lots(pl: _Placer, s: _Street, sgn: float, walk: float, base_setback: float,
             break
         setback = max(0.3, base_setback + rng.uniform(-1.0, 1.0))
         depth = rng.uniform(*st.building_depth)
-        i = int(np.clip(round(mid_s), 0, s.L))
+        i = min(max(round(mid_s), 0), s.L)
         front = walk + setback
         q0, t, n_out, yaw = s.P[i], s.t[i], sgn * s.n[i], s.yaw[i]
         if rng.random() < st.park_lot_share:
@@ -764,7 +778,7 @@ def _lots(pl: _Placer, s: _Street, sgn: float, walk: float, base_setback: float,
             _built_lot(pl, q0, t, n_out, yaw, front, walk, wl, depth, road_height)
         _verge(pl, s, sgn, i, walk, setback, wl, gap)
         if gap > 0:
-            _lot_gap(pl, s, sgn, int(np.clip(round(sv + wl + gap / 2), 0, s.L)), walk, setback, depth, gap)
+            _lot_gap(pl, s, sgn, min(max(round(sv + wl + gap / 2), 0), s.L), walk, setback, depth, gap)
         if st.garden_bushes_per_10m > 0:
             _garden(pl, s, sgn, sv, wl + gap, walk, setback)
         sv += wl + gap
