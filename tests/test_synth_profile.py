@@ -32,6 +32,19 @@ def test_clean_cache_keys_are_those_of_synth_1():
     assert settings_record(ScenerySettings(seed_salt=5))["seed_salt"] == 5
 
 
+@pytest.mark.parametrize("profile", ["clean", "kitti"])
+def test_cache_keys_include_the_generator_version(monkeypatch, profile):
+    # a code-only change of the generator is keyed by GENERATOR_VERSION alone (settings are keyed by value)
+    from kitti_lang.synth import build
+
+    town = _town_settings("town1")
+    before = twin_key("00", 10, 0, profile), twin_key("04", 10, 0, profile), town_key("town1", town, profile)
+    monkeypatch.setattr(build, "GENERATOR_VERSION", "synth-test-bump")
+    after = twin_key("00", 10, 0, profile), twin_key("04", 10, 0, profile), town_key("town1", town, profile)
+    assert all(a != b for a, b in zip(before, after))
+    assert build._identity("twin", "00", 0, 1, [0], {})["generator"] == "synth-test-bump"
+
+
 def test_kitti_profiles_have_their_own_keys_and_street_types():
     keys = {twin_key("00", 10, 0, p) for p in ("clean", "kitti", "kitti-random")}
     assert len(keys) == 3

@@ -37,6 +37,15 @@ from kitti_lang.errors import ConfigError, DataError
 from kitti_lang.synth.writer import claim_output, require_same_build
 from kitti_lang.truth.roadgraph import FILE_NAME as ROAD_GRAPH_FILE
 
+# The generator's code version. It is part of every twin and town cache key (twin_key, town_key), of the identity a
+# build is compared with before it replaces a sequence in an output root (_identity) and of synth.json ("generator").
+# Settings are keyed by their values; code is keyed only by this constant, so BUMP IT BY HAND (synth-2, ...) in any
+# commit that changes the bytes a twin or town writes (scans, labels, poses, roadgraph.json, synth.json) for the
+# same seed, profile and settings -- under any profile, clean included -- or cached worlds built by the old code are
+# silently reused. Do not bump it for changes that keep those bytes identical (speed-ups, refactors): every cache
+# entry, and every report and network made on them, stays valid. Bumping it changes the clean keys pinned in
+# tests/test_synth_profile.py (synth-1's: a33c12a74b7c0b1a for twin 00), which is the point; say so in the commit.
+# Checked byte-identical, still synth-1: the speed-ups of issues 13/16 (twin 00 and 04, clean and kitti).
 GENERATOR_VERSION = "synth-1"
 TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
 TWIN_SEQUENCES = tuple(f"{i:02d}" for i in range(22))
