@@ -151,6 +151,8 @@ class LidarSimulator:
             self._dz = None
         self._blind = [self._body_mask(d) for d in self._dirs] if spec.body_blind is not None else None
         self._tmp = np.empty(self._d0.shape[1], np.float32)
+        self._wd = np.empty((3, self._d0.shape[1]), np.float32)  # world ray directions, one row per component
+        self._wo = np.empty((3, self._d0.shape[1]), np.float32) if self._dz is not None else None  # laser origins
         self._rays = np.empty((self._d0.shape[1], 6), np.float32)
         self.refl_mean = np.zeros(256, np.float32)
         self.refl_std = np.zeros(256, np.float32)
@@ -225,18 +227,26 @@ class LidarSimulator:
         return out, label
 
     def _world_rays(self, ph: int, M: np.ndarray, o: np.ndarray) -> np.ndarray:
-        """The (n, 6) ray buffer: origins (the lasers, or the sensor origin) and world directions of phase ``ph``."""
-        d0, tmp, rays = self._dirs[ph], self._tmp, self._rays
+        """The (n, 6) ray buffer: origins (the lasers, or the sensor origin) and world directions of phase ``ph``.
+
+        Each component is computed on a contiguous row (``self._wo``, ``self._wd``: kept for the ground lookup) and
+        copied into the interleaved buffer once; the float32 operations and their order are those of writing the
+        buffer's columns in place, so the rays are bit for bit the same, ~2x faster."""
+        d0, tmp, rays, wo, wd = self._dirs[ph], self._tmp, self._rays, self._wo, self._wd
         for r_ in range(3):
-            col = rays[:, 3 + r_]  # world direction component r_, written in place
+            col = wd[r_]  # world direction component r_
             np.multiply(d0[0], M[r_, 0], out=col)
             np.multiply(d0[1], M[r_, 1], out=tmp)
             col += tmp
             np.multiply(d0[2], M[r_, 2], out=tmp)
             col += tmp
-            rays[:, r_] = o[r_]
+            rays[:, 3 + r_] = col
             if self._dz is not None:
-                rays[:, r_] += self._dz * M[r_, 2]
+                np.multiply(self._dz, M[r_, 2], out=wo[r_])
+                wo[r_] += o[r_]
+                rays[:, r_] = wo[r_]
+            else:
+                rays[:, r_] = o[r_]
         return rays
 
     def _ground_classes(self, cls, idx, gid, th, rays, o, o4: int, o5: int) -> None:
@@ -247,12 +257,13 @@ class LidarSimulator:
             return
         gi = idx[ground]
         tg = th[ground]
+        wd = self._wd  # = rays[:, 3:6].T, contiguous (see _world_rays)
         if self._dz is None:
-            gx = o[0] - self._r_origin[0] + rays[gi, 3] * tg
-            gy = o[1] - self._r_origin[1] + rays[gi, 4] * tg
-        else:  # rays leave the lasers, above the origin
-            gx = rays[gi, 0] - self._r_origin[0] + rays[gi, 3] * tg
-            gy = rays[gi, 1] - self._r_origin[1] + rays[gi, 4] * tg
+            gx = o[0] - self._r_origin[0] + np.take(wd[0], gi) * tg
+            gy = o[1] - self._r_origin[1] + np.take(wd[1], gi) * tg
+        else:  # rays leave the lasers, above the origin (= rays[:, 0:2].T)
+            gx = np.take(self._wo[0], gi) - self._r_origin[0] + np.take(wd[0], gi) * tg
+            gy = np.take(self._wo[1], gi) - self._r_origin[1] + np.take(wd[1], gi) * tg
         if sp.label_jitter > 0:  # the annotator's boundary: where the class is read, not where the point is
             k = len(gi)
             gx = gx + self._normal[o4:o4 + k] * np.float32(sp.label_jitter)
@@ -286,14 +297,14 @@ class LidarSimulator:
         sp = self.spec
         m = len(cls)
         if sp.reflectance_model == "kitti":
-            r = self.kref_mean[cls] + self.kref_std[cls] * self._normal[o3:o3 + m]
+            r = np.take(self.kref_mean, cls) + np.take(self.kref_std, cls) * self._normal[o3:o3 + m]
         else:
-            r = self.refl_mean[cls] + self.refl_std[cls] * self._normal[o3:o3 + m]
+            r = np.take(self.refl_mean, cls) + np.take(self.refl_std, cls) * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
         np.clip(r, 0.0, 0.99, out=r)
         if sp.reflectance_model == "kitti":
-            z = self.kref_zero[cls]
-            far = np.where(self._asphalt[cls], 0.95 * np.clip((th - 24.0) / 14.0, 0, 1), 0.8 * np.clip((th - 30.0) / 60.0, 0, 1))
+            z = np.take(self.kref_zero, cls)
+            far = np.where(np.take(self._asphalt, cls), 0.95 * np.clip((th - 24.0) / 14.0, 0, 1), 0.8 * np.clip((th - 30.0) / 60.0, 0, 1))
             z = z + (1 - z) * far.astype(np.float32)
             r[self._uniform[o4:o4 + m] < z] = 0.0
         return r
