@@ -33,6 +33,9 @@ class GraphBuilder:
         self._next_node = 0
         self._next_road = 0
         self.default_attrs = dict(default_attrs or {})
+        # (road, step) -> (the road's pts array, its resampling): roads get new pts arrays, never edited in place,
+        # so the held array's identity says whether the resampling is still that of the road
+        self._samples: dict[tuple[int, float], tuple[np.ndarray, np.ndarray]] = {}
 
     # ---- basic edits -------------------------------------------------------------------------------------
     def add_node(self, xy, kind: str = "") -> int:
@@ -165,7 +168,12 @@ class GraphBuilder:
         for k, r in self.roads.items():
             if exclude and k in exclude:
                 continue
-            P = resample_polyline(r["pts"], step)
+            hit = self._samples.get((k, step))
+            if hit is not None and hit[0] is r["pts"]:
+                P = hit[1]
+            else:
+                P = resample_polyline(r["pts"], step)
+                self._samples[(k, step)] = (r["pts"], P)
             xs.append(P)
             ids.append(np.full(len(P), k))
         if not xs:
