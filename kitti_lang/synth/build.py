@@ -47,6 +47,9 @@ from kitti_lang.truth.roadgraph import FILE_NAME as ROAD_GRAPH_FILE
 # tests/test_synth_profile.py (synth-1's: a33c12a74b7c0b1a for twin 00), which is the point; say so in the commit.
 # Checked byte-identical, still synth-1: the speed-ups of issues 13/16 (twin 00 and 04, clean and kitti).
 GENERATOR_VERSION = "synth-1"
+# how a profiled twin's road network is derived (in its cache key): "clean" = the clean twin's junctions and
+# side streets, moved to the profile's centre offset (synth/twin.py)
+TWIN_ROAD_NETWORK = "clean"
 TOWN_FRAMES_STEP = 10  # towns write a scan every 10th frame of the drive (like the default twin)
 TWIN_SEQUENCES = tuple(f"{i:02d}" for i in range(22))
 GT_SEQUENCES = tuple(f"{i:02d}" for i in range(11))  # KITTI's ground truth exists for these; 11-21 use SuMa poses
@@ -440,7 +443,9 @@ def twin_key(seq: str, frames_step: int, seed: int, profile=None) -> str:
     files = _bundled(seq)
     return stable_hash({"kind": "twin", "seq": seq, "frames_step": frames_step, "seed": seed, "version": GENERATOR_VERSION,
                         "settings": _settings_dump(twin=prof.twin, scenery=prof.scenery, lidar=prof.lidar),
-                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}, **profile_key(prof)})
+                        "inputs": {k: _file_digest(p) for k, p in sorted(files.items())}, **profile_key(prof),
+                        # a street profile's twin has the clean twin's road network (synth/twin.py); clean keys unchanged
+                        **({} if prof.is_clean else {"road_network": TWIN_ROAD_NETWORK})})
 
 
 def _town_settings(name: str):
