@@ -245,12 +245,15 @@ def main():
     tee = _Tee(sys.stdout)
     sys.stdout = tee
     started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    from kitti_lang.provenance import git_commit
+
+    commit = git_commit() or "unknown"  # the code measured: at the start (a commit made during the run is not it)
     try:
         run(args)
     finally:
         sys.stdout = tee.out
     if args.record:
-        record(Path(args.record), tee.text(), started)
+        record(Path(args.record), tee.text(), started, commit)
 
 
 def run(args) -> None:
@@ -308,7 +311,7 @@ def run(args) -> None:
                          f"{rep.rotation_deg_per_100m:.3f} deg/100 m / {tb:.0f} s, {tk:.0f} s", "", "", ""))
     _table(rows)
     if passed:
-        _phase_table(list(builds.values()) + [b for b in passed if b["seq"] != "00"])
+        _phase_table(list(builds.values()) + [b for b in passed if b["seq"] != "00"], args.jobs)
 
 
 def _table(rows):
@@ -318,7 +321,7 @@ def _table(rows):
         print(f"{r[0]:<{w}}  {r[1]:<52} {r[2]:<18} {r[3]:<8} {r[4]}")
 
 
-def _phase_table(builds):
+def _phase_table(builds, jobs: int = 0):
     print("\nwhere the time of each build goes (seconds; scans = worker start, casting, noise/labels, writing; rest = "
           "interpreter start, cache key, synth.json)")
     print(f"{'twin':<4} {'profile':<7} {'scans':>5} {'imports':>7} {'graph':>6} {'world':>6} {'scans s':>7} {'rest':>5} "
@@ -329,8 +332,10 @@ def _phase_table(builds):
         print(f"{b['seq']:<4} {b['profile']:<7} {b['scans']:>5} {ph['import']:>7.1f} {ph['graph']:>6.1f} "
               f"{ph['world']:>6.1f} {ph['scans']:>7.1f} {ph['rest']:>5.1f} {b['wall']:>6.1f} {b['cpu']:>6.1f} "
               f"{target:>6.0f} {'met' if b['wall'] <= target else 'NOT met':>7} {b['load']:>5}  {b['sha']}")
-    print("On 2 free cores a build takes at least CPU/2 s (its scans are cast by one process per core; imports, graph "
-          "and world run on one core); wall time grows with the load beside it.")
+    how = ("one process, open3d casting on every core" if jobs == 1 else
+           f"{jobs} processes" if jobs else "one process per core, at most 4")
+    print(f"On 2 free cores a build takes at least CPU/2 s (its scans: {how}; imports, graph and world run on one "
+          "core); wall time grows with the load beside it.")
 
 
 class _Tee:
@@ -350,14 +355,14 @@ class _Tee:
         return "".join(self._parts)
 
 
-def record(path: Path, text: str, started: str) -> None:
-    from kitti_lang.provenance import git_commit, versions
+def record(path: Path, text: str, started: str, commit: str) -> None:
+    from kitti_lang.provenance import versions
     from kitti_lang.safeio import atomic_write_text
 
     v = versions()
     cmd = "python benchmarks/bench_synth.py " + " ".join(sys.argv[1:])
     page = (f"# Synthetic-world benchmark (`benchmarks/bench_synth.py`)\n\n"
-            f"Written by `{cmd}` at commit `{git_commit() or 'unknown'}`, started {started}, on {os.cpu_count()} "
+            f"Written by `{cmd}` at commit `{commit}`, started {started}, on {os.cpu_count()} "
             f"CPUs (1-minute load average before each build in the tables: the machine may have been shared, and wall "
             f"times grow with the load; CPU seconds much less). Versions: " + ", ".join(f"{k} {v[k]}" for k in v)
             + f".\n\n```\n{text.rstrip()}\n```\n")

@@ -145,3 +145,38 @@ def test_a_street_profile_keeps_the_clean_twins_road_network():
     assert np.median(clean.nearest_road(xy).offset) == pytest.approx(-1.625, abs=0.1)
     assert [r.lane_width for r in g.roads.values()] == [3.75] * len(g.roads)
     assert check_annotations(load_annotations("08"), xy, g) == []
+
+
+def test_one_point_ground_height_is_bit_for_bit_the_array_height():
+    # GroundModel.height_at (the scenery layers' one-point lookups) must give the bytes of height(): the twins'
+    # worlds, and so every cached twin, depend on it
+    from kitti_lang.synth.scenery import GroundModel
+
+    rng = np.random.default_rng(5)
+    g = GroundModel(-37.3, 12.9, 4.0, rng.normal(0, 3, (40, 60)))
+    pts = np.r_[rng.uniform([-60, 0], [260, 190], (2000, 2)),  # inside, and beyond every edge (clamped)
+                [[-37.3, 12.9], [-37.3 + 4.0 * 59, 12.9 + 4.0 * 39], [1e6, -1e6]]]
+    for p in pts:
+        a, b = g.height_at(p), g.height(p[None])[0]
+        assert a.tobytes() == b.tobytes() and type(a) is type(b)
+    p32 = pts[0].astype(np.float32)  # other dtypes take the array path
+    assert g.height_at(p32).tobytes() == g.height(p32[None])[0].tobytes()
+
+
+def test_graph_builder_samples_follow_road_edits():
+    # samples() keeps each road's resampling while the road keeps its pts array; edits give new arrays
+    from kitti_lang.synth.graphbuild import GraphBuilder
+    from kitti_lang.truth.polyline import resample_polyline
+
+    b = GraphBuilder({"width": 7.0, "lanes": 2, "lane_width": 3.25})
+    u, v, w = b.add_node([0.0, 0.0]), b.add_node([100.0, 0.0]), b.add_node([100.0, 80.0])
+    b.add_road(u, v, [[50.0, 5.0]])
+    b.add_road(v, w, [])
+
+    def fresh():
+        return np.concatenate([resample_polyline(r["pts"], 2.0) for r in b.roads.values()])
+
+    assert np.array_equal(b.samples(2.0)[0], fresh())
+    b.move_node(v, [110.0, 10.0])
+    b.split(0, [30.0, 3.0])
+    assert np.array_equal(b.samples(2.0)[0], fresh())
