@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import time
+from contextlib import ExitStack
 from pathlib import Path
 
 import pytest
@@ -72,9 +73,12 @@ def test_executor_options_are_checked(capsys):
 
 @pytest.fixture(scope="module")
 def ray_session():
-    session = rb.start_local(2)
-    yield session
-    rb.shutdown()
+    """The session folder of one private instance, started as a command starts it: by a session, in a
+    background thread (the instance must outlive that thread's start), with warmed workers."""
+    with ExitStack() as stack:
+        held = stack.enter_context(rb.session(None, 2, warm=("kitti_lang.eval.sweep",)))
+        held.get()
+        yield rb.session_dir(), stack
 
 
 _FACTOR = None
@@ -110,6 +114,26 @@ def test_a_job_error_reaches_the_caller_as_itself(ray_session):
     assert e.value.path == "/data/14.bin" and e.value.problem.startswith("a bad file")
 
 
+def _env_and_nice(_) -> tuple[str | None, int, str]:
+    import ray
+
+    return os.environ.get("KITTI_LANG_PROFILE"), os.nice(0), ray.get_runtime_context().get_node_id()
+
+
+def test_tasks_carry_the_environment_and_run_as_nice_as_the_caller(ray_session, monkeypatch):
+    """No runtime_env (it would make Ray replace its prestarted workers): the forwarded variables travel with
+    each task, so they follow the caller between runs on one instance (a sweep's realism profiles); the workers
+    run at the caller's niceness (Ray's default adds 15: starved workers on a loaded machine)."""
+    monkeypatch.setenv("KITTI_LANG_PROFILE", "kitti")
+    out = run_jobs(_env_and_nice, range(4), 2, executor="ray")
+    assert {o[0] for o in out} == {"kitti"} and {o[1] for o in out} == {os.nice(0)}
+    import ray
+
+    assert {o[2] for o in out} == {ray.get_runtime_context().get_node_id()}  # the session's instance
+    monkeypatch.delenv("KITTI_LANG_PROFILE")
+    assert {o[0] for o in run_jobs(_env_and_nice, range(4), 2, executor="ray")} == {None}
+
+
 @pytest.mark.slow
 def test_tiny_sweep_on_ray_is_byte_identical_to_one_job(ray_session, tmp_path, capsys):
     args = ["sweep", "--seqs", "04", "--angles", "0,40", "--lateral", "0,1.5", "--models", "cnn-d,ed", "--seeds", "1"]
@@ -123,6 +147,7 @@ def test_tiny_sweep_on_ray_is_byte_identical_to_one_job(ray_session, tmp_path, c
 
 
 def test_shutdown_leaves_no_ray_process(ray_session):
+    ray_session, stack = ray_session
     assert ray_session and Path(ray_session).is_dir()
 
     def ray_processes() -> list[int]:
@@ -137,7 +162,7 @@ def test_shutdown_leaves_no_ray_process(ray_session):
         return found
 
     assert ray_processes(), "the local instance runs its processes with the session folder on the command line"
-    rb.shutdown()
+    stack.close()  # the end of the session stops its private instance
     deadline = time.time() + 20
     while ray_processes() and time.time() < deadline:
         time.sleep(0.5)

@@ -107,7 +107,10 @@ def sweep(
         raise ConfigError(f"--profiles {profiles}: the realism axes (--label-noise, --map-every, --map-poses) "
                           "take one profile per run")
     check_output_dir(out, "--out")  # before any work
-    with progress_bar() as prog:
+    from kitti_lang.eval.parallel import session
+    from kitti_lang.eval.sweep import SWEEP_MODULES
+
+    with progress_bar() as prog, session(executor, jobs, address, warm=SWEEP_MODULES):  # one Ray for all profiles
         df, sources = _per_profile(profs, lambda: run_sweep(
             st, jobs=jobs, root=str(root.resolve()) if root else None, progress=prog,
             annotations=str(annotations) if annotations else None, executor=executor, address=address))
@@ -245,7 +248,10 @@ def benchmark(
 
     profs = parse_profiles(profiles)
     t0 = time.perf_counter()
-    with progress_bar() as prog:
+    from kitti_lang.eval.benchmark import EPISODE_MODULES
+    from kitti_lang.eval.parallel import session
+
+    with progress_bar() as prog, session(executor, jobs, address, warm=EPISODE_MODULES):  # one Ray for all profiles
         df, sources = _per_profile(profs, lambda: run_benchmark(st, jobs=jobs, progress=prog, executor=executor,
                                                                 address=address))
     wall_s = time.perf_counter() - t0

@@ -113,23 +113,32 @@ def episode_job(job) -> dict:
             "distance_m": round(res.distance_m, 1), "waypoints": f"{res.waypoints_passed}/{res.waypoints_total}"}
 
 
+# what an episode job imports (torch through the predictor and the encoder): a Ray worker imports them while
+# the driver opens the towns and makes the routes
+EPISODE_MODULES = ("kitti_lang.eval.benchmark", "kitti_lang.replay.loop", "kitti_lang.replay.annotations",
+                   "kitti_lang.language", "kitti_lang.sources", "kitti_lang.mapdb", "kitti_lang.truth",
+                   "kitti_lang.waypoint.nets", "kitti_lang.waypoint.predictor")
+
+
 def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None, executor: str = "local",
                   address: str | None = None):
     import pandas as pd
 
-    from kitti_lang.eval.parallel import run_jobs
+    from kitti_lang.eval.parallel import run_jobs, session
 
     work = []
     sources = {}
-    for town in settings.towns:
-        name = town_name(settings, town)
-        _, _, info = _world(name)
-        sources[town] = info.as_dict()
-        for route, xy in make_routes(name, settings):
-            for model in settings.models:
-                work.append((name, model, route.model_dump(mode="json"), xy, settings.replay.model_dump(mode="json")))
-    rows = run_jobs(episode_job, work, n_jobs=jobs, progress=progress, what="episodes", executor=executor,
-                    address=address)
+    with session(executor, jobs, address, warm=EPISODE_MODULES):  # Ray starts while the towns are opened
+        for town in settings.towns:
+            name = town_name(settings, town)
+            _, _, info = _world(name)
+            sources[town] = info.as_dict()
+            for route, xy in make_routes(name, settings):
+                for model in settings.models:
+                    work.append((name, model, route.model_dump(mode="json"), xy,
+                                 settings.replay.model_dump(mode="json")))
+        rows = run_jobs(episode_job, work, n_jobs=jobs, progress=progress, what="episodes", executor=executor,
+                        address=address)
     return pd.DataFrame(rows), sources
 
 

@@ -10,7 +10,8 @@ module that imports ray)."""
 from __future__ import annotations
 
 import multiprocessing as mp
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 
 from kitti_lang.errors import ConfigError
 
@@ -42,6 +43,22 @@ def run_jobs(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Callabl
             if progress:
                 progress(k + 1, len(jobs), what)
     return out
+
+
+@contextmanager
+def session(executor: str = "local", n_jobs: int = 1, address: str | None = None,
+            warm: Sequence[str] = ()) -> Iterator[None]:
+    """Around a command's preparation and its :func:`run_jobs` calls: with ``executor="ray"`` Ray starts (or is
+    joined) now, in the background, its workers import ``warm`` (the jobs' modules) meanwhile, and every
+    run_jobs inside uses that one instance (see :func:`kitti_lang.eval.ray_backend.session`). Local: nothing."""
+    check_executor(executor, address)
+    if executor != "ray":
+        yield
+        return
+    from kitti_lang.eval.ray_backend import session as ray_session
+
+    with ray_session(address, n_jobs, warm):
+        yield
 
 
 def check_executor(executor: str, address: str | None) -> None:

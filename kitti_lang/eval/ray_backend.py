@@ -14,19 +14,34 @@ from its inputs alone, so the results (returned in job order) are byte-identical
 
 Large read-only inputs travel once: the initializer's arguments are put in Ray's object store and each
 worker process runs the initializer once; map databases, worlds and checkpoints are read by the workers from
-the cache folder and the package (``KITTI_LANG_CACHE``, ``KITTI_ROOT``, ``KITTI_LANG_SEQUENCES`` and
-``KITTI_LANG_WGN_DIR`` are passed to the workers), so on a cluster that folder should be on shared storage;
-a worker that finds no cache entry builds it (cache entries are deterministic and written atomically).
-Every task asks for one CPU; ``n_jobs`` caps the tasks in flight (``<= 0``: all CPUs of the cluster).
+the cache folder and the package (``KITTI_LANG_CACHE``, ``KITTI_ROOT``, ``KITTI_LANG_SEQUENCES``,
+``KITTI_LANG_WGN_DIR`` and ``KITTI_LANG_PROFILE`` travel with every task and are set in the worker while it
+runs), so on a cluster that folder should be on shared storage; a worker that finds no cache entry builds it
+(cache entries are deterministic and written atomically). Every task asks for one CPU; ``n_jobs`` caps the
+tasks in flight (``<= 0``: all CPUs of the cluster).
+
+What makes Ray cheap here (issue 16: a sweep ran +250 % slower than ``--jobs 2``):
+
+- no ``runtime_env``: a job with one makes Ray discard its prestarted workers and start new ones for the
+  first task (a Python start and ``import ray`` each, seconds under load); the environment travels with the
+  tasks instead (above), which also keeps it right when one instance serves several realism profiles;
+- the private instance runs its workers at the driver's niceness (``worker_niceness`` 0): Ray's default adds
+  15, and on a loaded machine those workers then got a small share of the CPU (their imports took 25 s of
+  wall for 3 s of CPU, against 9 s in a local worker process);
+- :func:`session` starts (or joins) Ray in a background thread and has every worker import the jobs'
+  modules (``warm``) while the caller prepares the inputs, and keeps the instance for every
+  :func:`run_jobs_ray` inside it (a sweep of two realism profiles starts Ray once).
 """
 
 from __future__ import annotations
 
 import os
 import socket
+import threading
 import uuid
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 
 from kitti_lang.errors import KittiLangError
 
@@ -42,14 +57,45 @@ class ClusterError(KittiLangError):
     """The Ray cluster cannot be reached or Ray cannot start."""
 
 
+LOCAL_SYSTEM_CONFIG = {"worker_niceness": 0}  # the private instance: workers as nice as the command (Ray: +15)
+
 _INITIALISED: set[str] = set()  # per worker process: the run ids whose initializer ran here
 
 
-def _call(fn: Callable, index: int, job, run_id: str, initializer: Callable | None, initargs):
-    if initializer is not None and run_id not in _INITIALISED:
-        initializer(*initargs)
-        _INITIALISED.add(run_id)
-    return index, fn(job)
+def _call(fn: Callable, index: int, job, run_id: str, initializer: Callable | None, initargs, env: dict):
+    """One job in a worker: the driver's environment (``env``: name -> value, None to unset) while it runs."""
+    old = {k: os.environ.get(k) for k in env}
+    _set_env(env)
+    try:
+        if initializer is not None and run_id not in _INITIALISED:
+            initializer(*initargs)
+            _INITIALISED.add(run_id)
+        return index, fn(job)
+    finally:
+        _set_env(old)
+
+
+def _set_env(env: dict) -> None:
+    for k, v in env.items():
+        if v is None:
+            os.environ.pop(k, None)
+        else:
+            os.environ[k] = v
+
+
+def _warm(modules: tuple[str, ...]) -> int:
+    """Import the jobs' modules in a worker before its first job (while the driver prepares the inputs)."""
+    import importlib
+
+    for m in modules:
+        importlib.import_module(m)
+    return os.getpid()
+
+
+def task_env(owned: bool) -> dict:
+    """The environment every task carries: the forwarded variables set here; on the private instance also those
+    unset here (its workers are this process's children and must see what a local worker process would)."""
+    return {k: os.environ.get(k) for k in FORWARDED_ENV if owned or os.environ.get(k)}
 
 
 def _host_port(address: str, default_port: int) -> tuple[str, int]:
@@ -75,11 +121,6 @@ def check_reachable(address: str) -> None:
                            f"{CONNECT_TIMEOUT_S:.0f} s); start one with `ray start --head` or check the address") from None
 
 
-def _runtime_env() -> dict:
-    env = {k: os.environ[k] for k in FORWARDED_ENV if os.environ.get(k)}
-    return {"env_vars": env} if env else {}
-
-
 def connect(address: str | None, n_jobs: int):
     """Initialise Ray for ``address``; returns ``(ray module, whether this call started/joined it)``."""
     if address is not None and address != "auto":
@@ -90,10 +131,11 @@ def connect(address: str | None, n_jobs: int):
 
     if ray.is_initialized():
         return ray, False
-    kw = dict(include_dashboard=False, log_to_driver=True, logging_level="ERROR", runtime_env=_runtime_env() or None)
+    kw = dict(include_dashboard=False, log_to_driver=True, logging_level="ERROR")
     if address is None:
         kw.update(address="local", num_cpus=max(1, n_jobs if n_jobs > 0 else (os.cpu_count() or 1)),
-                  _node_ip_address="127.0.0.1", object_store_memory=LOCAL_OBJECT_STORE_BYTES)
+                  _node_ip_address="127.0.0.1", object_store_memory=LOCAL_OBJECT_STORE_BYTES,
+                  _system_config=dict(LOCAL_SYSTEM_CONFIG))
     else:
         kw["address"] = address
         if address.startswith("ray://"):
@@ -124,20 +166,25 @@ def run_jobs_ray(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Cal
     out = [None] * len(jobs)
     if not jobs:
         return out
-    ray, owned = connect(address, n_jobs)
+    held = _SESSION if _SESSION is not None and _SESSION.address == address else None
+    if held is not None:
+        ray, owned, close = held.get(), held.owned, False
+    else:
+        (ray, owned), close = connect(address, n_jobs), True
     pending: list = []
     try:
         limit = n_jobs if n_jobs > 0 else max(1, int(ray.cluster_resources().get("CPU", 1)))
         task = ray.remote(num_cpus=1, max_retries=0)(_call)
         fn_ref = ray.put(fn)
         init_ref = ray.put(tuple(initargs)) if initializer is not None else None
+        env_ref = ray.put(task_env(owned))
         run_id = uuid.uuid4().hex
         todo = list(enumerate(jobs))[::-1]
         done = 0
         while todo or pending:
             while todo and len(pending) < limit:
                 i, job = todo.pop()
-                pending.append(task.remote(fn_ref, i, job, run_id, initializer, init_ref))
+                pending.append(task.remote(fn_ref, i, job, run_id, initializer, init_ref, env_ref))
             # a short timeout: the wait returns to Python now and then, so that Ctrl-C gets through
             ready, pending = ray.wait(pending, num_returns=1, timeout=0.5)
             for ref in ready:
@@ -157,7 +204,7 @@ def run_jobs_ray(fn: Callable, jobs: Sequence, n_jobs: int = 1, initializer: Cal
         return out
     finally:
         _cancel(ray, pending)
-        if owned:
+        if owned and close:
             ray.shutdown()
 
 
@@ -175,6 +222,76 @@ def _cancel(ray, pending: list) -> None:
             ray.wait(pending, num_returns=len(pending), timeout=CANCEL_WAIT_S)
         except Exception:
             pass
+
+
+class _Session:
+    """Ray started (or joined) in a background thread, its workers warmed; :meth:`get` waits for it.
+
+    The thread lives until :meth:`close`: Ray's processes are started with a parent-death signal, which Linux
+    sends when the *thread* that started them ends, so a thread that returned after ``ray.init`` would take the
+    private instance down with it."""
+
+    def __init__(self, address: str | None, n_jobs: int, warm: tuple[str, ...]):
+        self.address, self.n_jobs, self.warm = address, n_jobs, warm
+        self.ray, self.owned, self.error = None, False, None
+        self.warm_refs: list = []
+        self._ready, self._done = threading.Event(), threading.Event()
+        self._thread = threading.Thread(target=self._start, name="kitti-lang-ray", daemon=True)
+        self._thread.start()
+
+    def _start(self) -> None:
+        try:
+            self.ray, self.owned = connect(self.address, self.n_jobs)
+            if self.warm:
+                n = self.n_jobs if self.n_jobs > 0 else max(1, int(self.ray.cluster_resources().get("CPU", 1)))
+                task = self.ray.remote(num_cpus=1, max_retries=0)(_warm)
+                self.warm_refs = [task.remote(self.warm) for _ in range(n)]
+        except BaseException as e:  # raised in the caller's thread by get()
+            self.error = e
+        finally:
+            self._ready.set()
+        self._done.wait()
+
+    def _wait_ready(self) -> None:
+        while not self._ready.wait(0.2):  # short waits: Ctrl-C gets through
+            pass
+
+    def get(self):
+        self._wait_ready()
+        if self.error is not None:
+            raise self.error
+        return self.ray
+
+    def close(self) -> None:
+        self._wait_ready()
+        try:
+            if self.owned and self.ray is not None and self.ray.is_initialized():
+                self.ray.shutdown()  # warm-up tasks still running end with the instance
+        finally:
+            self._done.set()
+            self._thread.join(5.0)
+
+
+_SESSION: _Session | None = None
+
+
+@contextmanager
+def session(address: str | None = None, n_jobs: int = 1, warm: Sequence[str] = ()) -> Iterator[_Session]:
+    """Start (or join) Ray now, in the background, and use that instance for every :func:`run_jobs_ray` inside;
+    ``warm``: modules every worker imports before its first job. A private instance stops at the end (also on
+    an error or Ctrl-C). Nested sessions use the outer one. Yields the session (``.get()`` waits for Ray)."""
+    global _SESSION
+    if _SESSION is not None:
+        yield _SESSION
+        return
+    if address is not None and address != "auto":
+        check_reachable(address)  # one line now, not after the caller's preparation
+    _SESSION = _Session(address, n_jobs, tuple(warm))
+    try:
+        yield _SESSION
+    finally:
+        held, _SESSION = _SESSION, None
+        held.close()
 
 
 def start_local(n_cpus: int = 2) -> str:

@@ -194,6 +194,12 @@ def road_graph_for(seq_obj, info):
     return load_road_graph(seq_obj)
 
 
+# what a sweep job imports (torch through the predictor): a Ray worker imports them while the driver prepares
+SWEEP_MODULES = ("kitti_lang.eval.sweep", "kitti_lang.sources", "kitti_lang.synth.build", "kitti_lang.mapdb",
+                 "kitti_lang.replay.annotations", "kitti_lang.truth", "kitti_lang.waypoint.nets", "kitti_lang.waypoint.predictor",
+                 "kitti_lang.waypoint.metrics")
+
+
 def sweep_job(job: tuple[str, str, dict, str | None, str | None]) -> tuple[list[dict], dict]:
     """One (sequence, model, settings, root, annotations): returns the judged rows (every map condition) and the
     data source description (with the annotations file used)."""
@@ -336,12 +342,14 @@ def run_sweep(settings: SweepSettings, jobs: int = 1, root: str | None = None, p
     ``annotations``: --annotations FILE_OR_DIR (see :func:`kitti_lang.replay.annotations.resolve_annotations`)."""
     import pandas as pd
 
-    from kitti_lang.eval.parallel import run_jobs
+    from kitti_lang.eval.parallel import run_jobs, session
 
-    prepare(settings, root, progress, annotations)
-    work = [(seq, m, settings.model_dump(mode="json"), root, annotations) for seq in settings.seqs for m in settings.models]
-    results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)",
-                       executor=executor, address=address)
+    with session(executor, jobs, address, warm=SWEEP_MODULES):  # Ray starts while the inputs are prepared
+        prepare(settings, root, progress, annotations)
+        work = [(seq, m, settings.model_dump(mode="json"), root, annotations) for seq in settings.seqs
+                for m in settings.models]
+        results = run_jobs(sweep_job, work, n_jobs=jobs, progress=progress, what="sweep (sequence x model)",
+                           executor=executor, address=address)
     rows, sources = [], {}
     for (seq, *_), (r, src) in zip(work, results):
         rows.extend(r)
