@@ -45,6 +45,31 @@ def test_summary_page_has_the_header_and_captions(tmp_path):
     assert text.count("_Data: synthetic") == 2 and "CARLA Town1 / Town2" in text
 
 
+def test_summary_shows_the_measured_full_evaluation_time(tmp_path, monkeypatch):
+    """The record benchmarks/bench_full_eval.py --record writes beside its page is what summary.md shows."""
+    import sys
+    from types import SimpleNamespace
+
+    from kitti_lang.eval.report import write_summary
+
+    assert "Full-evaluation time" not in write_summary(tmp_path).read_text()  # no record: no section
+    monkeypatch.syspath_prepend(str(repo_root() / "benchmarks"))
+    import bench_full_eval
+
+    monkeypatch.setattr(sys, "argv", ["bench_full_eval.py", "--record", "reports/bench-full-eval.md"])
+    rows = [{"part": "Table VI", "commands": ["kitti-lang sweep --jobs 2"], "wall_s": 400.0, "cpu_s": 700.0, "load": 1.5},
+            {"part": "Tables IV/V", "commands": ["kitti-lang benchmark --jobs 2"], "wall_s": 338.0, "cpu_s": 600.0,
+             "load": 2.25}]
+    a = SimpleNamespace(jobs=2, executor="local", profiles="", quick=False)
+    bench_full_eval.record(tmp_path / "bench-full-eval.md", "the output", "2026-12-17 13:00 UTC", a, rows, True)
+    text = write_summary(tmp_path).read_text()
+    assert "## Full-evaluation time — [bench-full-eval.md](bench-full-eval.md)" in text
+    assert "**12.3 min** on" in text and "load average 1.5-2.2" in text and "target <= 10 min: **NOT met**" in text
+    assert "| Tables IV/V | 338.0 | 600.0 | 2.2 |" in text and "Quick run" not in text
+    (tmp_path / "bench-full-eval.json").write_text("{")
+    assert "bench-full-eval.json cannot be read" in write_summary(tmp_path).read_text()
+
+
 def test_portable_paths():
     from kitti_lang.config import cache_dir
 

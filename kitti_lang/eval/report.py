@@ -242,6 +242,7 @@ def write_summary(reports: Path) -> Path:
                 cells = [f"{int(g[g['turns'] == t]['success'].sum())}/{int((g['turns'] == t).sum())}" for t in (1, 2, 3)]
                 lines.append(f"| {town} | {model} | " + " | ".join(cells) + f" | [{link}]({link}) |")
         lines += ["", caption(seeded_towns), ""]
+    lines += _full_eval_time(reports)
     for name, title in (("nle.md", "Natural Language Encoder"), ("wgn.md", "Waypoint networks"),
                         ("selection.md", "Selection on validation worlds")):
         if (reports / name).is_file():
@@ -249,6 +250,33 @@ def write_summary(reports: Path) -> Path:
     from kitti_lang.safeio import atomic_write_text
 
     return atomic_write_text(reports / "summary.md", "\n".join(lines) + "\n")
+
+
+def _full_eval_time(reports: Path) -> list[str]:
+    """The summary's section on the measured full-evaluation time, from the record `benchmarks/bench_full_eval.py
+    --record reports/bench-full-eval.md` writes beside its page (nothing when there is none)."""
+    path = reports / "bench-full-eval.json"
+    if not path.is_file():
+        return []
+    head = "## Full-evaluation time — [bench-full-eval.md](bench-full-eval.md)"
+    try:
+        r = json.loads(path.read_text())
+        parts, total, target = r["parts"], float(r["total_s"]), float(r["target_s"])
+        loads = [float(p["load"]) for p in parts]
+        verdict = "met" if total <= target else "**NOT met**"
+        text = (f"Table VI on 00-03 with the three models, Tables IV/V and the unseen-seed towns, one command after "
+                f"the other: **{total / 60:.1f} min** on {r['cpus']} CPUs (`--jobs {r['jobs']}`, executor "
+                f"{r['executor']}, profiles {r['profiles']}; load average {min(loads):.1f}-{max(loads):.1f}, the "
+                f"machine shared; cache warm: {'yes' if r['cache_warm'] else 'no'}), measured by `{r['command']}` "
+                f"at commit `{r['commit']}`, started {r['started']}; target <= {target / 60:.0f} min: {verdict}.")
+        if r.get("quick"):
+            text += " **Quick run: not the full evaluation.**"
+        rows = ["| part | wall s | CPU s | load |", "|---|---|---|---|"]
+        rows += [f"| {p['part']} | {float(p['wall_s']):.1f} | {float(p['cpu_s']):.1f} | {float(p['load']):.1f} |"
+                 for p in parts]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        return [head, "", f"_{path.name} cannot be read ({type(e).__name__}: {e}); rerun the benchmark._", ""]
+    return [head, "", text, "", *rows, ""]
 
 
 def axes_markdown(summary, command: str, settings: dict, sources: dict, notes: dict | None = None) -> str:
