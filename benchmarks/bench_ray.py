@@ -6,14 +6,17 @@ With --twins, also the build time of every twin 00-21 (every 10th frame, from an
     python benchmarks/bench_ray.py --seqs 04 --quick    # a small sweep (angles 0,30; one lateral offset)
     python benchmarks/bench_ray.py --twins              # only the twin build times (00-21)
     python benchmarks/bench_ray.py --record reports/bench-ray.md   # also write the output there, with the commit
+    python benchmarks/bench_ray.py --runs jobs2,ray2 --repeat 2   # only the target's pair, alternating, twice
 
 
 Every sweep run is the real command (`kitti-lang sweep ...`) in a fresh process, timed from outside, so Ray's
 start-up and the workers' imports are counted as a user sees them; the worlds and map databases are in the
-cache before the first run (a warm-up run builds them), so every run does the same work. The table6.csv files
-of all runs are compared byte for byte. The profile runs the same jobs in this process, one by one, to get the
-serial part (loading the worlds and databases, writing the report) and each job's time; the extrapolation puts
-those jobs on N machines x C cores in the order run_jobs hands them out (each job to the first free core).
+cache before the first run (a warm-up builds them: the sweep's own `prepare` in this process), so every run
+does the same work. The table6.csv files of all runs are compared byte for byte. `--runs` picks some of the
+four runs and `--repeat N` runs them N times, alternating (a shared machine's load drifts; the verdict uses
+the median of each). With all four runs, the profile runs the same jobs in this process, one by one, to get
+the serial part (loading the worlds and databases, writing the report) and each job's time; the extrapolation
+puts those jobs on N machines x C cores in the order run_jobs hands them out (each job to the first free core).
 
 The machine may be shared with other work: the load average before each run is printed beside it, and CPU
 seconds (which depend much less on the load) are printed for the twin builds.
@@ -107,43 +110,81 @@ def makespan(times: list[float], slots: int, per_job: float = 0.0) -> float:
     return max(free)
 
 
+RUNS = {"jobs1": ("local --jobs 1", ["--jobs", "1"]), "jobs2": ("local --jobs 2", ["--jobs", "2"]),
+        "ray1": ("ray, 1 worker (--executor ray --jobs 1)", ["--executor", "ray", "--jobs", "1"]),
+        "ray2": ("ray, 2 workers (--executor ray --jobs 2)", ["--executor", "ray", "--jobs", "2"])}
+
+
+def warm_up(a) -> None:
+    """Build the worlds and map databases the sweep reads into the cache (the sweep's own first step)."""
+    from kitti_lang.eval.profiles import parse_profiles, under_profile
+    from kitti_lang.eval.sweep import SweepSettings, prepare
+
+    st = SweepSettings(seqs=a.seqs.split(","), models=a.models.split(","), angles=[float(x) for x in a.angles.split(",")],
+                       lateral=[float(x) for x in a.lateral.split(",")], seeds=a.seeds)
+    with under_profile(parse_profiles("")[0]):  # as `sweep` without --profiles
+        prepare(st, None)
+
+
+def median(xs: list[float]) -> float:
+    xs = sorted(xs)
+    return (xs[(len(xs) - 1) // 2] + xs[len(xs) // 2]) / 2
+
+
 def bench_sweep(a) -> None:
     env = dict(os.environ, PYTHONPATH=str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     out = Path(tempfile.mkdtemp(prefix="bench-ray-"))
     base = cli() + sweep_args(a)
-    print(f"machine: {os.cpu_count()} CPUs; sweep: {' '.join(sweep_args(a))}", flush=True)
+    keys = [k.strip() for k in a.runs.split(",") if k.strip()]
+    bad = [k for k in keys if k not in RUNS]
+    if bad or not keys:
+        sys.exit(f"--runs {a.runs!r}: expected some of {', '.join(RUNS)}")
+    print(f"machine: {os.cpu_count()} CPUs; sweep: {' '.join(sweep_args(a))}; runs {', '.join(keys)} x {a.repeat}",
+          flush=True)
     print("warm-up (builds missing worlds / map databases into the cache) ...", flush=True)
-    timed(base + ["--jobs", "1", "--out", str(out / "warm")], env)
-    runs = [("local --jobs 1", ["--jobs", "1"]), ("local --jobs 2", ["--jobs", "2"]),
-            ("ray, 1 worker (--executor ray --jobs 1)", ["--executor", "ray", "--jobs", "1"]),
-            ("ray, 2 workers (--executor ray --jobs 2)", ["--executor", "ray", "--jobs", "2"])]
+    warm_up(a)
     res, tables = [], []
-    for k, (name, extra) in enumerate(runs):
-        la = load()
-        print(f"run: {name} ...", flush=True)
-        wall, cpu = timed(base + extra + ["--out", str(out / f"run{k}")], env)
-        res.append((name, wall, cpu, la))
-        tables.append((out / f"run{k}" / "table6.csv").read_bytes())
+    for rep in range(a.repeat):
+        for key in keys:
+            name, extra = RUNS[key]
+            la = load()
+            print(f"run: {name} ...", flush=True)
+            k = len(res)
+            wall, cpu = timed(base + extra + ["--out", str(out / f"run{k}")], env)
+            res.append((key, name, wall, cpu, la))
+            tables.append((out / f"run{k}" / "table6.csv").read_bytes())
     identical = [t == tables[0] for t in tables]
     shutil.rmtree(out, ignore_errors=True)
+    med = {k: median([w for kk, _, w, _, _ in res if kk == k]) for k in keys}
+    ref = med.get("jobs2", med[keys[0]])
+
+    print(f"\n{'run':<42} {'wall s':>8} {'CPU s':>8} {'vs --jobs 2':>12} {'table6.csv':>14} {'load':>6}")
+    for (_, name, wall, cpu, la), b in zip(res, identical):
+        print(f"{name:<42} {wall:8.1f} {cpu:8.1f} {100 * (wall / ref - 1):+11.1f}% {'identical' if b else 'DIFFERENT':>14} {la:>6}")
+    if a.repeat > 1:
+        print("median: " + ", ".join(f"{RUNS[k][0]} {med[k]:.1f} s" for k in keys))
+    if "jobs2" in med and "ray2" in med:
+        print(f"\ntarget: ray with 2 workers within 15 % of --jobs 2 (measured {100 * (med['ray2'] / med['jobs2'] - 1):+.1f} %, "
+              f"{med['ray2'] - med['jobs2']:+.1f} s{', medians' if a.repeat > 1 else ''}); identical table6.csv: "
+              f"{'yes' if all(identical) else 'NO'}")
+    else:
+        print(f"\nidentical table6.csv: {'yes' if all(identical) else 'NO'} (the target needs runs jobs2 and ray2)")
+    if set(keys) != set(RUNS):
+        print("(profile and extrapolation: with all four runs only)")
+        return
     print("profile (the same jobs in this process) ...", flush=True)
     la_prof = load()
     prof = profile(a)
     jt = [t for _, t, _ in prof["jobs"]]
     n = len(jt)
-    t1, t2, r1, r2 = (r[1] for r in res)
+    t1, t2, r1, r2 = (med[k] for k in ("jobs1", "jobs2", "ray1", "ray2"))
     serial = prof["prepare"] + prof["report"]
     ray_job = max(0.0, (r1 - t1 - prof["ray_start"] - prof["ray_stop"]) / n)
-
-    print(f"\n{'run':<42} {'wall s':>8} {'CPU s':>8} {'vs --jobs 2':>12} {'table6.csv':>14} {'load':>6}")
-    for (name, wall, cpu, la), b in zip(res, identical):
-        print(f"{name:<42} {wall:8.1f} {cpu:8.1f} {100 * (wall / t2 - 1):+11.1f}% {'identical' if b else 'DIFFERENT':>14} {la:>6}")
-    print(f"\ntarget: ray with 2 workers within 15 % of --jobs 2 (measured {100 * (r2 / t2 - 1):+.1f} %); "
-          f"identical table6.csv: {'yes' if all(identical) else 'NO'}")
     print(f"\nprofile in one process (load {la_prof}): prepare (open worlds, map databases) {prof['prepare']:.1f} s, "
           f"report {prof['report']:.1f} s, {n} jobs {sum(jt):.1f} s (largest {max(jt):.1f} s: "
-          f"{max(prof['jobs'], key=lambda j: j[1])[0]}); Ray start {prof['ray_start']:.1f} s, stop {prof['ray_stop']:.1f} s; "
-          f"Ray overhead per job (ray 1 worker - jobs 1 - start/stop, / jobs) {ray_job:.2f} s")
+          f"{max(prof['jobs'], key=lambda j: j[1])[0]}); Ray start {prof['ray_start']:.1f} s, stop {prof['ray_stop']:.1f} s "
+          f"(in the sweep the start overlaps prepare); Ray overhead per job (ray 1 worker - jobs 1 - start/stop, / jobs) "
+          f"{ray_job:.2f} s")
     print("jobs: " + ", ".join(f"{k} {t:.1f} s ({r} rows)" for k, t, r in prof["jobs"]))
     fixed = t1 - serial - sum(jt)  # process start-up and imports of the command itself
     print(f"\nextrapolation on paper for N machines x 2 cores (Ray, a shared cache folder): serial part = command "
@@ -191,6 +232,8 @@ def main() -> None:
     ap.add_argument("--lateral", default="0,-1.5,1.5")
     ap.add_argument("--seeds", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="angles 0,30 and one lateral offset")
+    ap.add_argument("--runs", default=",".join(RUNS), help="which runs, of " + ", ".join(RUNS))
+    ap.add_argument("--repeat", type=int, default=1, help="run them this many times, alternating (medians)")
     ap.add_argument("--twins", action="store_true", help="only the twin build times")
     ap.add_argument("--twin-seqs", default="all", help="with --twins: which twins (default all, 00-21)")
     ap.add_argument("--record", default=None, help="also write the output (a markdown page naming the command, "

@@ -4,7 +4,8 @@ The jobs are the same jobs as with local worker processes: every job carries its
 from its inputs alone, so the results (returned in job order) are byte-identical to ``--jobs 1``.
 
 - ``address=None``: start a private Ray instance on this machine (loopback only, no dashboard, ``n_jobs``
-  CPUs) and stop it when the jobs are done, also on an error or Ctrl-C: no process outlives the command.
+  CPUs) and stop it when the jobs are done (inside a :func:`session`: at its end), also on an error or Ctrl-C:
+  no process outlives the command.
 - ``address="auto"`` (a cluster started with ``ray start`` on this machine), ``"HOST:PORT"`` (the head's GCS
   port, default 6379) or ``"ray://HOST:PORT"`` (Ray Client, default port 10001): join that cluster; on leaving
   only this driver disconnects, the cluster keeps running. An address that cannot be reached within
