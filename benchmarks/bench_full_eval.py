@@ -107,9 +107,12 @@ def main() -> None:
             print(f"{r['part']:<58} {r['wall_s']:8.1f} {r['cpu_s']:8.1f} {r['load']:6.1f}")
         print(f"{'full evaluation':<58} {total:8.1f} {sum(r['cpu_s'] for r in rows):8.1f}")
         met = total <= TARGET_S
+        cpu = sum(r["cpu_s"] for r in rows)
         print(f"\ntarget: full evaluation <= {TARGET_S / 60:.0f} min on 2 cores: measured {total / 60:.1f} min "
               f"({'met' if met else 'NOT met'}{'; quick run, not the full evaluation' if a.quick else ''}; load "
               f"{min(r['load'] for r in rows):.1f}-{max(r['load'] for r in rows):.1f})")
+        print(f"CPU time {cpu:.0f} s: on 2 free cores no less than {cpu / 2 / 60:.1f} min (CPU / 2; the load does not "
+              f"change it much)")
         print("commands (each with --out in a temporary folder):")
         for r in rows:
             for c in r["commands"]:
@@ -136,7 +139,8 @@ def record(path: Path, text: str, started: str, a, rows: list[dict], warm: bool)
     atomic_write_text(path, page)
     rec = {"command": cmd, "commit": commit, "started": started, "cpus": os.cpu_count(), "jobs": a.jobs,
            "executor": a.executor, "profiles": a.profiles or "default", "quick": a.quick, "cache_warm": warm,
-           "total_s": round(total, 1), "target_s": TARGET_S, "parts": rows}
+           "total_s": round(total, 1), "cpu_s": round(sum(r["cpu_s"] for r in rows), 1), "target_s": TARGET_S,
+           "parts": rows}
     atomic_write_text(path.with_suffix(".json"), json.dumps(rec, indent=1) + "\n")
     print(f"recorded in {path} and {path.with_suffix('.json')}")
 

@@ -66,6 +66,7 @@ def test_summary_shows_the_measured_full_evaluation_time(tmp_path, monkeypatch):
     assert "## Full-evaluation time — [bench-full-eval.md](bench-full-eval.md)" in text
     assert "**12.3 min** on" in text and "load average 1.5-2.2" in text and "target <= 10 min: **NOT met**" in text
     assert "| Tables IV/V | 338.0 | 600.0 | 2.2 |" in text and "Quick run" not in text
+    assert "CPU time 1300 s: on 2 free cores no less than 10.8 min" in text
     (tmp_path / "bench-full-eval.json").write_text("{")
     assert "bench-full-eval.json cannot be read" in write_summary(tmp_path).read_text()
 

@@ -295,6 +295,9 @@ def _full_eval_time(reports: Path) -> list[str]:
                 f"{r['executor']}, profiles {r['profiles']}; load average {min(loads):.1f}-{max(loads):.1f}, the "
                 f"machine shared; cache warm: {'yes' if r['cache_warm'] else 'no'}), measured by `{r['command']}` "
                 f"at commit `{r['commit']}`, started {r['started']}; target <= {target / 60:.0f} min: {verdict}.")
+        if r.get("cpu_s") is not None:
+            text += (f" CPU time {float(r['cpu_s']):.0f} s: on 2 free cores no less than "
+                     f"{float(r['cpu_s']) / 2 / 60:.1f} min.")
         if r.get("quick"):
             text += " **Quick run: not the full evaluation.**"
         rows = ["| part | wall s | CPU s | load |", "|---|---|---|---|"]
