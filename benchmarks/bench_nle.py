@@ -7,8 +7,10 @@ encoder path is timed (normalisation, no-behaviour check, model), after a warm-u
 the process's CPU time are printed: on a shared machine the CPU time is the better estimate. Each row
 is the median of ``--repeat`` passes (and the fastest pass, in brackets).
 
-Greedy decoding of one instruction (or a few) runs the numpy decoder (``model.GreedyOne``); the row
-"greedy (torch)" times the torch decoder on the same one-at-a-time calls, for comparison.
+Greedy decoding of one instruction (or a few) runs the numpy decoder (``model.GreedyOne``), the
+clauses of an instruction side by side (``language/clauses.py``); the row "greedy (torch)" times the
+torch decoder on the same one-at-a-time calls, and "greedy, whole" the numpy decoder reading each
+instruction as one source (no clause split, the encoder before clauses), for comparison.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ def main() -> None:
     greedy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
     greedy_torch = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
     greedy_torch.ONE_BY_ONE_MAX = 0  # always the torch decoder
+    whole = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, clauses=False)
     beam = NaturalLanguageEncoder.load(args.checkpoint, beam=4, threads=args.threads)
     rules = NaturalLanguageEncoder.load(engine="rules")
     cfg = NLETrainConfig(**greedy.meta["config"])
@@ -61,13 +64,14 @@ def main() -> None:
         wall, cpu = [r[0] for r in runs], [r[1] for r in runs]
         return statistics.median(wall), min(wall), statistics.median(cpu), min(cpu)
 
-    for enc in (greedy, greedy_torch, beam):  # warm-up
+    for enc in (greedy, greedy_torch, whole, beam):  # warm-up
         enc.encode_many(texts[:10])
         for t in texts[:10]:
             enc.encode_many([t])
     rows = [
         ("model greedy", "1", repeated(one_by_one, greedy)),
         ("greedy (torch)", "1", repeated(one_by_one, greedy_torch)),
+        ("greedy, whole", "1", repeated(one_by_one, whole)),
         ("model greedy", "all", repeated(batched, greedy)),
         ("model beam 4", "1", repeated(one_by_one, beam)),
         ("model beam 4", "all", repeated(batched, beam)),

@@ -31,10 +31,14 @@ def collate(batch: Sequence[tuple[list[int], list[int]]]):
 
 
 def decode_texts(model: Seq2Seq, vocab: Vocab, texts: Sequence[str], beam: int = 1, batch_size: int = 128):
-    """Raw model output for each text: list of (tokens, Decoded)."""
-    words = [vocab.words(t) for t in texts]
-    order = sorted(range(len(texts)), key=lambda i: len(words[i]))
-    out: list = [None] * len(texts)
+    """Raw model output for each text (the whole text as one source): list of (tokens, Decoded)."""
+    return decode_words(model, vocab, [vocab.words(t) for t in texts], beam, batch_size)
+
+
+def decode_words(model: Seq2Seq, vocab: Vocab, words: Sequence[Sequence[str]], beam: int = 1, batch_size: int = 128):
+    """Raw model output for each normalised word list (:meth:`Vocab.words`): list of (tokens, Decoded)."""
+    order = sorted(range(len(words)), key=lambda i: len(words[i]))
+    out: list = [None] * len(words)
     model.eval()
     for s in range(0, len(order), batch_size):
         idx = order[s : s + batch_size]

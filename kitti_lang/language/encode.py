@@ -103,17 +103,20 @@ class NaturalLanguageEncoder:
     """The NLE: the trained seq2seq model (default) or the rule parser, plus the refusal checks
     (no behaviour, too long) and the model-vs-rules disagreement flag."""
 
-    def __init__(self, model=None, vocab=None, meta: dict | None = None, engine: Engine = "model", beam: int = 1):
+    def __init__(self, model=None, vocab=None, meta: dict | None = None, engine: Engine = "model", beam: int = 1,
+                 clauses: bool = True):
         if engine == "model" and (model is None or vocab is None):
             raise KittiLangError("NaturalLanguageEncoder(engine='model') needs a model; use NaturalLanguageEncoder.load()")
         self.model, self.vocab, self.meta = model, vocab, meta or {}
         self.engine: Engine = engine
         self.beam = beam
+        #: encode clause by clause (:mod:`kitti_lang.language.clauses`); False reads the whole instruction at once
+        self.clauses = clauses
         self._one = None  # numpy greedy decoder for small requests, built on first use
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
-             threads: int = 1) -> "NaturalLanguageEncoder":
+             threads: int = 1, clauses: bool = True) -> "NaturalLanguageEncoder":
         if engine == "rules":
             return cls(engine="rules", beam=beam)
         import torch
@@ -122,7 +125,7 @@ class NaturalLanguageEncoder:
 
         torch.set_num_threads(threads)
         model, vocab, meta = load_checkpoint(checkpoint or default_checkpoint_dir())
-        return cls(model, vocab, meta, engine="model", beam=beam)
+        return cls(model, vocab, meta, engine="model", beam=beam, clauses=clauses)
 
     def encode(self, instruction: str) -> tuple[str, ...]:
         """One instruction -> tokens; raises :class:`NoBehaviourError` or :class:`InstructionTooLongError`."""
@@ -181,17 +184,40 @@ class NaturalLanguageEncoder:
     ONE_BY_ONE_MAX = 8
 
     def _decode(self, texts: list[str]):
-        """-> (tokens, Decoded) per text. Greedy decoding of a few texts uses the numpy decoder (same
-        encodings as the torch one, without torch's per-op overhead); beams and batches use torch."""
-        from kitti_lang.language.decode import decode_texts
+        """-> (tokens, Decoded) per text. With ``clauses`` (the default) each instruction is cut into
+        clauses (:mod:`kitti_lang.language.clauses`), the clauses are decoded side by side and their
+        tokens concatenated; otherwise the whole instruction is one source. Greedy decoding of a few
+        texts uses the numpy decoder (same encodings as the torch one, without torch's per-op
+        overhead); beams and batches use torch."""
+        from kitti_lang.language.clauses import clause_sources, decode_clauses
+        from kitti_lang.language.model import Decoded
+
+        words = [self.vocab.words(t) for t in texts]
+        if not self.clauses:
+            return self._decode_words(words)
+
+        def dec(sources):
+            return [(toks, d.prob) for toks, d in self._decode_words(sources)]
+
+        pre: list = [None] * len(words)
+        if len(words) > self.ONE_BY_ONE_MAX:  # every text's clauses in one batch, then the repairs one by one
+            srcs = [clause_sources(w) for w in words]
+            flat = iter(dec([c for cs in srcs for c in cs]))
+            pre = [[next(flat) for _ in cs] for cs in srcs]
+        out = []
+        for w, first in zip(words, pre):
+            toks, prob = decode_clauses(w, dec, first)
+            out.append((tuple(t for part in toks for t in part), Decoded([], prob, prob)))
+        return out
+
+    def _decode_words(self, words: list[list[str]]):
+        """Normalised word lists -> (tokens, Decoded) each."""
+        from kitti_lang.language.decode import decode_words
         from kitti_lang.language.model import TGT_ITOS, GreedyOne
 
-        if self.beam > 1 or len(texts) > self.ONE_BY_ONE_MAX:
-            return decode_texts(self.model, self.vocab, texts, beam=self.beam)
+        if self.beam > 1 or len(words) > self.ONE_BY_ONE_MAX:
+            return decode_words(self.model, self.vocab, words, beam=self.beam)
         if self._one is None:
             self._one = GreedyOne(self.model)
-        out = []
-        for t in texts:
-            d = self._one.decode(self.vocab.ids(self.vocab.words(t)))
-            out.append((tuple(TGT_ITOS[j] for j in d.ids), d))
-        return out
+        decs = self._one.decode_many([self.vocab.ids(w) for w in words])
+        return [(tuple(TGT_ITOS[j] for j in d.ids), d) for d in decs]

@@ -46,12 +46,23 @@ def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> 
     return score([e.tokens for e in examples], [d[0] for d in dec])
 
 
+#: the stream of :func:`~kitti_lang.language.corpus.fresh_training_examples` that gives the validation
+#: long plans (training uses rounds 1 .. epochs - 1; this one is never trained on)
+VAL_LONG_ROUND = 99991
+
+
 def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
-    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold."""
+    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first two
+    are validation sets (what the encoder's settings were chosen on): the generated validation split and
+    1000 long plans drawn like the training data (training templates, 10-15 tokens)."""
+    from kitti_lang.language.corpus import fresh_training_examples
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
     from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
 
+    val_long = fresh_training_examples(corpus, 1000, VAL_LONG_ROUND, 0.0, 1.0)
     return {
+        "val": [(e.text, e.tokens) for e in corpus["val"]],
+        "val_long_plans": [(e.text, e.tokens) for e in val_long],
         "paper_examples": [(t, tuple(g.split())) for t, g in PAPER_EXAMPLES],
         "test": [(e.text, e.tokens) for e in corpus["test"]],
         "heldout_templates": [(e.text, e.tokens) for e in corpus["heldout"]],
@@ -67,7 +78,8 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
 
 def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dict:
     """Model (through :class:`~kitti_lang.language.encode.NaturalLanguageEncoder`, i.e. with the
-    refusal checks) and rule parser on every split of :func:`evaluation_sets`. The corpus is
+    refusal checks, clause by clause), the same model reading each instruction whole (``model_whole``,
+    the encoder before clauses) and rule parser on every split of :func:`evaluation_sets`. The corpus is
     regenerated from the checkpoint's recorded config (same seed -> same splits)."""
     import torch
 
@@ -77,11 +89,13 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
 
     torch.set_num_threads(threads)
     model_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads)
+    whole_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, clauses=False)
     rules_enc = NaturalLanguageEncoder.load(engine="rules")
     if "config" not in model_enc.meta:
         raise ModelError(f"{checkpoint}: config.json with the training config is missing; cannot regenerate the corpus")
     cfg = NLETrainConfig(**model_enc.meta["config"])
-    out: dict = {"checkpoint": str(checkpoint), "beam": beam, "threads": threads, "splits": {},
+    out: dict = {"checkpoint": str(checkpoint), "beam": beam, "threads": threads, "clauses": model_enc.clauses,
+                 "splits": {},
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
     for name, pairs in evaluation_sets(generate(cfg.corpus)).items():
@@ -93,7 +107,9 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
         if name == "test":
             timing = 1000 * dt / max(len(texts), 1)
         pr = rules_enc.encode_many(texts)
+        pw = whole_enc.encode_many(texts)
         out["splits"][name] = {"model": score(gold, [r.encoding for r in pm]),
+                               "model_whole": score(gold, [r.encoding for r in pw]),
                                "rules": score(gold, [r.encoding for r in pr]),
                                "disagreement": sum(r.disagrees for r in pm) / max(len(pm), 1),
                                "errors": [{"instruction": t, "gold": " ".join(g), "model": r.as_json().get(

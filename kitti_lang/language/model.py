@@ -482,5 +482,128 @@ class GreedyOne:
         return Decoded(out, math.exp(logp), minp)
 
 
+    # ------------------------------------------------------------------ several short sources at once
+    def decode_many(self, sources: list[list[int]], max_len: int = DECODE_STEPS) -> list[Decoded]:
+        """Greedy decoding of several sources (the clauses of an instruction) side by side: one loop over
+        the longest source and the longest encoding instead of one per source, each step a small
+        matrix product instead of mat-vecs. Same encodings as :meth:`decode` up to float rounding."""
+        if len(sources) == 1:
+            return [self.decode(sources[0], max_len)]
+        with _OneBlasThread():
+            return self._decode_many([s or [UNK] for s in sources], max_len)
+
+    def _encode_many(self, sources: list[list[int]]):
+        """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, H), lengths."""
+        B = len(sources)
+        lens = np.array([len(s) for s in sources])
+        S = int(lens.max())
+        ids = np.zeros((B, S), dtype=np.int64)
+        for b, s in enumerate(sources):
+            ids[b, : len(s)] = s
+        ar = np.arange(S)
+        # the backward direction reads each source from its own end: position k of its pass is word L-1-k
+        rev = np.where(ar[None, :] < lens[:, None], lens[:, None] - 1 - ar[None, :], ar[None, :])  # (B, S)
+        live = (ar[:, None] < lens[None, :])[:, :, None]  # (S, B, 1): step k still inside source b
+        x = self.src_emb[ids]  # (B, S, E)
+        h, dirs = self.enc_h, self.dirs
+        n = h * dirs
+        finals = []
+        for w_ih, bias, blk in self.enc_layers:
+            proj = [x @ w + bb for w, bb in zip(w_ih, bias)]  # (B, S, 4h) per direction
+            if dirs == 2:
+                proj[1] = np.take_along_axis(proj[1], rev[:, :, None], axis=1)
+            xp = np.concatenate([p.reshape(B, S, 4, h) for p in proj], axis=3).reshape(B, S, 4 * n)
+            xp = np.ascontiguousarray(xp.transpose(1, 0, 2))  # (S, B, 4n)
+            blk_t = np.ascontiguousarray(blk.T)
+            hs = np.zeros((B, n), dtype=np.float32)
+            cs = np.zeros((B, n), dtype=np.float32)
+            out = np.empty((S, B, n), dtype=np.float32)
+            for k in range(S):
+                g = hs @ blk_t
+                g += xp[k]
+                np.tanh(g, out=g)
+                sig = g[:, : 3 * n]
+                sig *= 0.5
+                sig += 0.5
+                c_new = g[:, n : 2 * n] * cs + g[:, :n] * g[:, 3 * n :]
+                h_new = g[:, 2 * n : 3 * n] * np.tanh(c_new)
+                out[k] = h_new
+                if k + 1 > lens.min():  # some source has ended: keep its final state
+                    np.copyto(cs, c_new, where=live[k])
+                    np.copyto(hs, h_new, where=live[k])
+                else:
+                    cs, hs = c_new, h_new
+            out = out.transpose(1, 0, 2)  # (B, S, n)
+            if dirs == 2:
+                x = np.concatenate([out[:, :, :h], np.take_along_axis(out[:, :, h:], rev[:, :, None], axis=1)], axis=2)
+            else:
+                x = out
+            finals.append((hs.copy(), cs.copy()))
+        return np.ascontiguousarray(x), finals, lens
+
+    def _decode_many(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
+        H = self.H
+        enc, state, lens = self._encode_many(sources)
+        B, S = enc.shape[0], enc.shape[1]
+        keys = enc @ self.W_a  # (B, S, H)
+        last = (lens - 1).astype(np.float32)
+        pos = np.arange(S, dtype=np.float32)[None, :]
+        real = pos < lens[:, None]
+        two_sigma2 = np.float32(2.0 * (self.D / 2.0) ** 2)
+        hs = [h for h, _ in state]
+        cs = [c for _, c in state]
+        feed = np.zeros((B, H), dtype=np.float32)
+        y = np.full(B, BOS, dtype=np.int64)
+        done = np.zeros(B, dtype=bool)
+        outs: list[list[int]] = [[] for _ in range(B)]
+        logp = np.zeros(B)
+        minp = np.ones(B)
+        W_p_t, W_c_t, W_out_t = self.W_p.T, self.W_c.T, self.W_out.T
+        dec_t = [(np.ascontiguousarray(w.T), b) for w, b in self.dec_layers]
+        for t in range(max_len):
+            x = feed
+            for layer, (w_t, b) in enumerate(dec_t):
+                if layer == 0:
+                    g = self.tgt_table[y] + (np.concatenate([feed, hs[0]], 1) if self.feed else hs[0]) @ w_t
+                else:
+                    g = np.concatenate([x, hs[layer]], 1) @ w_t + b
+                tg = np.tanh(g)
+                s = tg[:, : 3 * H] * 0.5 + 0.5
+                cs[layer] = s[:, H : 2 * H] * cs[layer] + s[:, :H] * tg[:, 3 * H :]
+                hs[layer] = s[:, 2 * H :] * np.tanh(cs[layer])
+                x = hs[layer]
+            scores = np.matmul(keys, x[:, :, None])[:, :, 0]  # (B, S)
+            if self.mode == "global":
+                sc = np.where(real, scores, -np.inf)
+                e = np.exp(sc - sc.max(1, keepdims=True))
+                a = e / e.sum(1, keepdims=True)
+            else:
+                if self.mode == "local-p":
+                    p = last / (np.float32(1.0) + np.exp(-(np.tanh(x @ W_p_t) @ self.v_p)))
+                else:
+                    p = np.minimum(np.float32(t), last)
+                d = pos - p[:, None]
+                sc = np.where(real & (np.abs(d) <= self.D), scores, -np.inf)
+                e = np.exp(sc - sc.max(1, keepdims=True))
+                a = (e / e.sum(1, keepdims=True)) * np.exp(-(d * d) / two_sigma2)
+            ctx = np.matmul(a[:, None, :], enc)[:, 0]
+            feed = np.tanh(np.concatenate([ctx, x], 1) @ W_c_t)
+            logits = feed @ W_out_t + self.b_out
+            best = np.argmax(logits[:, EOS:], axis=1) + EOS
+            m = logits.max(1)
+            lp = logits[np.arange(B), best] - m - np.log(np.exp(logits - m[:, None]).sum(1))
+            for b in np.flatnonzero(~done):
+                logp[b] += lp[b]
+                minp[b] = min(minp[b], math.exp(lp[b]))
+                if best[b] == EOS:
+                    done[b] = True
+                else:
+                    outs[b].append(int(best[b]))
+            if done.all():
+                break
+            y = best
+        return [Decoded(o, math.exp(lp_), mp) for o, lp_, mp in zip(outs, logp, minp)]
+
+
 def count_parameters(model: nn.Module) -> int:
     return sum(p.numel() for p in model.parameters())

@@ -127,14 +127,41 @@ class SpellFixer:
         return best
 
 
+#: spelled-out distances: "two hundred", "a hundred and fifty", "fifty" are one number, like "200"
+_TENS = frozenset("twenty thirty forty fifty sixty seventy eighty ninety".split())
+_HUNDREDS = frozenset({"hundred", "thousand"})
+
+
+def spelled_numbers(words: list[str]) -> list[str]:
+    """Spelled-out distances -> ``<num>``, as their digits are: "(a | one .. ten) hundred / thousand
+    (and fifty)", "fifty". Counts ("two", "three") and ordinals are kept: they are junction counts."""
+    out: list[str] = []
+    for w in words:
+        if w in _HUNDREDS:
+            if out and (out[-1] in COUNT_WORDS or out[-1] in ("a", NUM)):
+                out.pop()
+            out.append(NUM)
+        elif w in _TENS:
+            if out[-2:-1] == [NUM] and out[-1] == "and":
+                out.pop()
+                continue  # "a hundred and fifty"
+            if out and out[-1] == NUM:
+                continue
+            out.append(NUM)
+        else:
+            out.append(w)
+    return out
+
+
 def normalise(text: str, fixer: SpellFixer | None = None) -> list[str]:
-    """The word list a parser/model sees: :func:`split_words`, then typo repair against ``fixer``."""
-    words = split_words(text)
+    """The word list the model sees: :func:`split_words`, spelled-out distances as ``<num>``
+    (:func:`spelled_numbers`), then typo repair against ``fixer``."""
+    words = spelled_numbers(split_words(text))
     if fixer is None:
         return words
     out = []
     for w in words:
-        f = fixer.fix(w)
+        f = fixer.fix(w) if w != NUM else w
         out.append(f if f is not None else UNK)
     return out
 

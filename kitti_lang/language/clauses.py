@@ -1,0 +1,260 @@
+"""Cut a normalised instruction into clauses that can be encoded one by one.
+
+A long instruction is a sequence of short directions joined by sequencing words ("then", "and then",
+"after that", "followed by", commas, full stops, ...). The NLE encodes each of these clauses on its own
+and concatenates the tokens: the model then never has to count through a 15-decision plan, and a
+phrasing it has not seen as a whole is often a sequence of clauses it has seen.
+
+A cut is only made where both sides stand alone, i.e. where encoding them separately cannot change the
+meaning under the conventions of :mod:`kitti_lang.language.tokens`:
+
+* the clause before the cut names a side ("left", "right", "lefts", "rights") - a clause that names no
+  side (a travel phrase "drive up to the lights", a straight-through "cross the junction" whose side is
+  given by convention 4, "at the second set of lights") is joined to what follows;
+* the clause after the cut names a side too - one that names none ("and again", "twice", "take the
+  second", "not the first one") is joined to what comes before;
+* the clause after the cut does not refer back: it has no bare ordinal count after a pass or skip
+  ("skip the first left, then take the third left" counts from the start, convention 3), no "one" /
+  "ones" / "set" / "it" standing for a noun named before ("left at the next one"), and does not start a
+  list ("go past the first left and the second left").
+
+The split works on the word list of :func:`kitti_lang.language.text.normalise` (lower case,
+punctuation as words, numerals canonicalised) and never changes a word; the sequencing words at a cut
+are dropped. Encoding a single clause is the same as encoding the whole instruction.
+"""
+
+from __future__ import annotations
+
+from kitti_lang.language.text import COUNT_WORDS, ORDINAL_WORDS
+from kitti_lang.language.tokens import DEFAULT_STRAIGHT_SIDE
+
+#: words that end a clause where they stand (dropped at a cut)
+_CUT_MARKS = frozenset({".", ";", "!", "?", ":", ","})
+#: sequencing words (single or pairs) that start a new clause (dropped at a cut)
+_CUT_WORDS = frozenset({"then", "and", "afterwards", "finally", "lastly", "later"})
+_CUT_PAIRS = frozenset({("followed", "by"), ("after", "that"), ("after", "this"), ("after", "which"),
+                        ("post", "that"), ("from", "there"), ("from", "here")})
+_SIDE_WORDS = frozenset({"left", "right", "lefts", "rights"})
+#: after "right" these make it an adverb ("right away"), not a side
+_NOT_SIDE_AFTER_RIGHT = frozenset({"away", "now", "after", "before", "there", "here", "behind", "ahead", "back"})
+_ORDINAL_COUNTS = frozenset(ORDINAL_WORDS[1:])
+_ORDINALS = _ORDINAL_COUNTS | {"number", "last"}
+_COUNTS = frozenset(COUNT_WORDS[1:]) | {"couple", "twice", "times"}
+_PASSING = frozenset({"skip", "ignore", "pass", "past", "miss", "avoid", "leave", "don't", "not", "through",
+                      "straight", "cross", "without", "by"})
+_BACK_REFERENCE = frozenset({"ones", "set", "sets", "it", "there", "again", "same", "another", "more"})
+#: "one" stands for a noun named before after these ("the next one", "the second one"), else it is a count
+_ONE_AFTER = frozenset({"the", "next", "that", "this", "same", "last"}) | frozenset(ORDINAL_WORDS)
+_LIST_START = frozenset({"the", "a"}) | frozenset(ORDINAL_WORDS)
+_NOUNS = _SIDE_WORDS | frozenset({"junction", "signal", "turn", "turning", "road", "street", "exit", "opening", "way",
+                                  "lane", "side", "hand", "available", "opportunity", "chance"})
+
+
+def names_side(words: list[str]) -> bool:
+    """Whether a clause names a side as a direction (not "right away", "right now")."""
+    for i, w in enumerate(words):
+        if w in _SIDE_WORDS:
+            nxt = words[i + 1] if i + 1 < len(words) else ""
+            prev = words[i - 1] if i else ""
+            if w == "right" and nxt in _NOT_SIDE_AFTER_RIGHT and prev not in ("a", "the", "your", "to", "first", "next"):
+                continue
+            return True
+    return False
+
+
+def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
+    """Cut at every sequencing mark -> (start, end, mark_start) spans: ``words[start:end]`` is the piece,
+    ``words[mark_start:start]`` the marks before it (empty for the first piece)."""
+    out: list[tuple[int, int, int]] = []
+    i, n, start, mark = 0, len(words), 0, 0
+    while i < n:
+        w = words[i]
+        k = 2 if i + 1 < n and (w, words[i + 1]) in _CUT_PAIRS else 1 if w in _CUT_MARKS or w in _CUT_WORDS else 0
+        if k:
+            if i > start:
+                out.append((start, i, mark))
+                mark = i
+            i += k
+            start = i
+            continue
+        i += 1
+    if n > start:
+        out.append((start, n, mark))
+    return out
+
+
+def _elliptical_ordinal(piece: list[str]) -> bool:
+    """An ordinal ("second", "number three") with no noun after it: "turn left at the second", "the third one"."""
+    for i, w in enumerate(piece):
+        if (w in _ORDINAL_COUNTS or w == "next" and i) and not set(piece[i + 1 : i + 4]) & _NOUNS:
+            return True
+    return False
+
+
+def _last_side(words: list[str]) -> str | None:
+    return next((w.rstrip("s") for w in reversed(words) if w in _SIDE_WORDS), None)
+
+
+_STRAIGHT_WORDS = frozenset({"through", "past", "cross", "straight", "pass", "skip", "ignore", "miss", "don't",
+                             "without", "avoid", "leave", "forward"})
+_PLACE_NOUNS = frozenset({"junction", "signal"})
+_TRAVEL_WORDS = frozenset({"until", "till", "to", "reach", "get", "see", "end", "for", "hit", "and"})
+
+
+def straight_only(piece: list[str]) -> bool:
+    """A piece that goes straight through junctions without naming a side ("cross two junctions",
+    "go through the lights", "pass three signals without turning"): its side is the nearest side named
+    after it (convention 4), which :func:`decode_clauses` gives it from the neighbouring clauses."""
+    ws = set(piece)
+    return (not names_side(piece) and bool(ws & _STRAIGHT_WORDS) and bool(ws & _PLACE_NOUNS)
+            and not ws & _TRAVEL_WORDS and not _elliptical_ordinal(piece) and not ws & _BACK_REFERENCE)
+
+
+def _refers_back(piece: list[str], before: list[str]) -> bool:
+    """Whether ``piece`` needs the clause ``before`` to be understood (see the module docstring)."""
+    if set(piece) & _BACK_REFERENCE:
+        return True
+    if any(w == "one" and i and piece[i - 1] in _ONE_AFTER for i, w in enumerate(piece)):
+        return True
+    if not names_side(piece) and set(piece) & _COUNTS and len(piece) <= 3:
+        return True  # "twice", "three times"
+    if set(piece) & _ORDINALS and set(before) & _PASSING and (
+            _elliptical_ordinal(piece) or _last_side(piece) == _last_side(before)):
+        return True  # counted from the start (convention 3): "skip the first left, then take the third left"
+    if piece[0] in _LIST_START and not set(piece) & {"take", "turn", "go", "make", "hang", "at"}:
+        # "... the first left and the second left": a list, unless it is a whole direction
+        return bool(set(before) & _PASSING)
+    return False
+
+
+def split_clauses(words: list[str]) -> list[list[str]]:
+    """Normalised words of an instruction -> its clauses (non-empty word lists, in order); an
+    instruction with no cut is one clause. Joined clauses keep the sequencing words between them;
+    only the words at a cut are dropped."""
+    return [words[s:e] for s, e in clause_spans(words)]
+
+
+def clause_spans(words: list[str]) -> list[tuple[int, int]]:
+    """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
+    two spans are the sequencing words of that cut."""
+    spans = _pieces(words)
+    if len(spans) <= 1:
+        return [(0, len(words))] if words else []
+    clauses: list[tuple[int, int]] = []  # (start, end) into words
+    cs, ce = spans[0][0], spans[0][1]
+    for s, e, _ in spans[1:]:
+        cur, p = words[cs:ce], words[s:e]
+        if names_side(cur) and not _refers_back(p, cur) and (names_side(p) or not _joins_back(p)):
+            clauses.append((cs, ce))  # cut: a sideless p starts a clause that takes the next one's side
+            cs, ce = s, e
+        else:
+            ce = e
+    if clauses and not names_side(words[cs:ce]):  # a sideless last clause belongs to the one before
+        cs = clauses.pop()[0]
+    clauses.append((cs, ce))
+    return clauses
+
+
+def _joins_back(piece: list[str]) -> bool:
+    """A sideless piece that completes the clause before it rather than the one after it: an
+    arrival or filler phrase, or a bare count."""
+    return len(piece) <= 2
+
+
+#: "twice", "three times", "four times in a row": the whole decision is made that many times (convention 9)
+_TIMES = {"twice": 2, "thrice": 3}
+_TIMES_COUNT = {w: i + 1 for i, w in enumerate(COUNT_WORDS)}
+_IN_A_ROW = (("in", "a", "row"), ("one", "after", "the", "other"), ("one", "after", "another"))
+
+
+def repetition(words: list[str]) -> tuple[list[str], int]:
+    """A clause that says its decision N times ("turn left twice", "left three times in a row", "take
+    two lefts one after the other") -> (the clause saying it once, N); other clauses, and clauses
+    that hold a sequencing word (joined ones, where the count may be about one part only) ->
+    (words, 1)."""
+    if len(_pieces(words)) != 1 or any(w in _CUT_MARKS or w in _CUT_WORDS for w in words):
+        return words, 1
+    for i, w in enumerate(words):
+        n, k, repl = 0, 0, []
+        if w in _TIMES:
+            n, k = _TIMES[w], 1
+        elif w in _TIMES_COUNT and i + 1 < len(words) and words[i + 1] == "times":
+            n, k = _TIMES_COUNT[w], 2
+        elif w in _TIMES_COUNT and i + 1 < len(words) and words[i + 1] in ("lefts", "rights") \
+                and not set(words) & _STRAIGHT_WORDS:
+            n, k, repl = _TIMES_COUNT[w], 2, ["a", words[i + 1][:-1]]  # "take two lefts" -> "take a left"
+        if n >= 2 and (repl or names_side(words[:i])):
+            rest = words[i + k :]
+            for tail in _IN_A_ROW:
+                if tuple(rest[: len(tail)]) == tail:
+                    rest = rest[len(tail) :]
+            return words[:i] + repl + rest, n
+    return words, 1
+
+
+def clause_sources(words: list[str]) -> list[list[str]]:
+    """What :func:`decode_clauses` reads first: each clause, without its repetition count."""
+    return [repetition(words[s:e])[0] for s, e in clause_spans(words) or [(0, len(words))]]
+
+
+#: a clause this short that names a side but comes out empty is a bare direction ("then right", "you right")
+_BARE_SIDE_WORDS = 3
+
+
+def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str, ...]], float]:
+    """Encode an instruction clause by clause: ``decode(list of word lists) -> [(tokens, probability)]``
+    reads clauses (all at once, then one by one for the repairs); ``first``: its answer for
+    :func:`clause_sources` when already computed (in a batch with other instructions). A clause that repeats its decision
+    (:func:`repetition`) is read without the count and its tokens repeated. Two repairs read a clause
+    together with the one before it (or, for the first clause, after it), with the sequencing words
+    between them, as the whole instruction would have been read:
+
+    * a short clause that names a side but comes out empty ("... and then right": a bare "right"
+      alone is as often an answer as a direction);
+    * a clause that comes out longer than an encoding may be (a run-away repetition).
+
+    -> the tokens of each (possibly joined) clause, and the product of their probabilities."""
+    from kitti_lang.language.tokens import MAX_ENCODING_LEN
+
+    spans = clause_spans(words) or [(0, len(words))]
+    reps = [repetition(words[s:e]) for s, e in spans]
+    outs = decode([w for w, _ in reps]) if first is None else first
+    toks = [tuple(t) * n for (t, _), (_, n) in zip(outs, reps)]
+    probs = [p for _, p in outs]
+    i = 0
+    while i < len(spans):
+        s, e = spans[i]
+        bad = (not toks[i] and names_side(words[s:e]) and e - s <= _BARE_SIDE_WORDS) or len(toks[i]) > MAX_ENCODING_LEN
+        if bad and len(spans) > 1:
+            j = i - 1 if i > 0 else i + 1  # the neighbour it is read with
+            a, b = min(i, j), max(i, j)
+            joined = (spans[a][0], spans[b][1])
+            (t, p), = decode([words[joined[0] : joined[1]]])
+            spans[a : b + 1] = [joined]
+            toks[a : b + 1] = [tuple(t)]
+            probs[a : b + 1] = [p]
+            i = a + 1
+            continue
+        i += 1
+    toks = _resolve_straight_sides([words[s:e] for s, e in spans], toks)
+    prob = 1.0
+    for p in probs:
+        prob *= p
+    return toks, prob
+
+
+def _resolve_straight_sides(clauses: list[list[str]], toks: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
+    """Convention 4 across clauses: a straight-only clause (:func:`straight_only`) passes its junctions
+    on the side of the nearest decision after it that names one (the first token of the next clause
+    that names a side), else of the nearest one before it, else left."""
+    named = [names_side(c) and bool(t) for c, t in zip(clauses, toks)]
+    out = list(toks)
+    for i, (c, t) in enumerate(zip(clauses, toks)):
+        if not t or not straight_only(c) or not all(x.startswith(("N", "TN")) for x in t):
+            continue
+        after = next((toks[j][0] for j in range(i + 1, len(toks)) if named[j]), None)
+        before = next((toks[j][-1] for j in range(i - 1, -1, -1) if named[j]), None)
+        ref = after or before
+        side = ref[-1] if ref else DEFAULT_STRAIGHT_SIDE
+        out[i] = tuple(x[:-1] + side for x in t)
+    return out
