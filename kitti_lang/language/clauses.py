@@ -5,22 +5,30 @@ A long instruction is a sequence of short directions joined by sequencing words 
 and concatenates the tokens: the model then never has to count through a 15-decision plan, and a
 phrasing it has not seen as a whole is often a sequence of clauses it has seen.
 
-A cut is only made where both sides stand alone, i.e. where encoding them separately cannot change the
-meaning under the conventions of :mod:`kitti_lang.language.tokens`:
+The instruction is first cut at every sequencing mark (punctuation, "then", "and", "followed by",
+"after that", "afterwards", "finally", "lastly", "from there", "post that"); the pieces are then joined
+again wherever reading them apart could change the meaning under the conventions of
+:mod:`kitti_lang.language.tokens`:
 
-* the clause before the cut names a side ("left", "right", "lefts", "rights") - a clause that names no
-  side (a travel phrase "drive up to the lights", a straight-through "cross the junction" whose side is
-  given by convention 4, "at the second set of lights") is joined to what follows;
-* the clause after the cut names a side too - one that names none ("and again", "twice", "take the
-  second", "not the first one") is joined to what comes before;
-* the clause after the cut does not refer back: it has no bare ordinal count after a pass or skip
-  ("skip the first left, then take the third left" counts from the start, convention 3), no "one" /
-  "ones" / "set" / "it" standing for a noun named before ("left at the next one"), and does not start a
-  list ("go past the first left and the second left").
+* a piece that names no side ("left", "right", "lefts", "rights") is joined to the piece after it:
+  a travel phrase ("drive up to the lights, then turn left"), "at the second set of lights, turn
+  right", a straight-through whose side convention 4 takes from what follows ("cross the junction,
+  then turn right"); the last piece of an instruction, if it names no side, is joined to the one before;
+* a piece that refers back is joined to the one before it: one that names no side and is a bare count
+  ("twice") or very short ("and again"), one with "the next one" / "set" / "again" / "another" /
+  "it", one with an ordinal after a pass or skip that is elliptical or about the same side (counted
+  from the start, convention 3: "skip the first left, then take the third left", "go through the
+  first junction and turn left at the second"), and a list of passed turns ("go past the first left
+  and the second left").
 
 The split works on the word list of :func:`kitti_lang.language.text.normalise` (lower case,
 punctuation as words, numerals canonicalised) and never changes a word; the sequencing words at a cut
-are dropped. Encoding a single clause is the same as encoding the whole instruction.
+are dropped. An instruction without a cut is one clause, encoded as before.
+
+:func:`decode_clauses` reads the clauses with the model and puts the tokens together (repetitions,
+two repairs, convention 4 across clauses; see there). Every rule here is about sequencing words,
+sides, counts and ordinals, none about a template of the corpus generator; the rules were chosen on
+the validation splits only (``kitti-lang nle-eval``: ``val``, ``val_long_plans``).
 """
 
 from __future__ import annotations

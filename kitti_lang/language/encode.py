@@ -4,6 +4,9 @@
     nle = NaturalLanguageEncoder.load()             # the checkpoint shipped in the package
     nle.encode("take the second right and then third left")   # ('NR', 'R', 'NL', 'NL', 'L')
 
+The model reads an instruction clause by clause (:mod:`kitti_lang.language.clauses`: cut at
+sequencing words where both sides stand alone, tokens concatenated); ``clauses=False`` reads it whole.
+
 An instruction that names no behaviour is refused (:class:`NoBehaviourError`, or ``error`` set in
 :meth:`encode_many`), never turned into an invented route. It is refused when
 
