@@ -121,3 +121,62 @@ def test_kiss_icp_tracks_a_twin(tmp_path):
     assert travelled > 25
     assert np.linalg.norm(est[39, :3, 3] - gt[39, :3, 3]) < 0.03 * travelled
     assert rep.ate_rmse_m < 0.2
+
+
+def test_a_street_profile_keeps_the_clean_twins_road_network():
+    """The residential street of the KITTI-like profile (wider lanes, the car 1.25 m right of the centre) changes
+    the cross-section, not where the streets are: same junctions, side streets and ids as the clean twin of 08
+    (before, the 0.4 m other centre offset re-drew every side street: 42 junctions instead of 40, and annotated
+    routes such as 08-r03 named junctions that the KITTI-like twin did not have)."""
+    from kitti_lang.replay.annotations import load_annotations
+    from kitti_lang.replay.drivable import check_annotations
+
+    V = _velo2world("08")
+    clean = twin_road_graph(V, TwinSettings(), 0, {})
+    street = TwinSettings(lane_width=3.75, ego_offset=1.25, parking_share=0.95, sidewalk=(1.2, 2.0))
+    g = twin_road_graph(V, street, 0, {})
+    assert g.nodes.keys() == clean.nodes.keys() and g.junction_ids() == clean.junction_ids()
+    assert all((r.u, r.v, r.kind) == (clean.roads[k].u, clean.roads[k].v, clean.roads[k].kind) for k, r in g.roads.items())
+    moved = [math.hypot(n.x - clean.nodes[k].x, n.y - clean.nodes[k].y) for k, n in g.nodes.items()]
+    assert max(moved) <= 0.375 + 1e-6
+    xy = V[:, :2, 3]
+    # the car drives the profile's offset right of the (moved) centreline, as before
+    assert np.median(g.nearest_road(xy).offset) == pytest.approx(-1.25, abs=0.1)
+    assert np.median(clean.nearest_road(xy).offset) == pytest.approx(-1.625, abs=0.1)
+    assert [r.lane_width for r in g.roads.values()] == [3.75] * len(g.roads)
+    assert check_annotations(load_annotations("08"), xy, g) == []
+
+
+def test_one_point_ground_height_is_bit_for_bit_the_array_height():
+    # GroundModel.height_at (the scenery layers' one-point lookups) must give the bytes of height(): the twins'
+    # worlds, and so every cached twin, depend on it
+    from kitti_lang.synth.scenery import GroundModel
+
+    rng = np.random.default_rng(5)
+    g = GroundModel(-37.3, 12.9, 4.0, rng.normal(0, 3, (40, 60)))
+    pts = np.r_[rng.uniform([-60, 0], [260, 190], (2000, 2)),  # inside, and beyond every edge (clamped)
+                [[-37.3, 12.9], [-37.3 + 4.0 * 59, 12.9 + 4.0 * 39], [1e6, -1e6]]]
+    for p in pts:
+        a, b = g.height_at(p), g.height(p[None])[0]
+        assert a.tobytes() == b.tobytes() and type(a) is type(b)
+    p32 = pts[0].astype(np.float32)  # other dtypes take the array path
+    assert g.height_at(p32).tobytes() == g.height(p32[None])[0].tobytes()
+
+
+def test_graph_builder_samples_follow_road_edits():
+    # samples() keeps each road's resampling while the road keeps its pts array; edits give new arrays
+    from kitti_lang.synth.graphbuild import GraphBuilder
+    from kitti_lang.truth.polyline import resample_polyline
+
+    b = GraphBuilder({"width": 7.0, "lanes": 2, "lane_width": 3.25})
+    u, v, w = b.add_node([0.0, 0.0]), b.add_node([100.0, 0.0]), b.add_node([100.0, 80.0])
+    b.add_road(u, v, [[50.0, 5.0]])
+    b.add_road(v, w, [])
+
+    def fresh():
+        return np.concatenate([resample_polyline(r["pts"], 2.0) for r in b.roads.values()])
+
+    assert np.array_equal(b.samples(2.0)[0], fresh())
+    b.move_node(v, [110.0, 10.0])
+    b.split(0, [30.0, 3.0])
+    assert np.array_equal(b.samples(2.0)[0], fresh())
