@@ -66,6 +66,8 @@ def test_decode_clauses_repeats_and_repairs():
     assert decode_clauses(split_words("turn left twice"), dec) == ([("L", "L")], 0.5)
     # "right" alone comes out empty: read with the clause before it, cut words included
     assert decode_clauses(split_words("turn left then right"), dec)[0] == [("L", "R")]
+    # repeated, it is the next right, repeated
+    assert decode_clauses(split_words("turn left then right twice"), dec)[0] == [("L",), ("R", "R")]
     toks, _ = decode_clauses(split_words("turn left, runaway left"), dec)
     assert toks[-1] != ("L",) * 16
 

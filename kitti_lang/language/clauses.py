@@ -205,6 +205,19 @@ def clause_sources(words: list[str]) -> list[list[str]]:
     return [repetition(words[s:e])[0] for s, e in clause_spans(words) or [(0, len(words))]]
 
 
+_BARE_FILLER = frozenset({"you", "then", "and", "now", "immediately", "again", "go", "turn", "take", "a", "the",
+                          "just", "so", "ok", "okay", "to", "hang", "make", "bear", "veer", "head", "steer"})
+
+
+def _bare_side(words: list[str]) -> str | None:
+    """"right", "then left", "you go right": one side word with nothing else that means something ->
+    "L" / "R"; else None."""
+    rest = [w for w in words if w not in _BARE_FILLER]
+    if len(rest) == 1 and rest[0] in ("left", "right"):
+        return "L" if rest[0] == "left" else "R"
+    return None
+
+
 #: a clause this short that names a side but comes out empty is a bare direction ("then right", "you right")
 _BARE_SIDE_WORDS = 3
 
@@ -213,7 +226,8 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     """Encode an instruction clause by clause: ``decode(list of word lists) -> [(tokens, probability)]``
     reads clauses (all at once, then one by one for the repairs); ``first``: its answer for
     :func:`clause_sources` when already computed (in a batch with other instructions). A clause that repeats its decision
-    (:func:`repetition`) is read without the count and its tokens repeated. Two repairs read a clause
+    (:func:`repetition`) is read without the count and its tokens repeated. A repeated bare direction
+("then right twice") that the model reads as nothing is the next turn to that side, repeated. Two repairs read a clause
     together with the one before it (or, for the first clause, after it), with the sequencing words
     between them, as the whole instruction would have been read:
 
@@ -229,6 +243,10 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     outs = decode([w for w, _ in reps]) if first is None else first
     toks = [tuple(t) * n for (t, _), (_, n) in zip(outs, reps)]
     probs = [p for _, p in outs]
+    for i, ((s, e), (src, n)) in enumerate(zip(spans, reps)):
+        side = _bare_side(src)
+        if not toks[i] and side is not None and n > 1:  # "right twice": the next right, twice
+            toks[i] = (side,) * n
     i = 0
     while i < len(spans):
         s, e = spans[i]
