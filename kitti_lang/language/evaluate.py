@@ -85,7 +85,7 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
 
     from kitti_lang.language.encode import NaturalLanguageEncoder
     from kitti_lang.language.settings import NLETrainConfig
-    from kitti_lang.provenance import git_commit
+    from kitti_lang.provenance import git_commit, portable_path
 
     torch.set_num_threads(threads)
     model_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads)
@@ -94,7 +94,7 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
     if "config" not in model_enc.meta:
         raise ModelError(f"{checkpoint}: config.json with the training config is missing; cannot regenerate the corpus")
     cfg = NLETrainConfig(**model_enc.meta["config"])
-    out: dict = {"checkpoint": str(checkpoint), "beam": beam, "threads": threads, "clauses": model_enc.clauses,
+    out: dict = {"checkpoint": portable_path(checkpoint), "beam": beam, "threads": threads, "clauses": model_enc.clauses,
                  "splits": {},
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
