@@ -29,7 +29,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from bench_ray import REPO, _Tee, _ray_version, cli, load, timed
+from _tee import Tee
+from bench_ray import REPO, _ray_version, cli, load, timed
 
 TARGET_S = 600.0
 UNSEEN_SEEDS = (7, 11, 23, 31, 42)
@@ -81,7 +82,7 @@ def main() -> None:
         from kitti_lang.safeio import check_output_file
 
         check_output_file(Path(a.record), "--record", (".md",))  # before the runs
-    tee = _Tee(sys.stdout)
+    tee = Tee(sys.stdout)
     sys.stdout = tee
     started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     env = dict(os.environ, PYTHONPATH=str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", ""))

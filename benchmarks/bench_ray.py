@@ -34,6 +34,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from _tee import Tee
+
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
@@ -245,7 +247,7 @@ def main() -> None:
         from kitti_lang.safeio import check_output_file
 
         check_output_file(Path(a.record), "--record", (".md",))  # before the runs
-    tee = _Tee(sys.stdout)
+    tee = Tee(sys.stdout)
     sys.stdout = tee
     started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     try:
@@ -257,23 +259,6 @@ def main() -> None:
         sys.stdout = tee.out
     if a.record:
         record(Path(a.record), tee.text(), started)
-
-
-class _Tee:
-    """stdout that also keeps what was printed (for --record)."""
-
-    def __init__(self, out):
-        self.out, self._parts = out, []
-
-    def write(self, s):
-        self._parts.append(s)
-        return self.out.write(s)
-
-    def flush(self):
-        self.out.flush()
-
-    def text(self) -> str:
-        return "".join(self._parts)
 
 
 def record(path: Path, text: str, started: str) -> None:

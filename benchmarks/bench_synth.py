@@ -37,6 +37,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from _tee import Tee
+
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
@@ -242,7 +244,7 @@ def main():
         from kitti_lang.safeio import check_output_file
 
         check_output_file(Path(args.record), "--record", (".md",))  # before the runs
-    tee = _Tee(sys.stdout)
+    tee = Tee(sys.stdout)
     sys.stdout = tee
     started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     from kitti_lang.provenance import git_commit
@@ -336,23 +338,6 @@ def _phase_table(builds, jobs: int = 0):
            f"{jobs} processes" if jobs else "one process per core, at most 4")
     print(f"On 2 free cores a build takes at least CPU/2 s (its scans: {how}; imports, graph and world run on one "
           "core); wall time grows with the load beside it.")
-
-
-class _Tee:
-    """stdout that also keeps what was printed (for --record)."""
-
-    def __init__(self, out):
-        self.out, self._parts = out, []
-
-    def write(self, s):
-        self._parts.append(s)
-        return self.out.write(s)
-
-    def flush(self):
-        self.out.flush()
-
-    def text(self) -> str:
-        return "".join(self._parts)
 
 
 def record(path: Path, text: str, started: str, commit: str) -> None:
