@@ -1,4 +1,7 @@
 # Route annotations for KITTI sequence 00: made by `kitti-lang annotate`, then reviewed.
+# 00-r03 was shortened by hand (2026-12-22) to end 25 m after junction 53: its old tail passed junction 55,
+# where the road bears left 33 deg beside a right branch; the KITTI-like twin's graph labels that passage a left
+# turn and the clean one straight on, so no token could name it in both (annotate --check, every profile).
 # Frames index the KITTI sequence; x, y are world coordinates (velodyne frame of frame 0).
 schema: kitti-lang/annotations-1
 seq: '00'
@@ -67,13 +70,12 @@ routes:
   length_m: 232.6
 - id: 00-r03
   start_frame: 1514
-  end_frame: 2000
-  instruction: Turn left at the next junction, then turn left at the third opportunity. That's it.
+  end_frame: 1723
+  instruction: Turn left at the next junction, then go past the next two lefts. That's it.
   encoding:
   - L
   - NL
   - NL
-  - L
   waypoints:
   - frame: 1574
     x: 91.14
@@ -90,18 +92,13 @@ routes:
     y: -100.55
     token: NL
     junction: 53
-  - frame: 1976
-    x: 19.14
-    y: -278.85
-    token: L
-    junction: 10
-  - frame: 2000
-    x: 40.76
-    y: -280.3
+  - frame: 1723
+    x: 51.54
+    y: -117.34
     token: null
     junction: null
-  turns: 2
-  length_m: 373.5
+  turns: 1
+  length_m: 170.4
 - id: 00-r04
   start_frame: 3451
   end_frame: 4004

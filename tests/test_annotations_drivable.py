@@ -82,3 +82,19 @@ def test_annotate_check_cli_passes_the_committed_files_and_fails_a_bad_one(tmp_p
     r = runner.invoke(app, ["annotate", "--check", "--file", str(bad)])
     assert r.exit_code == 1
     assert "the car would turn there" in r.output and "routes drivable as written" in r.output
+
+
+def test_a_route_drivable_in_the_clean_twin_only_is_found_under_the_kitti_profile():
+    # 00-r03 as committed before the per-profile check: after its NL at junction 53 it went on past junction 55,
+    # where the road bears left 33 deg beside a right branch. The clean twin's graph labels that passage straight
+    # on, the KITTI-like twin's (drive roads moved and widened) a left turn: no token names it in both worlds.
+    old = _route("00-r03", 1514, 2000, [
+        Waypoint(frame=1574, x=91.14, y=-3.55, token="L", junction=1),
+        Waypoint(frame=1650, x=85.51, y=-65.57, token="NL", junction=2),
+        Waypoint(frame=1693, x=65.05, y=-100.55, token="NL", junction=53),
+        Waypoint(frame=1976, x=19.14, y=-278.85, token="L", junction=10),
+        Waypoint(frame=2000, x=40.76, y=-280.3, token=None, junction=None)], turns=2)
+    ann = load_annotations("00").model_copy(update={"routes": [old]})
+    assert check_annotations(ann, profiles=("clean",)) == []
+    problems = [str(p) for p in check_annotations(ann)]
+    assert len(problems) == 1 and "junction 55" in problems[0] and problems[0].endswith("(realism profile kitti)")

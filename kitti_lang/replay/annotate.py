@@ -10,7 +10,7 @@ from pathlib import Path
 from kitti_lang.errors import KittiLangError
 from kitti_lang.replay.annotations import (Annotations, annotations_dir, generate_routes, generate_skip_routes,
                                            load_annotations)
-from kitti_lang.replay.drivable import Problem, check_annotations, check_route, twin_drive
+from kitti_lang.replay.drivable import REPLAY_PROFILES, Problem, check_annotations, check_route, twin_drive
 
 MIN_TURN_ROUTES = 3  # a drive with fewer routes of turns (01 is a motorway) also gets straight routes past junctions
 MAX_SKIP_ROUTES = 6
@@ -42,9 +42,11 @@ def make_annotations(seq: str, seed: int = 0) -> Made:
         routes.sort(key=lambda r: r.start_frame)
     if not routes:
         raise KittiLangError(f"sequence {seq}: no route found along the drive (seed {seed}); nothing written")
+    # drivable as written in every world the routes are replayed in: the twin under each realism profile
+    worlds = [(xy, graph)] + [twin_drive(seq, profile=p) for p in REPLAY_PROFILES if p != "clean"]
     kept, dropped = [], {}
     for r in routes:
-        problems = check_route(r, xy, graph)
+        problems = [p for w_xy, w_graph in worlds for p in check_route(r, w_xy, w_graph)]
         if problems:
             dropped[r.id] = (list(r.encoding), problems)
         else:

@@ -206,22 +206,41 @@ class _Check:
                                              "passes with the corner cut, and no token names that turn"))
 
 
-def twin_drive(seq: str, seed: int = 0):
-    """The ground-truth drive (N, 2, world xy per frame) of KITTI ``seq`` and its twin's road graph, derived from
-    the bundled poses exactly as the twin build derives it (no scans are simulated: about a second)."""
+REPLAY_PROFILES = ("clean", "kitti")  # the realism profiles the twins are replayed under (reports: both rows)
+
+
+def twin_drive(seq: str, seed: int = 0, profile: str = "clean"):
+    """The ground-truth drive (N, 2, world xy per frame) of KITTI ``seq`` and its twin's road graph under realism
+    ``profile``, derived from the bundled poses exactly as the twin build derives it (no scans are simulated:
+    about a second). Every profile has one road network, but the kitti profile moves the drive's roads and widens
+    them, which can change how a passage at a junction between two branches is labelled."""
     from kitti_lang.data.kitti import read_calib, read_poses
     from kitti_lang.frames import cam2world_to_velo2world
     from kitti_lang.synth.build import _bundled
-    from kitti_lang.synth.twin import TwinSettings, twin_road_graph
+    from kitti_lang.synth.profiles import twin_profile
+    from kitti_lang.synth.twin import twin_road_graph
 
     f = _bundled(seq)
     v = cam2world_to_velo2world(read_poses(f["poses"], "ground-truth poses"), read_calib(f["calib"])["Tr"])
-    graph = twin_road_graph(v, TwinSettings(), seed, {"kind": "twin", "seq": seq, "seed": seed})
+    graph = twin_road_graph(v, twin_profile(profile, seq, seed).twin, seed, {"kind": "twin", "seq": seq, "seed": seed})
     return v[:, :2, 3], graph
 
 
-def check_annotations(ann, xy: np.ndarray | None = None, graph=None) -> list[Problem]:
-    """Problems of every route of ``ann`` (an ``Annotations``); the drive and graph of its twin by default."""
-    if xy is None or graph is None:
-        xy, graph = twin_drive(ann.seq)
-    return [p for r in ann.routes for p in check_route(r, xy, graph)]
+def check_annotations(ann, xy: np.ndarray | None = None, graph=None,
+                      profiles: tuple[str, ...] = REPLAY_PROFILES) -> list[Problem]:
+    """Problems of every route of ``ann`` (an ``Annotations``): in ``graph`` along ``xy`` when given, else in the
+    twin's graph under each of ``profiles`` (a route must be drivable as written in every world it is replayed
+    in; a problem found only under some profiles names them)."""
+    if xy is not None and graph is not None:
+        return [p for r in ann.routes for p in check_route(r, xy, graph)]
+    found: dict[tuple, list[str]] = {}
+    for prof in profiles:
+        xy_p, graph_p = twin_drive(ann.seq, profile=prof)
+        for r in ann.routes:
+            for p in check_route(r, xy_p, graph_p):
+                found.setdefault((p.route, p.frames, p.what), []).append(prof)
+    out = []
+    for (rid, frames, what), profs in found.items():
+        where = "" if len(profs) == len(profiles) else f" (realism profile {', '.join(profs)})"
+        out.append(Problem(rid, frames, what + where))
+    return out
