@@ -73,9 +73,12 @@ timed = @echo "== $(1): start $$(date -u +%H:%M) UTC, load $$(cut -d' ' -f1-3 /p
 reports-guard: setup
 	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml Makefile || { echo "error: uncommitted changes under kitti_lang/, annotations/, sequences.yaml, pyproject.toml or Makefile; commit first so every page names a commit that made it"; exit 1; }
 
-# selection.md: the replay settings chosen on validation worlds; then the annotations' drivability check
+# selection.md: the replay settings chosen on validation worlds (each under clean and kitti); then the annotations'
+# drivability check (every route in the twins of both profiles)
+SEL_BASE := 04,08,09,10,town1-seed7,town2-seed7
+SEL_WORLDS := $(subst $(comma),@clean$(comma),$(SEL_BASE))@clean,$(subst $(comma),@kitti$(comma),$(SEL_BASE))@kitti
 reports-selection: reports-guard
-	$(call timed,reports-selection,$(KL) select-replay --worlds 04,08,09,10,town1-seed7,town2-seed7 --variants current$(comma)branch-steps-1$(comma)no-snap --town-routes 6$(comma)3$(comma)2 --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && $(KL) annotate --check)
+	$(call timed,reports-selection,$(KL) select-replay --worlds $(SEL_WORLDS) --variants current$(comma)branch-steps-1$(comma)no-snap$(comma)hold-10 --town-routes 6$(comma)3$(comma)2 --jobs $(JOBS) --out outputs/selection/replay.json --report reports/selection.md && $(KL) annotate --check)
 
 # replay.md: every annotated route of the test twins 00-03, clean and KITTI-like
 reports-replay: reports-guard

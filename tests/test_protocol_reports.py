@@ -265,3 +265,15 @@ def test_a_page_of_several_profiles_is_written_after_each_profile_and_summary_ha
     assert r.exit_code == 0 and (tmp_path / "summary.md").is_file(), r.output
     r = CliRunner().invoke(app, ["summary", "--out", str(tmp_path / "none")])
     assert r.exit_code == 1 and "no such folder of report pages" in r.output
+
+
+def test_selection_page_names_the_profile_of_each_world(tmp_path):
+    from kitti_lang.eval.select_report import write_selection_report
+
+    res = {"worlds": ["04@clean", "04@kitti"], "model": "cnn-d", "town_counts": {"1": 6, "2": 3, "3": 2},
+           "criterion": "most successes", "variants": {"current": "today"}, "table": {"current": {"04@clean": [3, 3],
+           "04@kitti": [2, 3]}}, "totals": {"current": 5}, "chosen": "current", "git_commit": "abc1234",
+           "rows": [{"variant": "current", "world": "04@kitti", "route": "04-r02", "success": False, "failure": "wrong turn"}]}
+    text = write_selection_report(res, tmp_path / "s.md").read_text()
+    assert "rows of each of **clean**, **kitti**" in text
+    assert "| current **(chosen)** | today | 3/3 | 2/3 | 5/6 |" in text and "| current | 04@kitti | 04-r02 | wrong turn |" in text

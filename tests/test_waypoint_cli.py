@@ -69,7 +69,9 @@ def test_selection_paths_refuse_test_worlds(tmp_path):
 
     check_selection_worlds(default_selection_worlds())  # the validation worlds are the default and allowed
     assert set(default_selection_worlds()) >= {"04", "08", "09", "10", "town1-seed7", "town2-seed23"}
-    check_worlds(["04", "08", "09", "10", "town1-seed11"])
+    check_worlds(["04", "08", "09", "10", "town1-seed11", "04@kitti", "town2-seed7@kitti"])
+    with pytest.raises(ConfigError, match="00@kitti is a test world"):
+        check_worlds(["04@kitti", "00@kitti"])
     for bad in ("00", "01", "02", "03", "town2", "town1-seed31", "town2-seed42", "town1-seed2"):
         with pytest.raises(ConfigError, match=f"{bad} is a test world"):
             check_selection_worlds(["09", bad])

@@ -195,6 +195,9 @@ def test_world_caches_of_the_benchmark_and_replay_key_on_the_profile(monkeypatch
         with under_profile(prof):
             assert bench._world("town9")[0] == prof and sr._world("09")[2] == prof
     assert asked == [("town9", "clean"), ("09", "clean"), ("town9", "kitti"), ("09", "kitti")]
+    with under_profile("clean"):  # select-replay's NAME@PROFILE worlds: the named profile, whatever is active
+        assert sr._world("09@kitti")[2] == "kitti" and sr._world("10@clean")[2] == "clean"
+    assert asked[-2:] == [("09", "kitti"), ("10", "clean")]
     bench._world_under.cache_clear()
     sr._world_under.cache_clear()
 

@@ -14,8 +14,9 @@ from kitti_lang.errors import KittiLangError
 
 def select_replay(
     worlds: Optional[str] = typer.Option(None, "--worlds", help="Selection worlds, comma-separated (default: the "
-                                         "validation twins 04, 08, 09, 10 and town1/town2 of the validation seeds). "
-                                         "Test worlds are refused."),
+                                         "validation twins 04, 08, 09, 10 and town1/town2 of the validation seeds); NAME@PROFILE "
+                                         "drives a world under a realism profile (04@kitti, town1-seed7@clean), else "
+                                         "the active profile. Test worlds are refused."),
     variants: Optional[str] = typer.Option(None, "--variants", help="Variants to compare (default: all of "
                                            "kitti_lang/eval/select_replay.py VARIANTS)."),
     model: str = typer.Option("cnn-d", "--model", help="Waypoint network."),
@@ -50,6 +51,9 @@ def select_replay(
     res["command"] = command_line()
     res["git_commit"] = git_commit()
     res["versions"] = versions()
+    from kitti_lang.synth.profiles import resolve_profile_name
+
+    res["profile"] = resolve_profile_name()  # of the worlds named without @PROFILE
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(res, indent=1, default=str))
     if report:

@@ -57,10 +57,13 @@ def variant_settings(name: str, base: ReplaySettings | None = None) -> tuple[Rep
 
 
 def _world(name: str):
-    """(sequence, source, MapDB) of a world under the active realism profile, cached per worker process."""
+    """(sequence, source, MapDB) of a world (``NAME`` or ``NAME@PROFILE``; without a profile: the active realism
+    profile), cached per worker process."""
+    from kitti_lang.config import split_world
     from kitti_lang.synth.profiles import resolve_profile_name
 
-    return _world_under(name, resolve_profile_name())
+    base, prof = split_world(name)
+    return _world_under(base, prof or resolve_profile_name())
 
 
 @lru_cache(maxsize=4)
@@ -78,8 +81,11 @@ def prebuild(worlds, progress=None) -> None:
     from kitti_lang.mapdb import MapDB
     from kitti_lang.sources import open_sequence
 
+    from kitti_lang.config import split_world
+
     for w in worlds:
-        sq, info = open_sequence(w, progress=progress)
+        base, prof = split_world(w)
+        sq, info = open_sequence(base, progress=progress, profile=prof)
         MapDB.for_sequence(sq, info, poses="gt", progress=progress)
 
 
@@ -102,21 +108,23 @@ def _encoder():
 
 
 def world_tasks(name: str, town_counts: dict[int, int], route_seed: int = 0) -> list[tuple[dict, list]]:
-    """(route JSON, drive xy) of the routes driven in world ``name``: a KITTI id's annotated routes, or the
-    benchmark's routes in a town (``town_counts`` routes per number of turns)."""
-    from kitti_lang.config import load_sequences
+    """(route JSON, drive xy) of the routes driven in world ``name`` (``NAME`` or ``NAME@PROFILE``): a KITTI id's
+    annotated routes, or the benchmark's routes in a town (``town_counts`` routes per number of turns), drawn from
+    the town's road graph under that profile."""
+    from kitti_lang.config import load_sequences, split_world
 
-    if name in load_sequences().kitti:
+    base, prof = split_world(name)
+    if base in load_sequences().kitti:
         from kitti_lang.replay.annotations import load_annotations
 
-        return [(r.model_dump(mode="json"), None) for r in load_annotations(name).routes]
+        return [(r.model_dump(mode="json"), None) for r in load_annotations(base).routes]
     from kitti_lang.eval.routes import town_routes
     from kitti_lang.sources import open_sequence
     from kitti_lang.truth import load_road_graph
 
-    sq, _ = open_sequence(name)
+    sq, _ = open_sequence(base, profile=prof)
     graph = load_road_graph(sq)
-    return [(r.model_dump(mode="json"), xy) for r, xy in town_routes(name, graph, seed=route_seed, counts=town_counts)]
+    return [(r.model_dump(mode="json"), xy) for r, xy in town_routes(base, graph, seed=route_seed, counts=town_counts)]
 
 
 def episode_job(job) -> dict:
