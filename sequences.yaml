@@ -85,7 +85,7 @@ streets:
               no_gap_share: 0.7, lot_gap: [2.5, 6.0], park_lot_share: 0.05, hedge_share: 0.95, bush_share: 0.05,
               tree_lined_share: 0.95, tree_spacing: [7.0, 12.0], street_tree_crown: [2.5, 4.2],
               yard_tree_share: 0.3, back_row_share: 0.4, garden_bushes_per_10m: 30.0, garden_bush_size: [1.0, 2.0], hedge_height: [1.2, 2.6],
-              forecourt: 4.0, carriageway_parking_class: 48, parking_bay_share: 0.25}
+              forecourt: 4.0, carriageway_parking_class: 48, parking_bay_share: 0.25, parked_car_shift: [0.0, 0.5]}
   suburban:
     note: wider streets, detached houses behind front yards, some kerbside parking
     twin: {lane_width: 3.5, parking_share: 0.6, sidewalk: [1.8, 3.0]}

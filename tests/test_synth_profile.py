@@ -23,11 +23,12 @@ def _no_profile_env(monkeypatch):
     monkeypatch.delenv("KITTI_LANG_PROFILE", raising=False)
 
 
-def test_clean_cache_keys_are_those_of_synth_1():
-    # the keys of the cached worlds (and so of the networks trained on them) before profiles existed
-    assert twin_key("00", 10, 0, "clean") == "a33c12a74b7c0b1a"
+def test_clean_cache_keys_are_pinned():
+    # the keys of the cached clean worlds: synth-1's were a33c12a74b7c0b1a (twin 00) and 248a2a42c4f109cc (town1);
+    # synth-2 changed only GENERATOR_VERSION for clean (its scans and labels are synth-1's bytes)
+    assert twin_key("00", 10, 0, "clean") == "b48852777dbf4055"
     assert twin_key("00", 10, 0) == twin_key("00", 10, 0, "kitti")  # the twins' default: sequences.yaml twin_profile
-    assert town_key("town1", _town_settings("town1")) == "248a2a42c4f109cc"
+    assert town_key("town1", _town_settings("town1")) == "b41769e75d78a681"
     assert "seed_salt" not in settings_record(ScenerySettings())
     assert settings_record(ScenerySettings(seed_salt=5))["seed_salt"] == 5
 
@@ -187,3 +188,65 @@ def test_mount_pitch_levels_the_sensor_on_the_ground_then_pitches_it():
     assert np.allclose(shift, out[:, 2, 3] - T[:, 2, 3])
     for M in out[:, :3, :3]:
         assert np.allclose(M.T @ M, np.eye(3), atol=1e-9)
+
+
+def _straight_street_world(shift):
+    from kitti_lang.synth.scenery import GroundModel, build_world
+    from kitti_lang.truth.roadgraph import Node, Road, RoadGraph
+
+    nodes = {0: Node(0, 0.0, 0.0, False, False, "end"), 1: Node(1, 120.0, 0.0, False, False, "end")}
+    roads = {1: Road(1, 0, 1, np.linspace([0, 0], [120, 0], 13), width=7.0, lanes=2, lane_width=3.5, parking=(True, True),
+                     sidewalk=2.0)}
+    st = ScenerySettings(parking_occupancy=1.0, parked_car_shift=shift)
+    return build_world(RoadGraph(nodes, roads), GroundModel(-200, -200, 10.0, np.zeros((41, 41))), st, 3)
+
+
+def _car_offsets(world) -> np.ndarray:
+    from kitti_lang.synth.scenery import CAR
+
+    m = world.objects[CAR]
+    return np.array([np.abs(m.V[m.F[m.inst == i]].reshape(-1, 3)[:, 1].mean()) for i in np.unique(m.inst)])
+
+
+def test_parked_car_shift_spreads_cars_towards_the_kerb_with_its_own_draws():
+    from kitti_lang.truth.roadgraph import PARKING_WIDTH
+
+    middle = 7.0 / 2 + PARKING_WIDTH / 2
+    off0, same, shifted = (_straight_street_world(s) for s in (None, (0.0, 0.0), (0.0, 0.5)))
+    assert np.allclose(_car_offsets(off0), middle, atol=0.02)  # clean: every car in the middle of its lane
+    # the shift has its own generator: with a zero range the world is the unshifted one, mesh for mesh
+    for c, m in off0.objects.items():
+        assert np.array_equal(m.V, same.objects[c].V) and np.array_equal(m.F, same.objects[c].F)
+    d = _car_offsets(shifted) - middle
+    assert len(d) > 20 and d.min() > -0.02 and d.max() < 0.52 and d.std() > 0.1 and 0.15 < d.mean() < 0.35
+    # the KITTI-like profile spreads every street's cars; residential streets (00: calibrated on the lateral
+    # clearance of the real drive's parked cars over frames 0-100) towards the kerb
+    assert twin_profile("kitti", "00").scenery.parked_car_shift == (0.0, 0.5)
+    assert twin_profile("kitti", "09").scenery.parked_car_shift == (-0.15, 0.15)
+    assert twin_profile("clean", "00").scenery.parked_car_shift is None
+
+
+def test_kitti_reflectance_real_quantiles_and_specular_cars():
+    from kitti_lang.synth.lidar import KITTI_REFLECTANCE_QUANTILES, KITTI_QUANTILE_P
+    from kitti_lang.synth.scenery import BUILDING, CAR
+
+    world = _box_world()
+    world.objects[CAR] = world.objects.pop(BUILDING)  # the wall across x = 20 m is a car's flank: specular paint
+    world.objects[CAR].inst[:] = 1
+    spec = LidarSpec(**twin_profile("kitti", "00").lidar.model_dump())
+    pk, lk = LidarSimulator(world, spec).scan(np.eye(4), 5)
+    rk = np.linalg.norm(pk[:, :3], axis=1)
+    # non-zero road reflectance follows the real quantiles (with the model's dimming), not a normal of the same mean
+    road = ((lk & 0xFFFF) == 40) & (rk < 15) & (pk[:, 3] > 0)
+    v = pk[road, 3] / (1 - 0.25 / 120 * rk[road])
+    q = np.quantile(v, [0.25, 0.5, 0.75])
+    want = np.interp([0.25, 0.5, 0.75], KITTI_QUANTILE_P, KITTI_REFLECTANCE_QUANTILES[40])
+    assert np.allclose(q, want, atol=0.01)  # a normal (0.246, 0.085) would give a median of 0.246, not 0.273
+    # cars: 32 % zeros where the beam meets the paint square on, more and more at grazing incidence (real 00)
+    car = (lk & 0xFFFF) == CAR
+    cos = pk[:, 0] / rk  # the flank's normal is +x: |cos| of the incidence = x / range
+    square, grazing = car & (cos > 0.97) & (rk < 25), car & (cos < 0.7)
+    assert square.sum() > 500 and grazing.sum() > 500
+    z_square, z_grazing = np.mean(pk[square, 3] == 0), np.mean(pk[grazing, 3] == 0)
+    assert z_square == pytest.approx(0.32, abs=0.04)  # the flat share (and clipped normal) of before gave 0.56
+    assert z_grazing > z_square + 0.06

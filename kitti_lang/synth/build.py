@@ -46,7 +46,10 @@ from kitti_lang.truth.roadgraph import FILE_NAME as ROAD_GRAPH_FILE
 # entry, and every report and network made on them, stays valid. Bumping it changes the clean keys pinned in
 # tests/test_synth_profile.py (synth-1's: a33c12a74b7c0b1a for twin 00), which is the point; say so in the commit.
 # Checked byte-identical, still synth-1: the speed-ups of issues 13/16 (twin 00 and 04, clean and kitti).
-GENERATOR_VERSION = "synth-1"
+# synth-2 (issue 13, KITTI-like sensor and parked cars): the kitti profiles' reflectance drawn from real per-class
+# quantiles, cars' zero reflectance by incidence angle, parked cars spread across their lane; the clean profile's
+# scans and labels are byte-identical to synth-1's (checked on twin 00, frames 0-100), only its keys changed.
+GENERATOR_VERSION = "synth-2"
 # how a profiled twin's road network is derived (in its cache key): "clean" = the clean twin's junctions and
 # side streets, moved to the profile's centre offset (synth/twin.py)
 TWIN_ROAD_NETWORK = "clean"

@@ -41,6 +41,46 @@ KITTI_REFLECTANCE = {40: (0.246, 0.085, 0.104), 44: (0.31, 0.07, 0.006), 48: (0.
                      10: (0.245, 0.194, 0.512), 30: (0.25, 0.12, 0.05), 80: (0.272, 0.143, 0.255),
                      81: (0.308, 0.12, 0.022)}
 KITTI_REFLECTANCE.update({252: KITTI_REFLECTANCE[10], 254: KITTI_REFLECTANCE[30]})
+# reflectance_model "kitti": the non-zero reflectance per class as drawn, by inverse transform of its quantiles at
+# p = 0.005, 0.05, 0.10, ..., 0.95, 0.995 (KITTI_QUANTILE_P), measured on the same real scans (returns within 20 m,
+# each divided by the model's range dimming 1 - 0.25 t / 120): the real per-class distributions are skewed and
+# peaked (sidewalk: IQR 0.073 where a normal of the same std has 0.093), and a normal clipped at 0 adds returns of
+# reflectance 0 that KITTI's zero shares above already count (car: 10 % more). Classes without a table (fewer than
+# 300 real returns: person, sign; unlabelled) keep the normal (mean, std) of KITTI_REFLECTANCE.
+KITTI_QUANTILE_P = (0.005, *(i / 20 for i in range(1, 20)), 0.995)
+KITTI_REFLECTANCE_QUANTILES = {
+    40: (0.030, 0.071, 0.113, 0.165, 0.183, 0.194, 0.212, 0.233, 0.253, 0.263, 0.273, 0.276, 0.284, 0.294, 0.298,
+         0.305, 0.315, 0.326, 0.344, 0.365, 0.445),  # road, 82,248 returns
+    44: (0.051, 0.182, 0.224, 0.256, 0.276, 0.294, 0.297, 0.305, 0.310, 0.316, 0.325, 0.327, 0.335, 0.345, 0.347,
+         0.356, 0.366, 0.375, 0.387, 0.407, 0.513),  # parking, 9,718
+    48: (0.051, 0.175, 0.223, 0.263, 0.281, 0.293, 0.294, 0.303, 0.305, 0.314, 0.323, 0.325, 0.333, 0.340, 0.345,
+         0.354, 0.364, 0.374, 0.385, 0.404, 0.485),  # sidewalk, 73,047
+    60: (0.051, 0.172, 0.225, 0.263, 0.284, 0.303, 0.316, 0.334, 0.347, 0.364, 0.375, 0.394, 0.407, 0.426, 0.456,
+         0.495, 0.532, 0.586, 0.667, 0.727, 0.778),  # lane marking, 2,527
+    72: (0.187, 0.259, 0.292, 0.310, 0.322, 0.334, 0.350, 0.354, 0.364, 0.373, 0.382, 0.393, 0.401, 0.405, 0.422,
+         0.427, 0.444, 0.456, 0.475, 0.509, 0.599),  # terrain, 3,875
+    50: (0.113, 0.255, 0.306, 0.330, 0.350, 0.368, 0.384, 0.398, 0.414, 0.431, 0.449, 0.470, 0.490, 0.511, 0.534,
+         0.563, 0.600, 0.636, 0.674, 0.716, 0.788),  # building, 46,050
+    51: (0.131, 0.167, 0.188, 0.208, 0.219, 0.240, 0.260, 0.271, 0.292, 0.302, 0.313, 0.333, 0.344, 0.354, 0.374,
+         0.386, 0.407, 0.458, 0.501, 0.567, 0.660),  # fence, 511
+    70: (0.122, 0.214, 0.254, 0.278, 0.295, 0.308, 0.324, 0.335, 0.345, 0.356, 0.368, 0.379, 0.390, 0.401, 0.416,
+         0.432, 0.451, 0.472, 0.505, 0.552, 0.719),  # vegetation, 59,658
+    71: (0.155, 0.208, 0.240, 0.271, 0.299, 0.312, 0.327, 0.340, 0.352, 0.365, 0.381, 0.393, 0.406, 0.424, 0.444,
+         0.468, 0.488, 0.521, 0.567, 0.615, 0.701),  # trunk, 1,753
+    10: (0.020, 0.041, 0.071, 0.091, 0.102, 0.132, 0.152, 0.164, 0.183, 0.193, 0.204, 0.224, 0.254, 0.264, 0.275,
+         0.294, 0.305, 0.345, 0.431, 0.761, 1.007),  # car, 4,417
+    80: (0.030, 0.071, 0.101, 0.122, 0.142, 0.162, 0.182, 0.202, 0.217, 0.238, 0.263, 0.283, 0.303, 0.324, 0.344,
+         0.365, 0.390, 0.428, 0.476, 0.573, 0.688),  # pole, 1,152
+}
+KITTI_REFLECTANCE_QUANTILES[252] = KITTI_REFLECTANCE_QUANTILES[10]
+# reflectance_model "kitti": car paint is specular, so a car's share of returns read as 0 grows with the incidence
+# angle (real 00 frames 0-2, 10,393 car returns with a planar neighbourhood, incidence from the PCA normal of the
+# 12 nearest car returns: |cos| < 0.2 78 %, 0.2-0.4 65 %, 0.4-0.6 43 %, 0.6-0.8 39 %, > 0.8 32 %; buildings,
+# vegetation, road and sidewalk show no such trend). It replaces the cars' flat zero share of KITTI_REFLECTANCE
+# (which, applied to the twin's cars, mostly flanks passed at normal incidence, gave 53 % where real has 36 %).
+KITTI_CAR_ZERO_COS = (0.1, 0.3, 0.5, 0.7, 0.9)  # |cos| of the incidence angle, bin centres
+KITTI_CAR_ZERO_SHARE = (0.78, 0.65, 0.43, 0.39, 0.32)
+_SPECULAR = (10, 252)
 _ASPHALT = (40, 44, 60)
 
 
@@ -163,6 +203,14 @@ class LidarSimulator:
         for c, (mu, sd, z0) in KITTI_REFLECTANCE.items():
             self.kref_mean[c], self.kref_std[c], self.kref_zero[c] = mu, sd, z0
         self.kref_mean[0], self.kref_std[0] = 0.3, 0.1
+        # inverse-CDF tables of "kitti" (256 classes x 21 quantiles; rows without a table stay NaN: normal draw)
+        self.kref_q = np.full((256, len(KITTI_QUANTILE_P)), np.nan, np.float32)
+        for c, q in KITTI_REFLECTANCE_QUANTILES.items():
+            self.kref_q[c] = q
+        self.kref_has_q = ~np.isnan(self.kref_q[:, 0])
+        self._q_p = np.asarray(KITTI_QUANTILE_P, np.float32)
+        self._specular = np.zeros(256, bool)
+        self._specular[list(_SPECULAR)] = True
         self._asphalt = np.zeros(256, bool)
         self._asphalt[list(_ASPHALT)] = True
         # noise pools (drawn once from the spec seed); each sweep reads them at offsets drawn from its own key.
@@ -223,7 +271,11 @@ class LidarSimulator:
             np.multiply(np.take(d0[r_], idx), th, out=out[:, r_])
         if self._dz is not None:
             out[:, 2] += np.take(self._dz, idx)
-        out[:, 3] = self._reflectance(cls, th, o3, o4)
+        o6, cos_car = 0, None
+        if sp.reflectance_model == "kitti":
+            o6 = int(rng.integers(0, self._pool_n))
+            cos_car = self._car_incidence(cls, idx, ans)
+        out[:, 3] = self._reflectance(cls, th, o3, o4, o6, cos_car)
         return out, label
 
     def _world_rays(self, ph: int, M: np.ndarray, o: np.ndarray) -> np.ndarray:
@@ -291,20 +343,47 @@ class LidarSimulator:
                 label[sel] |= lut[prim[idx[sel]]] << 16
         return label
 
-    def _reflectance(self, cls, th, o3: int, o4: int) -> np.ndarray:
-        """Reflectance per return: the class's mean and spread, dimmed a little with range (``kitti``: and
-        KITTI's returns of reflectance 0)."""
+    def _car_incidence(self, cls, idx, ans) -> tuple[np.ndarray, np.ndarray] | None:
+        """(returns on cars, |cos| of their incidence angle) from the hit triangle's normal, or None."""
+        sel = np.flatnonzero(np.take(self._specular, cls))
+        if not len(sel):
+            return None
+        gi = idx[sel]
+        nrm = ans["primitive_normals"].numpy()[gi]
+        wd = self._wd
+        c = nrm[:, 0] * np.take(wd[0], gi) + nrm[:, 1] * np.take(wd[1], gi) + nrm[:, 2] * np.take(wd[2], gi)
+        return sel, np.abs(c)
+
+    def _reflectance(self, cls, th, o3: int, o4: int, o6: int = 0, cos_car=None) -> np.ndarray:
+        """Reflectance per return: the class's mean and spread, dimmed a little with range (``kitti``: drawn from
+        the class's real distribution where it has a quantile table, and KITTI's returns of reflectance 0)."""
         sp = self.spec
         m = len(cls)
         if sp.reflectance_model == "kitti":
             r = np.take(self.kref_mean, cls) + np.take(self.kref_std, cls) * self._normal[o3:o3 + m]
+            sel = np.flatnonzero(np.take(self.kref_has_q, cls))
+            if len(sel):  # inverse transform: u in [0, 1) -> linear between the quantiles (flat below / above the ends)
+                u = np.take(self._uniform[o6:o6 + m], sel)
+                r[sel] = self._quantile_draw(np.take(cls, sel), u)
         else:
             r = np.take(self.refl_mean, cls) + np.take(self.refl_std, cls) * self._normal[o3:o3 + m]
         r *= np.float32(1.0) - np.float32(0.25 / sp.max_range) * th
         np.clip(r, 0.0, 0.99, out=r)
         if sp.reflectance_model == "kitti":
             z = np.take(self.kref_zero, cls)
+            if cos_car is not None:  # cars: the zero share of their incidence angle (specular paint)
+                sel, cs = cos_car
+                z[sel] = np.interp(cs, KITTI_CAR_ZERO_COS, KITTI_CAR_ZERO_SHARE).astype(np.float32)
             far = np.where(np.take(self._asphalt, cls), 0.95 * np.clip((th - 24.0) / 14.0, 0, 1), 0.8 * np.clip((th - 30.0) / 60.0, 0, 1))
             z = z + (1 - z) * far.astype(np.float32)
             r[self._uniform[o4:o4 + m] < z] = 0.0
         return r
+
+    def _quantile_draw(self, cls: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Values of the classes' quantile tables at probabilities ``u`` (linear between the table's points)."""
+        p = self._q_p
+        k = np.clip(np.searchsorted(p, u, side="right") - 1, 0, len(p) - 2)
+        p0, p1 = p[k], p[k + 1]
+        f = np.clip((u - p0) / (p1 - p0), 0.0, 1.0).astype(np.float32)
+        q0, q1 = self.kref_q[cls, k], self.kref_q[cls, k + 1]
+        return q0 + (q1 - q0) * f

@@ -77,6 +77,9 @@ KITTI_SCENERY = {
     "moving_pedestrians_per_100m": 0.4,
     "filler_share": 0.5,
     "hedge_segment": 4.0,
+    # parked cars are not lined up: each sits up to 0.15 m either side of its parking lane's middle (a street profile
+    # may move the range towards the kerb: cars parked with their kerb-side wheels on it)
+    "parked_car_shift": (-0.15, 0.15),
 }
 
 # kitti-random: each parameter drawn uniformly from its range per world ("section.field": (low, high))

@@ -59,7 +59,7 @@ _LATER_FIELDS = frozenset({
     "filler_tree_share", "filler_bush_share", "filler_share", "mast_arm_share", "pedestrian_height",
     "forecourt", "forecourt_class", "moving_cars_per_100m", "moving_pedestrians_per_100m", "lot_building_share",
     "carriageway_parking_class", "street_tree_crown", "hedge_segment", "hedge_height", "garden_bushes_per_10m", "garden_bush_size",
-    "mid_roughness", "ground_fit",
+    "mid_roughness", "ground_fit", "parked_car_shift",
 })
 
 
@@ -142,6 +142,9 @@ class ScenerySettings(BaseModel):
     carriageway_parking_class: int = Field(ROAD, description="label of unmarked kerbside parking lanes")
     moving_cars_per_100m: float = Field(0.0, description="moving cars on the far lane (labelled moving-car 252)")
     moving_pedestrians_per_100m: float = Field(0.0, description="walking people on sidewalks (moving-person 254)")
+    parked_car_shift: tuple[float, float] | None = Field(
+        None, description="parked cars: per-car lateral shift (m, + = towards the kerb) from the middle of the parking "
+                          "lane, drawn uniformly from this range with its own generator (None: every car in the middle)")
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -657,7 +660,10 @@ def _parked_cars(pl: _Placer, s: _Street, sgn: float) -> None:
     while sv < s.L - s.cv - 3:
         slot = rng.uniform(*st.parking_slot)
         if rng.random() < st.parking_occupancy:
-            p, yw = s.at(sv + slot / 2, r.width / 2 + PARKING_WIDTH / 2, sgn)
+            off = r.width / 2 + PARKING_WIDTH / 2
+            if st.parked_car_shift is not None:  # its own generator: the scenery's draws stay those of no shift
+                off += float(np.random.default_rng([st.seed_salt, 77, r.id, int(sv * 100)]).uniform(*st.parked_car_shift))
+            p, yw = s.at(sv + slot / 2, off, sgn)
             _car(pl.col, rng, p, pl.z(p), yw + (np.pi if rng.random() < 0.5 else 0.0) + rng.normal(0, 0.03), pl.next_inst(CAR))
         sv += slot
 
