@@ -8,7 +8,8 @@
   driveways between them, street trees as separate crowns, fewer blanket verges; moving cars and people
   (SemanticKITTI's moving classes, which the map database drops). The sensor has the HDL-64E's laser
   elevations as measured on real KITTI 00 scans, the ego car's body as a blind spot, KITTI's reflectance
-  (per class, with its returns of reflectance 0), label noise at class boundaries and a share of unlabelled returns.
+  (per class from its real quantiles, with its returns of reflectance 0; on cars by incidence angle), label noise at
+  class boundaries and a share of unlabelled returns. Parked cars are shifted across their lane, each by its own draw.
 - ``kitti-random``: ``kitti`` with the parameters in :data:`RANDOM_RANGES` drawn per world from a
   generator seeded by the world (town seed, or twin sequence and seed): for training that transfers.
 
