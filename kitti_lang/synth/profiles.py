@@ -8,7 +8,8 @@
   driveways between them, street trees as separate crowns, fewer blanket verges; moving cars and people
   (SemanticKITTI's moving classes, which the map database drops). The sensor has the HDL-64E's laser
   elevations as measured on real KITTI 00 scans, the ego car's body as a blind spot, KITTI's reflectance
-  (per class, with its returns of reflectance 0), label noise at class boundaries and a share of unlabelled returns.
+  (per class from its real quantiles, with its returns of reflectance 0; on cars by incidence angle), label noise at
+  class boundaries and a share of unlabelled returns. Parked cars are shifted across their lane, each by its own draw.
 - ``kitti-random``: ``kitti`` with the parameters in :data:`RANDOM_RANGES` drawn per world from a
   generator seeded by the world (town seed, or twin sequence and seed): for training that transfers.
 
@@ -77,6 +78,9 @@ KITTI_SCENERY = {
     "moving_pedestrians_per_100m": 0.4,
     "filler_share": 0.5,
     "hedge_segment": 4.0,
+    # parked cars are not lined up: each sits up to 0.15 m either side of its parking lane's middle (a street profile
+    # may move the range towards the kerb: cars parked with their kerb-side wheels on it)
+    "parked_car_shift": (-0.15, 0.15),
 }
 
 # kitti-random: each parameter drawn uniformly from its range per world ("section.field": (low, high))
