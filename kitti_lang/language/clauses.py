@@ -42,6 +42,19 @@ _CUT_MARKS = frozenset({".", ";", "!", "?", ":", ","})
 _CUT_WORDS = frozenset({"then", "and", "afterwards", "finally", "lastly", "later"})
 _CUT_PAIRS = frozenset({("followed", "by"), ("after", "that"), ("after", "this"), ("after", "which"),
                         ("post", "that"), ("from", "there"), ("from", "here")})
+#: longer sequencing phrases ("once that's done", "when you've done that"), also dropped at a cut
+_CUT_PHRASES: tuple[tuple[str, ...], ...] = tuple(sorted({
+    (a, b, *rest) for a in ("once", "when", "after") for b, *rest in (
+        ("that's", "done"), ("that", "is", "done"), ("you've", "done", "that"), ("you", "have", "done", "that"),
+        ("done",))} | {("and", "then"), ("after", "that", "you"), ("afterward",), ("subsequently",),
+                       ("and", "next"), ("next", ","), ("now", ",")}, key=len, reverse=True))
+#: "now" / "next" directly before one of these verbs starts a new direction ("now take the left", "go left
+#: next take the second right"); elsewhere they are part of a phrase ("right now", "the next left")
+_DIRECTION_VERBS = frozenset({"take", "turn", "go", "make", "hang", "get", "grab", "bear", "veer", "head", "swing",
+                              "steer", "pick", "do", "drive", "keep", "continue", "pass", "skip", "ignore", "cross",
+                              "carry", "proceed", "stay", "follow", "you", "at", "when", "once"})
+#: discourse fillers: dropped where they stand between a cut and the next clause ("then, um, turn left")
+_LEAD_FILLER = frozenset({"um", "uh", "erm", "hmm", "basically", "yeah", "okay", "ok", "so", "well", "now"})
 _SIDE_WORDS = frozenset({"left", "right", "lefts", "rights"})
 #: after "right" these make it an adverb ("right away"), not a side
 _NOT_SIDE_AFTER_RIGHT = frozenset({"away", "now", "after", "before", "there", "here", "behind", "ahead", "back"})
@@ -76,8 +89,7 @@ def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
     out: list[tuple[int, int, int]] = []
     i, n, start, mark = 0, len(words), 0, 0
     while i < n:
-        w = words[i]
-        k = 2 if i + 1 < n and (w, words[i + 1]) in _CUT_PAIRS else 1 if w in _CUT_MARKS or w in _CUT_WORDS else 0
+        k = _cut_length(words, i, i == start and i > 0)
         if k:
             if i > start:
                 out.append((start, i, mark))
@@ -89,6 +101,26 @@ def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
     if n > start:
         out.append((start, n, mark))
     return out
+
+
+def _cut_length(words: list[str], i: int, after_cut: bool) -> int:
+    """How many words from ``i`` on are sequencing words of a cut (0: none). ``after_cut``: ``i`` is the
+    first word after a cut, where discourse fillers are dropped with it."""
+    w, n = words[i], len(words)
+    for ph in _CUT_PHRASES:
+        if tuple(words[i : i + len(ph)]) == ph:
+            return len(ph)
+    if i + 1 < n and (w, words[i + 1]) in _CUT_PAIRS:
+        return 2
+    if w in _CUT_MARKS or w in _CUT_WORDS:
+        return 1
+    if w in ("now", "next") and i and i + 1 < n and words[i + 1] in _DIRECTION_VERBS:
+        return 1
+    if after_cut and w in _LEAD_FILLER and i + 1 < n:
+        return 1
+    if after_cut and (w, words[i + 1] if i + 1 < n else "") in (("you", "know"), ("i", "mean")):
+        return 2
+    return 0
 
 
 def _elliptical_ordinal(piece: list[str]) -> bool:

@@ -449,7 +449,10 @@ LONG_PLAN_STEPS_WEIGHTS = (16, 24, 32, 20, 8)
 #: long plans (the ``long`` split and part of the training data) have this many tokens
 LONG_PLAN_TOKENS = (10, 15)
 REPEAT_RATE = 0.12  # chance that a first turn is said (and done) again 1-3 more times: "turn left twice"
-PlanKind = Literal["main", "medium", "long"]
+#: "clause" plans: what one clause of a longer instruction says (see :mod:`kitti_lang.language.clauses`):
+#: one decision, sometimes two (a straight-through and the turn after it, a repetition)
+CLAUSE_PLAN_STEPS_WEIGHTS = (82, 18)
+PlanKind = Literal["main", "medium", "long", "clause"]
 
 
 def _sample_step(r: random.Random, turn_weights=(48, 27, 15, 7, 3)) -> Step:
@@ -489,7 +492,7 @@ def _with_repeats(r: random.Random, steps: list[Step]) -> list[Step]:
 def _sample_plan(r: random.Random, kind: PlanKind = "main") -> list[Step]:
     if kind == "long":
         return _sample_long_plan(r)
-    weights = PLAN_STEPS_WEIGHTS if kind == "main" else LONG_PLAN_STEPS_WEIGHTS
+    weights = {"main": PLAN_STEPS_WEIGHTS, "medium": LONG_PLAN_STEPS_WEIGHTS, "clause": CLAUSE_PLAN_STEPS_WEIGHTS}[kind]
     m = r.choices(range(1, len(weights) + 1), weights=weights)[0]
     return _fix_plan(_with_repeats(r, [_sample_step(r) for _ in range(m)]))
 
@@ -854,17 +857,24 @@ def generate(config: CorpusConfig | None = None) -> Corpus:
 
 
 def fresh_training_examples(corpus: Corpus, n: int, round_: int, long_share: float = 0.0,
-                            long_plan_share: float = 0.0) -> list[Example]:
+                            long_plan_share: float = 0.0, clause_share: float = 0.0) -> list[Example]:
     """``n`` new training instructions for training round ``round_`` (>= 1): drawn like the train split
     (training templates and constructions only; ``long_share`` of the plans "medium", with 3-5
-    decisions more often, and ``long_plan_share`` "long", with 10-15 tokens) from their own seeded
-    stream, and never equal (after normalisation) to a text of any evaluated split of ``corpus``, so
-    val / test / held-out / long stay unseen. Same corpus, round and shares -> same examples."""
+    decisions more often, ``long_plan_share`` "long", with 10-15 tokens, and ``clause_share``
+    "clause", one decision or two, as one clause of a longer instruction says them) from their own
+    seeded stream, and never equal (after normalisation) to a text of any evaluated split of
+    ``corpus``, so val / test / held-out / long stay unseen. Same corpus, round and shares -> same
+    examples (with ``clause_share`` 0, the same as before that share existed)."""
+    if long_share + long_plan_share + clause_share > 1 + 1e-9:
+        raise ValueError("the shares of medium, long and clause plans add up to more than 1")
     cfg = corpus.config
     r = random.Random(f"{cfg.seed}/fresh/{round_}")
     seen = {_key(e.text) for split in ("val", "test", "null_eval", *EXTRA_SPLITS) for e in corpus[split]}
     seen |= handwritten_keys()
-    return _make(r, cfg, n, "train", "plain", seen, {"medium": long_share, "long": long_plan_share})
+    kinds = {"medium": long_share, "long": long_plan_share}
+    if clause_share > 0:
+        kinds["clause"] = clause_share
+    return _make(r, cfg, n, "train", "plain", seen, kinds)
 
 
 def handwritten_keys() -> set[str]:

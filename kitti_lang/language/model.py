@@ -322,14 +322,20 @@ def _interleave(parts: list[np.ndarray], hidden: int) -> np.ndarray:
 
 
 class GreedyOne:
-    """Greedy decoding of one instruction in numpy, from a trained :class:`Seq2Seq` (eval mode).
+    """Greedy decoding in numpy, from a trained :class:`Seq2Seq` (eval mode): one instruction, or the
+    clauses of one instruction side by side.
 
-    The same computation as :meth:`Seq2Seq.greedy` for a batch of one, without torch's per-op
-    overhead (which dominates at batch 1: one decoding step is ~40 tiny ops): the LSTM gates are
-    fused into one mat-vec per layer, both encoder directions run in one loop, the attention keys
-    ``enc @ W_a`` are computed once per instruction, and padding masks are not needed. Results equal
-    the torch decoder's up to float rounding (``tests/test_language_model.py`` checks the encodings).
-    The weights are copied: build a new one after the model changes."""
+    The same computation as :meth:`Seq2Seq.greedy`, without torch's per-op overhead (which dominates
+    for a handful of short sources: one decoding step is ~40 tiny ops). Everything that does not depend
+    on the source is computed once, here: the LSTM gates are fused into one matrix per layer (both
+    encoder directions side by side, gate rows reordered so one ``tanh`` gives every activation), the
+    first encoder layer's input projection is a table per source word and the decoder's per target
+    word, and every weight is stored transposed for row-major products. Per call, the attention keys
+    ``enc @ W_a`` are computed once; sources of different lengths run in one loop over the longest one
+    (the padded steps only touch padded positions, which attention never reads; each source's final
+    state is taken at its own last word). Results equal the torch decoder's up to float rounding
+    (``tests/test_language_model.py`` checks the encodings). The weights are copied: build a new one
+    after the model changes."""
 
     def __init__(self, model: Seq2Seq):
         cfg = model.cfg
@@ -338,21 +344,35 @@ class GreedyOne:
         H, L, E = cfg.hidden_size, cfg.num_layers, cfg.embedding_dim
         self.H, self.L = H, L
         f32 = lambda t: np.ascontiguousarray(t.detach().float().numpy(), dtype=np.float32)  # noqa: E731
-        self.src_emb = f32(model.src_emb.weight)
-        # encoder: per layer, input weights (both directions stacked) and block-diagonal recurrent weights
+        src_emb = f32(model.src_emb.weight)
+        # encoder: per layer, the input weights of each direction placed in the fused gate layout
+        # (gate blocks i, f, o, g of n = dirs x h units each, the forward units first), zero elsewhere
         enc, dirs = model.encoder, (2 if cfg.bidirectional_encoder else 1)
         h = enc.hidden_size
-        self.enc_h, self.dirs = h, dirs
+        n = h * dirs
+        self.enc_h, self.dirs, self.n = h, dirs, n
         self.enc_layers = []
         for layer in range(L):
             sfx = [f"_l{layer}", f"_l{layer}_reverse"][:dirs]
             w_ih = [_lstm_rows(getattr(enc, "weight_ih" + x), h) for x in sfx]
             w_hh = [_lstm_rows(getattr(enc, "weight_hh" + x), h) for x in sfx]
-            b = [_lstm_rows(getattr(enc, "bias_ih" + x) + getattr(enc, "bias_hh" + x), h) for x in sfx]
-            blk = np.zeros((4 * h * dirs, h * dirs), dtype=np.float32)
-            rows = _interleave([np.pad(w, ((0, 0), (d * h, (dirs - 1 - d) * h))) for d, w in enumerate(w_hh)], h)
-            blk[:] = rows
-            self.enc_layers.append(([w.T.copy() for w in w_ih], b, blk))
+            bias = [_lstm_rows(getattr(enc, "bias_ih" + x) + getattr(enc, "bias_hh" + x), h) for x in sfx]
+            w_in, b_in = [], []
+            for d in range(dirs):
+                w = np.zeros((4 * n, w_ih[d].shape[1]), dtype=np.float32)
+                b = np.zeros(4 * n, dtype=np.float32)
+                for k in range(4):
+                    w[k * n + d * h : k * n + (d + 1) * h] = w_ih[d][k * h : (k + 1) * h]
+                    b[k * n + d * h : k * n + (d + 1) * h] = bias[d][k * h : (k + 1) * h]
+                w_in.append(np.ascontiguousarray(w.T))
+                b_in.append(b)
+            rec = _interleave([np.pad(w, ((0, 0), (d * h, (dirs - 1 - d) * h))) for d, w in enumerate(w_hh)], h)
+            rec_t = np.ascontiguousarray(rec.T, dtype=np.float32)  # (n, 4n)
+            if layer == 0:  # a table per source word and direction: (V, 4n)
+                tabs = [np.ascontiguousarray(src_emb @ w + b) for w, b in zip(w_in, b_in)]
+                self.enc_layers.append((tabs, None, rec_t))
+            else:
+                self.enc_layers.append((np.ascontiguousarray(np.concatenate(w_in, 1)), sum(b_in), rec_t))
         # decoder: layer 0 input = [target embedding; feed]; the embedding part is a table per target id
         dec = model.decoder
         self.dec_layers = []
@@ -364,245 +384,172 @@ class GreedyOne:
                 self.tgt_table = np.ascontiguousarray(f32(model.tgt_emb.weight) @ w_ih[:, :E].T + b)  # (V, 4H)
                 # with input feeding, layer 0 also reads the previous attentional state (w_ih[:, E:])
                 w0 = np.concatenate([w_ih[:, E:], w_hh], 1) if self.feed else w_hh
-                self.dec_layers.append((np.ascontiguousarray(w0), None))
+                self.dec_layers.append((np.ascontiguousarray(w0.T), None))
             else:
-                self.dec_layers.append((np.ascontiguousarray(np.concatenate([w_ih, w_hh], 1)), b))
+                self.dec_layers.append((np.ascontiguousarray(np.concatenate([w_ih, w_hh], 1).T), b))
         at = model.attn
         self.mode, self.D = at.mode, at.D
         self.W_a = f32(at.W_a.weight)
-        self.W_p = f32(at.W_p.weight)
+        self.W_p_t = np.ascontiguousarray(f32(at.W_p.weight).T)
         self.v_p = f32(at.v_p.weight)[0]
-        self.W_c = f32(at.W_c.weight)  # (H, 2H) on [ctx; h]
-        self.W_out = f32(model.out.weight)
+        self.W_c_t = np.ascontiguousarray(f32(at.W_c.weight).T)  # (2H, H) on [ctx; h]
+        self.W_out_t = np.ascontiguousarray(f32(model.out.weight).T)
         self.b_out = f32(model.out.bias)
-
-    @staticmethod
-    def _cell(gates: np.ndarray, c: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
-        t = np.tanh(gates)
-        s = t[: 3 * n] * 0.5 + 0.5  # i, f, o
-        c = s[n : 2 * n] * c + s[:n] * t[3 * n :]
-        return s[2 * n :] * np.tanh(c), c
-
-    def _encode(self, ids: list[int]):
-        """-> enc (S, H), per-layer final (h, c) of the decoder's initial state."""
-        x = self.src_emb[ids]  # (S, E)
-        S, h, dirs = len(ids), self.enc_h, self.dirs
-        n = h * dirs
-        finals = []
-        for w_ih, b, blk in self.enc_layers:
-            proj = [x @ w + bb for w, bb in zip(w_ih, b)]  # (S, 4h) per direction
-            if dirs == 2:
-                proj[1] = proj[1][::-1]  # the backward direction reads the words from the end
-            xp = np.concatenate([p.reshape(S, 4, h) for p in proj], axis=2).reshape(S, 4 * n)
-            # the cell of _cell, written in place (this loop is half the time of a decode)
-            hs = np.zeros(n, dtype=np.float32)
-            cs = np.zeros(n, dtype=np.float32)
-            out = np.empty((S, n), dtype=np.float32)
-            g = np.empty(4 * n, dtype=np.float32)
-            ig = np.empty(n, dtype=np.float32)
-            sig, gi, gf, go, gg = g[: 3 * n], g[:n], g[n : 2 * n], g[2 * n : 3 * n], g[3 * n :]
-            for k in range(S):
-                np.dot(blk, hs, out=g)
-                g += xp[k]
-                np.tanh(g, out=g)
-                sig *= 0.5
-                sig += 0.5
-                cs *= gf
-                np.multiply(gi, gg, out=ig)
-                cs += ig
-                hs = out[k]
-                np.tanh(cs, out=hs)
-                hs *= go
-            hs = hs.copy()
-            x = np.concatenate([out[:, :h], out[::-1, h:]], axis=1) if dirs == 2 else out
-            finals.append((hs, cs))  # [forward final; backward final] = torch's concatenated state
-        return np.ascontiguousarray(x), finals
+        self.two_sigma2 = np.float32(2.0 * (self.D / 2.0) ** 2)
 
     def decode(self, ids: list[int], max_len: int = DECODE_STEPS) -> Decoded:
         """Source ids of one instruction (no padding) -> the greedy encoding, like Seq2Seq.greedy."""
-        with _OneBlasThread():
-            return self._decode(ids, max_len)
+        return self.decode_many([ids], max_len)[0]
 
-    def _decode(self, ids: list[int], max_len: int) -> Decoded:
-        if not ids:
-            ids = [UNK]
-        H = self.H
-        enc, state = self._encode(ids)
-        S = enc.shape[0]
-        keys = enc @ self.W_a  # scores = (W_a h) . enc_s = h . (enc_s W_a)
-        last = float(S - 1)
-        pos = np.arange(S, dtype=np.float32)
-        two_sigma2 = 2.0 * (self.D / 2.0) ** 2
-        hs = [h for h, _ in state]
-        cs = [c for _, c in state]
-        feed = np.zeros(H, dtype=np.float32)
-        y = BOS
-        out: list[int] = []
-        logp = 0.0
-        minp = 1.0
-        for t in range(max_len):
-            x = feed  # unused for layer 0
-            for layer, (w, b) in enumerate(self.dec_layers):
-                if layer == 0:
-                    g = self.tgt_table[y] + w @ (np.concatenate([feed, hs[0]]) if self.feed else hs[0])
-                else:
-                    g = w @ np.concatenate([x, hs[layer]]) + b
-                hs[layer], cs[layer] = self._cell(g, cs[layer], H)
-                x = hs[layer]
-            # attention over the source (Luong "general" scores; local-p / local-m window with a Gaussian)
-            scores = keys @ x
-            if self.mode == "global":
-                e = np.exp(scores - scores.max())
-                a = e / e.sum()
-                ctx = a @ enc
-            else:
-                if self.mode == "local-p":
-                    p = float(np.float32(last) * (np.float32(1.0) / (np.float32(1.0) + np.exp(
-                        -np.dot(self.v_p, np.tanh(self.W_p @ x))))))
-                else:
-                    p = min(float(t), last)
-                d = pos - np.float32(p)
-                inside = np.flatnonzero(np.abs(d) <= self.D)  # a run of positions, as in torch (float32)
-                lo, hi = int(inside[0]), int(inside[-1]) + 1
-                sc = scores[lo:hi]
-                e = np.exp(sc - sc.max())
-                a = (e / e.sum()) * np.exp(-(d[lo:hi] ** 2) / np.float32(two_sigma2))
-                ctx = a @ enc[lo:hi]
-            feed = np.tanh(self.W_c @ np.concatenate([ctx, x]))
-            logits = self.W_out @ feed + self.b_out
-            best = int(np.argmax(logits[EOS:])) + EOS  # <pad> and <bos> are never predicted
-            m = float(logits.max())
-            lp = float(logits[best]) - m - math.log(float(np.exp(logits - m).sum()))
-            logp += lp
-            minp = min(minp, math.exp(lp))
-            if best == EOS:
-                break
-            out.append(best)
-            y = best
-        return Decoded(out, math.exp(logp), minp)
-
-
-    # ------------------------------------------------------------------ several short sources at once
     def decode_many(self, sources: list[list[int]], max_len: int = DECODE_STEPS) -> list[Decoded]:
         """Greedy decoding of several sources (the clauses of an instruction) side by side: one loop over
-        the longest source and the longest encoding instead of one per source, each step a small
-        matrix product instead of mat-vecs. Same encodings as :meth:`decode` up to float rounding."""
-        if len(sources) == 1:
-            return [self.decode(sources[0], max_len)]
+        the longest source and the longest encoding, each step a small matrix product."""
         with _OneBlasThread():
             return self._decode_many([s or [UNK] for s in sources], max_len)
 
     def _encode_many(self, sources: list[list[int]]):
-        """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, H), lengths."""
+        """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, 1, H), lengths.
+        States are kept as (B, 1, n) so every product is a stack of vector-matrix products (numpy's
+        batched matmul), which for a few rows is 2-3x faster than one small GEMM of OpenBLAS."""
         B = len(sources)
-        lens = np.array([len(s) for s in sources])
+        lens = np.fromiter((len(s) for s in sources), dtype=np.int64, count=B)
         S = int(lens.max())
         ids = np.zeros((B, S), dtype=np.int64)
         for b, s in enumerate(sources):
             ids[b, : len(s)] = s
-        ar = np.arange(S)
-        # the backward direction reads each source from its own end: position k of its pass is word L-1-k
-        rev = np.where(ar[None, :] < lens[:, None], lens[:, None] - 1 - ar[None, :], ar[None, :])  # (B, S)
-        live = (ar[:, None] < lens[None, :])[:, :, None]  # (S, B, 1): step k still inside source b
-        x = self.src_emb[ids]  # (B, S, E)
-        h, dirs = self.enc_h, self.dirs
-        n = h * dirs
+        dirs, h, n = self.dirs, self.enc_h, self.n
+        if dirs == 2:
+            # the backward direction reads each source from its own end: pass step k is word L-1-k
+            ar = np.arange(S)
+            rev = np.where(ar[None, :] < lens[:, None], lens[:, None] - 1 - ar[None, :], ar[None, :])  # (B, S)
+            rev_flat = (rev + (np.arange(B) * S)[:, None]).reshape(-1)
+        last = lens - 1
+        rows = np.arange(B)
         finals = []
-        for w_ih, bias, blk in self.enc_layers:
-            proj = [x @ w + bb for w, bb in zip(w_ih, bias)]  # (B, S, 4h) per direction
-            if dirs == 2:
-                proj[1] = np.take_along_axis(proj[1], rev[:, :, None], axis=1)
-            xp = np.concatenate([p.reshape(B, S, 4, h) for p in proj], axis=3).reshape(B, S, 4 * n)
-            xp = np.ascontiguousarray(xp.transpose(1, 0, 2))  # (S, B, 4n)
-            blk_t = np.ascontiguousarray(blk.T)
-            hs = np.zeros((B, n), dtype=np.float32)
-            cs = np.zeros((B, n), dtype=np.float32)
-            out = np.empty((S, B, n), dtype=np.float32)
+        x = None
+        for layer, (w_in, b_in, rec_t) in enumerate(self.enc_layers):
+            if layer == 0:
+                xp = w_in[0][ids]  # (B, S, 4n)
+                if dirs == 2:
+                    xp = xp + w_in[1][np.take_along_axis(ids, rev, 1)]
+            else:
+                proj = x.reshape(B * S, n) @ w_in  # (B S, dirs 4n)
+                xp = proj[:, : 4 * n] if dirs == 1 else proj[:, : 4 * n] + proj[rev_flat, 4 * n :]
+                xp = (xp + b_in).reshape(B, S, 4 * n)
+            xp = np.ascontiguousarray(xp.transpose(1, 0, 2))[:, :, None, :]  # (S, B, 1, 4n)
+            out = np.zeros((S, B, 1, n), dtype=np.float32)
+            cells = np.zeros((S, B, 1, n), dtype=np.float32)
+            g = np.empty((B, 1, 4 * n), dtype=np.float32)
+            ig = np.empty((B, 1, n), dtype=np.float32)
+            sig, gi, gf, go, gg = (g[:, :, : 3 * n], g[:, :, :n], g[:, :, n : 2 * n], g[:, :, 2 * n : 3 * n],
+                                   g[:, :, 3 * n :])
             for k in range(S):
-                g = hs @ blk_t
-                g += xp[k]
+                if k:
+                    np.matmul(out[k - 1], rec_t, out=g)
+                    g += xp[k]
+                else:  # the initial state is zero
+                    g[:] = xp[0]
                 np.tanh(g, out=g)
-                sig = g[:, : 3 * n]
                 sig *= 0.5
                 sig += 0.5
-                c_new = g[:, n : 2 * n] * cs + g[:, :n] * g[:, 3 * n :]
-                h_new = g[:, 2 * n : 3 * n] * np.tanh(c_new)
-                out[k] = h_new
-                if k + 1 > lens.min():  # some source has ended: keep its final state
-                    np.copyto(cs, c_new, where=live[k])
-                    np.copyto(hs, h_new, where=live[k])
+                cs = cells[k]
+                if k:
+                    np.multiply(gf, cells[k - 1], out=cs)
+                    np.multiply(gi, gg, out=ig)
+                    cs += ig
                 else:
-                    cs, hs = c_new, h_new
-            out = out.transpose(1, 0, 2)  # (B, S, n)
+                    np.multiply(gi, gg, out=cs)
+                hs = out[k]
+                np.tanh(cs, out=hs)
+                hs *= go
+            finals.append((out[last, rows], cells[last, rows]))  # each source's state after its last word
+            o = out[:, :, 0].transpose(1, 0, 2)  # (B, S, n)
             if dirs == 2:
-                x = np.concatenate([out[:, :, :h], np.take_along_axis(out[:, :, h:], rev[:, :, None], axis=1)], axis=2)
+                x = np.concatenate([o[:, :, :h], np.take_along_axis(o[:, :, h:], rev[:, :, None], axis=1)], axis=2)
             else:
-                x = out
-            finals.append((hs.copy(), cs.copy()))
+                x = np.ascontiguousarray(o)
         return np.ascontiguousarray(x), finals, lens
 
     def _decode_many(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
         H = self.H
         enc, state, lens = self._encode_many(sources)
         B, S = enc.shape[0], enc.shape[1]
-        keys = enc @ self.W_a  # (B, S, H)
-        last = (lens - 1).astype(np.float32)
-        pos = np.arange(S, dtype=np.float32)[None, :]
-        real = pos < lens[:, None]
-        two_sigma2 = np.float32(2.0 * (self.D / 2.0) ** 2)
-        hs = [h for h, _ in state]
+        keys_t = np.ascontiguousarray((enc @ self.W_a).transpose(0, 2, 1))  # (B, H, S): scores = h . (enc_s W_a)
+        last = (lens - 1).astype(np.float32)[:, None, None]
+        pos = np.arange(S, dtype=np.float32)[None, None, :]
+        real = pos < lens[:, None, None]  # (B, 1, S)
+        hs = [h for h, _ in state]  # (B, 1, H) each
         cs = [c for _, c in state]
-        feed = np.zeros((B, H), dtype=np.float32)
+        feed = np.zeros((B, 1, H), dtype=np.float32)
+        z = np.empty((B, 1, 2 * H), dtype=np.float32)  # [input; h] of a layer, or [ctx; h] of the attention
         y = np.full(B, BOS, dtype=np.int64)
         done = np.zeros(B, dtype=bool)
-        outs: list[list[int]] = [[] for _ in range(B)]
-        logp = np.zeros(B)
-        minp = np.ones(B)
-        W_p_t, W_c_t, W_out_t = self.W_p.T, self.W_c.T, self.W_out.T
-        dec_t = [(np.ascontiguousarray(w.T), b) for w, b in self.dec_layers]
+        logits_steps = np.empty((max_len, B, len(self.b_out)), dtype=np.float32)
+        local = self.mode != "global"
+        T = 0
         for t in range(max_len):
             x = feed
-            for layer, (w_t, b) in enumerate(dec_t):
+            for layer, (w_t, b) in enumerate(self.dec_layers):
                 if layer == 0:
-                    g = self.tgt_table[y] + (np.concatenate([feed, hs[0]], 1) if self.feed else hs[0]) @ w_t
+                    if self.feed:
+                        z[:, :, :H] = feed
+                        z[:, :, H:] = hs[0]
+                        g = z @ w_t
+                    else:
+                        g = hs[0] @ w_t
+                    g += self.tgt_table[y][:, None, :]
                 else:
-                    g = np.concatenate([x, hs[layer]], 1) @ w_t + b
-                tg = np.tanh(g)
-                s = tg[:, : 3 * H] * 0.5 + 0.5
-                cs[layer] = s[:, H : 2 * H] * cs[layer] + s[:, :H] * tg[:, 3 * H :]
-                hs[layer] = s[:, 2 * H :] * np.tanh(cs[layer])
-                x = hs[layer]
-            scores = np.matmul(keys, x[:, :, None])[:, :, 0]  # (B, S)
-            if self.mode == "global":
-                sc = np.where(real, scores, -np.inf)
-                e = np.exp(sc - sc.max(1, keepdims=True))
-                a = e / e.sum(1, keepdims=True)
-            else:
+                    z[:, :, :H] = x
+                    z[:, :, H:] = hs[layer]
+                    g = z @ w_t
+                    g += b
+                np.tanh(g, out=g)
+                s = g[:, :, : 3 * H]
+                s *= 0.5
+                s += 0.5
+                c = g[:, :, H : 2 * H] * cs[layer]
+                c += g[:, :, :H] * g[:, :, 3 * H :]
+                cs[layer] = c
+                x = hs[layer] = g[:, :, 2 * H : 3 * H] * np.tanh(c)
+            scores = x @ keys_t  # (B, 1, S)
+            if local:
                 if self.mode == "local-p":
-                    p = last / (np.float32(1.0) + np.exp(-(np.tanh(x @ W_p_t) @ self.v_p)))
+                    p = last / (np.float32(1.0) + np.exp(-(np.tanh(x @ self.W_p_t) @ self.v_p)))[:, :, None]
                 else:
                     p = np.minimum(np.float32(t), last)
-                d = pos - p[:, None]
+                d = pos - p
                 sc = np.where(real & (np.abs(d) <= self.D), scores, -np.inf)
-                e = np.exp(sc - sc.max(1, keepdims=True))
-                a = (e / e.sum(1, keepdims=True)) * np.exp(-(d * d) / two_sigma2)
-            ctx = np.matmul(a[:, None, :], enc)[:, 0]
-            feed = np.tanh(np.concatenate([ctx, x], 1) @ W_c_t)
-            logits = feed @ W_out_t + self.b_out
-            best = np.argmax(logits[:, EOS:], axis=1) + EOS
-            m = logits.max(1)
-            lp = logits[np.arange(B), best] - m - np.log(np.exp(logits - m[:, None]).sum(1))
-            for b in np.flatnonzero(~done):
-                logp[b] += lp[b]
-                minp[b] = min(minp[b], math.exp(lp[b]))
-                if best[b] == EOS:
-                    done[b] = True
-                else:
-                    outs[b].append(int(best[b]))
+            else:
+                sc = np.where(real, scores, -np.inf)
+            e = np.exp(sc - sc.max(2, keepdims=True))
+            a = e / e.sum(2, keepdims=True)
+            if local:
+                a *= np.exp(-(d * d) / self.two_sigma2)
+            np.matmul(a, enc, out=z[:, :, :H])
+            z[:, :, H:] = x
+            feed = np.tanh(z @ self.W_c_t)
+            logits = logits_steps[t]
+            np.matmul(feed, self.W_out_t, out=logits[:, None, :])
+            logits += self.b_out
+            y = np.argmax(logits[:, EOS:], axis=1) + EOS  # <pad> and <bos> are never predicted
+            T = t + 1
+            done |= y == EOS
             if done.all():
                 break
-            y = best
-        return [Decoded(o, math.exp(lp_), mp) for o, lp_, mp in zip(outs, logp, minp)]
+        # log-probabilities of the chosen tokens, for the confidence
+        lo = logits_steps[:T]  # (T, B, V)
+        best = np.argmax(lo[:, :, EOS:], axis=2) + EOS
+        m = lo.max(2)
+        lp = np.take_along_axis(lo, best[:, :, None], 2)[:, :, 0] - m - np.log(np.exp(lo - m[:, :, None]).sum(2))
+        outs = []
+        steps = best.T.tolist()
+        lp_t = lp.T.astype(np.float64)
+        for b in range(B):
+            seq = steps[b]
+            k = seq.index(EOS) + 1 if EOS in seq else len(seq)
+            lps = lp_t[b, :k]
+            outs.append(Decoded(seq[: k - 1] if EOS in seq else seq, math.exp(float(lps.sum())), float(np.exp(lps).min())))
+        return outs
 
 
 def count_parameters(model: nn.Module) -> int:

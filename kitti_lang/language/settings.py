@@ -33,6 +33,13 @@ class NLETrainConfig(BaseModel):
                                     "3-5 decisions more often (corpus.LONG_PLAN_STEPS_WEIGHTS)")
     fresh_long_plan_share: float = Field(0.1, ge=0, le=1, description="share of the fresh instructions with "
                                          "10-15 tokens (corpus.LONG_PLAN_TOKENS)")
+    fresh_clause_share: float = Field(0.0, ge=0, le=1, description="share of the fresh instructions that are "
+                                      "one clause: one decision or two, as one clause of a longer instruction says "
+                                      "them (corpus.CLAUSE_PLAN_STEPS_WEIGHTS); the encoder reads instructions "
+                                      "clause by clause (language/clauses.py)")
+    val_clauses: bool = Field(False, description="validate (and choose the kept weights) with the encoder as it is "
+                              "used: clause by clause, with its refusal checks (NaturalLanguageEncoder); False: "
+                              "the bare model reading each validation instruction whole")
     label_smoothing: float = Field(0.0, ge=0, lt=1)
     word_dropout: float = Field(0.1, ge=0, lt=1, description="chance a non-keyword source word becomes <unk>")
     min_word_count: int = Field(2, ge=1)

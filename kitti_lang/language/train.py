@@ -139,7 +139,7 @@ class _Run:
         cfg, corpus = self.config, self.corpus
         if cfg.fresh_data and epoch > 1:
             fresh = fresh_training_examples(corpus, len(corpus["train"]), epoch - 1, cfg.fresh_long_share,
-                                            cfg.fresh_long_plan_share)
+                                            cfg.fresh_long_plan_share, cfg.fresh_clause_share)
             return self.items(fresh + corpus["null_train"])
         return self.items(corpus["train"] + corpus["null_train"])
 
@@ -183,7 +183,7 @@ def _set_learning_rate(run: _Run, epoch: int, clock: _Clock) -> None:
 
 def _after_epoch(run: _Run, epoch: int, loss: float, progress, steps_total: int) -> None:
     """Validate, remember the best weights and the decaying epochs' weights."""
-    val = evaluate_model(run.model, run.vocab, run.corpus["val"][:2500])
+    val = _validate(run, run.corpus["val"][:2500])
     run.history.append({"epoch": epoch, "train_loss": loss, "val_exact_match": val["exact_match"],
                         "elapsed_s": round(time.perf_counter() - run.t0, 1), "cpu_s": round(time.process_time(), 1)})
     if progress:
@@ -196,6 +196,19 @@ def _after_epoch(run: _Run, epoch: int, loss: float, progress, steps_total: int)
         run.tail.append(state)
 
 
+def _validate(run: _Run, examples: Sequence[Example]) -> dict:
+    """Validation exact match: the bare model reading each instruction whole, or (``val_clauses``) the
+    encoder as it is used, clause by clause with its refusal checks."""
+    if not run.config.val_clauses:
+        return evaluate_model(run.model, run.vocab, examples)
+    from kitti_lang.language.encode import NaturalLanguageEncoder
+    from kitti_lang.language.evaluate import score
+
+    run.model.eval()
+    nle = NaturalLanguageEncoder(run.model, run.vocab)
+    return score([e.tokens for e in examples], [r.encoding for r in nle.encode_many([e.text for e in examples])])
+
+
 def _choose_weights(run: _Run) -> str:
     """Load the best epoch's weights, or the average of the decaying epochs when that validates better."""
     chosen = f"epoch {run.best[2]}"
@@ -204,7 +217,7 @@ def _choose_weights(run: _Run) -> str:
         avg = {k: (torch.stack([t[k].float() for t in tail]).mean(0).to(tail[0][k].dtype)
                    if tail[0][k].is_floating_point() else tail[-1][k]) for k in tail[0]}
         run.model.load_state_dict(avg)
-        val_avg = evaluate_model(run.model, run.vocab, run.corpus["val"])["exact_match"]
+        val_avg = _validate(run, run.corpus["val"])["exact_match"]
         run.history.append({"epoch": f"average of last {len(tail)}", "val_exact_match": val_avg})
         if val_avg >= run.best[0]:
             run.best = (val_avg, avg, run.best[2])
