@@ -39,22 +39,25 @@ from kitti_lang.language.tokens import DEFAULT_STRAIGHT_SIDE
 #: words that end a clause where they stand (dropped at a cut)
 _CUT_MARKS = frozenset({".", ";", "!", "?", ":", ","})
 #: sequencing words (single or pairs) that start a new clause (dropped at a cut)
-_CUT_WORDS = frozenset({"then", "and", "afterwards", "finally", "lastly", "later"})
+_CUT_WORDS = frozenset({"then", "and", "afterwards", "afterward", "subsequently", "finally", "lastly", "later"})
 _CUT_PAIRS = frozenset({("followed", "by"), ("after", "that"), ("after", "this"), ("after", "which"),
                         ("post", "that"), ("from", "there"), ("from", "here")})
-#: longer sequencing phrases ("once that's done", "when you've done that"), also dropped at a cut
-_CUT_PHRASES: tuple[tuple[str, ...], ...] = tuple(sorted({
+#: sequencing phrases and discourse fillers at the start of a clause ("once that's done, ...", "um, ...",
+#: "now ..."): not cut at (the join rules below see them as part of the clause), but left out of what
+#: the model reads (:func:`clause_spans` trims them)
+_LEAD_PHRASES: tuple[tuple[str, ...], ...] = tuple(sorted({
     (a, b, *rest) for a in ("once", "when", "after") for b, *rest in (
         ("that's", "done"), ("that", "is", "done"), ("you've", "done", "that"), ("you", "have", "done", "that"),
-        ("done",))} | {("and", "then"), ("after", "that", "you"), ("afterward",), ("subsequently",),
-                       ("and", "next"), ("next", ","), ("now", ",")}, key=len, reverse=True))
+        ("done",))} | {(w,) for w in ("um", "uh", "erm", "hmm", "basically", "yeah", "okay", "ok", "so", "well", "now",
+                                      "next", "and", "then", ",")} | {("you", "know"), ("i", "mean")},
+    key=len, reverse=True))
+_TRAIL_WORDS = frozenset({",", "and", "then", "um", "uh", "erm", "hmm", "so", "yeah", "okay", "ok", "well"})
 #: "now" / "next" directly before one of these verbs starts a new direction ("now take the left", "go left
 #: next take the second right"); elsewhere they are part of a phrase ("right now", "the next left")
 _DIRECTION_VERBS = frozenset({"take", "turn", "go", "make", "hang", "get", "grab", "bear", "veer", "head", "swing",
                               "steer", "pick", "do", "drive", "keep", "continue", "pass", "skip", "ignore", "cross",
-                              "carry", "proceed", "stay", "follow", "you", "at", "when", "once"})
-#: discourse fillers: dropped where they stand between a cut and the next clause ("then, um, turn left")
-_LEAD_FILLER = frozenset({"um", "uh", "erm", "hmm", "basically", "yeah", "okay", "ok", "so", "well", "now"})
+                              "carry", "proceed", "stay", "follow"})
+_DETERMINERS = frozenset({"the", "a", "an", "your", "this", "that", "my", "our"})
 _SIDE_WORDS = frozenset({"left", "right", "lefts", "rights"})
 #: after "right" these make it an adverb ("right away"), not a side
 _NOT_SIDE_AFTER_RIGHT = frozenset({"away", "now", "after", "before", "there", "here", "behind", "ahead", "back"})
@@ -89,7 +92,7 @@ def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
     out: list[tuple[int, int, int]] = []
     i, n, start, mark = 0, len(words), 0, 0
     while i < n:
-        k = _cut_length(words, i, i == start and i > 0)
+        k = _cut_length(words, i)
         if k:
             if i > start:
                 out.append((start, i, mark))
@@ -103,24 +106,29 @@ def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
     return out
 
 
-def _cut_length(words: list[str], i: int, after_cut: bool) -> int:
-    """How many words from ``i`` on are sequencing words of a cut (0: none). ``after_cut``: ``i`` is the
-    first word after a cut, where discourse fillers are dropped with it."""
+def _cut_length(words: list[str], i: int) -> int:
+    """How many words from ``i`` on are sequencing words of a cut (0: none)."""
     w, n = words[i], len(words)
-    for ph in _CUT_PHRASES:
-        if tuple(words[i : i + len(ph)]) == ph:
-            return len(ph)
     if i + 1 < n and (w, words[i + 1]) in _CUT_PAIRS:
         return 2
     if w in _CUT_MARKS or w in _CUT_WORDS:
         return 1
-    if w in ("now", "next") and i and i + 1 < n and words[i + 1] in _DIRECTION_VERBS:
+    if w in ("now", "next") and i and i + 1 < n and words[i + 1] in _DIRECTION_VERBS \
+            and words[i - 1] not in _DETERMINERS:  # not "the next turn"
         return 1
-    if after_cut and w in _LEAD_FILLER and i + 1 < n:
-        return 1
-    if after_cut and (w, words[i + 1] if i + 1 < n else "") in (("you", "know"), ("i", "mean")):
-        return 2
     return 0
+
+
+def _lead_length(words: list[str], s: int, e: int) -> int:
+    """How many words at the start of ``words[s:e]`` are sequencing phrases or fillers (always leaving
+    one word)."""
+    k = s
+    while k < e - 1:
+        ph = next((ph for ph in _LEAD_PHRASES if tuple(words[k : k + len(ph)]) == ph and k + len(ph) < e), None)
+        if ph is None:
+            break
+        k += len(ph)
+    return k - s
 
 
 def _elliptical_ordinal(piece: list[str]) -> bool:
@@ -192,7 +200,15 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     if clauses and not names_side(words[cs:ce]):  # a sideless last clause belongs to the one before
         cs = clauses.pop()[0]
     clauses.append((cs, ce))
-    return clauses
+    # what the model reads of a clause starts after its sequencing phrases and fillers ("once that's done",
+    # "um", "now"); the join rules above saw them
+    out = []
+    for s, e in clauses:
+        s += _lead_length(words, s, e)
+        while e - s > 1 and words[e - 1] in _TRAIL_WORDS:  # "... and then, um": the cut words of a join
+            e -= 1
+        out.append((s, e))
+    return out
 
 
 def _joins_back(piece: list[str]) -> bool:

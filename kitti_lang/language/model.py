@@ -408,9 +408,10 @@ class GreedyOne:
             return self._decode_many([s or [UNK] for s in sources], max_len)
 
     def _encode_many(self, sources: list[list[int]]):
-        """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, 1, H), lengths.
-        States are kept as (B, 1, n) so every product is a stack of vector-matrix products (numpy's
-        batched matmul), which for a few rows is 2-3x faster than one small GEMM of OpenBLAS."""
+        """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, H), lengths.
+        The recurrent products are stacks of vector-matrix products ((B, 1, n) @ (n, 4n), numpy's
+        batched matmul: for a few rows 2-3x faster than one small OpenBLAS GEMM); the gate arithmetic
+        runs on 2-D buffers, in place, with float32 constants."""
         B = len(sources)
         lens = np.fromiter((len(s) for s in sources), dtype=np.int64, count=B)
         S = int(lens.max())
@@ -425,6 +426,7 @@ class GreedyOne:
             rev_flat = (rev + (np.arange(B) * S)[:, None]).reshape(-1)
         last = lens - 1
         rows = np.arange(B)
+        half = _HALF
         finals = []
         x = None
         for layer, (w_in, b_in, rec_t) in enumerate(self.enc_layers):
@@ -436,22 +438,23 @@ class GreedyOne:
                 proj = x.reshape(B * S, n) @ w_in  # (B S, dirs 4n)
                 xp = proj[:, : 4 * n] if dirs == 1 else proj[:, : 4 * n] + proj[rev_flat, 4 * n :]
                 xp = (xp + b_in).reshape(B, S, 4 * n)
-            xp = np.ascontiguousarray(xp.transpose(1, 0, 2))[:, :, None, :]  # (S, B, 1, 4n)
-            out = np.zeros((S, B, 1, n), dtype=np.float32)
-            cells = np.zeros((S, B, 1, n), dtype=np.float32)
-            g = np.empty((B, 1, 4 * n), dtype=np.float32)
-            ig = np.empty((B, 1, n), dtype=np.float32)
-            sig, gi, gf, go, gg = (g[:, :, : 3 * n], g[:, :, :n], g[:, :, n : 2 * n], g[:, :, 2 * n : 3 * n],
-                                   g[:, :, 3 * n :])
+            xp = np.ascontiguousarray(xp.transpose(1, 0, 2))  # (S, B, 4n)
+            out = np.empty((S, B, n), dtype=np.float32)
+            out3 = out[:, :, None, :]
+            cells = np.empty((S, B, n), dtype=np.float32)
+            g = np.empty((B, 4 * n), dtype=np.float32)
+            g3 = g[:, None, :]
+            ig = np.empty((B, n), dtype=np.float32)
+            sig, gi, gf, go, gg = g[:, : 3 * n], g[:, :n], g[:, n : 2 * n], g[:, 2 * n : 3 * n], g[:, 3 * n :]
             for k in range(S):
                 if k:
-                    np.matmul(out[k - 1], rec_t, out=g)
+                    np.matmul(out3[k - 1], rec_t, out=g3)
                     g += xp[k]
+                    np.tanh(g, out=g)
                 else:  # the initial state is zero
-                    g[:] = xp[0]
-                np.tanh(g, out=g)
-                sig *= 0.5
-                sig += 0.5
+                    np.tanh(xp[0], out=g)
+                sig *= half
+                sig += half
                 cs = cells[k]
                 if k:
                     np.multiply(gf, cells[k - 1], out=cs)
@@ -463,7 +466,7 @@ class GreedyOne:
                 np.tanh(cs, out=hs)
                 hs *= go
             finals.append((out[last, rows], cells[last, rows]))  # each source's state after its last word
-            o = out[:, :, 0].transpose(1, 0, 2)  # (B, S, n)
+            o = out.transpose(1, 0, 2)  # (B, S, n)
             if dirs == 2:
                 x = np.concatenate([o[:, :, :h], np.take_along_axis(o[:, :, h:], rev[:, :, None], axis=1)], axis=2)
             else:
@@ -475,13 +478,16 @@ class GreedyOne:
         enc, state, lens = self._encode_many(sources)
         B, S = enc.shape[0], enc.shape[1]
         keys_t = np.ascontiguousarray((enc @ self.W_a).transpose(0, 2, 1))  # (B, H, S): scores = h . (enc_s W_a)
-        last = (lens - 1).astype(np.float32)[:, None, None]
-        pos = np.arange(S, dtype=np.float32)[None, None, :]
-        real = pos < lens[:, None, None]  # (B, 1, S)
-        hs = [h for h, _ in state]  # (B, 1, H) each
+        last = (lens - 1).astype(np.float32)
+        pos = np.arange(S, dtype=np.float32)[None, :]
+        real = pos < lens[:, None]  # (B, S)
+        half = _HALF
+        hs = [h for h, _ in state]  # (B, H) each
         cs = [c for _, c in state]
-        feed = np.zeros((B, 1, H), dtype=np.float32)
-        z = np.empty((B, 1, 2 * H), dtype=np.float32)  # [input; h] of a layer, or [ctx; h] of the attention
+        feed = np.zeros((B, H), dtype=np.float32)
+        z = np.empty((B, 2 * H), dtype=np.float32)  # [input; h] of a layer, or [ctx; h] of the attention
+        z3 = z[:, None, :]
+        ctx3 = z[:, None, :H]
         y = np.full(B, BOS, dtype=np.int64)
         done = np.zeros(B, dtype=bool)
         logits_steps = np.empty((max_len, B, len(self.b_out)), dtype=np.float32)
@@ -492,44 +498,45 @@ class GreedyOne:
             for layer, (w_t, b) in enumerate(self.dec_layers):
                 if layer == 0:
                     if self.feed:
-                        z[:, :, :H] = feed
-                        z[:, :, H:] = hs[0]
-                        g = z @ w_t
+                        z[:, :H] = feed
+                        z[:, H:] = hs[0]
+                        g = (z3 @ w_t)[:, 0]
                     else:
-                        g = hs[0] @ w_t
-                    g += self.tgt_table[y][:, None, :]
+                        g = (hs[0][:, None, :] @ w_t)[:, 0]
+                    g += self.tgt_table[y]
                 else:
-                    z[:, :, :H] = x
-                    z[:, :, H:] = hs[layer]
-                    g = z @ w_t
+                    z[:, :H] = x
+                    z[:, H:] = hs[layer]
+                    g = (z3 @ w_t)[:, 0]
                     g += b
                 np.tanh(g, out=g)
-                s = g[:, :, : 3 * H]
-                s *= 0.5
-                s += 0.5
-                c = g[:, :, H : 2 * H] * cs[layer]
-                c += g[:, :, :H] * g[:, :, 3 * H :]
+                s = g[:, : 3 * H]
+                s *= half
+                s += half
+                c = g[:, H : 2 * H] * cs[layer]
+                c += g[:, :H] * g[:, 3 * H :]
                 cs[layer] = c
-                x = hs[layer] = g[:, :, 2 * H : 3 * H] * np.tanh(c)
-            scores = x @ keys_t  # (B, 1, S)
+                x = hs[layer] = g[:, 2 * H : 3 * H] * np.tanh(c)
+            x3 = x[:, None, :]
+            scores = (x3 @ keys_t)[:, 0]  # (B, S)
             if local:
                 if self.mode == "local-p":
-                    p = last / (np.float32(1.0) + np.exp(-(np.tanh(x @ self.W_p_t) @ self.v_p)))[:, :, None]
+                    p = last / (np.float32(1.0) + np.exp(-((np.tanh(x3 @ self.W_p_t) @ self.v_p)[:, 0])))
                 else:
                     p = np.minimum(np.float32(t), last)
-                d = pos - p
+                d = pos - p[:, None]
                 sc = np.where(real & (np.abs(d) <= self.D), scores, -np.inf)
             else:
                 sc = np.where(real, scores, -np.inf)
-            e = np.exp(sc - sc.max(2, keepdims=True))
-            a = e / e.sum(2, keepdims=True)
+            e = np.exp(sc - sc.max(1, keepdims=True))
+            a = e / e.sum(1, keepdims=True)
             if local:
                 a *= np.exp(-(d * d) / self.two_sigma2)
-            np.matmul(a, enc, out=z[:, :, :H])
-            z[:, :, H:] = x
-            feed = np.tanh(z @ self.W_c_t)
+            np.matmul(a[:, None, :], enc, out=ctx3)
+            z[:, H:] = x
+            feed = np.tanh((z3 @ self.W_c_t)[:, 0])
             logits = logits_steps[t]
-            np.matmul(feed, self.W_out_t, out=logits[:, None, :])
+            np.matmul(feed[:, None, :], self.W_out_t, out=logits[:, None, :])
             logits += self.b_out
             y = np.argmax(logits[:, EOS:], axis=1) + EOS  # <pad> and <bos> are never predicted
             T = t + 1
@@ -550,6 +557,9 @@ class GreedyOne:
             lps = lp_t[b, :k]
             outs.append(Decoded(seq[: k - 1] if EOS in seq else seq, math.exp(float(lps.sum())), float(np.exp(lps).min())))
         return outs
+
+
+_HALF = np.float32(0.5)
 
 
 def count_parameters(model: nn.Module) -> int:
