@@ -95,3 +95,21 @@ def test_side_by_side_decoder_matches_one_by_one():
             ref = one.decode(s)
             assert d.ids == ref.ids
             assert d.prob == pytest.approx(ref.prob, rel=1e-3)
+
+
+@pytest.mark.parametrize("text,clauses", [
+    # "now" / "next" before a verb start a direction; after a determiner they are part of it
+    ("take a left now take a right", ["take a left", "take a right"]),
+    ("go left next take the second right", ["go left", "take the second right"]),
+    ("take the next turn on your left", ["take the next turn on your left"]),
+    ("turn right now", ["turn right now"]),
+    ("turn right subsequently turn left", ["turn right", "turn left"]),
+    # sequencing phrases and fillers at the start (and cut words at the end) are not read by the model
+    ("turn left. Once that's done, take the second right", ["turn left", "take the second right"]),
+    ("turn left and once you've done that turn right", ["turn left", "turn right"]),
+    ("take a left and then, um, take a right", ["take a left", "take a right"]),
+    ("okay so take the left, then you know turn right", ["take the left", "turn right"]),
+    ("right", ["right"]),
+])
+def test_sequencing_phrases_and_fillers(text, clauses):
+    assert _clauses(text) == clauses

@@ -148,3 +148,30 @@ def test_repetitions_expand_to_repeated_tokens():
             texts.add(text.lower())
     assert steps_to_tokens(plan) == ("L", "L", "L", "TR")
     assert any("three times" in t or "3 times" in t or "three lefts" in t for t in texts), texts
+
+
+def test_clause_plans_are_short_training_examples_of_one_or_two_decisions():
+    """fresh_clause_share: one clause of a longer instruction (one decision, sometimes two), drawn like the
+    other fresh examples: training templates and constructions only, never an evaluated text."""
+    from kitti_lang.language.constructions import HELDOUT_CONSTRUCTIONS
+
+    c = generate(SMALL)
+    clauses = fresh_training_examples(c, 300, 1, clause_share=1.0)
+    assert [e.text for e in clauses] == [e.text for e in fresh_training_examples(c, 300, 1, clause_share=1.0)]
+    plain = fresh_training_examples(c, 300, 1)
+    assert [e.text for e in plain] == [e.text for e in fresh_training_examples(c, 300, 1, 0.0, 0.0, 0.0)]
+
+    def words(es):
+        return sum(len(e.text.split()) for e in es) / len(es)
+
+    assert words(clauses) < 0.75 * words(plain)
+    evaluation = {" ".join(w for w in split_words(e.text) if w.isalpha()) for s in ("val", "test", "heldout")
+                  for e in c[s]}
+    held = heldout_templates(SMALL.heldout_every)
+    for e in clauses:
+        assert " ".join(w for w in split_words(e.text) if w.isalpha()) not in evaluation, e.text
+        assert not set(e.templates) & held, e.text
+        assert not {t.split("#")[0][3:] for t in e.templates if t.startswith("cx/")} & HELDOUT_CONSTRUCTIONS
+        assert 1 <= len(e.tokens) <= MAX_ENCODING_LEN
+    with pytest.raises(ValueError):
+        fresh_training_examples(c, 10, 1, 0.5, 0.3, 0.4)

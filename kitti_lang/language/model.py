@@ -440,15 +440,15 @@ class GreedyOne:
                 xp = (xp + b_in).reshape(B, S, 4 * n)
             xp = np.ascontiguousarray(xp.transpose(1, 0, 2))  # (S, B, 4n)
             out = np.empty((S, B, n), dtype=np.float32)
-            out3 = out[:, :, None, :]
             cells = np.empty((S, B, n), dtype=np.float32)
             g = np.empty((B, 4 * n), dtype=np.float32)
-            g3 = g[:, None, :]
+            # one source: vector-matrix products (np.dot); several: a stack of them (np.matmul)
+            mul, m_in, m_out = (np.dot, out[:, 0], g[0]) if B == 1 else (np.matmul, out[:, :, None, :], g[:, None, :])
             ig = np.empty((B, n), dtype=np.float32)
             sig, gi, gf, go, gg = g[:, : 3 * n], g[:, :n], g[:, n : 2 * n], g[:, 2 * n : 3 * n], g[:, 3 * n :]
             for k in range(S):
                 if k:
-                    np.matmul(out3[k - 1], rec_t, out=g3)
+                    mul(m_in[k - 1], rec_t, out=m_out)
                     g += xp[k]
                     np.tanh(g, out=g)
                 else:  # the initial state is zero
@@ -486,12 +486,17 @@ class GreedyOne:
         cs = [c for _, c in state]
         feed = np.zeros((B, H), dtype=np.float32)
         z = np.empty((B, 2 * H), dtype=np.float32)  # [input; h] of a layer, or [ctx; h] of the attention
-        z3 = z[:, None, :]
         ctx3 = z[:, None, :H]
         y = np.full(B, BOS, dtype=np.int64)
         done = np.zeros(B, dtype=bool)
         logits_steps = np.empty((max_len, B, len(self.b_out)), dtype=np.float32)
         local = self.mode != "global"
+        if B == 1:
+            def mv(v, w):  # (1, k) @ (k, m) as one vector-matrix product
+                return np.dot(v[0], w)[None]
+        else:
+            def mv(v, w):  # (B, k) @ (k, m) as a stack of B vector-matrix products
+                return (v[:, None, :] @ w)[:, 0]
         T = 0
         for t in range(max_len):
             x = feed
@@ -500,14 +505,14 @@ class GreedyOne:
                     if self.feed:
                         z[:, :H] = feed
                         z[:, H:] = hs[0]
-                        g = (z3 @ w_t)[:, 0]
+                        g = mv(z, w_t)
                     else:
-                        g = (hs[0][:, None, :] @ w_t)[:, 0]
+                        g = mv(hs[0], w_t)
                     g += self.tgt_table[y]
                 else:
                     z[:, :H] = x
                     z[:, H:] = hs[layer]
-                    g = (z3 @ w_t)[:, 0]
+                    g = mv(z, w_t)
                     g += b
                 np.tanh(g, out=g)
                 s = g[:, : 3 * H]
@@ -517,11 +522,10 @@ class GreedyOne:
                 c += g[:, :H] * g[:, 3 * H :]
                 cs[layer] = c
                 x = hs[layer] = g[:, 2 * H : 3 * H] * np.tanh(c)
-            x3 = x[:, None, :]
-            scores = (x3 @ keys_t)[:, 0]  # (B, S)
+            scores = (x[:, None, :] @ keys_t)[:, 0]  # (B, S)
             if local:
                 if self.mode == "local-p":
-                    p = last / (np.float32(1.0) + np.exp(-((np.tanh(x3 @ self.W_p_t) @ self.v_p)[:, 0])))
+                    p = last / (np.float32(1.0) + np.exp(-(np.tanh(mv(x, self.W_p_t)) @ self.v_p)))
                 else:
                     p = np.minimum(np.float32(t), last)
                 d = pos - p[:, None]
@@ -534,10 +538,9 @@ class GreedyOne:
                 a *= np.exp(-(d * d) / self.two_sigma2)
             np.matmul(a[:, None, :], enc, out=ctx3)
             z[:, H:] = x
-            feed = np.tanh((z3 @ self.W_c_t)[:, 0])
+            feed = np.tanh(mv(z, self.W_c_t))
             logits = logits_steps[t]
-            np.matmul(feed[:, None, :], self.W_out_t, out=logits[:, None, :])
-            logits += self.b_out
+            np.add(mv(feed, self.W_out_t), self.b_out, out=logits)
             y = np.argmax(logits[:, EOS:], axis=1) + EOS  # <pad> and <bos> are never predicted
             T = t + 1
             done |= y == EOS
