@@ -232,6 +232,9 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
     """Train and (if ``out_dir``) save. ``progress`` receives dicts: {"phase", "epoch", "step", "steps",
     "loss", "val_exact_match", "elapsed_s"}. ``command``: how the run was started, for the provenance.
     Returns the summary written to config.json."""
+    from kitti_lang.provenance import git_commit
+
+    commit = git_commit()  # the code this run imports: the checkout may move on while it trains
     clock = _Clock(config)
     t0 = clock.wall0
     torch.set_num_threads(config.threads)
@@ -259,18 +262,18 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
             break
         clock.epoch_ended()
     chosen = _choose_weights(run)
-    summary = _summary(run, chosen, *clock.elapsed(), command)
+    summary = _summary(run, chosen, *clock.elapsed(), command, commit)
     if out_dir is not None:
         save_checkpoint(model, vocab, config.model, summary, out_dir)
     return summary
 
 
-def _summary(run: _Run, chosen: str, wall_s: float, cpu_s: float, command: str | None) -> dict:
-    from kitti_lang.provenance import git_commit, versions
+def _summary(run: _Run, chosen: str, wall_s: float, cpu_s: float, command: str | None, commit: str | None) -> dict:
+    from kitti_lang.provenance import versions
 
     return {
         "config": run.config.model_dump(mode="json"),
-        "provenance": {"command": command, "git_commit": git_commit(), **versions(),
+        "provenance": {"command": command, "git_commit": commit, **versions(),
                        "platform": platform.platform(), "created": time.strftime("%Y-%m-%dT%H:%M:%S%z")},
         "vocab_size": len(run.vocab.itos),
         "parameters": count_parameters(run.model),
