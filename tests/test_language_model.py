@@ -44,17 +44,17 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert meta["config"]["seed"] == 0
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets:
-    # the 9-epoch checkpoint read clause by clause (session 4) measured test 97.44 % (target >= 99.7 %),
-    # held-out templates 94.40 %, held-out constructions 59.60 % (>= 97 %), long plans 91.10 % (>= 97 %),
-    # hand-written v1 94.59 %, hand-written v2 81.61 % (>= 98 %)
+    # the clause-level checkpoint read clause by clause (session 5) measured test 97.64 % (target >= 99.7 %),
+    # held-out templates 93.24 % (94.40 % with the session-4 checkpoint), held-out constructions 65.12 %
+    # (>= 97 %), long plans 92.70 % (>= 97 %), hand-written v1 94.59 %, hand-written v2 87.36 % (>= 98 %)
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
-    assert splits["test"]["model"]["exact_match"] >= 0.97
-    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.94
-    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.59
-    assert splits["long_plans"]["model"]["exact_match"] >= 0.91
+    assert splits["test"]["model"]["exact_match"] >= 0.975
+    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.93
+    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.65
+    assert splits["long_plans"]["model"]["exact_match"] >= 0.92
     assert splits["handwritten"]["model"]["exact_match"] >= 0.94
-    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.81
+    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.87
     # the budget is 15 minutes on 2 cores: the training process's CPU time (its wall time on an idle
     # machine); the wall time on the shared machine depends on the other jobs
     assert meta["train_cpu_seconds"] <= 15 * 60
