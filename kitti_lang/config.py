@@ -202,13 +202,31 @@ def validate(model: type[BaseModel], raw, path: str | Path):
         raise ConfigError(f"{path}: {where}: {msg}" if where else f"{path}: {msg}") from None
 
 
+_SEQUENCES_CACHE: dict[tuple, SequencesFile] = {}
+
+
 def load_sequences(path: str | Path | None = None) -> SequencesFile:
-    """Load and validate sequences.yaml; any unknown key or bad value is a ConfigError naming the file."""
+    """Load and validate sequences.yaml; any unknown key or bad value is a ConfigError naming the file.
+
+    The validated file is kept per process while the file is unchanged (same resolved path, size, modification
+    time and inode): parsing it costs ~50 ms, and a benchmark worker resolves the realism profile through it for
+    every episode. A changed file is read again; an unreadable one fails as before."""
     path = Path(path) if path is not None else sequences_path()
+    try:
+        st = path.stat()
+        key = (str(path.resolve()), st.st_size, st.st_mtime_ns, st.st_ino)
+    except OSError:
+        key = None  # read_yaml names the problem
+    if key is not None and key in _SEQUENCES_CACHE:
+        return _SEQUENCES_CACHE[key]
     raw = read_yaml(path)
     if not isinstance(raw, dict):
         raise ConfigError(f"{path}: expected a mapping at the top level")
-    return validate(SequencesFile, raw, path)
+    out = validate(SequencesFile, raw, path)
+    if key is not None:
+        _SEQUENCES_CACHE.clear()
+        _SEQUENCES_CACHE[key] = out
+    return out
 
 
 def resolve_root(root: str | Path | None = None, sequences: SequencesFile | None = None) -> tuple[Path, str]:

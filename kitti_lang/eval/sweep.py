@@ -156,12 +156,17 @@ def evaluate_points(db, graph, predictor, points: list[DecisionPoint], settings:
                     condition: MapCondition | None = None, to_map=None) -> list[dict]:
     """Judged rows of every perturbed pose of ``points``. ``to_map(pose, frame)`` turns a ground-truth pose into
     the pose the map is queried at (a map registered with other poses); the judgement stays in the true world."""
-    from kitti_lang.waypoint.metrics import judge
+    from kitti_lang.truth.labels import LabelSettings, local_roads
+    from kitti_lang.waypoint.metrics import judge_roads
 
     rows = []
     occ = predictor.input_kind != "semantic"
     extra = {} if condition is None or condition.is_clean else {"map": condition.name, **condition.as_dict()}
+    label_settings = LabelSettings()
     for dp in points:
+        # what waypoint.metrics.judge(graph, pose, ..., heading=dp.yaw) computes, with the road structure around
+        # the pose (its position and dp.yaw: the same for every heading perturbation) computed once per position
+        roads_at: dict[tuple[float, float], object] = {}
         for a in settings.angles:
             for sign in ((1,) if a == 0 else (1, -1)):
                 for lat in settings.lateral:
@@ -169,7 +174,10 @@ def evaluate_points(db, graph, predictor, points: list[DecisionPoint], settings:
                     q = pose if to_map is None else to_map(pose, dp.frame)
                     view = db.occupancy(*q, predictor.spec) if occ else db.bev(*q, predictor.spec)
                     pred = predictor.predict(view, dp.token)
-                    j = judge(graph, pose, dp.token, pred.waypoint_ego, heading=dp.yaw, spec=predictor.spec)
+                    roads = roads_at.get(pose[:2])
+                    if roads is None:
+                        roads = roads_at[pose[:2]] = local_roads(graph, pose[:2], dp.yaw, label_settings)
+                    j = judge_roads(roads, pose, dp.token, pred.waypoint_ego, predictor.spec, label_settings)
                     if j is None:
                         continue
                     rows.append({"seq": dp.seq, "route": dp.route, "waypoint": dp.index, "token": dp.token,

@@ -35,8 +35,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
+from kitti_lang.bev.distance import edt, edt_squared
 from kitti_lang.bev.spec import BevSpec
 from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_INDEX
 from kitti_lang.planning.errors import PlanningError
@@ -138,16 +138,39 @@ def _start_block(spec: BevSpec, k: int) -> tuple[slice, slice]:
 
 def disc_closing(mask: np.ndarray, k: int) -> np.ndarray:
     """``ndimage.binary_closing(mask, structure=disc)`` with the disc ``x*x + y*y <= k*k`` (cells), the same
-    cells (border value 0, as scipy's), by two Euclidean distance transforms: O(cells) for any radius,
-    where the structuring-element version costs O(cells * k^2) (about 200 ms for the 6 m blind circle)."""
+    cells (border value 0, as scipy's), by two Euclidean distance transforms (:mod:`kitti_lang.bev.distance`):
+    O(cells) for any radius, where the structuring-element version costs O(cells * k^2) (about 200 ms for the
+    6 m blind circle with scipy). Small discs (``k <= 8``, the hole filling) use OpenCV's morphology directly."""
     if k <= 0:
         return mask.copy()
     if not mask.any():
         return np.zeros_like(mask)
-    dilated = ndimage.distance_transform_edt(~mask) <= k if not mask.all() else np.ones_like(mask)
+    if k <= _MORPH_MAX_K and mask.ndim == 2:
+        return _disc_closing_morph(mask, k)
+    # squared distances are exact integers: d <= k exactly when d * d <= k * k
+    dilated = edt_squared(~mask) <= k * k if not mask.all() else np.ones_like(mask)
     p = k + 2  # erosion: outside the image counts as not in the set
-    eroded = ndimage.distance_transform_edt(np.pad(dilated, p, constant_values=False)) > k
+    eroded = edt_squared(np.pad(dilated, p, constant_values=False)) > k * k
     return eroded[p:-p, p:-p]
+
+
+_MORPH_MAX_K = 8  # up to this radius a direct closing with the disc (OpenCV) is faster than two distance transforms
+
+
+def _disc(k: int) -> np.ndarray:
+    y, x = np.ogrid[-k:k + 1, -k:k + 1]
+    return (x * x + y * y <= k * k).astype(np.uint8)
+
+
+def _disc_closing_morph(mask: np.ndarray, k: int) -> np.ndarray:
+    """:func:`disc_closing` for a small disc: OpenCV's dilation then erosion with the (symmetric) disc, every cell
+    outside the image 0 in both (scipy's border value), the same cells as the distance-transform version."""
+    import cv2
+
+    disc = _disc(k)
+    m = np.ascontiguousarray(mask, dtype=bool).view(np.uint8)
+    dilated = cv2.dilate(m, disc, borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    return cv2.erode(dilated, disc, borderType=cv2.BORDER_CONSTANT, borderValue=0).view(bool)
 
 
 def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None = None) -> FreeSpace:
@@ -180,7 +203,7 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
         raise PlanningError(
             f"plan_resolution_m={settings.plan_resolution_m} must be a whole multiple of the BEV resolution {res} m")
     # distance (m) from each cell centre to the nearest non-drivable cell centre (0 on non-drivable cells)
-    dist = np.full(drive.shape, np.inf) if drive.all() else ndimage.distance_transform_edt(drive) * res
+    dist = np.full(drive.shape, np.inf) if drive.all() else edt(drive) * res
     # every point of a free cell is >= the radius from every point of a non-drivable cell: centre distance
     # minus two half-diagonals
     fine = dist >= settings.inflation_radius_m + math.sqrt(2.0) * res

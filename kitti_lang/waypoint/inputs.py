@@ -65,6 +65,10 @@ def pooled(index_batch: np.ndarray, kind: str, factor: int) -> np.ndarray:
     network call takes, training and inference)."""
     B, H, W = index_batch.shape
     f = factor
+    n_codes = N_SEMANTIC if kind == "semantic" else 3
+    if f > 1 and H % f == 0 and W % f == 0 and index_batch.size and int(index_batch.max()) < n_codes \
+            and int(index_batch.min()) >= 0:
+        return _pooled_counts(index_batch, kind, f)
     if kind == "semantic":
         eye = np.eye(N_SEMANTIC, dtype=np.uint8)
     else:
@@ -73,6 +77,33 @@ def pooled(index_batch: np.ndarray, kind: str, factor: int) -> np.ndarray:
     if f > 1:
         oh = oh.reshape(B, H // f, f, W // f, f, -1).sum((2, 4), dtype=np.uint8)
     return np.ascontiguousarray(oh.transpose(0, 3, 1, 2), dtype=np.float32) * np.float32(1.0 / (f * f))
+
+
+_CELL_CACHE: dict[tuple[int, int, int], np.ndarray] = {}
+
+
+def _pooled_counts(index_batch: np.ndarray, kind: str, f: int) -> np.ndarray:
+    """:func:`pooled` by counting: per (BEV, channel, pooled cell) the cells of that channel (``np.bincount``),
+    times ``1 / f**2`` in float32, the same numbers as summing the one-hot masks (small integers, exact), without
+    building the (B, H, W, C) one-hot array."""
+    B, H, W = index_batch.shape
+    h, w = H // f, W // f
+    cell = _CELL_CACHE.get((H, W, f))
+    if cell is None:  # pooled cell of every fine cell, row-major
+        cell = _CELL_CACHE[(H, W, f)] = ((np.arange(H) // f)[:, None] * w + (np.arange(W) // f)[None]).astype(np.intp)
+    C = N_SEMANTIC if kind == "semantic" else 2
+    hw = h * w
+    idx = index_batch.astype(np.intp)
+    if kind == "semantic":
+        flat = idx * hw
+        flat += cell
+        flat += (np.arange(B, dtype=np.intp) * (C * hw))[:, None, None]
+        flat = flat.ravel()
+    else:  # code 0 (not observed) counts in no channel; 1 free -> channel 0, 2 occupied -> channel 1
+        seen = idx > 0
+        flat = ((idx - 1) * hw + cell + (np.arange(B, dtype=np.intp) * (C * hw))[:, None, None])[seen]
+    counts = np.bincount(flat, minlength=B * C * hw)
+    return counts.reshape(B, C, h, w).astype(np.float32) * np.float32(1.0 / (f * f))
 
 
 def to_tensor(index_batch: np.ndarray, kind: str):

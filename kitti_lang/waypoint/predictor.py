@@ -93,6 +93,7 @@ class WaypointPredictor:
         #: road snapping of CNN-D's mean (semantic input only; ED picks goals from its own map)
         self.snap = SnapSettings(enabled=m.architecture == "cnn-d" and m.input == "semantic")
         self._last_snapper: tuple[np.ndarray, RoadSnapper] | None = None  # the replay asks several times per BEV
+        self._last_encoded: tuple[np.ndarray, object] | None = None  # the same for the network (_encoded)
 
     @classmethod
     def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
@@ -129,34 +130,50 @@ class WaypointPredictor:
         if len(idx) != len(tokens):
             raise InputError(f"predict_batch: {len(idx)} BEVs but {len(tokens)} tokens")
         torch = self._torch
-        x = self._input(idx)
         with torch.inference_mode():
             if self.settings.model.architecture == "cnn-d":
                 tok = torch.tensor([[TOKEN_INDEX[t]] for t in tokens])
-                mu, sigma, scene = self.net(x, tok, pooled=True)
+                if len(idx) == 1:  # the network's forward, with the encoding of the last BEV reused
+                    f = self._encoded(idx)
+                    (mu, sigma), scene = self.net.head(f, tok), self.net.scene(f)
+                else:
+                    mu, sigma, scene = self.net(self._input(idx), tok, pooled=True)
                 mu, sigma = mu[:, 0].numpy() * self.scale, sigma[:, 0].numpy() * self.scale
                 scene = scene.numpy()
                 return [self._gaussian(idx[b], mu[b], sigma[b], self._scene(scene[b]), tokens[b])
                         for b in range(len(tokens))]
-            logits, scene = self.net(x, pooled=True)
+            logits, scene = self._encoded(idx) if len(idx) == 1 else self.net(self._input(idx), pooled=True)
             prob = _sigmoid(logits[:, 0].numpy())
             scene = scene.numpy()
         return [self._from_map(prob[b], scene[b], tokens[b]) for b in range(len(tokens))]
+
+    def _encoded(self, idx: np.ndarray):
+        """One BEV's (``idx``: (1, H, W)) encoder feature (CNN-D; its forward is ``head`` and ``scene`` on it) or
+        the ED network's whole output (goal-map logits, scene), computed once per BEV: the replay asks for
+        several tokens on one BEV (its token, the four alternatives, the next token after a pointer event), and
+        the same computation on the same input gives the same numbers, so the last result is reused while the
+        BEV is the same. Call inside ``inference_mode``."""
+        last = self._last_encoded
+        if last is not None and np.array_equal(last[0], idx):
+            return last[1]
+        x = self._input(idx)
+        out = self.net.encode(x, pooled=True) if self.settings.model.architecture == "cnn-d" else self.net(x, pooled=True)
+        self._last_encoded = (np.array(idx, copy=True), out)
+        return out
 
     def predict_tokens(self, bev: np.ndarray, tokens) -> list[Prediction]:
         """One BEV, several tokens: the map is encoded once."""
         torch = self._torch
         tokens = [_check_token(t) for t in tokens]
         idx = as_index_batch(bev, self.input_kind, self.spec.shape)
-        x = self._input(idx)
         with torch.inference_mode():
             if self.settings.model.architecture == "cnn-d":
-                f = self.net.encode(x, pooled=True)
+                f = self._encoded(idx)
                 mu, sigma = self.net.head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
                 scene = self._scene(self.net.scene(f)[0].numpy())
                 mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
                 return [self._gaussian(idx[0], mu[k], sigma[k], scene, t) for k, t in enumerate(tokens)]
-            logits, sc = self.net(x, pooled=True)
+            logits, sc = self._encoded(idx)
             prob = _sigmoid(logits[0, 0].numpy())
             sc = sc[0].numpy()
         return [self._from_map(prob, sc, t) for t in tokens]

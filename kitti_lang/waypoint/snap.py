@@ -13,9 +13,11 @@ from __future__ import annotations
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
+from kitti_lang.bev.distance import edt
 from kitti_lang.data.labels import BEV_CHANNELS
 
 DRIVABLE = tuple(BEV_CHANNELS.index(c) for c in ("road", "lane_marking"))
+_DRIVABLE_LUT = np.isin(np.arange(256), DRIVABLE)  # channel index (uint8) -> drivable
 
 
 class SnapSettings(BaseModel):
@@ -34,8 +36,15 @@ class RoadSnapper:
 
         self.spec = spec
         self.settings = settings or SnapSettings()
-        road = np.isin(label_img, DRIVABLE)
-        self.ok = ndimage.distance_transform_edt(road) * spec.resolution >= self.settings.inset_m
+        img = np.asarray(label_img)
+        road = _DRIVABLE_LUT[img] if img.dtype == np.uint8 else np.isin(img, DRIVABLE)
+        inset = self.settings.inset_m
+        if 0.0 < inset <= spec.resolution and not road.all():
+            # every road cell is at least one cell (its distance >= 1) from a non-road cell: the test below
+            # keeps exactly the road cells
+            self.ok = road
+        else:
+            self.ok = edt(road) * spec.resolution >= inset
         self._near = None  # (distance m, rows, cols) of the nearest ok cell, computed on first need
         self._ndimage = ndimage
 

@@ -1,0 +1,93 @@
+"""kitti_lang.bev.distance: the OpenCV distance transform gives scipy's numbers bit for bit; the predictor's
+reuse of a BEV's encoding gives the numbers of a fresh forward."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+from kitti_lang.bev.distance import edt, edt_squared
+
+
+def _masks(rng):
+    yield np.zeros((7, 9), bool)
+    yield np.ones((7, 9), bool)  # no background: scipy's own answer
+    one = np.ones((128, 128), bool)
+    one[3, 120] = False
+    yield one
+    yield np.ones((1, 40), bool) & (np.arange(40) != 17)[None]
+    yield (np.arange(50) % 7 != 0)[:, None] & np.ones((1, 3), bool)
+    for _ in range(60):
+        h, w = rng.integers(1, 200, 2)
+        if rng.random() < 0.5:
+            m = rng.random((h, w)) < rng.uniform(0.01, 0.99)
+        else:  # blobs: long distances, many ties
+            m = ndimage.binary_dilation(rng.random((h, w)) < 0.005, iterations=int(rng.integers(1, 15)))
+            m = ~m if rng.random() < 0.5 else m
+        yield m
+
+
+def test_edt_is_scipys_distance_transform_bit_for_bit():
+    rng = np.random.default_rng(7)
+    for m in _masks(rng):
+        want = ndimage.distance_transform_edt(m)
+        got = edt(m)
+        assert got.dtype == want.dtype == np.float64 and got.shape == want.shape
+        assert np.array_equal(got, want), m.shape
+        if not m.all():
+            assert np.array_equal(edt_squared(m), np.rint(want ** 2))
+            assert np.array_equal(np.sqrt(edt_squared(m)), want)
+
+
+def test_edt_accepts_non_bool_masks_like_scipy():
+    m = np.array([[0, 2, 3], [1, 1, 0], [5, 5, 5]], np.uint8)
+    assert np.array_equal(edt(m), ndimage.distance_transform_edt(m))
+
+
+@pytest.mark.parametrize("k", [2, 5, 8, 9])
+def test_disc_closing_small_and_large_discs_match_scipy(k):
+    from kitti_lang.planning.grid import disc_closing
+
+    rng = np.random.default_rng(k)
+    yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
+    disc = (xx * xx + yy * yy) <= k * k
+    for shape in ((128, 128), (1, 30), (31, 7)):
+        for density in (0.05, 0.5, 0.9):
+            m = rng.random(shape) < density
+            assert np.array_equal(disc_closing(m, k), ndimage.binary_closing(m, structure=disc)), (shape, density)
+
+
+@pytest.mark.parametrize("model", ["cnn-d", "ed", "ed-nosem"])
+def test_predictions_on_one_bev_are_those_of_a_fresh_predictor(model):
+    """The replay asks for several tokens on one BEV (the encoding is reused): every answer equals that of a
+    predictor that never saw the BEV before, and a different BEV is encoded afresh."""
+    from kitti_lang.waypoint import WaypointPredictor
+
+    p = WaypointPredictor.load(model)
+    rng = np.random.default_rng(3)
+    kind = p.input_kind
+    shape = p.spec.shape
+
+    def bev():
+        if kind == "semantic":
+            img = np.full(shape, 7, np.uint8)  # road, with clutter
+            img[rng.random(shape) < 0.3] = rng.integers(0, 9)
+            return img
+        occupied = rng.random(shape) < 0.2
+        return np.stack([~occupied & (rng.random(shape) < 0.6), occupied]).astype(np.uint8)
+
+    def same(a, b):
+        return np.array_equal(a.waypoint_ego, b.waypoint_ego) and np.array_equal(a.sigma, b.sigma) and a.scene == b.scene
+
+    a, b = bev(), bev()
+    for tok in ("L", "NR"):
+        got = [p.predict(a, tok), *p.predict_tokens(a, ["L", "NL", "R", "NR"]), p.predict(a, "R"), p.predict(b, tok)]
+        fresh = WaypointPredictor.load(model)
+        want0 = fresh.predict(a, tok)
+        want_alts = WaypointPredictor.load(model).predict_tokens(a, ["L", "NL", "R", "NR"])
+        want_r = WaypointPredictor.load(model).predict(a, "R")
+        want_b = WaypointPredictor.load(model).predict(b, tok)
+        assert same(got[0], want0)
+        assert all(same(g, w) for g, w in zip(got[1:5], want_alts))
+        assert same(got[5], want_r) and same(got[6], want_b)
