@@ -91,3 +91,76 @@ def test_predictions_on_one_bev_are_those_of_a_fresh_predictor(model):
         assert same(got[0], want0)
         assert all(same(g, w) for g, w in zip(got[1:5], want_alts))
         assert same(got[5], want_r) and same(got[6], want_b)
+
+
+def _free_space_reference(bev, settings, spec):
+    """free_space as first written: scipy distance transforms, the blind-circle closing on the whole BEV."""
+    import math
+
+    from kitti_lang.data.labels import CHANNEL_INDEX
+    from kitti_lang.planning.grid import _min_pool, _start_block, drivable_mask
+
+    def closing(mask, k):
+        if k <= 0:
+            return mask.copy()
+        if not mask.any():
+            return np.zeros_like(mask)
+        dil = ndimage.distance_transform_edt(~mask) <= k if not mask.all() else np.ones_like(mask)
+        p = k + 2
+        return (ndimage.distance_transform_edt(np.pad(dil, p, constant_values=False)) > k)[p:-p, p:-p]
+
+    drive = drivable_mask(bev)
+    h, w = drive.shape
+    res = spec.resolution
+    k = int(round(settings.fill_holes_m / res))
+    if k > 0 and drive.any():
+        unl = bev == CHANNEL_INDEX["unlabelled"]
+        drive = drive | (closing(drive, k) & unl)
+        kb = int(round(settings.blind_radius_m / res))
+        if kb > k:
+            rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
+            rr, cc = np.ogrid[:h, :w]
+            near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
+            drive = drive | (closing(drive, kb) & unl & near)
+    factor = int(round(settings.plan_resolution_m / res))
+    dist = np.full(drive.shape, np.inf) if drive.all() else ndimage.distance_transform_edt(drive) * res
+    fine = dist >= settings.inflation_radius_m + math.sqrt(2.0) * res
+    rows, cols = _start_block(spec, factor)
+    if not fine[rows, cols].all():
+        centres = spec.cell_centres_ego()
+        footprint = (np.abs(centres[..., 0]) <= 0.5 * settings.car_length_m) & \
+            (np.abs(centres[..., 1]) <= 0.5 * settings.car_width_m)
+        clear = footprint & drive & (dist >= dist[rows, cols].min() - 1e-9)
+        clear[rows, cols] = True
+        fine = fine | clear
+    return fine, _min_pool(fine, factor), dist
+
+
+@pytest.mark.parametrize("blind", [6.0, 2.0, 0.0])
+def test_free_space_is_that_of_the_reference_implementation(blind):
+    """Every grid and distance of free_space equals the first implementation's (scipy transforms, whole-BEV
+    closings), on road-like BEVs with holes, kerbs, obstacles and unlabelled patches."""
+    from kitti_lang.bev import BevSpec
+    from kitti_lang.data.labels import CHANNEL_INDEX
+    from kitti_lang.planning import PlannerSettings, free_space
+
+    spec = BevSpec()
+    st = PlannerSettings(preferred_clearance_m=3.0, blind_radius_m=blind)
+    rng = np.random.default_rng(int(blind * 10))
+    road, unl = CHANNEL_INDEX["road"], CHANNEL_INDEX["unlabelled"]
+    for t in range(40):
+        bev = np.full(spec.shape, CHANNEL_INDEX["building"], np.uint8)
+        c0 = int(rng.integers(40, 70))
+        bev[:, c0:c0 + int(rng.integers(8, 40))] = road
+        r0 = int(rng.integers(10, 90))
+        bev[r0:r0 + int(rng.integers(8, 30)), :] = road
+        holes = rng.random(spec.shape) < rng.uniform(0.0, 0.4)
+        bev[holes & (bev == road)] = unl
+        if t % 3 == 0:
+            bev[95:115, 55:75] = unl  # the unseen patch around the pose
+        if t % 5 == 0:
+            bev[rng.integers(0, 128, 30), rng.integers(0, 128, 30)] = CHANNEL_INDEX["vehicle"]
+        fs = free_space(bev, st, spec)
+        fine, coarse, dist = _free_space_reference(bev, st, spec)
+        assert np.array_equal(fs.fine, fine) and np.array_equal(fs.coarse, coarse)
+        assert np.array_equal(fs.clearance, dist)

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -173,6 +174,22 @@ def _disc_closing_morph(mask: np.ndarray, k: int) -> np.ndarray:
     return cv2.erode(dilated, disc, borderType=cv2.BORDER_CONSTANT, borderValue=0).view(bool)
 
 
+@lru_cache(maxsize=8)
+def _blind_circle(spec: BevSpec, h: int, w: int, kb: int) -> tuple[np.ndarray, tuple[slice, slice] | None]:
+    """(cells within ``kb`` cells of the ego corner (read-only), the window around them that a closing with a
+    disc of radius ``kb`` reads: 2 * kb + 1 cells beyond on every side, clipped; None when no cell is near)."""
+    rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
+    rr, cc = np.ogrid[:h, :w]
+    near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
+    near.setflags(write=False)
+    rows, cols = np.flatnonzero(near.any(1)), np.flatnonzero(near.any(0))
+    if not len(rows):
+        return near, None
+    m = 2 * kb + 1
+    box = (slice(max(0, rows[0] - m), min(h, rows[-1] + 1 + m)), slice(max(0, cols[0] - m), min(w, cols[-1] + 1 + m)))
+    return near, box
+
+
 def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None = None) -> FreeSpace:
     """Inflate the BEV's non-drivable cells by the car (see module docs) and build both grids."""
     if spec is None:
@@ -190,11 +207,13 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
         drive = drive | (closed & unl)
         kb = int(round(settings.blind_radius_m / res))
         if kb > k:
-            rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
-            rr, cc = np.ogrid[:h, :w]
-            near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
-            closed_b = disc_closing(drive, kb)
-            drive = drive | (closed_b & unl & near)
+            near, box = _blind_circle(spec, h, w, kb)
+            if box is not None:
+                # the closing is needed only on the circle: on the window that reaches 2 * kb + 1 cells beyond
+                # it, the cells of the circle close exactly as on the whole BEV (a closing with a disc of radius
+                # kb reads the mask at most 2 * kb cells away)
+                closed_b = disc_closing(drive[box], kb)
+                drive[box] |= closed_b & unl[box] & near[box]
     if not (0 < spec.ego_row < h and 0 < spec.ego_col < w):
         raise PlanningError(f"ego corner ({spec.ego_row}, {spec.ego_col}) is not inside the BEV of shape {drive.shape}")
     ratio = settings.plan_resolution_m / res
