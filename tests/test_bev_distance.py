@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from kitti_lang.bev.distance import edt, edt_squared
+from kitti_lang.bev.distance import edt, edt_squared, edt_within
 
 
 def _masks(rng):
@@ -38,6 +38,14 @@ def test_edt_is_scipys_distance_transform_bit_for_bit():
         if not m.all():
             assert np.array_equal(edt_squared(m), np.rint(want ** 2))
             assert np.array_equal(np.sqrt(edt_squared(m)), want)
+
+
+def test_edt_within_is_the_threshold_of_scipys_distances():
+    rng = np.random.default_rng(11)
+    for m in _masks(rng):
+        want = ndimage.distance_transform_edt(m)
+        for k in (0, 1, 2, 3, 5, 24, 60):
+            assert np.array_equal(edt_within(m, k), want <= k), (m.shape, k)
 
 
 def test_edt_accepts_non_bool_masks_like_scipy():
@@ -98,7 +106,14 @@ def _free_space_reference(bev, settings, spec):
     import math
 
     from kitti_lang.data.labels import CHANNEL_INDEX
-    from kitti_lang.planning.grid import _min_pool, _start_block, drivable_mask
+    from kitti_lang.planning.grid import _start_block, drivable_mask
+
+    def _min_pool(fine, factor):
+        h, w = fine.shape
+        hp, wp = -(-h // factor), -(-w // factor)
+        pad = np.zeros((hp * factor, wp * factor), bool)
+        pad[:h, :w] = fine
+        return pad.reshape(hp, factor, wp, factor).all(axis=(1, 3))
 
     def closing(mask, k):
         if k <= 0:

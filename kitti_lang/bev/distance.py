@@ -41,6 +41,23 @@ def edt_squared(mask) -> np.ndarray:
     return np.rint(d2, out=d2)
 
 
+def edt_within(mask, k: int) -> np.ndarray:
+    """(H, W) bool: ``edt(mask) <= k`` for a whole number ``k >= 0``, the same cells. The squared distances are
+    integers, so ``d <= k`` exactly when ``d * d < k * k + 0.5``: the float32 distance is compared with
+    ``sqrt(k * k + 0.5)``, which lies ~0.25 / k away from every possible distance (float32 is ~1e-5 off at
+    most), without the float64 squares."""
+    k = int(k)
+    m = np.asarray(mask, dtype=bool)
+    if k < 0:
+        raise ValueError(f"edt_within: k must be >= 0, got {k}")
+    if not _fast_ok(m) or k > _EXACT_MAX_SIDE:
+        return _scipy(m) <= k
+    import cv2
+
+    d = cv2.distanceTransform(np.ascontiguousarray(m).view(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE)
+    return d <= np.float32(np.sqrt(k * k + 0.5))
+
+
 def edt(mask) -> np.ndarray:
     """``scipy.ndimage.distance_transform_edt(mask)`` (no sampling, no indices), the same float64 values."""
     m = np.asarray(mask, dtype=bool)

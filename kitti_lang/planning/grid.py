@@ -37,7 +37,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from kitti_lang.bev.distance import edt, edt_squared
+from kitti_lang.bev.distance import edt, edt_within
 from kitti_lang.bev.spec import BevSpec
 from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_INDEX
 from kitti_lang.planning.errors import PlanningError
@@ -148,19 +148,22 @@ def disc_closing(mask: np.ndarray, k: int) -> np.ndarray:
         return np.zeros_like(mask)
     if k <= _MORPH_MAX_K and mask.ndim == 2:
         return _disc_closing_morph(mask, k)
-    # squared distances are exact integers: d <= k exactly when d * d <= k * k
-    dilated = edt_squared(~mask) <= k * k if not mask.all() else np.ones_like(mask)
-    p = k + 2  # erosion: outside the image counts as not in the set
-    eroded = edt_squared(np.pad(dilated, p, constant_values=False)) > k * k
-    return eroded[p:-p, p:-p]
+    dilated = edt_within(~mask, k) if not mask.all() else np.ones_like(mask)
+    # erosion: outside the image counts as not in the set. A ring of one False cell is enough: the outside cell
+    # nearest to any cell of the image is in that ring (straight across the nearest edge)
+    eroded = ~edt_within(np.pad(dilated, 1, constant_values=False), k)
+    return eroded[1:-1, 1:-1]
 
 
 _MORPH_MAX_K = 8  # up to this radius a direct closing with the disc (OpenCV) is faster than two distance transforms
 
 
+@lru_cache(maxsize=16)
 def _disc(k: int) -> np.ndarray:
     y, x = np.ogrid[-k:k + 1, -k:k + 1]
-    return (x * x + y * y <= k * k).astype(np.uint8)
+    disc = (x * x + y * y <= k * k).astype(np.uint8)
+    disc.setflags(write=False)
+    return disc
 
 
 def _disc_closing_morph(mask: np.ndarray, k: int) -> np.ndarray:
@@ -247,6 +250,13 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
 def _min_pool(fine: np.ndarray, factor: int) -> np.ndarray:
     """Coarse planning grid: a coarse cell is free only if all its fine cells are (partial blocks: blocked)."""
     h, w = fine.shape
+    if h % factor == 0 and w % factor == 0:  # whole blocks: AND of the factor**2 strided views (the same cells)
+        out = fine[::factor, ::factor].copy()
+        for i in range(factor):
+            for j in range(factor):
+                if i or j:
+                    out &= fine[i::factor, j::factor]
+        return out
     hp, wp = -(-h // factor), -(-w // factor)
     pad = np.zeros((hp * factor, wp * factor), bool)
     pad[:h, :w] = fine
