@@ -179,3 +179,43 @@ def test_free_space_is_that_of_the_reference_implementation(blind):
         fine, coarse, dist = _free_space_reference(bev, st, spec)
         assert np.array_equal(fs.fine, fine) and np.array_equal(fs.coarse, coarse)
         assert np.array_equal(fs.clearance, dist)
+
+
+def test_road_snapping_is_that_of_scipys_feature_transform():
+    """RoadSnapper picks the nearest road cell itself when only one is nearest: the same waypoint as the scipy
+    feature transform it used before, on road-like BEVs and waypoints on and off the road."""
+    from kitti_lang.bev import BevSpec
+    from kitti_lang.data.labels import CHANNEL_INDEX
+    from kitti_lang.waypoint.snap import DRIVABLE, RoadSnapper, SnapSettings
+
+    def reference(img, wp, spec, st):
+        road = np.isin(img, DRIVABLE)
+        ok = ndimage.distance_transform_edt(road) * spec.resolution >= st.inset_m
+        rc = spec.ego_xy_to_rowcol(np.asarray(wp, np.float64).reshape(1, 2))
+        if not spec.in_grid(rc)[0] or not ok.any():
+            return np.asarray(wp, np.float64)
+        r, c = int(rc[0, 0]), int(rc[0, 1])
+        if ok[r, c]:
+            return np.asarray(wp, np.float64)
+        d, (ir, ic) = ndimage.distance_transform_edt(~ok, return_indices=True)
+        if d[r, c] * spec.resolution > st.max_m:
+            return np.asarray(wp, np.float64)
+        return spec.rowcol_to_ego_xy(np.array([[ir[r, c], ic[r, c]]]))[0].astype(np.float64)
+
+    spec = BevSpec()
+    rng = np.random.default_rng(5)
+    n_moved = 0
+    for t in range(60):
+        img = np.full(spec.shape, CHANNEL_INDEX["vegetation"], np.uint8)
+        c0 = int(rng.integers(30, 90))
+        img[:, c0:c0 + int(rng.integers(6, 30))] = CHANNEL_INDEX["road"]
+        r0 = int(rng.integers(5, 100))
+        img[r0:r0 + int(rng.integers(6, 25)), :] = CHANNEL_INDEX["lane_marking"]
+        img[rng.random(spec.shape) < 0.05] = CHANNEL_INDEX["unlabelled"]
+        st = SnapSettings(inset_m=[0.25, 0.6][t % 2])
+        snap = RoadSnapper(img, spec, st)
+        for wp in rng.uniform([-8, -16], [30, 16], (30, 2)):
+            got, want = snap(wp), reference(img, wp, spec, st)
+            assert got.dtype == want.dtype and np.array_equal(got, want), (t, wp)
+            n_moved += not np.array_equal(got, wp)
+    assert n_moved > 100  # the test snaps many waypoints, not only keeps them

@@ -46,18 +46,31 @@ class RoadSnapper:
         else:
             self.ok = edt(road) * spec.resolution >= inset
         self._near = None  # (distance m, rows, cols) of the nearest ok cell, computed on first need
+        self._any_ok = bool(self.ok.any())
+        self._ok_cells = None  # (rows, cols) of the ok cells, on first need
         self._ndimage = ndimage
 
     def __call__(self, wp_ego: np.ndarray) -> np.ndarray:
         """The snapped waypoint (2,) in the ego frame (the input when it needs no snap or none is possible)."""
         wp = np.asarray(wp_ego, np.float64).reshape(2)
         rc = self.spec.ego_xy_to_rowcol(wp.reshape(1, 2))
-        if not self.spec.in_grid(rc)[0] or not self.ok.any():
+        if not self.spec.in_grid(rc)[0] or not self._any_ok:
             return wp
         r, c = int(rc[0, 0]), int(rc[0, 1])
         if self.ok[r, c]:
             return wp
         if self._near is None:
+            # the nearest ok cell of this one cell, when only one cell is nearest: the cell scipy's feature
+            # transform below names (it is exact), at the distance it gives; on a tie, scipy decides
+            if self._ok_cells is None:
+                self._ok_cells = np.nonzero(self.ok)
+            rr, cc = self._ok_cells
+            d2 = (rr - r) ** 2 + (cc - c) ** 2
+            k = int(np.argmin(d2))
+            if np.count_nonzero(d2 == d2[k]) == 1:
+                if np.sqrt(np.float64(d2[k])) * self.spec.resolution > self.settings.max_m:
+                    return wp
+                return self.spec.rowcol_to_ego_xy(np.array([[rr[k], cc[k]]]))[0].astype(np.float64)
             d, (ir, ic) = self._ndimage.distance_transform_edt(~self.ok, return_indices=True)
             self._near = (d * self.spec.resolution, ir, ic)
         d, ir, ic = self._near
