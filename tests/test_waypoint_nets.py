@@ -126,3 +126,45 @@ def test_input_errors_name_the_shape():
     occ[0, 5:10] = 1
     code = occupancy_code(occ)
     assert (code[:5] == 2).all() and (code[5:10] == 1).all() and (code[10:] == 0).all()
+
+
+@pytest.mark.parametrize("name", list(MODEL_PRESETS))
+@pytest.mark.parametrize("coords", [False, True])
+def test_functional_inference_is_the_modules_forward_bit_for_bit(name, coords):
+    """nets.encode_eval / head_eval / scene_eval / ed_eval (the replay's single-BEV path without module dispatch)
+    give exactly the modules' numbers, for trained-like weights (random, with running statistics) in eval mode;
+    in train mode or with a hook they are not used (eval_ready False)."""
+    from kitti_lang.waypoint import nets
+
+    torch.manual_seed(0)
+    m = MODEL_PRESETS[name].model_copy(update={"coords": coords, "dropout": 0.1 if name == "cnn-d" else 0.0})
+    net = build(m, SPEC.shape)
+    for mod in net.modules():  # running statistics far from the defaults
+        if isinstance(mod, torch.nn.BatchNorm2d):
+            mod.running_mean.uniform_(-0.5, 0.5)
+            mod.running_var.uniform_(0.5, 2.0)
+    net.eval()
+    assert nets.eval_ready(net)
+    rng = np.random.default_rng(1)
+    kind = "semantic" if m.input == "semantic" else "occupancy"
+    for _ in range(4):
+        idx = rng.integers(0, 9 if kind == "semantic" else 3, (1, *SPEC.shape)).astype(np.uint8)
+        x = torch.from_numpy(pooled(idx, kind, m.downsample))
+        with torch.inference_mode():
+            if m.architecture == "cnn-d":
+                f = net.encode(x, pooled=True)
+                assert torch.equal(nets.encode_eval(net, x), f)
+                tok = torch.tensor([[0, 3, 5, 7]])
+                for a, b in zip(nets.head_eval(net, f, tok), net.head(f, tok)):
+                    assert torch.equal(a, b)
+                assert torch.equal(nets.scene_eval(net, f), net.scene(f))
+            else:
+                for a, b in zip(nets.ed_eval(net, x), net(x, pooled=True)):
+                    assert torch.equal(a, b)
+    net.train()
+    assert not nets.eval_ready(net)
+    net.eval()
+    h = net.encoder.stem.register_forward_hook(lambda *a: None)
+    assert not nets.eval_ready(net)
+    h.remove()
+    assert nets.eval_ready(net)

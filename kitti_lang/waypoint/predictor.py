@@ -94,6 +94,10 @@ class WaypointPredictor:
         self.snap = SnapSettings(enabled=m.architecture == "cnn-d" and m.input == "semantic")
         self._last_snapper: tuple[np.ndarray, RoadSnapper] | None = None  # the replay asks several times per BEV
         self._last_encoded: tuple[np.ndarray, object] | None = None  # the same for the network (_encoded)
+        from kitti_lang.waypoint import nets
+
+        self._nets = nets
+        self._eval_ok = nets.eval_ready(self.net)  # single-BEV inference without module dispatch (same numbers)
 
     @classmethod
     def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
@@ -135,7 +139,7 @@ class WaypointPredictor:
                 tok = torch.tensor([[TOKEN_INDEX[t]] for t in tokens])
                 if len(idx) == 1:  # the network's forward, with the encoding of the last BEV reused
                     f = self._encoded(idx)
-                    (mu, sigma), scene = self.net.head(f, tok), self.net.scene(f)
+                    (mu, sigma), scene = self._head(f, tok), self._scene_out(f)
                 else:
                     mu, sigma, scene = self.net(self._input(idx), tok, pooled=True)
                 mu, sigma = mu[:, 0].numpy() * self.scale, sigma[:, 0].numpy() * self.scale
@@ -157,9 +161,23 @@ class WaypointPredictor:
         if last is not None and np.array_equal(last[0], idx):
             return last[1]
         x = self._input(idx)
-        out = self.net.encode(x, pooled=True) if self.settings.model.architecture == "cnn-d" else self.net(x, pooled=True)
+        fast = self._eval_ok and not self.net.training
+        if self.settings.model.architecture == "cnn-d":
+            out = self._nets.encode_eval(self.net, x) if fast else self.net.encode(x, pooled=True)
+        else:
+            out = self._nets.ed_eval(self.net, x) if fast else self.net(x, pooled=True)
         self._last_encoded = (np.array(idx, copy=True), out)
         return out
+
+    def _head(self, f, tok):
+        """``net.head(f, tok)`` (without module dispatch when :func:`nets.eval_ready`: the same numbers)."""
+        if self._eval_ok and not self.net.training:
+            return self._nets.head_eval(self.net, f, tok)
+        return self.net.head(f, tok)
+
+    def _scene_out(self, f):
+        """``net.scene(f)`` (likewise)."""
+        return self._nets.scene_eval(self.net, f) if self._eval_ok and not self.net.training else self.net.scene(f)
 
     def predict_tokens(self, bev: np.ndarray, tokens) -> list[Prediction]:
         """One BEV, several tokens: the map is encoded once."""
@@ -169,8 +187,8 @@ class WaypointPredictor:
         with torch.inference_mode():
             if self.settings.model.architecture == "cnn-d":
                 f = self._encoded(idx)
-                mu, sigma = self.net.head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
-                scene = self._scene(self.net.scene(f)[0].numpy())
+                mu, sigma = self._head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
+                scene = self._scene(self._scene_out(f)[0].numpy())
                 mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
                 return [self._gaussian(idx[0], mu[k], sigma[k], scene, t) for k, t in enumerate(tokens)]
             logits, sc = self._encoded(idx)
