@@ -97,6 +97,7 @@ class WaypointPredictor:
         from kitti_lang.waypoint import nets
 
         self._nets = nets
+        self._last_goals: tuple[object, np.ndarray] | None = None  # ED: the goals of the last output (_from_map)
         self._eval_ok = nets.eval_ready(self.net)  # single-BEV inference without module dispatch (same numbers)
 
     @classmethod
@@ -146,10 +147,12 @@ class WaypointPredictor:
                 scene = scene.numpy()
                 return [self._gaussian(idx[b], mu[b], sigma[b], self._scene(scene[b]), tokens[b])
                         for b in range(len(tokens))]
-            logits, scene = self._encoded(idx) if len(idx) == 1 else self.net(self._input(idx), pooled=True)
+            out = self._encoded(idx) if len(idx) == 1 else self.net(self._input(idx), pooled=True)
+            logits, scene = out
             prob = _sigmoid(logits[:, 0].numpy())
             scene = scene.numpy()
-        return [self._from_map(prob[b], scene[b], tokens[b]) for b in range(len(tokens))]
+        key = out if len(idx) == 1 else None
+        return [self._from_map(prob[b], scene[b], tokens[b], key) for b in range(len(tokens))]
 
     def _encoded(self, idx: np.ndarray):
         """One BEV's (``idx``: (1, H, W)) encoder feature (CNN-D; its forward is ``head`` and ``scene`` on it) or
@@ -191,10 +194,11 @@ class WaypointPredictor:
                 scene = self._scene(self._scene_out(f)[0].numpy())
                 mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
                 return [self._gaussian(idx[0], mu[k], sigma[k], scene, t) for k, t in enumerate(tokens)]
-            logits, sc = self._encoded(idx)
+            out = self._encoded(idx)
+            logits, sc = out
             prob = _sigmoid(logits[0, 0].numpy())
             sc = sc[0].numpy()
-        return [self._from_map(prob, sc, t) for t in tokens]
+        return [self._from_map(prob, sc, t, out) for t in tokens]
 
     def predict_grid(self, bevs: np.ndarray, tokens=TOKENS, batch: int = 64) -> dict[str, np.ndarray]:
         """Every BEV of a batch (leading B axis) with every token (evaluation): ``waypoint`` (B, T, 2) and
@@ -258,9 +262,16 @@ class WaypointPredictor:
         p = _sigmoid(out[:5])
         return SceneInfo(float(p[0]), float(out[5] * self.scale), float(p[1]), float(p[2]), float(p[3]), float(p[4]))
 
-    def _from_map(self, prob: np.ndarray, scene_out: np.ndarray, token: str) -> Prediction:
+    def _from_map(self, prob: np.ndarray, scene_out: np.ndarray, token: str, key=None) -> Prediction:
+        """``key``: the network output ``prob`` was computed from (single-BEV calls): the goals of one output are
+        extracted once (a pure function of the map) and each prediction gets its own copy."""
         scene = self._scene(scene_out)
-        cands, mass = goalmap.extract_goals(prob, self._centres)
+        last = self._last_goals
+        if key is not None and last is not None and last[0] is key:
+            cands = last[1].copy()
+        else:
+            cands, _ = goalmap.extract_goals(prob, self._centres)
+            self._last_goals = (key, cands.copy()) if key is not None else None
         k = goalmap.select_goal(cands, token, scene.traffic_light)
         spread = np.full(2, 0.5 * self._factor * self.spec.resolution)
         return Prediction(cands[k], spread, scene, token, self.name, cands)
