@@ -151,18 +151,19 @@ def test_functional_inference_is_the_modules_forward_bit_for_bit(name, coords):
         idx = rng.integers(0, 9 if kind == "semantic" else 3, (1, *SPEC.shape)).astype(np.uint8)
         x = torch.from_numpy(pooled(idx, kind, m.downsample))
         with torch.inference_mode():
+            fast = nets.compile_eval(net)
             if m.architecture == "cnn-d":
                 f = net.encode(x, pooled=True)
-                assert torch.equal(nets.encode_eval(net, x), f)
+                assert torch.equal(nets.encode_eval(net, x), f) and torch.equal(fast.encode(x), f)
                 tok = torch.tensor([[0, 3, 5, 7]])
-                for a, b in zip(nets.head_eval(net, f, tok), net.head(f, tok)):
-                    assert torch.equal(a, b)
-                assert torch.equal(nets.scene_eval(net, f), net.scene(f))
+                for a, b, c in zip(nets.head_eval(net, f, tok), fast.head(f, tok), net.head(f, tok)):
+                    assert torch.equal(a, c) and torch.equal(b, c)
+                assert torch.equal(nets.scene_eval(net, f), net.scene(f)) and torch.equal(fast.scene(f), net.scene(f))
             else:
-                for a, b in zip(nets.ed_eval(net, x), net(x, pooled=True)):
-                    assert torch.equal(a, b)
+                for a, b, c in zip(nets.ed_eval(net, x), fast.ed(x), net(x, pooled=True)):
+                    assert torch.equal(a, c) and torch.equal(b, c)
     net.train()
-    assert not nets.eval_ready(net)
+    assert not nets.eval_ready(net) and nets.compile_eval(net) is None
     net.eval()
     h = net.encoder.stem.register_forward_hook(lambda *a: None)
     assert not nets.eval_ready(net)

@@ -229,6 +229,108 @@ def eval_ready(net: nn.Module) -> bool:
     return True
 
 
+def _compiled(m: nn.Module):
+    """``_leaf(m, .)`` as one function with the module's tensors and settings bound (no attribute lookups per
+    call); a Sequential becomes the chain of its parts. The tensors are bound by reference: weights loaded in
+    place later are seen, replaced Parameter objects are not (see :func:`compile_eval`)."""
+    if isinstance(m, nn.Conv2d):
+        w, b, st, pad, dil, g = m.weight, m.bias, m.stride, m.padding, m.dilation, m.groups
+        return lambda x: F.conv2d(x, w, b, st, pad, dil, g)
+    if isinstance(m, nn.BatchNorm2d):
+        rm, rv, w, b, mom, eps = m.running_mean, m.running_var, m.weight, m.bias, \
+            (0.0 if m.momentum is None else m.momentum), m.eps
+        return lambda x: F.batch_norm(x, rm, rv, w, b, False, mom, eps)
+    if isinstance(m, nn.ReLU):
+        ip = m.inplace
+        return lambda x: F.relu(x, inplace=ip)
+    if isinstance(m, nn.Linear):
+        w, b = m.weight, m.bias
+        return lambda x: F.linear(x, w, b)
+    if isinstance(m, nn.Flatten):
+        a, e = m.start_dim, m.end_dim
+        return lambda x: x.flatten(a, e)
+    if isinstance(m, (nn.Dropout, nn.Identity)):
+        return lambda x: x
+    if isinstance(m, nn.Sequential):
+        fns = tuple(_compiled(sub) for sub in m if not isinstance(sub, (nn.Dropout, nn.Identity)))
+
+        def chain(x):
+            for f in fns:
+                x = f(x)
+            return x
+        return chain
+    raise TypeError(f"no functional form for {type(m).__name__}")
+
+
+class EvalForward:
+    """:func:`encode_eval`, :func:`head_eval`, :func:`scene_eval` and :func:`ed_eval` of one network with its
+    modules compiled once (:func:`_compiled`): the same operations, without per-call attribute lookups. Build it
+    after the weights are loaded (``compile_eval(net)``); it reads the network's parameter tensors, so it stays
+    right when they are changed in place, not when they are replaced."""
+
+    def __init__(self, net: nn.Module):
+        self.net = net
+        e = net.encoder
+        self._stem = _compiled(e.stem)
+        self._stages = tuple((_compiled(s.conv1), _compiled(s.bn1), _compiled(s.conv2), _compiled(s.bn2),
+                              None if s.short is None else _compiled(s.short)) for s in e.stages)
+        self._coords = e.coords
+        self._feature = _compiled(net.feature)
+        self._scene = _compiled(net.scene.net)
+        if isinstance(net, CnnD):
+            self._dense, self._out = _compiled(net.dense), _compiled(net.out)
+        else:
+            self._ups = tuple(_compiled(up) for up in net.ups)
+            self._logits = _compiled(net.logits)
+
+    def _outs(self, x):
+        if self._coords:
+            B, _, h, w = x.shape
+            r = torch.linspace(-1.0, 1.0, h, dtype=x.dtype).view(1, 1, h, 1).expand(B, 1, h, w)
+            c = torch.linspace(-1.0, 1.0, w, dtype=x.dtype).view(1, 1, 1, w).expand(B, 1, h, w)
+            x = torch.cat([x, r, c], 1)
+        x = self._stem(x)
+        outs = [x]
+        for conv1, bn1, conv2, bn2, short in self._stages:
+            y = bn2(conv2(F.relu(bn1(conv1(x)))))
+            x = F.relu(y + (x if short is None else short(x)))
+            outs.append(x)
+        return outs
+
+    def encode(self, x):
+        return self._feature(self._outs(x)[-1])
+
+    def head(self, f, tokens):
+        B, T = tokens.shape
+        emb = self.net.token
+        z = torch.cat([f[:, None].expand(B, T, f.shape[-1]),
+                       F.embedding(tokens, emb.weight, emb.padding_idx, emb.max_norm, emb.norm_type,
+                                   emb.scale_grad_by_freq, emb.sparse)], -1)
+        o = self._out(self._dense(z))
+        mu, zs = o[..., :2], o[..., 2:]
+        sigma = F.elu(zs) + 1.0 + 1e-3
+        if sigma.shape[-1] == 1:
+            sigma = sigma.expand(B, T, 2)
+        return mu, sigma
+
+    def scene(self, f):
+        return self._scene(f)
+
+    def ed(self, x):
+        outs = self._outs(x)
+        scene = self._scene(self._feature(outs[-1]))
+        y = outs[-1]
+        for up, skip in zip(self._ups, outs[::-1][1:]):
+            y = F.interpolate(y, size=skip.shape[-2:], mode="nearest")
+            y = up(torch.cat([y, skip], 1))
+        return self._logits(y), scene
+
+
+def compile_eval(net: nn.Module) -> EvalForward | None:
+    """The :class:`EvalForward` of ``net`` when :func:`eval_ready`, else None."""
+    return EvalForward(net) if eval_ready(net) else None
+
+
 def _encoder_eval(e: Encoder, x):
     """:meth:`Encoder.forward` with ``pooled=True``: the stage outputs."""
     if e.coords:

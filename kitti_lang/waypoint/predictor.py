@@ -96,9 +96,8 @@ class WaypointPredictor:
         self._last_encoded: tuple[np.ndarray, object] | None = None  # the same for the network (_encoded)
         from kitti_lang.waypoint import nets
 
-        self._nets = nets
         self._last_goals: tuple[object, np.ndarray] | None = None  # ED: the goals of the last output (_from_map)
-        self._eval_ok = nets.eval_ready(self.net)  # single-BEV inference without module dispatch (same numbers)
+        self._fast = nets.compile_eval(self.net)  # single-BEV inference without module dispatch (same numbers)
 
     @classmethod
     def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
@@ -164,23 +163,24 @@ class WaypointPredictor:
         if last is not None and np.array_equal(last[0], idx):
             return last[1]
         x = self._input(idx)
-        fast = self._eval_ok and not self.net.training
+        fast = self._fast if not self.net.training else None
         if self.settings.model.architecture == "cnn-d":
-            out = self._nets.encode_eval(self.net, x) if fast else self.net.encode(x, pooled=True)
+            out = fast.encode(x) if fast is not None else self.net.encode(x, pooled=True)
         else:
-            out = self._nets.ed_eval(self.net, x) if fast else self.net(x, pooled=True)
+            out = fast.ed(x) if fast is not None else self.net(x, pooled=True)
         self._last_encoded = (np.array(idx, copy=True), out)
         return out
 
     def _head(self, f, tok):
-        """``net.head(f, tok)`` (without module dispatch when :func:`nets.eval_ready`: the same numbers)."""
-        if self._eval_ok and not self.net.training:
-            return self._nets.head_eval(self.net, f, tok)
+        """``net.head(f, tok)`` (without module dispatch when :func:`nets.eval_ready`: the same numbers, see
+        :class:`kitti_lang.waypoint.nets.EvalForward`)."""
+        if self._fast is not None and not self.net.training:
+            return self._fast.head(f, tok)
         return self.net.head(f, tok)
 
     def _scene_out(self, f):
         """``net.scene(f)`` (likewise)."""
-        return self._nets.scene_eval(self.net, f) if self._eval_ok and not self.net.training else self.net.scene(f)
+        return self._fast.scene(f) if self._fast is not None and not self.net.training else self.net.scene(f)
 
     def predict_tokens(self, bev: np.ndarray, tokens) -> list[Prediction]:
         """One BEV, several tokens: the map is encoded once."""
