@@ -69,6 +69,7 @@ class MapDB:
         self._vk = VoxelKeys(self.settings.voxel_size, self.settings.tile_bits)
         self._columns: dict[tuple, _ColumnIndex] = {}
         self._bufs: tuple[np.ndarray, ...] = ()
+        self._last_ranges: tuple | None = None  # (pose and spec, tile_ranges) of the last query
 
     # ---- opening -----------------------------------------------------------------------------------------
     @classmethod
@@ -175,7 +176,19 @@ class MapDB:
 
     # ---- spatial index -----------------------------------------------------------------------------------
     def tile_ranges(self, x: float, y: float, yaw: float, spec: BevSpec) -> tuple[np.ndarray, np.ndarray]:
-        """Tile index ranges ``[lo, hi)`` (one per tile row) whose tiles cover the grid at pose (x, y, yaw)."""
+        """Tile index ranges ``[lo, hi)`` (one per tile row) whose tiles cover the grid at pose (x, y, yaw).
+        The last pose's ranges are kept (read-only): the replay asks twice per pose for a network without
+        semantics (its occupancy BEV and the planner's semantic BEV)."""
+        last = self._last_ranges
+        if last is not None and last[0] == (x, y, yaw, spec):
+            return last[1]
+        out = self._tile_ranges(x, y, yaw, spec)
+        for a in out:
+            a.setflags(write=False)
+        self._last_ranges = ((x, y, yaw, spec), out)
+        return out
+
+    def _tile_ranges(self, x: float, y: float, yaw: float, spec: BevSpec) -> tuple[np.ndarray, np.ndarray]:
         if not all(np.isfinite(v) for v in (x, y, yaw)):
             raise KittiLangError(f"query pose must be finite numbers, got x={x}, y={y}, yaw={yaw}")
         C = spec.window_world(x, y, yaw)
