@@ -219,3 +219,16 @@ def test_road_snapping_is_that_of_scipys_feature_transform():
             assert got.dtype == want.dtype and np.array_equal(got, want), (t, wp)
             n_moved += not np.array_equal(got, wp)
     assert n_moved > 100  # the test snaps many waypoints, not only keeps them
+
+
+def test_ego_xy_to_rowcol_f_is_the_stacked_formula():
+    from kitti_lang.bev import BevSpec
+
+    s = BevSpec()
+    rng = np.random.default_rng(0)
+    for xy in [rng.normal(0, 20, sh) for sh in ((2,), (5, 2), (3, 4, 2), (7, 3), (0, 2))] + [[1.0, 2.0],
+                                                                                          np.int64([[3, 4]])]:
+        a = np.asarray(xy, np.float64)[..., :2]
+        want = np.stack([s.ego_row - a[..., 0] / s.resolution, s.ego_col - a[..., 1] / s.resolution], -1)
+        got = s.ego_xy_to_rowcol_f(xy)
+        assert got.shape == want.shape and got.dtype == want.dtype and np.array_equal(got, want)

@@ -132,7 +132,12 @@ class BevSpec:
     def ego_xy_to_rowcol_f(self, xy: np.ndarray) -> np.ndarray:
         """Continuous (row, col) of ego-frame points (..., 2): cell (r, c) spans [r, r+1) x [c, c+1)."""
         xy = _check_xy(xy, "ego_xy_to_rowcol_f")
-        return np.stack([self.ego_row - xy[..., 0] / self.resolution, self.ego_col - xy[..., 1] / self.resolution], -1)
+        out = np.empty(xy.shape, np.float64)  # the two columns computed in place (np.stack of them, cheaper)
+        np.divide(xy[..., 0], self.resolution, out=out[..., 0])
+        np.subtract(self.ego_row, out[..., 0], out=out[..., 0])
+        np.divide(xy[..., 1], self.resolution, out=out[..., 1])
+        np.subtract(self.ego_col, out[..., 1], out=out[..., 1])
+        return out
 
     def ego_xy_to_rowcol(self, xy: np.ndarray) -> np.ndarray:
         """Integer (row, col) cells (..., 2) int64 of ego-frame points; may lie outside the grid (see ``in_grid``)."""
