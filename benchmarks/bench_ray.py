@@ -14,9 +14,11 @@ start-up and the workers' imports are counted as a user sees them; the worlds an
 cache before the first run (a warm-up builds them: the sweep's own `prepare` in this process), so every run
 does the same work. The table6.csv files of all runs are compared byte for byte. `--runs` picks some of the
 four runs and `--repeat N` runs them N times, alternating (a shared machine's load drifts; the verdict uses
-the median of each). With all four runs, the profile runs the same jobs in this process, one by one, to get
-the serial part (loading the worlds and databases, writing the report) and each job's time; the extrapolation
-puts those jobs on N machines x C cores in the order run_jobs hands them out (each job to the first free core).
+the median of each). With run jobs1 or jobs2 among them, the profile runs the same jobs in this process, one by
+one, to get the serial part (loading the worlds and databases, writing the report) and each job's time; the
+extrapolation puts those jobs on N machines x C cores in the order run_jobs hands them out (each job to the first
+free core). The command's start-up comes from the jobs1 run, else from jobs2 (its wall time less the jobs'
+makespan on 2 cores and the serial part); Ray's overhead per job from ray1 against jobs1, else ray2 against jobs2.
 
 The machine may be shared with other work: the load average before each run is printed beside it, and CPU
 seconds (which depend much less on the load) are printed for the twin builds.
@@ -171,32 +173,43 @@ def bench_sweep(a) -> None:
               f"{'yes' if all(identical) else 'NO'}")
     else:
         print(f"\nidentical table6.csv: {'yes' if all(identical) else 'NO'} (the target needs runs jobs2 and ray2)")
-    if set(keys) != set(RUNS):
-        print("(profile and extrapolation: with all four runs only)")
+    if "jobs2" not in med and "jobs1" not in med:
+        print("(profile and extrapolation: with run jobs1 or jobs2)")
         return
     print("profile (the same jobs in this process) ...", flush=True)
     la_prof = load()
     prof = profile(a)
     jt = [t for _, t, _ in prof["jobs"]]
     n = len(jt)
-    t1, t2, r1, r2 = (med[k] for k in ("jobs1", "jobs2", "ray1", "ray2"))
     serial = prof["prepare"] + prof["report"]
-    ray_job = max(0.0, (r1 - t1 - prof["ray_start"] - prof["ray_stop"]) / n)
+    ray_se = prof["ray_start"] + prof["ray_stop"]
+    if "jobs1" in med:
+        t1, how = med["jobs1"], "measured"
+    else:  # from --jobs 2: its start-up is what is left of its wall time after the serial part and the jobs
+        t2 = med["jobs2"]
+        t1, how = t2 - makespan(jt, 2) + sum(jt), "estimated from --jobs 2 (no jobs1 run)"
+    if "ray1" in med and "jobs1" in med:
+        ray_job, ray_how = max(0.0, (med["ray1"] - med["jobs1"] - ray_se) / n), "ray 1 worker - jobs 1 - start/stop, / jobs"
+    elif "ray2" in med and "jobs2" in med:
+        ray_job = max(0.0, 2 * (med["ray2"] - med["jobs2"] - ray_se) / n)
+        ray_how = "2 x (ray 2 workers - jobs 2 - start/stop) / jobs"
+    else:
+        ray_job, ray_how = 0.0, "not measured (no ray run beside its local one): 0"
     print(f"\nprofile in one process (load {la_prof}): prepare (open worlds, map databases) {prof['prepare']:.1f} s, "
           f"report {prof['report']:.1f} s, {n} jobs {sum(jt):.1f} s (largest {max(jt):.1f} s: "
           f"{max(prof['jobs'], key=lambda j: j[1])[0]}); Ray start {prof['ray_start']:.1f} s, stop {prof['ray_stop']:.1f} s "
-          f"(in the sweep the start overlaps prepare); Ray overhead per job (ray 1 worker - jobs 1 - start/stop, / jobs) "
-          f"{ray_job:.2f} s")
+          f"(in the sweep the start overlaps prepare); Ray overhead per job ({ray_how}) {ray_job:.2f} s")
     print("jobs: " + ", ".join(f"{k} {t:.1f} s ({r} rows)" for k, t, r in prof["jobs"]))
     fixed = t1 - serial - sum(jt)  # process start-up and imports of the command itself
-    print(f"\nextrapolation on paper for N machines x 2 cores (Ray, a shared cache folder): serial part = command "
-          f"start-up {max(fixed, 0):.1f} s + prepare + report {serial:.1f} s + Ray start/stop "
-          f"{prof['ray_start'] + prof['ray_stop']:.1f} s; the jobs as run_jobs hands them out, + {ray_job:.2f} s each")
+    print(f"\nextrapolation on paper for N machines x 2 cores (Ray, a shared cache folder), from the measured job "
+          f"times: serial part = command start-up {max(fixed, 0):.1f} s (jobs 1 wall {t1:.1f} s, {how}) + prepare + "
+          f"report {serial:.1f} s + Ray start/stop {ray_se:.1f} s; the jobs as run_jobs hands them out, + "
+          f"{ray_job:.2f} s each")
     print(f"{'machines':>8} {'cores':>6} {'jobs part s':>12} {'total s':>9} {'speed-up vs jobs 1':>19} {'serial share':>13}")
     for N in (1, 2, 4, 8, 16):
         cores = 2 * N
         part = makespan(jt, cores, ray_job)
-        tot = max(fixed, 0) + serial + prof["ray_start"] + prof["ray_stop"] + part
+        tot = max(fixed, 0) + serial + ray_se + part
         print(f"{N:>8} {cores:>6} {part:12.1f} {tot:9.1f} {t1 / tot:18.2f}x {100 * (tot - part) / tot:12.0f}%")
     print(f"(no more than {n} cores help: a sweep has one job per sequence and model; the largest job, "
           f"{max(jt):.1f} s, bounds the jobs part)")
