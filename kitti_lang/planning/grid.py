@@ -33,10 +33,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
-from scipy import ndimage
 
+from kitti_lang.bev.distance import edt, edt_within
 from kitti_lang.bev.spec import BevSpec
 from kitti_lang.data.labels import BEV_CHANNELS, CHANNEL_INDEX
 from kitti_lang.planning.errors import PlanningError
@@ -138,16 +139,58 @@ def _start_block(spec: BevSpec, k: int) -> tuple[slice, slice]:
 
 def disc_closing(mask: np.ndarray, k: int) -> np.ndarray:
     """``ndimage.binary_closing(mask, structure=disc)`` with the disc ``x*x + y*y <= k*k`` (cells), the same
-    cells (border value 0, as scipy's), by two Euclidean distance transforms: O(cells) for any radius,
-    where the structuring-element version costs O(cells * k^2) (about 200 ms for the 6 m blind circle)."""
+    cells (border value 0, as scipy's), by two Euclidean distance transforms (:mod:`kitti_lang.bev.distance`):
+    O(cells) for any radius, where the structuring-element version costs O(cells * k^2) (about 200 ms for the
+    6 m blind circle with scipy). Small discs (``k <= 8``, the hole filling) use OpenCV's morphology directly."""
     if k <= 0:
         return mask.copy()
     if not mask.any():
         return np.zeros_like(mask)
-    dilated = ndimage.distance_transform_edt(~mask) <= k if not mask.all() else np.ones_like(mask)
-    p = k + 2  # erosion: outside the image counts as not in the set
-    eroded = ndimage.distance_transform_edt(np.pad(dilated, p, constant_values=False)) > k
-    return eroded[p:-p, p:-p]
+    if k <= _MORPH_MAX_K and mask.ndim == 2:
+        return _disc_closing_morph(mask, k)
+    dilated = edt_within(~mask, k) if not mask.all() else np.ones_like(mask)
+    # erosion: outside the image counts as not in the set. A ring of one False cell is enough: the outside cell
+    # nearest to any cell of the image is in that ring (straight across the nearest edge)
+    eroded = ~edt_within(np.pad(dilated, 1, constant_values=False), k)
+    return eroded[1:-1, 1:-1]
+
+
+_MORPH_MAX_K = 8  # up to this radius a direct closing with the disc (OpenCV) is faster than two distance transforms
+
+
+@lru_cache(maxsize=16)
+def _disc(k: int) -> np.ndarray:
+    y, x = np.ogrid[-k:k + 1, -k:k + 1]
+    disc = (x * x + y * y <= k * k).astype(np.uint8)
+    disc.setflags(write=False)
+    return disc
+
+
+def _disc_closing_morph(mask: np.ndarray, k: int) -> np.ndarray:
+    """:func:`disc_closing` for a small disc: OpenCV's dilation then erosion with the (symmetric) disc, every cell
+    outside the image 0 in both (scipy's border value), the same cells as the distance-transform version."""
+    import cv2
+
+    disc = _disc(k)
+    m = np.ascontiguousarray(mask, dtype=bool).view(np.uint8)
+    dilated = cv2.dilate(m, disc, borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    return cv2.erode(dilated, disc, borderType=cv2.BORDER_CONSTANT, borderValue=0).view(bool)
+
+
+@lru_cache(maxsize=8)
+def _blind_circle(spec: BevSpec, h: int, w: int, kb: int) -> tuple[np.ndarray, tuple[slice, slice] | None]:
+    """(cells within ``kb`` cells of the ego corner (read-only), the window around them that a closing with a
+    disc of radius ``kb`` reads: 2 * kb + 1 cells beyond on every side, clipped; None when no cell is near)."""
+    rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
+    rr, cc = np.ogrid[:h, :w]
+    near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
+    near.setflags(write=False)
+    rows, cols = np.flatnonzero(near.any(1)), np.flatnonzero(near.any(0))
+    if not len(rows):
+        return near, None
+    m = 2 * kb + 1
+    box = (slice(max(0, rows[0] - m), min(h, rows[-1] + 1 + m)), slice(max(0, cols[0] - m), min(w, cols[-1] + 1 + m)))
+    return near, box
 
 
 def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None = None) -> FreeSpace:
@@ -167,11 +210,13 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
         drive = drive | (closed & unl)
         kb = int(round(settings.blind_radius_m / res))
         if kb > k:
-            rc = spec.ego_xy_to_rowcol_f(np.zeros(2))
-            rr, cc = np.ogrid[:h, :w]
-            near = (rr + 0.5 - rc[0]) ** 2 + (cc + 0.5 - rc[1]) ** 2 <= kb * kb
-            closed_b = disc_closing(drive, kb)
-            drive = drive | (closed_b & unl & near)
+            near, box = _blind_circle(spec, h, w, kb)
+            if box is not None:
+                # the closing is needed only on the circle: on the window that reaches 2 * kb + 1 cells beyond
+                # it, the cells of the circle close exactly as on the whole BEV (a closing with a disc of radius
+                # kb reads the mask at most 2 * kb cells away)
+                closed_b = disc_closing(drive[box], kb)
+                drive[box] |= closed_b & unl[box] & near[box]
     if not (0 < spec.ego_row < h and 0 < spec.ego_col < w):
         raise PlanningError(f"ego corner ({spec.ego_row}, {spec.ego_col}) is not inside the BEV of shape {drive.shape}")
     ratio = settings.plan_resolution_m / res
@@ -180,7 +225,7 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
         raise PlanningError(
             f"plan_resolution_m={settings.plan_resolution_m} must be a whole multiple of the BEV resolution {res} m")
     # distance (m) from each cell centre to the nearest non-drivable cell centre (0 on non-drivable cells)
-    dist = np.full(drive.shape, np.inf) if drive.all() else ndimage.distance_transform_edt(drive) * res
+    dist = np.full(drive.shape, np.inf) if drive.all() else edt(drive) * res
     # every point of a free cell is >= the radius from every point of a non-drivable cell: centre distance
     # minus two half-diagonals
     fine = dist >= settings.inflation_radius_m + math.sqrt(2.0) * res
@@ -205,6 +250,13 @@ def free_space(bev: np.ndarray, settings: PlannerSettings, spec: BevSpec | None 
 def _min_pool(fine: np.ndarray, factor: int) -> np.ndarray:
     """Coarse planning grid: a coarse cell is free only if all its fine cells are (partial blocks: blocked)."""
     h, w = fine.shape
+    if h % factor == 0 and w % factor == 0:  # whole blocks: AND of the factor**2 strided views (the same cells)
+        out = fine[::factor, ::factor].copy()
+        for i in range(factor):
+            for j in range(factor):
+                if i or j:
+                    out &= fine[i::factor, j::factor]
+        return out
     hp, wp = -(-h // factor), -(-w // factor)
     pad = np.zeros((hp * factor, wp * factor), bool)
     pad[:h, :w] = fine

@@ -93,6 +93,11 @@ class WaypointPredictor:
         #: road snapping of CNN-D's mean (semantic input only; ED picks goals from its own map)
         self.snap = SnapSettings(enabled=m.architecture == "cnn-d" and m.input == "semantic")
         self._last_snapper: tuple[np.ndarray, RoadSnapper] | None = None  # the replay asks several times per BEV
+        self._last_encoded: tuple[np.ndarray, object] | None = None  # the same for the network (_encoded)
+        from kitti_lang.waypoint import nets
+
+        self._last_goals: tuple[object, np.ndarray] | None = None  # ED: the goals of the last output (_from_map)
+        self._fast = nets.compile_eval(self.net)  # single-BEV inference without module dispatch (same numbers)
 
     @classmethod
     def load(cls, model: str = "cnn-d", path: str | Path | None = None, threads: int = 1) -> "WaypointPredictor":
@@ -129,37 +134,71 @@ class WaypointPredictor:
         if len(idx) != len(tokens):
             raise InputError(f"predict_batch: {len(idx)} BEVs but {len(tokens)} tokens")
         torch = self._torch
-        x = self._input(idx)
         with torch.inference_mode():
             if self.settings.model.architecture == "cnn-d":
                 tok = torch.tensor([[TOKEN_INDEX[t]] for t in tokens])
-                mu, sigma, scene = self.net(x, tok, pooled=True)
+                if len(idx) == 1:  # the network's forward, with the encoding of the last BEV reused
+                    f = self._encoded(idx)
+                    (mu, sigma), scene = self._head(f, tok), self._scene_out(f)
+                else:
+                    mu, sigma, scene = self.net(self._input(idx), tok, pooled=True)
                 mu, sigma = mu[:, 0].numpy() * self.scale, sigma[:, 0].numpy() * self.scale
                 scene = scene.numpy()
                 return [self._gaussian(idx[b], mu[b], sigma[b], self._scene(scene[b]), tokens[b])
                         for b in range(len(tokens))]
-            logits, scene = self.net(x, pooled=True)
+            out = self._encoded(idx) if len(idx) == 1 else self.net(self._input(idx), pooled=True)
+            logits, scene = out
             prob = _sigmoid(logits[:, 0].numpy())
             scene = scene.numpy()
-        return [self._from_map(prob[b], scene[b], tokens[b]) for b in range(len(tokens))]
+        key = out if len(idx) == 1 else None
+        return [self._from_map(prob[b], scene[b], tokens[b], key) for b in range(len(tokens))]
+
+    def _encoded(self, idx: np.ndarray):
+        """One BEV's (``idx``: (1, H, W)) encoder feature (CNN-D; its forward is ``head`` and ``scene`` on it) or
+        the ED network's whole output (goal-map logits, scene), computed once per BEV: the replay asks for
+        several tokens on one BEV (its token, the four alternatives, the next token after a pointer event), and
+        the same computation on the same input gives the same numbers, so the last result is reused while the
+        BEV is the same. Call inside ``inference_mode``."""
+        last = self._last_encoded
+        if last is not None and np.array_equal(last[0], idx):
+            return last[1]
+        x = self._input(idx)
+        fast = self._fast if not self.net.training else None
+        if self.settings.model.architecture == "cnn-d":
+            out = fast.encode(x) if fast is not None else self.net.encode(x, pooled=True)
+        else:
+            out = fast.ed(x) if fast is not None else self.net(x, pooled=True)
+        self._last_encoded = (np.array(idx, copy=True), out)
+        return out
+
+    def _head(self, f, tok):
+        """``net.head(f, tok)`` (without module dispatch when :func:`nets.eval_ready`: the same numbers, see
+        :class:`kitti_lang.waypoint.nets.EvalForward`)."""
+        if self._fast is not None and not self.net.training:
+            return self._fast.head(f, tok)
+        return self.net.head(f, tok)
+
+    def _scene_out(self, f):
+        """``net.scene(f)`` (likewise)."""
+        return self._fast.scene(f) if self._fast is not None and not self.net.training else self.net.scene(f)
 
     def predict_tokens(self, bev: np.ndarray, tokens) -> list[Prediction]:
         """One BEV, several tokens: the map is encoded once."""
         torch = self._torch
         tokens = [_check_token(t) for t in tokens]
         idx = as_index_batch(bev, self.input_kind, self.spec.shape)
-        x = self._input(idx)
         with torch.inference_mode():
             if self.settings.model.architecture == "cnn-d":
-                f = self.net.encode(x, pooled=True)
-                mu, sigma = self.net.head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
-                scene = self._scene(self.net.scene(f)[0].numpy())
+                f = self._encoded(idx)
+                mu, sigma = self._head(f, torch.tensor([[TOKEN_INDEX[t] for t in tokens]]))
+                scene = self._scene(self._scene_out(f)[0].numpy())
                 mu, sigma = mu[0].numpy() * self.scale, sigma[0].numpy() * self.scale
                 return [self._gaussian(idx[0], mu[k], sigma[k], scene, t) for k, t in enumerate(tokens)]
-            logits, sc = self.net(x, pooled=True)
+            out = self._encoded(idx)
+            logits, sc = out
             prob = _sigmoid(logits[0, 0].numpy())
             sc = sc[0].numpy()
-        return [self._from_map(prob, sc, t) for t in tokens]
+        return [self._from_map(prob, sc, t, out) for t in tokens]
 
     def predict_grid(self, bevs: np.ndarray, tokens=TOKENS, batch: int = 64) -> dict[str, np.ndarray]:
         """Every BEV of a batch (leading B axis) with every token (evaluation): ``waypoint`` (B, T, 2) and
@@ -223,9 +262,16 @@ class WaypointPredictor:
         p = _sigmoid(out[:5])
         return SceneInfo(float(p[0]), float(out[5] * self.scale), float(p[1]), float(p[2]), float(p[3]), float(p[4]))
 
-    def _from_map(self, prob: np.ndarray, scene_out: np.ndarray, token: str) -> Prediction:
+    def _from_map(self, prob: np.ndarray, scene_out: np.ndarray, token: str, key=None) -> Prediction:
+        """``key``: the network output ``prob`` was computed from (single-BEV calls): the goals of one output are
+        extracted once (a pure function of the map) and each prediction gets its own copy."""
         scene = self._scene(scene_out)
-        cands, mass = goalmap.extract_goals(prob, self._centres)
+        last = self._last_goals
+        if key is not None and last is not None and last[0] is key:
+            cands = last[1].copy()
+        else:
+            cands, _ = goalmap.extract_goals(prob, self._centres)
+            self._last_goals = (key, cands.copy()) if key is not None else None
         k = goalmap.select_goal(cands, token, scene.traffic_light)
         spread = np.full(2, 0.5 * self._factor * self.spec.resolution)
         return Prediction(cands[k], spread, scene, token, self.name, cands)
