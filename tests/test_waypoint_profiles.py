@@ -165,6 +165,9 @@ def test_parse_profiles_and_under_profile(monkeypatch):
 
     monkeypatch.delenv("KITTI_LANG_PROFILE", raising=False)
     assert parse_profiles("") == ["clean"] and parse_profiles("clean, kitti") == ["clean", "kitti"]
+    # the commands that drive only the digital twins (sweep, replay-report) default to sequences.yaml twin_profile,
+    # as `replay --seq` does
+    assert parse_profiles("", kind="twin") == ["kitti"]
     with pytest.raises(ConfigError, match="unknown realism profile 'kiti'"):
         parse_profiles("clean,kiti")
     with pytest.raises(ConfigError, match="given more than once"):

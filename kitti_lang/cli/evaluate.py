@@ -100,7 +100,7 @@ def sweep(
     _jobs(jobs, executor)
     from kitti_lang.eval.profiles import parse_profiles
 
-    profs = parse_profiles(profiles)
+    profs = parse_profiles(profiles, kind="twin")  # the sweep drives the twins of KITTI sequences only
     if len(profs) > 1 and (st.label_noise or st.map_every or st.map_poses):
         from kitti_lang.errors import ConfigError
 

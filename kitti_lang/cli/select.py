@@ -86,7 +86,7 @@ def replay_report(
     wl = [s.strip() for s in seqs.split(",") if s.strip()]
     res = []
     with progress_bar() as prog:
-        for prof in parse_profiles(profiles):
+        for prof in parse_profiles(profiles, kind="twin"):
             with under_profile(prof):
                 for m in [m.strip() for m in models.split(",") if m.strip()]:
                     res.append({**run_replays(wl, m, jobs, prog), "profile": prof})

@@ -14,15 +14,15 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 
 
-def parse_profiles(spec: str | None) -> list[str]:
-    """``--profiles``: comma-separated realism profiles (default: the active one only); a one-line ConfigError
-    for an unknown or repeated one."""
+def parse_profiles(spec: str | None, kind: str = "world") -> list[str]:
+    """``--profiles``: comma-separated realism profiles (default: the active one only: ``$KITTI_LANG_PROFILE``,
+    else sequences.yaml, whose ``twin_profile`` applies to ``kind="twin"``, the commands that drive the digital
+    twins only); a one-line ConfigError for an unknown or repeated one."""
     from kitti_lang.errors import ConfigError
-    from kitti_lang.eval.protocol import active_profile
-    from kitti_lang.synth.profiles import PROFILES
+    from kitti_lang.synth.profiles import PROFILES, resolve_profile_name
 
     if spec is None or not spec.strip():
-        return [active_profile()]
+        return [resolve_profile_name(kind=kind)]
     names = [p.strip() for p in spec.split(",") if p.strip()]
     for p in names:
         if p not in PROFILES:
