@@ -170,5 +170,5 @@ def test_installed_commands_give_the_checkouts_results(installed, tmp_path):
                cwd=tmp_path, env=env)
     assert "cnn-d" in out and "0°" in out
     page = (tmp_path / "reports" / "table6.md").read_text()
-    assert f"route annotations: 03: {(mine / '03.yaml').resolve()} (--annotations" in page
+    assert f"route annotations: 03@kitti: {(mine / '03.yaml').resolve()} (--annotations" in page  # twins: kitti by default
     assert (tmp_path / "reports" / "table6.csv").stat().st_size > 0 and (tmp_path / "reports" / "table6.png").is_file()

@@ -546,23 +546,27 @@ class GreedyOne:
             done |= y == EOS
             if done.all():
                 break
-        # log-probabilities of the chosen tokens, for the confidence
-        lo = logits_steps[:T]  # (T, B, V)
-        best = np.argmax(lo[:, :, EOS:], axis=2) + EOS
-        m = lo.max(2)
-        lp = np.take_along_axis(lo, best[:, :, None], 2)[:, :, 0] - m - np.log(np.exp(lo - m[:, :, None]).sum(2))
-        outs = []
-        steps = best.T.tolist()
-        lp_t = lp.T.astype(np.float64)
-        for b in range(B):
-            seq = steps[b]
-            k = seq.index(EOS) + 1 if EOS in seq else len(seq)
-            lps = lp_t[b, :k]
-            outs.append(Decoded(seq[: k - 1] if EOS in seq else seq, math.exp(float(lps.sum())), float(np.exp(lps).min())))
-        return outs
+        return _decoded(logits_steps[:T])
 
 
 _HALF = np.float32(0.5)
+
+
+def _decoded(lo: np.ndarray) -> list[Decoded]:
+    """The greedy decodes of the (T, B, V) logits of T steps of B sources: tokens up to EOS, and from the
+    log-probabilities of the chosen tokens the confidence (their product and their minimum)."""
+    best = np.argmax(lo[:, :, EOS:], axis=2) + EOS
+    m = lo.max(2)
+    lp = np.take_along_axis(lo, best[:, :, None], 2)[:, :, 0] - m - np.log(np.exp(lo - m[:, :, None]).sum(2))
+    outs = []
+    steps = best.T.tolist()
+    lp_t = lp.T.astype(np.float64)
+    for b in range(lo.shape[1]):
+        seq = steps[b]
+        k = seq.index(EOS) + 1 if EOS in seq else len(seq)
+        lps = lp_t[b, :k]
+        outs.append(Decoded(seq[: k - 1] if EOS in seq else seq, math.exp(float(lps.sum())), float(np.exp(lps).min())))
+    return outs
 
 
 def count_parameters(model: nn.Module) -> int:
