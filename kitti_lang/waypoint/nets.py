@@ -74,16 +74,21 @@ class Encoder(nn.Module):
         (:func:`kitti_lang.waypoint.inputs.pooled`, numerically the same)."""
         x = x if pooled else self.pool(x)
         if self.coords:
-            B, _, h, w = x.shape
-            r = torch.linspace(-1.0, 1.0, h, dtype=x.dtype).view(1, 1, h, 1).expand(B, 1, h, w)
-            c = torch.linspace(-1.0, 1.0, w, dtype=x.dtype).view(1, 1, 1, w).expand(B, 1, h, w)
-            x = torch.cat([x, r, c], 1)
+            x = with_coords(x)
         x = self.stem(x)
         outs = [x]
         for s in self.stages:
             x = s(x)
             outs.append(x)
         return outs
+
+
+def with_coords(x: torch.Tensor) -> torch.Tensor:
+    """``x`` (B, C, H, W) with two coordinate channels appended: row and column, each from -1 to 1."""
+    B, _, h, w = x.shape
+    r = torch.linspace(-1.0, 1.0, h, dtype=x.dtype).view(1, 1, h, 1).expand(B, 1, h, w)
+    c = torch.linspace(-1.0, 1.0, w, dtype=x.dtype).view(1, 1, 1, w).expand(B, 1, h, w)
+    return torch.cat([x, r, c], 1)
 
 
 class SceneHead(nn.Module):
@@ -285,10 +290,7 @@ class EvalForward:
 
     def _outs(self, x):
         if self._coords:
-            B, _, h, w = x.shape
-            r = torch.linspace(-1.0, 1.0, h, dtype=x.dtype).view(1, 1, h, 1).expand(B, 1, h, w)
-            c = torch.linspace(-1.0, 1.0, w, dtype=x.dtype).view(1, 1, 1, w).expand(B, 1, h, w)
-            x = torch.cat([x, r, c], 1)
+            x = with_coords(x)
         x = self._stem(x)
         outs = [x]
         for conv1, bn1, conv2, bn2, short in self._stages:
