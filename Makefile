@@ -90,7 +90,7 @@ reports-tables: reports-guard
 
 # reports/unseen: the route benchmark (CNN-D) in towns of other seeds (7, 11, 23 validation; 31, 42 test)
 reports-unseen: reports-guard
-	$(call timed,reports-unseen,for s in 7 11 23 31 42; do $(KL) benchmark --models cnn-d --town-seed $$s --jobs $(JOBS) --out reports/unseen || exit 1; done)
+	$(call timed,reports-unseen,$(KL) benchmark --models cnn-d --town-seed 7$(comma)11$(comma)23$(comma)31$(comma)42 --jobs $(JOBS) --out reports/unseen)
 
 # wgn.md: the three shipped networks on the validation worlds, then once on the test worlds; inference timing;
 # with outputs/wgn/select-cnn-d.json (the CNN-D re-selection; its candidate checkpoint is not in the tree) first

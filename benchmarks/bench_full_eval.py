@@ -51,8 +51,8 @@ def parts(a, out: Path) -> list[tuple[str, list[list[str]]]]:
             ("Tables IV/V: benchmark " + bench[2] + ", " + bench[4],
              [bench + run + prof + ["--out", str(out / "benchmark")]]),
             ("unseen-seed towns: benchmark cnn-d, seeds " + ", ".join(map(str, seeds)),
-             [["benchmark", "--models", "cnn-d", "--town-seed", str(s)] + run + ["--out", str(out / "unseen")]
-              for s in seeds])]
+             [["benchmark", "--models", "cnn-d", "--town-seed", ",".join(map(str, seeds))] + run
+              + ["--out", str(out / "unseen")]])]
 
 
 def cache_warm(a_profiles: str = "") -> bool:

@@ -130,19 +130,30 @@ def _per_profile(profs: list[str], run, done=None):
     """``run()`` (a (DataFrame, sources) pair) under each realism profile: the rows with their ``profile``, the
     sources named with it (:func:`kitti_lang.eval.profiles.profiled_name`). ``done(df, sources)``, if given, is
     called with the rows so far after each profile but the last (a page written as each profile finishes)."""
+    return _per_profile_many(profs, lambda: [run()], None if done is None else lambda parts: done(*parts[0]))[0]
+
+
+def _per_profile_many(profs: list[str], run, done=None):
+    """:func:`_per_profile` of a ``run()`` that returns a list of (DataFrame, sources) pairs (one per page):
+    the list of those pairs over all profiles; ``done(pairs so far)``."""
     import pandas as pd
 
     from kitti_lang.eval.profiles import profiled_name, under_profile
 
-    parts, sources = [], {}
+    parts: list[list] = []
+    sources: list[dict] = []
     for i, prof in enumerate(profs):
         with under_profile(prof):
-            d, src = run()
-        parts.append(d.assign(profile=prof))
-        sources.update({profiled_name(k, prof): v for k, v in src.items()})
+            results = run()
+        for k, (d, src) in enumerate(results):
+            if k == len(parts):
+                parts.append([])
+                sources.append({})
+            parts[k].append(d.assign(profile=prof))
+            sources[k].update({profiled_name(name, prof): v for name, v in src.items()})
         if done is not None and i < len(profs) - 1:
-            done(pd.concat(parts, ignore_index=True), dict(sources))
-    return pd.concat(parts, ignore_index=True), sources
+            done([(pd.concat(p, ignore_index=True), dict(s)) for p, s in zip(parts, sources)])
+    return [(pd.concat(p, ignore_index=True), s) for p, s in zip(parts, sources)]
 
 
 def _sweep_settings(seqs, angles, lateral, models, seeds, seed, label_noise, map_every, map_poses):
@@ -211,7 +222,8 @@ def _write_axes(df, axes, st, sources: dict, out: Path, root: Path | None) -> No
 def benchmark(
     towns: str = typer.Option("town1,town2", help="Towns from sequences.yaml."),
     models: str = typer.Option("cnn-d,ed,ed-nosem", help="Waypoint networks."),
-    town_seed: int = typer.Option(None, help="Generate the towns from this seed instead (unseen towns)."),
+    town_seed: str = typer.Option("", help="Generate the towns from this seed instead (unseen towns); several, "
+                                  "comma-separated, run in one pool of workers and give one page each."),
     route_seed: int = typer.Option(0, help="Seed of the route generator."),
     jobs: int = typer.Option(1, help="Worker processes, or Ray tasks in flight (0: every CPU of the cluster); "
                              "results are identical for any number."),
@@ -226,39 +238,42 @@ def benchmark(
 
     Example: kitti-lang benchmark --towns town1,town2 --jobs 2
     """
-    from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmark, table
+    from kitti_lang.eval.benchmark import BenchmarkSettings, run_benchmarks, table
     from kitti_lang.eval.report import benchmark_markdown
     from kitti_lang.safeio import atomic_path, atomic_write_text, check_output_dir
 
     from kitti_lang.eval.parallel import check_executor
 
     check_executor(executor, address)
-    st = _settings(BenchmarkSettings, {"towns": "--towns", "models": "--models", "town_seed": "--town-seed",
-                                       "route_seed": "--route-seed"},
-                   towns=csv_list(towns, "--towns"), models=_models(models), town_seed=town_seed, route_seed=route_seed)
+    seeds = integers(town_seed, "--town-seed") if town_seed.strip() else [None]
+    sts = [_settings(BenchmarkSettings, {"towns": "--towns", "models": "--models", "town_seed": "--town-seed",
+                                         "route_seed": "--route-seed"},
+                     towns=csv_list(towns, "--towns"), models=_models(models), town_seed=seed, route_seed=route_seed)
+           for seed in dict.fromkeys(seeds)]
     _jobs(jobs, executor)
     check_output_dir(out, "--out")  # before any work (the episodes take minutes)
     from kitti_lang.config import town_entry
     from kitti_lang.errors import ConfigError
     from kitti_lang.eval.benchmark import town_name
 
-    for t in st.towns:
-        if town_entry(town_name(st, t)) is None:
-            raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
+    for st in sts:
+        for t in st.towns:
+            if town_entry(town_name(st, t)) is None:
+                raise ConfigError(f"--towns: {town_name(st, t)!r} is not a town of sequences.yaml (nor NAME-seedS of one)")
     import time
 
     from kitti_lang.eval.profiles import parse_profiles
 
     profs = parse_profiles(profiles)
-    name = "tables4-5" if town_seed is None else f"tables4-5-seed{town_seed}"
     t0 = time.perf_counter()
 
-    def write(df, sources, final: bool = True) -> None:
+    def write(st, df, sources, final: bool = True, run_episodes: int | None = None) -> None:
         """The page and its CSV with the rows so far: after each profile, so a stopped run keeps those done."""
+        name = "tables4-5" if st.town_seed is None else f"tables4-5-seed{st.town_seed}"
         wall_s = time.perf_counter() - t0
         with atomic_path(out / f"{name}.csv") as tmp:
             df.to_csv(tmp, index=False)
-        page = benchmark_markdown(df, command_line(), st.model_dump(mode="json"), sources, wall_s, jobs)
+        page = benchmark_markdown(df, command_line(), st.model_dump(mode="json"), sources, wall_s, jobs, run_episodes)
         if not final:
             left = [p for p in profs if p not in set(df["profile"])]
             page += (f"\n**Partial page:** written after profile(s) {', '.join(dict.fromkeys(df['profile']))}; "
@@ -266,21 +281,24 @@ def benchmark(
         atomic_write_text(out / f"{name}.md", page)
         if not final:
             err_console.print(f"wrote {out / (name + '.md')} with the rows of {', '.join(dict.fromkeys(df['profile']))}")
+        else:
+            console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}")
 
     from kitti_lang.eval.benchmark import EPISODE_MODULES
     from kitti_lang.eval.parallel import session
 
     with progress_bar() as prog, session(executor, jobs, address, warm=EPISODE_MODULES):  # one Ray for all profiles
-        df, sources = _per_profile(profs, lambda: run_benchmark(st, jobs=jobs, progress=prog, executor=executor,
+        pages = _per_profile_many(profs, lambda: run_benchmarks(sts, jobs=jobs, progress=prog, executor=executor,
                                                                 address=address),
-                                   done=lambda d, s: write(d, s, final=False))
+                                  done=lambda parts: [write(st, *p, final=False) for st, p in zip(sts, parts)])
     wall_s = time.perf_counter() - t0
-    write(df, sources)
-    console.print(f"{len(df)} episodes in {wall_s / 60:.1f} min")
-    console.print(table(df).to_string(index=False))
+    for st, (d, s) in zip(sts, pages):
+        write(st, d, s, run_episodes=sum(len(d) for d, _ in pages))
+        console.print(table(d).to_string(index=False))
+    console.print(f"{sum(len(d) for d, _ in pages)} episodes in {wall_s / 60:.1f} min")
     from kitti_lang.eval.report import write_summary
 
-    console.print(f"wrote {out / (name + '.md')}, {out / (name + '.csv')}, {write_summary(out)}")
+    console.print(f"wrote {write_summary(out)}")
 
 
 def summary(

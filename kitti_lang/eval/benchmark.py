@@ -122,24 +122,54 @@ EPISODE_MODULES = ("kitti_lang.eval.benchmark", "kitti_lang.replay.loop", "kitti
 
 def run_benchmark(settings: BenchmarkSettings, jobs: int = 1, progress=None, executor: str = "local",
                   address: str | None = None):
+    """Every episode of ``settings``: (DataFrame of rows, sources by town name)."""
+    return run_benchmarks([settings], jobs=jobs, progress=progress, executor=executor, address=address)[0]
+
+
+def run_benchmarks(settings_list: list[BenchmarkSettings], jobs: int = 1, progress=None, executor: str = "local",
+                   address: str | None = None) -> list[tuple["pd.DataFrame", dict]]:
+    """:func:`run_benchmark` of each settings (for example one per unseen town seed), all episodes in one pool of
+    workers: the workers start once, and none waits at the end of one settings' episodes for the next.
+
+    Within each town the episodes are handed out longest route first (so the last jobs of the run are short ones
+    and no worker idles long at its end); the rows come back in the canonical order (route, then model), so the
+    tables do not depend on it."""
     import pandas as pd
 
     from kitti_lang.eval.parallel import run_jobs, session
 
-    work = []
-    sources = {}
+    work, owner, sources = [], [], [{} for _ in settings_list]
     with session(executor, jobs, address, warm=EPISODE_MODULES):  # Ray starts while the towns are opened
-        for town in settings.towns:
-            name = town_name(settings, town)
-            _, _, info = _world(name)
-            sources[town] = info.as_dict()
-            for route, xy in make_routes(name, settings):
-                for model in settings.models:
-                    work.append((name, model, route.model_dump(mode="json"), xy,
-                                 settings.replay.model_dump(mode="json")))
-        rows = run_jobs(episode_job, work, n_jobs=jobs, progress=progress, what="episodes", executor=executor,
-                        address=address)
-    return pd.DataFrame(rows), sources
+        for k, settings in enumerate(settings_list):
+            for town in settings.towns:
+                name = town_name(settings, town)
+                _, _, info = _world(name)
+                sources[k][town] = info.as_dict()
+                for route, xy in make_routes(name, settings):
+                    for model in settings.models:
+                        work.append((name, model, route.model_dump(mode="json"), xy,
+                                     settings.replay.model_dump(mode="json")))
+                        owner.append(k)
+        order = longest_first(work)
+        done = run_jobs(episode_job, [work[i] for i in order], n_jobs=jobs, progress=progress, what="episodes",
+                        executor=executor, address=address)
+    rows = [None] * len(work)
+    for i, row in zip(order, done):
+        rows[i] = row
+    return [(pd.DataFrame([r for r, o in zip(rows, owner) if o == k]), sources[k]) for k in range(len(settings_list))]
+
+
+def longest_first(work: list) -> list[int]:
+    """Indices of ``work`` (episode jobs) in hand-out order: towns in their order, within a town the longest
+    routes (start to end frame, 1 m apart) first, ties in job order."""
+    first_seen: dict[str, int] = {}
+    for i, (town, *_rest) in enumerate(work):
+        first_seen.setdefault(town, i)
+
+    def length(i: int) -> int:
+        route = work[i][2]
+        return route["end_frame"] - route["start_frame"]
+    return sorted(range(len(work)), key=lambda i: (first_seen[work[i][0]], -length(i), i))
 
 
 def table(df) -> "pd.DataFrame":

@@ -132,7 +132,7 @@ def sweep_plot(summary, path: Path) -> None:
 
 
 def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: float | None = None,
-                       jobs: int | None = None) -> str:
+                       jobs: int | None = None, run_episodes: int | None = None) -> str:
     from kitti_lang.config import world_role
     from kitti_lang.eval.protocol import caption, page_header
 
@@ -183,8 +183,10 @@ def benchmark_markdown(df, command: str, settings: dict, sources: dict, wall_s: 
         nle = g.drop_duplicates("route")
         lines += ["", f"NLE exact match on this town's instructions: {int(nle['nle_exact'].sum())}/{len(nle)}", ""]
     if wall_s is not None:
-        lines += [f"Wall time: {wall_s / 60:.1f} min for {len(df)} episodes"
-                  + (f" with --jobs {jobs}" if jobs else "") + ".", ""]
+        shared = "" if not run_episodes or run_episodes == len(df) else \
+            f" (the whole command, {run_episodes} episodes over several town seeds; {len(df)} on this page)"
+        lines += [f"Wall time: {wall_s / 60:.1f} min for {run_episodes or len(df)} episodes"
+                  + (f" with --jobs {jobs}" if jobs else "") + shared + ".", ""]
     lines += [how_made(command, settings, sources)]
     return "\n".join(lines)
 
