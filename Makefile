@@ -52,8 +52,8 @@ test: lint
 # them), one target per page group so that they can be regenerated piecewise; `make reports` runs them all in
 # protocol order: validation first (selection.md: the replay settings chosen there), then the test pages, each
 # reported once. Each target refuses uncommitted changes (every page names the commit that made it) and prints
-# its minutes and the load average. nle.md is written by `kitti-lang nle-eval` and is not regenerated here;
-# realism.md by `kitti-lang realism` (make reports-realism, needs ../shared/kitti/drive00).
+# its minutes and the load average. realism.md needs the real scans of ../shared/kitti/drive00: `make reports`
+# skips it, saying so, where they are missing. The benchmark pages (reports-bench) come last: they time this machine.
 JOBS ?= 2
 # waypoint-network pages: clean worlds and their KITTI-like twins / towns (profile kitti) side by side. The twins'
 # default profile is kitti (sequences.yaml twin_profile), so the clean ones are named NAME@clean.
@@ -68,10 +68,11 @@ KL := $(BIN)/kitti-lang
 timed = @echo "== $(1): start $$(date -u +%H:%M) UTC, load $$(cut -d' ' -f1-3 /proc/loadavg)"; start=$$(date +%s); \
 	$(2) && echo "== $(1): $$(( ($$(date +%s) - start + 30) / 60 )) min, load $$(cut -d' ' -f1-3 /proc/loadavg)"
 
-.PHONY: reports-guard reports-selection reports-replay reports-tables reports-unseen reports-wgn reports-summary reports-realism
+.PHONY: reports-guard reports-selection reports-replay reports-tables reports-unseen reports-wgn reports-summary reports-realism reports-nle reports-axes reports-bench
 
 reports-guard: setup
-	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml Makefile || { echo "error: uncommitted changes under kitti_lang/, annotations/, sequences.yaml, pyproject.toml or Makefile; commit first so every page names a commit that made it"; exit 1; }
+	@# the NLE checkpoint's config.json is left out: its "metrics" (commit, timing) are what reports-nle writes there
+	@git diff --quiet HEAD -- kitti_lang annotations sequences.yaml pyproject.toml Makefile ':!kitti_lang/resources/models/nle/config.json' || { echo "error: uncommitted changes under kitti_lang/, annotations/, sequences.yaml, pyproject.toml or Makefile; commit first so every page names a commit that made it"; exit 1; }
 
 # selection.md: the replay settings chosen on validation worlds (each under clean and kitti); then the annotations'
 # drivability check (every route in the twins of both profiles)
@@ -105,11 +106,31 @@ reports-summary: reports-guard
 	$(call timed,reports-summary,$(KL) summary)
 
 reports-realism: reports-guard
-	$(call timed,reports-realism,$(KL) realism --root ../shared/kitti/drive00 --profile clean$(comma)kitti)
+	$(call timed,reports-realism,$(KL) realism --root $(REAL_DRIVE) --profile clean$(comma)kitti)
 
+# nle.md: the NLE's inference benchmark, then its accuracy on every split (test, held-out constructions, long plans,
+# hand-written sets, ...) and the rule parser's disagreement; --record stores the metrics in the checkpoint's config.json
+reports-nle: reports-guard
+	$(call timed,reports-nle,$(BIN)/python benchmarks/bench_nle.py --n 300 --repeat 3 --json outputs/bench_nle.json && \
+	$(KL) nle-eval --record --report reports/nle.md --bench outputs/bench_nle.json)
+
+# reports/axes: Table VI under the realism axes (label noise, every 4th scan, KISS-ICP poses) on the KITTI-like twins
+reports-axes: reports-guard
+	$(call timed,reports-axes,$(KL) sweep --lateral 0 --seeds 1 --label-noise 0.1$(comma)0.3 --map-every 4 --map-poses kiss-icp --jobs $(JOBS) --out reports/axes)
+
+# the benchmark pages: twin builds (each from an empty cache), the Ray scale-out and the full-evaluation time
+reports-bench: reports-guard
+	$(call timed,reports-bench,$(BIN)/python benchmarks/bench_synth.py --build-only --record reports/bench-synth.md && \
+	$(BIN)/python benchmarks/bench_ray.py --runs jobs2$(comma)ray2 --repeat 1 --record reports/bench-ray.md && \
+	$(BIN)/python benchmarks/bench_full_eval.py --record reports/bench-full-eval.md)
+
+REAL_DRIVE := ../shared/kitti/drive00
 reports: reports-guard
 	@start=$$(date +%s); \
-	$(MAKE) --no-print-directory reports-selection reports-replay reports-tables reports-unseen reports-wgn reports-summary && \
+	$(MAKE) --no-print-directory reports-selection reports-replay reports-tables reports-unseen reports-wgn reports-axes reports-nle && \
+	if [ -d $(REAL_DRIVE)/sequences/00 ]; then $(MAKE) --no-print-directory reports-realism; \
+	else echo "== reports-realism: skipped ($(REAL_DRIVE) holds no real scans of 00; realism.md is left as it is)"; fi && \
+	$(MAKE) --no-print-directory reports-bench reports-summary && \
 	echo "make reports: $$(( ($$(date +%s) - start + 30) / 60 )) min in all, load $$(cut -d' ' -f1-3 /proc/loadavg)"
 
 bench: setup

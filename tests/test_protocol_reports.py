@@ -239,12 +239,22 @@ def test_make_reports_worlds_follow_the_protocol_and_each_page_group_has_a_targe
     test = _make_var("TEST_WORLDS").split(",")
     assert {world_role(w) for w in test} == {"test"} and len(set(map(canon, test))) == len(test) == 10
     text = (repo_root() / "Makefile").read_text()
-    chain = next(x for x in text.splitlines() if "$(MAKE) --no-print-directory reports-" in x)
-    targets = [w for w in chain.split() if w.startswith("reports-")]
+    recipe = text.split("\nreports: reports-guard\n", 1)[1].split("\n\n", 1)[0]
+    targets = list(dict.fromkeys(w.strip(";:&\\") for w in recipe.split() if w.startswith("reports-")))
     assert targets == ["reports-selection", "reports-replay", "reports-tables", "reports-unseen", "reports-wgn",
-                       "reports-summary"], chain
-    for t in ("selection", "replay", "tables", "unseen", "wgn", "summary"):
+                       "reports-axes", "reports-nle", "reports-realism", "reports-bench", "reports-summary"], recipe
+    groups = {"selection": ["selection.md"], "replay": ["replay.md", "replay.json"],
+              "tables": ["table6.md", "table6.csv", "table6.png", "tables4-5.md", "tables4-5.csv"],
+              "unseen": ["unseen/"], "wgn": ["wgn.md"], "axes": ["axes/"], "nle": ["nle.md"],
+              "realism": ["realism.md", "realism.csv", "realism.png"],
+              "bench": ["bench-synth.md", "bench-ray.md", "bench-full-eval.md", "bench-full-eval.json"],
+              "summary": ["summary.md"]}
+    for t in groups:
         assert f"\nreports-{t}: reports-guard\n\t$(call timed,reports-{t}," in text, t
+    # every page under reports/ belongs to one of the groups that make reports runs
+    made = {p for ps in groups.values() for p in ps}
+    on_disk = {p.name + "/" if p.is_dir() else p.name for p in (repo_root() / "reports").iterdir()}
+    assert on_disk <= made, sorted(on_disk - made)
 
 
 def test_a_page_of_several_profiles_is_written_after_each_profile_and_summary_has_a_command(tmp_path):
