@@ -395,7 +395,8 @@ class GreedyOne:
         self.W_c_t = np.ascontiguousarray(f32(at.W_c.weight).T)  # (2H, H) on [ctx; h]
         self.W_out_t = np.ascontiguousarray(f32(model.out.weight).T)
         self.b_out = f32(model.out.bias)
-        self.two_sigma2 = np.float32(2.0 * (self.D / 2.0) ** 2)
+        self.neg_v_p = -self.v_p  # exp(-(t . v_p)) = exp(t . -v_p), the same bits
+        self.neg_two_sigma2 = np.float32(-2.0 * (self.D / 2.0) ** 2)
 
     def decode(self, ids: list[int], max_len: int = DECODE_STEPS) -> Decoded:
         """Source ids of one instruction (no padding) -> the greedy encoding, like Seq2Seq.greedy."""
@@ -409,145 +410,217 @@ class GreedyOne:
 
     def _encode_many(self, sources: list[list[int]]):
         """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, H), lengths.
-        The recurrent products are stacks of vector-matrix products ((B, 1, n) @ (n, 4n), numpy's
-        batched matmul: for a few rows 2-3x faster than one small OpenBLAS GEMM); the gate arithmetic
-        runs on 2-D buffers, in place, with float32 constants."""
+        Both directions run in one pass (:func:`_lstm_pass`): pass step k reads word k forwards and,
+        backwards, word len - 1 - k of each source. The loop works in pass order (S, B, ..); a layer's
+        input projection is one product over all steps, on the rows in source order (B, S) as the
+        layer's input reads (a product over the rows in another order may round differently)."""
         B = len(sources)
         lens = np.fromiter((len(s) for s in sources), dtype=np.int64, count=B)
         S = int(lens.max())
-        ids = np.zeros((B, S), dtype=np.int64)
+        ids = np.zeros((S, B), dtype=np.int64)  # pass order: ids[k, b] = word k of source b
         for b, s in enumerate(sources):
-            ids[b, : len(s)] = s
+            ids[: len(s), b] = s
         dirs, h, n = self.dirs, self.enc_h, self.n
-        if dirs == 2:
-            # the backward direction reads each source from its own end: pass step k is word L-1-k
-            ar = np.arange(S)
-            rev = np.where(ar[None, :] < lens[:, None], lens[:, None] - 1 - ar[None, :], ar[None, :])  # (B, S)
-            rev_flat = (rev + (np.arange(B) * S)[:, None]).reshape(-1)
+        rows, ar = np.arange(B), np.arange(S)
+        # the backward direction reads each source from its own end: pass step k is word L-1-k (identity on padding)
+        rev = np.where(ar[:, None] < lens[None, :], lens[None, :] - 1 - ar[:, None], ar[:, None])  # (S, B)
+        to_sb = (rows[None, :] * S + ar[:, None]).reshape(-1)  # (B S) row of (k, b), in pass order
+        rev_sb = (rows[None, :] * S + rev).reshape(-1)  # .. of (rev[k, b], b)
+        from_f = (ar[None, :] * B + rows[:, None]).reshape(-1)  # (S B) row of (b, s): forward state at word s
+        from_b = (rev.T * B + rows[:, None]).reshape(-1)  # .. backward state at word s
         last = lens - 1
-        rows = np.arange(B)
-        half = _HALF
         finals = []
-        x = None
+        out = None
         for layer, (w_in, b_in, rec_t) in enumerate(self.enc_layers):
             if layer == 0:
-                xp = w_in[0][ids]  # (B, S, 4n)
+                xp = w_in[0][ids]  # (S, B, 4n)
                 if dirs == 2:
-                    xp = xp + w_in[1][np.take_along_axis(ids, rev, 1)]
+                    xp += w_in[1][ids.reshape(-1)[(rev * B + rows[None, :]).reshape(-1)].reshape(S, B)]
             else:
-                proj = x.reshape(B * S, n) @ w_in  # (B S, dirs 4n)
-                xp = proj[:, : 4 * n] if dirs == 1 else proj[:, : 4 * n] + proj[rev_flat, 4 * n :]
-                xp = (xp + b_in).reshape(B, S, 4 * n)
-            xp = np.ascontiguousarray(xp.transpose(1, 0, 2))  # (S, B, 4n)
-            out = np.empty((S, B, n), dtype=np.float32)
-            cells = np.empty((S, B, n), dtype=np.float32)
-            g = np.empty((B, 4 * n), dtype=np.float32)
-            # one source: vector-matrix products (np.dot); several: a stack of them (np.matmul)
-            mul, m_in, m_out = (np.dot, out[:, 0], g[0]) if B == 1 else (np.matmul, out[:, :, None, :], g[:, None, :])
-            ig = np.empty((B, n), dtype=np.float32)
-            sig, gi, gf, go, gg = g[:, : 3 * n], g[:, :n], g[:, n : 2 * n], g[:, 2 * n : 3 * n], g[:, 3 * n :]
-            for k in range(S):
-                if k:
-                    mul(m_in[k - 1], rec_t, out=m_out)
-                    g += xp[k]
-                    np.tanh(g, out=g)
-                else:  # the initial state is zero
-                    np.tanh(xp[0], out=g)
-                sig *= half
-                sig += half
-                cs = cells[k]
-                if k:
-                    np.multiply(gf, cells[k - 1], out=cs)
-                    np.multiply(gi, gg, out=ig)
-                    cs += ig
-                else:
-                    np.multiply(gi, gg, out=cs)
-                hs = out[k]
-                np.tanh(cs, out=hs)
-                hs *= go
-            finals.append((out[last, rows], cells[last, rows]))  # each source's state after its last word
-            o = out.transpose(1, 0, 2)  # (B, S, n)
-            if dirs == 2:
-                x = np.concatenate([o[:, :, :h], np.take_along_axis(o[:, :, h:], rev[:, :, None], axis=1)], axis=2)
-            else:
-                x = np.ascontiguousarray(o)
-        return np.ascontiguousarray(x), finals, lens
+                proj = _words_order(out, from_f, from_b, dirs, h).reshape(B * S, n) @ w_in  # (B S, dirs 4n)
+                xp = proj[to_sb, : 4 * n] if dirs == 1 else proj[to_sb, : 4 * n] + proj[rev_sb, 4 * n :]
+                xp = (xp + b_in).reshape(S, B, 4 * n)
+            out, cells = _lstm_pass(xp, rec_t, n)
+            finals.append((out[last, rows], cells[last + 1, 4, rows]))  # each source's state after its last word
+        return _words_order(out, from_f, from_b, dirs, h), finals, lens
 
     def _decode_many(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
-        H = self.H
-        enc, state, lens = self._encode_many(sources)
-        B, S = enc.shape[0], enc.shape[1]
-        keys_t = np.ascontiguousarray((enc @ self.W_a).transpose(0, 2, 1))  # (B, H, S): scores = h . (enc_s W_a)
-        last = (lens - 1).astype(np.float32)
-        pos = np.arange(S, dtype=np.float32)[None, :]
-        real = pos < lens[:, None]  # (B, S)
-        half = _HALF
-        hs = [h for h, _ in state]  # (B, H) each
-        cs = [c for _, c in state]
-        feed = np.zeros((B, H), dtype=np.float32)
-        z = np.empty((B, 2 * H), dtype=np.float32)  # [input; h] of a layer, or [ctx; h] of the attention
-        ctx3 = z[:, None, :H]
-        y = np.full(B, BOS, dtype=np.int64)
-        done = np.zeros(B, dtype=bool)
-        logits_steps = np.empty((max_len, B, len(self.b_out)), dtype=np.float32)
-        local = self.mode != "global"
-        if B == 1:
-            def mv(v, w):  # (1, k) @ (k, m) as one vector-matrix product
-                return np.dot(v[0], w)[None]
+        run = _DecodeRun(self, *self._encode_many(sources), max_len)
+        if run.B == 1:  # one source: the stop test on a Python int
+            y = BOS
+            for t in range(max_len):
+                y = run.step(t, y)
+                if y == EOS:
+                    break
         else:
-            def mv(v, w):  # (B, k) @ (k, m) as a stack of B vector-matrix products
-                return (v[:, None, :] @ w)[:, 0]
-        T = 0
-        for t in range(max_len):
-            x = feed
-            for layer, (w_t, b) in enumerate(self.dec_layers):
-                if layer == 0:
-                    if self.feed:
-                        z[:, :H] = feed
-                        z[:, H:] = hs[0]
-                        g = mv(z, w_t)
-                    else:
-                        g = mv(hs[0], w_t)
-                    g += self.tgt_table[y]
-                else:
-                    z[:, :H] = x
-                    z[:, H:] = hs[layer]
-                    g = mv(z, w_t)
-                    g += b
-                np.tanh(g, out=g)
-                s = g[:, : 3 * H]
-                s *= half
-                s += half
-                c = g[:, H : 2 * H] * cs[layer]
-                c += g[:, :H] * g[:, 3 * H :]
-                cs[layer] = c
-                x = hs[layer] = g[:, 2 * H : 3 * H] * np.tanh(c)
-            scores = (x[:, None, :] @ keys_t)[:, 0]  # (B, S)
-            if local:
-                if self.mode == "local-p":
-                    p = last / (np.float32(1.0) + np.exp(-(np.tanh(mv(x, self.W_p_t)) @ self.v_p)))
-                else:
-                    p = np.minimum(np.float32(t), last)
-                d = pos - p[:, None]
-                sc = np.where(real & (np.abs(d) <= self.D), scores, -np.inf)
-            else:
-                sc = np.where(real, scores, -np.inf)
-            e = np.exp(sc - sc.max(1, keepdims=True))
-            a = e / e.sum(1, keepdims=True)
-            if local:
-                a *= np.exp(-(d * d) / self.two_sigma2)
-            np.matmul(a[:, None, :], enc, out=ctx3)
-            z[:, H:] = x
-            feed = np.tanh(mv(z, self.W_c_t))
-            logits = logits_steps[t]
-            np.add(mv(feed, self.W_out_t), self.b_out, out=logits)
-            y = np.argmax(logits[:, EOS:], axis=1) + EOS  # <pad> and <bos> are never predicted
-            T = t + 1
-            done |= y == EOS
-            if done.all():
-                break
-        return _decoded(logits_steps[:T])
+            y = np.full(run.B, BOS, dtype=np.int64)
+            done = np.zeros(run.B, dtype=bool)
+            for t in range(max_len):
+                y = run.step(t, y)
+                done |= y == EOS
+                if done.all():
+                    break
+        return _decoded(run.logits[: t + 1])
 
+
+class _DecodeRun:
+    """The buffers of one greedy decode (B sources) and its step. The layers' hidden states live side
+    by side in one row, ``hb`` = (h~ | h_0 | .. | h_{L-1}) with h~ the attentional state fed to layer 0
+    (input feeding only), so that each layer's input [below; own] is a slice of it, written in place by
+    the layer below; each layer's gates and cell state use the (i, f)·(g, c) buffers of
+    :func:`_lstm_pass`, two of them in turn."""
+
+    def __init__(self, one: "GreedyOne", enc: np.ndarray, state, lens: np.ndarray, max_len: int):
+        H, L = one.H, one.L
+        B, S = enc.shape[0], enc.shape[1]
+        self.one, self.B, self.H, self.enc = one, B, H, enc
+        self.keys_t = np.ascontiguousarray((enc @ one.W_a).transpose(0, 2, 1))  # (B, H, S): scores = h . (enc_s W_a)
+        self.last = (lens - 1).astype(np.float32)
+        pos = np.arange(S, dtype=np.float32)[None, :]
+        self.real = pos < lens[:, None]  # (B, S)
+        self.pos = np.where(self.real, pos, np.float32(np.inf))  # padding is outside every window
+        self.hb = hb = np.zeros((B, (L + 1) * H), dtype=np.float32)
+        self.gates = np.zeros((L, 2, 5, B, H), dtype=np.float32)  # per layer two buffers of _lstm_pass's layout
+        for layer, (h, c) in enumerate(state):
+            hb[:, (layer + 1) * H : (layer + 2) * H] = h
+            self.gates[layer, 0, 4] = c
+        self.tgt_table = one.tgt_table.reshape(-1, 4, H)
+        self.biases = [None if b is None else b.reshape(4, 1, H) for _, b in one.dec_layers]
+        self.ac = np.empty((B, 2 * H), dtype=np.float32)  # [ctx; h] of the attention
+        self.logits = np.empty((max_len, B, len(one.b_out)), dtype=np.float32)
+        self.m, self.q = np.empty((B, 4 * H), dtype=np.float32), np.empty((B, H), dtype=np.float32)
+        self.m_gates = self.m.reshape(B, 4, H).transpose(1, 0, 2)
+        self.prod, self.th = np.empty((2, B, H), dtype=np.float32), np.empty((B, H), dtype=np.float32)
+        self.d, self.dabs = np.empty((B, S), dtype=np.float32), np.empty((B, S), dtype=np.float32)
+        self.inside = np.empty((B, S), dtype=bool)
+        self.scores = np.empty((B, S), dtype=np.float32)
+        self.feed = hb[:, :H] if one.feed else np.empty((B, H), dtype=np.float32)
+        # the layers' inputs: [h~; h_0] (input feeding) or h_0 for layer 0, [h_{l-1}; h_l] above it
+        ins = [hb[:, : 2 * H] if one.feed else hb[:, H : 2 * H]] + [hb[:, k * H : (k + 2) * H] for k in range(1, L)]
+        if B == 1:  # one source: vector-matrix products (np.dot) on 1-D rows
+            self.mm, v = np.dot, (lambda a: a[0])
+        else:  # several: a stack of vector-matrix products
+            self.mm, v = np.matmul, (lambda a: a[:, None, :])
+        self.ins, self.m_out, self.x = [v(a) for a in ins], v(self.m), hb[:, L * H :]
+        self.x_in, self.q_out, self.q_in, self.ac_in = v(self.x), v(self.q), v(self.q), v(self.ac)
+        self.feed_out, self.feed_in = v(self.feed), v(self.feed)
+
+    def step(self, t: int, y):
+        """One decoding step from the previous tokens ``y`` (an int for one source) -> the next tokens;
+        writes the step's logits to ``self.logits[t]``."""
+        one, H, mm, m_gates, prod, th, half = self.one, self.H, self.mm, self.m_gates, self.prod, self.th, _HALF
+        hb = self.hb
+        for layer, (w_t, _) in enumerate(one.dec_layers):
+            g = self.gates[layer, t & 1]
+            gates, sig = g[:4], g[:3]
+            mm(self.ins[layer], w_t, out=self.m_out)
+            if layer:
+                np.add(m_gates, self.biases[layer], out=gates)
+            elif self.B == 1:
+                np.add(m_gates, self.tgt_table[y][:, None, :], out=gates)
+            else:
+                np.add(m_gates, self.tgt_table[y].transpose(1, 0, 2), out=gates)
+            np.tanh(gates, out=gates)
+            sig *= half
+            sig += half
+            c = self.gates[layer, 1 - (t & 1), 4]
+            np.multiply(g[0:2], g[3:5], out=prod)  # (i g, f c)
+            np.add(prod[1], prod[0], out=c)
+            np.tanh(c, out=th)
+            np.multiply(th, g[2], out=hb[:, (layer + 1) * H : (layer + 2) * H])
+        self._attend(t)
+        mm(self.ac_in, one.W_c_t, out=self.feed_out)
+        np.tanh(self.feed, out=self.feed)
+        logits = self.logits[t]
+        mm(self.feed_in, one.W_out_t, out=logits[0] if self.B == 1 else logits[:, None, :])
+        logits += one.b_out
+        if self.B == 1:
+            return int(logits[0, EOS:].argmax()) + EOS  # <pad> and <bos> are never predicted
+        return np.argmax(logits[:, EOS:], axis=1) + EOS
+
+    def _attend(self, t: int) -> None:
+        """Local attention of the top layer's state over the source -> ``self.ac`` = [ctx; h]."""
+        one, x, ac, H = self.one, self.x, self.ac, self.H
+        scores = self.scores
+        np.matmul(x[:, None, :], self.keys_t, out=scores[:, None, :])
+        if one.mode == "global":
+            sc = np.where(self.real, scores, -np.inf)
+        else:
+            d = self.d
+            if one.mode == "local-p":
+                self.mm(self.x_in, one.W_p_t, out=self.q_out)
+                np.tanh(self.q, out=self.q)
+                r = self.q @ one.neg_v_p
+                np.exp(r, out=r)
+                r += np.float32(1.0)
+                np.subtract(self.pos, (self.last / r)[:, None], out=d)
+            else:
+                np.subtract(self.pos, np.minimum(np.float32(t), self.last)[:, None], out=d)
+            np.abs(d, out=self.dabs)
+            np.less_equal(self.dabs, one.D, out=self.inside)
+            sc = np.where(self.inside, scores, -np.inf)
+        sc -= sc.max(1, keepdims=True)
+        np.exp(sc, out=sc)
+        sc /= sc.sum(1, keepdims=True)
+        if one.mode != "global":
+            np.multiply(d, d, out=d)
+            np.divide(d, one.neg_two_sigma2, out=d)  # -(d d) / (2 sigma^2)
+            np.exp(d, out=d)
+            sc *= d
+        np.matmul(sc[:, None, :], self.enc, out=ac[:, None, :H])
+        ac[:, H:] = x
+
+
+def _words_order(out: np.ndarray, from_f: np.ndarray, from_b: np.ndarray, dirs: int, h: int) -> np.ndarray:
+    """An encoder layer's states (S, B, n) in pass order -> (B, S, n) by word: the forward units of
+    word s, then the backward ones (rows ``from_f`` / ``from_b`` of the flattened states)."""
+    S, B, n = out.shape
+    flat = out.reshape(S * B, n)
+    x = flat[from_f] if dirs == 1 else np.concatenate([flat[from_f, :h], flat[from_b, h:]], axis=1)
+    return x.reshape(B, S, n)
+
+
+def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The recurrence of one fused encoder layer over its input projections xp (S, B, 4n) -> hidden
+    states (S, B, n) and the step buffers (S + 1, 5, B, n): step k's gates are ``buf[k, :4]`` (i, f, o,
+    g), each gate a block over the B sources, and its cell state is ``buf[k + 1, 4]``, where step
+    k + 1 reads it, so that f * c and i * g are one product, ``buf[k, 0:2] * buf[k, 3:5]``, and every
+    elementwise operation runs on a contiguous block. The recurrent products are vector-matrix products
+    (np.dot) for one source, a stack of them (np.matmul) for several: for a few rows 2-3x faster than
+    one small OpenBLAS GEMM."""
+    S, B = xp.shape[0], xp.shape[1]
+    xp = np.ascontiguousarray(xp.reshape(S, B, 4, n).transpose(0, 2, 1, 3))  # (S, 4, B, n)
+    out = np.empty((S, B, n), dtype=np.float32)
+    buf = np.empty((S + 1, 5, B, n), dtype=np.float32)
+    m = np.empty((B, 4 * n), dtype=np.float32)
+    m_gates = m.reshape(B, 4, n).transpose(1, 0, 2)  # (4, B, n) view
+    prod = np.empty((2, B, n), dtype=np.float32)
+    th = np.empty((B, n), dtype=np.float32)
+    if B == 1:
+        mul, m_ins, m_out = np.dot, [o[0] for o in out], m[0]
+    else:
+        mul, m_ins, m_out = np.matmul, [o[:, None, :] for o in out], m[:, None, :]
+    tanh, multiply, add, half = np.tanh, np.multiply, np.add, _HALF
+    for k in range(S):
+        g = buf[k]
+        gates, sig = g[:4], g[:3]
+        if k:
+            mul(m_ins[k - 1], rec_t, out=m_out)
+            add(m_gates, xp[k], out=gates)
+            tanh(gates, out=gates)
+        else:  # the initial state is zero
+            tanh(xp[0], out=gates)
+        sig *= half
+        sig += half
+        c = buf[k + 1, 4]
+        if k:
+            multiply(g[0:2], g[3:5], out=prod)  # (i g, f c)
+            add(prod[1], prod[0], out=c)
+        else:
+            multiply(g[0], g[3], out=c)
+        tanh(c, out=th)
+        multiply(th, g[2], out=out[k])
+    return out, buf
 
 _HALF = np.float32(0.5)
 
@@ -555,13 +628,15 @@ _HALF = np.float32(0.5)
 def _decoded(lo: np.ndarray) -> list[Decoded]:
     """The greedy decodes of the (T, B, V) logits of T steps of B sources: tokens up to EOS, and from the
     log-probabilities of the chosen tokens the confidence (their product and their minimum)."""
+    T, B = lo.shape[0], lo.shape[1]
     best = np.argmax(lo[:, :, EOS:], axis=2) + EOS
     m = lo.max(2)
-    lp = np.take_along_axis(lo, best[:, :, None], 2)[:, :, 0] - m - np.log(np.exp(lo - m[:, :, None]).sum(2))
+    chosen = lo[np.arange(T)[:, None], np.arange(B)[None, :], best]
+    lp = chosen - m - np.log(np.exp(lo - m[:, :, None]).sum(2))
     outs = []
     steps = best.T.tolist()
     lp_t = lp.T.astype(np.float64)
-    for b in range(lo.shape[1]):
+    for b in range(B):
         seq = steps[b]
         k = seq.index(EOS) + 1 if EOS in seq else len(seq)
         lps = lp_t[b, :k]
