@@ -20,10 +20,11 @@ Shapes: B batch, S source length, T target length, E embedding, H hidden, V voca
 
 from __future__ import annotations
 
+import functools
 import math
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 import torch
@@ -396,7 +397,8 @@ class GreedyOne:
         self.W_out_t = np.ascontiguousarray(f32(model.out.weight).T)
         self.b_out = f32(model.out.bias)
         self.neg_v_p = -self.v_p  # exp(-(t . v_p)) = exp(t . -v_p), the same bits
-        self.neg_two_sigma2 = np.float32(-2.0 * (self.D / 2.0) ** 2)
+        self.neg_two_sigma2 = np.array(-2.0 * (self.D / 2.0) ** 2, dtype=np.float32)
+        self.D0 = np.array(self.D, dtype=np.float32)  # the window's half width, compared with float32 distances
 
     def decode(self, ids: list[int], max_len: int = DECODE_STEPS) -> Decoded:
         """Source ids of one instruction (no padding) -> the greedy encoding, like Seq2Seq.greedy."""
@@ -414,35 +416,27 @@ class GreedyOne:
         backwards, word len - 1 - k of each source. The loop works in pass order (S, B, ..); a layer's
         input projection is one product over all steps, on the rows in source order (B, S) as the
         layer's input reads (a product over the rows in another order may round differently)."""
-        B = len(sources)
-        lens = np.fromiter((len(s) for s in sources), dtype=np.int64, count=B)
-        S = int(lens.max())
+        ix = _pass_index(tuple(len(s) for s in sources))
+        B, S = ix.B, ix.S
         ids = np.zeros((S, B), dtype=np.int64)  # pass order: ids[k, b] = word k of source b
         for b, s in enumerate(sources):
             ids[: len(s), b] = s
         dirs, h, n = self.dirs, self.enc_h, self.n
-        rows, ar = np.arange(B), np.arange(S)
-        # the backward direction reads each source from its own end: pass step k is word L-1-k (identity on padding)
-        rev = np.where(ar[:, None] < lens[None, :], lens[None, :] - 1 - ar[:, None], ar[:, None])  # (S, B)
-        to_sb = (rows[None, :] * S + ar[:, None]).reshape(-1)  # (B S) row of (k, b), in pass order
-        rev_sb = (rows[None, :] * S + rev).reshape(-1)  # .. of (rev[k, b], b)
-        from_f = (ar[None, :] * B + rows[:, None]).reshape(-1)  # (S B) row of (b, s): forward state at word s
-        from_b = (rev.T * B + rows[:, None]).reshape(-1)  # .. backward state at word s
-        last = lens - 1
         finals = []
         out = None
         for layer, (w_in, b_in, rec_t) in enumerate(self.enc_layers):
             if layer == 0:
                 xp = w_in[0][ids]  # (S, B, 4n)
                 if dirs == 2:
-                    xp += w_in[1][ids.reshape(-1)[(rev * B + rows[None, :]).reshape(-1)].reshape(S, B)]
+                    xp += w_in[1][ids.reshape(-1)[ix.rev_ids]].reshape(S, B, 4 * n)
             else:
-                proj = _words_order(out, from_f, from_b, dirs, h).reshape(B * S, n) @ w_in  # (B S, dirs 4n)
-                xp = proj[to_sb, : 4 * n] if dirs == 1 else proj[to_sb, : 4 * n] + proj[rev_sb, 4 * n :]
+                proj = _words_order(out, ix, dirs, h).reshape(B * S, n) @ w_in  # (B S, dirs 4n)
+                xp = proj[ix.to_sb, : 4 * n] if dirs == 1 else proj[ix.to_sb, : 4 * n] + proj[ix.rev_sb, 4 * n :]
                 xp = (xp + b_in).reshape(S, B, 4 * n)
             out, cells = _lstm_pass(xp, rec_t, n)
-            finals.append((out[last, rows], cells[last + 1, 4, rows]))  # each source's state after its last word
-        return _words_order(out, from_f, from_b, dirs, h), finals, lens
+            # each source's state after its last word
+            finals.append((out[ix.last, ix.rows], cells[ix.last + 1, 4, ix.rows]))
+        return _words_order(out, ix, dirs, h), finals, ix.lens
 
     def _decode_many(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
         run = _DecodeRun(self, *self._encode_many(sources), max_len)
@@ -521,8 +515,8 @@ class _DecodeRun:
             else:
                 np.add(m_gates, self.tgt_table[y].transpose(1, 0, 2), out=gates)
             np.tanh(gates, out=gates)
-            sig *= half
-            sig += half
+            np.multiply(sig, half, out=sig)
+            np.add(sig, half, out=sig)
             c = self.gates[layer, 1 - (t & 1), 4]
             np.multiply(g[0:2], g[3:5], out=prod)  # (i g, f c)
             np.add(prod[1], prod[0], out=c)
@@ -544,7 +538,7 @@ class _DecodeRun:
         scores = self.scores
         np.matmul(x[:, None, :], self.keys_t, out=scores[:, None, :])
         if one.mode == "global":
-            sc = np.where(self.real, scores, -np.inf)
+            sc = np.where(self.real, scores, _NEG_INF)
         else:
             d = self.d
             if one.mode == "local-p":
@@ -552,33 +546,65 @@ class _DecodeRun:
                 np.tanh(self.q, out=self.q)
                 r = self.q @ one.neg_v_p
                 np.exp(r, out=r)
-                r += np.float32(1.0)
-                np.subtract(self.pos, (self.last / r)[:, None], out=d)
+                np.add(r, _ONE, out=r)
+                np.divide(self.last, r, out=r)
+                np.subtract(self.pos, r[:, None], out=d)
             else:
                 np.subtract(self.pos, np.minimum(np.float32(t), self.last)[:, None], out=d)
             np.abs(d, out=self.dabs)
-            np.less_equal(self.dabs, one.D, out=self.inside)
-            sc = np.where(self.inside, scores, -np.inf)
-        sc -= sc.max(1, keepdims=True)
+            np.less_equal(self.dabs, one.D0, out=self.inside)
+            sc = np.where(self.inside, scores, _NEG_INF)
+        np.subtract(sc, np.maximum.reduce(sc, 1, keepdims=True), out=sc)
         np.exp(sc, out=sc)
-        sc /= sc.sum(1, keepdims=True)
+        np.divide(sc, np.add.reduce(sc, 1, keepdims=True), out=sc)
         if one.mode != "global":
             np.multiply(d, d, out=d)
             np.divide(d, one.neg_two_sigma2, out=d)  # -(d d) / (2 sigma^2)
             np.exp(d, out=d)
-            sc *= d
+            np.multiply(sc, d, out=sc)
         np.matmul(sc[:, None, :], self.enc, out=ac[:, None, :H])
         ac[:, H:] = x
 
 
-def _words_order(out: np.ndarray, from_f: np.ndarray, from_b: np.ndarray, dirs: int, h: int) -> np.ndarray:
+def _words_order(out: np.ndarray, ix: "_PassIndex", dirs: int, h: int) -> np.ndarray:
     """An encoder layer's states (S, B, n) in pass order -> (B, S, n) by word: the forward units of
-    word s, then the backward ones (rows ``from_f`` / ``from_b`` of the flattened states)."""
+    word s, then the backward ones."""
     S, B, n = out.shape
     flat = out.reshape(S * B, n)
-    x = flat[from_f] if dirs == 1 else np.concatenate([flat[from_f, :h], flat[from_b, h:]], axis=1)
+    x = flat[ix.from_f] if dirs == 1 else np.concatenate([flat[ix.from_f, :h], flat[ix.from_b, h:]], axis=1)
     return x.reshape(B, S, n)
 
+
+class _PassIndex(NamedTuple):
+    """Where an encoder pass over sources of these lengths reads and writes (:func:`_pass_index`)."""
+
+    B: int
+    S: int
+    lens: np.ndarray  # (B,)
+    rows: np.ndarray  # arange(B)
+    last: np.ndarray  # lens - 1
+    rev_ids: np.ndarray  # (S B): flat (k, b) -> flat (rev[k, b], b) of an (S, B) array
+    to_sb: np.ndarray  # (S B): row of the (B S) array of (b, s) = (b, k), in pass order
+    rev_sb: np.ndarray  # (S B): .. of (b, rev[k, b])
+    from_f: np.ndarray  # (B S): row of the (S B) states of (k, b) = (s, b): the forward state at word s
+    from_b: np.ndarray  # (B S): .. of (rev[s, b], b): the backward state at word s
+
+
+@functools.lru_cache(maxsize=4096)
+def _pass_index(lengths: tuple[int, ...]) -> _PassIndex:
+    """The index arrays of an encoder pass (they depend on the lengths only). The backward direction
+    reads each source from its own end: pass step k reads word rev[k, b] = len_b - 1 - k (k itself on
+    padding). The arrays are read-only (shared between calls)."""
+    B, S = len(lengths), max(lengths)
+    lens = np.array(lengths, dtype=np.int64)
+    rows, ar = np.arange(B), np.arange(S)
+    rev = np.where(ar[:, None] < lens[None, :], lens[None, :] - 1 - ar[:, None], ar[:, None])  # (S, B)
+    ix = _PassIndex(B, S, lens, rows, lens - 1, (rev * B + rows[None, :]).reshape(-1),
+                    (rows[None, :] * S + ar[:, None]).reshape(-1), (rows[None, :] * S + rev).reshape(-1),
+                    (ar[None, :] * B + rows[:, None]).reshape(-1), (rev.T * B + rows[:, None]).reshape(-1))
+    for a in ix[2:]:
+        a.flags.writeable = False
+    return ix
 
 def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """The recurrence of one fused encoder layer over its input projections xp (S, B, 4n) -> hidden
@@ -610,8 +636,8 @@ def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int) -> tuple[np.ndarray, n
             tanh(gates, out=gates)
         else:  # the initial state is zero
             tanh(xp[0], out=gates)
-        sig *= half
-        sig += half
+        multiply(sig, half, out=sig)
+        add(sig, half, out=sig)
         c = buf[k + 1, 4]
         if k:
             multiply(g[0:2], g[3:5], out=prod)  # (i g, f c)
@@ -622,7 +648,10 @@ def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int) -> tuple[np.ndarray, n
         multiply(th, g[2], out=out[k])
     return out, buf
 
-_HALF = np.float32(0.5)
+#: constants as 0-d float32 arrays: the same arithmetic as np.float32 scalars, with less call overhead
+_HALF = np.array(0.5, dtype=np.float32)
+_ONE = np.array(1.0, dtype=np.float32)
+_NEG_INF = np.array(-np.inf, dtype=np.float32)
 
 
 def _decoded(lo: np.ndarray) -> list[Decoded]:
