@@ -10,7 +10,7 @@ from pathlib import Path
 
 from kitti_lang.errors import ModelError
 from kitti_lang.language.model import UNK, NLEModelConfig, Seq2Seq
-from kitti_lang.language.text import COMMON_WORDS, SpellFixer, canonicalise, count_words, normalise, split_words
+from kitti_lang.language.text import COMMON_WORDS, SpellFixer, canonicalise, count_words, normalise, normalise_split, split_words
 from kitti_lang.language.text import UNK as UNK_WORD
 
 CHECKPOINT_NAME = "nle.pt"
@@ -32,6 +32,11 @@ class Vocab:
 
     def words(self, text: str) -> list[str]:
         ws = normalise(text, self.fixer)
+        return canonicalise(ws) if self.canonical else ws
+
+    def words_of_split(self, split: list[str]) -> list[str]:
+        """:meth:`words` of a text whose :func:`~kitti_lang.language.text.split_words` is ``split``."""
+        ws = normalise_split(split, self.fixer)
         return canonicalise(ws) if self.canonical else ws
 
     def ids(self, words: Sequence[str]) -> list[int]:

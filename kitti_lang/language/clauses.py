@@ -51,6 +51,10 @@ _LEAD_PHRASES: tuple[tuple[str, ...], ...] = tuple(sorted({
         ("done",))} | {(w,) for w in ("um", "uh", "erm", "hmm", "basically", "yeah", "okay", "ok", "so", "well", "now",
                                       "next", "and", "then", ",")} | {("you", "know"), ("i", "mean")},
     key=len, reverse=True))
+#: _LEAD_PHRASES by first word, in the same order (longest first)
+_LEAD_BY_FIRST: dict[str, list[tuple[str, ...]]] = {}
+for _ph in _LEAD_PHRASES:
+    _LEAD_BY_FIRST.setdefault(_ph[0], []).append(_ph)
 _TRAIL_WORDS = frozenset({",", "and", "then", "um", "uh", "erm", "hmm", "so", "yeah", "okay", "ok", "well"})
 #: "now" / "next" directly before one of these verbs starts a new direction ("now take the left", "go left
 #: next take the second right"); elsewhere they are part of a phrase ("right now", "the next left")
@@ -92,7 +96,7 @@ def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
     out: list[tuple[int, int, int]] = []
     i, n, start, mark = 0, len(words), 0, 0
     while i < n:
-        k = _cut_length(words, i)
+        k = _cut_length(words, i) if words[i] in _CUT_START else 0
         if k:
             if i > start:
                 out.append((start, i, mark))
@@ -104,6 +108,10 @@ def _pieces(words: list[str]) -> list[tuple[int, int, int]]:
     if n > start:
         out.append((start, n, mark))
     return out
+
+
+#: the words a cut can start with (:func:`_cut_length` is 0 at any other word)
+_CUT_START = _CUT_MARKS | _CUT_WORDS | {a for a, _ in _CUT_PAIRS} | {"now", "next"}
 
 
 def _cut_length(words: list[str], i: int) -> int:
@@ -124,7 +132,8 @@ def _lead_length(words: list[str], s: int, e: int) -> int:
     one word)."""
     k = s
     while k < e - 1:
-        ph = next((ph for ph in _LEAD_PHRASES if tuple(words[k : k + len(ph)]) == ph and k + len(ph) < e), None)
+        ph = next((ph for ph in _LEAD_BY_FIRST.get(words[k], ())
+                   if tuple(words[k : k + len(ph)]) == ph and k + len(ph) < e), None)
         if ph is None:
             break
         k += len(ph)

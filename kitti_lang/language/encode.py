@@ -142,8 +142,9 @@ class NaturalLanguageEncoder:
     def encode_many(self, instructions: list[str]) -> list[EncodeResult]:
         results: list[EncodeResult | None] = [None] * len(instructions)
         parsed: dict[int, rules.ParseResult] = {}
+        split: dict[int, list[str]] = {}
         for i, text in enumerate(instructions):
-            results[i] = self._check(i, text, parsed)
+            results[i] = self._check(i, text, parsed, split)
         todo = [i for i in parsed if results[i] is None]
         if self.engine == "rules":
             for i in todo:
@@ -151,14 +152,17 @@ class NaturalLanguageEncoder:
                 results[i] = EncodeResult(instructions[i], toks, None if toks else "the rule parser found no behaviour",
                                           rules_encoding=toks, error_kind=None if toks else "no_behaviour")
         elif todo:
-            for i, (toks, d) in zip(todo, self._decode([instructions[i] for i in todo])):
+            for i, (toks, d) in zip(todo, self._decode([instructions[i] for i in todo], [split[i] for i in todo])):
                 results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens)
         return [r for r in results if r is not None]
 
     @staticmethod
-    def _check(i: int, text: str, parsed: dict) -> EncodeResult | None:
-        """The refusals that come before the model; fills ``parsed[i]`` with the rule parse when it gets that far."""
+    def _check(i: int, text: str, parsed: dict, split: dict | None = None) -> EncodeResult | None:
+        """The refusals that come before the model; fills ``parsed[i]`` with the rule parse when it gets that far
+        (and ``split[i]`` with the text's :func:`~kitti_lang.language.text.split_words`)."""
         words = split_words(text)
+        if split is not None:
+            split[i] = words
         if not any(w.isalpha() for w in words):
             return EncodeResult(text, None, "the instruction has no words", error_kind="no_behaviour")
         if len(words) > MAX_INSTRUCTION_WORDS:
@@ -186,7 +190,7 @@ class NaturalLanguageEncoder:
     #: in batches, which is cheaper per instruction from about this size on
     ONE_BY_ONE_MAX = 8
 
-    def _decode(self, texts: list[str]):
+    def _decode(self, texts: list[str], split: list[list[str]] | None = None):
         """-> (tokens, Decoded) per text. With ``clauses`` (the default) each instruction is cut into
         clauses (:mod:`kitti_lang.language.clauses`), the clauses are decoded side by side and their
         tokens concatenated; otherwise the whole instruction is one source. Greedy decoding of a few
@@ -195,7 +199,8 @@ class NaturalLanguageEncoder:
         from kitti_lang.language.clauses import clause_sources, decode_clauses
         from kitti_lang.language.model import Decoded
 
-        words = [self.vocab.words(t) for t in texts]
+        words = ([self.vocab.words(t) for t in texts] if split is None
+                 else [self.vocab.words_of_split(s) for s in split])  # split: the texts' split_words
         if not self.clauses:
             return self._decode_words(words)
 

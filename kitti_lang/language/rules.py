@@ -47,6 +47,7 @@ _LEXICON = (set(ORDINAL) | set(COUNT) | set(SIDES) | JUNCTION | SIGNAL | SKIP | 
 _FIXER = SpellFixer({w: 100 for w in _LEXICON}, known=COMMON_WORDS | lexicon_words())
 _MERGE = {("four", "way"): "fourway", ("cross", "street"): "crossstreet", ("cross", "streets"): "crossstreets",
           ("stop", "light"): "stoplight", ("stop", "lights"): "stoplights", ("four", "ways"): "fourways"}
+_MERGE_FIRST = {a for a, _ in _MERGE}
 _DEST_START = {"destination", "see", "find"}
 
 
@@ -62,19 +63,20 @@ def _prepare(words: list[str]) -> list[str]:
     """Typo repair, compound nouns, and leading discourse words ("right, so", "ok")."""
     if not words:
         return []
+    fix = _FIXER.fix
     fixed = []
     for w in words:
-        f = _FIXER.fix(w)
+        f = fix(w)
         fixed.append(f if f is not None else w)
     out: list[str] = []
-    i = 0
-    while i < len(fixed):
-        pair = tuple(fixed[i : i + 2])
-        if pair in _MERGE:
-            out.append(_MERGE[pair])
+    i, n = 0, len(fixed)
+    while i < n:
+        w = fixed[i]
+        if w in _MERGE_FIRST and i + 1 < n and (w, fixed[i + 1]) in _MERGE:
+            out.append(_MERGE[w, fixed[i + 1]])
             i += 2
             continue
-        out.append(fixed[i])
+        out.append(w)
         i += 1
     if out[:3] == ["right", ",", "so"] or out[:2] == ["right", "so"]:
         out = out[2:] if out[1] == "so" else out[3:]
@@ -161,6 +163,12 @@ def _side_at(words: list[str], i: int) -> str | None:
     return SIDES[w]
 
 
+_CUT_ALWAYS = frozenset({",", ".", ";", "!", "?", ":", "&", "and", "then", "afterwards", "finally", "lastly", "later"})
+#: the other words :func:`_clauses` may cut at
+_CUT_MAYBE = frozenset({"followed", "but", "after", "post", "turn", "take", "veer", "steer", "head", "pick", "make", "hang",
+                        "grab", "go", "next", "once", "from", "the", "your", "our", "my", "you'll", "it's"})
+
+
 def _clauses(words: list[str]) -> list[list[str]]:
     out: list[list[str]] = []
     cur: list[str] = []
@@ -169,8 +177,10 @@ def _clauses(words: list[str]) -> list[list[str]]:
         w = words[i]
         nxt = words[i + 1] if i + 1 < len(words) else ""
         cut, skip, keep = False, 1, False
-        if w in (",", ".", ";", "!", "?", ":", "&", "and", "then", "afterwards", "finally", "lastly", "later"):
+        if w in _CUT_ALWAYS:
             cut = True
+        elif w not in _CUT_MAYBE:
+            pass
         elif w == "followed":
             cut, skip = True, 2 if nxt == "by" else 1
         elif w == "but":
@@ -269,15 +279,18 @@ def _skips_something(ws: list[str], i: int) -> bool:
 def _is_filler(ws: list[str], sides) -> bool:
     if "destination" in ws or ws[:2] in (["you'll", "see"], ["you'll", "find"], ["it's", "on"], ["it's", "the"]):
         return True
-    if (ws[0] in ("park", "stop", "pull") or ws[:2] == ["and", "park"]) and not set(ws) & {"take", "turn"}:
+    wset = set(ws)
+    if (ws[0] in ("park", "stop", "pull") or ws[:2] == ["and", "park"]) and not wset & {"take", "turn"}:
         return True
-    if set(ws) & FILLER and not set(ws) & {"take", "turn", "first", "second", "third", "junction", "intersection"}:
+    if wset & FILLER and not wset & {"take", "turn", "first", "second", "third", "junction", "intersection"}:
         return True
     # "... on the right" with no verb of turning, skipping or counting
-    if sides and "on" in ws and not set(ws) & (TURN_VERBS | SKIP | STRAIGHT | set(COUNT) | {"turns", "turn"}) \
-            and _ordinal(ws) is None:
+    if sides and "on" in ws and not wset & _ACTION_WORDS and _ordinal(ws) is None:
         return True
     return False
+
+
+_ACTION_WORDS = TURN_VERBS | SKIP | STRAIGHT | set(COUNT) | {"turns", "turn"}
 
 
 def _skip_count(ws: list[str]) -> int:
@@ -482,8 +495,8 @@ class _Clause:
 
     def __init__(self, ws: list[str], sides: list[tuple[int, str]]):
         self.ws, self.sides = ws, sides
-        self.has_junc = any(w in JUNCTION for w in ws)
-        self.sig = any(w in SIGNAL for w in ws)
+        self.has_junc = not JUNCTION.isdisjoint(ws)
+        self.sig = not SIGNAL.isdisjoint(ws)
         self.place = self.has_junc or self.sig
         self.neg_pos = min([i for i, w in enumerate(ws) if w in NEG or (w in SKIP and _skips_something(ws, i))]
                            or [len(ws)])

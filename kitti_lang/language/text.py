@@ -52,19 +52,22 @@ who why will with within without would yard yards yes yet you your
 """.split())
 
 
+#: what a matched word becomes when it is not itself: numerals ("2nd", "3") and spelling variants
+_REWRITE: dict[str, tuple[str, ...]] = ({w: tuple(v.split()) for w, v in _VARIANTS.items()} | {w: (v,) for w, v in _NUMERAL.items()}
+                                        | {w: (v,) for w, v in _NUMERAL_ORD.items()})
+
+
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised."""
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out: list[str] = []
+    rewrite = _REWRITE.get
     for w in _WORD_RE.findall(text):
-        if w in _NUMERAL_ORD:
-            out.append(_NUMERAL_ORD[w])
-        elif w.isdigit():
-            out.append(_NUMERAL.get(w, NUM))
-        elif w[0].isdigit():
+        r = rewrite(w)
+        if r is not None:
+            out.extend(r)
+        elif w[0].isdigit():  # another number ("11", "25th")
             out.append(NUM)
-        elif w in _VARIANTS:
-            out.extend(_VARIANTS[w].split())
         else:
             out.append(w)
     return out
@@ -156,12 +159,18 @@ def spelled_numbers(words: list[str]) -> list[str]:
 def normalise(text: str, fixer: SpellFixer | None = None) -> list[str]:
     """The word list the model sees: :func:`split_words`, spelled-out distances as ``<num>``
     (:func:`spelled_numbers`), then typo repair against ``fixer``."""
-    words = spelled_numbers(split_words(text))
+    return normalise_split(split_words(text), fixer)
+
+
+def normalise_split(split: list[str], fixer: SpellFixer | None = None) -> list[str]:
+    """:func:`normalise` of a text whose :func:`split_words` is ``split`` (not changed)."""
+    words = spelled_numbers(split)
     if fixer is None:
         return words
+    fix = fixer.fix
     out = []
     for w in words:
-        f = fixer.fix(w) if w != NUM else w
+        f = fix(w) if w != NUM else w
         out.append(f if f is not None else UNK)
     return out
 
