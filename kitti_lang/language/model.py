@@ -398,7 +398,11 @@ class GreedyOne:
         self.b_out = f32(model.out.bias)
         self.neg_v_p = -self.v_p  # exp(-(t . v_p)) = exp(t . -v_p), the same bits
         self.neg_two_sigma2 = np.array(-2.0 * (self.D / 2.0) ** 2, dtype=np.float32)
-        self.D0 = np.array(self.D, dtype=np.float32)  # the window's half width, compared with float32 distances
+        # the window test |d| <= D is made as d d <= D^2: the same decision for every float32 d when D^2 is
+        # exact (D <= 4096; a larger window holds every position of a source of a few hundred words anyway)
+        self.D2 = np.array(self.D * self.D, dtype=np.float32)
+        self.tgt_gates = np.ascontiguousarray(self.tgt_table.reshape(-1, 4, H))  # (V, 4 gates, H)
+        self.dec_biases = [None if b is None else b.reshape(4, 1, H) for _, b in self.dec_layers]
 
     def decode(self, ids: list[int], max_len: int = DECODE_STEPS) -> Decoded:
         """Source ids of one instruction (no padding) -> the greedy encoding, like Seq2Seq.greedy."""
@@ -436,7 +440,7 @@ class GreedyOne:
             out, cells = _lstm_pass(xp, rec_t, n)
             # each source's state after its last word
             finals.append((out[ix.last, ix.rows], cells[ix.last + 1, 4, ix.rows]))
-        return _words_order(out, ix, dirs, h), finals, ix.lens
+        return _words_order(out, ix, dirs, h), finals, ix
 
     def _decode_many(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
         run = _DecodeRun(self, *self._encode_many(sources), max_len)
@@ -464,28 +468,23 @@ class _DecodeRun:
     the layer below; each layer's gates and cell state use the (i, f)·(g, c) buffers of
     :func:`_lstm_pass`, two of them in turn."""
 
-    def __init__(self, one: "GreedyOne", enc: np.ndarray, state, lens: np.ndarray, max_len: int):
+    def __init__(self, one: "GreedyOne", enc: np.ndarray, state, ix: "_PassIndex", max_len: int):
         H, L = one.H, one.L
         B, S = enc.shape[0], enc.shape[1]
         self.one, self.B, self.H, self.enc = one, B, H, enc
         self.keys_t = np.ascontiguousarray((enc @ one.W_a).transpose(0, 2, 1))  # (B, H, S): scores = h . (enc_s W_a)
-        self.last = (lens - 1).astype(np.float32)
-        pos = np.arange(S, dtype=np.float32)[None, :]
-        self.real = pos < lens[:, None]  # (B, S)
-        self.pos = np.where(self.real, pos, np.float32(np.inf))  # padding is outside every window
+        self.last, self.real, self.pos = ix.last_f, ix.real, ix.pos
         self.hb = hb = np.zeros((B, (L + 1) * H), dtype=np.float32)
         self.gates = np.zeros((L, 2, 5, B, H), dtype=np.float32)  # per layer two buffers of _lstm_pass's layout
         for layer, (h, c) in enumerate(state):
             hb[:, (layer + 1) * H : (layer + 2) * H] = h
             self.gates[layer, 0, 4] = c
-        self.tgt_table = one.tgt_table.reshape(-1, 4, H)
-        self.biases = [None if b is None else b.reshape(4, 1, H) for _, b in one.dec_layers]
         self.ac = np.empty((B, 2 * H), dtype=np.float32)  # [ctx; h] of the attention
         self.logits = np.empty((max_len, B, len(one.b_out)), dtype=np.float32)
         self.m, self.q = np.empty((B, 4 * H), dtype=np.float32), np.empty((B, H), dtype=np.float32)
         self.m_gates = self.m.reshape(B, 4, H).transpose(1, 0, 2)
         self.prod, self.th = np.empty((2, B, H), dtype=np.float32), np.empty((B, H), dtype=np.float32)
-        self.d, self.dabs = np.empty((B, S), dtype=np.float32), np.empty((B, S), dtype=np.float32)
+        self.d = np.empty((B, S), dtype=np.float32)
         self.inside = np.empty((B, S), dtype=bool)
         self.scores = np.empty((B, S), dtype=np.float32)
         self.feed = hb[:, :H] if one.feed else np.empty((B, H), dtype=np.float32)
@@ -509,11 +508,11 @@ class _DecodeRun:
             gates, sig = g[:4], g[:3]
             mm(self.ins[layer], w_t, out=self.m_out)
             if layer:
-                np.add(m_gates, self.biases[layer], out=gates)
+                np.add(m_gates, one.dec_biases[layer], out=gates)
             elif self.B == 1:
-                np.add(m_gates, self.tgt_table[y][:, None, :], out=gates)
+                np.add(m_gates, one.tgt_gates[y][:, None, :], out=gates)
             else:
-                np.add(m_gates, self.tgt_table[y].transpose(1, 0, 2), out=gates)
+                np.add(m_gates, one.tgt_gates[y].transpose(1, 0, 2), out=gates)
             np.tanh(gates, out=gates)
             np.multiply(sig, half, out=sig)
             np.add(sig, half, out=sig)
@@ -551,14 +550,13 @@ class _DecodeRun:
                 np.subtract(self.pos, r[:, None], out=d)
             else:
                 np.subtract(self.pos, np.minimum(np.float32(t), self.last)[:, None], out=d)
-            np.abs(d, out=self.dabs)
-            np.less_equal(self.dabs, one.D0, out=self.inside)
+            np.multiply(d, d, out=d)
+            np.less_equal(d, one.D2, out=self.inside)  # |d| <= D, as d d <= D^2 (the same for float32 d, D^2 exact)
             sc = np.where(self.inside, scores, _NEG_INF)
         np.subtract(sc, np.maximum.reduce(sc, 1, keepdims=True), out=sc)
         np.exp(sc, out=sc)
         np.divide(sc, np.add.reduce(sc, 1, keepdims=True), out=sc)
         if one.mode != "global":
-            np.multiply(d, d, out=d)
             np.divide(d, one.neg_two_sigma2, out=d)  # -(d d) / (2 sigma^2)
             np.exp(d, out=d)
             np.multiply(sc, d, out=sc)
@@ -588,6 +586,9 @@ class _PassIndex(NamedTuple):
     rev_sb: np.ndarray  # (S B): .. of (b, rev[k, b])
     from_f: np.ndarray  # (B S): row of the (S B) states of (k, b) = (s, b): the forward state at word s
     from_b: np.ndarray  # (B S): .. of (rev[s, b], b): the backward state at word s
+    last_f: np.ndarray  # lens - 1 as float32 (the local attention's last position)
+    real: np.ndarray  # (B, S): word s of source b exists
+    pos: np.ndarray  # (B, S): s as float32 where the word exists, inf past the end (outside every window)
 
 
 @functools.lru_cache(maxsize=4096)
@@ -599,9 +600,12 @@ def _pass_index(lengths: tuple[int, ...]) -> _PassIndex:
     lens = np.array(lengths, dtype=np.int64)
     rows, ar = np.arange(B), np.arange(S)
     rev = np.where(ar[:, None] < lens[None, :], lens[None, :] - 1 - ar[:, None], ar[:, None])  # (S, B)
+    pos = np.arange(S, dtype=np.float32)[None, :]
+    real = pos < lens[:, None]
     ix = _PassIndex(B, S, lens, rows, lens - 1, (rev * B + rows[None, :]).reshape(-1),
                     (rows[None, :] * S + ar[:, None]).reshape(-1), (rows[None, :] * S + rev).reshape(-1),
-                    (ar[None, :] * B + rows[:, None]).reshape(-1), (rev.T * B + rows[:, None]).reshape(-1))
+                    (ar[None, :] * B + rows[:, None]).reshape(-1), (rev.T * B + rows[:, None]).reshape(-1),
+                    (lens - 1).astype(np.float32), real, np.where(real, pos, np.float32(np.inf)))
     for a in ix[2:]:
         a.flags.writeable = False
     return ix
@@ -657,11 +661,15 @@ _NEG_INF = np.array(-np.inf, dtype=np.float32)
 def _decoded(lo: np.ndarray) -> list[Decoded]:
     """The greedy decodes of the (T, B, V) logits of T steps of B sources: tokens up to EOS, and from the
     log-probabilities of the chosen tokens the confidence (their product and their minimum)."""
-    T, B = lo.shape[0], lo.shape[1]
-    best = np.argmax(lo[:, :, EOS:], axis=2) + EOS
-    m = lo.max(2)
-    chosen = lo[np.arange(T)[:, None], np.arange(B)[None, :], best]
-    lp = chosen - m - np.log(np.exp(lo - m[:, :, None]).sum(2))
+    T, B, V = lo.shape
+    best = np.argmax(lo[:, :, EOS:], axis=2)
+    best += EOS
+    m = np.maximum.reduce(lo, 2)
+    chosen = lo.reshape(T * B, V)[np.arange(T * B), best.reshape(-1)].reshape(T, B)
+    e = lo - m[:, :, None]
+    np.exp(e, out=e)
+    lp = chosen - m
+    lp -= np.log(np.add.reduce(e, 2))
     outs = []
     steps = best.T.tolist()
     lp_t = lp.T.astype(np.float64)
