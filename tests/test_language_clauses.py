@@ -97,6 +97,30 @@ def test_side_by_side_decoder_matches_one_by_one():
             assert d.prob == pytest.approx(ref.prob, rel=1e-3)
 
 
+@pytest.mark.parametrize("attention,layers,bidirectional,feeding", [
+    ("local-p", 2, True, False), ("local-p", 1, True, True), ("local-m", 3, False, False), ("global", 2, True, True),
+])
+def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, feeding):
+    """GreedyOne.decode_many on sources of different lengths (the encoder loop runs to the longest one,
+    each source's state is read at its own end, padding never attended) gives the torch decoder's
+    encodings of each source alone, for every attention and encoder wiring."""
+    torch.manual_seed(11)
+    cfg = NLEModelConfig(embedding_dim=24, hidden_size=32, num_layers=layers, attention=attention, window=3,
+                         bidirectional_encoder=bidirectional, input_feeding=feeding)
+    m = Seq2Seq(cfg, 50).eval()
+    for p in m.parameters():
+        p.data.mul_(3.0)
+    one = GreedyOne(m)
+    g = torch.Generator().manual_seed(2)
+    for _ in range(4):
+        sources = [torch.randint(2, 50, (n,), generator=g).tolist() for n in (9, 1, 14, 4)]
+        many = one.decode_many(sources)
+        for s, d in zip(sources, many):
+            [ref] = m.greedy(torch.tensor([s]), torch.tensor([len(s)]))
+            assert d.ids == ref.ids, (s, d, ref)
+            assert d.prob == pytest.approx(ref.prob, rel=1e-3)
+
+
 @pytest.mark.parametrize("text,clauses", [
     # "now" / "next" before a verb start a direction; after a determiner they are part of it
     ("take a left now take a right", ["take a left", "take a right"]),
