@@ -237,7 +237,7 @@ def repetition(words: list[str]) -> tuple[list[str], int]:
     two lefts one after the other") -> (the clause saying it once, N); other clauses, and clauses
     that hold a sequencing word (joined ones, where the count may be about one part only) ->
     (words, 1)."""
-    if len(_pieces(words)) != 1 or any(w in _CUT_MARKS or w in _CUT_WORDS for w in words):
+    if any(w in _CUT_MARKS or w in _CUT_WORDS for w in words) or len(_pieces(words)) != 1:
         return words, 1
     for i, w in enumerate(words):
         n, k, repl = 0, 0, []

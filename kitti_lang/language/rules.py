@@ -80,8 +80,9 @@ def _prepare(words: list[str]) -> list[str]:
         i += 1
     if out[:3] == ["right", ",", "so"] or out[:2] == ["right", "so"]:
         out = out[2:] if out[1] == "so" else out[3:]
-    out = [("past" if w == "by" and i > 0 and out[i - 1] in ("drive", "go", "driving", "going") else w)
-           for i, w in enumerate(out)]
+    if "by" in out:
+        out = [("past" if w == "by" and i > 0 and out[i - 1] in ("drive", "go", "driving", "going") else w)
+               for i, w in enumerate(out)]
     return _merge_ordinal_lists(out)
 
 
@@ -329,7 +330,7 @@ class _Parser:
         return self.steps[-1].signal if self.steps else False
 
     def clause(self, ws: list[str]) -> None:
-        sides = [(i, s) for i in range(len(ws)) if (s := _side_at(ws, i)) is not None]
+        sides = [(i, s) for i, w in enumerate(ws) if w in SIDES and (s := _side_at(ws, i)) is not None]
         if ws in (["next"], ["first"], ["now"], ["ok"]) or _is_filler(ws, sides):
             return
         if "straight" in ws or sides or set(ws) & SKIP or "without" in ws:
