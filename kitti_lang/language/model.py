@@ -545,9 +545,12 @@ class _DecodeRun:
                 np.tanh(self.q, out=self.q)
                 r = self.q @ one.neg_v_p
                 np.exp(r, out=r)
-                np.add(r, _ONE, out=r)
-                np.divide(self.last, r, out=r)
-                np.subtract(self.pos, r[:, None], out=d)
+                if self.B == 1:  # float32 scalars: the same arithmetic as on the (1,) arrays
+                    np.subtract(self.pos, self.last[0] / (r[0] + _ONE32), out=d)
+                else:
+                    np.add(r, _ONE, out=r)
+                    np.divide(self.last, r, out=r)
+                    np.subtract(self.pos, r[:, None], out=d)
             else:
                 np.subtract(self.pos, np.minimum(np.float32(t), self.last)[:, None], out=d)
             np.multiply(d, d, out=d)
@@ -655,6 +658,7 @@ def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int) -> tuple[np.ndarray, n
 #: constants as 0-d float32 arrays: the same arithmetic as np.float32 scalars, with less call overhead
 _HALF = np.array(0.5, dtype=np.float32)
 _ONE = np.array(1.0, dtype=np.float32)
+_ONE32 = np.float32(1.0)
 _NEG_INF = np.array(-np.inf, dtype=np.float32)
 
 
