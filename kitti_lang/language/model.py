@@ -421,6 +421,8 @@ class GreedyOne:
         input projection is one product over all steps, on the rows in source order (B, S) as the
         layer's input reads (a product over the rows in another order may round differently)."""
         ix = _pass_index(tuple(len(s) for s in sources))
+        if ix.B == 1 and self.dirs == 2:
+            return self._encode_one(sources[0], ix)
         B, S = ix.B, ix.S
         ids = np.zeros((S, B), dtype=np.int64)  # pass order: ids[k, b] = word k of source b
         for b, s in enumerate(sources):
@@ -437,10 +439,29 @@ class GreedyOne:
                 proj = _words_order(out, ix, dirs, h).reshape(B * S, n) @ w_in  # (B S, dirs 4n)
                 xp = proj[ix.to_sb, : 4 * n] if dirs == 1 else proj[ix.to_sb, : 4 * n] + proj[ix.rev_sb, 4 * n :]
                 xp = (xp + b_in).reshape(S, B, 4 * n)
-            out, cells = _lstm_pass(xp, rec_t, n)
-            # each source's state after its last word
-            finals.append((out[ix.last, ix.rows], cells[ix.last + 1, 4, ix.rows]))
+            out, c_last = _lstm_pass(xp, rec_t, n, ix.ends)
+            finals.append((out[ix.last, ix.rows], c_last))  # each source's state after its last word
         return _words_order(out, ix, dirs, h), finals, ix
+
+    def _encode_one(self, source: list[int], ix: "_PassIndex"):
+        """:meth:`_encode_many` of one source, bidirectional: the same arithmetic, the backward direction's
+        reordering as reversed views instead of gathers."""
+        S, h, n = len(source), self.enc_h, self.n
+        ids = np.array(source, dtype=np.int64)
+        finals = []
+        out = x = None
+        for layer, (w_in, b_in, rec_t) in enumerate(self.enc_layers):
+            if layer == 0:
+                xp = w_in[0][ids]
+                xp += w_in[1][ids[::-1]]
+            else:
+                proj = x @ w_in  # (S, 8n)
+                xp = proj[:, : 4 * n] + proj[::-1, 4 * n :]
+                xp += b_in
+            out, c_last = _lstm_pass(xp.reshape(S, 1, 4 * n), rec_t, n, ix.ends)
+            finals.append((out[S - 1], c_last))
+            x = np.concatenate([out[:, 0, :h], out[::-1, 0, h:]], axis=1)  # (S, n) by word
+        return x[None], finals, ix
 
     def _decode_many(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
         run = _DecodeRun(self, *self._encode_many(sources), max_len)
@@ -592,6 +613,7 @@ class _PassIndex(NamedTuple):
     last_f: np.ndarray  # lens - 1 as float32 (the local attention's last position)
     real: np.ndarray  # (B, S): word s of source b exists
     pos: np.ndarray  # (B, S): s as float32 where the word exists, inf past the end (outside every window)
+    ends: tuple[tuple[int, np.ndarray], ...]  # (step, the sources whose last word it is)
 
 
 @functools.lru_cache(maxsize=4096)
@@ -608,52 +630,64 @@ def _pass_index(lengths: tuple[int, ...]) -> _PassIndex:
     ix = _PassIndex(B, S, lens, rows, lens - 1, (rev * B + rows[None, :]).reshape(-1),
                     (rows[None, :] * S + ar[:, None]).reshape(-1), (rows[None, :] * S + rev).reshape(-1),
                     (ar[None, :] * B + rows[:, None]).reshape(-1), (rev.T * B + rows[:, None]).reshape(-1),
-                    (lens - 1).astype(np.float32), real, np.where(real, pos, np.float32(np.inf)))
-    for a in ix[2:]:
+                    (lens - 1).astype(np.float32), real, np.where(real, pos, np.float32(np.inf)),
+                    tuple((int(k), np.flatnonzero(lens - 1 == k)) for k in np.unique(lens - 1)))
+    for a in ix[2:-1] + tuple(r for _, r in ix.ends):
         a.flags.writeable = False
     return ix
 
-def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _lstm_pass(xp: np.ndarray, rec_t: np.ndarray, n: int, ends) -> tuple[np.ndarray, np.ndarray]:
     """The recurrence of one fused encoder layer over its input projections xp (S, B, 4n) -> hidden
-    states (S, B, n) and the step buffers (S + 1, 5, B, n): step k's gates are ``buf[k, :4]`` (i, f, o,
-    g), each gate a block over the B sources, and its cell state is ``buf[k + 1, 4]``, where step
-    k + 1 reads it, so that f * c and i * g are one product, ``buf[k, 0:2] * buf[k, 3:5]``, and every
-    elementwise operation runs on a contiguous block. The recurrent products are vector-matrix products
-    (np.dot) for one source, a stack of them (np.matmul) for several: for a few rows 2-3x faster than
-    one small OpenBLAS GEMM."""
+    states (S, B, n) and each source's cell state after its last word (B, n); ``ends``: (step, sources
+    whose last word it is) pairs.
+
+    Two step buffers (2, 5, B, n) take turns: step k's gates are ``buf[k % 2, :4]`` (i, f, o, g), each a
+    block over the sources, and it writes its cell state to ``buf[(k + 1) % 2, 4]``, where step k + 1
+    reads it, so that f * c and i * g are one product, ``buf[.., 0:2] * buf[.., 3:5]``, every
+    elementwise operation runs on a contiguous block, and the views of a step are made once per call.
+    The recurrent products are vector-matrix products (np.dot) for one source, a stack of them
+    (np.matmul) for several: for a few rows 2-3x faster than one small OpenBLAS GEMM."""
     S, B = xp.shape[0], xp.shape[1]
     xp = np.ascontiguousarray(xp.reshape(S, B, 4, n).transpose(0, 2, 1, 3))  # (S, 4, B, n)
     out = np.empty((S, B, n), dtype=np.float32)
-    buf = np.empty((S + 1, 5, B, n), dtype=np.float32)
+    buf = np.empty((2, 5, B, n), dtype=np.float32)
     m = np.empty((B, 4 * n), dtype=np.float32)
     m_gates = m.reshape(B, 4, n).transpose(1, 0, 2)  # (4, B, n) view
     prod = np.empty((2, B, n), dtype=np.float32)
     th = np.empty((B, n), dtype=np.float32)
+    c_last = np.empty((B, n), dtype=np.float32)
     if B == 1:
         mul, m_ins, m_out = np.dot, [o[0] for o in out], m[0]
     else:
         mul, m_ins, m_out = np.matmul, [o[:, None, :] for o in out], m[:, None, :]
+    # per buffer: gates, the sigmoid gates, (i, f), (g, c), o, and the cell state it writes
+    views = [(g[:4], g[:3], g[0:2], g[3:5], g[2], other[4]) for g, other in ((buf[0], buf[1]), (buf[1], buf[0]))]
+    xs, outs, ends_at = list(xp), list(out), dict(ends)
     tanh, multiply, add, half = np.tanh, np.multiply, np.add, _HALF
+    gates, sig, i_f, g_c, o, c = views[0]  # step 0: the initial state is zero
+    tanh(xs[0], out=gates)
+    multiply(sig, half, out=sig)
+    add(sig, half, out=sig)
+    multiply(i_f[0], g_c[0], out=c)
+    tanh(c, out=th)
+    multiply(th, o, out=outs[0])
     for k in range(S):
-        g = buf[k]
-        gates, sig = g[:4], g[:3]
         if k:
+            gates, sig, i_f, g_c, o, c = views[k & 1]
             mul(m_ins[k - 1], rec_t, out=m_out)
-            add(m_gates, xp[k], out=gates)
+            add(m_gates, xs[k], out=gates)
             tanh(gates, out=gates)
-        else:  # the initial state is zero
-            tanh(xp[0], out=gates)
-        multiply(sig, half, out=sig)
-        add(sig, half, out=sig)
-        c = buf[k + 1, 4]
-        if k:
-            multiply(g[0:2], g[3:5], out=prod)  # (i g, f c)
+            multiply(sig, half, out=sig)
+            add(sig, half, out=sig)
+            multiply(i_f, g_c, out=prod)  # (i g, f c)
             add(prod[1], prod[0], out=c)
-        else:
-            multiply(g[0], g[3], out=c)
-        tanh(c, out=th)
-        multiply(th, g[2], out=out[k])
-    return out, buf
+            tanh(c, out=th)
+            multiply(th, o, out=outs[k])
+        rows = ends_at.get(k)
+        if rows is not None:
+            c_last[rows] = c[rows]
+    return out, c_last
+
 
 #: constants as 0-d float32 arrays: the same arithmetic as np.float32 scalars, with less call overhead
 _HALF = np.array(0.5, dtype=np.float32)
