@@ -92,6 +92,9 @@ def main() -> None:
                "threads": args.threads, "repeat": args.repeat, "load_before": load0, "load_after": _load(),
                "rows": [{"decoder": name, "batch": b, "wall_ms": ms, "wall_ms_min": ms_min, "cpu_ms": cpu,
                          "cpu_ms_min": cpu_min} for name, b, (ms, ms_min, cpu, cpu_min) in rows]}
+        from pathlib import Path
+
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)  # outputs/ does not exist in a fresh clone
         with open(args.json, "w") as f:
             json.dump(out, f, indent=2)
 

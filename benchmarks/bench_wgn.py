@@ -73,6 +73,9 @@ def main(argv=None) -> int:
         print(f"{name:9s} min {res['min_ms']:.2f} ms  median {res['median_ms']:.2f} ms  p90 {res['p90_ms']:.2f} ms  "
               f"8 tokens {res['tokens8_median_ms']:.2f} ms  ({res['params']:,} params){flag}")
     if a.json:
+        from pathlib import Path
+
+        Path(a.json).parent.mkdir(parents=True, exist_ok=True)
         with open(a.json, "w") as f:
             json.dump(out, f, indent=1)
     return 0 if ok else 1
