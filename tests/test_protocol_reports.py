@@ -287,3 +287,15 @@ def test_selection_page_names_the_profile_of_each_world(tmp_path):
     text = write_selection_report(res, tmp_path / "s.md").read_text()
     assert "rows of each of **clean**, **kitti**" in text
     assert "| current **(chosen)** | today | 3/3 | 2/3 | 5/6 |" in text and "| current | 04@kitti | 04-r02 | wrong turn |" in text
+
+
+def test_the_nle_page_names_its_evaluation_commit_in_its_header():
+    import re
+
+    from kitti_lang.eval.report import page_commit_words
+
+    page = repo_root() / "reports" / "nle.md"
+    text = page.read_text()
+    evaluated = re.search(r"`kitti-lang nle-eval` at commit `([0-9a-f]{7,40}[^`]*)`", text).group(1)
+    assert "> **What this page measures.**" in text.split("## How these numbers were made")[0]
+    assert page_commit_words(page) == f"written at commit `{evaluated}`"  # not the checkpoint's training commit
