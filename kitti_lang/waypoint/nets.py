@@ -188,27 +188,6 @@ def build(settings: ModelSettings, shape: tuple[int, int] = (128, 128)) -> nn.Mo
 # (tests/test_waypoint_nets.py compares them for every preset). ``eval_ready(net)`` says when they apply: a
 # network in eval mode, built from these classes, with no hooks anywhere.
 
-def _leaf(m: nn.Module, x):
-    if isinstance(m, nn.Conv2d):
-        return F.conv2d(x, m.weight, m.bias, m.stride, m.padding, m.dilation, m.groups)
-    if isinstance(m, nn.BatchNorm2d):
-        return F.batch_norm(x, m.running_mean, m.running_var, m.weight, m.bias, False,
-                            0.0 if m.momentum is None else m.momentum, m.eps)
-    if isinstance(m, nn.ReLU):
-        return F.relu(x, inplace=m.inplace)
-    if isinstance(m, nn.Linear):
-        return F.linear(x, m.weight, m.bias)
-    if isinstance(m, nn.Flatten):
-        return x.flatten(m.start_dim, m.end_dim)
-    if isinstance(m, (nn.Dropout, nn.Identity)):
-        return x  # eval mode: the identity
-    if isinstance(m, nn.Sequential):
-        for sub in m:
-            x = _leaf(sub, x)
-        return x
-    raise TypeError(f"no functional form for {type(m).__name__}")
-
-
 _LEAVES = (nn.Conv2d, nn.BatchNorm2d, nn.ReLU, nn.Linear, nn.Flatten, nn.Dropout, nn.Identity, nn.Sequential,
            nn.AvgPool2d, nn.Embedding, nn.ModuleList, ResBlock, Encoder, SceneHead, CnnD, EncoderDecoder)
 
@@ -235,8 +214,8 @@ def eval_ready(net: nn.Module) -> bool:
 
 
 def _compiled(m: nn.Module):
-    """``_leaf(m, .)`` as one function with the module's tensors and settings bound (no attribute lookups per
-    call); a Sequential becomes the chain of its parts. The tensors are bound by reference: weights loaded in
+    """The module's eval-mode forward as one function of the same aten call, with the module's tensors and
+    settings bound (no attribute lookups per call); a Sequential becomes the chain of its parts. The tensors are bound by reference: weights loaded in
     place later are seen, replaced Parameter objects are not (see :func:`compile_eval`)."""
     if isinstance(m, nn.Conv2d):
         w, b, st, pad, dil, g = m.weight, m.bias, m.stride, m.padding, m.dilation, m.groups
@@ -333,54 +312,21 @@ def compile_eval(net: nn.Module) -> EvalForward | None:
     return EvalForward(net) if eval_ready(net) else None
 
 
-def _encoder_eval(e: Encoder, x):
-    """:meth:`Encoder.forward` with ``pooled=True``: the stage outputs."""
-    if e.coords:
-        B, _, h, w = x.shape
-        r = torch.linspace(-1.0, 1.0, h, dtype=x.dtype).view(1, 1, h, 1).expand(B, 1, h, w)
-        c = torch.linspace(-1.0, 1.0, w, dtype=x.dtype).view(1, 1, 1, w).expand(B, 1, h, w)
-        x = torch.cat([x, r, c], 1)
-    x = _leaf(e.stem, x)
-    outs = [x]
-    for s in e.stages:
-        y = F.relu(_leaf(s.bn1, _leaf(s.conv1, x)))
-        y = _leaf(s.bn2, _leaf(s.conv2, y))
-        x = F.relu(y + (x if s.short is None else _leaf(s.short, x)))
-        outs.append(x)
-    return outs
-
-
 def encode_eval(net: CnnD, x):
-    """``net.encode(x, pooled=True)``."""
-    return _leaf(net.feature, _encoder_eval(net.encoder, x)[-1])
+    """``net.encode(x, pooled=True)`` (:class:`EvalForward`, built for this call)."""
+    return EvalForward(net).encode(x)
 
 
 def head_eval(net: CnnD, f, tokens):
     """``net.head(f, tokens)``."""
-    B, T = tokens.shape
-    emb = net.token
-    z = torch.cat([f[:, None].expand(B, T, f.shape[-1]),
-                   F.embedding(tokens, emb.weight, emb.padding_idx, emb.max_norm, emb.norm_type,
-                               emb.scale_grad_by_freq, emb.sparse)], -1)
-    o = _leaf(net.out, _leaf(net.dense, z))
-    mu, zs = o[..., :2], o[..., 2:]
-    sigma = F.elu(zs) + 1.0 + 1e-3
-    if sigma.shape[-1] == 1:
-        sigma = sigma.expand(B, T, 2)
-    return mu, sigma
+    return EvalForward(net).head(f, tokens)
 
 
 def scene_eval(net, f):
     """``net.scene(f)``."""
-    return _leaf(net.scene.net, f)
+    return EvalForward(net).scene(f)
 
 
 def ed_eval(net: EncoderDecoder, x):
     """``net(x, pooled=True)``: goal-map logits and scene output."""
-    outs = _encoder_eval(net.encoder, x)
-    scene = scene_eval(net, _leaf(net.feature, outs[-1]))
-    y = outs[-1]
-    for up, skip in zip(net.ups, outs[::-1][1:]):
-        y = F.interpolate(y, size=skip.shape[-2:], mode="nearest")
-        y = _leaf(up, torch.cat([y, skip], 1))
-    return _leaf(net.logits, y), scene
+    return EvalForward(net).ed(x)

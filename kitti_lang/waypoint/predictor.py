@@ -163,7 +163,7 @@ class WaypointPredictor:
         if last is not None and np.array_equal(last[0], idx):
             return last[1]
         x = self._input(idx)
-        fast = self._fast if not self.net.training else None
+        fast = self._eval_forward()
         if self.settings.model.architecture == "cnn-d":
             out = fast.encode(x) if fast is not None else self.net.encode(x, pooled=True)
         else:
@@ -171,16 +171,21 @@ class WaypointPredictor:
         self._last_encoded = (np.array(idx, copy=True), out)
         return out
 
+    def _eval_forward(self):
+        """The network's forward without module dispatch (the same numbers, see
+        :class:`kitti_lang.waypoint.nets.EvalForward`), or None where it does not apply (train mode, or a network
+        :func:`nets.eval_ready` refused)."""
+        return None if self.net.training else self._fast
+
     def _head(self, f, tok):
-        """``net.head(f, tok)`` (without module dispatch when :func:`nets.eval_ready`: the same numbers, see
-        :class:`kitti_lang.waypoint.nets.EvalForward`)."""
-        if self._fast is not None and not self.net.training:
-            return self._fast.head(f, tok)
-        return self.net.head(f, tok)
+        """``net.head(f, tok)``."""
+        fast = self._eval_forward()
+        return fast.head(f, tok) if fast is not None else self.net.head(f, tok)
 
     def _scene_out(self, f):
-        """``net.scene(f)`` (likewise)."""
-        return self._fast.scene(f) if self._fast is not None and not self.net.training else self.net.scene(f)
+        """``net.scene(f)``."""
+        fast = self._eval_forward()
+        return fast.scene(f) if fast is not None else self.net.scene(f)
 
     def predict_tokens(self, bev: np.ndarray, tokens) -> list[Prediction]:
         """One BEV, several tokens: the map is encoded once."""
