@@ -165,9 +165,6 @@ def _side_at(words: list[str], i: int) -> str | None:
 
 
 _CUT_ALWAYS = frozenset({",", ".", ";", "!", "?", ":", "&", "and", "then", "afterwards", "finally", "lastly", "later"})
-#: the other words :func:`_clauses` may cut at
-_CUT_MAYBE = frozenset({"followed", "but", "after", "post", "turn", "take", "veer", "steer", "head", "pick", "make", "hang",
-                        "grab", "go", "next", "once", "from", "the", "your", "our", "my", "you'll", "it's"})
 
 
 def _clauses(words: list[str]) -> list[list[str]]:
@@ -180,8 +177,6 @@ def _clauses(words: list[str]) -> list[list[str]]:
         cut, skip, keep = False, 1, False
         if w in _CUT_ALWAYS:
             cut = True
-        elif w not in _CUT_MAYBE:
-            pass
         elif w == "followed":
             cut, skip = True, 2 if nxt == "by" else 1
         elif w == "but":
