@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from kitti_lang.language.clauses import decode_clauses, repetition, split_clauses
+from kitti_lang.language.clauses import decode_clauses, repetition, signals_as_junctions, split_clauses
 from kitti_lang.language.model import GreedyOne, NLEModelConfig, Seq2Seq
 from kitti_lang.language.text import normalise, split_words
 
@@ -70,6 +70,39 @@ def test_decode_clauses_repeats_and_repairs():
     assert decode_clauses(split_words("turn left then right twice"), dec)[0] == [("L",), ("R", "R")]
     toks, _ = decode_clauses(split_words("turn left, runaway left"), dec)
     assert toks[-1] != ("L",) * 16
+
+
+def test_signals_are_read_as_junctions_with_t_before_each_token():
+    table = {"turn right at the next two signal": ("TNR", "TR"), "turn right at the next two junction": ("R", "R"),
+             "turn left after the signal": ("TNL", "L"), "turn left after the junction": ("NL", "L"),
+             "turn left at the junction": ("L",), "go past the signal": ("TNL",), "go past the junction": ("TNL",)}
+    seen = []
+
+    def dec(sources):
+        seen.append([" ".join(s) for s in sources])
+        return [(table[" ".join(s)], 0.5) for s in sources]
+
+    read = signals_as_junctions(dec)
+    # every decision at a signal: the junction reading's tokens, each with "T"
+    assert read([["turn", "right", "at", "the", "next", "two", "signal"]]) == [(("TR", "TR"), 0.5)]
+    # both readings of a clause go to the model in one call, after the clauses themselves
+    assert seen[-1] == ["turn right at the next two signal", "turn right at the next two junction"]
+    # a turn at a plain junction after a signal: the first reading stands
+    assert read([["turn", "left", "after", "the", "signal"]]) == [(("TNL", "L"), 0.5)]
+    # no signal: read once
+    assert read([["turn", "left", "at", "the", "junction"]]) == [(("L",), 0.5)]
+    assert seen[-1] == ["turn left at the junction"]
+    # a junction reading that still says "T" (the model did not read it as plain junctions): the first reading
+    assert read([["go", "past", "the", "signal"]]) == [(("TNL",), 0.5)]
+
+
+def test_the_encoder_reads_repeated_signals_as_repeated_decisions():
+    from kitti_lang.language.encode import NaturalLanguageEncoder
+
+    enc = NaturalLanguageEncoder.load()
+    assert enc.encode("turn right at the next three stoplights") == ("TR", "TR", "TR")
+    assert enc.encode("turn right at the third set of lights") == ("TNR", "TNR", "TR")
+    assert enc.encode("turn left after the lights") == ("TNL", "L")
 
 
 def test_spelled_out_distances_are_numbers():

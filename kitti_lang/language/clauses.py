@@ -326,6 +326,50 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     return toks, prob
 
 
+def _junction_reading(words: list[str]) -> list[str] | None:
+    """A clause whose only places are traffic signals, read with every signal as a plain junction
+    (the canonical nouns of :func:`~kitti_lang.language.text.canonicalise`); None for any other clause."""
+    if "signal" not in words or "junction" in words:
+        return None
+    return ["junction" if w == "signal" else w for w in words]
+
+
+def signals_as_junctions(decode):
+    """``decode`` (word lists -> [(tokens, probability)]) with traffic signals read as a property of the
+    junctions, not as a different kind of sentence.
+
+    Conventions 1, 2, 3 and 9 of :mod:`kitti_lang.language.tokens` say the same thing of a junction and of
+    a traffic signal; a signal only puts "T" before the tokens ("turn left at the third junction" =
+    NL NL L, "... at the third set of lights" = TNL TNL TL; "turn right at the next two junctions" = R R,
+    "... at the next two sets of lights" = TR TR). The model learns how to count from every phrasing
+    of junctions, but only from those of signals that the corpus happens to pair with signals. So a
+    clause whose only places are signals is read twice, side by side: as it is, which says whether
+    every decision in it is at a signal (its tokens all start with "T"), and with its signals read as
+    junctions, which says what the decisions are. When the first reading is all at signals and the
+    second has none, the clause's tokens are the second reading's with "T" put before each; otherwise
+    (a clause that passes a signal before a turn at a plain junction, "turn left after the lights" =
+    TNL L) the first reading stands. Chosen on the validation splits (val 98.32 -> 98.36 %,
+    val_long_plans 92.40 -> 92.40 %)."""
+
+    def dec(sources: list[list[str]]) -> list[tuple[tuple[str, ...], float]]:
+        alt = [_junction_reading(s) for s in sources]
+        outs = decode(list(sources) + [a for a in alt if a is not None])
+        more = iter(outs[len(sources) :])
+        res = []
+        for (toks, p), a in zip(outs[: len(sources)], alt):
+            if a is None:
+                res.append((tuple(toks), p))
+                continue
+            toks_j, p_j = next(more)
+            if toks and toks_j and all(t.startswith("T") for t in toks) and not any(t.startswith("T") for t in toks_j):
+                res.append((tuple("T" + t for t in toks_j), p_j))
+            else:
+                res.append((tuple(toks), p))
+        return res
+
+    return dec
+
+
 def _resolve_straight_sides(clauses: list[list[str]], toks: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
     """Convention 4 across clauses: a straight-only clause (:func:`straight_only`) passes its junctions
     on the side of the nearest decision after it that names one (the first token of the next clause

@@ -196,7 +196,7 @@ class NaturalLanguageEncoder:
         tokens concatenated; otherwise the whole instruction is one source. Greedy decoding of a few
         texts uses the numpy decoder (same encodings as the torch one, without torch's per-op
         overhead); beams and batches use torch."""
-        from kitti_lang.language.clauses import clause_sources, decode_clauses
+        from kitti_lang.language.clauses import clause_sources, decode_clauses, signals_as_junctions
         from kitti_lang.language.model import Decoded
 
         words = ([self.vocab.words(t) for t in texts] if split is None
@@ -204,6 +204,7 @@ class NaturalLanguageEncoder:
         if not self.clauses:
             return self._decode_words(words)
 
+        @signals_as_junctions
         def dec(sources):
             return [(toks, d.prob) for toks, d in self._decode_words(sources)]
 
