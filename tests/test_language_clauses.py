@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from kitti_lang.language.clauses import decode_clauses, repetition, signals_as_junctions, split_clauses
+from kitti_lang.language.clauses import decode_clauses, repetition, signals_as_junctions, split_clauses, with_verb
 from kitti_lang.language.model import GreedyOne, NLEModelConfig, Seq2Seq
 from kitti_lang.language.text import normalise, split_words
 
@@ -30,7 +30,13 @@ def _clauses(text: str) -> list[str]:
      ["go past the first left and the second left and then turn at the third left"]),
     ("pass two sets of lights and turn left at the third", ["pass two sets of lights and turn left at the third"]),
     ("turn right at the lights, then left at the next one", ["turn right at the lights , then left at the next one"]),
-    ("turn left and your destination is on the right", ["turn left", "your destination is on the right"]),
+    # an arrival is not a direction: left out, so its side is no turn nor the side of a straight-through
+    ("turn left and your destination is on the right", ["turn left"]),
+    ("turn right, drive past one junction and it's the building on the left",
+     ["turn right , drive past one junction"]),
+    # a trailing correction adds nothing to the clause before it
+    ("take the third right, not the first two and then a right at the lights",
+     ["take the third right , not the first two", "a right at the lights"]),
     ("turn left, twice", ["turn left , twice"]),
 ])
 def test_split_only_where_both_sides_stand_alone(text, clauses):
@@ -43,6 +49,15 @@ def test_split_keeps_every_word_but_the_cut_words():
         "turn left", "right", "go past one signal and turn right at the next signal"]
     assert split_clauses([]) == []
     assert split_clauses(["left"]) == [["left"]]
+
+
+@pytest.mark.parametrize("text,source", [
+    ("second right", "take the second right"), ("the first on the left", "take the first on the left"),
+    ("third left at the lights", "take the third left at the lights"), ("take the second right", "take the second right"),
+    ("turn right at the second", "turn right at the second"), ("second junction", "second junction"),
+])
+def test_a_turn_named_by_its_ordinal_alone_is_read_as_a_direction(text, source):
+    assert " ".join(with_verb(split_words(text))) == source
 
 
 @pytest.mark.parametrize("text,rest,n", [

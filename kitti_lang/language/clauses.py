@@ -171,6 +171,8 @@ def _refers_back(piece: list[str], before: list[str]) -> bool:
     """Whether ``piece`` needs the clause ``before`` to be understood (see the module docstring)."""
     if set(piece) & _BACK_REFERENCE:
         return True
+    if _correction(piece):
+        return True  # "take the third right, not the first two": adds nothing to the clause before (convention 3)
     if any(w == "one" and i and piece[i - 1] in _ONE_AFTER for i, w in enumerate(piece)):
         return True
     if not names_side(piece) and set(piece) & _COUNTS and len(piece) <= 3:
@@ -184,6 +186,27 @@ def _refers_back(piece: list[str], before: list[str]) -> bool:
     return False
 
 
+#: how an arrival or a goal begins ("it's the building on the left", "our destination is on the right", "park on
+#: the left"): a piece that begins so is not a direction, and the side in it is not a turn (convention 6)
+_ARRIVAL_STARTS: tuple[tuple[str, ...], ...] = (
+    ("it's",), ("it", "is"), ("it", "will"), ("it'll",), ("the", "destination"), ("your", "destination"),
+    ("our", "destination"), ("my", "destination"), ("the", "place"), ("the", "building"), ("you'll", "see"),
+    ("you'll", "find"), ("you", "will", "see"), ("you", "will", "find"), ("you", "can", "see"), ("park",),
+    ("pull", "over"), ("stop", "on"), ("stop", "at"), ("stop", "there"), ("and", "park"), ("you're", "there"),
+    ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"))
+
+
+def arrival(piece: list[str]) -> bool:
+    """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`)."""
+    return any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_STARTS)
+
+
+def _correction(piece: list[str]) -> bool:
+    """A trailing correction that names no side: "not the first", "not the first two", "not the first one"."""
+    return (len(piece) >= 3 and piece[0] == "not" and piece[1] == "the" and piece[2] in _ORDINAL_COUNTS | {"first"}
+            and not names_side(piece))
+
+
 def split_clauses(words: list[str]) -> list[list[str]]:
     """Normalised words of an instruction -> its clauses (non-empty word lists, in order); an
     instruction with no cut is one clause. Joined clauses keep the sequencing words between them;
@@ -195,6 +218,11 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
     two spans are the sequencing words of that cut."""
     spans = _pieces(words)
+    kept = [sp for sp in spans if not arrival(words[sp[0] : sp[1]])]
+    if kept and len(kept) < len(spans):  # an arrival names no decision (convention 6), nor a side to go straight on
+        spans = kept
+        if len(spans) == 1:
+            return [spans[0][:2]]
     if len(spans) <= 1:
         return [(0, len(words))] if words else []
     clauses: list[tuple[int, int]] = []  # (start, end) into words
@@ -257,9 +285,21 @@ def repetition(words: list[str]) -> tuple[list[str], int]:
     return words, 1
 
 
+def with_verb(words: list[str]) -> list[str]:
+    """A clause that names a turn by its ordinal alone, with no verb ("second right", "the first on the
+    left", "third right at the lights") -> the same clause as a direction, "take the ..."; any other
+    clause as it is. Such a clause is the commonest way to say a turn in a list of directions, and
+    the corpus writes most of its turns with a verb."""
+    rest = words[1:] if words[:1] == ["the"] else words
+    if not rest or rest[0] not in ORDINAL_WORDS or not names_side(rest) or set(words) & _DIRECTION_VERBS:
+        return words
+    return ["take", "the", *rest]
+
+
 def clause_sources(words: list[str]) -> list[list[str]]:
-    """What :func:`decode_clauses` reads first: each clause, without its repetition count."""
-    return [repetition(words[s:e])[0] for s, e in clause_spans(words) or [(0, len(words))]]
+    """What :func:`decode_clauses` reads first: each clause, without its repetition count, and with a verb
+    when it names its turn by an ordinal alone (:func:`with_verb`)."""
+    return [with_verb(repetition(words[s:e])[0]) for s, e in clause_spans(words) or [(0, len(words))]]
 
 
 _BARE_FILLER = frozenset({"you", "then", "and", "now", "immediately", "again", "go", "turn", "take", "a", "the",
@@ -297,7 +337,7 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
 
     spans = clause_spans(words) or [(0, len(words))]
     reps = [repetition(words[s:e]) for s, e in spans]
-    outs = decode([w for w, _ in reps]) if first is None else first
+    outs = decode([with_verb(w) for w, _ in reps]) if first is None else first
     toks = [tuple(t) * n for (t, _), (_, n) in zip(outs, reps)]
     probs = [p for _, p in outs]
     for i, ((s, e), (src, n)) in enumerate(zip(spans, reps)):
