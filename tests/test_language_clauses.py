@@ -33,7 +33,8 @@ def _clauses(text: str) -> list[str]:
     # an arrival is not a direction: left out, so its side is no turn nor the side of a straight-through
     ("turn left and your destination is on the right", ["turn left"]),
     ("turn right, drive past one junction and it's the building on the left",
-     ["turn right , drive past one junction"]),
+     ["turn right", "drive past one junction"]),
+    ("second right turn the destination will be on your right", ["second right turn"]),
     # a trailing correction adds nothing to the clause before it
     ("take the third right, not the first two and then a right at the lights",
      ["take the third right , not the first two", "a right at the lights"]),

@@ -201,6 +201,21 @@ def arrival(piece: list[str]) -> bool:
     return any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_STARTS)
 
 
+#: arrival starts that end the direction before them within a piece ("second right turn the destination will be on
+#: your right", "carry on straight park on the left")
+_ARRIVAL_WITHIN: tuple[tuple[str, ...], ...] = (
+    ("the", "destination"), ("your", "destination"), ("our", "destination"), ("the", "place", "is"), ("it's", "the"),
+    ("it's", "on"), ("you'll", "see", "it"), ("you'll", "find", "it"), ("you", "will", "find", "it"), ("park", "on"))
+
+
+def _arrival_cut(words: list[str], s: int, e: int) -> int:
+    """The end of piece ``words[s:e]`` before an arrival phrase inside it (:data:`_ARRIVAL_WITHIN`), else ``e``."""
+    for j in range(s + 1, e):
+        if any(tuple(words[j : j + len(a)]) == a for a in _ARRIVAL_WITHIN if a[0] == words[j]):
+            return j
+    return e
+
+
 def _correction(piece: list[str]) -> bool:
     """A trailing correction that names no side: "not the first", "not the first two", "not the first one"."""
     return (len(piece) >= 3 and piece[0] == "not" and piece[1] == "the" and piece[2] in _ORDINAL_COUNTS | {"first"}
@@ -217,7 +232,7 @@ def split_clauses(words: list[str]) -> list[list[str]]:
 def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
     two spans are the sequencing words of that cut."""
-    spans = _pieces(words)
+    spans = [(s, _arrival_cut(words, s, e), m) for s, e, m in _pieces(words)]
     kept = [sp for sp in spans if not arrival(words[sp[0] : sp[1]])]
     if kept and len(kept) < len(spans):  # an arrival names no decision (convention 6), nor a side to go straight on
         spans = kept
@@ -234,7 +249,10 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
             cs, ce = s, e
         else:
             ce = e
-    if clauses and not names_side(words[cs:ce]):  # a sideless last clause belongs to the one before
+    last = words[cs:ce]
+    if clauses and not names_side(last) and not straight_only(last):
+        # a sideless last clause belongs to the one before, unless it goes straight through junctions (its side
+        # is the one before's, convention 4, which decode_clauses gives it)
         cs = clauses.pop()[0]
     clauses.append((cs, ce))
     # what the model reads of a clause starts after its sequencing phrases and fillers ("once that's done",
