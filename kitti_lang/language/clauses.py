@@ -232,14 +232,17 @@ def split_clauses(words: list[str]) -> list[list[str]]:
 def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
     two spans are the sequencing words of that cut."""
-    spans = [(s, _arrival_cut(words, s, e), m) for s, e, m in _pieces(words)]
+    pieces = _pieces(words)
+    spans = [(s, _arrival_cut(words, s, e), m) for s, e, m in pieces]
     kept = [sp for sp in spans if not arrival(words[sp[0] : sp[1]])]
     if kept and len(kept) < len(spans):  # an arrival names no decision (convention 6), nor a side to go straight on
         spans = kept
         if len(spans) == 1:
             return [spans[0][:2]]
     if len(spans) <= 1:
-        return [(0, len(words))] if words else []
+        if not words:
+            return []
+        return [(0, spans[0][1] if spans[0][1] < pieces[0][1] else len(words))]  # cut only before an arrival
     clauses: list[tuple[int, int]] = []  # (start, end) into words
     cs, ce = spans[0][0], spans[0][1]
     for s, e, _ in spans[1:]:
