@@ -7,7 +7,7 @@ import torch
 
 from kitti_lang.language.clauses import decode_clauses, repetition, signals_as_junctions, split_clauses, with_verb
 from kitti_lang.language.model import GreedyOne, NLEModelConfig, Seq2Seq
-from kitti_lang.language.text import normalise, split_words
+from kitti_lang.language.text import canonicalise, normalise, split_words
 
 
 def _clauses(text: str) -> list[str]:
@@ -42,6 +42,13 @@ def _clauses(text: str) -> list[str]:
 ])
 def test_split_only_where_both_sides_stand_alone(text, clauses):
     assert _clauses(text) == clauses
+
+
+def test_a_count_of_junctions_is_not_a_bare_count():
+    # "twice" / "three times" refer back to the clause before; "cross three junctions" is a direction of its own
+    words = canonicalise(split_words("a left at the lights, and then cross three junctions, then turn right"))
+    assert [" ".join(c) for c in split_clauses(words)] == ["a left at the signal", "cross three junction , then turn right"]
+    assert [" ".join(c) for c in split_clauses(split_words("turn left, three times"))] == ["turn left , three times"]
 
 
 def test_split_keeps_every_word_but_the_cut_words():

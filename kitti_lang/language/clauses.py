@@ -175,8 +175,8 @@ def _refers_back(piece: list[str], before: list[str]) -> bool:
         return True  # "take the third right, not the first two": adds nothing to the clause before (convention 3)
     if any(w == "one" and i and piece[i - 1] in _ONE_AFTER for i, w in enumerate(piece)):
         return True
-    if not names_side(piece) and set(piece) & _COUNTS and len(piece) <= 3:
-        return True  # "twice", "three times"
+    if not names_side(piece) and set(piece) & _COUNTS and len(piece) <= 3 and not set(piece) & _PLACE_NOUNS:
+        return True  # "twice", "three times" (not "cross three junctions")
     if set(piece) & _ORDINALS and set(before) & _PASSING and (
             _elliptical_ordinal(piece) or _last_side(piece) == _last_side(before)):
         return True  # counted from the start (convention 3): "skip the first left, then take the third left"
