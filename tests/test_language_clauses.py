@@ -35,6 +35,12 @@ def _clauses(text: str) -> list[str]:
     ("turn right, drive past one junction and it's the building on the left",
      ["turn right", "drive past one junction"]),
     ("second right turn the destination will be on your right", ["second right turn"]),
+    # so is a travel phrase between two directions (convention 5); alone it is the instruction
+    ("grab the fourth left. after this at the lights, don't turn left, carry on straight. once that's done, "
+     "head left at the first signals", ["grab the fourth left", "at the lights , don't turn left",
+                                         "head left at the first signals"]),
+    ("turn left, keep following the road, then turn right", ["turn left", "turn right"]),
+    ("go straight", ["go straight"]),
     # a trailing correction adds nothing to the clause before it
     ("take the third right, not the first two and then a right at the lights",
      ["take the third right , not the first two", "a right at the lights"]),

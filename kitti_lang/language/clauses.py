@@ -33,7 +33,7 @@ the validation splits only (``kitti-lang nle-eval``: ``val``, ``val_long_plans``
 
 from __future__ import annotations
 
-from kitti_lang.language.text import COUNT_WORDS, ORDINAL_WORDS
+from kitti_lang.language.text import COUNT_WORDS, ORDINAL_WORDS, PLACE_WORDS
 from kitti_lang.language.tokens import DEFAULT_STRAIGHT_SIDE
 
 #: words that end a clause where they stand (dropped at a cut)
@@ -216,6 +216,19 @@ def _arrival_cut(words: list[str], s: int, e: int) -> int:
     return e
 
 
+_MOTION = frozenset({"go", "keep", "continue", "carry", "drive", "driving", "going", "proceed", "stay", "move", "moving",
+                     "head", "follow"})
+_NOT_TRAVEL = (PLACE_WORDS | _ORDINALS | _COUNTS | _BACK_REFERENCE | _SIDE_WORDS | _PASSING - {"straight"}
+               | {"first", "next", "one", "turn", "take"})
+
+
+def travel(piece: list[str]) -> bool:
+    """A travel phrase: motion with no junction, side, count or reference ("keep driving straight", "carry on
+    straight", "go straight ahead for a bit", "follow the road"), which names no decision (convention 5)."""
+    ws = set(piece)
+    return bool(ws & _MOTION) and not ws & _NOT_TRAVEL
+
+
 def _correction(piece: list[str]) -> bool:
     """A trailing correction that names no side: "not the first", "not the first two", "not the first one"."""
     return (len(piece) >= 3 and piece[0] == "not" and piece[1] == "the" and piece[2] in _ORDINAL_COUNTS | {"first"}
@@ -234,8 +247,9 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     two spans are the sequencing words of that cut."""
     pieces = _pieces(words)
     spans = [(s, _arrival_cut(words, s, e), m) for s, e, m in pieces]
-    kept = [sp for sp in spans if not arrival(words[sp[0] : sp[1]])]
-    if kept and len(kept) < len(spans):  # an arrival names no decision (convention 6), nor a side to go straight on
+    kept = [sp for sp in spans if not arrival(words[sp[0] : sp[1]]) and not travel(words[sp[0] : sp[1]])]
+    if kept and len(kept) < len(spans):
+        # an arrival or a travel phrase names no decision (conventions 5, 6), nor a side to go straight on
         spans = kept
         if len(spans) == 1:
             return [spans[0][:2]]

@@ -198,6 +198,10 @@ for _phrase, _canon in _CANON_PHRASES:
     _CANON_BY_FIRST.setdefault(_phrase[0], []).append((_phrase, _canon))
 
 
+#: every word that begins a junction or signal noun phrase (before :func:`canonicalise` or after it)
+PLACE_WORDS: frozenset[str] = frozenset(_CANON_BY_FIRST) | {"junction", "signal"}
+
+
 def canonicalise(words: list[str]) -> list[str]:
     """Replace junction and signal noun phrases by "junction" / "signal" (longest match first)."""
     out: list[str] = []
