@@ -69,6 +69,7 @@ def test_split_keeps_every_word_but_the_cut_words():
     ("second right", "take the second right"), ("the first on the left", "take the first on the left"),
     ("third left at the lights", "take the third left at the lights"), ("take the second right", "take the second right"),
     ("turn right at the second", "turn right at the second"), ("second junction", "second junction"),
+    ("second right turn", "take the second right turn"), ("second junction turn left", "second junction turn left"),
 ])
 def test_a_turn_named_by_its_ordinal_alone_is_read_as_a_direction(text, source):
     assert " ".join(with_verb(split_words(text))) == source

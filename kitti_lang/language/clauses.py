@@ -321,12 +321,16 @@ def repetition(words: list[str]) -> tuple[list[str], int]:
 
 
 def with_verb(words: list[str]) -> list[str]:
-    """A clause that names a turn by its ordinal alone, with no verb ("second right", "the first on the
-    left", "third right at the lights") -> the same clause as a direction, "take the ..."; any other
+    """A clause that names a turn by its ordinal alone, with no verb before its side ("second right", "the first
+    on the left", "third right at the lights", "second right turn") -> the same clause as a direction,
+    "take the ..."; any other
     clause as it is. Such a clause is the commonest way to say a turn in a list of directions, and
     the corpus writes most of its turns with a verb."""
     rest = words[1:] if words[:1] == ["the"] else words
-    if not rest or rest[0] not in ORDINAL_WORDS or not names_side(rest) or set(words) & _DIRECTION_VERBS:
+    if not rest or rest[0] not in ORDINAL_WORDS or not names_side(rest):
+        return words
+    side = next(i for i, w in enumerate(rest) if w in _SIDE_WORDS)
+    if set(rest[:side]) & _DIRECTION_VERBS:  # a verb before the side: a direction already ("second junction turn left")
         return words
     return ["take", "the", *rest]
 
