@@ -176,7 +176,8 @@ def normalise_split(split: list[str], fixer: SpellFixer | None = None) -> list[s
 
 
 # noun phrases with one meaning for the encodings: every junction word is "junction", every traffic
-# signal phrase "signal" (number is carried by the count and ordinal words, not by the noun)
+# signal phrase "signal" (number is carried by the count and ordinal words, not by the noun); and "right away",
+# an adverb that reads as a side
 _CANON_PHRASES: tuple[tuple[tuple[str, ...], str], ...] = tuple(sorted((
     (("sets", "of", "traffic", "lights"), "signal"), (("set", "of", "traffic", "lights"), "signal"),
     (("sets", "of", "lights"), "signal"), (("set", "of", "lights"), "signal"),
@@ -190,6 +191,7 @@ _CANON_PHRASES: tuple[tuple[tuple[str, ...], str], ...] = tuple(sorted((
     (("intersections",), "junction"), (("intersection",), "junction"), (("crossroads",), "junction"),
     (("crossroad",), "junction"), (("crossings",), "junction"), (("crossing",), "junction"),
     (("junctions",), "junction"), (("corners",), "junction"), (("corner",), "junction"),
+    (("right", "away"), "immediately"),  # an adverb, not a side: "drive past three junctions right away"
 ), key=lambda x: -len(x[0])))
 
 
@@ -199,7 +201,7 @@ for _phrase, _canon in _CANON_PHRASES:
 
 
 #: every word that begins a junction or signal noun phrase (before :func:`canonicalise` or after it)
-PLACE_WORDS: frozenset[str] = frozenset(_CANON_BY_FIRST) | {"junction", "signal"}
+PLACE_WORDS: frozenset[str] = frozenset(p[0] for p, c in _CANON_PHRASES if c in ("junction", "signal")) | {"junction", "signal"}
 
 
 def canonicalise(words: list[str]) -> list[str]:
