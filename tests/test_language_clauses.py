@@ -200,3 +200,22 @@ def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, fe
 ])
 def test_sequencing_phrases_and_fillers(text, clauses):
     assert _clauses(text) == clauses
+
+
+def test_held_out_constructions_are_scored_one_by_one():
+    from types import SimpleNamespace
+
+    from kitti_lang.language.corpus import Example
+    from kitti_lang.language.evaluate import by_construction
+    from kitti_lang.language.report import _accuracy_table
+
+    ex = [Example("a", ("TL", "TL"), "heldout_constructions", ("vp/turn1#x", "cx/repeat_signal#y")),
+          Example("b", ("NL", "L"), "heldout_constructions", ("cx/side_number#z",)),
+          Example("c", ("NL", "NL", "R"), "heldout_constructions", ("cx/side_number#z", "cx/repeat_twice#w"))]
+    res = [SimpleNamespace(encoding=("TL", "TL")), SimpleNamespace(encoding=None), SimpleNamespace(encoding=("NL", "NL", "R"))]
+    by = by_construction(ex, res)
+    assert by["repeat_signal"] == {"n": 1, "exact_match": 1.0}
+    assert by["side_number"] == {"n": 2, "exact_match": 0.5}
+    assert by["pass_list_junc"] == {"n": 0, "exact_match": 0.0}
+    table = "\n".join(_accuracy_table({"splits": {}, "heldout_by_construction": by}))
+    assert "| side_number | 2 | 50.00 % |" in table

@@ -98,7 +98,8 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
                  "splits": {},
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
-    for name, pairs in evaluation_sets(generate(cfg.corpus)).items():
+    corpus = generate(cfg.corpus)
+    for name, pairs in evaluation_sets(corpus).items():
         texts = [t for t, _ in pairs]
         gold = [g for _, g in pairs]
         t0 = time.perf_counter()
@@ -117,4 +118,20 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
                                           for t, g, r, q in zip(texts, gold, pm, pr)
                                           if tuple(r.encoding or ()) != g][:40]}
     out["ms_per_instruction"] = timing
+    held = corpus["heldout_constructions"]
+    out["heldout_by_construction"] = by_construction(held, model_enc.encode_many([e.text for e in held]))
     return out
+
+
+def by_construction(examples: Sequence[Example], results) -> dict[str, dict[str, float]]:
+    """Exact match of the held-out constructions split, per held-out construction (the one each instruction
+    was generated with; :data:`~kitti_lang.language.constructions.HELDOUT_CONSTRUCTIONS`)."""
+    from kitti_lang.language.constructions import HELDOUT_CONSTRUCTIONS
+
+    tally: dict[str, list[int]] = {c: [0, 0] for c in sorted(HELDOUT_CONSTRUCTIONS)}
+    for e, r in zip(examples, results):
+        names = {t.split("#", 1)[0].removeprefix("cx/") for t in e.templates if t.startswith("cx/")}
+        for c in names & HELDOUT_CONSTRUCTIONS:
+            tally[c][0] += 1
+            tally[c][1] += tuple(r.encoding or ()) == e.tokens
+    return {c: {"n": n, "exact_match": ok / n if n else 0.0} for c, (n, ok) in tally.items()}

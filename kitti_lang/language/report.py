@@ -80,6 +80,13 @@ def _accuracy_table(metrics: dict) -> list[str]:
                  f"{_pct(m.get('model_whole', {}).get('exact_match'))} | {_pct(m['rules']['exact_match'])} | "
                  f"{_pct(m.get('disagreement'))} | {tgt} |")
     L.append("")
+    by = metrics.get("heldout_by_construction")
+    if by:
+        L += ["Held-out constructions, by the construction each instruction was generated with (one per instruction; "
+              "the rest of the instruction is made of training templates):", "",
+              "| construction | n | model EM |", "|---|---:|---:|"]
+        L += [f"| {c} | {v['n']} | {_pct(v['exact_match'])} |" for c, v in by.items()]
+        L.append("")
     return L
 
 
