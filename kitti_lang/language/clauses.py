@@ -407,10 +407,16 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
 
 def _junction_reading(words: list[str]) -> list[str] | None:
     """A clause whose only places are traffic signals, read with every signal as a plain junction
-    (the canonical nouns of :func:`~kitti_lang.language.text.canonicalise`); None for any other clause."""
+    (the canonical nouns of :func:`~kitti_lang.language.text.canonicalise`); None for any other clause,
+    and for one that passes a signal before its decision ("after", "past", "beyond" the signal)."""
     if "signal" not in words or "junction" in words:
         return None
+    if any(w in _PASSED_BEFORE for w in words[: words.index("signal")]):
+        return None  # "turn left after the lights": the turn is at the junction after the signal (TNL L)
     return ["junction" if w == "signal" else w for w in words]
+
+
+_PASSED_BEFORE = frozenset({"after", "past", "beyond"})
 
 
 def signals_as_junctions(decode):
@@ -427,8 +433,9 @@ def signals_as_junctions(decode):
     junctions, which says what the decisions are. When the first reading is all at signals and the
     second has none, the clause's tokens are the second reading's with "T" put before each; otherwise
     (a clause that passes a signal before a turn at a plain junction, "turn left after the lights" =
-    TNL L) the first reading stands. Chosen on the validation splits (val 98.32 -> 98.36 %,
-    val_long_plans 92.40 -> 92.40 %)."""
+    TNL L) the first reading stands, and so it does for a clause that says it passes a signal first
+    (:func:`_junction_reading`). Chosen on the validation splits (val 98.32 -> 98.36 %, val_long_plans
+    92.40 -> 92.40 %; the passed-signal exception later, 96.50 -> 96.60 %)."""
 
     def dec(sources: list[list[str]]) -> list[tuple[tuple[str, ...], float]]:
         alt = [_junction_reading(s) for s in sources]
