@@ -88,16 +88,21 @@ def test_repetition_is_read_off_the_clause(text, rest, n):
 
 def test_decode_clauses_repeats_and_repairs():
     table = {"turn left": ("L",), "right": (), "turn left then right": ("L", "R"), "runaway": ("L",) * 16,
-             "turn left runaway": ("L", "L")}
+             "turn left runaway": ("L", "L"), "turn left , right , turn left": ("?",)}
 
     def dec(sources):
         return [(table.get(" ".join(s), ("?",)), 0.5) for s in sources]
 
     assert decode_clauses(split_words("turn left twice"), dec) == ([("L", "L")], 0.5)
-    # "right" alone comes out empty: read with the clause before it, cut words included
-    assert decode_clauses(split_words("turn left then right"), dec)[0] == [("L", "R")]
+    # "right" after a direction is one, even when the model reads it as nothing
+    assert decode_clauses(split_words("turn left then right"), dec)[0] == [("L",), ("R",)]
+    # first, "right" alone comes out empty (it is as often an answer): read with the clause after it, cut words included
+    table["right then turn left"] = ("R", "L")
+    assert decode_clauses(split_words("right then turn left"), dec)[0] == [("R", "L")]
     # repeated, it is the next right, repeated
     assert decode_clauses(split_words("turn left then right twice"), dec)[0] == [("L",), ("R", "R")]
+    # a bare side between directions is a direction, even when the model reads it as nothing
+    assert decode_clauses(split_words("turn left, right, turn left"), dec)[0] == [("L",), ("R",), ("L",)]
     toks, _ = decode_clauses(split_words("turn left, runaway left"), dec)
     assert toks[-1] != ("L",) * 16
 

@@ -362,13 +362,14 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     """Encode an instruction clause by clause: ``decode(list of word lists) -> [(tokens, probability)]``
     reads clauses (all at once, then one by one for the repairs); ``first``: its answer for
     :func:`clause_sources` when already computed (in a batch with other instructions). A clause that repeats its decision
-    (:func:`repetition`) is read without the count and its tokens repeated. A repeated bare direction
-("then right twice") that the model reads as nothing is the next turn to that side, repeated. Two repairs read a clause
-    together with the one before it (or, for the first clause, after it), with the sequencing words
-    between them, as the whole instruction would have been read:
+    (:func:`repetition`) is read without the count and its tokens repeated. A bare direction after another
+    clause ("..., then right") or a repeated one ("then right twice") that the model reads as nothing is the
+    next turn to that side (repeated). Two repairs read a clause together with the one before it (or, for
+    the first clause, after it), with the sequencing words between them, as the whole instruction would
+    have been read:
 
-    * a short clause that names a side but comes out empty ("... and then right": a bare "right"
-      alone is as often an answer as a direction);
+    * a short clause that names a side but comes out empty (first, a bare "right" alone is as often an
+      answer as a direction: "right, so take the second left");
     * a clause that comes out longer than an encoding may be (a run-away repetition).
 
     -> the tokens of each (possibly joined) clause, and the product of their probabilities."""
@@ -381,7 +382,9 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     probs = [p for _, p in outs]
     for i, ((s, e), (src, n)) in enumerate(zip(spans, reps)):
         side = _bare_side(src)
-        if not toks[i] and side is not None and n > 1:  # "right twice": the next right, twice
+        if not toks[i] and side is not None and (n > 1 or i > 0):
+            # "right twice": the next right, twice; "..., right, ...": a direction between directions (a bare side
+            # first is as often an answer: "right, so take the second left")
             toks[i] = (side,) * n
     i = 0
     while i < len(spans):
