@@ -79,7 +79,8 @@ def test_spelled_out_distances_are_numbers():
     assert normalise("pass two junctions") == ["pass", "two", "junctions"]
 
 
-def test_side_by_side_decoder_matches_one_by_one():
+@pytest.mark.parametrize("compiled", [False, None])  # the numpy decoder, and the numba one where it imports
+def test_side_by_side_decoder_matches_one_by_one(compiled):
     """GreedyOne.decode_many (clauses of different lengths in one loop) gives decode's encodings
     (random weights, so argmaxes are near ties: a strict check)."""
     torch.manual_seed(5)
@@ -87,7 +88,7 @@ def test_side_by_side_decoder_matches_one_by_one():
         m = Seq2Seq(NLEModelConfig(embedding_dim=24, hidden_size=32, input_feeding=feeding), 50).eval()
         for p in m.parameters():
             p.data.mul_(3.0)
-        one = GreedyOne(m)
+        one = GreedyOne(m, compiled=compiled)
         g = torch.Generator().manual_seed(1)
         sources = [torch.randint(2, 50, (n,), generator=g).tolist() for n in (1, 7, 3, 19, 12)]
         many = one.decode_many(sources)
@@ -97,10 +98,11 @@ def test_side_by_side_decoder_matches_one_by_one():
             assert d.prob == pytest.approx(ref.prob, rel=1e-3)
 
 
+@pytest.mark.parametrize("compiled", [False, None])
 @pytest.mark.parametrize("attention,layers,bidirectional,feeding", [
     ("local-p", 2, True, False), ("local-p", 1, True, True), ("local-m", 3, False, False), ("global", 2, True, True),
 ])
-def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, feeding):
+def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, feeding, compiled):
     """GreedyOne.decode_many on sources of different lengths (the encoder loop runs to the longest one,
     each source's state is read at its own end, padding never attended) gives the torch decoder's
     encodings of each source alone, for every attention and encoder wiring."""
@@ -110,7 +112,7 @@ def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, fe
     m = Seq2Seq(cfg, 50).eval()
     for p in m.parameters():
         p.data.mul_(3.0)
-    one = GreedyOne(m)
+    one = GreedyOne(m, compiled=compiled)
     g = torch.Generator().manual_seed(2)
     for _ in range(4):
         sources = [torch.randint(2, 50, (n,), generator=g).tolist() for n in (9, 1, 14, 4)]

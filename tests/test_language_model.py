@@ -101,12 +101,13 @@ def test_shipped_model_measures_up_on_regenerated_splits(nle, corpus):
         assert got["exact_match"] >= floor, (split, got)
 
 
-def test_numpy_greedy_decoder_matches_torch(nle, corpus):
-    """The one-instruction decoder (numpy) gives the batched torch decoder's encodings."""
+@pytest.mark.parametrize("compiled", [False, None])  # the numpy decoder, and the numba one where it imports
+def test_numpy_greedy_decoder_matches_torch(nle, corpus, compiled):
+    """The one-instruction decoder (numpy, or compiled) gives the batched torch decoder's encodings."""
     texts = ([e.text for e in corpus["test"][:250]] + [e.text for e in corpus["heldout"][:250]]
              + [t for t, _ in PEOPLE_DEV])
     ref = decode_texts(nle.model, nle.vocab, texts)
-    one = GreedyOne(nle.model)
+    one = GreedyOne(nle.model, compiled=compiled)
     for text, (toks, d) in zip(texts, ref):
         o = one.decode(nle.vocab.ids(nle.vocab.words(text)))
         assert o.ids == d.ids, text
@@ -116,8 +117,9 @@ def test_numpy_greedy_decoder_matches_torch(nle, corpus):
     assert [r.encoding for r in nle.encode_many(few)] == [nle.encode_many([t])[0].encoding for t in few]
 
 
+@pytest.mark.parametrize("compiled", [False, None])
 @pytest.mark.parametrize("feeding", [False, True])
-def test_numpy_greedy_decoder_matches_torch_with_and_without_input_feeding(feeding):
+def test_numpy_greedy_decoder_matches_torch_with_and_without_input_feeding(feeding, compiled):
     """GreedyOne follows the torch decoder for both decoder wirings (random weights, so every step's
     argmax is a near tie: a stricter check than a trained model)."""
     from kitti_lang.language.model import Seq2Seq
@@ -126,7 +128,7 @@ def test_numpy_greedy_decoder_matches_torch_with_and_without_input_feeding(feedi
     m = Seq2Seq(NLEModelConfig(embedding_dim=24, hidden_size=32, input_feeding=feeding), 50).eval()
     for p in m.parameters():
         p.data.mul_(3.0)  # sharper outputs: fewer exact ties between tokens
-    one = GreedyOne(m)
+    one = GreedyOne(m, compiled=compiled)
     g = torch.Generator().manual_seed(0)
     for n in (1, 5, 17, 40):
         ids = torch.randint(2, 50, (n,), generator=g).tolist()

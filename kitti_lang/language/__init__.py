@@ -9,6 +9,7 @@ Modules (torch is imported by ``model`` and the modules that use it: ``checkpoin
     corpus         seeded instruction generator: templates + constructions, held-out and long-plan splits
     rules          rule-based reference parser (baseline, no-behaviour check, disagreement signal)
     model          two-layer LSTM encoder-decoder with Luong local attention (torch), numpy greedy decoder
+    compiled       the greedy decoder compiled with numba (the only module importing numba; numpy without it)
     settings       NLETrainConfig
     checkpoint     the source vocabulary, checkpoint I/O
     decode         batched torch decoding

@@ -107,7 +107,7 @@ class NaturalLanguageEncoder:
     (no behaviour, too long) and the model-vs-rules disagreement flag."""
 
     def __init__(self, model=None, vocab=None, meta: dict | None = None, engine: Engine = "model", beam: int = 1,
-                 clauses: bool = True):
+                 clauses: bool = True, compiled: bool | None = None):
         if engine == "model" and (model is None or vocab is None):
             raise KittiLangError("NaturalLanguageEncoder(engine='model') needs a model; use NaturalLanguageEncoder.load()")
         self.model, self.vocab, self.meta = model, vocab, meta or {}
@@ -115,11 +115,14 @@ class NaturalLanguageEncoder:
         self.beam = beam
         #: encode clause by clause (:mod:`kitti_lang.language.clauses`); False reads the whole instruction at once
         self.clauses = clauses
-        self._one = None  # numpy greedy decoder for small requests, built on first use
+        #: greedy decoding of a few instructions with the numba kernel (language/compiled.py): None where numba
+        #: imports, True always, False never (the numpy decoder); see :class:`~kitti_lang.language.model.GreedyOne`
+        self.compiled = compiled
+        self._one = None  # greedy decoder for small requests (GreedyOne), built on first use
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
-             threads: int = 1, clauses: bool = True) -> "NaturalLanguageEncoder":
+             threads: int = 1, clauses: bool = True, compiled: bool | None = None) -> "NaturalLanguageEncoder":
         if engine == "rules":
             return cls(engine="rules", beam=beam)
         import torch
@@ -128,7 +131,7 @@ class NaturalLanguageEncoder:
 
         torch.set_num_threads(threads)
         model, vocab, meta = load_checkpoint(checkpoint or default_checkpoint_dir())
-        return cls(model, vocab, meta, engine="model", beam=beam, clauses=clauses)
+        return cls(model, vocab, meta, engine="model", beam=beam, clauses=clauses, compiled=compiled)
 
     def encode(self, instruction: str) -> tuple[str, ...]:
         """One instruction -> tokens; raises :class:`NoBehaviourError` or :class:`InstructionTooLongError`."""
@@ -186,7 +189,7 @@ class NaturalLanguageEncoder:
                                 rules_encoding=rules_toks, error_kind="too_long")
         return EncodeResult(text, toks, None, prob, rules_encoding=rules_toks)
 
-    #: up to this many instructions are decoded one by one in numpy (GreedyOne); more go through torch
+    #: up to this many instructions are decoded one by one (GreedyOne); more go through torch
     #: in batches, which is cheaper per instruction from about this size on
     ONE_BY_ONE_MAX = 8
 
@@ -194,8 +197,8 @@ class NaturalLanguageEncoder:
         """-> (tokens, Decoded) per text. With ``clauses`` (the default) each instruction is cut into
         clauses (:mod:`kitti_lang.language.clauses`), the clauses are decoded side by side and their
         tokens concatenated; otherwise the whole instruction is one source. Greedy decoding of a few
-        texts uses the numpy decoder (same encodings as the torch one, without torch's per-op
-        overhead); beams and batches use torch."""
+        texts uses GreedyOne (numba-compiled, or numpy: the torch decoder's encodings without torch's
+        per-op overhead); beams and batches use torch."""
         from kitti_lang.language.clauses import clause_sources, decode_clauses
         from kitti_lang.language.model import Decoded
 
@@ -226,6 +229,6 @@ class NaturalLanguageEncoder:
         if self.beam > 1 or len(words) > self.ONE_BY_ONE_MAX:
             return decode_words(self.model, self.vocab, words, beam=self.beam)
         if self._one is None:
-            self._one = GreedyOne(self.model)
+            self._one = GreedyOne(self.model, compiled=self.compiled)
         decs = self._one.decode_many([self.vocab.ids(w) for w in words])
         return [(tuple(TGT_ITOS[j] for j in d.ids), d) for d in decs]

@@ -336,9 +336,31 @@ class GreedyOne:
     (the padded steps only touch padded positions, which attention never reads; each source's final
     state is taken at its own last word). Results equal the torch decoder's up to float rounding
     (``tests/test_language_model.py`` checks the encodings). The weights are copied: build a new one
-    after the model changes."""
+    after the model changes.
 
-    def __init__(self, model: Seq2Seq):
+    ``compiled``: decode with the numba kernel of :mod:`kitti_lang.language.compiled` (the same
+    computation compiled, ~5x faster per instruction; encodings equal to this numpy path's up to float
+    rounding, ``tests/test_language_compiled.py``) -- None (default): where numba imports, else in numpy;
+    True: always (ImportError without numba); False: always in numpy (the reference)."""
+
+    def __init__(self, model: Seq2Seq, compiled: bool | None = None):
+        self._setup(model)
+        self._kernel = None
+        if compiled is not False:
+            try:
+                from kitti_lang.language.compiled import CompiledGreedy
+            except ImportError:
+                if compiled:
+                    raise
+            else:
+                self._kernel = CompiledGreedy(self)
+
+    @property
+    def compiled(self) -> bool:
+        """Whether decoding runs the compiled kernel (else numpy)."""
+        return self._kernel is not None
+
+    def _setup(self, model: Seq2Seq) -> None:
         cfg = model.cfg
         self.cfg = cfg
         self.feed = cfg.input_feeding
@@ -411,8 +433,18 @@ class GreedyOne:
     def decode_many(self, sources: list[list[int]], max_len: int = DECODE_STEPS) -> list[Decoded]:
         """Greedy decoding of several sources (the clauses of an instruction) side by side: one loop over
         the longest source and the longest encoding, each step a small matrix product."""
+        sources = [s or [UNK] for s in sources]
+        if self._kernel is not None:
+            return self._decode_compiled(sources, max_len)
         with _OneBlasThread():
-            return self._decode_many([s or [UNK] for s in sources], max_len)
+            return self._decode_many(sources, max_len)
+
+    def _decode_compiled(self, sources: list[list[int]], max_len: int) -> list[Decoded]:
+        toks, steps, _, prob, min_prob = self._kernel(sources, max_len)
+        out = []
+        for seq, k, p, lo in zip(toks.tolist(), steps.tolist(), prob.tolist(), min_prob.tolist()):
+            out.append(Decoded(seq[: k - 1] if k and seq[k - 1] == EOS else seq[:k], p, lo))
+        return out
 
     def _encode_many(self, sources: list[list[int]]):
         """-> enc (B, S, H) (rows past a source's length are padding), per-layer (h, c) (B, H), lengths.
