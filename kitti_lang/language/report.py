@@ -125,6 +125,13 @@ def _bench(bench: dict | None) -> list[str]:
         L.append(f"| {r['decoder']} | {r['batch']} | {r['wall_ms']:.3f} [{r['wall_ms_min']:.3f}] | "
                  f"{r['cpu_ms']:.3f} [{r['cpu_ms_min']:.3f}] |")
     L.append("")
+    if "compiled" in bench:  # benchmarks since the numba decoder (language/compiled.py)
+        how = f"compiled with numba {bench['numba']}" if bench["compiled"] else "numpy (numba did not import)"
+        L += [f"Greedy decoding one at a time (\"model greedy\", \"greedy, whole\"): {how}; \"greedy (numpy)\" is the "
+              "numpy decoder it compiles.", ""]
+    if bench.get("first_call_s"):
+        L += ["First `encode_many` after loading the encoder, in a fresh process each (s): "
+              + ", ".join(f"{k} {v:.2f}" for k, v in bench["first_call_s"].items()) + ".", ""]
     return L
 
 
