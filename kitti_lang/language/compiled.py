@@ -268,7 +268,7 @@ def _decode(enc, h0, c0, max_len, feed, tgt_table, dec_w0, dec_wup, dec_bup, W_a
     q, d, sc = np.empty(H, dtype=np.float32), np.empty(S, dtype=np.float32), np.empty(S, dtype=np.float32)
     ac, logits = np.empty(2 * H, dtype=np.float32), np.empty(V, dtype=np.float32)
     h_t = hb[:H] if feed else np.empty(H, dtype=np.float32)  # the attentional state (fed back with feeding)
-    y, steps = _BOS, 0
+    y, steps = np.int64(_BOS), 0  # int64 throughout (a literal would compile the callees twice)
     for t in range(max_len):
         for layer in range(L):
             _layer_step(layer, hb, c, H, feed, tgt_table, y, dec_w0, dec_wup, dec_bup, m)
@@ -277,7 +277,7 @@ def _decode(enc, h0, c0, max_len, feed, tgt_table, dec_w0, dec_wup, dec_bup, W_a
         for j in range(H):
             h_t[j] = _tanh(h_t[j])
         _vecmat(h_t, W_out_t, logits)
-        y = _EOS
+        y = np.int64(_EOS)
         for v in range(V):
             logits[v] = logits[v] + b_out[v]
             if v > _EOS and logits[v] > logits[y]:  # the first best, as argmax
