@@ -31,6 +31,10 @@ $(STAMP): pyproject.toml
 	@# torch first and pinned: 2.13.0 is the CPU build; an unpinned torch would pull a multi-GB CUDA build.
 	@$(BIN)/pip install -q torch==2.13.0
 	@$(BIN)/pip install -q -e '.[test]'
+	@# the NLE's greedy decoder (language/compiled.py) compiles on its first call and caches the result in
+	@# cache_dir()/numba: compile it here, once, so that the first `make demo` does not wait for it
+	@echo "compiling the NLE's greedy decoder (numba; once, ~15 s)"
+	@$(BIN)/kitti-lang encode "take the second left" >/dev/null || echo "warning: 'kitti-lang encode' failed; the NLE decoder compiles on first use instead"
 	@rm -f $(VENV)/.installed-*
 	@touch $@
 
