@@ -7,8 +7,10 @@ The instructions: :func:`~kitti_lang.language.evaluate.evaluation_sets` of the c
 the checkpoint's config (as ``kitti-lang nle-eval`` reads them) and the ``instruction`` of every route
 in annotations/*.yaml. Each is encoded alone (``encode_many([text])``, as the replay calls the NLE) by
 both decoders; printed: how many results differ (encoding, refusal, rule encoding), the largest
-difference of the confidences, and, decoding each instruction's clauses directly (GreedyOne), how many
-clause decodes differ in tokens and the largest differences of their probabilities.
+difference of the confidences, how many differ when each split is encoded in one call (as
+``kitti-lang nle-eval`` does: the clauses batched in torch, the repairs through GreedyOne), and,
+decoding each instruction's clauses directly (GreedyOne), how many clause decodes differ in tokens and
+the largest differences of their probabilities.
 """
 
 from __future__ import annotations
@@ -45,7 +47,7 @@ def main() -> None:
     new = NaturalLanguageEncoder(ref.model, ref.vocab, ref.meta, compiled=True)
     sets = instructions(NLETrainConfig(**ref.meta["config"]))
     t0 = time.perf_counter()
-    total = differ = clause_total = clause_differ = 0
+    total = differ = batch_differ = clause_total = clause_differ = 0
     d_conf = d_prob = d_min = 0.0
     shown = []
     for name, texts in sets.items():
@@ -65,12 +67,17 @@ def main() -> None:
                 clause_differ += x.ids != y.ids
                 d_prob = max(d_prob, abs(x.prob - y.prob))
                 d_min = max(d_min, abs(x.min_token_prob - y.min_token_prob))
+        # the whole split in one call, as nle-eval reads it: clauses batched in torch, the repairs (a few
+        # sources each) through GreedyOne
+        n_batch = sum((a.encoding, a.error) != (b.encoding, b.error)
+                      for a, b in zip(ref.encode_many(texts), new.encode_many(texts)))
         total += len(texts)
         differ += n_diff
-        print(f"{name:<28} {len(texts):>6} instructions, {n_diff} differ")
+        batch_differ += n_batch
+        print(f"{name:<28} {len(texts):>6} instructions, {n_diff} differ one at a time, {n_batch} in one call")
     assert new._one.compiled and not ref._one.compiled
-    print(f"all: {total} instructions, {differ} differ (encoding, refusal or rule encoding); "
-          f"max |confidence difference| {d_conf:.2e}")
+    print(f"all: {total} instructions, {differ} differ one at a time (encoding, refusal or rule encoding; "
+          f"max |confidence difference| {d_conf:.2e}), {batch_differ} in one call per split")
     print(f"clauses decoded directly: {clause_total}, {clause_differ} differ in tokens; max |prob difference| "
           f"{d_prob:.2e}, max |min token prob difference| {d_min:.2e}  ({time.perf_counter() - t0:.0f} s)")
     for name, text, a, b in shown[:20]:
