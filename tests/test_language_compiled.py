@@ -112,3 +112,29 @@ def test_the_kernel_refuses_weights_that_are_not_block_diagonal():
     one.enc_layers[0] = (tabs, b, rec)
     with pytest.raises(ModelError, match="block diagonal"):
         CompiledGreedy(one)
+
+
+def test_the_kernel_cache_goes_to_the_kitti_lang_cache_folder(monkeypatch, tmp_path, encoders):
+    """numba's cache: $NUMBA_CACHE_DIR where set, else cache_dir()/numba (never __pycache__ beside the module,
+    which an installed package may not be able to write); the compiled kernel's index is there."""
+    import os
+    from pathlib import Path
+
+    import numba
+
+    from kitti_lang.language import compiled
+
+    _, compiled_enc = encoders
+    compiled_enc.encode_many(["take the second left"])
+    where = Path(os.environ["NUMBA_CACHE_DIR"])
+    assert Path(numba.config.CACHE_DIR) == where
+    assert list(where.rglob("*greedy_many*.nbi")), sorted(where.rglob("*"))[:10]
+    assert not list((Path(compiled.__file__).parent / "__pycache__").glob("compiled.greedy_many*.nbi"))
+
+    monkeypatch.delenv("NUMBA_CACHE_DIR")
+    monkeypatch.setenv("KITTI_LANG_CACHE", str(tmp_path / "c"))
+    compiled._use_kitti_lang_cache()
+    assert os.environ["NUMBA_CACHE_DIR"] == str(tmp_path / "c" / "numba")
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "mine"))
+    compiled._use_kitti_lang_cache()
+    assert os.environ["NUMBA_CACHE_DIR"] == str(tmp_path / "mine")

@@ -18,9 +18,11 @@ are libm's float32 ones). The probabilities agree with the numpy path's to ~1e-6
 the best token is not a near tie (``tests/test_language_compiled.py``).
 
 Compiled once per machine: ``cache=True`` with the cache under the kitti-lang cache folder
-(``$NUMBA_CACHE_DIR`` where set, else :func:`kitti_lang.config.cache_dir` / ``numba``), not numba's
-default ``__pycache__`` beside this file, which an installed package may not be able to write. The
-first call compiles (~12 s) or loads the cache (~0.5 s, plus ~0.4 s to import numba).
+(``$NUMBA_CACHE_DIR`` where set, else :func:`kitti_lang.config.cache_dir` / ``numba``, which this module
+puts in ``$NUMBA_CACHE_DIR`` for numba and the processes started from this one), not numba's default
+``__pycache__`` beside this file, which an installed package may not be able to write. The first call
+compiles (~12 s; ``make setup`` does it once) or loads the cache (~0.8 s with numba's import, which
+imports scipy.linalg).
 """
 
 from __future__ import annotations
