@@ -85,12 +85,14 @@ def test_compiled_tanh_is_the_correctly_rounded_one():
     assert np.array_equal(got.view(np.int32), want.view(np.int32))  # bit for bit, the signs of zeros too
 
 
-def test_without_numba_the_numpy_decoder_is_used(monkeypatch):
+@pytest.mark.parametrize("blocked", ["numba", "kitti_lang.language.compiled"])
+def test_without_numba_the_numpy_decoder_is_used(monkeypatch, blocked):
     """Where numba does not import, GreedyOne decodes in numpy with no error (compiled=None), and says so;
     compiled=True then raises the ImportError."""
     torch.manual_seed(1)
     m = Seq2Seq(NLEModelConfig(embedding_dim=16, hidden_size=16), 30).eval()
-    monkeypatch.setitem(sys.modules, "kitti_lang.language.compiled", None)  # import -> ImportError
+    monkeypatch.delitem(sys.modules, "kitti_lang.language.compiled", raising=False)  # imported afresh ..
+    monkeypatch.setitem(sys.modules, blocked, None)  # .. where `import numba` (or the module) -> ImportError
     one = GreedyOne(m)
     assert not one.compiled
     assert one.decode([4, 5, 6]).ids == GreedyOne(m, compiled=False).decode([4, 5, 6]).ids
