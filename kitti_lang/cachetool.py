@@ -2,9 +2,10 @@
 
 Only entries kitti-lang recognises as its own are ever removed: in the kind folders ``twins/``, ``towns/``
 (``<name>-<hash16>/`` with ``sequences/*/synth.json``), ``mapdb/``, ``datasets/`` (``<name>-<hash16>/`` with
-``meta.json``) and ``poses/kiss-icp/<seq>-<hash16>.npz``, plus the temporary folders of builds in progress
-or interrupted (removed once their process is gone, or after a day when the name records no process).
-Anything else under the cache folder is listed as foreign and left alone.
+``meta.json``), ``poses/kiss-icp/<seq>-<hash16>.npz`` and ``numba/`` (numba's compiled code of the NLE decoder,
+:mod:`kitti_lang.language.compiled`: ``<folder>_<sha1>/`` with ``*.nbi`` indexes, one per place the package was
+run from; recompiled on the next use), plus the temporary folders of builds in progress or interrupted
+(removed once their process is gone, or after a day when the name records no process). Anything else under the cache folder is listed as foreign and left alone.
 """
 
 from __future__ import annotations
@@ -19,11 +20,12 @@ from pathlib import Path
 from kitti_lang.errors import ConfigError
 
 _HASHED = re.compile(r"^[\w.+-]+-[0-9a-f]{16}$")
+_NUMBA = re.compile(r"^\w+_[0-9a-f]{40}$")  # numba's cache subfolder: the module's folder name and its path's sha1
 _NPZ = re.compile(r"^[\w.+-]+-[0-9a-f]{16}\.npz$")
 _TMP_NPZ = re.compile(r"^tmp[\w]{8}\.npz$")  # tempfile.mkstemp(suffix=".npz") of the KISS-ICP pose cache
 _TMP_DIR = re.compile(r"^(\.tmp-.+|\..+-[0-9a-f]{16}-[\w]{8})$")  # build folders (synth/mapdb; datasets)
 TMP_GRACE_DAYS = 1.0
-KINDS = ("twins", "towns", "mapdb", "datasets", "poses")
+KINDS = ("twins", "towns", "mapdb", "datasets", "poses", "numba")
 
 
 @dataclass
@@ -80,6 +82,8 @@ def _is_own_entry(kind: str, p: Path) -> bool:
         return p.is_dir() and bool(_HASHED.match(p.name)) and any(p.glob("sequences/*/synth.json"))
     if kind in ("mapdb", "datasets"):
         return p.is_dir() and bool(_HASHED.match(p.name)) and (p / "meta.json").is_file()
+    if kind == "numba":
+        return p.is_dir() and bool(_NUMBA.match(p.name)) and any(p.glob("*.nbi"))
     return False
 
 

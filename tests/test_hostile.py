@@ -219,10 +219,15 @@ def test_cache_clean_removes_only_its_own_entries(capsys, monkeypatch, tmp_path)
     (link / "town1-0123456789abcdef").symlink_to(tmp_path / "elsewhere", target_is_directory=True)
     (tmp_path / "elsewhere" / "sequences" / "x").mkdir(parents=True)
     (tmp_path / "elsewhere" / "sequences" / "x" / "synth.json").write_text("{}")
+    jit = cache / "numba" / f"language_{'ab' * 20}"  # numba's compiled NLE decoder (language/compiled.py)
+    jit.mkdir(parents=True)
+    (jit / "compiled.greedy_many-290.py311.nbi").write_bytes(b"index")
+    (cache / "numba" / "notes.txt").write_text("mine\n")
     monkeypatch.setenv("KITTI_LANG_CACHE", str(cache))
     code, out, err = run_cli(capsys, "cache", "--clean")
     assert code == 0, err
-    for p in (own, db, npz, dead):
+    assert (cache / "numba" / "notes.txt").read_text() == "mine\n"
+    for p in (own, db, npz, dead, jit):
         assert not p.exists(), p
         assert f"{p.relative_to(cache).as_posix()}" in out and "removed" in out
     assert alive.exists() and (tmp_path / "elsewhere" / "sequences" / "x" / "synth.json").exists()

@@ -98,9 +98,10 @@ def cache(
     clean: bool = typer.Option(False, "--clean", help="Remove the entries listed (see --older-than)."),
     older_than: float = typer.Option(0.0, "--older-than", help="Only entries not modified for this many days."),
 ) -> None:
-    """List the cache (twins, towns, map databases, KISS-ICP poses, datasets) with sizes; --clean removes
-    the entries listed as kitti-lang's (e.g. the stale ones left by older generator versions) and says
-    which. Anything in the cache folder that kitti-lang did not write is listed and never removed.
+    """List the cache (twins, towns, map databases, KISS-ICP poses, datasets, the NLE decoder compiled by
+    numba) with sizes; --clean removes the entries listed as kitti-lang's (e.g. the stale ones left by older
+    generator versions) and says which. Anything in the cache folder that kitti-lang did not write is
+    listed and never removed.
 
     Example: kitti-lang cache --clean --older-than 7
     """
