@@ -339,10 +339,10 @@ class GreedyOne:
     after the model changes.
 
     ``compiled``: decode with the numba kernel of :mod:`kitti_lang.language.compiled` (the same
-    computation compiled: the whole encoder path 2-4x faster per instruction, ``benchmarks/bench_nle.py``;
-    the same encodings as this numpy path, the probabilities to float rounding,
-    ``tests/test_language_compiled.py``) -- None (default): where numba imports, else in numpy; True:
-    always (ImportError without numba); False: always in numpy (the reference)."""
+    computation compiled: the whole encoder path ~2.5x faster, 0.54 against 1.4 ms CPU per instruction
+    in ``benchmarks/bench_nle.py``; the same encodings as this numpy path, the probabilities to float
+    rounding, ``tests/test_language_compiled.py``) -- None (default): where numba imports, else in
+    numpy; True: always (ImportError without numba); False: always in numpy (the reference)."""
 
     def __init__(self, model: Seq2Seq, compiled: bool | None = None):
         self._setup(model)
