@@ -62,6 +62,7 @@ def test_split_keeps_every_word_but_the_cut_words():
     assert [" ".join(c) for c in split_clauses(words)] == [
         "turn left", "right", "go past one signal and turn right at the next signal"]
     assert split_clauses([]) == []
+    assert split_clauses(["then", ","]) == [["then", ","]]  # only sequencing words: one clause, as before
     assert split_clauses(["left"]) == [["left"]]
 
 

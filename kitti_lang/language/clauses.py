@@ -254,8 +254,8 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
         if len(spans) == 1:
             return [spans[0][:2]]
     if len(spans) <= 1:
-        if not words:
-            return []
+        if not spans:  # no words, or only sequencing words
+            return [(0, len(words))] if words else []
         return [(0, spans[0][1] if spans[0][1] < pieces[0][1] else len(words))]  # cut only before an arrival
     clauses: list[tuple[int, int]] = []  # (start, end) into words
     cs, ce = spans[0][0], spans[0][1]
