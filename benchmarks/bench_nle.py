@@ -50,7 +50,7 @@ def main() -> None:
     greedy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
     greedy_numpy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, compiled=False)
     greedy_torch = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
-    greedy_torch.ONE_BY_ONE_MAX = 0  # always the torch decoder
+    greedy_torch.ONE_BY_ONE_MAX = greedy_torch.SIDE_BY_SIDE_MAX = 0  # always the torch decoder
     whole = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, clauses=False)
     beam = NaturalLanguageEncoder.load(args.checkpoint, beam=4, threads=args.threads)
     rules = NaturalLanguageEncoder.load(engine="rules")

@@ -196,9 +196,13 @@ _ARRIVAL_STARTS: tuple[tuple[str, ...], ...] = (
     ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"))
 
 
+_ARRIVAL_BY_FIRST: dict[str, tuple[tuple[str, ...], ...]] = {
+    w: tuple(a for a in _ARRIVAL_STARTS if a[0] == w) for w in {a[0] for a in _ARRIVAL_STARTS}}
+
+
 def arrival(piece: list[str]) -> bool:
     """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`)."""
-    return any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_STARTS)
+    return bool(piece) and any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_BY_FIRST.get(piece[0], ()))
 
 
 #: arrival starts that end the direction before them within a piece ("second right turn the destination will be on
@@ -208,10 +212,13 @@ _ARRIVAL_WITHIN: tuple[tuple[str, ...], ...] = (
     ("it's", "on"), ("you'll", "see", "it"), ("you'll", "find", "it"), ("you", "will", "find", "it"), ("park", "on"))
 
 
+_ARRIVAL_WITHIN_FIRST = frozenset(a[0] for a in _ARRIVAL_WITHIN)
+
+
 def _arrival_cut(words: list[str], s: int, e: int) -> int:
     """The end of piece ``words[s:e]`` before an arrival phrase inside it (:data:`_ARRIVAL_WITHIN`), else ``e``."""
     for j in range(s + 1, e):
-        if any(tuple(words[j : j + len(a)]) == a for a in _ARRIVAL_WITHIN if a[0] == words[j]):
+        if words[j] in _ARRIVAL_WITHIN_FIRST and any(tuple(words[j : j + len(a)]) == a for a in _ARRIVAL_WITHIN):
             return j
     return e
 
@@ -411,8 +418,10 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
 def _junction_reading(words: list[str]) -> list[str] | None:
     """A clause whose only places are traffic signals, read with every signal as a plain junction
     (the canonical nouns of :func:`~kitti_lang.language.text.canonicalise`); None for any other clause,
-    and for one that passes a signal before its decision ("after", "past", "beyond" the signal)."""
-    if "signal" not in words or "junction" in words:
+    for one that passes a signal before its decision ("after", "past", "beyond" the signal), and for one
+    with no word of how many or which (:data:`_HOW_MANY`), where both readings agree (a speed-up: the
+    encodings of all 12,581 evaluated instructions are the same with and without it)."""
+    if "signal" not in words or "junction" in words or not set(words) & _HOW_MANY:
         return None
     if any(w in _PASSED_BEFORE for w in words[: words.index("signal")]):
         return None  # "turn left after the lights": the turn is at the junction after the signal (TNL L)
@@ -420,6 +429,10 @@ def _junction_reading(words: list[str]) -> list[str] | None:
 
 
 _PASSED_BEFORE = frozenset({"after", "past", "beyond"})
+#: words that say how many decisions, or which one: without one, a clause is about one junction (the first or the
+#: next one), and both readings agree on what the decision is
+_HOW_MANY = frozenset(ORDINAL_WORDS[1:]) | frozenset(COUNT_WORDS[1:]) | {
+    "twice", "thrice", "times", "couple", "number", "each", "every", "both", "row", "again", "another", "more", "last"}
 
 
 def signals_as_junctions(decode):

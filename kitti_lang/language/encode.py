@@ -192,6 +192,9 @@ class NaturalLanguageEncoder:
     #: up to this many instructions are decoded one by one (GreedyOne); more go through torch
     #: in batches, which is cheaper per instruction from about this size on
     ONE_BY_ONE_MAX = 8
+    #: up to this many sources (the clauses of one instruction, with their second readings) are decoded side by
+    #: side by GreedyOne; more go through torch in one batch
+    SIDE_BY_SIDE_MAX = 32
 
     def _decode(self, texts: list[str], split: list[list[str]] | None = None):
         """-> (tokens, Decoded) per text. With ``clauses`` (the default) each instruction is cut into
@@ -227,7 +230,7 @@ class NaturalLanguageEncoder:
         from kitti_lang.language.decode import decode_words
         from kitti_lang.language.model import TGT_ITOS, GreedyOne
 
-        if self.beam > 1 or len(words) > self.ONE_BY_ONE_MAX:
+        if self.beam > 1 or len(words) > self.SIDE_BY_SIDE_MAX:
             return decode_words(self.model, self.vocab, words, beam=self.beam)
         if self._one is None:
             self._one = GreedyOne(self.model, compiled=self.compiled)
