@@ -10,23 +10,29 @@ The instruction is first cut at every sequencing mark (punctuation, "then", "and
 again wherever reading them apart could change the meaning under the conventions of
 :mod:`kitti_lang.language.tokens`:
 
+* a piece that is an arrival or goal ("it's the building on the left", "park on the left") or a bare
+  travel phrase ("carry on straight", "keep following the road") names no decision (conventions 5, 6)
+  and is left out, unless it is all there is; an arrival inside a piece ends that piece;
 * a piece that names no side ("left", "right", "lefts", "rights") is joined to the piece after it:
   a travel phrase ("drive up to the lights, then turn left"), "at the second set of lights, turn
   right", a straight-through whose side convention 4 takes from what follows ("cross the junction,
-  then turn right"); the last piece of an instruction, if it names no side, is joined to the one before;
+  then turn right"); the last piece of an instruction, if it names no side, is joined to the one before,
+  unless it goes straight through junctions (it takes the side of the one before, convention 4);
 * a piece that refers back is joined to the one before it: one that names no side and is a bare count
-  ("twice") or very short ("and again"), one with "the next one" / "set" / "again" / "another" /
-  "it", one with an ordinal after a pass or skip that is elliptical or about the same side (counted
-  from the start, convention 3: "skip the first left, then take the third left", "go through the
-  first junction and turn left at the second"), and a list of passed turns ("go past the first left
-  and the second left").
+  ("twice", not "cross three junctions") or very short ("and again"), a trailing correction ("not the
+  first two"), one with "the next one" / "set" / "again" / "another" / "it", one with an ordinal after
+  a pass or skip that is elliptical or about the same side (counted from the start, convention 3:
+  "skip the first left, then take the third left", "go through the first junction and turn left at
+  the second"), and a list of passed turns ("go past the first left and the second left").
 
 The split works on the word list of :func:`kitti_lang.language.text.normalise` (lower case,
 punctuation as words, numerals canonicalised) and never changes a word; the sequencing words at a cut
 are dropped. An instruction without a cut is one clause, encoded as before.
 
 :func:`decode_clauses` reads the clauses with the model and puts the tokens together (repetitions,
-two repairs, convention 4 across clauses; see there). Every rule here is about sequencing words,
+a turn named by its ordinal alone read as "take the ..." (:func:`with_verb`), bare sides, two repairs,
+convention 4 across clauses; see there); the encoder reads clauses about traffic signals also as
+clauses about plain junctions (:func:`signals_as_junctions`). Every rule here is about sequencing words,
 sides, counts and ordinals, none about a template of the corpus generator; the rules were chosen on
 the validation splits only (``kitti-lang nle-eval``: ``val``, ``val_long_plans``).
 """
