@@ -59,3 +59,23 @@ def small_town_root(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("small-town")
     build_town("small", root, TownSettings(seed=11, size_m=200), slice(0, None, 10), workers=2)
     return root
+
+
+@pytest.fixture
+def sharp_seq2seq():
+    """A factory of small NLE models with random weights scaled up (sharp but arbitrary outputs), for checking
+    one decoder against another on every wiring: ``sharp_seq2seq(attention, layers, bidirectional, feeding, seed)``."""
+    import torch
+
+    from kitti_lang.language.model import NLEModelConfig, Seq2Seq
+
+    def make(attention: str, layers: int, bidirectional: bool, feeding: bool, seed: int):
+        torch.manual_seed(seed)
+        cfg = NLEModelConfig(embedding_dim=24, hidden_size=32, num_layers=layers, attention=attention, window=3,
+                             bidirectional_encoder=bidirectional, input_feeding=feeding)
+        m = Seq2Seq(cfg, 50).eval()
+        for p in m.parameters():
+            p.data.mul_(3.0)
+        return m
+
+    return make

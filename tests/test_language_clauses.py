@@ -171,16 +171,11 @@ def test_side_by_side_decoder_matches_one_by_one(compiled):
 @pytest.mark.parametrize("attention,layers,bidirectional,feeding", [
     ("local-p", 2, True, False), ("local-p", 1, True, True), ("local-m", 3, False, False), ("global", 2, True, True),
 ])
-def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, feeding, compiled):
+def test_side_by_side_decoder_matches_torch(attention, layers, bidirectional, feeding, compiled, sharp_seq2seq):
     """GreedyOne.decode_many on sources of different lengths (the encoder loop runs to the longest one,
     each source's state is read at its own end, padding never attended) gives the torch decoder's
     encodings of each source alone, for every attention and encoder wiring."""
-    torch.manual_seed(11)
-    cfg = NLEModelConfig(embedding_dim=24, hidden_size=32, num_layers=layers, attention=attention, window=3,
-                         bidirectional_encoder=bidirectional, input_feeding=feeding)
-    m = Seq2Seq(cfg, 50).eval()
-    for p in m.parameters():
-        p.data.mul_(3.0)
+    m = sharp_seq2seq(attention, layers, bidirectional, feeding, seed=11)
     one = GreedyOne(m, compiled=compiled)
     g = torch.Generator().manual_seed(2)
     for _ in range(4):

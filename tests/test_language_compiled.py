@@ -49,16 +49,11 @@ def test_compiled_encoder_equals_the_numpy_one_on_generated_instructions(encoder
     ("local-p", 2, True, False), ("local-p", 1, True, True), ("local-m", 3, False, False), ("global", 2, True, True),
     ("local-m", 1, False, True), ("global", 3, False, False),
 ])
-def test_compiled_decoder_equals_the_numpy_one_for_every_wiring(attention, layers, bidirectional, feeding):
+def test_compiled_decoder_equals_the_numpy_one_for_every_wiring(attention, layers, bidirectional, feeding, sharp_seq2seq):
     """Random weights (scaled up: sharp but arbitrary outputs) for every attention, encoder and decoder
     wiring; several sources side by side, of different lengths: the same tokens and step count, the
     probabilities to float rounding."""
-    torch.manual_seed(7)
-    cfg = NLEModelConfig(embedding_dim=24, hidden_size=32, num_layers=layers, attention=attention, window=3,
-                         bidirectional_encoder=bidirectional, input_feeding=feeding)
-    m = Seq2Seq(cfg, 50).eval()
-    for p in m.parameters():
-        p.data.mul_(3.0)
+    m = sharp_seq2seq(attention, layers, bidirectional, feeding, seed=7)
     ref, got = GreedyOne(m, compiled=False), GreedyOne(m, compiled=True)
     g = np.random.default_rng(3)
     for _ in range(25):
