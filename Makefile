@@ -32,9 +32,10 @@ $(STAMP): pyproject.toml
 	@$(BIN)/pip install -q torch==2.13.0
 	@$(BIN)/pip install -q -e '.[test]'
 	@# the NLE's greedy decoder (language/compiled.py) compiles on its first call and caches the result in
-	@# cache_dir()/numba: compile it here, once, so that the first `make demo` does not wait for it
+	@# cache_dir()/numba: compile it here, once, so that the first bulk encoding (nle-eval, a benchmark) does not
+	@# wait for it (a short command reads its few instructions with the numpy decoder)
 	@echo "compiling the NLE's greedy decoder (numba; once, ~15 s)"
-	@$(BIN)/kitti-lang encode "take the second left" >/dev/null || echo "warning: 'kitti-lang encode' failed; the NLE decoder compiles on first use instead"
+	@$(BIN)/python -c "from kitti_lang.language.encode import NaturalLanguageEncoder as E; E.load(compiled=True).encode('take the second left')" >/dev/null || echo "warning: compiling the NLE decoder failed; it compiles on first bulk use instead"
 	@rm -f $(VENV)/.installed-*
 	@touch $@
 

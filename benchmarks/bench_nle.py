@@ -47,11 +47,12 @@ def main() -> None:
 
     torch.set_num_threads(args.threads)
     load0 = _load()
-    greedy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
+    # the compiled decoder from the first call (by default an encoder switches to it after COMPILE_AFTER requests)
+    greedy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, compiled=True)
     greedy_numpy = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, compiled=False)
     greedy_torch = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads)
     greedy_torch.ONE_BY_ONE_MAX = greedy_torch.SIDE_BY_SIDE_MAX = 0  # always the torch decoder
-    whole = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, clauses=False)
+    whole = NaturalLanguageEncoder.load(args.checkpoint, beam=1, threads=args.threads, clauses=False, compiled=True)
     beam = NaturalLanguageEncoder.load(args.checkpoint, beam=4, threads=args.threads)
     rules = NaturalLanguageEncoder.load(engine="rules")
     cfg = NLETrainConfig(**greedy.meta["config"])

@@ -135,3 +135,19 @@ def test_the_kernel_cache_goes_to_the_kitti_lang_cache_folder(monkeypatch, tmp_p
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "mine"))
     compiled._use_kitti_lang_cache()
     assert os.environ["NUMBA_CACHE_DIR"] == str(tmp_path / "mine")
+
+
+def test_default_encoder_reads_its_first_requests_in_numpy_then_compiles(encoders):
+    """compiled=None: the numpy decoder for the first COMPILE_AFTER requests (no numba import for a short
+    command), then the compiled one where numba imports; the same encodings throughout."""
+    numpy_enc, _ = encoders
+    enc = NaturalLanguageEncoder(numpy_enc.model, numpy_enc.vocab, numpy_enc.meta)
+    enc.COMPILE_AFTER = 3
+    texts = ["take the second left", "turn right at the lights twice", "go past two junctions and turn left",
+             "left at the third signal", "right, then left"]
+    seen = []
+    for t in texts:
+        [r] = enc.encode_many([t])
+        seen.append(enc._one.compiled)
+        assert r.encoding == numpy_enc.encode_many([t])[0].encoding
+    assert seen[:2] == [False, False] and seen[-1] is True

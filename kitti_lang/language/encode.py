@@ -115,10 +115,12 @@ class NaturalLanguageEncoder:
         self.beam = beam
         #: encode clause by clause (:mod:`kitti_lang.language.clauses`); False reads the whole instruction at once
         self.clauses = clauses
-        #: greedy decoding of a few instructions with the numba kernel (language/compiled.py): None where numba
-        #: imports, True always, False never (the numpy decoder); see :class:`~kitti_lang.language.model.GreedyOne`
+        #: greedy decoding of a few instructions with the numba kernel (language/compiled.py): True always,
+        #: False never (the numpy decoder), None (default) from the COMPILE_AFTER-th decoding on, where numba
+        #: imports (the same encodings; see :class:`~kitti_lang.language.model.GreedyOne`)
         self.compiled = compiled
         self._one = None  # greedy decoder for small requests (GreedyOne), built on first use
+        self._decodings = 0  # GreedyOne calls so far (for compiled=None)
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
@@ -195,6 +197,11 @@ class NaturalLanguageEncoder:
     #: up to this many sources (the clauses of one instruction, with their second readings) are decoded side by
     #: side by GreedyOne; more go through torch in one batch
     SIDE_BY_SIDE_MAX = 32
+    #: with compiled=None, the numpy decoder reads the first this many requests: a process that encodes a few
+    #: instructions (``kitti-lang encode``, a replay) does not pay numba's import (~0.7 s with a warm cache, a
+    #: ~12 s compile without), which the compiled decoder (~1 ms faster per instruction) repays only after
+    #: several hundred instructions
+    COMPILE_AFTER = 200
 
     def _decode(self, texts: list[str], split: list[list[str]] | None = None):
         """-> (tokens, Decoded) per text. With ``clauses`` (the default) each instruction is cut into
@@ -232,7 +239,9 @@ class NaturalLanguageEncoder:
 
         if self.beam > 1 or len(words) > self.SIDE_BY_SIDE_MAX:
             return decode_words(self.model, self.vocab, words, beam=self.beam)
-        if self._one is None:
-            self._one = GreedyOne(self.model, compiled=self.compiled)
+        if self._one is None or self.compiled is None and self._decodings == self.COMPILE_AFTER:
+            tier = self.compiled if self.compiled is not None or self._decodings >= self.COMPILE_AFTER else False
+            self._one = GreedyOne(self.model, compiled=tier)
+        self._decodings += 1
         decs = self._one.decode_many([self.vocab.ids(w) for w in words])
         return [(tuple(TGT_ITOS[j] for j in d.ids), d) for d in decs]
