@@ -198,7 +198,7 @@ _ARRIVAL_STARTS: tuple[tuple[str, ...], ...] = (
     ("it's",), ("it", "is"), ("it", "will"), ("it'll",), ("the", "destination"), ("your", "destination"),
     ("our", "destination"), ("my", "destination"), ("the", "place"), ("the", "building"), ("you'll", "see"),
     ("you'll", "find"), ("you", "will", "see"), ("you", "will", "find"), ("you", "can", "see"), ("park",),
-    ("pull", "over"), ("stop", "on"), ("stop", "at"), ("stop", "there"), ("and", "park"), ("you're", "there"),
+    ("pull", "over"), ("stop", "on"), ("stop", "at", "the", "building"), ("stop", "there"), ("and", "park"), ("you're", "there"),
     ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"))
 
 
@@ -336,9 +336,8 @@ def repetition(words: list[str]) -> tuple[list[str], int]:
 def with_verb(words: list[str]) -> list[str]:
     """A clause that names a turn by its ordinal alone, with no verb before its side ("second right", "the first
     on the left", "third right at the lights", "second right turn") -> the same clause as a direction,
-    "take the ..."; any other
-    clause as it is. Such a clause is the commonest way to say a turn in a list of directions, and
-    the corpus writes most of its turns with a verb."""
+    "take the ..."; any other clause as it is. Such a clause is the commonest way to say a turn in a list
+    of directions, and the corpus writes most of its turns with a verb."""
     rest = words[1:] if words[:1] == ["the"] else words
     if not rest or rest[0] not in ORDINAL_WORDS or not names_side(rest):
         return words
