@@ -44,17 +44,18 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert meta["config"]["seed"] == 0
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets:
-    # the clause-level checkpoint read clause by clause (session 5) measured test 97.64 % (target >= 99.7 %),
-    # held-out templates 93.24 % (94.40 % with the session-4 checkpoint), held-out constructions 65.12 %
-    # (>= 97 %), long plans 92.70 % (>= 97 %), hand-written v1 94.59 %, hand-written v2 87.36 % (>= 98 %)
+    # the session-7 checkpoint (configs/nle/clauses-multi.yaml), read clause by clause, measured test 99.32 %
+    # (target >= 99.7 %), held-out templates 96.44 %, held-out constructions 85.32 % (>= 97 %), long plans 97.40 %
+    # (>= 97 %), hand-written v1 97.30 %, hand-written v2 86.21 % (>= 98 %; 89.66 % with the session-5 checkpoint
+    # and the same reading: the checkpoint was chosen on val, 99.76 against 99.64 %)
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
-    assert splits["test"]["model"]["exact_match"] >= 0.975
-    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.93
-    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.65
-    assert splits["long_plans"]["model"]["exact_match"] >= 0.92
-    assert splits["handwritten"]["model"]["exact_match"] >= 0.94
-    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.87
+    assert splits["test"]["model"]["exact_match"] >= 0.99
+    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.96
+    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.85
+    assert splits["long_plans"]["model"]["exact_match"] >= 0.97
+    assert splits["handwritten"]["model"]["exact_match"] >= 0.97
+    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.86
     # the budget is 15 minutes on 2 cores: the training process's CPU time (its wall time on an idle
     # machine); the wall time on the shared machine depends on the other jobs
     assert meta["train_cpu_seconds"] <= 15 * 60
