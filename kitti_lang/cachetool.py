@@ -5,7 +5,8 @@ Only entries kitti-lang recognises as its own are ever removed: in the kind fold
 ``meta.json``), ``poses/kiss-icp/<seq>-<hash16>.npz`` and ``numba/`` (numba's compiled code of the NLE decoder,
 :mod:`kitti_lang.language.compiled`: ``<folder>_<sha1>/`` with ``*.nbi`` indexes, one per place the package was
 run from; recompiled on the next use), plus the temporary folders of builds in progress or interrupted
-(removed once their process is gone, or after a day when the name records no process). Anything else under the cache folder is listed as foreign and left alone.
+(removed once their process is gone, or after a day when the name records no process). Anything else under
+the cache folder is listed as foreign and left alone.
 """
 
 from __future__ import annotations

@@ -347,10 +347,19 @@ def with_verb(words: list[str]) -> list[str]:
     return ["take", "the", *rest]
 
 
+def _readings(words: list[str]):
+    """-> the clause spans, each clause's (words without the repetition count, count) (:func:`repetition`),
+    and what the model reads of each: those words, with a verb where the turn is named by an ordinal alone
+    (:func:`with_verb`)."""
+    spans = clause_spans(words) or [(0, len(words))]
+    reps = [repetition(words[s:e]) for s, e in spans]
+    return spans, reps, [with_verb(w) for w, _ in reps]
+
+
 def clause_sources(words: list[str]) -> list[list[str]]:
     """What :func:`decode_clauses` reads first: each clause, without its repetition count, and with a verb
     when it names its turn by an ordinal alone (:func:`with_verb`)."""
-    return [with_verb(repetition(words[s:e])[0]) for s, e in clause_spans(words) or [(0, len(words))]]
+    return _readings(words)[2]
 
 
 _BARE_FILLER = frozenset({"you", "then", "and", "now", "immediately", "again", "go", "turn", "take", "a", "the",
@@ -387,9 +396,8 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     -> the tokens of each (possibly joined) clause, and the product of their probabilities."""
     from kitti_lang.language.tokens import MAX_ENCODING_LEN
 
-    spans = clause_spans(words) or [(0, len(words))]
-    reps = [repetition(words[s:e]) for s, e in spans]
-    outs = decode([with_verb(w) for w, _ in reps]) if first is None else first
+    spans, reps, sources = _readings(words)
+    outs = decode(sources) if first is None else first
     toks = [tuple(t) * n for (t, _), (_, n) in zip(outs, reps)]
     probs = [p for _, p in outs]
     for i, ((s, e), (src, n)) in enumerate(zip(spans, reps)):
@@ -420,6 +428,14 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     return toks, prob
 
 
+#: a signal after one of these is passed before the decision ("turn left after the lights")
+_PASSED_BEFORE = frozenset({"after", "past", "beyond"})
+#: words that say how many decisions, or which one: without one, a clause is about one junction (the first or the
+#: next one), and both readings agree on what the decision is
+_HOW_MANY = frozenset(ORDINAL_WORDS[1:]) | frozenset(COUNT_WORDS[1:]) | {
+    "twice", "thrice", "times", "couple", "number", "each", "every", "both", "row", "again", "another", "more", "last"}
+
+
 def _junction_reading(words: list[str]) -> list[str] | None:
     """A clause whose only places are traffic signals, read with every signal as a plain junction
     (the canonical nouns of :func:`~kitti_lang.language.text.canonicalise`); None for any other clause,
@@ -432,12 +448,6 @@ def _junction_reading(words: list[str]) -> list[str] | None:
         return None  # "turn left after the lights": the turn is at the junction after the signal (TNL L)
     return ["junction" if w == "signal" else w for w in words]
 
-
-_PASSED_BEFORE = frozenset({"after", "past", "beyond"})
-#: words that say how many decisions, or which one: without one, a clause is about one junction (the first or the
-#: next one), and both readings agree on what the decision is
-_HOW_MANY = frozenset(ORDINAL_WORDS[1:]) | frozenset(COUNT_WORDS[1:]) | {
-    "twice", "thrice", "times", "couple", "number", "each", "every", "both", "row", "again", "another", "more", "last"}
 
 
 def signals_as_junctions(decode):

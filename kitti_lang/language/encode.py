@@ -232,6 +232,13 @@ class NaturalLanguageEncoder:
             out.append((tuple(t for part in toks for t in part), Decoded([], prob, prob)))
         return out
 
+    def _compiled_now(self) -> bool | None:
+        """GreedyOne's ``compiled`` for the next request: as asked, and with None the numpy decoder (False) until
+        COMPILE_AFTER requests, then numba where it imports (None)."""
+        if self.compiled is None and self._decodings < self.COMPILE_AFTER:
+            return False
+        return self.compiled
+
     def _decode_words(self, words: list[list[str]]):
         """Normalised word lists -> (tokens, Decoded) each."""
         from kitti_lang.language.decode import decode_words
@@ -239,9 +246,8 @@ class NaturalLanguageEncoder:
 
         if self.beam > 1 or len(words) > self.SIDE_BY_SIDE_MAX:
             return decode_words(self.model, self.vocab, words, beam=self.beam)
-        if self._one is None or self.compiled is None and self._decodings == self.COMPILE_AFTER:
-            tier = self.compiled if self.compiled is not None or self._decodings >= self.COMPILE_AFTER else False
-            self._one = GreedyOne(self.model, compiled=tier)
+        if self._one is None or self._decodings == self.COMPILE_AFTER and self.compiled is None:
+            self._one = GreedyOne(self.model, compiled=self._compiled_now())
         self._decodings += 1
         decs = self._one.decode_many([self.vocab.ids(w) for w in words])
         return [(tuple(TGT_ITOS[j] for j in d.ids), d) for d in decs]

@@ -205,7 +205,8 @@ PLACE_WORDS: frozenset[str] = frozenset(p[0] for p, c in _CANON_PHRASES if c in 
 
 
 def canonicalise(words: list[str]) -> list[str]:
-    """Replace junction and signal noun phrases by "junction" / "signal" (longest match first)."""
+    """Replace junction and signal noun phrases by "junction" / "signal", and "right away" by "immediately"
+    (longest match first)."""
     out: list[str] = []
     i = 0
     n = len(words)
