@@ -7,10 +7,17 @@ Only entries kitti-lang recognises as its own are ever removed: in the kind fold
 run from; recompiled on the next use), plus the temporary folders of builds in progress or interrupted
 (removed once their process is gone, or after a day when the name records no process). Anything else under
 the cache folder is listed as foreign and left alone.
+
+An entry is *stale* when the current code can never read it again: a twin or town written by another generator
+version than :data:`kitti_lang.synth.build.GENERATOR_VERSION` (its key holds the version, so a new version
+builds a new entry beside it), and a map database or waypoint dataset built from a cache world that is stale
+or gone (their ``meta.json`` records the folder they were built from). ``kitti-lang cache --clean --stale``
+removes only those.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import re
 import shutil
@@ -20,7 +27,7 @@ from pathlib import Path
 
 from kitti_lang.errors import ConfigError
 
-_HASHED = re.compile(r"^[\w.+-]+-[0-9a-f]{16}$")
+_HASHED = re.compile(r"^[\w.+@-]+-[0-9a-f]{16}$")  # <world>[@<profile>]-<hash16>
 _NUMBA = re.compile(r"^\w+_[0-9a-f]{40}$")  # numba's cache subfolder: the module's folder name and its path's sha1
 _NPZ = re.compile(r"^[\w.+-]+-[0-9a-f]{16}\.npz$")
 _TMP_NPZ = re.compile(r"^tmp[\w]{8}\.npz$")  # tempfile.mkstemp(suffix=".npz") of the KISS-ICP pose cache
@@ -36,8 +43,9 @@ class CacheEntry:
     state: str  # "entry" (a cache entry), "tmp" (a build folder), "foreign" (not kitti-lang's)
     size: int
     age_days: float
-    removable: bool = False  # with --clean at the given --older-than
+    removable: bool = False  # with --clean at the given --older-than (and --stale)
     why: str = ""
+    stale: str = ""  # why the current code can never read this entry again ("" when it can)
 
     def rel(self, root: Path) -> str:
         return self.path.relative_to(root).as_posix()
@@ -88,8 +96,55 @@ def _is_own_entry(kind: str, p: Path) -> bool:
     return False
 
 
-def scan_cache(root: Path, older_than: float = 0.0) -> list[CacheEntry]:
-    """Every entry under ``root`` (kind folders one level down; ``poses/<method>/`` files two levels down)."""
+def _read_json(path: Path) -> dict:
+    try:
+        d = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    return d if isinstance(d, dict) else {}
+
+
+def _built_from(e: CacheEntry) -> list[str]:
+    """The cache folders a map database or dataset says it was built from (its world; a dataset's map database)."""
+    meta = _read_json(e.path / "meta.json")
+    src = meta.get("source") if isinstance(meta.get("source"), dict) else {}
+    inputs = meta.get("inputs") if isinstance(meta.get("inputs"), dict) else {}
+    return [v for v in (src.get("root"), inputs.get("root"), src.get("mapdb")) if isinstance(v, str) and v]
+
+
+def _mark_stale(root: Path, entries: list[CacheEntry]) -> None:
+    """Set ``stale`` on worlds of another generator version, then on what was built from a stale or gone world."""
+    from kitti_lang.synth.build import GENERATOR_VERSION
+
+    stale: dict[Path, str] = {}
+    for e in entries:
+        if e.state == "entry" and e.kind in ("twins", "towns"):
+            gens = {_read_json(j).get("generator") for j in e.path.glob("sequences/*/synth.json")}
+            if gens != {GENERATOR_VERSION}:
+                old = ", ".join(sorted(str(g) for g in gens))
+                e.stale = f"stale: generator {old} (this code writes {GENERATOR_VERSION})"
+                stale[e.path.resolve()] = e.stale
+    for kind in ("mapdb", "datasets"):  # a dataset names its map database, which names its world
+        for e in entries:
+            if e.state != "entry" or e.kind != kind:
+                continue
+            for src in _built_from(e):
+                sp = Path(src).resolve()
+                if sp in stale:
+                    e.stale = f"stale: built from {sp.relative_to(root.resolve()).as_posix()}, which is stale"
+                elif sp.is_relative_to(root.resolve()) and not sp.exists():
+                    e.stale = f"stale: built from {sp.relative_to(root.resolve()).as_posix()}, which is gone"
+                if e.stale:
+                    stale[e.path.resolve()] = e.stale
+                    break
+
+
+def scan_cache(root: Path, older_than: float = 0.0, stale_only: bool = False) -> list[CacheEntry]:
+    """Every entry under ``root`` (kind folders one level down; ``poses/<method>/`` files two levels down).
+
+    ``removable`` says what ``--clean`` removes: entries not modified for ``older_than`` days (with
+    ``stale_only``, only the stale ones among them) and build folders whose process is gone.
+    """
     from kitti_lang.synth.writer import _pid_alive
 
     check_older_than(older_than)
@@ -134,6 +189,11 @@ def scan_cache(root: Path, older_than: float = 0.0) -> list[CacheEntry]:
                 add(p, top.name, "tmp")
             else:
                 add(p, top.name, "foreign")
+    _mark_stale(root, out)
+    if stale_only:
+        for e in out:
+            if e.state == "entry" and not e.stale:
+                e.removable = False
     return out
 
 

@@ -251,6 +251,48 @@ def test_cache_clean_older_than_keeps_young_entries(capsys, monkeypatch, tmp_pat
     assert code == 0 and not own.exists() and "removed" in out
 
 
+def _world(cache: Path, kind: str, name: str, generator: str) -> Path:
+    d = cache / kind / name
+    (d / "sequences" / "04").mkdir(parents=True)
+    (d / "sequences" / "04" / "synth.json").write_text(json.dumps({"generator": generator}))
+    return d
+
+
+def _built(cache: Path, kind: str, name: str, **source) -> Path:
+    d = cache / kind / name
+    d.mkdir(parents=True)
+    (d / "meta.json").write_text(json.dumps({"source": {k: str(v) for k, v in source.items()}}))
+    return d
+
+
+def test_cache_clean_stale_removes_old_generator_worlds_and_what_was_built_from_them(capsys, monkeypatch, tmp_path):
+    from kitti_lang.synth.build import GENERATOR_VERSION
+
+    cache = tmp_path / "cache"
+    old = _world(cache, "twins", "04-0123456789abcdef", "synth-0")
+    cur = _world(cache, "twins", "04-fedcba9876543210", GENERATOR_VERSION)
+    old_town = _world(cache, "towns", "town1-seed7-0123456789abcdef", "synth-0")
+    db_old = _built(cache, "mapdb", "04-gt-0123456789abcdef", root=old)
+    db_cur = _built(cache, "mapdb", "04-gt-fedcba9876543210", root=cur)
+    db_gone = _built(cache, "mapdb", "05-gt-0123456789abcdef", root=cache / "twins" / "05-0123456789abcdef")
+    db_real = _built(cache, "mapdb", "00-gt-0123456789abcdef", root=tmp_path / "kitti")  # real KITTI: not ours
+    ds_old = _built(cache, "datasets", "04@kitti-0123456789abcdef", root=old, mapdb=db_old)
+    ds_cur = _built(cache, "datasets", "04@kitti-fedcba9876543210", root=cur, mapdb=db_cur)
+    monkeypatch.setenv("KITTI_LANG_CACHE", str(cache))
+    code, out, err = run_cli(capsys, "cache")
+    assert code == 0, err
+    assert "left alone" not in out  # '<world>@<profile>-<hash>' datasets are recognised as kitti-lang's
+    assert f"stale: generator synth-0 (this code writes {GENERATOR_VERSION})" in out
+    assert "--clean --stale" in out
+    code, out, err = run_cli(capsys, "cache", "--clean", "--stale")
+    assert code == 0, err
+    for p in (old, old_town, db_old, db_gone, ds_old):
+        assert not p.exists(), p
+    for p in (cur, db_cur, db_real, ds_cur):
+        assert p.exists(), p
+    assert "which is gone" in out and "which is stale" in out
+
+
 def test_stale_build_folders_of_dead_processes_are_cleaned(tmp_path):
     from kitti_lang.synth.build import _cached_build
 

@@ -97,21 +97,23 @@ def register(app: typer.Typer) -> None:
 def cache(
     clean: bool = typer.Option(False, "--clean", help="Remove the entries listed (see --older-than)."),
     older_than: float = typer.Option(0.0, "--older-than", help="Only entries not modified for this many days."),
+    stale: bool = typer.Option(False, "--stale", help="Only the stale entries: worlds of an older generator "
+                               "version and what was built from them (the current code never reads them)."),
 ) -> None:
     """List the cache (twins, towns, map databases, KISS-ICP poses, datasets, the NLE decoder compiled by
-    numba) with sizes; --clean removes the entries listed as kitti-lang's (e.g. the stale ones left by older
-    generator versions) and says which. Anything in the cache folder that kitti-lang did not write is
-    listed and never removed.
+    numba) with sizes, marking the stale entries (left by older generator versions); --clean removes the
+    entries listed as kitti-lang's and says which, --clean --stale only the stale ones. Anything in the cache
+    folder that kitti-lang did not write is listed and never removed.
 
-    Example: kitti-lang cache --clean --older-than 7
+    Example: kitti-lang cache --clean --stale
     """
     from kitti_lang.cachetool import check_older_than, remove, scan_cache
     from kitti_lang.config import cache_dir
 
     check_older_than(older_than)
     root = cache_dir()
-    entries = scan_cache(root, older_than)
-    total = freed = 0
+    entries = scan_cache(root, older_than, stale_only=stale)
+    total = freed = stale_size = 0
     foreign = 0
     for e in entries:
         mark = ""
@@ -120,6 +122,7 @@ def cache(
             mark = "  left alone: not written by kitti-lang"
         else:
             total += e.size
+            stale_size += e.size if e.stale else 0
             if clean and e.removable:
                 try:
                     remove(e)
@@ -130,9 +133,13 @@ def cache(
                     mark = "  removed"
             elif e.state == "tmp":
                 mark = f"  {e.why}"
+            if e.stale:
+                mark += f"  ({e.stale})" if mark else f"  {e.stale}"
         console.print(f"{e.rel(root):<60s} {e.size / 2**20:10.1f} MiB{mark}")
     console.print(f"cache {root}: {total / 2**30:.2f} GiB" + (f", freed {freed / 2**30:.2f} GiB" if clean else "")
                   + (f"; {foreign} foreign item(s) left alone" if foreign else ""))
+    if stale_size and not clean:
+        console.print(f"{stale_size / 2**30:.2f} GiB of it is stale: `kitti-lang cache --clean --stale` removes it")
 
 
 def register_cache(app: typer.Typer) -> None:
