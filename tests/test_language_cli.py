@@ -32,11 +32,37 @@ def test_encode_json_and_file(tmp_path):
     r = _run("encode", "--file", str(f), "--json")
     assert r.exit_code == 0, r.output
     lines = [json.loads(x) for x in r.stdout.splitlines()]
+    assert all(0.9 <= line.pop("model_confidence") <= 1.0 for line in lines)
     assert lines == [
         {"instruction": "skip the first right and take the next one, take a right at the traffic signal",
-         "encoding": ["NR", "R", "TR"], "rules_encoding": ["NR", "R", "TR"], "disagrees_with_rules": False},
-        {"instruction": "turn left", "encoding": ["L"], "rules_encoding": ["L"], "disagrees_with_rules": False},
+         "encoding": ["NR", "R", "TR"], "rules_encoding": ["NR", "R", "TR"], "disagrees_with_rules": False,
+         "encoding_from": "model"},
+        {"instruction": "turn left", "encoding": ["L"], "rules_encoding": ["L"], "disagrees_with_rules": False,
+         "encoding_from": "model"},
     ]
+
+
+def test_encode_falls_back_on_the_rules_where_the_model_is_unsure():
+    text = "Go left at the crossroads, right at the next one and left again at the lights"
+    r = _run("encode", "--json", text)
+    assert r.exit_code == 0, r.output
+    line = json.loads(r.stdout)
+    assert line["encoding"] == line["rules_encoding"] == ["L", "R", "TL"] and line["encoding_from"] == "rules"
+    assert line["disagrees_with_rules"] and line["model_encoding"] != line["encoding"]
+    assert line["model_confidence"] < 0.9
+    bare = _run("encode", "--json", "--fallback-below", "0", text)
+    assert bare.exit_code == 0 and json.loads(bare.stdout)["encoding"] == line["model_encoding"]
+    bad = _run("encode", "--fallback-below", "1.5", text)
+    assert bad.exit_code != 0 and "Traceback" not in bad.output
+
+
+def test_encode_help_names_the_fallback_default():
+    from kitti_lang.cli.language import FALLBACK_DEFAULT
+    from kitti_lang.language.encode import RULES_FALLBACK_BELOW
+
+    assert FALLBACK_DEFAULT == RULES_FALLBACK_BELOW
+    r = _run("encode", "--help")
+    assert r.exit_code == 0 and "--fallback-below" in r.output
 
 
 def test_encode_error_lines_and_exit_code():

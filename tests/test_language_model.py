@@ -7,7 +7,7 @@ import json
 import pytest
 import torch
 
-from kitti_lang.errors import ModelError
+from kitti_lang.errors import KittiLangError, ModelError
 from kitti_lang.language.corpus import CorpusConfig
 from kitti_lang.language.encode import NaturalLanguageEncoder, NoBehaviourError, default_checkpoint_dir
 from kitti_lang.language.corpus import generate
@@ -205,6 +205,38 @@ def test_disagreement_flag_compares_model_and_rules(nle):
     [r] = nle.encode_many(["take the second left"])
     assert r.rules_encoding == ("NL", "L") and r.disagrees == (r.encoding != ("NL", "L"))
     assert r.as_json()["disagrees_with_rules"] is r.disagrees
+
+
+def test_rules_answer_where_the_model_is_unsure_and_disagrees():
+    from kitti_lang.language.encode import EncodeResult
+
+    res = NaturalLanguageEncoder._model_result
+    unsure = res("x", ("L", "L"), 0.5, ("L", "R"), fallback_below=0.9)
+    assert unsure.encoding == ("L", "R") and unsure.source == "rules" and unsure.model_encoding == ("L", "L")
+    assert unsure.disagrees and unsure.as_json()["model_encoding"] == ["L", "L"]
+    sure = res("x", ("L", "L"), 0.95, ("L", "R"), fallback_below=0.9)
+    assert sure.encoding == ("L", "L") and sure.source == "model" and sure.disagrees
+    assert res("x", ("L", "L"), 0.5, ("L", "L"), fallback_below=0.9).source == "model"  # they agree
+    assert res("x", ("L", "L"), 0.5, ("L", "R"), fallback_below=0.0).encoding == ("L", "L")  # fallback off
+    refused = res("x", (), 0.5, ("R",), fallback_below=0.9)  # the model read no behaviour, unsure: the rules' R
+    assert refused.encoding == ("R",) and refused.ok and refused.model_encoding is None and refused.disagrees
+    assert not res("x", (), 0.95, ("R",), fallback_below=0.9).ok  # a sure refusal stands
+    too_long = res("x", ("L",) * 16, 0.5, ("L",) * 15, fallback_below=0.9)
+    assert too_long.encoding == ("L",) * 15 and too_long.source == "rules"
+    assert EncodeResult("x", ("L",), rules_encoding=("L",), source="rules", model_encoding=("R",)).disagrees
+    with pytest.raises(KittiLangError, match="fallback_below"):
+        NaturalLanguageEncoder(engine="rules", fallback_below=1.5)
+
+
+def test_fallback_is_the_validated_setting(nle):
+    from kitti_lang.language.encode import RULES_FALLBACK_BELOW
+
+    assert nle.fallback_below == RULES_FALLBACK_BELOW
+    meta = json.loads((default_checkpoint_dir() / "config.json").read_text())
+    assert meta["metrics"]["fallback_below"] == RULES_FALLBACK_BELOW  # the page measured the shipped setting
+    splits = meta["metrics"]["splits"]
+    for name in ("val", "val_long_plans"):  # chosen because it helps on validation
+        assert splits[name]["model"]["exact_match"] > splits[name]["model_alone"]["exact_match"]
 
 
 def test_handwritten_v2_is_never_a_training_text(corpus):

@@ -19,6 +19,9 @@ from kitti_lang.errors import DataError, KittiLangError
 
 DEFAULT_TRAIN_OUT = Path("outputs/nle")
 MAX_INSTRUCTION_CHARS = 2000  # as replay --instruction (kitti_lang.replay.run.MAX_INSTRUCTION_CHARS)
+#: what --help says of encode's --fallback-below default: the value of encode.RULES_FALLBACK_BELOW (a test ties the
+#: two), written here so that the CLI's start does not import the language stage
+FALLBACK_DEFAULT = 0.9
 
 
 def encode(
@@ -28,13 +31,19 @@ def encode(
     beam: int = typer.Option(1, "--beam", min=1, max=16, help="Beam size (1 = greedy)."),
     engine: str = typer.Option("model", "--engine", help="model (the seq2seq NLE) or rules (reference parser)."),
     checkpoint: Optional[Path] = typer.Option(None, "--checkpoint", help="Checkpoint folder (default: the packaged one)."),
+    fallback_below: Optional[float] = typer.Option(
+        None, "--fallback-below", min=0.0, max=1.0,
+        help=f"Where the model's probability of its encoding is below this and the rule parser reads the instruction "
+             f"otherwise, answer with the rule parser's encoding (0: the model alone; default {FALLBACK_DEFAULT:g}, "
+             f"chosen on the validation splits)."),
 ) -> None:
     """Translate instructions into Table I tokens (L R NL NR TL TR TNL TNR), one line each.
 
     An instruction that names no behaviour, or more junction decisions than an encoding holds (15),
     gets an error line (an "error" key with --json) and the command exits with status 1 after all
-    lines are written. With --json each encoded line also carries the rule parser's encoding and
-    "disagrees_with_rules" (model and rule parser differ: worth a look)."""
+    lines are written. With --json each encoded line also carries the rule parser's encoding,
+    "disagrees_with_rules" (model and rule parser differ: worth a look), "model_confidence" and
+    "encoding_from" ("model", or "rules" where the model was unsure; then "model_encoding" is the model's)."""
     if engine not in ("model", "rules"):
         raise KittiLangError(f"--engine {engine!r}: expected 'model' or 'rules'")
     items = list(texts or [])
@@ -56,7 +65,10 @@ def encode(
                                  "are accepted (one drive's instruction)")
     from kitti_lang.language.encode import NaturalLanguageEncoder
 
-    nle = NaturalLanguageEncoder.load(checkpoint, engine=engine, beam=beam)  # type: ignore[arg-type]
+    from kitti_lang.language.encode import RULES_FALLBACK_BELOW
+
+    nle = NaturalLanguageEncoder.load(checkpoint, engine=engine, beam=beam,  # type: ignore[arg-type]
+                                      fallback_below=RULES_FALLBACK_BELOW if fallback_below is None else fallback_below)
     results = nle.encode_many(items)
     failed = 0
     for r in results:
@@ -204,12 +216,14 @@ def _print_eval(metrics: dict, console) -> None:
     from rich.table import Table
 
     t = Table(title=f"NLE evaluation ({metrics['checkpoint']}, beam {metrics['beam']})")
-    for c in ("split", "n", "model exact", "model token acc", "rules exact", "disagree"):
+    for c in ("split", "n", "encoder exact", "encoder token acc", "model alone exact", "rules exact", "disagree",
+              "by rules"):
         t.add_column(c, justify="right" if c != "split" else "left")
     for name, m in metrics["splits"].items():
         t.add_row(name, str(m["model"]["n"]), f"{100 * m['model']['exact_match']:.2f} %",
-                  f"{100 * m['model']['token_accuracy']:.2f} %", f"{100 * m['rules']['exact_match']:.2f} %",
-                  f"{100 * m['disagreement']:.2f} %")
+                  f"{100 * m['model']['token_accuracy']:.2f} %", f"{100 * m['model_alone']['exact_match']:.2f} %",
+                  f"{100 * m['rules']['exact_match']:.2f} %", f"{100 * m['disagreement']:.2f} %",
+                  f"{100 * m['answered_by_rules']:.2f} %")
     console.print(t)
     console.print(f"inference: {metrics['ms_per_instruction']:.3f} ms/instruction (batched, {metrics['threads']} thread)")
 

@@ -24,6 +24,12 @@ Every result carries the rule parser's encoding too; :attr:`EncodeResult.disagre
 instruction where model and rules differ (``kitti-lang encode --json`` prints it as
 ``disagrees_with_rules``; the replay records it).
 
+Where the two differ and the model is unsure of its own reading (its probability of the whole output below
+:data:`RULES_FALLBACK_BELOW`), the encoder answers with the rule parser's encoding instead
+(:attr:`EncodeResult.source` is then ``"rules"``, and ``model_encoding`` keeps what the model read): the
+model is reliable on phrasings like its training data and unsure, and more often wrong, on others, where the
+rule parser's hand-written grammar carries on. ``fallback_below=0`` turns this off (the bare model).
+
 ``engine="rules"`` uses the rule parser instead of the model (a reference, not the paper's method).
 """
 
@@ -40,6 +46,13 @@ from kitti_lang.language.text import split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN
 
 Engine = Literal["model", "rules"]
+
+#: the model's probability of its whole encoding under which the encoder answers with the rule parser's encoding,
+#: where the two differ. Chosen on the validation splits only (val and val_long_plans, 3,500 instructions,
+#: pooled count of exact matches over 0.50, 0.55, ..., 0.95, 0.99, with the shipped checkpoint): 0.90 and 0.95
+#: gave 3,481 against 3,460 without the fallback (0.85: 3,479; 0.99: 3,475); of a tie the smaller is kept, the
+#: one that departs less from the model
+RULES_FALLBACK_BELOW = 0.9
 
 #: longest instruction the NLE reads, in words and punctuation marks (:func:`~kitti_lang.language.text.split_words`)
 MAX_INSTRUCTION_WORDS = 200
@@ -80,6 +93,11 @@ class EncodeResult:
     rules_encoding: tuple[str, ...] | None = None
     #: "no_behaviour" or "too_long" when the instruction was refused
     error_kind: str | None = None
+    #: which reading the encoding is: "model", or "rules" where the model was unsure and the rule parser read
+    #: it otherwise (see :data:`RULES_FALLBACK_BELOW`); None for the rule engine and refusals
+    source: str | None = None
+    #: the model's own reading where ``source`` is "rules" (its encoding, or None where it refused)
+    model_encoding: tuple[str, ...] | None = None
 
     @property
     def ok(self) -> bool:
@@ -87,15 +105,24 @@ class EncodeResult:
 
     @property
     def disagrees(self) -> bool:
-        """True when the model's encoding differs from the rule parser's: a sign to check the instruction
-        (one of the two is wrong). Refused instructions never disagree: both refuse them."""
-        return self.ok and self.rules_encoding is not None and tuple(self.rules_encoding) != tuple(self.encoding or ())
+        """True when the model's reading differs from the rule parser's: a sign to check the instruction
+        (one of the two is wrong; where the model was unsure the encoding is the rule parser's). Refused
+        instructions never disagree: both refuse them."""
+        mine = self.model_encoding if self.source == "rules" else self.encoding
+        return self.ok and self.rules_encoding is not None and tuple(self.rules_encoding) != tuple(mine or ())
 
     def as_json(self) -> dict:
         if self.error is not None:
             return {"instruction": self.instruction, "error": self.error}
-        return {"instruction": self.instruction, "encoding": list(self.encoding or ()),
-                "rules_encoding": list(self.rules_encoding or ()), "disagrees_with_rules": self.disagrees}
+        out = {"instruction": self.instruction, "encoding": list(self.encoding or ()),
+               "rules_encoding": list(self.rules_encoding or ()), "disagrees_with_rules": self.disagrees}
+        if self.source is not None:
+            out["encoding_from"] = self.source
+        if self.source == "rules":
+            out["model_encoding"] = list(self.model_encoding) if self.model_encoding is not None else None
+        if self.confidence is not None:
+            out["model_confidence"] = round(self.confidence, 4)
+        return out
 
 
 def default_checkpoint_dir() -> Path:
@@ -107,7 +134,7 @@ class NaturalLanguageEncoder:
     (no behaviour, too long) and the model-vs-rules disagreement flag."""
 
     def __init__(self, model=None, vocab=None, meta: dict | None = None, engine: Engine = "model", beam: int = 1,
-                 clauses: bool = True, compiled: bool | None = None):
+                 clauses: bool = True, compiled: bool | None = None, fallback_below: float = RULES_FALLBACK_BELOW):
         if engine == "model" and (model is None or vocab is None):
             raise KittiLangError("NaturalLanguageEncoder(engine='model') needs a model; use NaturalLanguageEncoder.load()")
         self.model, self.vocab, self.meta = model, vocab, meta or {}
@@ -119,12 +146,17 @@ class NaturalLanguageEncoder:
         #: False never (the numpy decoder), None (default) from the COMPILE_AFTER-th decoding on, where numba
         #: imports (the same encodings; see :class:`~kitti_lang.language.model.GreedyOne`)
         self.compiled = compiled
+        if not 0.0 <= fallback_below <= 1.0:
+            raise KittiLangError(f"fallback_below {fallback_below}: expected a probability in [0, 1] (0: never)")
+        #: answer with the rule parser's encoding where the model's probability is below this and the two differ
+        self.fallback_below = fallback_below
         self._one = None  # greedy decoder for small requests (GreedyOne), built on first use
         self._decodings = 0  # GreedyOne calls so far (for compiled=None)
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
-             threads: int = 1, clauses: bool = True, compiled: bool | None = None) -> "NaturalLanguageEncoder":
+             threads: int = 1, clauses: bool = True, compiled: bool | None = None,
+             fallback_below: float = RULES_FALLBACK_BELOW) -> "NaturalLanguageEncoder":
         if engine == "rules":
             return cls(engine="rules", beam=beam)
         import torch
@@ -133,7 +165,8 @@ class NaturalLanguageEncoder:
 
         torch.set_num_threads(threads)
         model, vocab, meta = load_checkpoint(checkpoint or default_checkpoint_dir())
-        return cls(model, vocab, meta, engine="model", beam=beam, clauses=clauses, compiled=compiled)
+        return cls(model, vocab, meta, engine="model", beam=beam, clauses=clauses, compiled=compiled,
+                   fallback_below=fallback_below)
 
     def encode(self, instruction: str) -> tuple[str, ...]:
         """One instruction -> tokens; raises :class:`NoBehaviourError` or :class:`InstructionTooLongError`."""
@@ -158,7 +191,7 @@ class NaturalLanguageEncoder:
                                           rules_encoding=toks, error_kind=None if toks else "no_behaviour")
         elif todo:
             for i, (toks, d) in zip(todo, self._decode([instructions[i] for i in todo], [split[i] for i in todo])):
-                results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens)
+                results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens, self.fallback_below)
         return [r for r in results if r is not None]
 
     @staticmethod
@@ -182,14 +215,19 @@ class NaturalLanguageEncoder:
         return None
 
     @staticmethod
-    def _model_result(text: str, toks: tuple[str, ...], prob: float, rules_toks: tuple[str, ...]) -> EncodeResult:
+    def _model_result(text: str, toks: tuple[str, ...], prob: float, rules_toks: tuple[str, ...],
+                      fallback_below: float = 0.0) -> EncodeResult:
+        if rules_toks and toks != rules_toks and prob < fallback_below:  # unsure, and the rule parser reads otherwise
+            refused = not toks or len(toks) > MAX_ENCODING_LEN
+            return EncodeResult(text, rules_toks, None, prob, rules_encoding=rules_toks, source="rules",
+                                model_encoding=None if refused else toks)
         if not toks:
             return EncodeResult(text, None, "the model found no behaviour", rules_encoding=rules_toks,
                                 error_kind="no_behaviour")
         if len(toks) > MAX_ENCODING_LEN:
             return EncodeResult(text, None, f"the model reads more than {MAX_ENCODING_LEN} junction decisions in it",
                                 rules_encoding=rules_toks, error_kind="too_long")
-        return EncodeResult(text, toks, None, prob, rules_encoding=rules_toks)
+        return EncodeResult(text, toks, None, prob, rules_encoding=rules_toks, source="model")
 
     #: up to this many instructions are decoded one by one (GreedyOne); more go through torch
     #: in batches, which is cheaper per instruction from about this size on

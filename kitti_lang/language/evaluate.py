@@ -77,10 +77,12 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
 
 
 def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dict:
-    """Model (through :class:`~kitti_lang.language.encode.NaturalLanguageEncoder`, i.e. with the
-    refusal checks, clause by clause), the same model reading each instruction whole (``model_whole``,
-    the encoder before clauses) and rule parser on every split of :func:`evaluation_sets`. The corpus is
-    regenerated from the checkpoint's recorded config (same seed -> same splits)."""
+    """The encoder as shipped (``model``: :class:`~kitti_lang.language.encode.NaturalLanguageEncoder`, i.e.
+    with the refusal checks, clause by clause, and the rule parser's reading where the model is unsure and
+    the two differ), the model alone (``model_alone``: the same without that fallback), the model reading
+    each instruction whole (``model_whole``, the encoder before clauses, without the fallback) and the rule
+    parser on every split of :func:`evaluation_sets`. The corpus is regenerated from the checkpoint's
+    recorded config (same seed -> same splits)."""
     import torch
 
     from kitti_lang.language.encode import NaturalLanguageEncoder
@@ -89,13 +91,14 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
 
     torch.set_num_threads(threads)
     model_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads)
-    whole_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, clauses=False)
+    alone_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, fallback_below=0.0)
+    whole_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, clauses=False, fallback_below=0.0)
     rules_enc = NaturalLanguageEncoder.load(engine="rules")
     if "config" not in model_enc.meta:
         raise ModelError(f"{checkpoint}: config.json with the training config is missing; cannot regenerate the corpus")
     cfg = NLETrainConfig(**model_enc.meta["config"])
     out: dict = {"checkpoint": portable_path(checkpoint), "beam": beam, "threads": threads, "clauses": model_enc.clauses,
-                 "splits": {},
+                 "fallback_below": model_enc.fallback_below, "splits": {},
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
     corpus = generate(cfg.corpus)
@@ -109,12 +112,15 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
             timing = 1000 * dt / max(len(texts), 1)
         pr = rules_enc.encode_many(texts)
         pw = whole_enc.encode_many(texts)
+        pa = alone_enc.encode_many(texts)
         out["splits"][name] = {"model": score(gold, [r.encoding for r in pm]),
+                               "model_alone": score(gold, [r.encoding for r in pa]),
                                "model_whole": score(gold, [r.encoding for r in pw]),
                                "rules": score(gold, [r.encoding for r in pr]),
                                "disagreement": sum(r.disagrees for r in pm) / max(len(pm), 1),
+                               "answered_by_rules": sum(r.source == "rules" for r in pm) / max(len(pm), 1),
                                "errors": [{"instruction": t, "gold": " ".join(g), "model": r.as_json().get(
-                                   "encoding", r.error), "rules": " ".join(q.encoding or ())}
+                                   "encoding", r.error), "from": r.source, "rules": " ".join(q.encoding or ())}
                                           for t, g, r, q in zip(texts, gold, pm, pr)
                                           if tuple(r.encoding or ()) != g][:40]}
     out["ms_per_instruction"] = timing

@@ -70,30 +70,38 @@ def _accuracy_table(metrics: dict) -> list[str]:
          "`disagrees_with_rules` of `kitti-lang encode --json`, recorded by the replay).", "",
          "`whole` = the same model reading each instruction as one source (the encoder before the clause split, "
          "`NaturalLanguageEncoder(clauses=False)`).", "",
-         "| split | what | n | model EM | model token acc | whole EM | rules EM | disagreement | target |",
-         "|---|---|---:|---:|---:|---:|---:|---:|---|"]
+         f"`encoder` = the encoder as shipped (`kitti-lang encode`, the replay): the model, and where its "
+         f"probability of its whole encoding is below {metrics.get('fallback_below', 0):g} and the rule parser "
+         "reads the instruction otherwise, the rule parser's encoding (`encode.RULES_FALLBACK_BELOW`, chosen on the "
+         "validation splits); `by rules` = the share answered so. `model alone` = the same model without that "
+         "fallback (`fallback_below=0`); `whole` and `model alone` have no fallback. The targets apply to the "
+         "encoder.", "",
+         "| split | what | n | encoder EM | encoder token acc | model alone EM | whole EM | rules EM | disagreement "
+         "| by rules | target |",
+         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for name, m in metrics["splits"].items():
         what, target = SPLITS.get(name, ("", None))
         em = m["model"]["exact_match"]
         tgt = "–" if target is None else f"≥ {_pct(target)}: {'met' if em >= target - 1e-12 else '**not met**'}"
         L.append(f"| {name} | {what} | {m['model']['n']} | **{_pct(em)}** | {_pct(m['model']['token_accuracy'])} | "
+                 f"{_pct(m.get('model_alone', {}).get('exact_match'))} | "
                  f"{_pct(m.get('model_whole', {}).get('exact_match'))} | {_pct(m['rules']['exact_match'])} | "
-                 f"{_pct(m.get('disagreement'))} | {tgt} |")
+                 f"{_pct(m.get('disagreement'))} | {_pct(m.get('answered_by_rules'))} | {tgt} |")
     L.append("")
     by = metrics.get("heldout_by_construction")
     if by:
         L += ["Held-out constructions, by the construction each instruction was generated with (one per instruction; "
               "the rest of the instruction is made of training templates):", "",
-              "| construction | n | model EM |", "|---|---:|---:|"]
+              "| construction | n | encoder EM |", "|---|---:|---:|"]
         L += [f"| {c} | {v['n']} | {_pct(v['exact_match'])} |" for c, v in by.items()]
         L.append("")
     return L
 
 
 def _errors(metrics: dict) -> list[str]:
-    L = ["## Model errors", "",
-         "Every model error on the hand-written sets and the paper's examples, and the first ones of the generated "
-         "splits (instruction, gold, model, rule parser).", ""]
+    L = ["## Encoder errors", "",
+         "Every error of the encoder on the hand-written sets and the paper's examples, and the first ones of the "
+         "generated splits (instruction, gold, the encoder's answer and whose reading it is, the rule parser's).", ""]
     for name, m in metrics["splits"].items():
         errs = m.get("errors", [])
         if not errs:
@@ -101,11 +109,12 @@ def _errors(metrics: dict) -> list[str]:
         shown = errs if name.startswith(("handwritten", "paper")) else errs[:8]
         L.append(f"### {name} ({len(errs)}{'+' if len(errs) >= 40 else ''} errors)")
         L.append("")
-        L.append("| instruction | gold | model | rules |")
-        L.append("|---|---|---|---|")
+        L.append("| instruction | gold | encoder | from | rules |")
+        L.append("|---|---|---|---|---|")
         for e in shown:
             model = " ".join(e["model"]) if isinstance(e["model"], list) else f"refused: {e['model']}"
-            L.append(f"| {e['instruction'].replace('|', '/')} | {e['gold']} | {model} | {e['rules']} |")
+            L.append(f"| {e['instruction'].replace('|', '/')} | {e['gold']} | {model} | {e.get('from') or '–'} | "
+                     f"{e['rules']} |")
         L.append("")
     return L
 
