@@ -15,7 +15,7 @@ from kitti_lang.language.model import GreedyOne, NLEModelConfig
 from kitti_lang.language.people import PEOPLE_DEV
 from kitti_lang.language.checkpoint import load_checkpoint
 from kitti_lang.language.decode import decode_texts
-from kitti_lang.language.evaluate import score
+from kitti_lang.language.evaluate import choose_fallback, score
 from kitti_lang.language.settings import NLETrainConfig
 from kitti_lang.language.train import decay_start, train
 
@@ -234,9 +234,18 @@ def test_fallback_is_the_validated_setting(nle):
     assert nle.fallback_below == RULES_FALLBACK_BELOW
     meta = json.loads((default_checkpoint_dir() / "config.json").read_text())
     assert meta["metrics"]["fallback_below"] == RULES_FALLBACK_BELOW  # the page measured the shipped setting
+    sweep = meta["metrics"]["fallback_sweep"]
+    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans"}  # chosen on validation only
+    assert choose_fallback(sweep) == meta["metrics"]["fallback_chosen"] == RULES_FALLBACK_BELOW
     splits = meta["metrics"]["splits"]
     for name in ("val", "val_long_plans"):  # chosen because it helps on validation
         assert splits[name]["model"]["exact_match"] > splits[name]["model_alone"]["exact_match"]
+
+
+def test_choose_fallback_takes_the_most_pooled_and_the_smallest_of_a_tie():
+    rows = [{"fallback_below": t, "pooled": n} for t, n in ((0.0, 10), (0.8, 12), (0.9, 14), (0.95, 14), (0.99, 13))]
+    assert choose_fallback(rows) == 0.9
+    assert choose_fallback(rows[:2]) == 0.8
 
 
 def test_handwritten_v2_is_never_a_training_text(corpus):

@@ -46,6 +46,42 @@ def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> 
     return score([e.tokens for e in examples], [d[0] for d in dec])
 
 
+#: the thresholds of the encoder's rule fallback (:data:`~kitti_lang.language.encode.RULES_FALLBACK_BELOW`)
+#: that :func:`fallback_sweep` tries on the validation splits (0: the model alone)
+FALLBACK_GRID = (0.0, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 0.99)
+#: the splits the fallback threshold is chosen on (validation only)
+FALLBACK_SPLITS = ("val", "val_long_plans")
+
+
+def fallback_sweep(encoder, sets: dict[str, list[tuple[str, tuple[str, ...]]]],
+                   grid: Sequence[float] = FALLBACK_GRID) -> list[dict]:
+    """Exact matches of ``encoder`` on the validation splits at each fallback threshold of ``grid``: one row
+    per threshold with the count per split and pooled (``encoder.fallback_below`` is restored afterwards)."""
+    keep = encoder.fallback_below
+    rows = []
+    try:
+        for tau in grid:
+            encoder.fallback_below = tau
+            row: dict = {"fallback_below": tau, "correct": {}, "n": {}}
+            for name in FALLBACK_SPLITS:
+                pairs = sets[name]
+                res = encoder.encode_many([t for t, _ in pairs])
+                row["correct"][name] = sum(tuple(r.encoding or ()) == tuple(g) for r, (_, g) in zip(res, pairs))
+                row["n"][name] = len(pairs)
+            row["pooled"] = sum(row["correct"].values())
+            rows.append(row)
+    finally:
+        encoder.fallback_below = keep
+    return rows
+
+
+def choose_fallback(rows: list[dict]) -> float:
+    """The threshold with the most pooled exact matches on the validation splits; of a tie the smallest (the
+    one that departs least from the model)."""
+    best = max(r["pooled"] for r in rows)
+    return min(r["fallback_below"] for r in rows if r["pooled"] == best)
+
+
 #: the stream of :func:`~kitti_lang.language.corpus.fresh_training_examples` that gives the validation
 #: long plans (training uses rounds 1 .. epochs - 1; this one is never trained on)
 VAL_LONG_ROUND = 99991
@@ -102,7 +138,10 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
     corpus = generate(cfg.corpus)
-    for name, pairs in evaluation_sets(corpus).items():
+    sets = evaluation_sets(corpus)
+    out["fallback_sweep"] = fallback_sweep(model_enc, sets)
+    out["fallback_chosen"] = choose_fallback(out["fallback_sweep"])
+    for name, pairs in sets.items():
         texts = [t for t, _ in pairs]
         gold = [g for _, g in pairs]
         t0 = time.perf_counter()

@@ -95,6 +95,27 @@ def _accuracy_table(metrics: dict) -> list[str]:
               "| construction | n | encoder EM |", "|---|---:|---:|"]
         L += [f"| {c} | {v['n']} | {_pct(v['exact_match'])} |" for c, v in by.items()]
         L.append("")
+    return L + _fallback(metrics)
+
+
+def _fallback(metrics: dict) -> list[str]:
+    rows = metrics.get("fallback_sweep")
+    if not rows:
+        return []
+    names = list(rows[0]["correct"])
+    shipped, chosen = metrics.get("fallback_below"), metrics.get("fallback_chosen")
+    L = ["### The rule fallback's threshold, on the validation splits", "",
+         "Exact matches of the encoder on " + " and ".join(f"`{n}`" for n in names) + " at each threshold (0 = the "
+         "model alone). The threshold is the one with the most exact matches pooled over both, the smallest of a "
+         f"tie (`evaluate.choose_fallback`): **{chosen:g}**; the encoder ships with {shipped:g}"
+         + ("." if chosen == shipped else " (**differs**: set `encode.RULES_FALLBACK_BELOW` to the chosen one).")
+         + " No test, held-out or hand-written test split is read for it.", "",
+         "| threshold | " + " | ".join(names) + " | pooled |", "|---:|" + "---:|" * (len(names) + 1)]
+    for r in rows:
+        cells = [f"{r['correct'][n]} / {r['n'][n]} ({_pct(r['correct'][n] / max(r['n'][n], 1))})" for n in names]
+        mark = "**" if r["fallback_below"] == chosen else ""
+        L.append(f"| {mark}{r['fallback_below']:g}{mark} | " + " | ".join(cells) + f" | {mark}{r['pooled']}{mark} |")
+    L.append("")
     return L
 
 
