@@ -235,7 +235,7 @@ def test_fallback_is_the_validated_setting(nle):
     meta = json.loads((default_checkpoint_dir() / "config.json").read_text())
     assert meta["metrics"]["fallback_below"] == RULES_FALLBACK_BELOW  # the page measured the shipped setting
     sweep = meta["metrics"]["fallback_sweep"]
-    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans"}  # chosen on validation only
+    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans", "handwritten_val"}  # validation only
     assert choose_fallback(sweep) == meta["metrics"]["fallback_chosen"] == RULES_FALLBACK_BELOW
     splits = meta["metrics"]["splits"]
     for name in ("val", "val_long_plans"):  # chosen because it helps on validation
@@ -243,9 +243,20 @@ def test_fallback_is_the_validated_setting(nle):
 
 
 def test_choose_fallback_takes_the_most_pooled_and_the_smallest_of_a_tie():
-    rows = [{"fallback_below": t, "pooled": n} for t, n in ((0.0, 10), (0.8, 12), (0.9, 14), (0.95, 14), (0.99, 13))]
+    rows = [{"fallback_below": t, "score": n / 100} for t, n in ((0.0, 10), (0.8, 12), (0.9, 14), (0.95, 14), (0.99, 13))]
     assert choose_fallback(rows) == 0.9
     assert choose_fallback(rows[:2]) == 0.8
+
+
+def test_handwritten_val_shares_only_the_listed_texts_with_the_training_split(corpus):
+    from kitti_lang.language.corpus import _key
+    from kitti_lang.language.handwritten_val import HANDWRITTEN_VAL, HANDWRITTEN_VAL_NO_BEHAVIOUR, IN_TRAINING_SPLIT
+
+    texts = [t for t, _ in HANDWRITTEN_VAL] + HANDWRITTEN_VAL_NO_BEHAVIOUR
+    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
+    hv = {_key(t) for t in texts}  # the generator's key (it drops "don't": noted in the session-8 closing note)
+    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
+    assert hv & train == IN_TRAINING_SPLIT
 
 
 def test_handwritten_v2_is_never_a_training_text(corpus):

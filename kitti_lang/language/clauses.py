@@ -39,7 +39,7 @@ the validation splits only (``kitti-lang nle-eval``: ``val``, ``val_long_plans``
 
 from __future__ import annotations
 
-from kitti_lang.language.text import COUNT_WORDS, ORDINAL_WORDS, PLACE_WORDS
+from kitti_lang.language.text import COUNT_WORDS, ORDINAL_WORDS, PLACE_WORDS, its_direction
 from kitti_lang.language.tokens import DEFAULT_STRAIGHT_SIDE
 
 #: words that end a clause where they stand (dropped at a cut)
@@ -207,8 +207,10 @@ _ARRIVAL_BY_FIRST: dict[str, tuple[tuple[str, ...], ...]] = {
 
 
 def arrival(piece: list[str]) -> bool:
-    """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`)."""
-    return bool(piece) and any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_BY_FIRST.get(piece[0], ()))
+    """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`), not a
+    turn named after "it's" ("it's the second right", :func:`~kitti_lang.language.text.its_direction`)."""
+    return (bool(piece) and any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_BY_FIRST.get(piece[0], ()))
+            and not its_direction(piece))
 
 
 #: arrival starts that end the direction before them within a piece ("second right turn the destination will be on
@@ -224,7 +226,8 @@ _ARRIVAL_WITHIN_FIRST = frozenset(a[0] for a in _ARRIVAL_WITHIN)
 def _arrival_cut(words: list[str], s: int, e: int) -> int:
     """The end of piece ``words[s:e]`` before an arrival phrase inside it (:data:`_ARRIVAL_WITHIN`), else ``e``."""
     for j in range(s + 1, e):
-        if words[j] in _ARRIVAL_WITHIN_FIRST and any(tuple(words[j : j + len(a)]) == a for a in _ARRIVAL_WITHIN):
+        if words[j] in _ARRIVAL_WITHIN_FIRST and any(tuple(words[j : j + len(a)]) == a for a in _ARRIVAL_WITHIN) \
+                and not its_direction(words[j:e]):
             return j
     return e
 
@@ -290,6 +293,7 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     out = []
     for s, e in clauses:
         s += _lead_length(words, s, e)
+        s += its_direction(words[s:e]) if e - s > 2 else 0  # "it's the second right": the turn
         while e - s > 1 and words[e - 1] in _TRAIL_WORDS:  # "... and then, um": the cut words of a join
             e -= 1
         out.append((s, e))

@@ -49,26 +49,29 @@ def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> 
 #: the thresholds of the encoder's rule fallback (:data:`~kitti_lang.language.encode.RULES_FALLBACK_BELOW`)
 #: that :func:`fallback_sweep` tries on the validation splits (0: the model alone)
 FALLBACK_GRID = (0.0, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 0.99)
-#: the splits the fallback threshold is chosen on (validation only)
-FALLBACK_SPLITS = ("val", "val_long_plans")
+#: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (the
+#: hand-written validation set with its no-behaviour list)
+FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",),
+                   "handwritten_val": ("handwritten_val", "handwritten_val_no_behaviour")}
 
 
 def fallback_sweep(encoder, sets: dict[str, list[tuple[str, tuple[str, ...]]]],
                    grid: Sequence[float] = FALLBACK_GRID) -> list[dict]:
-    """Exact matches of ``encoder`` on the validation splits at each fallback threshold of ``grid``: one row
-    per threshold with the count per split and pooled (``encoder.fallback_below`` is restored afterwards)."""
+    """Exact matches of ``encoder`` on the validation splits (:data:`FALLBACK_SPLITS`) at each fallback threshold
+    of ``grid``: one row per threshold with the count per split and their mean exact match (``score``);
+    ``encoder.fallback_below`` is restored afterwards."""
     keep = encoder.fallback_below
     rows = []
     try:
         for tau in grid:
             encoder.fallback_below = tau
             row: dict = {"fallback_below": tau, "correct": {}, "n": {}}
-            for name in FALLBACK_SPLITS:
-                pairs = sets[name]
+            for name, parts in FALLBACK_SPLITS.items():
+                pairs = [p for part in parts for p in sets[part]]
                 res = encoder.encode_many([t for t, _ in pairs])
                 row["correct"][name] = sum(tuple(r.encoding or ()) == tuple(g) for r, (_, g) in zip(res, pairs))
                 row["n"][name] = len(pairs)
-            row["pooled"] = sum(row["correct"].values())
+            row["score"] = sum(row["correct"][k] / max(row["n"][k], 1) for k in row["n"]) / len(row["n"])
             rows.append(row)
     finally:
         encoder.fallback_below = keep
@@ -76,10 +79,11 @@ def fallback_sweep(encoder, sets: dict[str, list[tuple[str, tuple[str, ...]]]],
 
 
 def choose_fallback(rows: list[dict]) -> float:
-    """The threshold with the most pooled exact matches on the validation splits; of a tie the smallest (the
-    one that departs least from the model)."""
-    best = max(r["pooled"] for r in rows)
-    return min(r["fallback_below"] for r in rows if r["pooled"] == best)
+    """The threshold with the highest mean exact match over the validation splits (each split weighs the same:
+    the hand-written one is ten times smaller than the generated ones, and unlike them written apart from the
+    generator); of a tie the smallest (the one that departs least from the model)."""
+    best = max(round(r["score"], 12) for r in rows)
+    return min(r["fallback_below"] for r in rows if round(r["score"], 12) == best)
 
 
 #: the stream of :func:`~kitti_lang.language.corpus.fresh_training_examples` that gives the validation
@@ -88,17 +92,21 @@ VAL_LONG_ROUND = 99991
 
 
 def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
-    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first two
-    are validation sets (what the encoder's settings were chosen on): the generated validation split and
-    1000 long plans drawn like the training data (training templates, 10-15 tokens)."""
+    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first four
+    are validation sets (what the encoder's settings are chosen on): the generated validation split, 1000
+    long plans drawn like the training data (training templates, 10-15 tokens), and the hand-written
+    validation set v3-val with its no-behaviour list (:mod:`~kitti_lang.language.handwritten_val`)."""
     from kitti_lang.language.corpus import fresh_training_examples
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
+    from kitti_lang.language.handwritten_val import HANDWRITTEN_VAL, HANDWRITTEN_VAL_NO_BEHAVIOUR
     from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
 
     val_long = fresh_training_examples(corpus, 1000, VAL_LONG_ROUND, 0.0, 1.0)
     return {
         "val": [(e.text, e.tokens) for e in corpus["val"]],
         "val_long_plans": [(e.text, e.tokens) for e in val_long],
+        "handwritten_val": [(t, tuple(g.split())) for t, g in HANDWRITTEN_VAL],
+        "handwritten_val_no_behaviour": [(t, ()) for t in HANDWRITTEN_VAL_NO_BEHAVIOUR],
         "paper_examples": [(t, tuple(g.split())) for t, g in PAPER_EXAMPLES],
         "test": [(e.text, e.tokens) for e in corpus["test"]],
         "heldout_templates": [(e.text, e.tokens) for e in corpus["heldout"]],

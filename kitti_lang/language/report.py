@@ -17,6 +17,9 @@ NOTES_RE = re.compile(r"<!-- notes:start -->.*?<!-- notes:end -->", re.S)
 SPLITS: dict[str, tuple[str, float | None]] = {
     "val": ("**validation**: generated, like test (settings were chosen on this)", None),
     "val_long_plans": ("**validation**: generated like training, 10-15 tokens (settings were chosen on this)", None),
+    "handwritten_val": ("**validation**: hand-written v3-val (written independently of the generator, "
+                        "`language/handwritten_val.py`; settings were chosen on this)", None),
+    "handwritten_val_no_behaviour": ("**validation**: hand-written v3-val, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
@@ -105,16 +108,17 @@ def _fallback(metrics: dict) -> list[str]:
     names = list(rows[0]["correct"])
     shipped, chosen = metrics.get("fallback_below"), metrics.get("fallback_chosen")
     L = ["### The rule fallback's threshold, on the validation splits", "",
-         "Exact matches of the encoder on " + " and ".join(f"`{n}`" for n in names) + " at each threshold (0 = the "
-         "model alone). The threshold is the one with the most exact matches pooled over both, the smallest of a "
-         f"tie (`evaluate.choose_fallback`): **{chosen:g}**; the encoder ships with {shipped:g}"
+         "Exact matches of the encoder on the validation splits " + ", ".join(f"`{n}`" for n in names) + " (the "
+         "hand-written one with its no-behaviour list) at each threshold (0 = the model alone). The threshold is the "
+         "one with the highest mean exact match over these splits, the smallest of a tie (`evaluate.choose_fallback`): "
+         f"**{chosen:g}**; the encoder ships with {shipped:g}"
          + ("." if chosen == shipped else " (**differs**: set `encode.RULES_FALLBACK_BELOW` to the chosen one).")
          + " No test, held-out or hand-written test split is read for it.", "",
-         "| threshold | " + " | ".join(names) + " | pooled |", "|---:|" + "---:|" * (len(names) + 1)]
+         "| threshold | " + " | ".join(names) + " | mean |", "|---:|" + "---:|" * (len(names) + 1)]
     for r in rows:
         cells = [f"{r['correct'][n]} / {r['n'][n]} ({_pct(r['correct'][n] / max(r['n'][n], 1))})" for n in names]
         mark = "**" if r["fallback_below"] == chosen else ""
-        L.append(f"| {mark}{r['fallback_below']:g}{mark} | " + " | ".join(cells) + f" | {mark}{r['pooled']}{mark} |")
+        L.append(f"| {mark}{r['fallback_below']:g}{mark} | " + " | ".join(cells) + f" | {mark}{_pct(r['score'])}{mark} |")
     L.append("")
     return L
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
-from kitti_lang.language.text import COMMON_WORDS, COUNT_WORDS, ORDINAL_WORDS, SpellFixer, split_words
+from kitti_lang.language.text import COMMON_WORDS, COUNT_WORDS, ORDINAL_WORDS, SpellFixer, its_direction, split_words
 from kitti_lang.language.tokens import Step, steps_to_tokens
 
 ORDINAL = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)} | {"next": 1}
@@ -325,6 +325,7 @@ class _Parser:
         return self.steps[-1].signal if self.steps else False
 
     def clause(self, ws: list[str]) -> None:
+        ws = ws[its_direction(ws):]  # "it's the second right": the turn
         sides = [(i, s) for i, w in enumerate(ws) if w in SIDES and (s := _side_at(ws, i)) is not None]
         if ws in (["next"], ["first"], ["now"], ["ok"]) or _is_filler(ws, sides):
             return

@@ -57,9 +57,20 @@ _REWRITE: dict[str, tuple[str, ...]] = ({w: tuple(v.split()) for w, v in _VARIAN
                                         | {w: (v,) for w, v in _NUMERAL_ORD.items()})
 
 
+#: a capital L or R standing alone ("2nd L then R @ the lights"): the side, as people abbreviate it in a message
+_SIDE_LETTER_RE = re.compile(r"(?<![\w'&])([LR])(?![\w'&])")
+
+
+def _side_letter(m: re.Match) -> str:
+    return "left" if m.group(1) == "L" else "right"
+
+
 def split_words(text: str) -> list[str]:
-    """Lower-cased words and punctuation marks, numerals canonicalised."""
-    text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
+    ("left" / "right") and "@" is "at"."""
+    if "L" in text or "R" in text:
+        text = _SIDE_LETTER_RE.sub(_side_letter, text)
+    text = text.replace("@", " at ").lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out: list[str] = []
     rewrite = _REWRITE.get
     for w in _WORD_RE.findall(text):
@@ -221,6 +232,26 @@ def canonicalise(words: list[str]) -> list[str]:
             out.append(words[i])
             i += 1
     return out
+
+
+#: what may name the turn after "it's the second ..." ("it's the second right", "the first turning on the left")
+_TURN_NOUNS = frozenset({"left", "right", "turn", "turning", "turnoff", "road", "street", "exit", "junction", "lefts",
+                         "rights", "one"})
+
+
+def its_direction(words: list[str]) -> int:
+    """"it's the second right", "it is the first turning on the left", "then it's the next left": "it's" naming
+    a turn by its ordinal, which is a direction, not an arrival ("it's the third house on the right" is one). ->
+    how many words the "it's" takes (1 or 2) where it is such a direction, else 0."""
+    k = 1 if words[:1] == ["it's"] else 2 if words[:2] == ["it", "is"] else 0
+    if not k:
+        return 0
+    rest = words[k:]
+    if rest[:1] in (["the"], ["your"]):
+        rest = rest[1:]
+    if not rest or rest[0] not in ORDINAL_WORDS and rest[0] != "next":
+        return 0
+    return k if len(rest) > 1 and rest[1] in _TURN_NOUNS else 0
 
 
 def count_words(sentences: Iterable[list[str]]) -> dict[str, int]:
