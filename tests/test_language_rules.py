@@ -88,3 +88,46 @@ def test_rule_parser_on_generated_splits():
     for split, floor in (("test", 0.97), ("heldout", 0.97), ("heldout_constructions", 0.97), ("long", 0.90)):
         ok = sum(parse(e.text).tokens == e.tokens for e in c[split])
         assert ok / len(c[split]) >= floor, split
+
+
+# ---- readings found on the hand-written validation set v3-val (language/handwritten_val.py) ----------------------
+
+@pytest.mark.parametrize("text,gold", [
+    ("It's the fourth right.", "NR NR NR R"),
+    ("Follow this road till the lights, turn right there, and then it's the second left.", "TR NL L"),
+    ("turn left and it's the third house on the right", "L"),  # an arrival: a house, not a turn
+    ("2nd L then R at lights", "NL L TR"),
+    ("L, then R @ 2nd lights", "L TNR TR"),
+    ("Turn left at the second junction and then go straight through the next two.", "NL L NL NL"),
+    ("Cross three intersections, turn right, cross two more, turn left.", "NR NR NR R NL NL L"),
+    ("Turn left at the lights. Sorry, I mean right at the lights.", "TR"),
+    ("Take the first left, no wait, the first right.", "R"),
+    ("Turn right at the second light - sorry, the third light.", "TNR TNR TR"),
+    ("take the second left, sorry, right", "NR R"),
+])
+def test_rules_read_people_phrasings(text, gold):
+    assert " ".join(parse(text).tokens) == gold
+
+
+def test_its_direction_and_side_letters():
+    from kitti_lang.language.text import its_direction, split_words
+
+    assert its_direction(split_words("it's the second turning on the right")) == 1
+    assert its_direction(split_words("it is the next left")) == 2
+    assert its_direction(split_words("it's the third house on the right")) == 0
+    assert its_direction(split_words("it's on the left")) == 0
+    assert split_words("L at lights, 1st R") == ["left", "at", "lights", ",", "first", "right"]
+    assert split_words("l, r, TURN LEFT, R&B") == ["l", ",", "r", ",", "turn", "left", ",", "r", "b"]
+
+
+def test_corrections_replace_the_corrected_direction_only():
+    from kitti_lang.language.text import corrections, split_words
+
+    def fix(t):
+        return " ".join(corrections(split_words(t)))
+
+    assert fix("turn left, no wait, turn right") == "turn right"
+    assert fix("turn left, sorry for the confusion") == "turn left , sorry for the confusion"  # no direction after
+    assert fix("turn left then, i mean, take the second right") == "turn left then , i mean , take the second right"
+    assert fix("sorry, turn left") == "sorry , turn left"  # nothing before to correct
+    assert fix("take the third right, not the first two") == "take the third right , not the first two"

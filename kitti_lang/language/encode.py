@@ -42,7 +42,7 @@ from typing import Literal
 
 from kitti_lang.errors import KittiLangError
 from kitti_lang.language import rules
-from kitti_lang.language.text import split_words
+from kitti_lang.language.text import corrections, split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN
 
 Engine = Literal["model", "rules"]
@@ -198,7 +198,7 @@ class NaturalLanguageEncoder:
     def _check(i: int, text: str, parsed: dict, split: dict | None = None) -> EncodeResult | None:
         """The refusals that come before the model; fills ``parsed[i]`` with the rule parse when it gets that far
         (and ``split[i]`` with the text's :func:`~kitti_lang.language.text.split_words`)."""
-        words = split_words(text)
+        words = corrections(split_words(text))  # "left, no wait, right": the correction (text.corrections)
         if split is not None:
             split[i] = words
         if not any(w.isalpha() for w in words):

@@ -19,7 +19,8 @@ from dataclasses import dataclass, field
 
 from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
-from kitti_lang.language.text import COMMON_WORDS, COUNT_WORDS, ORDINAL_WORDS, SpellFixer, its_direction, split_words
+from kitti_lang.language.text import (COMMON_WORDS, COUNT_WORDS, ORDINAL_WORDS, SpellFixer, corrections,
+                                     its_direction, split_words)
 from kitti_lang.language.tokens import Step, steps_to_tokens
 
 ORDINAL = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)} | {"next": 1}
@@ -424,6 +425,13 @@ class _Parser:
             return
         if self.turn_after_skip(c) or self.repeats_last_turn(ws):
             return
+        if not place and self.steps and set(ws) & (STRAIGHT | SKIP) and set(ws) & {"next", "more"} \
+                and any(w in COUNT for w in ws) and not set(ws) & NEG:
+            # "go straight through the next two", "cross two more": junctions of the kind named just before
+            k = _skip_count(ws)
+            self.steps.append(Step("straight", None, k, self.last_signal()))
+            self.last_skip, self.pending = (None, self.last_signal(), k), None
+            return
         if not place and ("not" in ws or "don't" in ws):
             return  # "..., not the first one" / "don't turn"
         if place and not _is_travel(ws):
@@ -513,4 +521,4 @@ def parse_words(words: list[str]) -> ParseResult:
 
 def parse(text: str) -> ParseResult:
     """Parse one instruction; ``tokens`` is empty when no behaviour was found."""
-    return parse_words(split_words(text))
+    return parse_words(corrections(split_words(text)))

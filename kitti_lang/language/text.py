@@ -254,6 +254,71 @@ def its_direction(words: list[str]) -> int:
     return k if len(rest) > 1 and rest[1] in _TURN_NOUNS else 0
 
 
+#: what a speaker says before correcting the direction just given ("left, no wait, right"), longest first
+_CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
+    ("sorry", ",", "i", "mean"), ("sorry", "i", "mean"), ("no", ",", "wait"), ("no", "wait"), ("or", "rather"),
+    ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
+_CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
+_SIDES = frozenset({"left", "right", "lefts", "rights"})
+_ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
+
+
+def corrections(words: list[str]) -> list[str]:
+    """A direction the speaker corrects, replaced by the correction: "turn left at the lights. sorry, i mean right
+    at the lights" -> "turn left at the lights" gone, "right at the lights" kept; "take the first left, no wait,
+    the first right" -> "the first right"; "turn right at the second light, sorry, the third light" -> "turn right
+    at the third light" (a correction that names no side replaces the ordinal). The marks are
+    :data:`_CORRECTION_MARKS` after the end of a clause that names a side or an ordinal; other words are not
+    changed."""
+    if not any(w in ("sorry", "wait", "rather") for w in words):
+        return words
+    out = list(words)
+    m = 1
+    while m < len(out):
+        mark = next((c for c in _CORRECTION_MARKS if tuple(out[m : m + len(c)]) == c), None)
+        after = out[m + len(mark)] if mark is not None and m + len(mark) < len(out) else ""
+        if mark is None or out[m - 1] not in _CLAUSE_ENDS - {"then", "and"} and not (mark == ("sorry",) and after == ","):
+            m += 1
+            continue
+        pe = m
+        while pe > 0 and out[pe - 1] in _CLAUSE_ENDS:  # the corrected clause ends before the marks
+            pe -= 1
+        if set(out[pe:m]) & {"then", "and"}:  # "turn left then, i mean, take the second right": on to the next
+            m += 1
+            continue
+        ps = pe
+        while ps > 0 and out[ps - 1] not in _CLAUSE_ENDS:
+            ps -= 1
+        rs = m + len(mark)
+        while rs < len(out) and out[rs] == ",":
+            rs += 1
+        re_ = rs
+        while re_ < len(out) and out[re_] not in _CLAUSE_ENDS:
+            re_ += 1
+        before, repl = out[ps:pe], out[rs:re_]
+        if not repl or not set(before) & (_SIDES | _ORDINALS):
+            m += 1
+            continue
+        bare = [w for w in repl if w not in ("the", "a", "to")]
+        if len(bare) == 1 and bare[0] in _SIDES and set(before) & _SIDES:  # "the second left, sorry, right"
+            at = max(i for i, w in enumerate(before) if w in _SIDES)
+            fixed = before[:at] + bare + before[at + 1 :]
+            out[ps:re_] = fixed
+            m = ps + len(fixed)
+        elif set(repl) & _SIDES:  # a whole direction: it replaces the one before
+            out[ps:re_] = repl
+            m = ps + len(repl)
+        elif set(repl) & _ORDINALS and set(before) & _ORDINALS:  # the ordinal only: "sorry, the third light"
+            new = next(w for w in repl if w in _ORDINALS)
+            at = max(i for i, w in enumerate(before) if w in _ORDINALS)
+            fixed = before[:at] + [new] + before[at + 1 :]
+            out[ps:re_] = fixed
+            m = ps + len(fixed)
+        else:
+            m += 1
+    return out
+
+
 def count_words(sentences: Iterable[list[str]]) -> dict[str, int]:
     counts: dict[str, int] = {}
     for s in sentences:
