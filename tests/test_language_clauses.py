@@ -45,6 +45,13 @@ def _clauses(text: str) -> list[str]:
     ("take the third right, not the first two and then a right at the lights",
      ["take the third right , not the first two", "a right at the lights"]),
     ("turn left, twice", ["turn left , twice"]),
+    # found on the hand-written validation set v3-val: a landmark passed is no junction passed; "one more junction"
+    # says what it passes (it does not refer back); "right, so" is a discourse word; "it's the second left" a turn
+    ("carry on past the petrol station and turn right at the next lights", ["turn right at the next lights"]),
+    ("right so head up the hill, past the pub, and take the first left", ["take the first left"]),
+    ("turn left, cross one more junction, then right", ["turn left", "cross one more junction , then right"]),
+    ("turn left, cross two more, then right", ["turn left , cross two more", "right"]),
+    ("turn right and then it's the second left", ["turn right", "the second left"]),
 ])
 def test_split_only_where_both_sides_stand_alone(text, clauses):
     assert _clauses(text) == clauses

@@ -104,6 +104,8 @@ def test_rule_parser_on_generated_splits():
     ("Take the first left, no wait, the first right.", "R"),
     ("Turn right at the second light - sorry, the third light.", "TNR TNR TR"),
     ("take the second left, sorry, right", "NR R"),
+    ("Turn right after the second set of lights.", "TNR TNR R"),
+    ("the second right is the one you want", "NR R"),
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold
@@ -131,3 +133,7 @@ def test_corrections_replace_the_corrected_direction_only():
     assert fix("turn left then, i mean, take the second right") == "turn left then , i mean , take the second right"
     assert fix("sorry, turn left") == "sorry , turn left"  # nothing before to correct
     assert fix("take the third right, not the first two") == "take the third right , not the first two"
+
+
+def test_where_the_goal_is_names_no_behaviour():
+    assert not parse("The hotel is just past the bakery on the left.").mentions_behaviour

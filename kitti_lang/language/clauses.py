@@ -170,12 +170,21 @@ def straight_only(piece: list[str]) -> bool:
     after it (convention 4), which :func:`decode_clauses` gives it from the neighbouring clauses."""
     ws = set(piece)
     return (not names_side(piece) and bool(ws & _STRAIGHT_WORDS) and bool(ws & _PLACE_NOUNS)
-            and not ws & _TRAVEL_WORDS and not _elliptical_ordinal(piece) and not ws & _BACK_REFERENCE)
+            and not ws & _TRAVEL_WORDS and not _elliptical_ordinal(piece) and not _back_words(piece))
+
+
+def _back_words(piece: list[str]) -> set[str]:
+    """The words of ``piece`` that refer back (:data:`_BACK_REFERENCE`); "more" only without a place noun after it
+    ("cross two more", not "cross one more junction", which says what it passes)."""
+    ws = set(piece) & _BACK_REFERENCE
+    if "more" in ws and set(piece[piece.index("more") + 1 :]) & _PLACE_NOUNS:
+        ws.discard("more")
+    return ws
 
 
 def _refers_back(piece: list[str], before: list[str]) -> bool:
     """Whether ``piece`` needs the clause ``before`` to be understood (see the module docstring)."""
-    if set(piece) & _BACK_REFERENCE:
+    if _back_words(piece):
         return True
     if _correction(piece):
         return True  # "take the third right, not the first two": adds nothing to the clause before (convention 3)
@@ -234,15 +243,16 @@ def _arrival_cut(words: list[str], s: int, e: int) -> int:
 
 _MOTION = frozenset({"go", "keep", "continue", "carry", "drive", "driving", "going", "proceed", "stay", "move", "moving",
                      "head", "follow"})
-_NOT_TRAVEL = (PLACE_WORDS | _ORDINALS | _COUNTS | _BACK_REFERENCE | _SIDE_WORDS | _PASSING - {"straight"}
+_NOT_TRAVEL = (PLACE_WORDS | _ORDINALS | _COUNTS | _BACK_REFERENCE | _SIDE_WORDS | _PASSING - {"straight", "past", "by"}
                | {"first", "next", "one", "turn", "take"})
 
 
 def travel(piece: list[str]) -> bool:
     """A travel phrase: motion with no junction, side, count or reference ("keep driving straight", "carry on
-    straight", "go straight ahead for a bit", "follow the road"), which names no decision (convention 5)."""
+    straight", "go straight ahead for a bit", "follow the road", "carry on past the petrol station"), or a landmark
+    passed ("past the pub"), which names no decision (conventions 5, 6)."""
     ws = set(piece)
-    return bool(ws & _MOTION) and not ws & _NOT_TRAVEL
+    return bool(ws & _MOTION or piece[:1] == ["past"]) and not ws & _NOT_TRAVEL
 
 
 def _correction(piece: list[str]) -> bool:
@@ -261,6 +271,9 @@ def split_clauses(words: list[str]) -> list[list[str]]:
 def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
     two spans are the sequencing words of that cut."""
+    lead = 2 if words[:2] == ["right", "so"] else 3 if words[:3] == ["right", ",", "so"] else 0
+    if lead and len(words) > lead:  # "right, so head up the hill ...": a discourse word, not a side (as the rules read it)
+        return [(s + lead, e + lead) for s, e in clause_spans(words[lead:])]
     pieces = _pieces(words)
     spans = [(s, _arrival_cut(words, s, e), m) for s, e, m in pieces]
     kept = [sp for sp in spans if not arrival(words[sp[0] : sp[1]]) and not travel(words[sp[0] : sp[1]])]
@@ -406,7 +419,8 @@ def decode_clauses(words: list[str], decode, first=None) -> tuple[list[tuple[str
     probs = [p for _, p in outs]
     for i, ((s, e), (src, n)) in enumerate(zip(spans, reps)):
         side = _bare_side(src)
-        if not toks[i] and side is not None and (n > 1 or i > 0):
+        listed = i == 0 and len(reps) > 1 and reps[1][0] in (["left"], ["right"])  # "right, left, left, ..."
+        if not toks[i] and side is not None and (n > 1 or i > 0 or listed):
             # "right twice": the next right, twice; "..., right, ...": a direction between directions (a bare side
             # first is as often an answer: "right, so take the second left")
             toks[i] = (side,) * n

@@ -274,6 +274,9 @@ def _skips_something(ws: list[str], i: int) -> bool:
 
 
 def _is_filler(ws: list[str], sides) -> bool:
+    if ws[:1] in (["the"], ["your"], ["our"]) and "is" in ws[2:4] and not set(ws) & TURN_VERBS \
+            and not set(ws[1:3]) & (set(ORDINAL) | set(SIDES)):
+        return True  # "the hotel is just past the bakery on the left": where the goal is, not a direction
     if "destination" in ws or ws[:2] in (["you'll", "see"], ["you'll", "find"], ["it's", "on"], ["it's", "the"]):
         return True
     wset = set(ws)
@@ -400,6 +403,9 @@ class _Parser:
             _, a_sig, a_n = after
             self.steps.append(Step("straight", None, a_n, a_sig))
             signal = c.sig and not a_sig
+            cut = next(i for i, w in enumerate(ws) if w in ("after", "past"))
+            if n is not None and _ordinal(ws[:cut]) is None:
+                n = None  # "turn right after the second set of lights": the ordinal counts the signals passed
         skips = (n or 1) - 1
         ls = self.last_skip
         # after passing junctions of the same kind (a named side, or none), ordinals count from the start
