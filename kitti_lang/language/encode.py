@@ -48,11 +48,10 @@ from kitti_lang.language.tokens import MAX_ENCODING_LEN
 Engine = Literal["model", "rules"]
 
 #: the model's probability of its whole encoding under which the encoder answers with the rule parser's encoding,
-#: where the two differ. Chosen on the validation splits only (val and val_long_plans, 3,500 instructions,
-#: pooled count of exact matches over 0.50, 0.55, ..., 0.95, 0.99, with the shipped checkpoint): 0.90 and 0.95
-#: gave 3,481 against 3,460 without the fallback (0.85: 3,479; 0.99: 3,475); of a tie the smaller is kept, the
-#: one that departs less from the model
-RULES_FALLBACK_BELOW = 0.9
+#: where the two differ. Chosen on the validation splits only, by ``kitti-lang nle-eval``'s sweep
+#: (:func:`~kitti_lang.language.evaluate.fallback_sweep`, :func:`~kitti_lang.language.evaluate.choose_fallback`: the
+#: highest mean exact match over val, val_long_plans and the hand-written v3-val; reports/nle.md shows the sweep)
+RULES_FALLBACK_BELOW = 0.99
 
 #: longest instruction the NLE reads, in words and punctuation marks (:func:`~kitti_lang.language.text.split_words`)
 MAX_INSTRUCTION_WORDS = 200
