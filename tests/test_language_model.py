@@ -43,19 +43,20 @@ def test_shipped_checkpoint_is_small_and_documented():
     meta = json.loads((d / "config.json").read_text())
     assert meta["config"]["seed"] == 0
     assert "kitti-lang train nle" in meta["provenance"]["command"]
-    # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets:
-    # the session-7 checkpoint (configs/nle/clauses-multi.yaml), read clause by clause, measured test 99.32 %
-    # (target >= 99.7 %), held-out templates 96.44 %, held-out constructions 85.32 % (>= 97 %), long plans 97.40 %
-    # (>= 97 %), hand-written v1 97.30 %, hand-written v2 86.21 % (>= 98 %; 89.66 % with the session-5 checkpoint
-    # and the same reading: the checkpoint was chosen on val, 99.76 against 99.64 %)
+    # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets: the
+    # session-7 checkpoint, read clause by clause, with the session-8 rule fallback (0.99), measured test 99.56 %
+    # (target >= 99.7 %), held-out templates 98.84 %, held-out constructions 97.28 % (>= 97 %), long plans 97.60 %
+    # (>= 97 %), hand-written v1 98.65 %, hand-written v2 91.95 % (>= 98 %); the model alone 99.32, 96.92, 85.40,
+    # 97.50, 97.30, 88.51 %
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
-    assert splits["test"]["model"]["exact_match"] >= 0.99
-    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.96
-    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.85
+    assert splits["test"]["model"]["exact_match"] >= 0.995
+    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.985
+    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.97
     assert splits["long_plans"]["model"]["exact_match"] >= 0.97
-    assert splits["handwritten"]["model"]["exact_match"] >= 0.97
-    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.86
+    assert splits["handwritten"]["model"]["exact_match"] >= 0.98
+    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.91
+    assert splits["test"]["model_alone"]["exact_match"] >= 0.99
     # the budget is 15 minutes on 2 cores: the training process's CPU time (its wall time on an idle
     # machine); the wall time on the shared machine depends on the other jobs
     assert meta["train_cpu_seconds"] <= 15 * 60
