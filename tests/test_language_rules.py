@@ -137,3 +137,19 @@ def test_corrections_replace_the_corrected_direction_only():
 
 def test_where_the_goal_is_names_no_behaviour():
     assert not parse("The hotel is just past the bakery on the left.").mentions_behaviour
+
+
+def test_typos_of_sequencing_words_stay_sequencing_words():
+    # "hten" is "then" (a swap), not the count "ten" (a letter dropped): it once made "go through the next
+    # junction" pass ten junctions
+    assert parse("take your first right, hten go through the next junction without turning left").tokens == (
+        "R", "NL")
+    assert parse("turn right at the lights after whihc continue to the signal, then turn off right").tokens == ("TR", "TR")
+
+
+@pytest.mark.parametrize("text,gold", [
+    ("Go straight and don't take the right, and next follow this road", "NR"),
+    ("don't turn right at the next four way, next so, pass one signal and turn right at the signal", "NR TNR TR"),
+])
+def test_discourse_and_travel_after_next_add_nothing(text, gold):
+    assert " ".join(parse(text).tokens) == gold

@@ -44,7 +44,8 @@ _PRONOUN = {"i", "we", "you", "he", "she", "they", "is", "was", "what's", "nothi
 _LEXICON = (set(ORDINAL) | set(COUNT) | set(SIDES) | JUNCTION | SIGNAL | SKIP | STRAIGHT | FILLER | TURN_VERBS
             | {"then", "followed", "after", "afterwards", "finally", "lastly", "until", "till", "number", "again",
                "another", "ignore", "ahead", "continue", "follow", "traffic", "road", "end", "turns", "turning",
-               "without", "don't", "available", "opportunity", "chance", "hand", "junction", "intersection"})
+               "without", "don't", "available", "opportunity", "chance", "hand", "junction", "intersection",
+               "which"})
 _FIXER = SpellFixer({w: 100 for w in _LEXICON}, known=COMMON_WORDS | lexicon_words())
 _MERGE = {("four", "way"): "fourway", ("cross", "street"): "crossstreet", ("cross", "streets"): "crossstreets",
           ("stop", "light"): "stoplight", ("stop", "lights"): "stoplights", ("four", "ways"): "fourways"}
@@ -165,6 +166,9 @@ def _side_at(words: list[str], i: int) -> str | None:
     return SIDES[w]
 
 
+#: "next" before one of these (or a turning verb) starts a direction: "and next follow this road"
+_NEXT_VERBS = frozenset({"drive", "keep", "continue", "follow", "carry", "proceed", "pass", "cross", "skip", "ignore",
+                         "stay", "move", "miss", "avoid"})
 _CUT_ALWAYS = frozenset({",", ".", ";", "!", "?", ":", "&", "and", "then", "afterwards", "finally", "lastly", "later"})
 
 
@@ -188,7 +192,7 @@ def _clauses(words: list[str]) -> list[list[str]]:
                 set(cur) & (NEG | SKIP) and (set(cur) & (JUNCTION | SIGNAL | set(SIDES))) and \
                 cur[-1] not in set(SIDES) | NEG | {"to", "you", "the", "a"}:
             cut, keep = True, True  # "don't turn at the first lights turn right at the second one"
-        elif w == "next" and (nxt == "," or nxt in TURN_VERBS or nxt in ("drive", "keep", "continue")) and \
+        elif w == "next" and (nxt == "," or nxt in TURN_VERBS or nxt in _NEXT_VERBS) and \
                 (not cur or cur[-1] not in ("the", "at", "a", "your")):
             cut = True
         elif w == "once" and nxt in ("that's", "you've", "done"):
@@ -331,7 +335,7 @@ class _Parser:
     def clause(self, ws: list[str]) -> None:
         ws = ws[its_direction(ws):]  # "it's the second right": the turn
         sides = [(i, s) for i, w in enumerate(ws) if w in SIDES and (s := _side_at(ws, i)) is not None]
-        if ws in (["next"], ["first"], ["now"], ["ok"]) or _is_filler(ws, sides):
+        if ws in (["next"], ["first"], ["now"], ["ok"]) or not set(ws) - _DISCOURSE or _is_filler(ws, sides):
             return
         if "straight" in ws or sides or set(ws) & SKIP or "without" in ws:
             self.mentions = True
@@ -497,6 +501,8 @@ class _Parser:
         return ParseResult(toks, steps, self.mentions or bool(toks))
 
 
+#: a clause of only these is a discourse word between directions ("..., next so, pass one signal")
+_DISCOURSE = frozenset({"next", "so", "now", "ok", "okay", "um", "uh", "erm", "hmm", "then", "well", "yeah", "alright"})
 _REPEAT_WORDS = {"twice", "times", "in", "a", "row", "please", "over", "again", "that's", "it"}
 _TAKE_AFTER_SKIP = {"take", "turn", "pick", "grab", "make", "but", "get", "do", "hang", "veer", "swing", "bear", "steer"}
 

@@ -128,7 +128,8 @@ class SpellFixer:
         if word.isalpha() and len(word) >= 4:
             k = 2 if len(word) >= 8 else 1
             for d in range(1, k + 1):
-                for L in range(len(word) - d, len(word) + d + 1):
+                # a word of the same length first (a swap or a wrong letter: "hten" -> "then", not "ten")
+                for L in sorted(range(len(word) - d, len(word) + d + 1), key=lambda n: (n != len(word), n)):
                     for w, _ in self._by_len.get(L, ()):
                         if _damerau_at_most(word, w, d):
                             best = w
