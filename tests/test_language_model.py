@@ -236,7 +236,7 @@ def test_fallback_is_the_validated_setting(nle):
     meta = json.loads((default_checkpoint_dir() / "config.json").read_text())
     assert meta["metrics"]["fallback_below"] == RULES_FALLBACK_BELOW  # the page measured the shipped setting
     sweep = meta["metrics"]["fallback_sweep"]
-    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans", "handwritten_val"}  # validation only
+    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans", "handwritten_val", "handwritten_v4"}
     assert choose_fallback(sweep) == meta["metrics"]["fallback_chosen"] == RULES_FALLBACK_BELOW
     splits = meta["metrics"]["splits"]
     for name in ("val", "val_long_plans"):  # chosen because it helps on validation
@@ -258,6 +258,16 @@ def test_handwritten_val_shares_only_the_listed_texts_with_the_training_split(co
     hv = {_key(t) for t in texts}  # the generator's key (it drops "don't": noted in the session-8 closing note)
     train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
     assert hv & train == IN_TRAINING_SPLIT
+
+
+def test_handwritten_v4_shares_only_the_listed_texts_with_the_training_split(corpus):
+    from kitti_lang.language.corpus import _key
+    from kitti_lang.language.handwritten_v4 import HANDWRITTEN_V4, HANDWRITTEN_V4_NO_BEHAVIOUR, IN_TRAINING_SPLIT
+
+    texts = [t for t, _ in HANDWRITTEN_V4] + HANDWRITTEN_V4_NO_BEHAVIOUR
+    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
+    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
+    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
 
 
 def test_handwritten_v2_is_never_a_training_text(corpus):

@@ -20,6 +20,9 @@ SPLITS: dict[str, tuple[str, float | None]] = {
     "handwritten_val": ("**validation**: hand-written v3-val (written independently of the generator, "
                         "`language/handwritten_val.py`; settings were chosen on this)", None),
     "handwritten_val_no_behaviour": ("**validation**: hand-written v3-val, no behaviour (must be refused)", None),
+    "handwritten_v4": ("**validation**: hand-written v4 (a second writer, independent of the generator and of "
+                       "v3-val, `language/handwritten_v4.py`; settings were chosen on this)", None),
+    "handwritten_v4_no_behaviour": ("**validation**: hand-written v4, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
