@@ -106,6 +106,12 @@ def test_rule_parser_on_generated_splits():
     ("take the second left, sorry, right", "NR R"),
     ("Turn right after the second set of lights.", "TNR TNR R"),
     ("the second right is the one you want", "NR R"),
+    ("Take the third right... no sorry, the second right.", "NR R"),
+    ("Take the second left, right? And then right at the lights.", "NL L TR"),
+    ("Right, you turn left out of the station, go along to the lights and turn right", "L TR"),
+    ("Turn left, then it's the fourth on the right.", "L NR NR NR R"),
+    ("Go right at the light, yeah, and then, um, I think it's left twice.", "TR L L"),
+    ("In 400 feet, turn right onto Maple Avenue, then turn left onto 5th Street.", "R L"),
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold
@@ -119,7 +125,12 @@ def test_its_direction_and_side_letters():
     assert its_direction(split_words("it's the third house on the right")) == 0
     assert its_direction(split_words("it's on the left")) == 0
     assert split_words("L at lights, 1st R") == ["left", "at", "lights", ",", "first", "right"]
-    assert split_words("l, r, TURN LEFT, R&B") == ["l", ",", "r", ",", "turn", "left", ",", "r", "b"]
+    assert split_words("l, r, TURN LEFT, R&B") == ["left", ",", "right", ",", "turn", "left", ",", "r", "b"]
+    assert split_words("u r nearly there") == ["you", "r", "nearly", "there"]
+    assert split_words("continue for 1.2 km, then turn left onto 5th street") == [
+        "continue", "for", "<num>", "km", ",", "then", "turn", "left", "onto", "<num>", "street"]
+    assert split_words("take the 2nd street on the left, then straight away right")[:4] == ["take", "the", "second", "street"]
+    assert split_words("then straight away right") == ["then", "immediately", "right"]
 
 
 def test_corrections_replace_the_corrected_direction_only():
@@ -135,8 +146,10 @@ def test_corrections_replace_the_corrected_direction_only():
     assert fix("take the third right, not the first two") == "take the third right , not the first two"
 
 
-def test_where_the_goal_is_names_no_behaviour():
-    assert not parse("The hotel is just past the bakery on the left.").mentions_behaviour
+@pytest.mark.parametrize("text", ["The hotel is just past the bakery on the left.", "The left lane is closed, drive carefully.",
+                                  "Left my phone in the car, be there in a sec", "Is that right?"])
+def test_where_the_goal_is_names_no_behaviour(text):
+    assert not parse(text).tokens
 
 
 def test_typos_of_sequencing_words_stay_sequencing_words():

@@ -67,6 +67,9 @@ _TRAIL_WORDS = frozenset({",", "and", "then", "um", "uh", "erm", "hmm", "so", "y
 _DIRECTION_VERBS = frozenset({"take", "turn", "go", "make", "hang", "get", "grab", "bear", "veer", "head", "swing",
                               "steer", "pick", "do", "drive", "keep", "continue", "pass", "skip", "ignore", "cross",
                               "carry", "proceed", "stay", "follow"})
+#: "right, <one of these> ..." opens with a discourse word (as the rule parser reads it, rules.DISCOURSE_AFTER_RIGHT)
+_DISCOURSE_AFTER_RIGHT = frozenset({"so", "you", "ok", "okay", "well", "now", "listen", "here's", "this", "we", "i",
+                                    "let's", "route"})
 _DETERMINERS = frozenset({"the", "a", "an", "your", "this", "that", "my", "our"})
 _SIDE_WORDS = frozenset({"left", "right", "lefts", "rights"})
 #: after "right" these make it an adverb ("right away"), not a side
@@ -92,6 +95,8 @@ def names_side(words: list[str]) -> bool:
             prev = words[i - 1] if i else ""
             if w == "right" and nxt in _NOT_SIDE_AFTER_RIGHT and prev not in ("a", "the", "your", "to", "first", "next"):
                 continue
+            if nxt in ("?", "lane", "lanes") or w == "right" and prev in ("that's", "you're", "all"):
+                continue  # "the second left, right?", "the left lane", "that's right"
             return True
     return False
 
@@ -207,7 +212,9 @@ _ARRIVAL_STARTS: tuple[tuple[str, ...], ...] = (
     ("it's",), ("it", "is"), ("it", "will"), ("it'll",), ("the", "destination"), ("your", "destination"),
     ("our", "destination"), ("my", "destination"), ("the", "place"), ("the", "building"), ("you'll", "see"),
     ("you'll", "find"), ("you", "will", "see"), ("you", "will", "find"), ("you", "can", "see"), ("park",),
-    ("pull", "over"), ("stop", "on"), ("stop", "at", "the", "building"), ("stop", "there"), ("and", "park"), ("you're", "there"),
+    ("pull", "over"), ("stop", "on"), ("stop", "at", "the", "building"), ("stop", "there"), ("stop", "by"),
+    ("stop", "outside"), ("stop", "near"), ("stop", "next"), ("stop", "in", "front"), ("drop", "me"), ("let", "me", "out"),
+    ("and", "park"), ("you're", "there"),
     ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"))
 
 
@@ -271,7 +278,8 @@ def split_clauses(words: list[str]) -> list[list[str]]:
 def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
     two spans are the sequencing words of that cut."""
-    lead = 2 if words[:2] == ["right", "so"] else 3 if words[:3] == ["right", ",", "so"] else 0
+    lead = (2 if words[:2] == ["right", "so"] else 3 if words[:3] == ["right", ",", "so"]
+            else 2 if words[:2] == ["right", ","] and len(words) > 2 and words[2] in _DISCOURSE_AFTER_RIGHT else 0)
     if lead and len(words) > lead:  # "right, so head up the hill ...": a discourse word, not a side (as the rules read it)
         return [(s + lead, e + lead) for s, e in clause_spans(words[lead:])]
     pieces = _pieces(words)

@@ -38,6 +38,10 @@ FILLER = {"destination", "arrive", "arrived", "building", "shop", "place", "park
           "store", "office"}
 TURN_VERBS = {"take", "turn", "make", "go", "head", "swing", "veer", "bear", "steer", "hang", "grab", "get",
               "do", "pick", "use", "hook", "exit", "enter", "into", "onto", "off"}
+#: "right, <one of these> ..." opens with a discourse word, not a turn ("right, you turn left ..."; "right, left,
+#: left" is a list)
+DISCOURSE_AFTER_RIGHT = frozenset({"so", "you", "ok", "okay", "well", "now", "listen", "here's", "this", "we", "i",
+                                   "let's", "route"})
 ADVERB_AFTER_RIGHT = {"away", "now", "there", "here", "after", "before", "behind", "ahead", "back"}
 _PRONOUN = {"i", "we", "you", "he", "she", "they", "is", "was", "what's", "nothing", "anything", "have", "has"}
 
@@ -82,6 +86,10 @@ def _prepare(words: list[str]) -> list[str]:
         i += 1
     if out[:3] == ["right", ",", "so"] or out[:2] == ["right", "so"]:
         out = out[2:] if out[1] == "so" else out[3:]
+    elif out[:2] == ["right", ","] and len(out) > 2 and out[2] in DISCOURSE_AFTER_RIGHT:
+        out = out[2:]  # "right, you turn left out of the station": a discourse word
+    if "?" in out:  # "the second left, right?", "is that right?": a question tag, not a side
+        out = [w for i, w in enumerate(out) if not (w == "right" and i + 1 < len(out) and out[i + 1] == "?")]
     if "by" in out:
         out = [("past" if w == "by" and i > 0 and out[i - 1] in ("drive", "go", "driving", "going") else w)
                for i, w in enumerate(out)]
@@ -154,8 +162,10 @@ def _side_at(words: list[str], i: int) -> str | None:
     if w.startswith("left") and prev in _PRONOUN and (
             prev not in ("you", "u") or nxt not in ("at", "onto", "into", "on", "", ",", ".", "then", "and")):
         return None
-    if w.startswith("left") and nxt in ("over", "behind", "early"):
-        return None
+    if w.startswith("left") and nxt in ("over", "behind", "early", "my", "your", "his", "her", "our", "their", "it"):
+        return None  # "we left early", "left my phone in the car"
+    if nxt in ("lane", "lanes") or nxt == "?":
+        return None  # "the left lane is closed"; "the second left, right?"
     if w == "right":
         if prev in ("the", "is", "this", "that") and nxt in ("car", "way", "place", "direction", "answer", "address"):
             return None
@@ -260,7 +270,7 @@ def _is_travel(ws: list[str]) -> bool:
         if w in ("until", "till", "towards", "toward", "end", "ends"):
             return True
         if w in ("to", "up") and i > 0 and ws[i - 1] in ("head", "drive", "go", "continue", "proceed", "up", "get",
-                                                          "come", "driving", "going", "road", "way"):
+                                                          "come", "driving", "going", "road", "way", "along"):
             if ws[i - 1] in ("get", "come") and "straight" in ws:
                 return False
             return True

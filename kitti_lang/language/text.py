@@ -14,10 +14,11 @@ from collections.abc import Iterable, Mapping
 UNK = "<unk>"
 NUM = "<num>"
 
-_WORD_RE = re.compile(r"[a-z]+(?:'[a-z]+)?|\d+(?:st|nd|rd|th)?|[.,;:!?]")
+_WORD_RE = re.compile(r"[a-z]+(?:'[a-z]+)?|\d+(?:[.,]\d+)?(?:st|nd|rd|th)?|[.,;:!?]")  # "1.2 km": one number
 
 ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
 COUNT_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+_ORDINAL_SET = frozenset(ORDINAL_WORDS)
 _NUMERAL = {str(i + 1): w for i, w in enumerate(COUNT_WORDS)}
 _NUMERAL_ORD = {f"{i + 1}{s}": w for i, w in enumerate(ORDINAL_WORDS) for s in ("st", "nd", "rd", "th")}
 _VARIANTS = {
@@ -27,7 +28,7 @@ _VARIANTS = {
     "straigt": "straight", "strait": "straight", "stright": "straight", "streight": "straight",
     "centre": "center", "metres": "meters", "metre": "meter", "signalised": "signalized",
     "crossroads": "crossroads", "trafficlight": "traffic light", "trafficlights": "traffic lights",
-    "stoplights": "stoplights", "2x": "twice",
+    "stoplights": "stoplights", "2x": "twice", "rite": "right",
 }
 
 
@@ -57,18 +58,27 @@ _REWRITE: dict[str, tuple[str, ...]] = ({w: tuple(v.split()) for w, v in _VARIAN
                                         | {w: (v,) for w, v in _NUMERAL_ORD.items()})
 
 
-#: a capital L or R standing alone ("2nd L then R @ the lights"): the side, as people abbreviate it in a message
-_SIDE_LETTER_RE = re.compile(r"(?<![\w'&])([LR])(?![\w'&])")
+#: an L or R standing alone ("2nd L then R @ the lights", "turn r at the 2nd light"): the side, as people
+#: abbreviate it in a message (not "r" after "u" / "you", "u r there")
+_SIDE_LETTER_RE = re.compile(r"(?<![\w'&])([LRlr])(?![\w'&])")
+_NOT_SIDE_LETTER_AFTER = re.compile(r"(?:\bu|\byou|\bwe|\bthey)\s+$", re.I)
 
 
 def _side_letter(m: re.Match) -> str:
-    return "left" if m.group(1) == "L" else "right"
+    if m.group(1) == "r" and _NOT_SIDE_LETTER_AFTER.search(m.string[max(0, m.start() - 6) : m.start()]):
+        return m.group(1)
+    return "left" if m.group(1) in "Ll" else "right"
+
+
+#: after these, an ordinal before a street noun names the street ("turn left onto 5th street"), not a junction
+_NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to"})
+_STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
 
 
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
-    if "L" in text or "R" in text:
+    if "l" in text or "r" in text or "L" in text or "R" in text:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
     text = text.replace("@", " at ").lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out: list[str] = []
@@ -77,8 +87,24 @@ def split_words(text: str) -> list[str]:
         r = rewrite(w)
         if r is not None:
             out.extend(r)
-        elif w[0].isdigit():  # another number ("11", "25th")
+        elif w[0].isdigit():  # another number ("11", "25th", "1.2")
             out.append(NUM)
+        else:
+            out.append(w)
+    for i in range(1, len(out) - 1):
+        if out[i] in _ORDINAL_SET and out[i - 1] in _NAME_BEFORE and out[i + 1] in _STREET_NOUNS:
+            out[i] = NUM  # "onto 5th street": a name
+    if "away" in out:
+        out = _straight_away(out)
+    return out
+
+
+def _straight_away(words: list[str]) -> list[str]:
+    """"straight away" is "immediately", not straight on."""
+    out: list[str] = []
+    for w in words:
+        if w == "away" and out and out[-1] == "straight":
+            out[-1] = "immediately"
         else:
             out.append(w)
     return out
@@ -250,14 +276,17 @@ def its_direction(words: list[str]) -> int:
     rest = words[k:]
     if rest[:1] in (["the"], ["your"]):
         rest = rest[1:]
+    if rest[:1] in (["left"], ["right"]) and words[k:k + 1] != ["the"]:
+        return k  # "i think it's left twice", "it's right at the lights"
     if not rest or rest[0] not in ORDINAL_WORDS and rest[0] != "next":
         return 0
-    return k if len(rest) > 1 and rest[1] in _TURN_NOUNS else 0
+    return k if len(rest) > 1 and (rest[1] in _TURN_NOUNS or rest[1:3] in (["on", "the"], ["on", "your"])) else 0
 
 
 #: what a speaker says before correcting the direction just given ("left, no wait, right"), longest first
 _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
-    ("sorry", ",", "i", "mean"), ("sorry", "i", "mean"), ("no", ",", "wait"), ("no", "wait"), ("or", "rather"),
+    ("sorry", ",", "i", "mean"), ("sorry", "i", "mean"), ("no", ",", "sorry"), ("no", "sorry"), ("no", ",", "wait"),
+    ("no", "wait"), ("or", "rather"),
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
 _CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
 _SIDES = frozenset({"left", "right", "lefts", "rights"})
