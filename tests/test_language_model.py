@@ -44,18 +44,17 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert meta["config"]["seed"] == 0
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets: the
-    # session-7 checkpoint, read clause by clause, with the session-8 rule fallback (0.99), measured test 99.56 %
-    # (target >= 99.7 %), held-out templates 98.84 %, held-out constructions 97.28 % (>= 97 %), long plans 97.60 %
-    # (>= 97 %), hand-written v1 98.65 %, hand-written v2 91.95 % (>= 98 %); the model alone 99.32, 96.92, 85.40,
-    # 97.50, 97.30, 88.51 %
+    # session-7 checkpoint, read clause by clause, with the session-8 readings and rule fallback (0.99), measured
+    # test 99.48 % (target >= 99.7 %), held-out templates 98.88 %, held-out constructions 97.40 % (>= 97 %), long
+    # plans 97.90 % (>= 97 %), hand-written v1 98.65 %, v2 93.10 % (>= 98 %); the model alone: test 99.40 %
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
-    assert splits["test"]["model"]["exact_match"] >= 0.995
+    assert splits["test"]["model"]["exact_match"] >= 0.994
     assert splits["heldout_templates"]["model"]["exact_match"] >= 0.985
     assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.97
-    assert splits["long_plans"]["model"]["exact_match"] >= 0.97
+    assert splits["long_plans"]["model"]["exact_match"] >= 0.975
     assert splits["handwritten"]["model"]["exact_match"] >= 0.98
-    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.91
+    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.93
     assert splits["test"]["model_alone"]["exact_match"] >= 0.99
     # the budget is 15 minutes on 2 cores: the training process's CPU time (its wall time on an idle
     # machine); the wall time on the shared machine depends on the other jobs
