@@ -50,7 +50,7 @@ def test_encode_falls_back_on_the_rules_where_the_model_is_unsure():
     assert line["encoding"] == line["rules_encoding"] == ["L", "R", "TL"] and line["encoding_from"] == "rules"
     assert line["disagrees_with_rules"] and line["model_encoding"] != line["encoding"]
     assert line["model_confidence"] < 0.9
-    bare = _run("encode", "--json", "--fallback-below", "0", text)
+    bare = _run("encode", "--json", "--model-alone", text)
     assert bare.exit_code == 0 and json.loads(bare.stdout)["encoding"] == line["model_encoding"]
     bad = _run("encode", "--fallback-below", "1.5", text)
     assert bad.exit_code != 0 and "Traceback" not in bad.output

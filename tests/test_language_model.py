@@ -228,6 +228,15 @@ def test_rules_answer_where_the_model_is_unsure_and_disagrees():
         NaturalLanguageEncoder(engine="rules", fallback_below=1.5)
 
 
+def test_a_second_whole_reading_that_sides_with_the_rules_decides(nle):
+    text = "Go right at the light, yeah, and then, um, I think it's left twice."
+    [r] = nle.encode_many([text])  # the clause reading, sure of itself, drops "it's left twice"; read whole, it does not
+    assert r.encoding == r.rules_encoding == ("TR", "L", "L") and r.source == "rules" and r.model_encoding == ("TR",)
+    alone = NaturalLanguageEncoder(nle.model, nle.vocab, nle.meta, fallback_below=nle.fallback_below, vote_whole=False)
+    [m] = alone.encode_many([text])
+    assert m.encoding == ("TR",) and m.source == "model" and m.disagrees
+
+
 def test_fallback_is_the_validated_setting(nle):
     from kitti_lang.language.encode import RULES_FALLBACK_BELOW
 

@@ -34,8 +34,11 @@ def encode(
     fallback_below: Optional[float] = typer.Option(
         None, "--fallback-below", min=0.0, max=1.0,
         help=f"Where the model's probability of its encoding is below this and the rule parser reads the instruction "
-             f"otherwise, answer with the rule parser's encoding (0: the model alone; default {FALLBACK_DEFAULT:g}, "
+             f"otherwise, answer with the rule parser's encoding (0: never; default {FALLBACK_DEFAULT:g}, "
              f"chosen on the validation splits)."),
+    model_alone: bool = typer.Option(False, "--model-alone", help="The model's own reading only: no rule fallback, "
+                                     "no second whole-instruction reading (the refusal checks still use the "
+                                     "rule parser)."),
 ) -> None:
     """Translate instructions into Table I tokens (L R NL NR TL TR TNL TNR), one line each.
 
@@ -67,8 +70,11 @@ def encode(
 
     from kitti_lang.language.encode import RULES_FALLBACK_BELOW
 
+    if model_alone:
+        fallback_below = 0.0
     nle = NaturalLanguageEncoder.load(checkpoint, engine=engine, beam=beam,  # type: ignore[arg-type]
-                                      fallback_below=RULES_FALLBACK_BELOW if fallback_below is None else fallback_below)
+                                      fallback_below=RULES_FALLBACK_BELOW if fallback_below is None else fallback_below,
+                                      vote_whole=not model_alone)
     results = nle.encode_many(items)
     failed = 0
     for r in results:

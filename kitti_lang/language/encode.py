@@ -28,7 +28,10 @@ Where the two differ and the model is unsure of its own reading (its probability
 :data:`RULES_FALLBACK_BELOW`), the encoder answers with the rule parser's encoding instead
 (:attr:`EncodeResult.source` is then ``"rules"``, and ``model_encoding`` keeps what the model read): the
 model is reliable on phrasings like its training data and unsure, and more often wrong, on others, where the
-rule parser's hand-written grammar carries on. ``fallback_below=0`` turns this off (the bare model).
+rule parser's hand-written grammar carries on. Where the model is sure of its clause-by-clause reading and still
+disagrees, it reads the instruction once more as a whole; if that reading is the rule parser's, two readings of
+three agree and the encoder answers with it (``vote_whole``). ``fallback_below=0, vote_whole=False`` is the bare
+model.
 
 ``engine="rules"`` uses the rule parser instead of the model (a reference, not the paper's method).
 """
@@ -93,7 +96,8 @@ class EncodeResult:
     #: "no_behaviour" or "too_long" when the instruction was refused
     error_kind: str | None = None
     #: which reading the encoding is: "model", or "rules" where the model was unsure and the rule parser read
-    #: it otherwise (see :data:`RULES_FALLBACK_BELOW`); None for the rule engine and refusals
+    #: it otherwise (see :data:`RULES_FALLBACK_BELOW`), or the model's whole-instruction reading agreed with the
+    #: rule parser; None for the rule engine and refusals
     source: str | None = None
     #: the model's own reading where ``source`` is "rules" (its encoding, or None where it refused)
     model_encoding: tuple[str, ...] | None = None
@@ -133,7 +137,8 @@ class NaturalLanguageEncoder:
     (no behaviour, too long) and the model-vs-rules disagreement flag."""
 
     def __init__(self, model=None, vocab=None, meta: dict | None = None, engine: Engine = "model", beam: int = 1,
-                 clauses: bool = True, compiled: bool | None = None, fallback_below: float = RULES_FALLBACK_BELOW):
+                 clauses: bool = True, compiled: bool | None = None, fallback_below: float = RULES_FALLBACK_BELOW,
+                 vote_whole: bool = True):
         if engine == "model" and (model is None or vocab is None):
             raise KittiLangError("NaturalLanguageEncoder(engine='model') needs a model; use NaturalLanguageEncoder.load()")
         self.model, self.vocab, self.meta = model, vocab, meta or {}
@@ -149,13 +154,16 @@ class NaturalLanguageEncoder:
             raise KittiLangError(f"fallback_below {fallback_below}: expected a probability in [0, 1] (0: never)")
         #: answer with the rule parser's encoding where the model's probability is below this and the two differ
         self.fallback_below = fallback_below
+        #: where the model is sure and still disagrees with the rule parser, read the instruction whole too, and
+        #: answer with the rule parser's encoding if that reading agrees with it (:meth:`_second_reading`)
+        self.vote_whole = vote_whole
         self._one = None  # greedy decoder for small requests (GreedyOne), built on first use
         self._decodings = 0  # GreedyOne calls so far (for compiled=None)
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
              threads: int = 1, clauses: bool = True, compiled: bool | None = None,
-             fallback_below: float = RULES_FALLBACK_BELOW) -> "NaturalLanguageEncoder":
+             fallback_below: float = RULES_FALLBACK_BELOW, vote_whole: bool = True) -> "NaturalLanguageEncoder":
         if engine == "rules":
             return cls(engine="rules", beam=beam)
         import torch
@@ -165,7 +173,7 @@ class NaturalLanguageEncoder:
         torch.set_num_threads(threads)
         model, vocab, meta = load_checkpoint(checkpoint or default_checkpoint_dir())
         return cls(model, vocab, meta, engine="model", beam=beam, clauses=clauses, compiled=compiled,
-                   fallback_below=fallback_below)
+                   fallback_below=fallback_below, vote_whole=vote_whole)
 
     def encode(self, instruction: str) -> tuple[str, ...]:
         """One instruction -> tokens; raises :class:`NoBehaviourError` or :class:`InstructionTooLongError`."""
@@ -191,7 +199,28 @@ class NaturalLanguageEncoder:
         elif todo:
             for i, (toks, d) in zip(todo, self._decode([instructions[i] for i in todo], [split[i] for i in todo])):
                 results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens, self.fallback_below)
+            if self.vote_whole and self.clauses:
+                self._second_reading(results, todo, split)
         return [r for r in results if r is not None]
+
+    def _second_reading(self, results: list, todo: list[int], split: dict[int, list[str]]) -> None:
+        """Where the model, sure of its clause-by-clause reading, disagrees with the rule parser, the model reads the
+        instruction again as a whole; if that reading is the rule parser's, two readings of three agree and the
+        encoder answers with it (``source`` "rules")."""
+        from dataclasses import replace
+
+        ask = [i for i in todo if results[i].ok and results[i].source == "model" and results[i].disagrees]
+        if not ask:
+            return
+        clauses, self.clauses = self.clauses, False
+        try:
+            whole = self._decode([results[i].instruction for i in ask], [split[i] for i in ask])
+        finally:
+            self.clauses = clauses
+        for i, (toks, _) in zip(ask, whole):
+            r = results[i]
+            if tuple(toks) == tuple(r.rules_encoding):
+                results[i] = replace(r, encoding=r.rules_encoding, source="rules", model_encoding=r.encoding)
 
     @staticmethod
     def _check(i: int, text: str, parsed: dict, split: dict | None = None) -> EncodeResult | None:

@@ -128,7 +128,8 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
 def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dict:
     """The encoder as shipped (``model``: :class:`~kitti_lang.language.encode.NaturalLanguageEncoder`, i.e.
     with the refusal checks, clause by clause, and the rule parser's reading where the model is unsure and
-    the two differ), the model alone (``model_alone``: the same without that fallback), the model reading
+    the two differ, or where the model's whole-instruction reading agrees with it), the model alone
+    (``model_alone``: the same without either), the model reading
     each instruction whole (``model_whole``, the encoder before clauses, without the fallback) and the rule
     parser on every split of :func:`evaluation_sets`. The corpus is regenerated from the checkpoint's
     recorded config (same seed -> same splits)."""
@@ -140,14 +141,15 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
 
     torch.set_num_threads(threads)
     model_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads)
-    alone_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, fallback_below=0.0)
-    whole_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, clauses=False, fallback_below=0.0)
+    alone_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, fallback_below=0.0, vote_whole=False)
+    whole_enc = NaturalLanguageEncoder.load(checkpoint, beam=beam, threads=threads, clauses=False, fallback_below=0.0,
+                                            vote_whole=False)
     rules_enc = NaturalLanguageEncoder.load(engine="rules")
     if "config" not in model_enc.meta:
         raise ModelError(f"{checkpoint}: config.json with the training config is missing; cannot regenerate the corpus")
     cfg = NLETrainConfig(**model_enc.meta["config"])
     out: dict = {"checkpoint": portable_path(checkpoint), "beam": beam, "threads": threads, "clauses": model_enc.clauses,
-                 "fallback_below": model_enc.fallback_below, "splits": {},
+                 "fallback_below": model_enc.fallback_below, "vote_whole": model_enc.vote_whole, "splits": {},
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
     corpus = generate(cfg.corpus)

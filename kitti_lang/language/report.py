@@ -76,12 +76,13 @@ def _accuracy_table(metrics: dict) -> list[str]:
          "`disagrees_with_rules` of `kitti-lang encode --json`, recorded by the replay).", "",
          "`whole` = the same model reading each instruction as one source (the encoder before the clause split, "
          "`NaturalLanguageEncoder(clauses=False)`).", "",
-         f"`encoder` = the encoder as shipped (`kitti-lang encode`, the replay): the model, and where its "
-         f"probability of its whole encoding is below {metrics.get('fallback_below', 0):g} and the rule parser "
-         "reads the instruction otherwise, the rule parser's encoding (`encode.RULES_FALLBACK_BELOW`, chosen on the "
-         "validation splits); `by rules` = the share answered so. `model alone` = the same model without that "
-         "fallback (`fallback_below=0`); `whole` and `model alone` have no fallback. The targets apply to the "
-         "encoder.", "",
+         f"`encoder` = the encoder as shipped (`kitti-lang encode`, the replay): the model, and the rule parser's "
+         f"encoding where the two differ and either the model's probability of its whole encoding is below "
+         f"{metrics.get('fallback_below', 0):g} (`encode.RULES_FALLBACK_BELOW`, chosen on the validation splits) "
+         + ("or the model, reading the instruction whole, agrees with the rule parser (two readings of three; "
+            "`vote_whole`) " if metrics.get("vote_whole") else "")
+         + "; `by rules` = the share answered so. `model alone` = the same model with neither "
+         "(`fallback_below=0, vote_whole=False`); `whole` has neither either. The targets apply to the encoder.", "",
          "| split | what | n | encoder EM | encoder token acc | model alone EM | whole EM | rules EM | disagreement "
          "| by rules | target |",
          "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
