@@ -45,8 +45,9 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets: the
     # session-7 checkpoint, read clause by clause, with the session-8 readings and rule fallback (0.99), measured
-    # test 99.48 % (target >= 99.7 %), held-out templates 98.88 %, held-out constructions 97.40 % (>= 97 %), long
-    # plans 97.90 % (>= 97 %), hand-written v1 98.65 %, v2 93.10 % (>= 98 %); the model alone: test 99.40 %
+    # and second reading, measured test 99.48 % (target >= 99.7 %), held-out templates 98.88 %, held-out constructions
+    # 97.40 % (>= 97 %), long plans 97.80 % (>= 97 %), hand-written v1 98.65 %, v2 93.68 % (>= 98 %); the model
+    # alone: test 99.40 %
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
     assert splits["test"]["model"]["exact_match"] >= 0.994
