@@ -39,7 +39,7 @@ the validation splits only (``kitti-lang nle-eval``: ``val``, ``val_long_plans``
 
 from __future__ import annotations
 
-from kitti_lang.language.text import COUNT_WORDS, ORDINAL_WORDS, PLACE_WORDS, its_direction
+from kitti_lang.language.text import COUNT_WORDS, DISCOURSE_AFTER_RIGHT, ORDINAL_WORDS, PLACE_WORDS, its_direction
 from kitti_lang.language.tokens import DEFAULT_STRAIGHT_SIDE
 
 #: words that end a clause where they stand (dropped at a cut)
@@ -67,9 +67,6 @@ _TRAIL_WORDS = frozenset({",", "and", "then", "um", "uh", "erm", "hmm", "so", "y
 _DIRECTION_VERBS = frozenset({"take", "turn", "go", "make", "hang", "get", "grab", "bear", "veer", "head", "swing",
                               "steer", "pick", "do", "drive", "keep", "continue", "pass", "skip", "ignore", "cross",
                               "carry", "proceed", "stay", "follow"})
-#: "right, <one of these> ..." opens with a discourse word (as the rule parser reads it, rules.DISCOURSE_AFTER_RIGHT)
-_DISCOURSE_AFTER_RIGHT = frozenset({"so", "you", "ok", "okay", "well", "now", "listen", "here's", "this", "we", "i",
-                                    "let's", "route"})
 _DETERMINERS = frozenset({"the", "a", "an", "your", "this", "that", "my", "our"})
 _SIDE_WORDS = frozenset({"left", "right", "lefts", "rights"})
 #: after "right" these make it an adverb ("right away"), not a side
@@ -279,7 +276,7 @@ def clause_spans(words: list[str]) -> list[tuple[int, int]]:
     """The clauses of :func:`split_clauses` as (start, end) positions in ``words``; the words between
     two spans are the sequencing words of that cut."""
     lead = (2 if words[:2] == ["right", "so"] else 3 if words[:3] == ["right", ",", "so"]
-            else 2 if words[:2] == ["right", ","] and len(words) > 2 and words[2] in _DISCOURSE_AFTER_RIGHT else 0)
+            else 2 if words[:2] == ["right", ","] and len(words) > 2 and words[2] in DISCOURSE_AFTER_RIGHT else 0)
     if lead and len(words) > lead:  # "right, so head up the hill ...": a discourse word, not a side (as the rules read it)
         return [(s + lead, e + lead) for s, e in clause_spans(words[lead:])]
     pieces = _pieces(words)

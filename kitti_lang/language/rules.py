@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 
 from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
-from kitti_lang.language.text import (COMMON_WORDS, COUNT_WORDS, ORDINAL_WORDS, SpellFixer, corrections,
-                                     its_direction, split_words)
+from kitti_lang.language.text import (COMMON_WORDS, COUNT_WORDS, DISCOURSE_AFTER_RIGHT, ORDINAL_WORDS, SpellFixer,
+                                     corrections, its_direction, split_words)
 from kitti_lang.language.tokens import Step, steps_to_tokens
 
 ORDINAL = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)} | {"next": 1}
@@ -38,10 +38,6 @@ FILLER = {"destination", "arrive", "arrived", "building", "shop", "place", "park
           "store", "office"}
 TURN_VERBS = {"take", "turn", "make", "go", "head", "swing", "veer", "bear", "steer", "hang", "grab", "get",
               "do", "pick", "use", "hook", "exit", "enter", "into", "onto", "off"}
-#: "right, <one of these> ..." opens with a discourse word, not a turn ("right, you turn left ..."; "right, left,
-#: left" is a list)
-DISCOURSE_AFTER_RIGHT = frozenset({"so", "you", "ok", "okay", "well", "now", "listen", "here's", "this", "we", "i",
-                                   "let's", "route"})
 ADVERB_AFTER_RIGHT = {"away", "now", "there", "here", "after", "before", "behind", "ahead", "back"}
 _PRONOUN = {"i", "we", "you", "he", "she", "they", "is", "was", "what's", "nothing", "anything", "have", "has"}
 

@@ -261,6 +261,11 @@ def canonicalise(words: list[str]) -> list[str]:
     return out
 
 
+#: "right, <one of these> ..." opens with a discourse word, not a turn ("right, you turn left out of the station";
+#: "right, left, left" is a list): the rule parser and the clause reading both drop it
+DISCOURSE_AFTER_RIGHT = frozenset({"so", "you", "ok", "okay", "well", "now", "listen", "here's", "this", "we", "i",
+                                   "let's", "route"})
+
 #: what may name the turn after "it's the second ..." ("it's the second right", "the first turning on the left")
 _TURN_NOUNS = frozenset({"left", "right", "turn", "turning", "turnoff", "road", "street", "exit", "junction", "lefts",
                          "rights", "one"})
