@@ -112,6 +112,11 @@ def test_rule_parser_on_generated_splits():
     ("Turn left, then it's the fourth on the right.", "L NR NR NR R"),
     ("Go right at the light, yeah, and then, um, I think it's left twice.", "TR L L"),
     ("In 400 feet, turn right onto Maple Avenue, then turn left onto 5th Street.", "R L"),
+    # from val_long_plans' errors
+    ("then immediately once you cross the junction veer right", "NR R"),
+    ("then you left twice, then so go to the right when you reach the four way", "L L R"),
+    ("steer right and then right again then right again next after the four way take the next right", "R R R NR R"),
+    ("Then you have to after the corner, take next left", "NL L"),
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold

@@ -156,7 +156,8 @@ def _side_at(words: list[str], i: int) -> str | None:
     prev = words[i - 1] if i > 0 else ""
     nxt = words[i + 1] if i + 1 < len(words) else ""
     if w.startswith("left") and prev in _PRONOUN and (
-            prev not in ("you", "u") or nxt not in ("at", "onto", "into", "on", "", ",", ".", "then", "and")):
+            prev not in ("you", "u") or nxt not in ("at", "onto", "into", "on", "", ",", ".", "then", "and", "twice",
+                                                   "again")):
         return None
     if w.startswith("left") and nxt in ("over", "behind", "early", "my", "your", "his", "her", "our", "their", "it"):
         return None  # "we left early", "left my phone in the car"
@@ -198,7 +199,8 @@ def _clauses(words: list[str]) -> list[list[str]]:
                 set(cur) & (NEG | SKIP) and (set(cur) & (JUNCTION | SIGNAL | set(SIDES))) and \
                 cur[-1] not in set(SIDES) | NEG | {"to", "you", "the", "a"}:
             cut, keep = True, True  # "don't turn at the first lights turn right at the second one"
-        elif w == "next" and (nxt == "," or nxt in TURN_VERBS or nxt in _NEXT_VERBS) and \
+        elif w == "next" and (nxt == "," or nxt in TURN_VERBS or nxt in _NEXT_VERBS
+                              or nxt == "after" and i + 2 < len(words) and words[i + 2] in ("the", "that")) and \
                 (not cur or cur[-1] not in ("the", "at", "a", "your")):
             cut = True
         elif w == "once" and nxt in ("that's", "you've", "done"):
@@ -243,19 +245,21 @@ def _ordinal(ws: list[str]) -> int | None:
     return best
 
 
-def _after_place(ws: list[str]) -> tuple[bool, bool, int] | None:
-    """'after the (Nth) lights / junction' in a turn clause: (present, signal, count)."""
+def _after_place(ws: list[str]) -> tuple[int, bool, int] | None:
+    """'after the (Nth) lights / junction', 'once you cross the junction' in a turn clause: (where the phrase
+    begins, signal, count)."""
     for i, w in enumerate(ws):
-        if w in ("after", "past") and i + 1 < len(ws):
+        crossed = w in ("cross", "pass", "through") and i > 0 and ws[i - 1] in ("you", "you've", "we")
+        if (w in ("after", "past") or crossed) and i + 1 < len(ws):  # "... once you cross the junction, veer right"
             rest = ws[i + 1 : i + 6]
             if "one" in rest:
                 return None
             if any(x in SIGNAL for x in rest):
                 n = _ordinal(rest) or 1
-                return True, True, n
+                return i, True, n
             if any(x in JUNCTION for x in rest):
                 n = _ordinal(rest) or 1
-                return True, False, n
+                return i, False, n
     return None
 
 
@@ -410,10 +414,9 @@ class _Parser:
             n = pending["n"]
         after = _after_place(ws)
         if after is not None:
-            _, a_sig, a_n = after
+            cut, a_sig, a_n = after
             self.steps.append(Step("straight", None, a_n, a_sig))
             signal = c.sig and not a_sig
-            cut = next(i for i, w in enumerate(ws) if w in ("after", "past"))
             if n is not None and _ordinal(ws[:cut]) is None:
                 n = None  # "turn right after the second set of lights": the ordinal counts the signals passed
         skips = (n or 1) - 1
@@ -451,7 +454,14 @@ class _Parser:
         if not place and ("not" in ws or "don't" in ws):
             return  # "..., not the first one" / "don't turn"
         if place and not _is_travel(ws):
-            if set(ws) & (STRAIGHT | SKIP | MOTION | NEG):
+            after = _after_place(ws)
+            if after is not None and ws[after[0]] == "after" and not set(ws) & (STRAIGHT | MOTION | NEG):
+                # "after the corner, take the next left": the place is passed first (convention 2, "after the lights")
+                _, a_sig, a_n = after
+                self.steps.append(Step("straight", None, a_n, a_sig))
+                self.mentions = True
+                self.last_skip, self.pending = None, None
+            elif set(ws) & (STRAIGHT | SKIP | MOTION | NEG):
                 k = _skip_count(ws)
                 self.steps.append(Step("straight", None, k, sig))
                 self.mentions = True
