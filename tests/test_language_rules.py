@@ -117,6 +117,9 @@ def test_rule_parser_on_generated_splits():
     ("then you left twice, then so go to the right when you reach the four way", "L L R"),
     ("steer right and then right again then right again next after the four way take the next right", "R R R NR R"),
     ("Then you have to after the corner, take next left", "NL L"),
+    ("Now go past the next 2 junctions and head left in two hundred yards.", "NL NL L"),  # a distance, not a count
+    ("don't turn at the first set of lights bear right at the second", "TNR TR"),
+    ("grab a right at the traffic signals followed by right at the red light park on the left", "TR TR"),
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
 from kitti_lang.language.text import (COMMON_WORDS, COUNT_WORDS, DISCOURSE_AFTER_RIGHT, ORDINAL_WORDS, SpellFixer,
-                                     corrections, its_direction, split_words)
+                                     corrections, its_direction, spelled_numbers, split_words)
 from kitti_lang.language.tokens import Step, steps_to_tokens
 
 ORDINAL = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)} | {"next": 1}
@@ -65,6 +65,7 @@ def _prepare(words: list[str]) -> list[str]:
     """Typo repair, compound nouns, and leading discourse words ("right, so", "ok")."""
     if not words:
         return []
+    words = spelled_numbers(words)  # "in two hundred yards": a distance, not a count (as the model reads it)
     fix = _FIXER.fix
     fixed = []
     for w in words:
@@ -195,7 +196,7 @@ def _clauses(words: list[str]) -> list[list[str]]:
             cut, keep = True, True
         elif w in ("after", "post") and nxt in ("that", "which", "this"):
             cut, skip = True, 2
-        elif w in ("turn", "take", "veer", "steer", "head", "pick", "make", "hang", "grab", "go") and cur and \
+        elif w in ("turn", "take", "veer", "steer", "head", "pick", "make", "hang", "grab", "go", "bear", "swing") and cur and \
                 set(cur) & (NEG | SKIP) and (set(cur) & (JUNCTION | SIGNAL | set(SIDES))) and \
                 cur[-1] not in set(SIDES) | NEG | {"to", "you", "the", "a"}:
             cut, keep = True, True  # "don't turn at the first lights turn right at the second one"
@@ -205,6 +206,8 @@ def _clauses(words: list[str]) -> list[list[str]]:
             cut = True
         elif w == "once" and nxt in ("that's", "you've", "done"):
             cut = True
+        elif w == "park" and cur and nxt in ("on", "at", "in", "by", "outside", "here", "there", "near", "next"):
+            cut, keep = True, True  # "... right at the red light park on the left": the arrival is its own clause
         elif w == "from" and nxt in ("there", "here"):
             cut, skip = True, 2
         elif w in ("the", "your", "our", "my") and nxt in ("destination", "place", "building") or w in ("you'll", "it's") and nxt in _DEST_START | {"the"}:
