@@ -45,7 +45,7 @@ from typing import Literal
 
 from kitti_lang.errors import KittiLangError
 from kitti_lang.language import rules
-from kitti_lang.language.text import corrections, split_words
+from kitti_lang.language.text import corrections, question_tags, split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN
 
 Engine = Literal["model", "rules"]
@@ -226,7 +226,7 @@ class NaturalLanguageEncoder:
     def _check(i: int, text: str, parsed: dict, split: dict | None = None) -> EncodeResult | None:
         """The refusals that come before the model; fills ``parsed[i]`` with the rule parse when it gets that far
         (and ``split[i]`` with the text's :func:`~kitti_lang.language.text.split_words`)."""
-        words = corrections(split_words(text))  # "left, no wait, right": the correction (text.corrections)
+        words = corrections(question_tags(split_words(text)))  # "left, no wait, right"; "..., right?"
         if split is not None:
             split[i] = words
         if not any(w.isalpha() for w in words):

@@ -48,7 +48,7 @@ def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> 
 
 #: the thresholds of the encoder's rule fallback (:data:`~kitti_lang.language.encode.RULES_FALLBACK_BELOW`)
 #: that :func:`fallback_sweep` tries on the validation splits (0: the model alone)
-FALLBACK_GRID = (0.0, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 0.97, 0.98, 0.99, 0.995)
+FALLBACK_GRID = (0.0, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 0.97, 0.98, 0.99, 0.995, 0.999, 1.0)
 #: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (the
 #: hand-written validation set with its no-behaviour list)
 FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",),

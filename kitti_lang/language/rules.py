@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
 from kitti_lang.language.text import (COMMON_WORDS, COUNT_WORDS, DISCOURSE_AFTER_RIGHT, ORDINAL_WORDS, SpellFixer,
-                                     corrections, its_direction, spelled_numbers, split_words)
+                                     corrections, its_direction, question_tags, spelled_numbers,
+                                     split_words)
 from kitti_lang.language.tokens import Step, steps_to_tokens
 
 ORDINAL = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)} | {"next": 1}
@@ -85,8 +86,6 @@ def _prepare(words: list[str]) -> list[str]:
         out = out[2:] if out[1] == "so" else out[3:]
     elif out[:2] == ["right", ","] and len(out) > 2 and out[2] in DISCOURSE_AFTER_RIGHT:
         out = out[2:]  # "right, you turn left out of the station": a discourse word
-    if "?" in out:  # "the second left, right?", "is that right?": a question tag, not a side
-        out = [w for i, w in enumerate(out) if not (w == "right" and i + 1 < len(out) and out[i + 1] == "?")]
     if "by" in out:
         out = [("past" if w == "by" and i > 0 and out[i - 1] in ("drive", "go", "driving", "going") else w)
                for i, w in enumerate(out)]
@@ -552,4 +551,4 @@ def parse_words(words: list[str]) -> ParseResult:
 
 def parse(text: str) -> ParseResult:
     """Parse one instruction; ``tokens`` is empty when no behaviour was found."""
-    return parse_words(corrections(split_words(text)))
+    return parse_words(corrections(question_tags(split_words(text))))

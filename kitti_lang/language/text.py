@@ -298,6 +298,14 @@ _SIDES = frozenset({"left", "right", "lefts", "rights"})
 _ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
 
 
+def question_tags(words: list[str]) -> list[str]:
+    """"take the second left, right? and then ..." / "is that right?": a "right" before a question mark asks, it
+    names no side; it is left out."""
+    if "?" not in words:
+        return words
+    return [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?")]
+
+
 def corrections(words: list[str]) -> list[str]:
     """A direction the speaker corrects, replaced by the correction: "turn left at the lights. sorry, i mean right
     at the lights" -> "turn left at the lights" gone, "right at the lights" kept; "take the first left, no wait,
