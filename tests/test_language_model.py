@@ -221,7 +221,10 @@ def test_rules_answer_where_the_model_is_unsure_and_disagrees():
     assert res("x", ("L", "L"), 0.5, ("L", "R"), fallback_below=0.0).encoding == ("L", "L")  # fallback off
     refused = res("x", (), 0.5, ("R",), fallback_below=0.9)  # the model read no behaviour, unsure: the rules' R
     assert refused.encoding == ("R",) and refused.ok and refused.model_encoding is None and refused.disagrees
-    assert not res("x", (), 0.95, ("R",), fallback_below=0.9).ok  # a sure refusal stands
+    sure_refusal = res("x", (), 0.95, ("R",), fallback_below=0.9)  # the rule parser reads a plan: it answers
+    assert sure_refusal.encoding == ("R",) and sure_refusal.source == "rules"
+    assert not res("x", (), 0.95, ("R",), fallback_below=0.0).ok  # the model alone: its refusal stands
+    assert not res("x", (), 0.95, (), fallback_below=0.9).ok  # neither reads a behaviour
     too_long = res("x", ("L",) * 16, 0.5, ("L",) * 15, fallback_below=0.9)
     assert too_long.encoding == ("L",) * 15 and too_long.source == "rules"
     assert EncodeResult("x", ("L",), rules_encoding=("L",), source="rules", model_encoding=("R",)).disagrees

@@ -120,6 +120,8 @@ def test_rule_parser_on_generated_splits():
     ("Now go past the next 2 junctions and head left in two hundred yards.", "NL NL L"),  # a distance, not a count
     ("don't turn at the first set of lights bear right at the second", "TNR TR"),
     ("grab a right at the traffic signals followed by right at the red light park on the left", "TR TR"),
+    ("Oh I should have said, turn left at the lights, not right. Then the first right.", "TL R"),
+    ("its like left left right left", "L L R L"),
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold

@@ -245,7 +245,8 @@ class NaturalLanguageEncoder:
     @staticmethod
     def _model_result(text: str, toks: tuple[str, ...], prob: float, rules_toks: tuple[str, ...],
                       fallback_below: float = 0.0) -> EncodeResult:
-        if rules_toks and toks != rules_toks and prob < fallback_below:  # unsure, and the rule parser reads otherwise
+        if rules_toks and toks != rules_toks and (prob < fallback_below or not toks and fallback_below > 0):
+            # unsure, and the rule parser reads otherwise; or the model reads no behaviour where the rule parser does
             refused = not toks or len(toks) > MAX_ENCODING_LEN
             return EncodeResult(text, rules_toks, None, prob, rules_encoding=rules_toks, source="rules",
                                 model_encoding=None if refused else toks)

@@ -393,6 +393,8 @@ class _Parser:
             prev = self.steps[-1]
             self.steps[-1] = Step("straight", side, prev.skips, prev.signal)  # "go straight at the light, not right"
             return
+        if len(ws) <= 2 and ws[0] == "not" and self.steps and self.steps[-1].kind == "turn" and self.steps[-1].side != side:
+            return  # "turn left at the lights, not right": the side just named, said again
         k = _skip_count(ws)
         signal = c.sig or (self.pending is not None and self.pending["signal"])
         self.steps.append(Step("straight", side, k, signal))
@@ -427,7 +429,7 @@ class _Parser:
         if ls is not None and ls[0] in (side, None) \
                 and ls[1] == signal and n is not None and "next" not in ws:
             skips = max(n - ls[2] - 1, 0)  # ordinals after a skip count from the start
-        if len(c.sides) > 1 and n is None and all(w in SIDES or w in ("a", "turn", "take", "go", "then") for w in ws):
+        if len(c.sides) > 1 and n is None and all(w in SIDES or w in _LIST_FILLER for w in ws):
             self.steps += [Step("turn", s, 0, signal) for _, s in c.sides]  # "left right left"
         else:
             reps = _repeat_count(ws) if (n or 1) == 1 and after is None else 1
@@ -519,6 +521,8 @@ class _Parser:
         return ParseResult(toks, steps, self.mentions or bool(toks))
 
 
+#: words a list of sides may hold besides them ("left right left", "it's like left left right left")
+_LIST_FILLER = frozenset({"a", "turn", "take", "go", "then", "it's", "like", "just", "so", "um", "uh", "ok", "okay"})
 #: a clause of only these is a discourse word between directions ("..., next so, pass one signal")
 _DISCOURSE = frozenset({"next", "so", "now", "ok", "okay", "um", "uh", "erm", "hmm", "then", "well", "yeah", "alright"})
 _REPEAT_WORDS = {"twice", "times", "in", "a", "row", "please", "over", "again", "that's", "it"}
