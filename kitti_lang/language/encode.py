@@ -13,7 +13,8 @@ An instruction that names no behaviour is refused (:class:`NoBehaviourError`, or
 * it has no words at all (empty, only punctuation or numbers);
 * the rule parser (:mod:`kitti_lang.language.rules`) finds no behaviour word in it (no side, no
   "straight", no skip, no junction it passes) -- gibberish, chit-chat, "your destination is on the left";
-* the model itself answers with an empty encoding (it was trained to, on such instructions).
+* the model itself answers with an empty encoding (it was trained to, on such instructions), and the rule
+  parser reads no plan in it either (where it does, the rule parser's plan is the answer, ``source`` "rules").
 
 An instruction that is too long is refused too (:class:`InstructionTooLongError`, ``error_kind``
 "too_long"), never cut: more than :data:`MAX_INSTRUCTION_WORDS` words, or more than
