@@ -21,7 +21,7 @@ DEFAULT_TRAIN_OUT = Path("outputs/nle")
 MAX_INSTRUCTION_CHARS = 2000  # as replay --instruction (kitti_lang.replay.run.MAX_INSTRUCTION_CHARS)
 #: what --help says of encode's --fallback-below default: the value of encode.RULES_FALLBACK_BELOW (a test ties the
 #: two), written here so that the CLI's start does not import the language stage
-FALLBACK_DEFAULT = 0.99
+FALLBACK_DEFAULT = 0.995
 
 
 def encode(

@@ -55,7 +55,7 @@ Engine = Literal["model", "rules"]
 #: where the two differ. Chosen on the validation splits only, by ``kitti-lang nle-eval``'s sweep
 #: (:func:`~kitti_lang.language.evaluate.fallback_sweep`, :func:`~kitti_lang.language.evaluate.choose_fallback`: the
 #: highest mean exact match over val, val_long_plans and the hand-written v3-val; reports/nle.md shows the sweep)
-RULES_FALLBACK_BELOW = 0.99
+RULES_FALLBACK_BELOW = 0.995
 
 #: longest instruction the NLE reads, in words and punctuation marks (:func:`~kitti_lang.language.text.split_words`)
 MAX_INSTRUCTION_WORDS = 200
