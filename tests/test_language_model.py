@@ -44,18 +44,18 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert meta["config"]["seed"] == 0
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets: the
-    # session-7 checkpoint, read clause by clause, with the session-8 readings, rule fallback (0.99) and second
-    # reading, measured test 99.68 % (target >= 99.7 %), held-out templates 98.88 %, held-out constructions 97.52 %
-    # (>= 97 %), long plans 99.10 % (>= 97 %), hand-written v1 98.65 %, v2 93.68 % (>= 98 %); the model alone:
+    # session-7 checkpoint, read clause by clause, with the session-8 readings, rule fallback (0.995) and second
+    # reading, measured test 99.60 % (target >= 99.7 %), held-out templates 99.20 %, held-out constructions 99.08 %
+    # (>= 97 %), long plans 98.80 % (>= 97 %), hand-written v1 98.65 %, v2 94.83 % (>= 98 %); the model alone:
     # test 99.44 %
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
-    assert splits["test"]["model"]["exact_match"] >= 0.996
-    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.985
-    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.97
+    assert splits["test"]["model"]["exact_match"] >= 0.995
+    assert splits["heldout_templates"]["model"]["exact_match"] >= 0.99
+    assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.985
     assert splits["long_plans"]["model"]["exact_match"] >= 0.985
     assert splits["handwritten"]["model"]["exact_match"] >= 0.98
-    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.93
+    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.94
     assert splits["test"]["model_alone"]["exact_match"] >= 0.99
     # the budget is 15 minutes on 2 cores: the training process's CPU time (its wall time on an idle
     # machine); the wall time on the shared machine depends on the other jobs
