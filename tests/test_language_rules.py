@@ -122,6 +122,8 @@ def test_rule_parser_on_generated_splits():
     ("grab a right at the traffic signals followed by right at the red light park on the left", "TR TR"),
     ("Oh I should have said, turn left at the lights, not right. Then the first right.", "TL R"),
     ("its like left left right left", "L L R L"),
+    ("Turn left at the lights, and again at the next lights.", "TL TL"),  # convention 9: the turn once more
+    ("Take a right, then do it two more times.", "R R R"),
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold

@@ -446,6 +446,12 @@ class _Parser:
             prev = self.steps[-1]
             self.steps[-1] = Step("straight", prev.side, prev.skips + 1, prev.signal)  # "..., and again at the one after"
             return
+        if "again" in ws and self.steps and self.steps[-1].kind == "turn" and n in (None, 1) \
+                and not set(ws) & (STRAIGHT | SKIP | NEG):
+            prev = self.steps[-1]  # "turn left at the lights, and again at the next lights": the turn once more
+            self.steps.append(Step("turn", prev.side, 0, sig if place else prev.signal))
+            self.last_skip, self.pending = None, None
+            return
         if self.turn_after_skip(c) or self.repeats_last_turn(ws):
             return
         if not place and self.steps and set(ws) & (STRAIGHT | SKIP) and set(ws) & {"next", "more"} \
@@ -484,7 +490,7 @@ class _Parser:
         if reps < 2 or not self.steps or self.steps[-1].kind != "turn" or \
                 set(ws) - _REPEAT_WORDS - set(COUNT):
             return False
-        self.steps += [self.steps[-1]] * (reps - 1)
+        self.steps += [self.steps[-1]] * (reps if "more" in ws else reps - 1)  # "do it two more times": two again
         return True
 
     def turn_after_skip(self, c: "_Clause") -> bool:
@@ -525,7 +531,7 @@ class _Parser:
 _LIST_FILLER = frozenset({"a", "turn", "take", "go", "then", "it's", "like", "just", "so", "um", "uh", "ok", "okay"})
 #: a clause of only these is a discourse word between directions ("..., next so, pass one signal")
 _DISCOURSE = frozenset({"next", "so", "now", "ok", "okay", "um", "uh", "erm", "hmm", "then", "well", "yeah", "alright"})
-_REPEAT_WORDS = {"twice", "times", "in", "a", "row", "please", "over", "again", "that's", "it"}
+_REPEAT_WORDS = {"twice", "times", "in", "a", "row", "please", "over", "again", "that's", "it", "do", "more", "that"}
 _TAKE_AFTER_SKIP = {"take", "turn", "pick", "grab", "make", "but", "get", "do", "hang", "veer", "swing", "bear", "steer"}
 
 
