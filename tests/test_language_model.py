@@ -330,3 +330,16 @@ def test_learning_rate_decay_starts_early_only_when_the_time_budget_needs_it():
     assert not decay_start(cfg, 7, elapsed_s=400.0, epoch_s=67.0)
     assert decay_start(cfg, 8, elapsed_s=467.0, epoch_s=67.0)
     assert not decay_start(cfg, 2, elapsed_s=200.0, epoch_s=200.0)  # the first epoch's pace is not used
+
+
+def test_the_page_shows_the_fallback_sweep_and_flags_a_stale_constant():
+    from kitti_lang.language.report import _fallback
+
+    rows = [{"fallback_below": t, "correct": {"val": c, "handwritten_v4": h}, "n": {"val": 10, "handwritten_v4": 4},
+             "score": (c / 10 + h / 4) / 2} for t, c, h in ((0.0, 9, 2), (0.9, 10, 3), (0.99, 9, 4))]
+    chosen = choose_fallback(rows)
+    assert chosen == 0.99  # mean 0.95 against 0.875 at 0.9
+    text = "\n".join(_fallback({"fallback_sweep": rows, "fallback_below": chosen, "fallback_chosen": chosen}))
+    assert "| **0.99** | 9 / 10 (90.00 %) | 4 / 4 (100.00 %) | **95.00 %** |" in text and "differs" not in text
+    stale = "\n".join(_fallback({"fallback_sweep": rows, "fallback_below": 0.9, "fallback_chosen": chosen}))
+    assert "**differs**" in stale

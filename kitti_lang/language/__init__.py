@@ -4,7 +4,7 @@ Modules (torch is imported by ``model`` and the modules that use it: ``checkpoin
 ``settings``, ``train``; ``encode`` and ``evaluate`` load it lazily):
 
     tokens         the eight Table I tokens and every convention for producing them
-    text           normalisation shared by parser and model (numerals, typos, <unk>)
+    text           normalisation shared by parser and model (numerals, typos, <unk>, spoken repairs)
     constructions  repetitions, ordinals as numbers, passed-turn lists, "without turning" (some held out)
     corpus         seeded instruction generator: templates + constructions, held-out and long-plan splits
     rules          rule-based reference parser (baseline, no-behaviour check, disagreement signal)
@@ -16,9 +16,11 @@ Modules (torch is imported by ``model`` and the modules that use it: ``checkpoin
     train          training
     evaluate       metrics per split, model and rules, disagreement
     report         reports/nle.md from the metrics
-    encode         NaturalLanguageEncoder: instruction -> tokens, or a refusal (no behaviour / too long)
+    encode         NaturalLanguageEncoder: instruction -> tokens, or a refusal (no behaviour / too long); the rule
+                   fallback and the second reading
     people         a small hand-written check set, written with the generator
     handwritten    hand-written test set v2 (170+ instructions), written independently of the generator
+    handwritten_val, handwritten_v4   hand-written validation sets v3-val and v4 (settings are chosen on them)
 """
 
 from kitti_lang.language.encode import EncodeResult, InstructionTooLongError, NaturalLanguageEncoder, NoBehaviourError

@@ -1,9 +1,14 @@
 """Instruction text -> normalised word list, shared by the rule parser and the model.
 
 Steps: lower-case, split words and punctuation, canonicalise numerals ("2nd" -> "second", "3" ->
-"three", other numbers -> "<num>"), expand a few spelling variants ("dont" -> "don't"), and, when a
-vocabulary is given, map an unknown word to the closest known word within a small edit distance
-(typos such as "rigth", "secnod", "intersecton"); what stays unknown becomes ``<unk>``.
+"three", "1.2" and other numbers -> "<num>", "onto 5th street" -> a name), expand a few spelling variants
+("dont" -> "don't") and abbreviations (a lone L / R is the side, "@" is "at"), and, when a vocabulary is
+given, map an unknown word to the closest known word within a small edit distance (typos such as "rigth",
+"secnod", "intersecton"); what stays unknown becomes ``<unk>``.
+
+Also here, because the rule parser and the model read them alike: spoken repairs (:func:`corrections`,
+:func:`question_tags`), "it's the second right" as a turn (:func:`its_direction`), and spelled-out distances
+(:func:`spelled_numbers`).
 """
 
 from __future__ import annotations
