@@ -124,6 +124,7 @@ def test_rule_parser_on_generated_splits():
     ("its like left left right left", "L L R L"),
     ("Turn left at the lights, and again at the next lights.", "TL TL"),  # convention 9: the turn once more
     ("Take a right, then do it two more times.", "R R R"),
+    ("take a right at the cross street followed by a left at the post office", "R L"),  # a landmark, not an arrival
 ])
 def test_rules_read_people_phrasings(text, gold):
     assert " ".join(parse(text).tokens) == gold
@@ -159,6 +160,7 @@ def test_corrections_replace_the_corrected_direction_only():
 
 
 @pytest.mark.parametrize("text", ["The hotel is just past the bakery on the left.", "The left lane is closed, drive carefully.",
+                                  "my house is on the right", "it is the shop to your left",
                                   "Left my phone in the car, be there in a sec", "Is that right?"])
 def test_where_the_goal_is_names_no_behaviour(text):
     assert not parse(text).tokens

@@ -298,8 +298,9 @@ def _is_filler(ws: list[str], sides) -> bool:
     wset = set(ws)
     if (ws[0] in ("park", "stop", "pull") or ws[:2] == ["and", "park"]) and not wset & {"take", "turn"}:
         return True
-    if wset & FILLER and not wset & {"take", "turn", "first", "second", "third", "junction", "intersection"}:
-        return True
+    if wset & FILLER and not wset & {"take", "turn", "first", "second", "third", "junction", "intersection"} \
+            and all(i >= 2 and ws[i - 2] in ("on", "to") for i, _ in sides):
+        return True  # "my house is on the right" (not "a left at the post office": a side said as a direction)
     # "... on the right" with no verb of turning, skipping or counting
     if sides and "on" in ws and not wset & _ACTION_WORDS and _ordinal(ws) is None:
         return True
