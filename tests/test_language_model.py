@@ -354,3 +354,16 @@ def test_the_page_shows_the_fallback_sweep_and_flags_a_stale_constant():
     assert "| **0.99** | 9 / 10 (90.00 %) | 4 / 4 (100.00 %) | **95.00 %** |" in text and "differs" not in text
     stale = "\n".join(_fallback({"fallback_sweep": rows, "fallback_below": 0.9, "fallback_chosen": chosen}))
     assert "**differs**" in stale
+
+
+def test_counts_the_model_cannot_read_and_sides_said_in_passing(nle):
+    # "eighth" is not in the model's vocabulary (the generator writes up to "fifth"): the rule parser's reading
+    [r] = nle.encode_many(["then take the eighth right"])
+    assert r.encoding == ("NR",) * 7 + ("R",) and r.source == "rules"
+    # a side named where nothing is turned: the rule parser reads no junction decision, so the encoder refuses
+    [r] = nle.encode_many(["you will see the shop on your left, you cannot miss it"])
+    assert not r.ok and r.error_kind == "no_behaviour"
+    # the model alone keeps its own reading
+    alone = NaturalLanguageEncoder(nle.model, nle.vocab, nle.meta, fallback_below=0.0, vote_whole=False)
+    [m] = alone.encode_many(["then take the eighth right"])
+    assert m.source == "model"

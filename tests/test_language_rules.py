@@ -180,3 +180,42 @@ def test_typos_of_sequencing_words_stay_sequencing_words():
 ])
 def test_discourse_and_travel_after_next_add_nothing(text, gold):
     assert " ".join(parse(text).tokens) == gold
+
+
+def test_session9_word_readings():
+    from kitti_lang.language.text import split_words
+
+    assert split_words("go left at the robot") == ["go", "left", "at", "the", "traffic", "light"]  # South African English
+    assert split_words("3 rights n a left")[:4] == ["three", "rights", "and", "a"]
+    assert split_words("the right after next") == ["the", "second", "right"]
+    assert split_words("left at the junction, then right at the one after that")[-3:] == ["the", "next", "one"]
+    assert split_words("drive for ten minutes, then turn left")[:5] == ["drive", "for", "<num>", "minutes", ","]
+    assert split_words("we have three minutes left") == ["we", "have", "<num>", "minutes", "remaining"]
+    assert split_words("first right - no, first left") == ["first", "right", ",", "no", ",", "first", "left"]
+    assert split_words("left at the lights right at the junction") == [
+        "left", "at", "the", "lights", ",", "right", "at", "the", "junction"]
+    assert split_words("turn left at the lights right after the bridge")[4:6] == ["lights", "right"]  # not a turn
+
+
+def test_doubts_corrections_and_confirmations():
+    from kitti_lang.language.text import corrections, question_tags, split_words
+
+    def fix(t):
+        return " ".join(corrections(question_tags(split_words(t))))
+
+    assert fix("take the second, no, the third right") == "the third right"
+    assert fix("take the second right, no, not the first one") == "take the second right , no , not the first one"
+    assert fix("right at the lights. or is it left? no, right") == "right at the lights"
+    assert fix("take the fourth right. fourth right, yes.") == "take the fourth right ."
+    assert fix("the second left. yeah, the second left") == "the second left ."
+    assert fix("turn left, yes, then left again") == "turn left , yes , then left again"  # a repetition in words
+    assert fix("take the second left. yes, then the first right") == "take the second left . yes , then the first right"
+
+
+@pytest.mark.parametrize("text,gold", [
+    ("Take the seventh right.", "NR NR NR NR NR NR R"),  # beyond the generator's "fifth": the rule parser reads it
+    ("we are the second house on the left", ""),
+    ("turn right at the lights and we're the first house on the left, thanks", "TR"),
+])
+def test_rules_read_counts_beyond_the_generator_and_arrivals_of_the_speaker(text, gold):
+    assert " ".join(parse(text).tokens) == gold

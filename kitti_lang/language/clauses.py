@@ -212,7 +212,8 @@ _ARRIVAL_STARTS: tuple[tuple[str, ...], ...] = (
     ("pull", "over"), ("stop", "on"), ("stop", "at", "the", "building"), ("stop", "there"), ("stop", "by"),
     ("stop", "outside"), ("stop", "near"), ("stop", "next"), ("stop", "in", "front"), ("drop", "me"), ("let", "me", "out"),
     ("and", "park"), ("you're", "there"),
-    ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"))
+    ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"),
+    ("we're", "the"), ("we", "are", "the"), ("i'm", "the"), ("i", "am", "the"))  # "we're the third house on the right"
 
 
 _ARRIVAL_BY_FIRST: dict[str, tuple[tuple[str, ...], ...]] = {
@@ -230,7 +231,8 @@ def arrival(piece: list[str]) -> bool:
 #: your right", "carry on straight park on the left")
 _ARRIVAL_WITHIN: tuple[tuple[str, ...], ...] = (
     ("the", "destination"), ("your", "destination"), ("our", "destination"), ("the", "place", "is"), ("it's", "the"),
-    ("it's", "on"), ("you'll", "see", "it"), ("you'll", "find", "it"), ("you", "will", "find", "it"), ("park", "on"))
+    ("it's", "on"), ("you'll", "see", "it"), ("you'll", "find", "it"), ("you", "will", "find", "it"), ("park", "on"),
+    ("we're", "the"), ("we", "are", "the"))
 
 
 _ARRIVAL_WITHIN_FIRST = frozenset(a[0] for a in _ARRIVAL_WITHIN)

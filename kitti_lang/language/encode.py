@@ -14,7 +14,10 @@ An instruction that names no behaviour is refused (:class:`NoBehaviourError`, or
 * the rule parser (:mod:`kitti_lang.language.rules`) finds no behaviour word in it (no side, no
   "straight", no skip, no junction it passes) -- gibberish, chit-chat, "your destination is on the left";
 * the model itself answers with an empty encoding (it was trained to, on such instructions), and the rule
-  parser reads no plan in it either (where it does, the rule parser's plan is the answer, ``source`` "rules").
+  parser reads no plan in it either (where it does, the rule parser's plan is the answer, ``source`` "rules");
+* the rule parser reads no junction decision in it, only a side or a place named in passing ("you'll see the
+  hotel on your left"), whatever the model reads (with the fallback on; on the validation splits every
+  instruction the rule parser reads so names no behaviour).
 
 An instruction that is too long is refused too (:class:`InstructionTooLongError`, ``error_kind``
 "too_long"), never cut: more than :data:`MAX_INSTRUCTION_WORDS` words, or more than
@@ -31,8 +34,9 @@ Where the two differ and the model is unsure of its own reading (its probability
 model is reliable on phrasings like its training data and unsure, and more often wrong, on others, where the
 rule parser's hand-written grammar carries on. Where the model is sure of its clause-by-clause reading and still
 disagrees, it reads the instruction once more as a whole; if that reading is the rule parser's, two readings of
-three agree and the encoder answers with it (``vote_whole``). ``fallback_below=0, vote_whole=False`` is the bare
-model.
+three agree and the encoder answers with it (``vote_whole``). Where the instruction holds an ordinal or a count
+that the model's vocabulary lacks ("the sixth left": the generator writes up to "fifth"), the rule parser's
+encoding is the answer wherever the two differ. ``fallback_below=0, vote_whole=False`` is the bare model.
 
 ``engine="rules"`` uses the rule parser instead of the model (a reference, not the paper's method).
 """
@@ -160,6 +164,7 @@ class NaturalLanguageEncoder:
         self.vote_whole = vote_whole
         self._one = None  # greedy decoder for small requests (GreedyOne), built on first use
         self._decodings = 0  # GreedyOne calls so far (for compiled=None)
+        self._known: set[str] | None = None  # the ordinals and counts the model's vocabulary holds (_blind)
 
     @classmethod
     def load(cls, checkpoint: str | Path | None = None, engine: Engine = "model", beam: int = 1,
@@ -199,7 +204,10 @@ class NaturalLanguageEncoder:
                                           rules_encoding=toks, error_kind=None if toks else "no_behaviour")
         elif todo:
             for i, (toks, d) in zip(todo, self._decode([instructions[i] for i in todo], [split[i] for i in todo])):
-                results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens, self.fallback_below)
+                below = self.fallback_below
+                if below > 0 and self._blind(split[i]):
+                    below = float("inf")  # a count the model cannot read: the rule parser's reading, where it differs
+                results[i] = self._model_result(instructions[i], toks, d.prob, parsed[i].tokens, below)
             if self.vote_whole and self.clauses:
                 self._second_reading(results, todo, split)
         return [r for r in results if r is not None]
@@ -222,6 +230,14 @@ class NaturalLanguageEncoder:
             r = results[i]
             if tuple(toks) == tuple(r.rules_encoding):
                 results[i] = replace(r, encoding=r.rules_encoding, source="rules", model_encoding=r.encoding)
+
+    def _blind(self, words: list[str]) -> bool:
+        """True when the instruction holds an ordinal or a count that the model's vocabulary lacks ("the sixth
+        left": the generator writes at most "fifth"), which the model reads as an unknown word and the rule parser
+        reads as the number it is."""
+        if self._known is None:
+            self._known = {w for w in rules.ORDINAL | rules.COUNT if self.vocab.words_of_split([w]) == [w]}
+        return any(w in rules.ORDINAL or w in rules.COUNT for w in words if w not in self._known)
 
     @staticmethod
     def _check(i: int, text: str, parsed: dict, split: dict | None = None) -> EncodeResult | None:
@@ -254,6 +270,10 @@ class NaturalLanguageEncoder:
         if not toks:
             return EncodeResult(text, None, "the model found no behaviour", rules_encoding=rules_toks,
                                 error_kind="no_behaviour")
+        if not rules_toks and fallback_below > 0:  # a side named in passing ("you'll see it on your left")
+            return EncodeResult(text, None, "it names no junction decision (rule parser), only a side or a place",
+                                toks and prob, rules_encoding=rules_toks, error_kind="no_behaviour",
+                                model_encoding=tuple(toks))
         if len(toks) > MAX_ENCODING_LEN:
             return EncodeResult(text, None, f"the model reads more than {MAX_ENCODING_LEN} junction decisions in it",
                                 rules_encoding=rules_toks, error_kind="too_long")

@@ -33,7 +33,9 @@ _VARIANTS = {
     "straigt": "straight", "strait": "straight", "stright": "straight", "streight": "straight",
     "centre": "center", "metres": "meters", "metre": "meter", "signalised": "signalized",
     "crossroads": "crossroads", "trafficlight": "traffic light", "trafficlights": "traffic lights",
-    "stoplights": "stoplights", "2x": "twice", "rite": "right",
+    "stoplights": "stoplights", "2x": "twice", "rite": "right", "n": "and",
+    # South African English: a traffic light is a "robot"
+    "robot": "traffic light", "robots": "traffic lights",
 }
 
 
@@ -85,7 +87,7 @@ def split_words(text: str) -> list[str]:
     ("left" / "right") and "@" is "at"."""
     if "l" in text or "r" in text or "L" in text or "R" in text:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
-    text = text.replace("@", " at ").lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    text = _DASH_RE.sub(" , ", text.replace("@", " at ")).lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out: list[str] = []
     rewrite = _REWRITE.get
     for w in _WORD_RE.findall(text):
@@ -101,6 +103,68 @@ def split_words(text: str) -> list[str]:
             out[i] = NUM  # "onto 5th street": a name
     if "away" in out:
         out = _straight_away(out)
+    if "after" in out:
+        out = _after_next(out)
+    if _TIME_UNITS.intersection(out):
+        out = _durations(out)
+    return _run_on(out)
+
+
+#: where a turn at a place ends and a side begins the next one, unpunctuated ("right at the lights left at the
+#: lights"): the place, then a side followed by one of _RUN_ON_NEXT (or nothing)
+_RUN_ON_PLACES = frozenset({"lights", "light", "signal", "signals", "stoplight", "junction", "intersection",
+                            "crossroads", "crossroad", "corner"})
+_RUN_ON_NEXT = frozenset({"at", "then", "and", ",", ".", "onto", "into"})
+
+
+def _run_on(words: list[str]) -> list[str]:
+    """A comma between a turn at a place and the next turn where speech recognition left it out ("right at the
+    lights left at the lights" = "right at the lights, left at the lights")."""
+    out: list[str] = []
+    for i, w in enumerate(words):
+        if (w in ("left", "right") and out and out[-1] in _RUN_ON_PLACES and "at" in out[-4:]
+                and (i + 1 == len(words) or words[i + 1] in _RUN_ON_NEXT)):
+            out.append(",")
+        out.append(w)
+    return out
+
+
+#: a dash between words is a pause, as a comma ("the first right - wait, no, the first left")
+_DASH_RE = re.compile(r"\s[-\u2013\u2014]+\s|\s?[\u2013\u2014]\s?")
+#: what "after next" may follow: "the left after next" is the second left
+_AFTER_NEXT_OF = frozenset({"left", "right", "one", "turn", "turning", "junction", "light", "lights", "signal"})
+
+
+def _after_next(words: list[str]) -> list[str]:
+    """"the left after next" is "the second left"; "the one after (that)" is "the next one" (the one after the
+    junction just named: "right at the next junction, then left at the one after" = R L)."""
+    out = list(words)
+    i = 1
+    while i < len(out) - 1:
+        if out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
+            out[i - 1 : i + 2] = ["second", out[i - 1]]
+        elif out[i] == "after" and out[i - 1] == "one" and i > 1 and out[i - 2] == "the":
+            end = i + 2 if out[i + 1] in ("that", "this", "it") else i + 1
+            out[i - 1 : end] = ["next", "one"]
+        i += 1
+    if out[-2:] == ["one", "after"] and len(out) > 2 and out[-3] == "the":  # "... left at the one after"
+        out[-2:] = ["next", "one"]
+    return out
+
+
+#: units of time: "drive for five minutes" travels, it counts no junction; "two minutes left" is time remaining
+_TIME_UNITS = frozenset({"minute", "minutes", "min", "mins", "hour", "hours", "hr", "hrs", "secs", "seconds"})
+
+
+def _durations(words: list[str]) -> list[str]:
+    out = list(words)
+    for i, w in enumerate(out):
+        if w not in _TIME_UNITS or i == 0:
+            continue
+        if out[i - 1] in COUNT_WORDS or out[i - 1] == NUM:
+            out[i - 1] = NUM
+        if i + 1 < len(out) and out[i + 1] == "left":
+            out[i + 1] = "remaining"
     return out
 
 
@@ -296,7 +360,7 @@ def its_direction(words: list[str]) -> int:
 #: what a speaker says before correcting the direction just given ("left, no wait, right"), longest first
 _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
     ("sorry", ",", "i", "mean"), ("sorry", "i", "mean"), ("no", ",", "sorry"), ("no", "sorry"), ("no", ",", "wait"),
-    ("no", "wait"), ("or", "rather"),
+    ("no", "wait"), ("wait", ",", "no"), ("wait", "no"), ("or", "rather"), ("no", ","),
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
 _CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
 _SIDES = frozenset({"left", "right", "lefts", "rights"})
@@ -305,10 +369,22 @@ _ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
 
 def question_tags(words: list[str]) -> list[str]:
     """"take the second left, right? and then ..." / "is that right?": a "right" before a question mark asks, it
-    names no side; it is left out."""
+    names no side; it is left out, and so is the "right" of "right you are" (yes). So is a doubt the speaker raises and answers ("left at the lights. or is it
+    right? no, left"): a question that opens with "or" after the end of a clause."""
+    if words[:3] == ["right", "you", "are"]:  # "right you are, mate": yes
+        words = words[1:]
     if "?" not in words:
         return words
-    return [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?")]
+    out = [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?")]
+    i = 1
+    while i < len(out):
+        if out[i] == "or" and out[i - 1] in (".", ",", ";", "!", "?") and "?" in out[i:]:
+            q = out.index("?", i)
+            if q - i <= 5:  # "or is it right?", "or the third?"
+                del out[i : q + 1]
+                continue
+        i += 1
+    return out
 
 
 def corrections(words: list[str]) -> list[str]:
@@ -318,8 +394,8 @@ def corrections(words: list[str]) -> list[str]:
     at the third light" (a correction that names no side replaces the ordinal). The marks are
     :data:`_CORRECTION_MARKS` after the end of a clause that names a side or an ordinal; other words are not
     changed."""
-    if not any(w in ("sorry", "wait", "rather") for w in words):
-        return words
+    if not any(w in ("sorry", "wait", "rather", "no") for w in words):
+        return confirmations(words)
     out = list(words)
     m = 1
     while m < len(out):
@@ -344,6 +420,9 @@ def corrections(words: list[str]) -> list[str]:
         while re_ < len(out) and out[re_] not in _CLAUSE_ENDS:
             re_ += 1
         before, repl = out[ps:pe], out[rs:re_]
+        if mark == ("no", ",") and set(repl) & {"not", "don't", "never"}:  # "the second right, no, not the first"
+            m += 1
+            continue
         if not repl or not set(before) & (_SIDES | _ORDINALS):
             m += 1
             continue
@@ -364,6 +443,58 @@ def corrections(words: list[str]) -> list[str]:
             m = ps + len(fixed)
         else:
             m += 1
+    return confirmations(out)
+
+
+_CONFIRM = frozenset({"yes", "yeah", "yep", "yup", "definitely", "exactly", "correct", "sure"})
+_CONFIRM_FILLER = _CONFIRM | {"no", "or", "oh", "ok", "okay", "so", "um", "uh", "the", "a", "i", "think", "it's", "one",
+                              "take", "turn"}
+_UNIT_ENDS = frozenset({".", ",", ";", "!", "?", ":"})
+
+
+def _direction(units: list[list[str]]) -> tuple[str | None, str | None]:
+    """The last ordinal and the last side named in these units."""
+    ws = [w for u in units for w in u]
+    side = next((w for w in reversed(ws) if w in ("left", "right")), None)
+    ordinal = next((w for w in reversed(ws) if w in _ORDINALS), None)
+    return ordinal, side
+
+
+def confirmations(words: list[str]) -> list[str]:
+    """A direction the speaker repeats to confirm it ("take the third left. third left, yeah."; "it might be the
+    third right. yes, the third right"; "no, left, definitely left") is said once: a piece between punctuation
+    marks that holds a confirming word (yes, yeah, definitely, ...), or is followed by a piece of such words only,
+    and otherwise names just the ordinal and side named last before it, is left out. Repetition in words
+    ("left again", "twice", "then left") is not a confirmation and is kept."""
+    if not _CONFIRM.intersection(words):
+        return words
+    units: list[list[str]] = [[]]
+    for w in words:
+        units[-1].append(w)
+        if w in _UNIT_ENDS:
+            units.append([])
+    keep = [True] * len(units)
+    for i, u in enumerate(units):
+        body = [w for w in u if w not in _UNIT_ENDS]
+        if not body or i == 0:
+            continue
+        nxt = [w for w in units[i + 1] if w not in _UNIT_ENDS] if i + 1 < len(units) else []
+        prev = [w for w in units[i - 1] if w not in _UNIT_ENDS]
+        confirmed = bool(_CONFIRM.intersection(body)) or any(
+            p and set(p) <= _CONFIRM_FILLER and bool(_CONFIRM.intersection(p)) for p in (nxt, prev))
+        content = [w for w in body if w not in _CONFIRM_FILLER]
+        if not confirmed or not content or not set(content) <= _ORDINALS | {"left", "right"}:
+            continue
+        before = [units[j] for j in range(i) if keep[j]]
+        if "left" not in content and "right" not in content or _direction([content]) != _direction(before):
+            continue
+        keep[i] = False
+        for j, p in ((i + 1, nxt), (i - 1, prev)):  # and the "yes" / "yeah" that said so
+            if p and set(p) <= _CONFIRM_FILLER and _CONFIRM.intersection(p):
+                keep[j] = False
+    if all(keep):
+        return words
+    out = [w for u, k in zip(units, keep) if k for w in u]
     return out
 
 
