@@ -219,3 +219,25 @@ def test_doubts_corrections_and_confirmations():
 ])
 def test_rules_read_counts_beyond_the_generator_and_arrivals_of_the_speaker(text, gold):
     assert " ".join(parse(text).tokens) == gold
+
+
+def test_spelling_repair_prefers_the_first_letter_the_parsers_words_and_the_phrase():
+    from kitti_lang.language.text import SpellFixer
+
+    fixer = SpellFixer({"arrive": 100, "drive": 50, "first": 100, "fast": 50, "then": 100, "ten": 100, "right": 300,
+                        "light": 100, "eight": 100})
+    assert fixer.fix("drrive") == "drive"  # typos seldom hit the first letter
+    assert fixer.fix("frst") == "first"  # the more frequent of two as close
+    assert fixer.fix("hten") == "then"  # of two as frequent, the one of the same length
+    assert fixer.fix("ight") == "right" and fixer.fix("ight", before="traffic") == "light"
+
+
+@pytest.mark.parametrize("text,gold", [
+    ("drrive through two junctions without turning", "NL NL"),
+    ("turn right at the lights, after which you left two times", "TR L L"),
+    ("we need to swing left when you see the post office", "L"),
+    ("turn right at the lights, then go into second street to your right", "TR NR R"),
+    ("take a right at the traffic ight", "TR"),
+])
+def test_rules_read_typos_and_sides_after_you(text, gold):
+    assert " ".join(parse(text).tokens) == gold

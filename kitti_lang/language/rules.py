@@ -47,7 +47,9 @@ _LEXICON = (set(ORDINAL) | set(COUNT) | set(SIDES) | JUNCTION | SIGNAL | SKIP | 
                "another", "ignore", "ahead", "continue", "follow", "traffic", "road", "end", "turns", "turning",
                "without", "don't", "available", "opportunity", "chance", "hand", "junction", "intersection",
                "which"})
-_FIXER = SpellFixer({w: 100 for w in _LEXICON}, known=COMMON_WORDS | lexicon_words())
+#: typos are repaired towards the parser's own words first, then towards frequent English words ("drrive" is
+#: "drive", which the parser does not need, not "arrive", which it does)
+_FIXER = SpellFixer({w: 50 for w in COMMON_WORDS} | {w: 100 for w in _LEXICON}, known=COMMON_WORDS | lexicon_words())
 _MERGE = {("four", "way"): "fourway", ("cross", "street"): "crossstreet", ("cross", "streets"): "crossstreets",
           ("stop", "light"): "stoplight", ("stop", "lights"): "stoplights", ("four", "ways"): "fourways"}
 _MERGE_FIRST = {a for a, _ in _MERGE}
@@ -68,9 +70,9 @@ def _prepare(words: list[str]) -> list[str]:
         return []
     words = spelled_numbers(words)  # "in two hundred yards": a distance, not a count (as the model reads it)
     fix = _FIXER.fix
-    fixed = []
+    fixed: list[str] = []
     for w in words:
-        f = fix(w)
+        f = fix(w, fixed[-1] if fixed else None)
         fixed.append(f if f is not None else w)
     out: list[str] = []
     i, n = 0, len(fixed)
@@ -157,7 +159,7 @@ def _side_at(words: list[str], i: int) -> str | None:
     nxt = words[i + 1] if i + 1 < len(words) else ""
     if w.startswith("left") and prev in _PRONOUN and (
             prev not in ("you", "u") or nxt not in ("at", "onto", "into", "on", "", ",", ".", "then", "and", "twice",
-                                                   "again")):
+                                                   "again", "turn") and not (nxt in COUNT and words[i + 2 : i + 3] == ["times"])):
         return None
     if w.startswith("left") and nxt in ("over", "behind", "early", "my", "your", "his", "her", "our", "their", "it"):
         return None  # "we left early", "left my phone in the car"
@@ -301,7 +303,7 @@ def _is_filler(ws: list[str], sides) -> bool:
     if (ws[0] in ("park", "stop", "pull") or ws[:2] == ["and", "park"]) and not wset & {"take", "turn"}:
         return True
     if wset & FILLER and not wset & {"take", "turn", "first", "second", "third", "junction", "intersection"} \
-            and all(i >= 2 and ws[i - 2] in ("on", "to") for i, _ in sides):
+            and all(i >= 2 and ws[i - 2] in ("on", "to") and ws[i - 1] in ("the", "your", "my", "our") for i, _ in sides):
         return True  # "my house is on the right" (not "a left at the post office": a side said as a direction)
     # "... on the right" with no verb of turning, skipping or counting
     if sides and "on" in ws and not wset & _ACTION_WORDS and _ordinal(ws) is None:

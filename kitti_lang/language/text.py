@@ -99,8 +99,9 @@ def split_words(text: str) -> list[str]:
         else:
             out.append(w)
     for i in range(1, len(out) - 1):
-        if out[i] in _ORDINAL_SET and out[i - 1] in _NAME_BEFORE and out[i + 1] in _STREET_NOUNS:
-            out[i] = NUM  # "onto 5th street": a name
+        if out[i] in _ORDINAL_SET and out[i - 1] in _NAME_BEFORE and out[i + 1] in _STREET_NOUNS and not (
+                {"left", "right"} & set(out[i + 2 : i + 5])):
+            out[i] = NUM  # "onto 5th street": a name (not "into second street to your right": the second one)
     if "away" in out:
         out = _straight_away(out)
     if "after" in out:
@@ -200,6 +201,11 @@ def _damerau_at_most(a: str, b: str, k: int) -> bool:
     return prev[m] <= k
 
 
+#: the words a typo after these stands for first (see :meth:`SpellFixer.fix`)
+_IN_PHRASE: dict[str, tuple[str, ...]] = {"traffic": ("light", "lights", "signal", "signals"),
+                                          "stop": ("light", "lights"), "red": ("light", "lights")}
+
+
 class SpellFixer:
     """Maps unknown words to the most frequent known word within edit distance 1 (2 for long words).
 
@@ -214,24 +220,30 @@ class SpellFixer:
             self._by_len.setdefault(len(w), []).append((w, c))
         self._cache: dict[str, str | None] = {}
 
-    def fix(self, word: str) -> str | None:
+    def fix(self, word: str, before: str | None = None) -> str | None:
+        """The known word ``word`` stands for (itself if known), or None; ``before``, the word before it, settles
+        a typo that is as close to several words where the phrase tells ("traffic ight" is "traffic light", not
+        "traffic right" or "traffic eight")."""
         if word in self.known:
             return word
+        if before in _IN_PHRASE and word.isalpha() and len(word) >= 3:
+            hit = next((w for w in _IN_PHRASE[before] if _damerau_at_most(word, w, 1)), None)
+            if hit is not None:
+                return hit
         if word in self._cache:
             return self._cache[word]
         best = None
         if word.isalpha() and len(word) >= 4:
             k = 2 if len(word) >= 8 else 1
             for d in range(1, k + 1):
-                # a word of the same length first (a swap or a wrong letter: "hten" -> "then", not "ten")
-                for L in sorted(range(len(word) - d, len(word) + d + 1), key=lambda n: (n != len(word), n)):
-                    for w, _ in self._by_len.get(L, ()):
-                        if _damerau_at_most(word, w, d):
-                            best = w
-                            break
-                    if best:
-                        break
-                if best:
+                # of the closest words: one with the same first letter (typos seldom hit it: "drrive" is "drive", not
+                # "arrive"), then the most frequent (for the rule parser: its own words before other English words,
+                # "frst" is "first", not "fast"), then one of the same length (a swap or a wrong letter: "hten" ->
+                # "then", not "ten")
+                hits = [(w[0] != word[0], -c, L != len(word), w) for L in range(len(word) - d, len(word) + d + 1)
+                        for w, c in self._by_len.get(L, ()) if _damerau_at_most(word, w, d)]
+                if hits:
+                    best = min(hits)[3]
                     break
         self._cache[word] = best
         return best
@@ -275,9 +287,9 @@ def normalise_split(split: list[str], fixer: SpellFixer | None = None) -> list[s
     if fixer is None:
         return words
     fix = fixer.fix
-    out = []
+    out: list[str] = []
     for w in words:
-        f = fix(w) if w != NUM else w
+        f = fix(w, out[-1] if out else None) if w != NUM else w
         out.append(f if f is not None else UNK)
     return out
 
