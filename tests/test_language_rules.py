@@ -241,3 +241,12 @@ def test_spelling_repair_prefers_the_first_letter_the_parsers_words_and_the_phra
 ])
 def test_rules_read_typos_and_sides_after_you(text, gold):
     assert " ".join(parse(text).tokens) == gold
+
+
+@pytest.mark.parametrize("text,gold", [
+    ("steer left drive past two lefts", "L NL NL"),
+    ("turn right at the red light carry straight on", "TR"),
+    ("take the first left turn at the junction", "L"),  # "left turn": a noun, no new direction
+])
+def test_rules_cut_unpunctuated_directions(text, gold):
+    assert " ".join(parse(text).tokens) == gold

@@ -178,6 +178,11 @@ def _side_at(words: list[str], i: int) -> str | None:
 #: "next" before one of these (or a turning verb) starts a direction: "and next follow this road"
 _NEXT_VERBS = frozenset({"drive", "keep", "continue", "follow", "carry", "proceed", "pass", "cross", "skip", "ignore",
                          "stay", "move", "miss", "avoid"})
+#: a verb that starts a new direction where the clause before it is whole (a verb and a side) and ends with a side
+#: or one of _RUN_ON_END, unpunctuated
+_RUN_ON_VERBS = frozenset({"turn", "take", "veer", "steer", "head", "make", "hang", "grab", "go", "bear", "swing",
+                           "drive", "pass", "cross", "ignore", "skip", "keep", "continue", "follow", "carry"})
+_RUN_ON_END = frozenset(JUNCTION | SIGNAL | {"ahead", "there", "here", "lefts", "rights", "corner", "road", "street"})
 _CUT_ALWAYS = frozenset({",", ".", ";", "!", "?", ":", "&", "and", "then", "afterwards", "finally", "lastly", "later"})
 
 
@@ -201,6 +206,9 @@ def _clauses(words: list[str]) -> list[list[str]]:
                 set(cur) & (NEG | SKIP) and (set(cur) & (JUNCTION | SIGNAL | set(SIDES))) and \
                 cur[-1] not in set(SIDES) | NEG | {"to", "you", "the", "a"}:
             cut, keep = True, True  # "don't turn at the first lights turn right at the second one"
+        elif w in _RUN_ON_VERBS and len(cur) >= 2 and (cur[-1] in _RUN_ON_END or w != "turn" and cur[-1] in SIDES) \
+                and set(cur) & set(SIDES) and set(cur) & _RUN_ON_VERBS and not (w == "turn" and cur[-1] in SIDES):
+            cut, keep = True, True  # unpunctuated: "steer left drive past three lefts", "right at the light carry on"
         elif w == "next" and (nxt == "," or nxt in TURN_VERBS or nxt in _NEXT_VERBS
                               or nxt == "after" and i + 2 < len(words) and words[i + 2] in ("the", "that")) and \
                 (not cur or cur[-1] not in ("the", "at", "a", "your")):
