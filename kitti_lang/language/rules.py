@@ -46,7 +46,7 @@ _LEXICON = (set(ORDINAL) | set(COUNT) | set(SIDES) | JUNCTION | SIGNAL | SKIP | 
             | {"then", "followed", "after", "afterwards", "finally", "lastly", "until", "till", "number", "again",
                "another", "ignore", "ahead", "continue", "follow", "traffic", "road", "end", "turns", "turning",
                "without", "don't", "available", "opportunity", "chance", "hand", "junction", "intersection",
-               "which"})
+               "which", "count", "last"})
 #: typos are repaired towards the parser's own words first, then towards frequent English words ("drrive" is
 #: "drive", which the parser does not need, not "arrive", which it does)
 _FIXER = SpellFixer({w: 50 for w in COMMON_WORDS} | {w: 100 for w in _LEXICON}, known=COMMON_WORDS | lexicon_words())
@@ -182,7 +182,8 @@ _NEXT_VERBS = frozenset({"drive", "keep", "continue", "follow", "carry", "procee
 #: or one of _RUN_ON_END, unpunctuated
 _RUN_ON_VERBS = frozenset({"turn", "take", "veer", "steer", "head", "make", "hang", "grab", "go", "bear", "swing",
                            "drive", "pass", "cross", "ignore", "skip", "keep", "continue", "follow", "carry"})
-_RUN_ON_END = frozenset(JUNCTION | SIGNAL | {"ahead", "there", "here", "lefts", "rights", "corner", "road", "street"})
+_RUN_ON_END = frozenset(JUNCTION | SIGNAL | {"ahead", "there", "here", "lefts", "rights", "corner", "road", "street",
+                                             "opportunity", "chance", "one"})
 _CUT_ALWAYS = frozenset({",", ".", ";", "!", "?", ":", "&", "and", "then", "afterwards", "finally", "lastly", "later"})
 
 

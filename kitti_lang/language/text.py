@@ -144,6 +144,9 @@ def _after_next(words: list[str]) -> list[str]:
     while i < len(out) - 1:
         if out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
             out[i - 1 : i + 2] = ["second", out[i - 1]]
+        elif out[i] == "after" and out[i - 1] == "one" and i > 1 and out[i - 2] == "the" and out[i + 1] == "which":
+            out[i - 1 : i] = ["next", "one"]  # "right at the one after which ...": the next one, then on
+            i += 1
         elif out[i] == "after" and out[i - 1] == "one" and i > 1 and out[i - 2] == "the":
             end = i + 2 if out[i + 1] in ("that", "this", "it") else i + 1
             out[i - 1 : end] = ["next", "one"]
