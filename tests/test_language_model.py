@@ -367,3 +367,21 @@ def test_counts_the_model_cannot_read_and_sides_said_in_passing(nle):
     alone = NaturalLanguageEncoder(nle.model, nle.vocab, nle.meta, fallback_below=0.0, vote_whole=False)
     [m] = alone.encode_many(["then take the eighth right"])
     assert m.source == "model"
+
+
+def test_the_regenerated_corpus_is_the_one_the_checkpoint_was_trained_on(corpus):
+    # the generator's text handling is frozen (language/corpus_text.py): the encoder's reading may change, the
+    # corpus may not, or the regenerated val and test splits would hold training texts (they did, between sessions
+    # 8 and 9, before the freeze)
+    from kitti_lang.language.evaluate import check_corpus
+
+    meta = json.loads((default_checkpoint_dir() / "config.json").read_text())
+    assert corpus.fingerprint() == meta["corpus_fingerprint"]
+    check_corpus(corpus, meta, "shipped")
+    with pytest.raises(ModelError, match="not the one it was trained on"):
+        check_corpus(corpus, {"corpus_fingerprint": "0" * 64}, "shipped")
+    from kitti_lang.language.corpus import _key
+
+    train = {_key(e.text) for e in corpus["train"]}  # (the no-behaviour texts are drawn apart, not against these)
+    for split in ("val", "test", "heldout", "heldout_constructions", "long"):
+        assert not {_key(e.text) for e in corpus[split]} & train, split

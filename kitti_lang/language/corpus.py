@@ -36,7 +36,7 @@ from kitti_lang.language.constructions import (
     pass_list,
     pass_list_junc,
 )
-from kitti_lang.language.text import split_words
+from kitti_lang.language.corpus_text import split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN, Step, steps_to_tokens
 
 SIDE_WORD = {"L": "left", "R": "right"}
@@ -342,6 +342,19 @@ class Corpus:
     def __getitem__(self, name: str) -> list[Example]:
         return self.splits[name]
 
+    def fingerprint(self) -> str:
+        """sha256 of every split's texts and gold tokens, in order: training records it in the checkpoint's
+        config.json, and the evaluation checks that the corpus it regenerates from the config is that one
+        (``corpus_text`` keeps the generator's text handling frozen so that it stays so)."""
+        import hashlib
+
+        h = hashlib.sha256()
+        for name in sorted(self.splits):
+            h.update(f"\x00{name}\x00".encode())
+            for e in self.splits[name]:
+                h.update(f"{e.text}\x01{' '.join(e.tokens)}\x02".encode())
+        return h.hexdigest()
+
 
 # --------------------------------------------------------------------------------------------------
 
@@ -571,7 +584,7 @@ _LEX_FIXER = None
 def _recoverable(typo: str, word: str) -> bool:
     global _LEX_FIXER
     if _LEX_FIXER is None:
-        from kitti_lang.language.text import COMMON_WORDS, SpellFixer
+        from kitti_lang.language.corpus_text import COMMON_WORDS, SpellFixer
 
         _LEX_FIXER = SpellFixer({w: 10 for w in lexicon_words() if w.isalpha()}, known=COMMON_WORDS)
     t = typo.lower()

@@ -157,6 +157,7 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
                  "corpus_seed": cfg.corpus.seed, "git_commit": git_commit()}
     timing = 0.0
     corpus = generate(cfg.corpus)
+    check_corpus(corpus, model_enc.meta, checkpoint)
     sets = evaluation_sets(corpus)
     out["fallback_sweep"] = fallback_sweep(model_enc, sets)
     out["fallback_chosen"] = choose_fallback(out["fallback_sweep"])
@@ -185,6 +186,17 @@ def evaluate_all(checkpoint: str | Path, beam: int = 1, threads: int = 1) -> dic
     held = corpus["heldout_constructions"]
     out["heldout_by_construction"] = by_construction(held, model_enc.encode_many([e.text for e in held]))
     return out
+
+
+def check_corpus(corpus: Corpus, meta: dict, checkpoint) -> None:
+    """Raise :class:`~kitti_lang.errors.ModelError` where the corpus regenerated from a checkpoint's config is not the
+    one it was trained on (``corpus_fingerprint`` in its config.json): its val and test splits could then hold
+    training texts. A checkpoint without a fingerprint is not checked."""
+    want = meta.get("corpus_fingerprint")
+    if want is not None and corpus.fingerprint() != want:
+        raise ModelError(f"{checkpoint}: the corpus regenerated from its config is not the one it was trained on "
+                         "(corpus_fingerprint differs): the generator's output has changed since (keep "
+                         "language/corpus_text.py as it was, or retrain with `kitti-lang train nle`)")
 
 
 def by_construction(examples: Sequence[Example], results) -> dict[str, dict[str, float]]:

@@ -94,9 +94,10 @@ from __future__ import annotations
 
 #: its texts (normalised, :func:`~kitti_lang.language.corpus._key`) that the shipped checkpoint's training split also holds
 IN_TRAINING_SPLIT: frozenset[str] = frozenset({
-    "after about <num> meters turn left", "continue until the end of the road", "in <num> meters turn left",
-    "keep straight", "left at the second crossroads", "left at the signal", "right at the third light",
-    "take the first left", "take the next two lefts", "turn left at the second junction",
+    "after about <num> meters turn left", "continue until the end of the road",
+    "go through the first set of lights without turning right", "in <num> meters turn left", "keep straight",
+    "left at the second crossroads", "left at the signal", "right at the third light", "take the first left",
+    "take the left", "take the next two lefts", "turn left at the second junction",
     "turn right at the second intersection",
 })
 

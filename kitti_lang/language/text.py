@@ -137,13 +137,19 @@ _AFTER_NEXT_OF = frozenset({"left", "right", "one", "turn", "turning", "junction
 
 
 def _after_next(words: list[str]) -> list[str]:
-    """"the left after next" is "the second left"; "the one after (that)" is "the next one" (the one after the
+    """"the left after next" and "the left after the first one" are "the second left"; "the one after (that)" is
+    "the next one" (the one after the
     junction just named: "right at the next junction, then left at the one after" = R L)."""
     out = list(words)
     i = 1
     while i < len(out) - 1:
         if out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
             out[i - 1 : i + 2] = ["second", out[i - 1]]
+        elif out[i] == "after" and out[i - 1] in ("left", "right") and (
+                out[i + 1 : i + 3] == ["first", "one"] or out[i + 1 : i + 4] == ["the", "first", "one"]):
+            # "take right after first one": the second right (not "right after", immediately after)
+            end = i + 3 if out[i + 1] == "first" else i + 4
+            out[i - 1 : end] = ["second", out[i - 1]]
         elif out[i] == "after" and out[i - 1] == "one" and i > 1 and out[i - 2] == "the" and out[i + 1] == "which":
             out[i - 1 : i] = ["next", "one"]  # "right at the one after which ...": the next one, then on
             i += 1

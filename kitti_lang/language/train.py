@@ -263,6 +263,7 @@ def train(config: NLETrainConfig, out_dir: str | Path | None = None,
         clock.epoch_ended()
     chosen = _choose_weights(run)
     summary = _summary(run, chosen, *clock.elapsed(), command, commit)
+    summary["corpus_fingerprint"] = corpus.fingerprint()  # the evaluation checks its regenerated corpus against it
     if out_dir is not None:
         save_checkpoint(model, vocab, config.model, summary, out_dir)
     return summary
