@@ -26,6 +26,10 @@ SPLITS: dict[str, tuple[str, float | None]] = {
     "handwritten_v5": ("**validation**: hand-written v5 (a third writer, independent of the generator and of "
                        "v3-val and v4, `language/handwritten_v5.py`; settings were chosen on this)", None),
     "handwritten_v5_no_behaviour": ("**validation**: hand-written v5, no behaviour (must be refused)", None),
+    "handwritten_v6": ("**validation**: hand-written v6 (a fourth writer, sentence structures; independent of the "
+                       "generator and of v3-val, v4 and v5, `language/handwritten_v6.py`; settings were chosen on this)",
+                       None),
+    "handwritten_v6_no_behaviour": ("**validation**: hand-written v6, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
