@@ -250,3 +250,27 @@ def test_rules_read_typos_and_sides_after_you(text, gold):
 ])
 def test_rules_cut_unpunctuated_directions(text, gold):
     assert " ".join(parse(text).tokens) == gold
+
+
+def test_list_marks_sets_distances_and_questions():
+    from kitti_lang.language.text import question_tags, split_words
+
+    assert split_words("1) left at the junction 2) second right") == [
+        ",", "left", "at", "the", "junction", ",", "second", "right"]
+    assert split_words("turn right at junction number 2. Then left")[:6] == ["turn", "right", "at", "junction", "number", "two"]
+    assert split_words("firstly turn left, secondly the second right")[:4] == [",", "turn", "left", ","]
+    assert split_words("left at the third set, then right") == [
+        "left", "at", "the", "third", "set", "of", "lights", ",", "then", "right"]
+    assert split_words("only two miles left to go") == ["only", "two", "miles", "remaining", "to", "go"]
+    assert split_words("drive two miles, left at the lights")[3:5] == [",", "left"]  # a turn after a distance
+    assert "right" not in question_tags(split_words("is this the right street?"))
+    assert "left" in question_tags(split_words("is it the second left?"))  # names an ordinal: kept
+
+
+@pytest.mark.parametrize("text,gold", [
+    ("1) right at the lights 2) second left 3) left", "TR NL L L"),
+    ("go straight through two sets of lights and turn left at the third set", "TNL TNL TL"),
+    ("Is this the right road?", ""),
+])
+def test_rules_read_lists_and_sets(text, gold):
+    assert " ".join(parse(text).tokens) == gold

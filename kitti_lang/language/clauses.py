@@ -222,7 +222,13 @@ _ARRIVAL_BY_FIRST: dict[str, tuple[tuple[str, ...], ...]] = {
 
 def arrival(piece: list[str]) -> bool:
     """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`), not a
-    turn named after "it's" ("it's the second right", :func:`~kitti_lang.language.text.its_direction`)."""
+    turn named after "it's" ("it's the second right", :func:`~kitti_lang.language.text.its_direction`), nor
+    the place ahead that "you'll see some lights" names; a bare location ("on the left", "on your right") is
+    one too."""
+    if len(piece) <= 3 and piece[:1] == ["on"] and piece[-1] in ("left", "right"):
+        return True
+    if piece[:2] == ["you'll", "see"] and set(piece[2:5]) & _PLACE_NOUNS | {"lights"} and not names_side(piece):
+        return False
     return (bool(piece) and any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_BY_FIRST.get(piece[0], ()))
             and not its_direction(piece))
 

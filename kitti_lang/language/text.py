@@ -33,7 +33,9 @@ _VARIANTS = {
     "straigt": "straight", "strait": "straight", "stright": "straight", "streight": "straight",
     "centre": "center", "metres": "meters", "metre": "meter", "signalised": "signalized",
     "crossroads": "crossroads", "trafficlight": "traffic light", "trafficlights": "traffic lights",
-    "stoplights": "stoplights", "2x": "twice", "rite": "right", "n": "and",
+    "stoplights": "stoplights", "2x": "twice", "rite": "right", "n": "and", "thn": "then",
+    # the sequence words of a list ("firstly go right, secondly ...") are no ordinals of junctions
+    "firstly": ",", "secondly": ",", "thirdly": ",", "fourthly": ",",
     # South African English: a traffic light is a "robot"
     "robot": "traffic light", "robots": "traffic lights",
 }
@@ -87,7 +89,10 @@ def split_words(text: str) -> list[str]:
     ("left" / "right") and "@" is "at"."""
     if "l" in text or "r" in text or "L" in text or "R" in text:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
-    text = _DASH_RE.sub(" , ", text.replace("@", " at ")).lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    text = _DASH_RE.sub(" , ", text.replace("@", " at "))
+    if "." in text or ")" in text:
+        text = _LIST_MARK_RE.sub(_list_mark, text)
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out: list[str] = []
     rewrite = _REWRITE.get
     for w in _WORD_RE.findall(text):
@@ -106,9 +111,24 @@ def split_words(text: str) -> list[str]:
         out = _straight_away(out)
     if "after" in out:
         out = _after_next(out)
-    if _TIME_UNITS.intersection(out):
+    if _TIME_UNITS.intersection(out) or _DISTANCE_UNITS.intersection(out):
         out = _durations(out)
+    if "set" in out:
+        out = _sets(out)
     return _run_on(out)
+
+
+_SET_AFTER = frozenset(ORDINAL_WORDS) | {"next", "following", "last", "same", "other"}
+
+
+def _sets(words: list[str]) -> list[str]:
+    """"left at the fourth set", "on to the next set": a set of lights (the only "set" a route has)."""
+    out: list[str] = []
+    for i, w in enumerate(words):
+        out.append(w)
+        if w == "set" and i and words[i - 1] in _SET_AFTER and words[i + 1 : i + 2] != ["of"]:
+            out += ["of", "lights"]
+    return out
 
 
 #: where a turn at a place ends and a side begins the next one, unpunctuated ("right at the lights left at the
@@ -128,6 +148,20 @@ def _run_on(words: list[str]) -> list[str]:
             out.append(",")
         out.append(w)
     return out
+
+
+#: the number of an item in a list ("1) right at the lights 2) third left", "1. L at lights 2. 2nd R") is a pause
+_LIST_MARK_RE = re.compile(r"(?:^|(?<=\s))\d{1,2}[.)](?=\s+[A-Za-z0-9])")
+#: words after which a number names the place ("crossroad number 3. Now ..."), not an item of a list
+_NUMBERED = frozenset({"number", "no", "junction", "intersection", "crossroad", "crossroads", "crossing", "exit",
+                       "street", "road", "way", "corner", "route", "avenue", "platform"})
+
+
+def _list_mark(m: re.Match) -> str:
+    before = m.string[max(0, m.start() - 14) : m.start()].split()
+    if m.group(0).endswith(")") or not before or before[-1].lower().strip(",") not in _NUMBERED:
+        return " , "
+    return m.group(0)
 
 
 #: a dash between words is a pause, as a comma ("the first right - wait, no, the first left")
@@ -166,14 +200,20 @@ def _after_next(words: list[str]) -> list[str]:
 _TIME_UNITS = frozenset({"minute", "minutes", "min", "mins", "hour", "hours", "hr", "hrs", "secs", "seconds"})
 
 
+#: units of distance: "half a mile left to go" is distance remaining
+_DISTANCE_UNITS = frozenset({"mile", "miles", "km", "kilometers", "kilometres", "meters", "yards", "feet"})
+_AFTER_REMAINING = frozenset({"to", "until", "till", "before", ".", ",", "!", "?", ";"})
+
+
 def _durations(words: list[str]) -> list[str]:
     out = list(words)
     for i, w in enumerate(out):
-        if w not in _TIME_UNITS or i == 0:
+        if i == 0 or w not in _TIME_UNITS and w not in _DISTANCE_UNITS:
             continue
-        if out[i - 1] in COUNT_WORDS or out[i - 1] == NUM:
+        if w in _TIME_UNITS and (out[i - 1] in COUNT_WORDS or out[i - 1] == NUM):
             out[i - 1] = NUM
-        if i + 1 < len(out) and out[i + 1] == "left":
+        if i + 1 < len(out) and out[i + 1] == "left" and (w in _TIME_UNITS or i + 2 == len(out)
+                                                         or out[i + 2] in _AFTER_REMAINING):
             out[i + 1] = "remaining"
     return out
 
@@ -388,14 +428,40 @@ _SIDES = frozenset({"left", "right", "lefts", "rights"})
 _ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
 
 
+_QUESTION_WORDS = frozenset({"is", "are", "how", "what", "what's", "where", "where's", "which", "who", "when", "do",
+                             "does", "have", "has", "can", "could", "should", "shall", "will", "would", "did", "was"})
+_TURN_OR_PLACE = frozenset({"turn", "take", "go", "make", "hang", "head", "bear", "veer", "steer", "swing", "get",
+                            "junction", "intersection", "crossroads", "crossroad", "lights", "light", "signal",
+                            "signals", "corner", "turning", "next"}) | frozenset(ORDINAL_WORDS)
+
+
+def _questions(words: list[str]) -> list[str]:
+    """A question that names no turn, place or ordinal ("is this the right road?", "how much fuel have we got
+    left?") names no side either: its "left" and "right" are left out."""
+    out = list(words)
+    start = 0
+    for q in [i for i, w in enumerate(out) if w == "?"]:
+        s = start
+        while s < q and out[s] in (",", "so", "and", "but", "um", "oh", "ok", "okay"):
+            s += 1
+        sent = out[s:q]
+        if sent and sent[0] in _QUESTION_WORDS and not set(sent) & _TURN_OR_PLACE:
+            for j in range(s, q):
+                if out[j] in ("left", "right"):
+                    out[j] = "over" if out[j] == "left" else "correct"
+        start = q + 1
+    return out
+
+
 def question_tags(words: list[str]) -> list[str]:
     """"take the second left, right? and then ..." / "is that right?": a "right" before a question mark asks, it
     names no side; it is left out, and so is the "right" of "right you are" (yes). So is a doubt the speaker raises and answers ("left at the lights. or is it
     right? no, left"): a question that opens with "or" after the end of a clause."""
-    if words[:3] == ["right", "you", "are"]:  # "right you are, mate": yes
+    if words[:3] == ["right", "you", "are"] or words[:3] == ["right", "then", ","]:  # "right you are": yes
         words = words[1:]
     if "?" not in words:
         return words
+    words = _questions(words)
     out = [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?")]
     i = 1
     while i < len(out):
