@@ -274,3 +274,18 @@ def test_list_marks_sets_distances_and_questions():
 ])
 def test_rules_read_lists_and_sets(text, gold):
     assert " ".join(parse(text).tokens) == gold
+
+
+def test_sides_said_twice_again_and_in_front():
+    from kitti_lang.language.text import split_words
+
+    assert split_words("left left then right")[:3] == ["left", ",", "left"]
+    assert split_words("take the left left lane")[2:4] == ["left", "left"]  # not after "the": no second turn
+    assert split_words("right at the lights, and again at the next lights")[6:8] == ["right", "again"]
+    assert "left" not in split_words("go straight at the junction, and again at the one after")[6:]
+    assert split_words("it's right in front of you")[:2] == ["it's", "just"]
+
+
+def test_rules_read_forget_and_its_the_nth_set():
+    assert parse("Forget the first left, take the next one.").tokens == ("NL", "L")
+    assert parse("it's the second set of lights, and you go right there").tokens[:1] == ("TNR",)

@@ -30,7 +30,7 @@ SIDES = {"left": "L", "right": "R", "lefts": "L", "rights": "R"}
 JUNCTION = {"junction", "junctions", "intersection", "intersections", "crossroad", "crossroads", "crossing",
             "crossings", "corner", "corners", "crossstreet", "crossstreets", "fourway", "fourways", "roundabout"}
 SIGNAL = {"light", "lights", "signal", "signals", "stoplight", "stoplights", "signalized"}
-SKIP = {"skip", "ignore", "pass", "miss", "avoid", "leave", "past", "bypass"}
+SKIP = {"skip", "ignore", "pass", "miss", "avoid", "leave", "past", "bypass", "forget"}
 NEG = {"don't", "not", "never", "dont"}
 STRAIGHT = {"straight", "through", "across", "over", "cross", "forward"}
 MOTION = {"go", "keep", "continue", "carry", "proceed", "drive", "stay", "move", "head", "going", "driving",

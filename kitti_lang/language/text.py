@@ -138,14 +138,47 @@ _RUN_ON_PLACES = frozenset({"lights", "light", "signal", "signals", "stoplight",
 _RUN_ON_NEXT = frozenset({"at", "then", "and", ",", ".", "onto", "into"})
 
 
+_AGAIN_AFTER = frozenset({",", "and", "then"})
+_ADVERB_PLACE = frozenset({"it's", "is", "be", "it", "that's", "there", "you're"})
+
+
+_NOT_A_TURN = frozenset({"straight", "through", "past", "cross", "don't", "not", "without", "pass", "skip", "ignore",
+                         "miss", "forward", "ahead", "on"})
+
+
+def _turned(out: list[str]) -> bool:
+    """Whether the clause before the sequencing words at the end of ``out`` was a turn (not "go straight at the
+    junction", before "and again at the one after")."""
+    j = len(out)
+    while j and out[j - 1] in _AGAIN_AFTER:
+        j -= 1
+    k = j
+    while k and out[k - 1] not in _AGAIN_AFTER | {".", ";", "!", "?", ":"}:
+        k -= 1
+    clause = out[k:j]
+    return any(w in ("left", "right") for w in clause) and not _NOT_A_TURN.intersection(clause)
+
+
 def _run_on(words: list[str]) -> list[str]:
     """A comma between a turn at a place and the next turn where speech recognition left it out ("right at the
-    lights left at the lights" = "right at the lights, left at the lights")."""
+    lights left at the lights" = "right at the lights, left at the lights"), and between a side said twice ("so
+    it's left left and then right": two turns); "and again at the next lights" after a turn names its side again
+    ("left at the lights, and again at the next lights" = "..., and left again at the next lights", convention 9);
+    "it's right in front of you" is "just in front", no side."""
     out: list[str] = []
+    side = None
     for i, w in enumerate(words):
-        if (w in ("left", "right") and out and out[-1] in _RUN_ON_PLACES and "at" in out[-4:]
-                and (i + 1 == len(words) or words[i + 1] in _RUN_ON_NEXT)):
-            out.append(",")
+        nxt = words[i + 1] if i + 1 < len(words) else ""
+        if w in ("left", "right"):
+            if out and out[-1] in _ADVERB_PLACE and nxt == "in" and words[i + 2 : i + 3] == ["front"]:
+                out.append("just")
+                continue
+            if (out and out[-1] in _RUN_ON_PLACES and "at" in out[-4:] and (not nxt or nxt in _RUN_ON_NEXT)
+                    or out and out[-1] == w and (len(out) < 2 or out[-2] not in ("the", "a"))):
+                out.append(",")
+            side = w
+        elif w == "again" and nxt == "at" and side and out and out[-1] in _AGAIN_AFTER and _turned(out):
+            out.append(side)
         out.append(w)
     return out
 
@@ -398,7 +431,7 @@ DISCOURSE_AFTER_RIGHT = frozenset({"so", "you", "ok", "okay", "well", "now", "li
 
 #: what may name the turn after "it's the second ..." ("it's the second right", "the first turning on the left")
 _TURN_NOUNS = frozenset({"left", "right", "turn", "turning", "turnoff", "road", "street", "exit", "junction", "lefts",
-                         "rights", "one"})
+                         "rights", "one", "set", "light", "lights", "signal", "intersection", "crossroads"})
 
 
 def its_direction(words: list[str]) -> int:
