@@ -30,6 +30,10 @@ SPLITS: dict[str, tuple[str, float | None]] = {
                        "generator and of v3-val, v4 and v5, `language/handwritten_v6.py`; settings were chosen on this)",
                        None),
     "handwritten_v6_no_behaviour": ("**validation**: hand-written v6, no behaviour (must be refused)", None),
+    "handwritten_v7": ("**validation**: hand-written v7 (a fifth writer, passengers of a self-driving car; independent "
+                       "of the generator and of v3-val to v6, `language/handwritten_v7.py`; settings were chosen on this)",
+                       None),
+    "handwritten_v7_no_behaviour": ("**validation**: hand-written v7, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
