@@ -289,3 +289,21 @@ def test_sides_said_twice_again_and_in_front():
 def test_rules_read_forget_and_its_the_nth_set():
     assert parse("Forget the first left, take the next one.").tokens == ("NL", "L")
     assert parse("it's the second set of lights, and you go right there").tokens[:1] == ("TNR",)
+
+
+def test_session9_v7_readings():
+    from kitti_lang.language.text import corrections, question_tags, split_words
+
+    def fix(t):
+        return " ".join(corrections(question_tags(split_words(t))))
+
+    assert split_words("go str8 at the xroads")[:2] == ["go", "straight"]
+    assert split_words("meet at the corner of fifth and main")[-3:] == ["<num>", "and", "main"]
+    assert split_words("turn onto 2nd st, then right at the lights")[2] == "<num>"  # a side later is no ordinal's
+    assert split_words("turn left right after the church")[:3] == ["turn", "left", "just"]
+    assert split_words("go through the lights turn left")[4] == ","
+    assert split_words("you'll see some lights, go straight through them")[-3:] == ["through", "the", "lights"]
+    assert fix("go right at the junction, actually no, left at the junction") == "left at the junction"
+    assert fix("take the second right? thanks") == "take the second right ? thanks"  # a turn asked for, no tag
+    assert fix("the third left, i repeat, the third left") == "the third left ,"
+    assert split_words("plenty of time left")[-1] == "remaining"

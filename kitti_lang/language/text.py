@@ -34,6 +34,7 @@ _VARIANTS = {
     "centre": "center", "metres": "meters", "metre": "meter", "signalised": "signalized",
     "crossroads": "crossroads", "trafficlight": "traffic light", "trafficlights": "traffic lights",
     "stoplights": "stoplights", "2x": "twice", "rite": "right", "n": "and", "thn": "then",
+    "str8": "straight", "xroads": "crossroads", "xroad": "crossroad",
     # the sequence words of a list ("firstly go right, secondly ...") are no ordinals of junctions
     "firstly": ",", "secondly": ",", "thirdly": ",", "fourthly": ",",
     # South African English: a traffic light is a "robot"
@@ -92,7 +93,9 @@ def split_words(text: str) -> list[str]:
     text = _DASH_RE.sub(" , ", text.replace("@", " at "))
     if "." in text or ")" in text:
         text = _LIST_MARK_RE.sub(_list_mark, text)
-    text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    text = text.lower()
+    if "8" in text:
+        text = _ALNUM_RE.sub(lambda m: _ALNUM_VARIANTS[m.group(0)], text)  # "str8": texting.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out: list[str] = []
     rewrite = _REWRITE.get
     for w in _WORD_RE.findall(text):
@@ -104,9 +107,12 @@ def split_words(text: str) -> list[str]:
         else:
             out.append(w)
     for i in range(1, len(out) - 1):
-        if out[i] in _ORDINAL_SET and out[i - 1] in _NAME_BEFORE and out[i + 1] in _STREET_NOUNS and not (
-                {"left", "right"} & set(out[i + 2 : i + 5])):
-            out[i] = NUM  # "onto 5th street": a name (not "into second street to your right": the second one)
+        if out[i] in _ORDINAL_SET and (out[i - 1] in _NAME_BEFORE and out[i + 1] in _STREET_NOUNS and not any(
+                w in ("left", "right") and out[k - 2] in ("to", "on") for k, w in enumerate(out[i + 2 : i + 6], i + 2))
+                or out[i - 1] == "of" and out[i - 2 : i - 1] == ["corner"]):
+            # "onto 5th street", "the corner of fifth and main": a name (not "into second street to your right": the
+            # second one)
+            out[i] = NUM
     if "away" in out:
         out = _straight_away(out)
     if "after" in out:
@@ -139,6 +145,7 @@ _RUN_ON_NEXT = frozenset({"at", "then", "and", ",", ".", "onto", "into"})
 
 
 _AGAIN_AFTER = frozenset({",", "and", "then"})
+_TURN_VERBS_RUN_ON = frozenset({"turn", "take", "make", "hang", "go", "head", "bear", "veer", "steer", "swing"})
 _ADVERB_PLACE = frozenset({"it's", "is", "be", "it", "that's", "there", "you're"})
 
 
@@ -166,12 +173,15 @@ def _run_on(words: list[str]) -> list[str]:
     ("left at the lights, and again at the next lights" = "..., and left again at the next lights", convention 9);
     "it's right in front of you" is "just in front", no side."""
     out: list[str] = []
-    side = None
+    side = place = None
     for i, w in enumerate(words):
         nxt = words[i + 1] if i + 1 < len(words) else ""
         if w in ("left", "right"):
             if out and out[-1] in _ADVERB_PLACE and nxt == "in" and words[i + 2 : i + 3] == ["front"]:
                 out.append("just")
+                continue
+            if w == "right" and out and out[-1] in ("left", "right") and nxt in ("after", "before"):
+                out.append("just")  # "turn left right after the bridge": just after
                 continue
             if (out and out[-1] in _RUN_ON_PLACES and "at" in out[-4:] and (not nxt or nxt in _RUN_ON_NEXT)
                     or out and out[-1] == w and (len(out) < 2 or out[-2] not in ("the", "a"))):
@@ -179,12 +189,21 @@ def _run_on(words: list[str]) -> list[str]:
             side = w
         elif w == "again" and nxt == "at" and side and out and out[-1] in _AGAIN_AFTER and _turned(out):
             out.append(side)
+        elif w in _TURN_VERBS_RUN_ON and out and out[-1] in _RUN_ON_PLACES and "through" in out[-4:]:
+            out.append(",")  # "go through the lights turn left at the next junction": two directions
+        elif w in ("them", "it", "those") and out and out[-1] in ("through", "past") and place:
+            out += ["the", place]  # "you'll see some lights. go straight through them"
+            continue
+        if w in _RUN_ON_PLACES:
+            place = w
         out.append(w)
     return out
 
 
 #: the number of an item in a list ("1) right at the lights 2) third left", "1. L at lights 2. 2nd R") is a pause
 _LIST_MARK_RE = re.compile(r"(?:^|(?<=\s))\d{1,2}[.)](?=\s+[A-Za-z0-9])")
+_ALNUM_VARIANTS = {"str8": "straight", "gr8": "great", "l8r": "later"}
+_ALNUM_RE = re.compile(r"\b(?:" + "|".join(_ALNUM_VARIANTS) + r")\b")
 #: words after which a number names the place ("crossroad number 3. Now ..."), not an item of a list
 _NUMBERED = frozenset({"number", "no", "junction", "intersection", "crossroad", "crossroads", "crossing", "exit",
                        "street", "road", "way", "corner", "route", "avenue", "platform"})
@@ -230,7 +249,7 @@ def _after_next(words: list[str]) -> list[str]:
 
 
 #: units of time: "drive for five minutes" travels, it counts no junction; "two minutes left" is time remaining
-_TIME_UNITS = frozenset({"minute", "minutes", "min", "mins", "hour", "hours", "hr", "hrs", "secs", "seconds"})
+_TIME_UNITS = frozenset({"minute", "minutes", "min", "mins", "hour", "hours", "hr", "hrs", "secs", "seconds", "time"})
 
 
 #: units of distance: "half a mile left to go" is distance remaining
@@ -454,7 +473,8 @@ def its_direction(words: list[str]) -> int:
 #: what a speaker says before correcting the direction just given ("left, no wait, right"), longest first
 _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
     ("sorry", ",", "i", "mean"), ("sorry", "i", "mean"), ("no", ",", "sorry"), ("no", "sorry"), ("no", ",", "wait"),
-    ("no", "wait"), ("wait", ",", "no"), ("wait", "no"), ("or", "rather"), ("no", ","),
+    ("no", "wait"), ("wait", ",", "no"), ("wait", "no"), ("or", "rather"), ("actually", ",", "no", ","),
+    ("actually", "no", ","), ("actually", "no"), ("no", ","),
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
 _CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
 _SIDES = frozenset({"left", "right", "lefts", "rights"})
@@ -466,6 +486,10 @@ _QUESTION_WORDS = frozenset({"is", "are", "how", "what", "what's", "where", "whe
 _TURN_OR_PLACE = frozenset({"turn", "take", "go", "make", "hang", "head", "bear", "veer", "steer", "swing", "get",
                             "junction", "intersection", "crossroads", "crossroad", "lights", "light", "signal",
                             "signals", "corner", "turning", "next"}) | frozenset(ORDINAL_WORDS)
+
+
+#: "take the second right?": the turn asked for, not a question tag ("..., right?")
+_RIGHT_AS_NOUN_AFTER = frozenset(ORDINAL_WORDS) | {"the", "a", "next", "your", "take", "turn", "go", "make", "hang"}
 
 
 def _questions(words: list[str]) -> list[str]:
@@ -495,7 +519,8 @@ def question_tags(words: list[str]) -> list[str]:
     if "?" not in words:
         return words
     words = _questions(words)
-    out = [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?")]
+    out = [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?"
+                                                  and not (i and words[i - 1] in _RIGHT_AS_NOUN_AFTER))]
     i = 1
     while i < len(out):
         if out[i] == "or" and out[i - 1] in (".", ",", ";", "!", "?") and "?" in out[i:]:
@@ -514,7 +539,7 @@ def corrections(words: list[str]) -> list[str]:
     at the third light" (a correction that names no side replaces the ordinal). The marks are
     :data:`_CORRECTION_MARKS` after the end of a clause that names a side or an ordinal; other words are not
     changed."""
-    if not any(w in ("sorry", "wait", "rather", "no") for w in words):
+    if not any(w in ("sorry", "wait", "rather", "no", "actually") for w in words):
         return confirmations(words)
     out = list(words)
     m = 1
@@ -566,7 +591,7 @@ def corrections(words: list[str]) -> list[str]:
     return confirmations(out)
 
 
-_CONFIRM = frozenset({"yes", "yeah", "yep", "yup", "definitely", "exactly", "correct", "sure"})
+_CONFIRM = frozenset({"yes", "yeah", "yep", "yup", "definitely", "exactly", "correct", "sure", "repeat"})
 _CONFIRM_FILLER = _CONFIRM | {"no", "or", "oh", "ok", "okay", "so", "um", "uh", "the", "a", "i", "think", "it's", "one",
                               "take", "turn"}
 _UNIT_ENDS = frozenset({".", ",", ";", "!", "?", ":"})
