@@ -45,9 +45,9 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets: the
     # session-7 checkpoint, read clause by clause, with the session-8 and -9 readings, rule fallback (0.995) and second
-    # reading, measured test 99.80 % (target >= 99.7 %), held-out templates 99.24 %, held-out constructions 99.40 %
-    # (>= 97 %), long plans 99.60 % (>= 97 %), hand-written v1 98.65 %, v2 96.55 % (>= 98 %); the model alone:
-    # test 99.44 %
+    # reading, measured test 99.80 % (target >= 99.7 %), held-out templates 99.20 %, held-out constructions 99.40 %
+    # (>= 97 %), long plans 99.60 % (>= 97 %), hand-written v1 98.65 %, v2 97.13 % (>= 98 %); the model alone:
+    # test 99.48 %
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
     assert splits["test"]["model"]["exact_match"] >= 0.995
@@ -55,7 +55,7 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert splits["heldout_constructions"]["model"]["exact_match"] >= 0.985
     assert splits["long_plans"]["model"]["exact_match"] >= 0.985
     assert splits["handwritten"]["model"]["exact_match"] >= 0.98
-    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.95
+    assert splits["handwritten_v2"]["model"]["exact_match"] >= 0.965
     assert splits["test"]["model_alone"]["exact_match"] >= 0.99
     # the budget is 15 minutes on 2 cores: the training process's CPU time (its wall time on an idle
     # machine); the wall time on the shared machine depends on the other jobs
