@@ -81,6 +81,15 @@ driveway; "take a left right at the lights" (spoken ambiguity); "First Street / 
 street names that read like ordinals; "two lights down"; single-letter "L"/"R" abbreviations.
 """
 
+from __future__ import annotations
+
+#: its texts (normalised, :func:`~kitti_lang.language.corpus._key`) that the shipped checkpoint's training split also holds
+IN_TRAINING_SPLIT: frozenset[str] = frozenset({
+    "miss the first right", "take the first left take the second", "take the first right take the second",
+    "turn left", "turn left at the second junction", "turn left then left again", "turn right at the lights",
+    "turn right twice", "your destination is on the right",
+})
+
 HANDWRITTEN_V7: list[tuple[str, str]] = [
     # ------------------------------------------------------------------
     # Plain short commands
