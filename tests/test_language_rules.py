@@ -307,3 +307,16 @@ def test_session9_v7_readings():
     assert fix("take the second right? thanks") == "take the second right ? thanks"  # a turn asked for, no tag
     assert fix("the third left, i repeat, the third left") == "the third left ,"
     assert split_words("plenty of time left")[-1] == "remaining"
+
+
+def test_after_the_nth_place_and_straight_at_two_places():
+    from kitti_lang.language.text import split_words
+
+    # convention 2: "after" passes the places first
+    assert split_words("after the second set of lights, turn left") == [
+        "pass", "two", "sets", "of", "lights", ",", "turn", "left"]
+    assert split_words("then after the third junction go right")[:5] == ["then", "pass", "three", "junctions", ","]
+    assert split_words("take the first left after the second junction")[4:7] == ["after", "the", "second"]  # a count
+    assert split_words("go straight at the lights and at the next junction, then left")[5:7] == ["and", "straight"]
+    assert "straight" not in split_words("go through the lights and at the junction, don't turn left")[5:]
+    assert parse("After the second traffic light, turn right.").tokens == ("TNR", "TNR", "R")

@@ -166,6 +166,26 @@ def _turned(out: list[str]) -> bool:
     return any(w in ("left", "right") for w in clause) and not _NOT_A_TURN.intersection(clause)
 
 
+def _straight_before(out: list[str]) -> bool:
+    """Whether the clause before the "and" that ends ``out`` goes straight through a place and names no side."""
+    k = len(out) - 1
+    while k and out[k - 1] not in _AGAIN_AFTER | {".", ";", "!", "?", ":"}:
+        k -= 1
+    clause = out[k : len(out) - 1]
+    return bool({"straight", "through"} & set(clause)) and not {"left", "right"} & set(clause)
+
+
+def _bare_place_after(words: list[str], i: int) -> bool:
+    """Whether ``words[i:]`` ("at the next junction, then ...") names a place and nothing else before the clause
+    ends with "then" or a full stop (not "at the lights, don't turn left", which says what to do there)."""
+    j = i + 1
+    while j < len(words) and words[j] not in _AGAIN_AFTER | {".", ";", "!", "?", ":"}:
+        j += 1
+    piece = words[i + 1 : j]
+    ends = j >= len(words) or words[j] in (".", "then", ";", "!") or words[j : j + 2] == [",", "then"]
+    return ends and bool(set(piece) & _RUN_ON_PLACES) and not set(piece) & ({"left", "right"} | _TURN_VERBS_RUN_ON)
+
+
 def _run_on(words: list[str]) -> list[str]:
     """A comma between a turn at a place and the next turn where speech recognition left it out ("right at the
     lights left at the lights" = "right at the lights, left at the lights"), and between a side said twice ("so
@@ -189,6 +209,8 @@ def _run_on(words: list[str]) -> list[str]:
             side = w
         elif w == "again" and nxt == "at" and side and out and out[-1] in _AGAIN_AFTER and _turned(out):
             out.append(side)
+        elif w == "at" and out and out[-1] == "and" and _straight_before(out) and _bare_place_after(words, i):
+            out.append("straight")  # "go straight at the lights and at the next junction": straight at both
         elif w in _TURN_VERBS_RUN_ON and out and out[-1] in _RUN_ON_PLACES and "through" in out[-4:]:
             out.append(",")  # "go through the lights turn left at the next junction": two directions
         elif w in ("them", "it", "those") and out and out[-1] in ("through", "past") and place:
@@ -222,14 +244,46 @@ _DASH_RE = re.compile(r"\s[-\u2013\u2014]+\s|\s?[\u2013\u2014]\s?")
 _AFTER_NEXT_OF = frozenset({"left", "right", "one", "turn", "turning", "junction", "light", "lights", "signal"})
 
 
+_PLURAL = {"light": "lights", "signal": "signals", "junction": "junctions", "intersection": "intersections",
+           "crossing": "crossings", "corner": "corners", "set": "sets", "crossroad": "crossroads", "stoplight": "stoplights"}
+_PASSED_PLACE = frozenset(_PLURAL) | frozenset(_PLURAL.values()) | {"traffic", "of"}
+_CLAUSE_OPEN = frozenset({",", ".", ";", "!", "?", ":", "then", "and"})
+
+
+def _after_the_nth(out: list[str], i: int) -> bool:
+    """"after the second traffic light(,) turn left" at the start of a clause = "pass two traffic lights, turn left"
+    (convention 2: the turn comes after the places passed; TNL TNL L), said as the directions that name it; rewrites
+    ``out`` in place from ``i`` (the "after")."""
+    if not (i == 0 or out[i - 1] in _CLAUSE_OPEN) or out[i + 1 : i + 2] != ["the"] or i + 3 >= len(out):
+        return False
+    n = ORDINAL_WORDS.index(out[i + 2]) + 1 if out[i + 2] in ORDINAL_WORDS[1:] else 0
+    j = i + 3
+    while j < len(out) and out[j] in _PASSED_PLACE:
+        j += 1
+    place = out[i + 3 : j]
+    if not n or not place or not set(place) & set(_PLURAL) | set(_PLURAL.values()):
+        return False
+    if place[0] == "set" or place[-1] not in _PLURAL:
+        place = [_PLURAL.get(place[0], place[0])] + place[1:] if place[0] == "set" else place
+    else:
+        place = place[:-1] + [_PLURAL[place[-1]]]
+    tail = out[j:]
+    out[i:] = ["pass", COUNT_WORDS[n - 1], *place] + ([] if tail[:1] in ([","], ["."]) else [","]) + tail
+    return True
+
+
 def _after_next(words: list[str]) -> list[str]:
     """"the left after next" and "the left after the first one" are "the second left"; "the one after (that)" is
     "the next one" (the one after the
     junction just named: "right at the next junction, then left at the one after" = R L)."""
     out = list(words)
+    if out[0] == "after":
+        _after_the_nth(out, 0)
     i = 1
     while i < len(out) - 1:
-        if out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
+        if out[i] == "after" and _after_the_nth(out, i):
+            i += 1
+        elif out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
             out[i - 1 : i + 2] = ["second", out[i - 1]]
         elif out[i] == "after" and out[i - 1] in ("left", "right") and (
                 out[i + 1 : i + 3] == ["first", "one"] or out[i + 1 : i + 4] == ["the", "first", "one"]):
