@@ -320,3 +320,15 @@ def test_after_the_nth_place_and_straight_at_two_places():
     assert split_words("go straight at the lights and at the next junction, then left")[5:7] == ["and", "straight"]
     assert "straight" not in split_words("go through the lights and at the junction, don't turn left")[5:]
     assert parse("After the second traffic light, turn right.").tokens == ("TNR", "TNR", "R")
+
+
+def test_a_turn_described_then_referred_to():
+    from kitti_lang.language.text import split_words
+
+    assert " ".join(split_words("The second left is closed, so skip it and take the next left.")) == (
+        "skip the second left and take the next left .")
+    assert " ".join(split_words("There's a right coming up. Ignore it. Then the next right.")) == (
+        "ignore the first right . then the next right .")
+    assert " ".join(split_words("The first right is a dead end, so take the third.")) == "take the third right ."
+    assert split_words("your destination is on the right")[-1] == "right"  # an arrival, no description of a turn
+    assert parse("There'll be a road on your right. Take it.").tokens == ("R",)

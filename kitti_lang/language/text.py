@@ -121,7 +121,76 @@ def split_words(text: str) -> list[str]:
         out = _durations(out)
     if "set" in out:
         out = _sets(out)
+    if "is" in out or "'s" in out or "there's" in out or "there'll" in out or "see" in out:
+        out = _references(out)
     return _run_on(out)
+
+
+_SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
+_REFER_VERBS = frozenset({"skip", "ignore", "miss", "pass", "avoid", "take", "forget"})
+_THERE_BE = (("there's",), ("there", "is"), ("there'll", "be"), ("there", "will", "be"), ("you'll", "see"),
+             ("you", "will", "see"))
+
+
+def _description(unit: list[str]) -> tuple[str, str] | None:
+    """(ordinal, side) of a sentence that describes a turn instead of giving it ("the first right is a dead end",
+    "there's a left turn coming up", "there'll be a road on your left"), else None."""
+    ws = [w for w in unit if w not in _SENTENCE_ENDS and w != ","]
+    while ws[:1] in (["then"], ["and"], ["so"], ["but"]):
+        ws = ws[1:]
+    if ws[:1] == ["the"] and len(ws) > 3:
+        k = 1
+        ordinal = ws[k] if ws[k] in ORDINAL_WORDS or ws[k] == "next" else "first"
+        k += ws[k] in ORDINAL_WORDS or ws[k] == "next"
+        if k < len(ws) and ws[k] in ("left", "right"):
+            side = ws[k]
+            k += 1
+            if k < len(ws) and ws[k] in ("turn", "turning", "road", "street", "one"):
+                k += 1
+            if k < len(ws) and ws[k] in ("is", "'s", "was", "goes", "leads"):
+                return ordinal, side
+        return None
+    for lead in _THERE_BE:
+        if tuple(ws[: len(lead)]) == lead:
+            rest = ws[len(lead) :]
+            sides = [w for w in rest if w in ("left", "right")]
+            if rest[:1] in (["a"], ["an"], ["one"]) and len(sides) == 1 and not set(rest) & (_TURN_VERBS_RUN_ON - {"turn"}):
+                return "first", sides[0]
+    return None
+
+
+def _references(words: list[str]) -> list[str]:
+    """A turn described in one sentence and then referred to ("the first right is a dead end, so skip it and take
+    the next right"; "there's a left coming up. ignore it."; "there'll be a road on your left. take it."): "it" /
+    "that (one)" after skip, ignore, miss, pass or take is the turn described, and the describing sentence, which
+    gives no direction itself, is left out."""
+    units: list[list[str]] = [[]]
+    for w in words:
+        units[-1].append(w)
+        if w in _SENTENCE_ENDS or w == "so" and len(units[-1]) > 1 and units[-1][-2] == ",":
+            units.append([])
+    described = [_description(u) for u in units]
+    if not any(described):
+        return words
+    out: list[str] = []
+    last = None
+    for u, d in zip(units, described):
+        if d is not None:
+            last = d
+            continue
+        for k, w in enumerate(u):
+            if (w in ORDINAL_WORDS[1:] and out[-1:] == ["the"] and last is not None
+                    and not set(u[k + 1 : k + 2]) & {"left", "right", "one", "turn", "turning", "junction"}):
+                out += [w, last[1]]  # "the first left is a dead end, so take the second": the second left
+                continue
+            if w in ("it", "that") and out and out[-1] in _REFER_VERBS and last is not None:
+                out += ["the", last[0], last[1]]
+                continue
+            if w == "one" and out[-1:] == ["that"] and len(out) > 1 and out[-2] in _REFER_VERBS and last:
+                out[-1:] = ["the", last[0], last[1]]
+                continue
+            out.append(w)
+    return out if len(out) > 0 else words
 
 
 _SET_AFTER = frozenset(ORDINAL_WORDS) | {"next", "following", "last", "same", "other"}
