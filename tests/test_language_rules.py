@@ -332,3 +332,18 @@ def test_a_turn_described_then_referred_to():
     assert " ".join(split_words("The first right is a dead end, so take the third.")) == "take the third right ."
     assert split_words("your destination is on the right")[-1] == "right"  # an arrival, no description of a turn
     assert parse("There'll be a road on your right. Take it.").tokens == ("R",)
+
+
+def test_v8_readings():
+    from kitti_lang.language.text import split_words
+
+    assert split_words("2nd left den right") == ["second", "left", "then", "right"]
+    assert split_words("left right left") == ["left", ",", "right", ",", "left"]
+    assert split_words("go right right away")[1:] == ["right", "right", "away"]  # an adverb, no second turn
+    assert " ".join(split_words("skip the first left, skip the second left, take the third")) == (
+        "skip the first left and the second left , take the third")
+    assert " ".join(split_words("don't take the first right, don't take the second right")) == (
+        "don't take the first right and the second right")
+    assert split_words("Right, at the lights.")[:2] == ["right", "at"]
+    assert split_words("at the lights turn right, and at the next one, left")[10] == "lights"
+    assert split_words("ignore the first left and turn left at the next one")[-1] == "one"  # the next left

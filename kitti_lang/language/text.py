@@ -34,7 +34,7 @@ _VARIANTS = {
     "centre": "center", "metres": "meters", "metre": "meter", "signalised": "signalized",
     "crossroads": "crossroads", "trafficlight": "traffic light", "trafficlights": "traffic lights",
     "stoplights": "stoplights", "2x": "twice", "rite": "right", "n": "and", "thn": "then",
-    "str8": "straight", "xroads": "crossroads", "xroad": "crossroad",
+    "str8": "straight", "xroads": "crossroads", "xroad": "crossroad", "den": "then",
     # the sequence words of a list ("firstly go right, secondly ...") are no ordinals of junctions
     "firstly": ",", "secondly": ",", "thirdly": ",", "fourthly": ",",
     # South African English: a traffic light is a "robot"
@@ -235,6 +235,57 @@ def _turned(out: list[str]) -> bool:
     return any(w in ("left", "right") for w in clause) and not _NOT_A_TURN.intersection(clause)
 
 
+_ADVERB_AFTER = frozenset({"after", "before", "away", "now", "there", "here", "behind", "ahead", "next", "in", "at",
+                           "by", "opposite"})
+_SIGNAL_WORDS = frozenset({"light", "lights", "signal", "signals", "stoplight", "stoplights"})
+_SKIP_VERBS = frozenset({"skip", "ignore", "miss", "pass", "don't"})
+
+
+_PLACE_NOUNS_ANY = _RUN_ON_PLACES | _SIGNAL_WORDS | {"turn", "turns", "turning", "turnings", "street", "road", "corner",
+                                                    "crossing", "exit", "lefts", "rights", "way", "opportunity", "chance"}
+
+
+_NOUN_AFTER = frozenset(ORDINAL_WORDS) | {"the", "a", "next", "your", "two", "three"}
+
+
+def _last_place_noun(out: list[str]) -> str | None:
+    """The last noun of a place or turn in ``out`` ("the first left" names a turn; "turn left" does not)."""
+    for k in range(len(out) - 1, -1, -1):
+        w = out[k]
+        noun_before = k and out[k - 1] in _NOUN_AFTER
+        if w in ("turn", "turning"):
+            if noun_before or k and out[k - 1] in ("left", "right", "hand"):
+                return w  # "the next turn", "a left turn", "right hand turn" (not "you turn left")
+        elif w in ("turns", "turnings"):
+            return w
+        elif w in _PLACE_NOUNS_ANY:
+            return w
+        elif w in ("left", "right") and noun_before:
+            return w
+    return None
+
+
+def _continues_list(out: list[str], words: list[str], i: int) -> bool:
+    """Whether ``words[i:]`` ("skip the second right", "don't take the second left") goes on with the ordinals of
+    the skip that ends ``out`` ("skip the first right,"): the same verb, side and the next ordinal."""
+    def ordinal_side(ws):
+        ords = [w for w in ws if w in ORDINAL_WORDS]
+        sides = [w for w in ws if w in ("left", "right")]
+        return (ORDINAL_WORDS.index(ords[-1]) if ords else None), (sides[-1] if sides else None)
+
+    k = len(out) - 1
+    while k and out[k - 1] not in _SENTENCE_ENDS | {",", "then", "and"}:
+        k -= 1
+    before = out[k : len(out) - 1]
+    if not before or before[0] != words[i]:
+        return False
+    j = i + 1
+    while j < len(words) and words[j] not in _SENTENCE_ENDS | {",", "then", "and"}:
+        j += 1
+    (o1, s1), (o2, s2) = ordinal_side(before), ordinal_side(words[i:j])
+    return o1 is not None and o2 == o1 + 1 and s1 is not None and s1 == s2
+
+
 def _straight_before(out: list[str]) -> bool:
     """Whether the clause before the "and" that ends ``out`` goes straight through a place and names no side."""
     k = len(out) - 1
@@ -263,6 +314,7 @@ def _run_on(words: list[str]) -> list[str]:
     "it's right in front of you" is "just in front", no side."""
     out: list[str] = []
     side = place = None
+    drop = False
     for i, w in enumerate(words):
         nxt = words[i + 1] if i + 1 < len(words) else ""
         if w in ("left", "right"):
@@ -273,8 +325,9 @@ def _run_on(words: list[str]) -> list[str]:
                 out.append("just")  # "turn left right after the bridge": just after
                 continue
             if (out and out[-1] in _RUN_ON_PLACES and "at" in out[-4:] and (not nxt or nxt in _RUN_ON_NEXT)
-                    or out and out[-1] == w and (len(out) < 2 or out[-2] not in ("the", "a"))):
-                out.append(",")
+                    or out and out[-1] in ("left", "right") and (len(out) < 2 or out[-2] not in ("the", "a"))
+                    and not (w == "right" and nxt in _ADVERB_AFTER)):
+                out.append(",")  # "left left right": three turns
             side = w
         elif w == "again" and nxt == "at" and side and out and out[-1] in _AGAIN_AFTER and _turned(out):
             out.append(side)
@@ -285,6 +338,20 @@ def _run_on(words: list[str]) -> list[str]:
         elif w in ("them", "it", "those") and out and out[-1] in ("through", "past") and place:
             out += ["the", place]  # "you'll see some lights. go straight through them"
             continue
+        elif (w == "," and nxt == "at" and out and out[-1] in ("left", "right")
+              and (len(out) == 1 or out[-2] in _SENTENCE_ENDS | {","})):
+            continue  # "left, at the signal": one direction
+        elif w == "one" and out[-1:] == ["next"] and "at" in out[-3:] and _last_place_noun(out[:-2]) in _SIGNAL_WORDS:
+            out.append(_last_place_noun(out[:-2]) or w)  # "at the lights turn left, and at the next one": the lights
+            continue
+        elif w in _SKIP_VERBS and out and out[-1] == "," and _continues_list(out, words, i):
+            out[-1] = "and"  # "skip the first right, skip the second right too": one list (convention 10)
+            drop = w == "don't"  # "don't take the first left, don't take the second left": "and the second left"
+            continue
+        elif drop and w in _TURN_VERBS_RUN_ON:
+            drop = False
+            continue
+        drop = False
         if w in _RUN_ON_PLACES:
             place = w
         out.append(w)
