@@ -29,7 +29,9 @@ def _clauses(text: str) -> list[str]:
     ("go past the first left and the second left and then turn at the third left",
      ["go past the first left and the second left and then turn at the third left"]),
     ("pass two sets of lights and turn left at the third", ["pass two sets of lights and turn left at the third"]),
-    ("turn right at the lights, then left at the next one", ["turn right at the lights , then left at the next one"]),
+    # "the next one" after a turn at lights is the next lights (text._run_on), a clause of its own
+    ("turn right at the lights, then left at the next one", ["turn right at the lights", "left at the next lights"]),
+    ("turn right at the junction, then left at the next one", ["turn right at the junction , then left at the next one"]),
     # an arrival is not a direction: left out, so its side is no turn nor the side of a straight-through
     ("turn left and your destination is on the right", ["turn left"]),
     ("turn right, drive past one junction and it's the building on the left",
