@@ -45,8 +45,8 @@ def test_shipped_checkpoint_is_small_and_documented():
     assert "kitti-lang train nle" in meta["provenance"]["command"]
     # floors under the measured numbers of the shipped encoder (reports/nle.md), not the issue-19 targets: the
     # session-7 checkpoint, read clause by clause, with the session-8 and -9 readings, rule fallback (0.995) and second
-    # reading, measured test 99.80 % (target >= 99.7 %), held-out templates 99.20 %, held-out constructions 99.40 %
-    # (>= 97 %), long plans 99.60 % (>= 97 %), hand-written v1 98.65 %, v2 97.13 % (>= 98 %); the model alone:
+    # reading, measured test 99.80 % (target >= 99.7 %), held-out templates 99.24 %, held-out constructions 99.36 %
+    # (>= 97 %), long plans 99.60 % (>= 97 %), hand-written v1 98.65 %, v2 97.70 % (>= 98 %); the model alone:
     # test 99.48 %
     splits = meta["metrics"]["splits"]
     assert splits["paper_examples"]["model"]["exact_match"] == 1.0
