@@ -250,7 +250,7 @@ def test_fallback_is_the_validated_setting(nle):
     sweep = meta["metrics"]["fallback_sweep"]
     assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans", "handwritten_val", "handwritten_v4",
                                                         "handwritten_v5", "handwritten_v6", "handwritten_v7",
-                                                        "handwritten_v8"}
+                                                        "handwritten_v8", "handwritten_v9"}
     assert choose_fallback(sweep) == meta["metrics"]["fallback_chosen"] == RULES_FALLBACK_BELOW
     splits = meta["metrics"]["splits"]
     for name in ("val", "val_long_plans"):  # chosen because it helps on validation
@@ -319,6 +319,16 @@ def test_handwritten_v8_shares_only_the_listed_texts_with_the_training_split(cor
     from kitti_lang.language.handwritten_v8 import HANDWRITTEN_V8, HANDWRITTEN_V8_NO_BEHAVIOUR, IN_TRAINING_SPLIT
 
     texts = [t for t, _ in HANDWRITTEN_V8] + HANDWRITTEN_V8_NO_BEHAVIOUR
+    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
+    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
+    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
+
+
+def test_handwritten_v9_shares_only_the_listed_texts_with_the_training_split(corpus):
+    from kitti_lang.language.corpus import _key
+    from kitti_lang.language.handwritten_v9 import HANDWRITTEN_V9, HANDWRITTEN_V9_NO_BEHAVIOUR, IN_TRAINING_SPLIT
+
+    texts = [t for t, _ in HANDWRITTEN_V9] + HANDWRITTEN_V9_NO_BEHAVIOUR
     assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
     train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
     assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT

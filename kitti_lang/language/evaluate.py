@@ -57,7 +57,8 @@ FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",),
                    "handwritten_v5": ("handwritten_v5", "handwritten_v5_no_behaviour"),
                    "handwritten_v6": ("handwritten_v6", "handwritten_v6_no_behaviour"),
                    "handwritten_v7": ("handwritten_v7", "handwritten_v7_no_behaviour"),
-                   "handwritten_v8": ("handwritten_v8", "handwritten_v8_no_behaviour")}
+                   "handwritten_v8": ("handwritten_v8", "handwritten_v8_no_behaviour"),
+                   "handwritten_v9": ("handwritten_v9", "handwritten_v9_no_behaviour")}
 
 
 def fallback_sweep(encoder, sets: dict[str, list[tuple[str, tuple[str, ...]]]],
@@ -100,10 +101,10 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
     """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first six
     are validation sets (what the encoder's settings are chosen on): the generated validation split, 1000
     long plans drawn like the training data (training templates, 10-15 tokens), and the hand-written
-    validation sets v3-val and v4-v8 with their no-behaviour lists (:mod:`~kitti_lang.language.handwritten_val`,
+    validation sets v3-val and v4-v9 with their no-behaviour lists (:mod:`~kitti_lang.language.handwritten_val`,
     :mod:`~kitti_lang.language.handwritten_v4`, :mod:`~kitti_lang.language.handwritten_v5`,
     :mod:`~kitti_lang.language.handwritten_v6`, :mod:`~kitti_lang.language.handwritten_v7`,
-    :mod:`~kitti_lang.language.handwritten_v8`)."""
+    :mod:`~kitti_lang.language.handwritten_v8`, :mod:`~kitti_lang.language.handwritten_v9`)."""
     from kitti_lang.language.corpus import fresh_training_examples
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
     from kitti_lang.language.handwritten_v4 import HANDWRITTEN_V4, HANDWRITTEN_V4_NO_BEHAVIOUR
@@ -111,6 +112,7 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
     from kitti_lang.language.handwritten_v6 import HANDWRITTEN_V6, HANDWRITTEN_V6_NO_BEHAVIOUR
     from kitti_lang.language.handwritten_v7 import HANDWRITTEN_V7, HANDWRITTEN_V7_NO_BEHAVIOUR
     from kitti_lang.language.handwritten_v8 import HANDWRITTEN_V8, HANDWRITTEN_V8_NO_BEHAVIOUR
+    from kitti_lang.language.handwritten_v9 import HANDWRITTEN_V9, HANDWRITTEN_V9_NO_BEHAVIOUR
     from kitti_lang.language.handwritten_val import HANDWRITTEN_VAL, HANDWRITTEN_VAL_NO_BEHAVIOUR
     from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
 
@@ -130,6 +132,8 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
         "handwritten_v7_no_behaviour": [(t, ()) for t in HANDWRITTEN_V7_NO_BEHAVIOUR],
         "handwritten_v8": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V8],
         "handwritten_v8_no_behaviour": [(t, ()) for t in HANDWRITTEN_V8_NO_BEHAVIOUR],
+        "handwritten_v9": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V9],
+        "handwritten_v9_no_behaviour": [(t, ()) for t in HANDWRITTEN_V9_NO_BEHAVIOUR],
         "paper_examples": [(t, tuple(g.split())) for t, g in PAPER_EXAMPLES],
         "test": [(e.text, e.tokens) for e in corpus["test"]],
         "heldout_templates": [(e.text, e.tokens) for e in corpus["heldout"]],
