@@ -319,6 +319,7 @@ def test_after_the_nth_place_and_straight_at_two_places():
     assert split_words("take the first left after the second junction")[4:7] == ["after", "the", "second"]  # a count
     assert split_words("go straight at the lights and at the next junction, then left")[5:7] == ["and", "straight"]
     assert "straight" not in split_words("go through the lights and at the junction, don't turn left")[5:]
+    assert split_words("straight on at the next junction and the next lights, then left")[6:9] == ["and", "straight", "at"]
     assert parse("After the second traffic light, turn right.").tokens == ("TNR", "TNR", "R")
 
 

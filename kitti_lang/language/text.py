@@ -333,6 +333,9 @@ def _run_on(words: list[str]) -> list[str]:
             out.append(side)
         elif w == "at" and out and out[-1] == "and" and _straight_before(out) and _bare_place_after(words, i):
             out.append("straight")  # "go straight at the lights and at the next junction": straight at both
+        elif (w == "the" and nxt == "next" and out and out[-1] == "and" and "at" in out[-6:]
+              and _straight_before(out) and _bare_place_after(words, i - 1)):
+            out += ["straight", "at"]  # "straight on at the next junction and the next lights": at both
         elif w in _TURN_VERBS_RUN_ON and out and out[-1] in _RUN_ON_PLACES and "through" in out[-4:]:
             out.append(",")  # "go through the lights turn left at the next junction": two directions
         elif w in ("them", "it", "those") and out and out[-1] in ("through", "past") and place:
