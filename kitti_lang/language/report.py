@@ -99,8 +99,10 @@ def _accuracy_table(metrics: dict) -> list[str]:
          f"{metrics.get('fallback_below', 0):g} (`encode.RULES_FALLBACK_BELOW`, chosen on the validation splits) "
          + ("or the model, reading the instruction whole, agrees with the rule parser (two readings of three; "
             "`vote_whole`) " if metrics.get("vote_whole") else "")
-         + "; `by rules` = the share answered so. `model alone` = the same model with neither "
-         "(`fallback_below=0, vote_whole=False`); `whole` has neither either. The targets apply to the encoder.", "",
+         + "or the instruction holds an ordinal or count the model's vocabulary lacks (\"the sixth left\"); it "
+         "refuses where the rule parser reads no junction decision, only a side named in passing; `by rules` = the "
+         "share answered by the rule parser. `model alone` = the same model with none of these "
+         "(`fallback_below=0, vote_whole=False`); `whole` has none either. The targets apply to the encoder.", "",
          "| split | what | n | encoder EM | encoder token acc | model alone EM | whole EM | rules EM | disagreement "
          "| by rules | target |",
          "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
