@@ -15,7 +15,7 @@ from kitti_lang.language.model import GreedyOne, NLEModelConfig
 from kitti_lang.language.people import PEOPLE_DEV
 from kitti_lang.language.checkpoint import load_checkpoint
 from kitti_lang.language.decode import decode_texts
-from kitti_lang.language.evaluate import choose_fallback, score
+from kitti_lang.language.evaluate import HANDWRITTEN_VALIDATION, choose_fallback, score
 from kitti_lang.language.settings import NLETrainConfig
 from kitti_lang.language.train import decay_start, train
 
@@ -263,75 +263,17 @@ def test_choose_fallback_takes_the_most_pooled_and_the_smallest_of_a_tie():
     assert choose_fallback(rows[:2]) == 0.8
 
 
-def test_handwritten_val_shares_only_the_listed_texts_with_the_training_split(corpus):
+@pytest.mark.parametrize("name", list(HANDWRITTEN_VALIDATION))
+def test_a_handwritten_validation_set_shares_only_its_listed_texts_with_the_training_split(corpus, name):
     from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_val import HANDWRITTEN_VAL, HANDWRITTEN_VAL_NO_BEHAVIOUR, IN_TRAINING_SPLIT
+    from kitti_lang.language.evaluate import handwritten_validation
 
-    texts = [t for t, _ in HANDWRITTEN_VAL] + HANDWRITTEN_VAL_NO_BEHAVIOUR
+    pairs, refused, in_training_split = handwritten_validation(name)
+    texts = [t for t, _ in pairs] + refused
     assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    hv = {_key(t) for t in texts}  # the generator's key (it drops "don't": noted in the session-8 closing note)
+    # the generator's key (it drops "don't": noted in the session-8 closing note)
     train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert hv & train == IN_TRAINING_SPLIT
-
-
-def test_handwritten_v4_shares_only_the_listed_texts_with_the_training_split(corpus):
-    from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_v4 import HANDWRITTEN_V4, HANDWRITTEN_V4_NO_BEHAVIOUR, IN_TRAINING_SPLIT
-
-    texts = [t for t, _ in HANDWRITTEN_V4] + HANDWRITTEN_V4_NO_BEHAVIOUR
-    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
-
-
-def test_handwritten_v5_shares_only_the_listed_texts_with_the_training_split(corpus):
-    from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_v5 import HANDWRITTEN_V5, HANDWRITTEN_V5_NO_BEHAVIOUR, IN_TRAINING_SPLIT
-
-    texts = [t for t, _ in HANDWRITTEN_V5] + HANDWRITTEN_V5_NO_BEHAVIOUR
-    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
-
-
-def test_handwritten_v6_shares_only_the_listed_texts_with_the_training_split(corpus):
-    from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_v6 import HANDWRITTEN_V6, HANDWRITTEN_V6_NO_BEHAVIOUR, IN_TRAINING_SPLIT
-
-    texts = [t for t, _ in HANDWRITTEN_V6] + HANDWRITTEN_V6_NO_BEHAVIOUR
-    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
-
-
-def test_handwritten_v7_shares_only_the_listed_texts_with_the_training_split(corpus):
-    from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_v7 import HANDWRITTEN_V7, HANDWRITTEN_V7_NO_BEHAVIOUR, IN_TRAINING_SPLIT
-
-    texts = [t for t, _ in HANDWRITTEN_V7] + HANDWRITTEN_V7_NO_BEHAVIOUR
-    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
-
-
-def test_handwritten_v8_shares_only_the_listed_texts_with_the_training_split(corpus):
-    from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_v8 import HANDWRITTEN_V8, HANDWRITTEN_V8_NO_BEHAVIOUR, IN_TRAINING_SPLIT
-
-    texts = [t for t, _ in HANDWRITTEN_V8] + HANDWRITTEN_V8_NO_BEHAVIOUR
-    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
-
-
-def test_handwritten_v9_shares_only_the_listed_texts_with_the_training_split(corpus):
-    from kitti_lang.language.corpus import _key
-    from kitti_lang.language.handwritten_v9 import HANDWRITTEN_V9, HANDWRITTEN_V9_NO_BEHAVIOUR, IN_TRAINING_SPLIT
-
-    texts = [t for t, _ in HANDWRITTEN_V9] + HANDWRITTEN_V9_NO_BEHAVIOUR
-    assert len({t.lower().strip(" .!?") for t in texts}) == len(texts)  # no duplicates
-    train = {_key(e.text) for e in corpus["train"] + corpus["null_train"]}
-    assert {_key(t) for t in texts} & train == IN_TRAINING_SPLIT
+    assert {_key(t) for t in texts} & train == in_training_split
 
 
 def test_handwritten_v2_is_never_a_training_text(corpus):

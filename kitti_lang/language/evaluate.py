@@ -49,16 +49,27 @@ def evaluate_model(model, vocab, examples: Sequence[Example], beam: int = 1) -> 
 #: the thresholds of the encoder's rule fallback (:data:`~kitti_lang.language.encode.RULES_FALLBACK_BELOW`)
 #: that :func:`fallback_sweep` tries on the validation splits (0: the model alone)
 FALLBACK_GRID = (0.0, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 0.97, 0.98, 0.99, 0.995, 0.999, 1.0)
-#: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (the
+#: the hand-written validation sets: split name (= module of :mod:`kitti_lang.language`) -> the name of its list of
+#: (instruction, gold) pairs; the module also holds ``<name>_NO_BEHAVIOUR`` (texts that must be refused) and
+#: ``IN_TRAINING_SPLIT`` (its texts that the generated training split also holds)
+HANDWRITTEN_VALIDATION: dict[str, str] = {
+    "handwritten_val": "HANDWRITTEN_VAL", "handwritten_v4": "HANDWRITTEN_V4", "handwritten_v5": "HANDWRITTEN_V5",
+    "handwritten_v6": "HANDWRITTEN_V6", "handwritten_v7": "HANDWRITTEN_V7", "handwritten_v8": "HANDWRITTEN_V8",
+    "handwritten_v9": "HANDWRITTEN_V9"}
+#: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (each
 #: hand-written validation set with its no-behaviour list)
-FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",),
-                   "handwritten_val": ("handwritten_val", "handwritten_val_no_behaviour"),
-                   "handwritten_v4": ("handwritten_v4", "handwritten_v4_no_behaviour"),
-                   "handwritten_v5": ("handwritten_v5", "handwritten_v5_no_behaviour"),
-                   "handwritten_v6": ("handwritten_v6", "handwritten_v6_no_behaviour"),
-                   "handwritten_v7": ("handwritten_v7", "handwritten_v7_no_behaviour"),
-                   "handwritten_v8": ("handwritten_v8", "handwritten_v8_no_behaviour"),
-                   "handwritten_v9": ("handwritten_v9", "handwritten_v9_no_behaviour")}
+FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",)} | {
+    name: (name, f"{name}_no_behaviour") for name in HANDWRITTEN_VALIDATION}
+
+
+def handwritten_validation(name: str) -> tuple[list[tuple[str, str]], list[str], frozenset[str]]:
+    """The hand-written validation set ``name`` (:data:`HANDWRITTEN_VALIDATION`): its (instruction, gold) pairs, its
+    no-behaviour texts and its ``IN_TRAINING_SPLIT``."""
+    import importlib
+
+    module = importlib.import_module(f"kitti_lang.language.{name}")
+    const = HANDWRITTEN_VALIDATION[name]
+    return getattr(module, const), getattr(module, f"{const}_NO_BEHAVIOUR"), module.IN_TRAINING_SPLIT
 
 
 def fallback_sweep(encoder, sets: dict[str, list[tuple[str, tuple[str, ...]]]],
@@ -98,42 +109,23 @@ VAL_LONG_ROUND = 99991
 
 
 def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
-    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first six
-    are validation sets (what the encoder's settings are chosen on): the generated validation split, 1000
-    long plans drawn like the training data (training templates, 10-15 tokens), and the hand-written
-    validation sets v3-val and v4-v9 with their no-behaviour lists (:mod:`~kitti_lang.language.handwritten_val`,
-    :mod:`~kitti_lang.language.handwritten_v4`, :mod:`~kitti_lang.language.handwritten_v5`,
-    :mod:`~kitti_lang.language.handwritten_v6`, :mod:`~kitti_lang.language.handwritten_v7`,
-    :mod:`~kitti_lang.language.handwritten_v8`, :mod:`~kitti_lang.language.handwritten_v9`)."""
+    """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first ones are
+    validation sets (what the encoder's settings are chosen on): the generated validation split, 1000 long plans
+    drawn like the training data (training templates, 10-15 tokens), and the hand-written validation sets
+    (:data:`HANDWRITTEN_VALIDATION`: v3-val and v4-v9) with their no-behaviour lists."""
     from kitti_lang.language.corpus import fresh_training_examples
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_v4 import HANDWRITTEN_V4, HANDWRITTEN_V4_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_v5 import HANDWRITTEN_V5, HANDWRITTEN_V5_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_v6 import HANDWRITTEN_V6, HANDWRITTEN_V6_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_v7 import HANDWRITTEN_V7, HANDWRITTEN_V7_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_v8 import HANDWRITTEN_V8, HANDWRITTEN_V8_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_v9 import HANDWRITTEN_V9, HANDWRITTEN_V9_NO_BEHAVIOUR
-    from kitti_lang.language.handwritten_val import HANDWRITTEN_VAL, HANDWRITTEN_VAL_NO_BEHAVIOUR
     from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV
 
     val_long = fresh_training_examples(corpus, 1000, VAL_LONG_ROUND, 0.0, 1.0)
-    return {
+    sets: dict[str, list[tuple[str, tuple[str, ...]]]] = {
         "val": [(e.text, e.tokens) for e in corpus["val"]],
-        "val_long_plans": [(e.text, e.tokens) for e in val_long],
-        "handwritten_val": [(t, tuple(g.split())) for t, g in HANDWRITTEN_VAL],
-        "handwritten_val_no_behaviour": [(t, ()) for t in HANDWRITTEN_VAL_NO_BEHAVIOUR],
-        "handwritten_v4": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V4],
-        "handwritten_v4_no_behaviour": [(t, ()) for t in HANDWRITTEN_V4_NO_BEHAVIOUR],
-        "handwritten_v5": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V5],
-        "handwritten_v5_no_behaviour": [(t, ()) for t in HANDWRITTEN_V5_NO_BEHAVIOUR],
-        "handwritten_v6": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V6],
-        "handwritten_v6_no_behaviour": [(t, ()) for t in HANDWRITTEN_V6_NO_BEHAVIOUR],
-        "handwritten_v7": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V7],
-        "handwritten_v7_no_behaviour": [(t, ()) for t in HANDWRITTEN_V7_NO_BEHAVIOUR],
-        "handwritten_v8": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V8],
-        "handwritten_v8_no_behaviour": [(t, ()) for t in HANDWRITTEN_V8_NO_BEHAVIOUR],
-        "handwritten_v9": [(t, tuple(g.split())) for t, g in HANDWRITTEN_V9],
-        "handwritten_v9_no_behaviour": [(t, ()) for t in HANDWRITTEN_V9_NO_BEHAVIOUR],
+        "val_long_plans": [(e.text, e.tokens) for e in val_long]}
+    for name in HANDWRITTEN_VALIDATION:
+        pairs, refused, _ = handwritten_validation(name)
+        sets[name] = [(t, tuple(g.split())) for t, g in pairs]
+        sets[f"{name}_no_behaviour"] = [(t, ()) for t in refused]
+    return sets | {
         "paper_examples": [(t, tuple(g.split())) for t, g in PAPER_EXAMPLES],
         "test": [(e.text, e.tokens) for e in corpus["test"]],
         "heldout_templates": [(e.text, e.tokens) for e in corpus["heldout"]],
