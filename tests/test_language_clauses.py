@@ -231,3 +231,10 @@ def test_held_out_constructions_are_scored_one_by_one():
     assert by["pass_list_junc"] == {"n": 0, "exact_match": 0.0}
     table = "\n".join(_accuracy_table({"splits": {}, "heldout_by_construction": by}))
     assert "| side_number | 2 | 50.00 % |" in table
+
+
+def test_you_will_see_is_an_arrival_unless_it_names_the_place_ahead():
+    from kitti_lang.language.clauses import arrival
+
+    assert not arrival(["you'll", "see", "some", "signal"])  # the place ahead (canonical "signal")
+    assert arrival(["you'll", "see", "it"])  # the goal

@@ -227,7 +227,7 @@ def arrival(piece: list[str]) -> bool:
     one too."""
     if len(piece) <= 3 and piece[:1] == ["on"] and piece[-1] in ("left", "right"):
         return True
-    if piece[:2] == ["you'll", "see"] and set(piece[2:5]) & _PLACE_NOUNS | {"lights"} and not names_side(piece):
+    if piece[:2] == ["you'll", "see"] and set(piece[2:5]) & (_PLACE_NOUNS | {"lights"}) and not names_side(piece):
         return False
     return (bool(piece) and any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_BY_FIRST.get(piece[0], ()))
             and not its_direction(piece))
