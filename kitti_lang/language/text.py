@@ -39,6 +39,7 @@ _VARIANTS = {
     "firstly": ",", "secondly": ",", "thirdly": ",", "fourthly": ",",
     # South African English: a traffic light is a "robot"
     "robot": "traffic light", "robots": "traffic lights",
+    "righto": "okay", "rightio": "okay", "rightyo": "okay",
 }
 
 
@@ -123,6 +124,10 @@ def split_words(text: str) -> list[str]:
         out = _sets(out)
     if "is" in out or "'s" in out or "there's" in out or "there'll" in out or "see" in out:
         out = _references(out)
+    if "at" in out or "in" in out:
+        out = _place_first(out)
+    if "not" in out:
+        out = _not_the_other(out)
     return _run_on(out)
 
 
@@ -191,6 +196,98 @@ def _references(words: list[str]) -> list[str]:
                 continue
             out.append(w)
     return out if len(out) > 0 else words
+
+
+#: what opens a clause that may begin with its place ("at the second lights, turn left")
+_PLACE_FIRST_OPEN = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "so"})
+#: words of the place named first: an ordinal, "one", a junction or signal noun phrase
+_PLACE_FIRST_WORDS = frozenset({"one", "set", "sets", "of", "traffic", "lights", "light", "signal", "signals", "stop",
+                                "red", "stoplight", "stoplights", "junction", "junctions", "intersection",
+                                "intersections", "crossroads", "crossroad", "crossing", "corner", "cross", "street",
+                                "four", "way", "t", "number"})
+_PLACE_FIRST_ACTION_END = frozenset({".", ";", "!", "?", ":", ","})
+_PLACE_FIRST_SUBJECT = frozenset({"you", "we", "then", "please"})
+#: an action that goes on past its own place (a connective, another place or an ordinal) is not moved
+_PLACE_FIRST_NOT_IN_ACTION = frozenset({"at", "in", "then", "and", "after", "afterwards", "followed", "post", "once",
+                                        "before", "but", "when", "the", "a", "next", *ORDINAL_WORDS})
+_PLACE_FIRST_VERBS = frozenset({"turn", "take", "make", "hang", "go", "head", "bear", "veer", "steer", "swing", "drive",
+                                "keep", "carry", "continue", "stay", "don't"})
+
+
+def _place_first(words: list[str]) -> list[str]:
+    """A clause that names its place first and then what to do there ("at the first lights, go straight. at the
+    second lights, turn left"; "pass two red lights, and at the third, turn right"; non-native "in the third you
+    turn right") is said the other way round ("go straight at the first lights. turn left at the second lights"),
+    which convention 3 counts: the place with an ordinal after places of its kind passed is counted on from them.
+    Only where the place has an ordinal and the action, up to the clause's end, names a side or goes straight."""
+    out = list(words)
+    i = 0
+    while i < len(out) - 3:
+        w = out[i]
+        if w not in ("at", "in") or (i and out[i - 1] not in _PLACE_FIRST_OPEN):
+            i += 1
+            continue
+        j = i + 1 + (out[i + 1] == "the")
+        k = j + (j < len(out) and out[j] in ORDINAL_WORDS)
+        while k < len(out) and out[k] in _PLACE_FIRST_WORDS:
+            k += 1
+        if j >= len(out) or out[j] not in ORDINAL_WORDS or "number" in out[j:k]:
+            i += 1
+            continue
+        place = out[i:k]
+        if w == "in" and not (k < len(out) and (out[k] == "," or out[k] in _PLACE_FIRST_SUBJECT | _PLACE_FIRST_VERBS)):
+            i += 1  # "in the second street": not a place named first
+            continue
+        a = k + (k < len(out) and out[k] == ",")
+        e = a
+        while e < len(out) and out[e] not in _PLACE_FIRST_ACTION_END:
+            e += 1
+        action = out[a:e]
+        verbs = [x for x in action if x in _PLACE_FIRST_VERBS]
+        if (not verbs or not ({"left", "right", "straight", "through"} & set(action)) or len(action) > 5
+                or set(action) & _PLACE_FIRST_NOT_IN_ACTION):
+            i += 1
+            continue
+        out[i:e] = action + ["at", *place[1:]]
+        i = e
+    return out
+
+
+_NOT_OTHER_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
+
+
+def _not_the_other(words: list[str]) -> list[str]:
+    """"take the third left, not the second (left / one)": a trailing "not" naming another ordinal of the side just
+    taken adds nothing (convention 3); it is left out."""
+    out = list(words)
+    i = 1
+    while i < len(out) - 1:
+        if out[i] != "not" or out[i - 1] != ",":
+            i += 1
+            continue
+        j = i + 1 + (out[i + 1] == "the")
+        if j >= len(out) or out[j] not in ORDINAL_WORDS:
+            i += 1
+            continue
+        k = j + 1
+        side = None
+        if k < len(out) and out[k] in ("left", "right", "one"):
+            side = out[k] if out[k] != "one" else None
+            k += 1
+        if k < len(out) and out[k] not in _NOT_OTHER_ENDS:
+            i += 1
+            continue
+        c = i - 1
+        while c > 0 and out[c - 1] not in _NOT_OTHER_ENDS:
+            c -= 1
+        clause = out[c : i - 1]
+        sides = [w for w in clause if w in ("left", "right")]
+        if not (set(clause) & _ORDINAL_SET and sides) or (side and side != sides[-1]):
+            i += 1
+            continue
+        del out[i - 1 : k]
+        i -= 1
+    return out
 
 
 _SET_AFTER = frozenset(ORDINAL_WORDS) | {"next", "following", "last", "same", "other"}
@@ -314,10 +411,14 @@ def _run_on(words: list[str]) -> list[str]:
     "it's right in front of you" is "just in front", no side."""
     out: list[str] = []
     side = place = None
-    drop = False
+    drop = drop_here = False
     for i, w in enumerate(words):
         nxt = words[i + 1] if i + 1 < len(words) else ""
         if w in ("left", "right"):
+            if (w == "right" and nxt == "here" and words[i + 2 : i + 3] == [","] and not out
+                    and words[i + 3 : i + 4] not in (["then"], ["and"]) and "right" in words[i + 3 :]):
+                drop_here = True  # "right here, driver, i mean, turn right at this junction": an adverb, no side
+                continue
             if out and out[-1] in _ADVERB_PLACE and nxt == "in" and words[i + 2 : i + 3] == ["front"]:
                 out.append("just")
                 continue
@@ -329,6 +430,12 @@ def _run_on(words: list[str]) -> list[str]:
                     and not (w == "right" and nxt in _ADVERB_AFTER)):
                 out.append(",")  # "left left right": three turns
             side = w
+        elif w == "another" and side and (not nxt or nxt in _SENTENCE_ENDS | {",", "and", "then"}) and _turned(out):
+            out += [w, side]  # "take a left, then another left, then another": another left
+            continue
+        elif w == "here" and drop_here:
+            drop_here = False
+            continue
         elif w == "again" and nxt == "at" and side and out and out[-1] in _AGAIN_AFTER and _turned(out):
             out.append(side)
         elif w == "at" and out and out[-1] == "and" and _straight_before(out) and _bare_place_after(words, i):
@@ -393,7 +500,17 @@ def _after_the_nth(out: list[str], i: int) -> bool:
     """"after the second traffic light(,) turn left" at the start of a clause = "pass two traffic lights, turn left"
     (convention 2: the turn comes after the places passed; TNL TNL L), said as the directions that name it; rewrites
     ``out`` in place from ``i`` (the "after")."""
-    if not (i == 0 or out[i - 1] in _CLAUSE_OPEN) or out[i + 1 : i + 2] != ["the"] or i + 3 >= len(out):
+    if not (i == 0 or out[i - 1] in _CLAUSE_OPEN) or i + 2 >= len(out):
+        return False
+    if out[i + 1] in COUNT_WORDS[1:]:  # "after two signals, take left": pass two signals
+        out.insert(i + 1, "the")
+        out[i + 2] = ORDINAL_WORDS[COUNT_WORDS.index(out[i + 2])]
+        if _after_the_nth(out, i):
+            return True
+        del out[i + 1]
+        out[i + 1] = COUNT_WORDS[ORDINAL_WORDS.index(out[i + 1])]
+        return False
+    if out[i + 1 : i + 2] != ["the"] or i + 3 >= len(out):
         return False
     n = ORDINAL_WORDS.index(out[i + 2]) + 1 if out[i + 2] in ORDINAL_WORDS[1:] else 0
     j = i + 3
@@ -411,6 +528,32 @@ def _after_the_nth(out: list[str], i: int) -> bool:
     return True
 
 
+_THEN_PIECE_ENDS = frozenset({".", "!", "?", ";", "and", "then"})
+
+
+def _after_as_then(out: list[str], i: int) -> bool:
+    """"take the second left and after the first right", "you go first right, after second left, after in the signal
+    left": "after" opening a clause that is only a turn (an ordinal or "next", a side, maybe "at / in the signal")
+    and ends the sentence or goes on to the next such clause is "then", as learners of English say it (not "turn left
+    after the first right", nor "after the first right, turn left"); rewrites ``out`` in place."""
+    if out[i - 1] not in (",", "and"):
+        return False
+    e = i + 1
+    while e < len(out) and out[e] not in _CLAUSE_OPEN:
+        e += 1
+    piece = out[i + 1 : e]
+    ends = e == len(out) or out[e] in _THEN_PIECE_ENDS or out[e] == "," and out[e + 1 : e + 2] in (
+        ["after"], ["and"], ["then"])
+    sides = [w for w in piece if w in ("left", "right")]
+    allowed = {"the", "next", "on", "to", "in", "at", "signal", "light", "lights", "traffic", *ORDINAL_WORDS, "left",
+               "right"}
+    if not ends or len(sides) != 1 or piece[-1] not in ("left", "right") or not set(piece) <= allowed:
+        return False
+    piece = ["at" if w == "in" else w for w in piece if w not in ("on", "to")]
+    out[i : e] = ["then", *piece]
+    return True
+
+
 def _after_next(words: list[str]) -> list[str]:
     """"the left after next" and "the left after the first one" are "the second left"; "the one after (that)" is
     "the next one" (the one after the
@@ -421,6 +564,8 @@ def _after_next(words: list[str]) -> list[str]:
     i = 1
     while i < len(out) - 1:
         if out[i] == "after" and _after_the_nth(out, i):
+            i += 1
+        elif out[i] == "after" and _after_as_then(out, i):
             i += 1
         elif out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
             out[i - 1 : i + 2] = ["second", out[i - 1]]
