@@ -41,6 +41,10 @@ SPLITS: dict[str, tuple[str, float | None]] = {
     "handwritten_v9": ("**validation**: hand-written v9 (a seventh writer, text messages; independent of the generator "
                        "and of v3-val to v8, `language/handwritten_v9.py`; settings were chosen on this)", None),
     "handwritten_v9_no_behaviour": ("**validation**: hand-written v9, no behaviour (must be refused)", None),
+    "handwritten_v12": ("**validation**: hand-written v12 (an eighth writer, learners, older people and children, "
+                        "dictation to a phone; independent of the generator and of the other hand-written sets, "
+                        "`language/handwritten_v12.py`; settings were chosen on this)", None),
+    "handwritten_v12_no_behaviour": ("**validation**: hand-written v12, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "

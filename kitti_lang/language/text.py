@@ -40,6 +40,8 @@ _VARIANTS = {
     # South African English: a traffic light is a "robot"
     "robot": "traffic light", "robots": "traffic lights",
     "righto": "okay", "rightio": "okay", "rightyo": "okay",
+    # what dictation to a phone writes for the words of a route (no route says "write", "threw" or "their")
+    "write": "right", "threw": "through", "their": "there",
 }
 
 
@@ -86,6 +88,11 @@ _NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to"})
 _STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
 
 
+_THAN_AFTER = frozenset({"more", "less", "fewer", "rather", "other", "better", "further", "farther", "sooner", "later",
+                         "bigger", "smaller", "longer", "shorter"})
+_MOTION_BEFORE_PASSED = frozenset({"go", "drive", "carry", "keep", "continue", "went", "going", "on", "straight"})
+
+
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
@@ -114,6 +121,11 @@ def split_words(text: str) -> list[str]:
             # "onto 5th street", "the corner of fifth and main": a name (not "into second street to your right": the
             # second one)
             out[i] = NUM
+    for i, w in enumerate(out):
+        if w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
+            out[i] = "then"  # dictation: "turn left than right" (not "more than two")
+        elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
+            out[i] = "past"  # "go passed the first left"
     if "away" in out:
         out = _straight_away(out)
     if "after" in out:
@@ -878,7 +890,7 @@ def corrections(words: list[str]) -> list[str]:
     :data:`_CORRECTION_MARKS` after the end of a clause that names a side or an ordinal; other words are not
     changed."""
     if not any(w in ("sorry", "wait", "rather", "no", "actually") for w in words):
-        return confirmations(words)
+        return restatements(confirmations(words))
     out = list(words)
     m = 1
     while m < len(out):
@@ -926,7 +938,7 @@ def corrections(words: list[str]) -> list[str]:
             m = ps + len(fixed)
         else:
             m += 1
-    return confirmations(out)
+    return restatements(confirmations(out))
 
 
 _CONFIRM = frozenset({"yes", "yeah", "yep", "yup", "definitely", "exactly", "correct", "sure", "repeat"})
@@ -979,6 +991,63 @@ def confirmations(words: list[str]) -> list[str]:
         return words
     out = [w for u, k in zip(units, keep) if k for w in u]
     return out
+
+
+#: what says that the words after it (or, said after a piece, the piece) repeat what was said ("left at the lights
+#: then right. i repeat: left at the lights, then right"; "through the signal i said, then right")
+_RESTATE_MARKS: tuple[tuple[str, ...], ...] = (
+    ("did", "you", "hear", "me"), ("like", "i", "said"), ("i", "say", "again"), ("i", "repeat"), ("i", "said"),
+    ("that", "is"), ("yes",), ("repeat",))
+_RESTATE_SAME = {"lights": "signal", "light": "signal", "signals": "signal", "stoplight": "signal",
+                 "traffic": "", "set": "", "sets": "", "of": "", "junctions": "junction", "intersection": "junction",
+                 "intersections": "junction", "crossroads": "junction", "crossroad": "junction", "corner": "junction",
+                 "crossing": "junction", "twice": "two", "times": "", "time": ""}
+_RESTATE_KEYS = frozenset({"left", "right", "next", "straight", "through", "past", "again", "signal", "junction",
+                           "don't", "not", "skip", "pass", *ORDINAL_WORDS, *COUNT_WORDS})
+
+
+def _restate_keys(ws: list[str]) -> list[str]:
+    out = []
+    for w in ws:
+        w = _RESTATE_SAME.get(w, w)
+        if w in _RESTATE_KEYS:
+            out.append(w)
+    return sorted(out)
+
+
+def restatements(words: list[str]) -> list[str]:
+    """A direction said again after (or followed by) a mark such as "i repeat", "i said", "yes", "that is", "did you
+    hear me?" is said once: the words from the mark (or from the start of the piece the mark ends) to the end of the
+    instruction are left out where they name the same sides, ordinals, counts and places as the words just before
+    them ("take the second left, i said the second left" = NL L; "turn left twice, i repeat, two times left" = L L)."""
+    for mark in _RESTATE_MARKS:
+        k = len(mark)
+        for m in range(1, len(words) - k + 1):
+            if tuple(words[m : m + k]) != mark:
+                continue
+            p = m
+            while p > 0 and words[p - 1] in _UNIT_ENDS:
+                p -= 1
+            after = words[m + k :]
+            q = p
+            while q > 0 and words[q - 1] not in _UNIT_ENDS:
+                q -= 1
+            # the words after the mark repeat what came before ("i said the second left"), or the mark ends the
+            # piece that repeats it ("through the signal i said, then right")
+            tries = [(m, after)]
+            if p == m and mark in (("i", "said"), ("like", "i", "said"), ("i", "repeat")):
+                tries.append((q, words[q:m] + after))
+            for start, rest in tries:
+                keys = _restate_keys([w for w in rest if w not in _UNIT_ENDS])
+                if not {"left", "right"} & set(keys):
+                    continue
+                before = words[:start]
+                while before and before[-1] in _UNIT_ENDS:
+                    before = before[:-1]
+                for a in range(len(before) - 1, -1, -1):  # a stretch before that names the same
+                    if _restate_keys(before[a:]) == keys and (a == 0 or before[a - 1] in _UNIT_ENDS | {"then", "and"}):
+                        return restatements(before + (["."] if words[-1:] == ["."] else []))
+    return words
 
 
 def count_words(sentences: Iterable[list[str]]) -> dict[str, int]:
