@@ -20,8 +20,8 @@ Modules (torch is imported by ``model`` and the modules that use it: ``checkpoin
                    fallback and the second reading
     people         a small hand-written check set, written with the generator
     handwritten    hand-written test set v2 (170+ instructions), written independently of the generator
-    handwritten_val, handwritten_v4 .. handwritten_v9
-                   hand-written validation sets v3-val and v4-v9 (settings are chosen on them)
+    handwritten_val, handwritten_v4 .. handwritten_v12
+                   hand-written validation sets v3-val and v4-v12 (settings are chosen on them)
 """
 
 from kitti_lang.language.encode import EncodeResult, InstructionTooLongError, NaturalLanguageEncoder, NoBehaviourError

@@ -55,7 +55,8 @@ FALLBACK_GRID = (0.0, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 0.9
 HANDWRITTEN_VALIDATION: dict[str, str] = {
     "handwritten_val": "HANDWRITTEN_VAL", "handwritten_v4": "HANDWRITTEN_V4", "handwritten_v5": "HANDWRITTEN_V5",
     "handwritten_v6": "HANDWRITTEN_V6", "handwritten_v7": "HANDWRITTEN_V7", "handwritten_v8": "HANDWRITTEN_V8",
-    "handwritten_v9": "HANDWRITTEN_V9", "handwritten_v12": "HANDWRITTEN_V12"}
+    "handwritten_v9": "HANDWRITTEN_V9", "handwritten_v10": "HANDWRITTEN_V10", "handwritten_v11": "HANDWRITTEN_V11",
+    "handwritten_v12": "HANDWRITTEN_V12"}
 #: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (each
 #: hand-written validation set with its no-behaviour list)
 FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",)} | {
@@ -112,7 +113,7 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
     """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first ones are
     validation sets (what the encoder's settings are chosen on): the generated validation split, 1000 long plans
     drawn like the training data (training templates, 10-15 tokens), and the hand-written validation sets
-    (:data:`HANDWRITTEN_VALIDATION`: v3-val and v4-v9) with their no-behaviour lists."""
+    (:data:`HANDWRITTEN_VALIDATION`: v3-val and v4-v12) with their no-behaviour lists."""
     from kitti_lang.language.corpus import fresh_training_examples
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
     from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV

@@ -1,7 +1,7 @@
 """Hand-written validation set v12: 312 route instructions with gold Table I encodings, and 21 that name no
 junction decision (must be refused).
 
-A **validation split**, like v3-val and v4-v11: the encoder's settings may be chosen on it and its errors may guide
+A **validation split**, like v3-val and the other hand-written validation sets: the encoder's settings may be chosen on it and its errors may guide
 the reading; the hand-written test set v2 stays a test split.
 
 It was written by a helper engineer in session 10 from the conventions of :mod:`kitti_lang.language.tokens` and the paper alone, without seeing any other hand-written set or project file, as the people a research team would recruit to talk to a car say it: English learners, older people and children, dictation to a phone. It was measured once, with the gold as written, before anything was changed for it (notes of session 10).

@@ -41,7 +41,15 @@ SPLITS: dict[str, tuple[str, float | None]] = {
     "handwritten_v9": ("**validation**: hand-written v9 (a seventh writer, text messages; independent of the generator "
                        "and of v3-val to v8, `language/handwritten_v9.py`; settings were chosen on this)", None),
     "handwritten_v9_no_behaviour": ("**validation**: hand-written v9, no behaviour (must be refused)", None),
-    "handwritten_v12": ("**validation**: hand-written v12 (an eighth writer, learners, older people and children, "
+    "handwritten_v10": ("**validation**: hand-written v10 (an eighth writer, locals giving directions on the phone or "
+                        "at the roadside; independent of the generator and of the other hand-written sets, "
+                        "`language/handwritten_v10.py`; settings were chosen on this)", None),
+    "handwritten_v10_no_behaviour": ("**validation**: hand-written v10, no behaviour (must be refused)", None),
+    "handwritten_v11": ("**validation**: hand-written v11 (a ninth writer, written directions: e-mails, route sheets, "
+                        "forum posts; independent of the generator and of the other hand-written sets, "
+                        "`language/handwritten_v11.py`; settings were chosen on this)", None),
+    "handwritten_v11_no_behaviour": ("**validation**: hand-written v11, no behaviour (must be refused)", None),
+    "handwritten_v12": ("**validation**: hand-written v12 (a tenth writer, learners, older people and children, "
                         "dictation to a phone; independent of the generator and of the other hand-written sets, "
                         "`language/handwritten_v12.py`; settings were chosen on this)", None),
     "handwritten_v12_no_behaviour": ("**validation**: hand-written v12, no behaviour (must be refused)", None),
