@@ -93,17 +93,41 @@ _THAN_AFTER = frozenset({"more", "less", "fewer", "rather", "other", "better", "
 _MOTION_BEFORE_PASSED = frozenset({"go", "drive", "carry", "keep", "continue", "went", "going", "on", "straight"})
 
 
+#: the abbreviations of written directions (rally route sheets, notes, messages): SO = straight on, x-rds =
+#: crossroads, jn / T-jn / TJ / "at the T" = junction, x2 = twice
+_ABBREV_HINT = re.compile(r"SO|[Xx]-?r|[Jj]n|[Jj]ct|TJ|T\b|[xX]\s?[2-9]")
+_ABBREVIATIONS: tuple[tuple[re.Pattern, str], ...] = (
+    (re.compile(r"\bSO\b(?=\s*(?:[;,./)]|$|[xX]\s?\d))"), " straight on at the junction "),  # "SO x2; L at lights"
+    (re.compile(r"\bSO\b"), " straight on "),
+    (re.compile(r"\b[Xx]-?(?:rds|roads|road|rd)\b"), " crossroads "),
+    (re.compile(r"\b[Tt]-?(?:jn|jct|jnc)s?\b|\bTJs?\b"), " junction "),
+    (re.compile(r"\b(?:jn|jct|jnc)s?\b", re.I), " junction "),
+    (re.compile(r"(\bat|@|\bthe)(\s+)T\b(?![-'\w])"), r"\1\2junction"),
+    (re.compile(r"\b[xX]\s?2\b"), " twice "),
+)
+_TIMES_RE = re.compile(r"\b[xX]\s?([3-9])\b")
+
+
+def _abbreviations(text: str) -> str:
+    shouted = not any(c.islower() for c in text)  # "RIGHT, SO PASS ONE TRAFFIC SIGNAL": capitals say nothing
+    for pat, rep in _ABBREVIATIONS[2:] if shouted else _ABBREVIATIONS:
+        text = pat.sub(rep, text)
+    return _TIMES_RE.sub(lambda m: f" {COUNT_WORDS[int(m.group(1)) - 1]} times ", text)
+
+
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
+    if _ABBREV_HINT.search(text):
+        text = _abbreviations(text)
     if "l" in text or "r" in text or "L" in text or "R" in text:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
     text = _DASH_RE.sub(" , ", text.replace("@", " at "))
     if "." in text or ")" in text:
         text = _LIST_MARK_RE.sub(_list_mark, text)
-    text = text.lower()
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     if "8" in text:
-        text = _ALNUM_RE.sub(lambda m: _ALNUM_VARIANTS[m.group(0)], text)  # "str8": texting.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+        text = _ALNUM_RE.sub(lambda m: _ALNUM_VARIANTS[m.group(0)], text)  # "str8": texting
     out: list[str] = []
     rewrite = _REWRITE.get
     for w in _WORD_RE.findall(text):
@@ -603,7 +627,8 @@ _TIME_UNITS = frozenset({"minute", "minutes", "min", "mins", "hour", "hours", "h
 
 
 #: units of distance: "half a mile left to go" is distance remaining
-_DISTANCE_UNITS = frozenset({"mile", "miles", "km", "kilometers", "kilometres", "meters", "yards", "feet"})
+_DISTANCE_UNITS = frozenset({"mile", "miles", "mi", "km", "kilometers", "kilometres", "meters", "yards", "yds", "yd",
+                             "feet"})
 _AFTER_REMAINING = frozenset({"to", "until", "till", "before", ".", ",", "!", "?", ";"})
 
 
