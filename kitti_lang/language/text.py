@@ -124,7 +124,9 @@ def split_words(text: str) -> list[str]:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
     text = _DASH_RE.sub(" , ", text.replace("@", " at "))
     if "." in text or ")" in text:
-        text = _LIST_MARK_RE.sub(_list_mark, text)
+        text = _numbered_list(text) if _LIST_ONE_RE.search(text) else _LIST_MARK_RE.sub(_list_mark, text)
+    if "(" in text or ")" in text or "[" in text or "/" in text:
+        text = _BRACKETS_RE.sub(" , ", text)  # "(sorry, i mean the second set)", "R @ T / 2nd L": pauses
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     if "8" in text:
         text = _ALNUM_RE.sub(lambda m: _ALNUM_VARIANTS[m.group(0)], text)  # "str8": texting
@@ -513,6 +515,30 @@ _NUMBERED = frozenset({"number", "no", "junction", "intersection", "crossroad", 
                        "street", "road", "way", "corner", "route", "avenue", "platform"})
 
 
+#: brackets and slashes between words are pauses
+_BRACKETS_RE = re.compile(r"[()\[\]]|(?<=\s)/(?=\s)|(?<=[A-Za-z])/(?=[A-Za-z0-9])")
+#: a list numbered from one: "1. R at junction 2. L at lights", "(1) L at T (2) R at church"
+_LIST_ONE_RE = re.compile(r"(?:^|(?<=[\s:]))\(?1[.)](?=\s)")
+_LIST_ITEM_RE = re.compile(r"(?:^|(?<=[\s:,;]))\(?(\d{1,2})[.)](?=\s)")
+
+
+def _numbered_list(text: str) -> str:
+    """The item numbers of a list counted from one ("1. L at junction 2. R at junction 3. ..."), each the one after the
+    last, are pauses wherever they stand ("junction 2." before "R" is item two, not junction number two); other
+    numbers followed by "." or ")" as :func:`_list_mark` reads them."""
+    nxt = 1
+    out, last = [], 0
+    for m in _LIST_ITEM_RE.finditer(text):
+        if int(m.group(1)) == nxt:
+            out += [text[last : m.start()], " , "]
+            last = m.end()
+            nxt += 1
+    out.append(text[last:])
+    if nxt <= 2:  # "1." alone: no list
+        return _LIST_MARK_RE.sub(_list_mark, text)
+    return "".join(out)
+
+
 def _list_mark(m: re.Match) -> str:
     before = m.string[max(0, m.start() - 14) : m.start()].split()
     if m.group(0).endswith(")") or not before or before[-1].lower().strip(",") not in _NUMBERED:
@@ -849,8 +875,11 @@ def its_direction(words: list[str]) -> int:
 _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
     ("sorry", ",", "i", "mean"), ("sorry", "i", "mean"), ("no", ",", "sorry"), ("no", "sorry"), ("no", ",", "wait"),
     ("no", "wait"), ("wait", ",", "no"), ("wait", "no"), ("or", "rather"), ("actually", ",", "no", ","),
-    ("actually", "no", ","), ("actually", "no"), ("no", ","),
+    ("actually", "no", ","), ("actually", "no"), ("no", ","), ("edit", ":"), ("correction", ":"), ("make", "that"),
+    ("scratch", "that", ","), ("scratch", "that"), ("oops", ","), ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"),
+    ("i", "meant"), ("i", "tell", "a", "lie", ","), ("hang", "on", ","), ("or", "actually", ","),
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
+_CORRECTION_FIRST = frozenset(c[0] for c in _CORRECTION_MARKS)
 _CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
 _SIDES = frozenset({"left", "right", "lefts", "rights"})
 _ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
@@ -914,7 +943,7 @@ def corrections(words: list[str]) -> list[str]:
     at the third light" (a correction that names no side replaces the ordinal). The marks are
     :data:`_CORRECTION_MARKS` after the end of a clause that names a side or an ordinal; other words are not
     changed."""
-    if not any(w in ("sorry", "wait", "rather", "no", "actually") for w in words):
+    if not _CORRECTION_FIRST.intersection(words):
         return restatements(confirmations(words))
     out = list(words)
     m = 1
