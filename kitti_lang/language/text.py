@@ -41,7 +41,7 @@ _VARIANTS = {
     "robot": "traffic light", "robots": "traffic lights",
     "righto": "okay", "rightio": "okay", "rightyo": "okay",
     # what dictation to a phone writes for the words of a route (no route says "write", "threw" or "their")
-    "write": "right", "threw": "through", "their": "there",
+    "threw": "through", "their": "there",
 }
 
 
@@ -86,6 +86,46 @@ def _side_letter(m: re.Match) -> str:
 #: after these, an ordinal before a street noun names the street ("turn left onto 5th street"), not a junction
 _NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to"})
 _STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
+
+
+#: hesitations, which say nothing ("take the third right, erm, actually no, the second right")
+_FILLERS = frozenset({"erm", "um", "umm", "uh", "er", "uhm", "hmm", "ehm"})
+_NOT_RIGHT_BEFORE = frozenset({"it", "this", "that", "down", "these", "them"})
+_SENTENCE_OPEN = frozenset({".", "!", "?", ":", ";"})
+
+
+_OPENERS = frozenset({"oh", "ok", "okay", "well", "so", "now"})
+
+
+def _discourse_right(words: list[str]) -> list[str]:
+    """"right, okay, left at the next junction", "oh, you're on the wrong side of town. right, okay, ...": "right,"
+    opening a sentence (or after "oh," / "well,") before a discourse word (:data:`DISCOURSE_AFTER_RIGHT`, "okay",
+    "this", "let") is a discourse word itself; dropped (the start of an instruction is the rule parser's and the
+    clause reading's, as before)."""
+    out = list(words)
+    i = 0
+    while i < len(out) - 2:
+        opens = i == 0 or out[i - 1] in _SENTENCE_OPEN or out[i - 1] == "," and i >= 2 and out[i - 2] in _OPENERS and (
+            i == 2 or out[i - 3] in _SENTENCE_OPEN)
+        if out[i] == "right" and out[i + 1] == "," and opens and out[i + 2] in DISCOURSE_AFTER_RIGHT | {"let", "this"}:
+            del out[i : i + 2]
+            continue
+        i += 1
+    if out[:1] in (["oh"], ["well"], ["ok"], ["okay"]) and out[1:4] and out[1] == "," and out[2:3] == ["right"] and \
+            out[3:4] == [","] and len(out) > 4 and out[4] in DISCOURSE_AFTER_RIGHT | {"let", "this"}:
+        del out[2:4]
+    return out
+
+
+def _without_fillers(words: list[str]) -> list[str]:
+    out: list[str] = []
+    for w in words:
+        if w in _FILLERS:
+            continue
+        if w == "," and (not out or out[-1] in (",", *_SENTENCE_OPEN)):
+            continue
+        out.append(w)
+    return out
 
 
 _THAN_AFTER = frozenset({"more", "less", "fewer", "rather", "other", "better", "further", "farther", "sooner", "later",
@@ -147,11 +187,17 @@ def split_words(text: str) -> list[str]:
             # "onto 5th street", "the corner of fifth and main": a name (not "into second street to your right": the
             # second one)
             out[i] = NUM
+    if _FILLERS.intersection(out):
+        out = _without_fillers(out)
     for i, w in enumerate(out):
-        if w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
+        if w == "write" and (out[i + 1] if i + 1 < len(out) else "") not in _NOT_RIGHT_BEFORE:
+            out[i] = "right"  # dictation: "turn write at the next junction" (not "so write it down")
+        elif w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
         elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
             out[i] = "past"  # "go passed the first left"
+    if "right" in out:
+        out = _discourse_right(out)
     if "away" in out:
         out = _straight_away(out)
     if "after" in out:
@@ -878,8 +924,11 @@ _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
     ("actually", "no", ","), ("actually", "no"), ("no", ","), ("edit", ":"), ("correction", ":"), ("make", "that"),
     ("scratch", "that", ","), ("scratch", "that"), ("oops", ","), ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"),
     ("i", "meant"), ("i", "tell", "a", "lie", ","), ("hang", "on", ","), ("or", "actually", ","),
+    ("no", ",", "hang", "on", ","), ("no", "hang", "on", ","), ("no", ",", "hold", "on", ","), ("no", "hold", "on", ","),
+    ("hold", "on", ","), ("no", ",", "i", "tell", "a", "lie", ","), ("no", ",", "actually", ","), ("or", ",", "no", ","),
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
 _CORRECTION_FIRST = frozenset(c[0] for c in _CORRECTION_MARKS)
+_CORRECTION_MARKS_LONGEST = tuple(sorted(_CORRECTION_MARKS, key=lambda c: -len(c)))  # "no, hang on," before "no,"
 _CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
 _SIDES = frozenset({"left", "right", "lefts", "rights"})
 _ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
@@ -948,7 +997,7 @@ def corrections(words: list[str]) -> list[str]:
     out = list(words)
     m = 1
     while m < len(out):
-        mark = next((c for c in _CORRECTION_MARKS if tuple(out[m : m + len(c)]) == c), None)
+        mark = next((c for c in _CORRECTION_MARKS_LONGEST if tuple(out[m : m + len(c)]) == c), None)
         after = out[m + len(mark)] if mark is not None and m + len(mark) < len(out) else ""
         if mark is None or out[m - 1] not in _CLAUSE_ENDS - {"then", "and"} and not (mark == ("sorry",) and after == ","):
             m += 1
