@@ -208,7 +208,7 @@ def split_words(text: str) -> list[str]:
         out = _sets(out)
     if "is" in out or "'s" in out or "there's" in out or "there'll" in out or "see" in out:
         out = _references(out)
-    if "at" in out or "in" in out:
+    if "at" in out or "in" in out or _ORDINAL_SET.intersection(out):
         out = _place_first(out)
     if "not" in out:
         out = _not_the_other(out)
@@ -293,7 +293,10 @@ _PLACE_FIRST_ACTION_END = frozenset({".", ";", "!", "?", ":", ","})
 _PLACE_FIRST_SUBJECT = frozenset({"you", "we", "then", "please"})
 #: an action that goes on past its own place (a connective, another place or an ordinal) is not moved
 _PLACE_FIRST_NOT_IN_ACTION = frozenset({"at", "in", "then", "and", "after", "afterwards", "followed", "post", "once",
-                                        "before", "but", "when", "the", "a", "next", *ORDINAL_WORDS})
+                                        "before", "but", "when", "the", "next", *ORDINAL_WORDS})
+#: the nouns that make "first crossroads, straight over" a place named first (without "at")
+_PLACE_FIRST_NOUNS = frozenset({"lights", "light", "signal", "signals", "stoplight", "set", "sets", "junction",
+                                "intersection", "crossroads", "crossroad", "crossing", "corner"})
 _PLACE_FIRST_VERBS = frozenset({"turn", "take", "make", "hang", "go", "head", "bear", "veer", "steer", "swing", "drive",
                                 "keep", "carry", "continue", "stay", "don't"})
 
@@ -301,40 +304,52 @@ _PLACE_FIRST_VERBS = frozenset({"turn", "take", "make", "hang", "go", "head", "b
 def _place_first(words: list[str]) -> list[str]:
     """A clause that names its place first and then what to do there ("at the first lights, go straight. at the
     second lights, turn left"; "pass two red lights, and at the third, turn right"; non-native "in the third you
-    turn right") is said the other way round ("go straight at the first lights. turn left at the second lights"),
-    which convention 3 counts: the place with an ordinal after places of its kind passed is counted on from them.
-    Only where the place has an ordinal and the action, up to the clause's end, names a side or goes straight."""
+    turn right"; "first crossroads, straight over. second crossroads, left.") is said the other way round ("go
+    straight at the first lights. turn left at the second lights"), which convention 3 counts: the place with an
+    ordinal after places of its kind passed is counted on from them. Only where the place has an ordinal and the
+    action, up to the clause's end, names a side or goes straight."""
     out = list(words)
     i = 0
     while i < len(out) - 3:
-        w = out[i]
-        if w not in ("at", "in") or (i and out[i - 1] not in _PLACE_FIRST_OPEN):
-            i += 1
-            continue
-        j = i + 1 + (out[i + 1] == "the")
-        k = j + (j < len(out) and out[j] in ORDINAL_WORDS)
-        while k < len(out) and out[k] in _PLACE_FIRST_WORDS:
-            k += 1
-        if j >= len(out) or out[j] not in ORDINAL_WORDS or "number" in out[j:k]:
-            i += 1
-            continue
-        place = out[i:k]
-        if w == "in" and not (k < len(out) and (out[k] == "," or out[k] in _PLACE_FIRST_SUBJECT | _PLACE_FIRST_VERBS)):
-            i += 1  # "in the second street": not a place named first
-            continue
-        a = k + (k < len(out) and out[k] == ",")
-        e = a
-        while e < len(out) and out[e] not in _PLACE_FIRST_ACTION_END:
-            e += 1
-        action = out[a:e]
-        verbs = [x for x in action if x in _PLACE_FIRST_VERBS]
-        if (not verbs or not ({"left", "right", "straight", "through"} & set(action)) or len(action) > 5
-                or set(action) & _PLACE_FIRST_NOT_IN_ACTION):
-            i += 1
-            continue
-        out[i:e] = action + ["at", *place[1:]]
-        i = e
+        moved = _place_first_at(out, i)
+        i = moved if moved else i + 1
     return out
+
+
+def _place_first_at(out: list[str], i: int) -> int:
+    """:func:`_place_first` of the clause that may start at ``out[i]``: rewrites ``out`` in place and returns the
+    index after the rewritten clause, or 0 where it is not such a clause."""
+    w = out[i]
+    bare = (not i or out[i - 1] in _SENTENCE_OPEN) and (
+        w in ORDINAL_WORDS or w == "the" and out[i + 1] in ORDINAL_WORDS)
+    if not bare and (w not in ("at", "in") or (i and out[i - 1] not in _PLACE_FIRST_OPEN)):
+        return 0
+    j = i + (not bare) + (out[i + (not bare)] == "the")
+    if j >= len(out) or out[j] not in ORDINAL_WORDS:
+        return 0
+    k = j + 1
+    while k < len(out) and out[k] in _PLACE_FIRST_WORDS:
+        k += 1
+    place = out[j - (out[j - 1] == "the") : k]
+    if "number" in place:
+        return 0
+    after = out[k] if k < len(out) else ""
+    if bare and not (set(place) & _PLACE_FIRST_NOUNS and after == ","):
+        return 0  # "first left, then right": no place
+    if w == "in" and not (after == "," or after in _PLACE_FIRST_SUBJECT | _PLACE_FIRST_VERBS):
+        return 0  # "in the second street": not a place named first
+    a = k + (after == ",")
+    e = a
+    while e < len(out) and out[e] not in _PLACE_FIRST_ACTION_END:
+        e += 1
+    action = out[a:e]
+    if bare and (action in (["left"], ["right"]) or action[:1] == ["straight"]):
+        action = ["go", *action] if action[:1] == ["straight"] else ["turn", *action]  # "second crossroads, left"
+    if (not {x for x in action if x in _PLACE_FIRST_VERBS} or not {"left", "right", "straight", "through"} & set(action)
+            or len(action) > 5 or set(action) & _PLACE_FIRST_NOT_IN_ACTION):
+        return 0
+    out[i:e] = [*action, "at", *place]
+    return i + len(action) + 1 + len(place)
 
 
 _NOT_OTHER_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
