@@ -84,7 +84,7 @@ from __future__ import annotations
 
 #: its texts (normalised, :func:`~kitti_lang.language.corpus._key`) that the shipped checkpoint's training split also holds
 IN_TRAINING_SPLIT: frozenset[str] = frozenset({
-    'take the first right take the second',
+    'continue until the end of the road', 'take the first right take the second',
 })
 
 HANDWRITTEN_V11: list[tuple[str, str]] = [
