@@ -95,6 +95,33 @@ _SENTENCE_OPEN = frozenset({".", "!", "?", ":", ";"})
 
 
 _OPENERS = frozenset({"oh", "ok", "okay", "well", "so", "now"})
+#: what "past the ..." may pass that is a junction decision (a place, a turn, a count of them), not a landmark
+_PASSABLE = frozenset({"left", "right", "lefts", "rights", "turn", "turns", "turning", "turnings", "junction", "junctions",
+                       "intersection", "intersections", "crossroads", "crossroad", "crossing", "crossings", "corner",
+                       "corners", "lights", "light", "signal", "signals", "stoplight", "stoplights", "set", "sets", "road",
+                       "roads", "street", "streets", "one", "ones", "exit", "exits", "side", "next", "it", "them", "that",
+                       "those", "this", *ORDINAL_WORDS, *COUNT_WORDS})
+_LANDMARK_END = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "take", "turn", "go", "make", "hang", "head",
+                           "bear", "you", "keep", "carry", "continue", "on"})
+_PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she"})
+
+
+def _landmarks_passed(words: list[str]) -> list[str]:
+    """"past the big Tesco take the first right", "keep on this road past the school": passing a landmark is
+    travel, said "by the ..." (a landmark is no junction; "past the first left", "past the lights" stay); "the one I
+    left my umbrella in": "left" after i / we / they is the verb, no side."""
+    out = list(words)
+    for i, w in enumerate(out):
+        if w == "left" and i and out[i - 1] in _PAST_TENSE_SUBJECT:
+            out[i] = "departed"
+        elif w == "past" and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
+            j = i + 2
+            while j < len(out) and j < i + 6 and out[j] not in _LANDMARK_END:
+                j += 1
+            obj = out[i + 2 : j]
+            if obj and not set(obj) & _PASSABLE and (j == len(out) or out[j] in _LANDMARK_END):
+                out[i] = "by"
+    return out
 
 
 def _discourse_right(words: list[str]) -> list[str]:
@@ -198,6 +225,8 @@ def split_words(text: str) -> list[str]:
             out[i] = "past"  # "go passed the first left"
     if "right" in out:
         out = _discourse_right(out)
+    if "past" in out or "left" in out:
+        out = _landmarks_passed(out)
     if "away" in out:
         out = _straight_away(out)
     if "after" in out:
@@ -212,6 +241,8 @@ def split_words(text: str) -> list[str]:
         out = _place_first(out)
     if "not" in out:
         out = _not_the_other(out)
+    if "at" in out and _SIGNAL_WORDS.intersection(out):
+        out = _bare_ordinal_signal(out)
     return _run_on(out)
 
 
@@ -353,6 +384,32 @@ def _place_first_at(out: list[str], i: int) -> int:
 
 
 _NOT_OTHER_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
+
+
+_BARE_ORDINAL_ENDS = frozenset({",", ".", ";", "!", "?", ":", "then", "and"})
+_ORDINALS_NEXT = frozenset(ORDINAL_WORDS) | {"next"}
+_NOT_SIGNAL_PLACES = frozenset({"junction", "junctions", "intersection", "intersections", "crossroads", "crossroad",
+                                "crossing", "crossings", "corner", "corners", "way", "ways", "street", "streets", "road",
+                                "roads", "turns", "turnings", "lefts", "rights", "exit", "exits", "opportunity"})
+
+
+def _bare_ordinal_signal(words: list[str]) -> list[str]:
+    """"drive through the first lights without turning, then left at the second", "don't turn right at the first
+    lights ... right at the second": "at the <ordinal>" with no noun after signals were the place named last is at
+    the <ordinal> lights (the model alone reads the bare ordinal as a junction)."""
+    out: list[str] = []
+    last_place = None
+    n = len(words)
+    for i, w in enumerate(words):
+        out.append(w)
+        if w in _SIGNAL_WORDS:
+            last_place = "signal"
+        elif w in _NOT_SIGNAL_PLACES or w in ("left", "right") and i and words[i - 1] in _ORDINALS_NEXT:
+            last_place = "junction"  # "pass the first left and the second left, go left at the third": lefts
+        if (w in ORDINAL_WORDS and last_place == "signal" and out[-2:-1] == ["the"] and out[-3:-2] == ["at"]
+                and (i + 1 == n or words[i + 1] in _BARE_ORDINAL_ENDS)):
+            out.append("lights")
+    return out
 
 
 def _not_the_other(words: list[str]) -> list[str]:
