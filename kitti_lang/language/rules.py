@@ -244,7 +244,10 @@ def _ordinal(ws: list[str]) -> int | None:
             if w == "first" and i + 1 < len(ws) and ws[i + 1] in COUNT and ws[i + 1] != "one":
                 continue
             v = ORDINAL[w]
-            if w == "next" and ((i > 0 and ws[i - 1] == "after") or (i >= 2 and ws[i - 2 : i] == ["after", "the"])):
+            after = (i > 0 and ws[i - 1] == "after") or (i >= 2 and ws[i - 2 : i] == ["after", "the"])
+            if w == "next" and after and i + 1 < len(ws) and ws[i + 1] in JUNCTION | SIGNAL and best is not None:
+                continue  # "the first left after the next lights": the place the turn comes after, not "after next"
+            if w == "next" and after:
                 v = 2  # "the left after the next one", "the light after next"
             if w == "first" and i >= 2 and ws[i - 1] == "the" and ws[i - 2] == "after":
                 v = 2  # "the left after the first one"
