@@ -233,7 +233,7 @@ def split_words(text: str) -> list[str]:
         out = _after_next(out)
     if _TIME_UNITS.intersection(out) or _DISTANCE_UNITS.intersection(out):
         out = _durations(out)
-    if "set" in out:
+    if "set" in out or "sets" in out:
         out = _sets(out)
     if "is" in out or "'s" in out or "there's" in out or "there'll" in out or "see" in out:
         out = _references(out)
@@ -456,6 +456,8 @@ def _sets(words: list[str]) -> list[str]:
         out.append(w)
         if w == "set" and i and words[i - 1] in _SET_AFTER and words[i + 1 : i + 2] != ["of"]:
             out += ["of", "lights"]
+        elif w == "sets" and i and words[i - 1] in COUNT_WORDS and words[i + 1 : i + 2] != ["of"]:
+            out += ["of", "lights"]  # "go through five sets and turn left at the sixth"
     return out
 
 
@@ -567,7 +569,7 @@ def _run_on(words: list[str]) -> list[str]:
     "it's right in front of you" is "just in front", no side."""
     out: list[str] = []
     side = place = None
-    drop = drop_here = False
+    drop = drop_here = drop_of_them = False
     for i, w in enumerate(words):
         nxt = words[i + 1] if i + 1 < len(words) else ""
         if w in ("left", "right"):
@@ -601,6 +603,12 @@ def _run_on(words: list[str]) -> list[str]:
             out += ["straight", "at"]  # "straight on at the next junction and the next lights": at both
         elif w in _TURN_VERBS_RUN_ON and out and out[-1] in _RUN_ON_PLACES and "through" in out[-4:]:
             out.append(",")  # "go through the lights turn left at the next junction": two directions
+        elif w == "both" and out and out[-1] in ("through", "past") and place:
+            out += ["two", _PLURAL.get(place, place)]  # "there are two sets of lights. go through both of them"
+            drop_of_them = True
+            continue
+        elif drop_of_them and w in ("of", "them", "those"):
+            continue
         elif w in ("them", "it", "those") and out and out[-1] in ("through", "past") and place:
             out += ["the", place]  # "you'll see some lights. go straight through them"
             continue
@@ -617,7 +625,7 @@ def _run_on(words: list[str]) -> list[str]:
         elif drop and w in _TURN_VERBS_RUN_ON:
             drop = False
             continue
-        drop = False
+        drop = drop_of_them = False
         if w in _RUN_ON_PLACES:
             place = w
         out.append(w)
@@ -734,6 +742,10 @@ def _after_as_then(out: list[str], i: int) -> bool:
     return True
 
 
+_AFTER_THAT_PLACES = frozenset({"set", "lights", "light", "signal", "signals", "junction", "crossroads", "crossroad",
+                                "intersection", "corner", "crossing"})
+
+
 def _after_next(words: list[str]) -> list[str]:
     """"the left after next" and "the left after the first one" are "the second left"; "the one after (that)" is
     "the next one" (the one after the
@@ -747,6 +759,10 @@ def _after_next(words: list[str]) -> list[str]:
             i += 1
         elif out[i] == "after" and _after_as_then(out, i):
             i += 1
+        elif (out[i] == "after" and out[i - 1] in _AFTER_THAT_PLACES and i > 1 and out[i - 2] == "the"
+              and out[i + 1] in ("that", "this", "it", "them", "those")
+              and (i + 2 == len(out) or out[i + 2] in _CLAUSE_OPEN)):
+            out[i - 1 : i + 2] = ["next", out[i - 1]]  # "left at the set after that", "the lights after those"
         elif out[i] == "after" and out[i + 1] == "next" and out[i - 1] in _AFTER_NEXT_OF:
             out[i - 1 : i + 2] = ["second", out[i - 1]]
         elif out[i] == "after" and out[i - 1] in ("left", "right") and (
