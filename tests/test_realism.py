@@ -301,3 +301,6 @@ def test_road_iou_diagnostics_bound_the_single_scan_road_iou(clean, kitti_like):
         refs = dg["references"]
         assert set(refs) == {"sensor 2 cm higher", "sensor pitched 0.1 deg", "next labelled real scan, same pose"}
         assert all(0.4 < v < 0.65 for v in refs.values()), refs
+        rp = dg["road_plane"]  # the road plane under the sensor, real and twin, and the twin moved onto the real one
+        assert -1.9 < rp["real"][0] < -1.6 and -1.9 < rp["twin"][0] < -1.6
+        assert 0.2 < rp["road_iou_direct"] < 0.6 and 0.2 < rp["road_iou_twin_ground_on_real_plane"] < 0.6

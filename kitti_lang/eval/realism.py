@@ -489,7 +489,7 @@ def realism_summary(real_seq, twin_seq, frames: Sequence[int] | None = None, *, 
         db_root = tmp.name
     try:
         bevs = _bev_pairs(real_seq, twin_seq, sel, lab, headings_deg, spec, do_occ, Path(db_root), progress)
-        diagnostics = road_iou_diagnostics(real_seq, lab, bevs["single_scan"], spec, Path(db_root))
+        diagnostics = road_iou_diagnostics(real_seq, lab, bevs["single_scan"], spec, Path(db_root), twin_seq)
     finally:
         if tmp is not None:
             tmp.cleanup()
@@ -531,8 +531,35 @@ def _ground_rays_moved(points: np.ndarray, height_gain: float = 0.0, pitch_deg: 
     return P
 
 
+#: SemanticKITTI ids of ground returns (road, parking, sidewalk, other-ground, lane marking, terrain)
+GROUND_IDS = (40, 44, 48, 49, 60, 72)
+
+
+def road_plane(points: np.ndarray, sem: np.ndarray) -> np.ndarray | None:
+    """(a, b, c) of the plane z = a + b x + c y fitted (least squares) to a scan's road returns 3-25 m ahead within
+    6 m of the sensor's axis, in the sensor frame: its height below the sensor, forward and sideways slope."""
+    P = np.asarray(points)
+    m = ((np.asarray(sem) & 0xFFFF) == 40) & (np.abs(P[:, 1]) < 6) & (P[:, 0] > 3) & (P[:, 0] < 25)
+    if m.sum() < 50:
+        return None
+    return np.linalg.lstsq(np.c_[np.ones(m.sum()), P[m, 0], P[m, 1]], P[m, 2], rcond=None)[0]
+
+
+def _onto_plane(points: np.ndarray, sem: np.ndarray, plane: np.ndarray) -> np.ndarray:
+    """``points`` with every ground return moved along its ray onto ``plane`` (what the same sensor would see of a
+    road shaped like the plane)."""
+    P = np.array(points, np.float64, copy=True)
+    g = np.nonzero(np.isin(np.asarray(sem) & 0xFFFF, GROUND_IDS))[0]
+    d = P[g, :3]
+    a, b, c = plane
+    den = d[:, 2] - b * d[:, 0] - c * d[:, 1]
+    ok = den < -1e-6
+    P[g[ok], :3] = d[ok] * (a / den[ok])[:, None]
+    return P
+
+
 def road_iou_diagnostics(real_seq, lab: list[int], pairs: list[BevPair], spec: BevSpec,
-                         db_root: Path | None = None) -> dict:
+                         db_root: Path | None = None, twin_seq=None) -> dict:
     """Why the single-scan road IoU is what it is: the IoU of road within the cells both sides observed (where
     each side put its road, regardless of which cells its rings hit), and three references on the real scans
     alone (no twin): a real scan against the next labelled real scan at the same pose (one frame, ~0.85 m, on),
@@ -555,12 +582,29 @@ def road_iou_diagnostics(real_seq, lab: list[int], pairs: list[BevPair], spec: B
         return project_labels(P[m, :3], lut[np.asarray(sem)[m] & 0xFFFF], spec) == road
 
     refs: dict[str, list[float]] = {"sensor 2 cm higher": [], "sensor pitched 0.1 deg": []}
+    planes: dict[str, list] = {"real": [], "twin": [], "direct": [], "moved": []}
     for f in lab:
         P = np.asarray(real_seq.scan(f))[:, :3]
         sem = real_seq.labels(f, len(P))[0]
         base = road_img(P, sem)
         refs["sensor 2 cm higher"].append(iou(base, road_img(_ground_rays_moved(P, height_gain=0.02), sem)))
         refs["sensor pitched 0.1 deg"].append(iou(base, road_img(_ground_rays_moved(P, pitch_deg=0.1), sem)))
+        if twin_seq is not None and twin_seq.has_labels(f):
+            T = np.asarray(twin_seq.scan(f))[:, :3]
+            tsem = twin_seq.labels(f, len(T))[0]
+            pr, pt = road_plane(P, sem), road_plane(T, tsem)
+            if pr is not None and pt is not None:
+                planes["real"].append(pr)
+                planes["twin"].append(pt)
+                planes["direct"].append(iou(base, road_img(T, tsem)))
+                planes["moved"].append(iou(base, road_img(_onto_plane(T, tsem, pr), tsem)))
+    if planes["real"]:
+        # the twin's ground returns moved along their rays onto the real scan's road plane: what matching the road's
+        # height and tilt under the sensor (the generator's ground) could gain, the rest of the twin unchanged
+        pr, pt = np.mean(planes["real"], axis=0), np.mean(planes["twin"], axis=0)
+        out["road_plane"] = {"real": [_r(float(v)) for v in pr], "twin": [_r(float(v)) for v in pt],
+                             "road_iou_direct": _r(float(np.mean(planes["direct"]))),
+                             "road_iou_twin_ground_on_real_plane": _r(float(np.mean(planes["moved"])))}
     if len(lab) > 1 and db_root is not None:
         from kitti_lang.mapdb import MapDB, build_db
 

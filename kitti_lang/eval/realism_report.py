@@ -117,6 +117,26 @@ def _road_iou_diagnostics(results: dict[str, dict], profiles: list[str]) -> list
                   "| road IoU within the cells both sides observed | "
                   + " | ".join(_fmt(diag[p].get("road_iou_observed_both")) for p in profiles) + " |"]
         lines += [f"| reference, real vs real: {k} | " + " | ".join(_fmt(v) for _ in profiles) + " |" for k, v in refs.items()]
+    planes = {p: diag[p].get("road_plane") for p in profiles}
+    if any(planes.values()):
+        def cell(p, f):
+            return f(planes[p]) if planes[p] else "–"
+
+        real = next(v["real"] for v in planes.values() if v)
+        lines += ["", "The road under the sensor: a plane z = a + b x + c y fitted to each labelled scan's road returns "
+                  f"3-25 m ahead (sensor frame, y to the left; mean over the frames): real a = {real[0]:.3f} m, "
+                  f"b = {100 * real[1]:.2f} %, c = {100 * real[2]:.2f} %. The last row moves the twin's ground returns "
+                  "along their rays onto that real plane, the rest of the twin unchanged: what giving the twin's road "
+                  "the real road's height and tilt under the sensor does to the measure (both rows by direct "
+                  "projection of the labelled returns, 2-40 m, as for the references).", "",
+                  "| | " + " | ".join(profiles) + " |", "|---|" + "---|" * len(profiles),
+                  "| twin road plane a (m), b, c | " + " | ".join(
+                      cell(p, lambda v: f"{v['twin'][0]:.3f}, {100 * v['twin'][1]:.2f} %, {100 * v['twin'][2]:.2f} %")
+                      for p in profiles) + " |",
+                  "| road IoU, direct projection | " + " | ".join(
+                      cell(p, lambda v: _fmt(v["road_iou_direct"])) for p in profiles) + " |",
+                  "| road IoU, twin ground moved onto the real road plane | " + " | ".join(
+                      cell(p, lambda v: _fmt(v["road_iou_twin_ground_on_real_plane"])) for p in profiles) + " |"]
     return lines
 
 
