@@ -262,9 +262,9 @@ _NOT_TRAVEL = (PLACE_WORDS | _ORDINALS | _COUNTS | _BACK_REFERENCE | _SIDE_WORDS
 def travel(piece: list[str]) -> bool:
     """A travel phrase: motion with no junction, side, count or reference ("keep driving straight", "carry on
     straight", "go straight ahead for a bit", "follow the road", "carry on past the petrol station"), or a landmark
-    passed ("past the pub"), which names no decision (conventions 5, 6)."""
+    passed ("past the pub", "by the pub"), which names no decision (conventions 5, 6)."""
     ws = set(piece)
-    return bool(ws & _MOTION or piece[:1] == ["past"]) and not ws & _NOT_TRAVEL
+    return bool(ws & _MOTION or piece[:1] in (["past"], ["by"])) and not ws & _NOT_TRAVEL
 
 
 def _correction(piece: list[str]) -> bool:
