@@ -220,6 +220,14 @@ _ARRIVAL_BY_FIRST: dict[str, tuple[tuple[str, ...], ...]] = {
     w: tuple(a for a in _ARRIVAL_STARTS if a[0] == w) for w in {a[0] for a in _ARRIVAL_STARTS}}
 
 
+_OWNER_WORDS = frozenset({"the", "my", "our", "your", "her", "his", "their"})
+#: the goals of a piece "the <goal> is / will be ..." (an arrival; not "the trick is to miss the first right")
+_GOALS = frozenset({"hotel", "house", "home", "venue", "shop", "store", "office", "building", "entrance", "door", "drive",
+                    "driveway", "school", "station", "restaurant", "pub", "church", "flat", "apartment", "hospital",
+                    "garage", "hall", "cafe", "bar", "gym", "library", "museum", "bank", "clinic", "surgery", "unit",
+                    "warehouse", "depot", "farm", "cottage", "gate", "address", "party"})
+
+
 def arrival(piece: list[str]) -> bool:
     """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`), not a
     turn named after "it's" ("it's the second right", :func:`~kitti_lang.language.text.its_direction`), nor
@@ -227,6 +235,8 @@ def arrival(piece: list[str]) -> bool:
     one too."""
     if len(piece) <= 3 and piece[:1] == ["on"] and piece[-1] in ("left", "right"):
         return True
+    if len(piece) >= 4 and piece[0] in _OWNER_WORDS and piece[1] in _GOALS and piece[2] in ("is", "will", "'s", "'ll"):
+        return True  # "the hotel will be the second building on the right", "my house is the one on the left"
     if piece[:2] == ["you'll", "see"] and set(piece[2:5]) & (_PLACE_NOUNS | {"lights"}) and not names_side(piece):
         return False
     return (bool(piece) and any(tuple(piece[: len(a)]) == a for a in _ARRIVAL_BY_FIRST.get(piece[0], ()))

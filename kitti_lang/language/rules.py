@@ -304,9 +304,9 @@ def _skips_something(ws: list[str], i: int) -> bool:
 
 
 def _is_filler(ws: list[str], sides) -> bool:
-    if ws[:1] in (["the"], ["your"], ["our"]) and "is" in ws[2:4] and not set(ws) & TURN_VERBS \
+    if ws[:1] in (["the"], ["your"], ["our"]) and {"is", "will"} & set(ws[2:4]) and not set(ws) & TURN_VERBS \
             and not set(ws[1:3]) & (set(ORDINAL) | set(SIDES)):
-        return True  # "the hotel is just past the bakery on the left": where the goal is, not a direction
+        return True  # "the hotel is (will be) just past the bakery on the left": where the goal is, not a direction
     if "destination" in ws or ws[:2] in (["you'll", "see"], ["you'll", "find"], ["it's", "on"], ["it's", "the"],
                                          ["we're", "the"], ["i'm", "the"]) or ws[:3] in (["we", "are", "the"],
                                                                                           ["i", "am", "the"]):

@@ -217,7 +217,9 @@ def split_words(text: str) -> list[str]:
     if _FILLERS.intersection(out):
         out = _without_fillers(out)
     for i, w in enumerate(out):
-        if w == "write" and (out[i + 1] if i + 1 < len(out) else "") not in _NOT_RIGHT_BEFORE:
+        if w in ("we're", "i'm") and out[i + 1 : i + 2] == ["the"]:
+            out[i] = "it's"  # "then we're the second house on the right": an arrival, as "it's the ..." (the model knows it)
+        elif w == "write" and (out[i + 1] if i + 1 < len(out) else "") not in _NOT_RIGHT_BEFORE:
             out[i] = "right"  # dictation: "turn write at the next junction" (not "so write it down")
         elif w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
@@ -1187,7 +1189,8 @@ def confirmations(words: list[str]) -> list[str]:
 #: what says that the words after it (or, said after a piece, the piece) repeat what was said ("left at the lights
 #: then right. i repeat: left at the lights, then right"; "through the signal i said, then right")
 _RESTATE_MARKS: tuple[tuple[str, ...], ...] = (
-    ("did", "you", "hear", "me"), ("like", "i", "said"), ("i", "say", "again"), ("i", "repeat"), ("i", "said"),
+    ("did", "you", "hear", "me"), ("like", "i", "said"), ("i", "say", "again"), ("i'll", "say", "that", "again"),
+    ("say", "that", "again"), ("i", "repeat"), ("i", "said"),
     ("that", "is"), ("yes",), ("repeat",))
 _RESTATE_SAME = {"lights": "signal", "light": "signal", "signals": "signal", "stoplight": "signal",
                  "traffic": "", "set": "", "sets": "", "of": "", "junctions": "junction", "intersection": "junction",
@@ -1229,15 +1232,20 @@ def restatements(words: list[str]) -> list[str]:
             if p == m and mark in (("i", "said"), ("like", "i", "said"), ("i", "repeat")):
                 tries.append((q, words[q:m] + after))
             for start, rest in tries:
-                keys = _restate_keys([w for w in rest if w not in _UNIT_ENDS])
-                if not {"left", "right"} & set(keys):
-                    continue
-                before = words[:start]
-                while before and before[-1] in _UNIT_ENDS:
-                    before = before[:-1]
-                for a in range(len(before) - 1, -1, -1):  # a stretch before that names the same
-                    if _restate_keys(before[a:]) == keys and (a == 0 or before[a - 1] in _UNIT_ENDS | {"then", "and"}):
-                        return restatements(before + (["."] if words[-1:] == ["."] else []))
+                # the repeat runs to the end, or to a sentence end after which the instruction goes on
+                # ("i'll say that again: right at the crossroads. then left")
+                ends = [len(rest)] + [j + 1 for j, w in enumerate(rest) if w in (".", ";", "!") and j + 1 < len(rest)]
+                for end in ends:
+                    keys = _restate_keys([w for w in rest[:end] if w not in _UNIT_ENDS])
+                    if not {"left", "right"} & set(keys):
+                        continue
+                    before = words[:start]
+                    while before and before[-1] in _UNIT_ENDS:
+                        before = before[:-1]
+                    for a in range(len(before) - 1, -1, -1):  # a stretch before that names the same
+                        if _restate_keys(before[a:]) == keys and (a == 0 or before[a - 1] in _UNIT_ENDS | {"then", "and"}):
+                            tail = rest[end:] if end < len(rest) else (["."] if words[-1:] == ["."] else [])
+                            return restatements(before + (["."] if end < len(rest) else []) + tail)
     return words
 
 
