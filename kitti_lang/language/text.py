@@ -95,6 +95,55 @@ _SENTENCE_OPEN = frozenset({".", "!", "?", ":", ";"})
 
 
 _OPENERS = frozenset({"oh", "ok", "okay", "well", "so", "now"})
+_ITEM_OPEN = frozenset({".", ",", ";", ":", "!", "?"})
+
+
+def _spoken_list(words: list[str]) -> list[str]:
+    """"here's the plan: one, left at the crossroads; two, right at the lights; three, third left": the numbers of a
+    spoken list (one, two, ... in turn, each opening its item and followed by a comma) are pauses."""
+    out = list(words)
+    want, at = 0, []
+    for i, w in enumerate(out):
+        if (want < len(COUNT_WORDS) and w == COUNT_WORDS[want] and out[i + 1 : i + 2] == [","]
+                and (i == 0 or out[i - 1] in _ITEM_OPEN)):
+            at.append(i)
+            want += 1
+    if want < 2:
+        return words
+    for i in reversed(at):
+        del out[i : i + 2]
+    return out
+
+
+_LAST_PLACES = frozenset({"lights", "signals", "junctions", "intersections", "crossroads", "crossings", "corners",
+                          "lefts", "rights", "turnings", "turns", "streets", "roads", "sets"})
+
+
+def _the_last(words: list[str]) -> list[str]:
+    """"there are four sets of lights; at the last one, turn left", "count three lefts and take the last one": "the
+    last" of places just counted is the one of that number (the fourth, the third)."""
+    out = list(words)
+    count = None
+    for i, w in enumerate(out):
+        if w in COUNT_WORDS[1:] and i + 1 < len(out) and out[i + 1] in _LAST_PLACES:
+            count = COUNT_WORDS.index(w)
+        elif w == "last" and count is not None and i and out[i - 1] == "the" and out[i + 1 : i + 2] != ["of"]:
+            out[i] = ORDINAL_WORDS[count]
+            count = None
+    return out
+
+
+def _not_until(words: list[str]) -> list[str]:
+    """"don't turn off until the third left": the third left (the turns before it are passed)."""
+    out = list(words)
+    for i in range(len(out) - 4):
+        if out[i] == "don't" and out[i + 1] == "turn":
+            j = i + 2 + (out[i + 2 : i + 3] == ["off"])
+            if out[j : j + 1] in (["until"], ["till"]) and out[j + 1 : j + 2] == ["the"] and \
+                    out[j + 2 : j + 3] and out[j + 2] in ORDINAL_WORDS[1:] and out[j + 3 : j + 4] in (["left"], ["right"]):
+                out[i : j + 1] = ["take"]
+                break
+    return out
 #: what "past the ..." may pass that is a junction decision (a place, a turn, a count of them), not a landmark
 _PASSABLE = frozenset({"left", "right", "lefts", "rights", "turn", "turns", "turning", "turnings", "junction", "junctions",
                        "intersection", "intersections", "crossroads", "crossroad", "crossing", "crossings", "corner",
@@ -225,6 +274,12 @@ def split_words(text: str) -> list[str]:
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
         elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
             out[i] = "past"  # "go passed the first left"
+    if "one" in out and "," in out:
+        out = _spoken_list(out)
+    if "last" in out:
+        out = _the_last(out)
+    if "until" in out or "till" in out:
+        out = _not_until(out)
     if "right" in out:
         out = _discourse_right(out)
     if "past" in out or "left" in out:
