@@ -133,6 +133,42 @@ def _the_last(words: list[str]) -> list[str]:
     return out
 
 
+_GO_TO_VERBS = frozenset({"go", "continue", "drive", "carry", "head", "proceed", "keep"})
+_GO_TO_WORDS = frozenset({"on", "to", "up", "as", "far", "going", "driving"})
+
+
+def _go_to_then_there(words: list[str]) -> list[str]:
+    """"continue to the second junction and turn right there": the turn at the place gone to ("turn right at the
+    second junction"), which convention 3 counts from the start after a skip."""
+    out = list(words)
+    for i, w in enumerate(out):
+        if w not in _GO_TO_VERBS:
+            continue
+        j = i + 1
+        while j < len(out) and out[j] in _GO_TO_WORDS:
+            j += 1
+        if not (j > i + 1 and out[j : j + 1] == ["the"] and out[j + 1 : j + 2] and out[j + 1] in ORDINAL_WORDS):
+            continue
+        k = j + 2
+        while k < len(out) and out[k] in _PLACE_FIRST_WORDS:
+            k += 1
+        if k == j + 2:
+            continue
+        a = k + (out[k : k + 1] == [","])
+        a += out[a : a + 1] == ["and"]
+        a += out[a : a + 1] == ["then"]
+        e = a
+        while e < len(out) and out[e] not in _SENTENCE_ENDS | {","}:
+            e += 1
+        action = out[a:e]
+        if len(action) < 3 or action[-1] != "there" or not {"left", "right"} & set(action) \
+                or not set(action) & _PLACE_FIRST_VERBS or len(action) > 5:
+            continue
+        out[i:e] = [*action[:-1], "at", *out[j:k]]
+        break
+    return out
+
+
 def _not_until(words: list[str]) -> list[str]:
     """"don't turn off until the third left": the third left (the turns before it are passed)."""
     out = list(words)
@@ -163,13 +199,13 @@ def _landmarks_passed(words: list[str]) -> list[str]:
     for i, w in enumerate(out):
         if w == "left" and i and out[i - 1] in _PAST_TENSE_SUBJECT:
             out[i] = "departed"
-        elif w == "past" and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
+        elif w in ("past", "pass") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
             j = i + 2
             while j < len(out) and j < i + 6 and out[j] not in _LANDMARK_END:
                 j += 1
             obj = out[i + 2 : j]
             if obj and not set(obj) & _PASSABLE and (j == len(out) or out[j] in _LANDMARK_END):
-                out[i] = "by"
+                out[i] = "by"  # "pass the shell garage on your right": go by it (travel)
     return out
 
 
@@ -244,6 +280,8 @@ def split_words(text: str) -> list[str]:
     if "(" in text or ")" in text or "[" in text or "/" in text:
         text = _BRACKETS_RE.sub(" , ", text)  # "(sorry, i mean the second set)", "R @ T / 2nd L": pauses
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    if "/" in text:
+        text = _FRACTION_RE.sub(" 0.5 ", text)  # "after 1/2 mile": a distance, not the numbers one and two
     if "8" in text:
         text = _ALNUM_RE.sub(lambda m: _ALNUM_VARIANTS[m.group(0)], text)  # "str8": texting
     out: list[str] = []
@@ -280,9 +318,11 @@ def split_words(text: str) -> list[str]:
         out = _the_last(out)
     if "until" in out or "till" in out:
         out = _not_until(out)
+    if "there" in out:
+        out = _go_to_then_there(out)
     if "right" in out:
         out = _discourse_right(out)
-    if "past" in out or "left" in out:
+    if "past" in out or "pass" in out or "left" in out:
         out = _landmarks_passed(out)
     if "away" in out:
         out = _straight_away(out)
@@ -698,6 +738,7 @@ _NUMBERED = frozenset({"number", "no", "junction", "intersection", "crossroad", 
                        "street", "road", "way", "corner", "route", "avenue", "platform"})
 
 
+_FRACTION_RE = re.compile(r"\b\d+\s?/\s?\d+\b")
 #: brackets and slashes between words are pauses
 _BRACKETS_RE = re.compile(r"[()\[\]]|(?<=\s)/(?=\s)|(?<=[A-Za-z])/(?=[A-Za-z0-9])")
 #: a list numbered from one: "1. R at junction 2. L at lights", "(1) L at T (2) R at church"
