@@ -169,6 +169,26 @@ def _go_to_then_there(words: list[str]) -> list[str]:
     return out
 
 
+def _turn_before(words: list[str]) -> list[str]:
+    """"take the right just before the lights": a turn before a signal is a plain turn (the signal is not reached);
+    the signal it comes before is left out."""
+    out = list(words)
+    i = 1
+    while i < len(out) - 2:
+        if out[i] == "before" and out[i - 1] in ("left", "right", "just", "immediately") and out[i + 1] == "the":
+            j = i + 2 + (out[i + 2 : i + 3] in (["next"], ["first"]))
+            k = j
+            while k < len(out) and out[k] in _PLACE_FIRST_WORDS and out[k] != "one":
+                k += 1
+            s = i - (out[i - 1] in ("just", "immediately"))
+            if k > j and _SIGNAL_WORDS & set(out[j:k]) and out[s - 1] in ("left", "right") and (
+                    k == len(out) or out[k] in _CLAUSE_OPEN):
+                del out[s:k]
+                continue
+        i += 1
+    return out
+
+
 def _not_until(words: list[str]) -> list[str]:
     """"don't turn off until the third left": the third left (the turns before it are passed)."""
     out = list(words)
@@ -320,6 +340,8 @@ def split_words(text: str) -> list[str]:
         out = _not_until(out)
     if "there" in out:
         out = _go_to_then_there(out)
+    if "before" in out:
+        out = _turn_before(out)
     if "right" in out:
         out = _discourse_right(out)
     if "past" in out or "pass" in out or "left" in out:
