@@ -53,6 +53,10 @@ SPLITS: dict[str, tuple[str, float | None]] = {
                         "dictation to a phone; independent of the generator and of the other hand-written sets, "
                         "`language/handwritten_v12.py`; settings were chosen on this)", None),
     "handwritten_v12_no_behaviour": ("**validation**: hand-written v12, no behaviour (must be refused)", None),
+    "handwritten_v14": ("**validation**: hand-written v14 (an eleventh writer, experimenters writing the paper's kind "
+                        "of instruction; independent of the generator and of the other hand-written sets, "
+                        "`language/handwritten_v14.py`; settings were chosen on this)", None),
+    "handwritten_v14_no_behaviour": ("**validation**: hand-written v14, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
