@@ -169,6 +169,26 @@ def _go_to_then_there(words: list[str]) -> list[str]:
     return out
 
 
+def _turn_phrasings(words: list[str]) -> list[str]:
+    """Ways of saying a turn: "pull into the second side street on the left" (a turn, not pulling over to park),
+    "then left a third time" (again), "go straight through four intersections before turning left" (and then turn
+    left)."""
+    out = list(words)
+    i = 0
+    while i < len(out):
+        w = out[i]
+        if w == "pull" and out[i + 1 : i + 2] == ["into"] and set(out[i + 2 : i + 9]) & ({"left", "right"} | _ORDINAL_SET):
+            out[i] = "turn"
+        elif (w == "a" and out[i + 1 : i + 2] and out[i + 1] in ORDINAL_WORDS[1:] and out[i + 2 : i + 3] == ["time"]
+              and i and out[i - 1] in ("left", "right")):
+            out[i : i + 3] = ["again"]
+        elif (w == "before" and out[i + 1 : i + 2] == ["turning"] and out[i + 2 : i + 3] in (["left"], ["right"])
+              and {"through", "past", "cross", "straight"} & set(out[max(0, i - 8) : i])):
+            out[i : i + 2] = [",", "then", "turn"]
+        i += 1
+    return out
+
+
 def _turn_before(words: list[str]) -> list[str]:
     """"take the right just before the lights": a turn before a signal is a plain turn (the signal is not reached);
     the signal it comes before is left out."""
@@ -342,6 +362,8 @@ def split_words(text: str) -> list[str]:
         out = _go_to_then_there(out)
     if "before" in out:
         out = _turn_before(out)
+    if "pull" in out or "time" in out or "turning" in out:
+        out = _turn_phrasings(out)
     if "right" in out:
         out = _discourse_right(out)
     if "past" in out or "pass" in out or "left" in out:
@@ -717,9 +739,9 @@ def _run_on(words: list[str]) -> list[str]:
             out.append(side)
         elif w == "at" and out and out[-1] == "and" and _straight_before(out) and _bare_place_after(words, i):
             out.append("straight")  # "go straight at the lights and at the next junction": straight at both
-        elif (w == "the" and nxt == "next" and out and out[-1] == "and" and "at" in out[-6:]
+        elif (w == "the" and (nxt == "next" or nxt in _RUN_ON_PLACES) and out and out[-1] == "and" and "at" in out[-6:]
               and _straight_before(out) and _bare_place_after(words, i - 1)):
-            out += ["straight", "at"]  # "straight on at the next junction and the next lights": at both
+            out += ["straight", "at"]  # "straight on at the next junction and the next lights", "... and the lights"
         elif w in _TURN_VERBS_RUN_ON and out and out[-1] in _RUN_ON_PLACES and "through" in out[-4:]:
             out.append(",")  # "go through the lights turn left at the next junction": two directions
         elif w == "both" and out and out[-1] in ("through", "past") and place:
