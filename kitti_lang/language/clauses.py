@@ -209,7 +209,7 @@ _ARRIVAL_STARTS: tuple[tuple[str, ...], ...] = (
     ("it's",), ("it", "is"), ("it", "will"), ("it'll",), ("the", "destination"), ("your", "destination"),
     ("our", "destination"), ("my", "destination"), ("the", "place"), ("the", "building"), ("you'll", "see"),
     ("you'll", "find"), ("you", "will", "see"), ("you", "will", "find"), ("you", "can", "see"), ("park",),
-    ("pull", "over"), ("stop", "on"), ("stop", "at", "the", "building"), ("stop", "there"), ("stop", "by"),
+    ("pull", "over"), ("pull", "in"), ("stop", "on"), ("stop", "at", "the", "building"), ("stop", "there"), ("stop", "by"),
     ("stop", "outside"), ("stop", "near"), ("stop", "next"), ("stop", "in", "front"), ("drop", "me"), ("let", "me", "out"),
     ("and", "park"), ("you're", "there"),
     ("you", "are", "there"), ("you", "have", "arrived"), ("you've", "arrived"), ("that's", "it"),

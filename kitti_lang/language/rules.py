@@ -245,7 +245,7 @@ def _ordinal(ws: list[str]) -> int | None:
                 continue
             v = ORDINAL[w]
             after = (i > 0 and ws[i - 1] == "after") or (i >= 2 and ws[i - 2 : i] == ["after", "the"])
-            if w == "next" and after and i + 1 < len(ws) and ws[i + 1] in JUNCTION | SIGNAL and best is not None:
+            if w == "next" and after and i + 1 < len(ws) and ws[i + 1] in JUNCTION | SIGNAL | {"set"} and best is not None:
                 continue  # "the first left after the next lights": the place the turn comes after, not "after next"
             if w == "next" and after:
                 v = 2  # "the left after the next one", "the light after next"
@@ -304,7 +304,7 @@ def _skips_something(ws: list[str], i: int) -> bool:
 
 
 def _is_filler(ws: list[str], sides) -> bool:
-    if ws[:1] in (["the"], ["your"], ["our"]) and {"is", "will"} & set(ws[2:4]) and not set(ws) & TURN_VERBS \
+    if ws[:1] in (["the"], ["your"], ["our"], ["my"]) and {"is", "will"} & set(ws[2:4]) and not set(ws) & TURN_VERBS \
             and not set(ws[1:3]) & (set(ORDINAL) | set(SIDES)):
         return True  # "the hotel is (will be) just past the bakery on the left": where the goal is, not a direction
     if "destination" in ws or ws[:2] in (["you'll", "see"], ["you'll", "find"], ["it's", "on"], ["it's", "the"],

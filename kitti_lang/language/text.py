@@ -638,7 +638,8 @@ _SKIP_VERBS = frozenset({"skip", "ignore", "miss", "pass", "don't"})
 
 
 _PLACE_NOUNS_ANY = _RUN_ON_PLACES | _SIGNAL_WORDS | {"turn", "turns", "turning", "turnings", "street", "road", "corner",
-                                                    "crossing", "exit", "lefts", "rights", "way", "opportunity", "chance"}
+                                                    "crossing", "exit", "lefts", "rights", "way", "opportunity", "chance",
+                                                    "junctions", "intersections", "crossings", "corners"}
 
 
 _NOUN_AFTER = frozenset(ORDINAL_WORDS) | {"the", "a", "next", "your", "two", "three"}
@@ -1156,6 +1157,8 @@ _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
     ("i", "meant"), ("i", "tell", "a", "lie", ","), ("hang", "on", ","), ("or", "actually", ","),
     ("no", ",", "hang", "on", ","), ("no", "hang", "on", ","), ("no", ",", "hold", "on", ","), ("no", "hold", "on", ","),
     ("hold", "on", ","), ("no", ",", "i", "tell", "a", "lie", ","), ("no", ",", "actually", ","), ("or", ",", "no", ","),
+    ("no", ",", "scratch", "that", ","), ("or", ",", "on", "second", "thought", ","), ("on", "second", "thought", ","),
+    ("i've", "changed", "my", "mind", ":"), ("i've", "changed", "my", "mind", ","), ("changed", "my", "mind", ","),
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
 _CORRECTION_FIRST = frozenset(c[0] for c in _CORRECTION_MARKS)
 _CORRECTION_MARKS_LONGEST = tuple(sorted(_CORRECTION_MARKS, key=lambda c: -len(c)))  # "no, hang on," before "no,"
@@ -1260,7 +1263,7 @@ def corrections(words: list[str]) -> list[str]:
             fixed = before[:at] + bare + before[at + 1 :]
             out[ps:re_] = fixed
             m = ps + len(fixed)
-        elif set(repl) & _SIDES:  # a whole direction: it replaces the one before
+        elif set(repl) & _SIDES or set(repl) & {"straight", "through"}:  # a whole direction: it replaces the one before
             out[ps:re_] = repl
             m = ps + len(repl)
         elif set(repl) & _ORDINALS and set(before) & _ORDINALS:  # the ordinal only: "sorry, the third light"
