@@ -147,7 +147,8 @@ def test_its_direction_and_side_letters():
 
 
 def test_corrections_replace_the_corrected_direction_only():
-    from kitti_lang.language.text import corrections, split_words
+    from kitti_lang.language.repairs import corrections
+    from kitti_lang.language.text import split_words
 
     def fix(t):
         return " ".join(corrections(split_words(t)))
@@ -198,7 +199,8 @@ def test_session9_word_readings():
 
 
 def test_doubts_corrections_and_confirmations():
-    from kitti_lang.language.text import corrections, question_tags, split_words
+    from kitti_lang.language.repairs import corrections, question_tags
+    from kitti_lang.language.text import split_words
 
     def fix(t):
         return " ".join(corrections(question_tags(split_words(t))))
@@ -253,7 +255,8 @@ def test_rules_cut_unpunctuated_directions(text, gold):
 
 
 def test_list_marks_sets_distances_and_questions():
-    from kitti_lang.language.text import question_tags, split_words
+    from kitti_lang.language.repairs import question_tags
+    from kitti_lang.language.text import split_words
 
     assert split_words("1) left at the junction 2) second right") == [
         ",", "left", "at", "the", "junction", ",", "second", "right"]
@@ -292,7 +295,8 @@ def test_rules_read_forget_and_its_the_nth_set():
 
 
 def test_session9_v7_readings():
-    from kitti_lang.language.text import corrections, question_tags, split_words
+    from kitti_lang.language.repairs import corrections, question_tags
+    from kitti_lang.language.text import split_words
 
     def fix(t):
         return " ".join(corrections(question_tags(split_words(t))))

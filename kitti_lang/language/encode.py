@@ -50,7 +50,8 @@ from typing import Literal
 
 from kitti_lang.errors import KittiLangError
 from kitti_lang.language import rules
-from kitti_lang.language.text import corrections, question_tags, split_words
+from kitti_lang.language.repairs import corrections, question_tags
+from kitti_lang.language.text import split_words
 from kitti_lang.language.tokens import MAX_ENCODING_LEN
 
 Engine = Literal["model", "rules"]

@@ -113,7 +113,7 @@ def evaluation_sets(corpus: Corpus) -> dict[str, list[tuple[str, tuple[str, ...]
     """Split name -> (instruction, gold tokens); the no-behaviour splits have empty gold. The first ones are
     validation sets (what the encoder's settings are chosen on): the generated validation split, 1000 long plans
     drawn like the training data (training templates, 10-15 tokens), and the hand-written validation sets
-    (:data:`HANDWRITTEN_VALIDATION`: v3-val and v4-v12) with their no-behaviour lists."""
+    (:data:`HANDWRITTEN_VALIDATION`: v3-val and v4-v14) with their no-behaviour lists."""
     from kitti_lang.language.corpus import fresh_training_examples
     from kitti_lang.language.handwritten import HANDWRITTEN_V2, HANDWRITTEN_V2_NO_BEHAVIOUR
     from kitti_lang.language.people import NO_BEHAVIOUR, PAPER_EXAMPLES, PEOPLE_DEV

@@ -19,9 +19,9 @@ from dataclasses import dataclass, field
 
 from kitti_lang.language.constructions import MAX_REPEAT
 from kitti_lang.language.corpus import lexicon_words
+from kitti_lang.language.repairs import corrections, question_tags
 from kitti_lang.language.text import (COMMON_WORDS, COUNT_WORDS, DISCOURSE_AFTER_RIGHT, ORDINAL_WORDS, SpellFixer,
-                                     corrections, its_direction, question_tags, spelled_numbers,
-                                     split_words)
+                                     its_direction, spelled_numbers, split_words)
 from kitti_lang.language.tokens import Step, steps_to_tokens
 
 ORDINAL = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)} | {"next": 1}
