@@ -116,7 +116,7 @@ def corrections(words: list[str]) -> list[str]:
         if mark == ("no", ",") and set(repl) & {"not", "don't", "never"}:  # "the second right, no, not the first"
             m += 1
             continue
-        if not repl or not set(before) & (_SIDES | _ORDINALS):
+        if not repl or not set(before) & (_SIDES | _ORDINALS | {"straight", "through"}):
             m += 1
             continue
         bare = [w for w in repl if w not in ("the", "a", "to")]
@@ -131,6 +131,8 @@ def corrections(words: list[str]) -> list[str]:
         elif set(repl) & _ORDINALS and set(before) & _ORDINALS:  # the ordinal only: "sorry, the third light"
             new = next(w for w in repl if w in _ORDINALS)
             at = max(i for i, w in enumerate(before) if w in _ORDINALS)
+            if new == "next" and before[at] in ORDINAL_WORDS[:-1]:  # "the first left, no, the one after": the second
+                new = ORDINAL_WORDS[ORDINAL_WORDS.index(before[at]) + 1]
             fixed = before[:at] + [new] + before[at + 1 :]
             out[ps:re_] = fixed
             m = ps + len(fixed)

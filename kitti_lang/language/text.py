@@ -139,8 +139,9 @@ _GO_TO_WORDS = frozenset({"on", "to", "up", "as", "far", "going", "driving"})
 
 
 def _go_to_then_there(words: list[str]) -> list[str]:
-    """"continue to the second junction and turn right there": the turn at the place gone to ("turn right at the
-    second junction"), which convention 3 counts from the start after a skip."""
+    """"continue to the second junction and turn right there", "go on to the next set of lights and turn left": the
+    turn at the place gone to ("turn right at the second junction", "turn left at the next set of lights"), which
+    convention 3 counts from the start after a skip."""
     out = list(words)
     for i, w in enumerate(out):
         if w not in _GO_TO_VERBS:
@@ -148,7 +149,7 @@ def _go_to_then_there(words: list[str]) -> list[str]:
         j = i + 1
         while j < len(out) and out[j] in _GO_TO_WORDS:
             j += 1
-        if not (j > i + 1 and out[j : j + 1] == ["the"] and out[j + 1 : j + 2] and out[j + 1] in ORDINAL_WORDS):
+        if not (j > i + 1 and out[j : j + 1] == ["the"] and out[j + 1 : j + 2] and out[j + 1] in _ORDINALS_NEXT):
             continue
         k = j + 2
         while k < len(out) and out[k] in _PLACE_FIRST_WORDS:
@@ -162,10 +163,15 @@ def _go_to_then_there(words: list[str]) -> list[str]:
         while e < len(out) and out[e] not in _SENTENCE_ENDS | {","}:
             e += 1
         action = out[a:e]
-        if len(action) < 3 or action[-1] != "there" or not {"left", "right"} & set(action) \
-                or not set(action) & _PLACE_FIRST_VERBS or len(action) > 5:
+        there = action[-1:] == ["there"]
+        if there:
+            action = action[:-1]
+        if (len(action) < 2 or not {"left", "right"} & set(action) or not set(action) & _PLACE_FIRST_VERBS
+                or len(action) > 4 or set(action) & {"at", "the", "next", *ORDINAL_WORDS}):
             continue
-        out[i:e] = [*action[:-1], "at", *out[j:k]]
+        if not there and not _SIGNAL_WORDS & set(out[j:k]):
+            continue  # "go to the next junction and turn left" already reads so; a signal gone to needs saying
+        out[i:e] = [*action, "at", *out[j:k]]
         break
     return out
 
@@ -359,8 +365,6 @@ def split_words(text: str) -> list[str]:
         out = _the_last(out)
     if "until" in out or "till" in out:
         out = _not_until(out)
-    if "there" in out:
-        out = _go_to_then_there(out)
     if "before" in out:
         out = _turn_before(out)
     if "pull" in out or "time" in out or "turning" in out:
@@ -377,6 +381,8 @@ def split_words(text: str) -> list[str]:
         out = _durations(out)
     if "set" in out or "sets" in out:
         out = _sets(out)
+    if _GO_TO_VERBS.intersection(out):
+        out = _go_to_then_there(out)
     if "is" in out or "'s" in out or "there's" in out or "there'll" in out or "see" in out:
         out = _references(out)
     if "at" in out or "in" in out or _ORDINAL_SET.intersection(out):
