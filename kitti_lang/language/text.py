@@ -710,6 +710,25 @@ def _bare_place_after(words: list[str], i: int) -> bool:
     return ends and bool(set(piece) & _RUN_ON_PLACES) and not set(piece) & ({"left", "right"} | _TURN_VERBS_RUN_ON)
 
 
+def _side_after_place(words: list[str], i: int) -> bool:
+    """Whether "right" at ``words[i]``, before "after the (next) <signal or junction>", is the turn's side: the clause
+    names no other side, and no side follows the place before "then" or "and" ("right after the lights, turn left",
+    "right after the lights there's a left": "right" is "just")."""
+    j = i + 2 + (words[i + 2 : i + 3] == ["the"])
+    j += words[j : j + 1] in (["next"], ["first"])
+    k = j
+    while k < len(words) and words[k] in _PLACE_FIRST_WORDS and words[k] != "one":
+        k += 1
+    if k == j or not set(words[j:k]) & (_SIGNAL_WORDS | _RUN_ON_PLACES):
+        return False
+    for w in words[k:]:  # a side after the place before "then" / "and": "right after the lights, turn left",
+        if w in ("then", "and") or w in _SENTENCE_ENDS:  # "right after the lights there's a left"
+            return True
+        if w in ("left", "right"):
+            return False
+    return True
+
+
 def _run_on(words: list[str]) -> list[str]:
     """A comma between a turn at a place and the next turn where speech recognition left it out ("right at the
     lights left at the lights" = "right at the lights, left at the lights"), and between a side said twice ("so
@@ -732,6 +751,9 @@ def _run_on(words: list[str]) -> list[str]:
             if w == "right" and out and out[-1] in ("left", "right") and nxt in ("after", "before"):
                 out.append("just")  # "turn left right after the bridge": just after
                 continue
+            if w == "right" and nxt == "after" and (not out or out[-1] in ("then", "and", ",", ".", ";")) and \
+                    _side_after_place(words, i):
+                out.append("turn")  # "then right after the next lights": the side, after the lights (rule 2)
             if (out and out[-1] in _RUN_ON_PLACES and "at" in out[-4:] and (not nxt or nxt in _RUN_ON_NEXT)
                     or out and out[-1] in ("left", "right") and (len(out) < 2 or out[-2] not in ("the", "a"))
                     and not (w == "right" and nxt in _ADVERB_AFTER)):
