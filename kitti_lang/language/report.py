@@ -57,6 +57,10 @@ SPLITS: dict[str, tuple[str, float | None]] = {
                         "of instruction; independent of the generator and of the other hand-written sets, "
                         "`language/handwritten_v14.py`; settings were chosen on this)", None),
     "handwritten_v14_no_behaviour": ("**validation**: hand-written v14, no behaviour (must be refused)", None),
+    "handwritten_v16": ("**validation**: hand-written v16 (a fourteenth writer, crowd workers describing a route seen "
+                        "on a map; independent of the generator and of the other hand-written sets, "
+                        "`language/handwritten_v16.py`; settings were chosen on this)", None),
+    "handwritten_v16_no_behaviour": ("**validation**: hand-written v16, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
