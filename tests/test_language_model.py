@@ -248,11 +248,8 @@ def test_fallback_is_the_validated_setting(nle):
     meta = json.loads((default_checkpoint_dir() / "config.json").read_text())
     assert meta["metrics"]["fallback_below"] == RULES_FALLBACK_BELOW  # the page measured the shipped setting
     sweep = meta["metrics"]["fallback_sweep"]
-    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans", "handwritten_val", "handwritten_v4",
-                                                        "handwritten_v5", "handwritten_v6", "handwritten_v7",
-                                                        "handwritten_v8", "handwritten_v9", "handwritten_v10",
-                                                        "handwritten_v11", "handwritten_v12", "handwritten_v13",
-                                                        "handwritten_v14", "handwritten_v16"}
+    assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans"} | set(HANDWRITTEN_VALIDATION)
+    assert set(HANDWRITTEN_VALIDATION) == {"handwritten_val"} | {f"handwritten_v{k}" for k in range(4, 17)}
     assert choose_fallback(sweep) == meta["metrics"]["fallback_chosen"] == RULES_FALLBACK_BELOW
     splits = meta["metrics"]["splits"]
     for name in ("val", "val_long_plans"):  # chosen because it helps on validation

@@ -56,8 +56,8 @@ HANDWRITTEN_VALIDATION: dict[str, str] = {
     "handwritten_val": "HANDWRITTEN_VAL", "handwritten_v4": "HANDWRITTEN_V4", "handwritten_v5": "HANDWRITTEN_V5",
     "handwritten_v6": "HANDWRITTEN_V6", "handwritten_v7": "HANDWRITTEN_V7", "handwritten_v8": "HANDWRITTEN_V8",
     "handwritten_v9": "HANDWRITTEN_V9", "handwritten_v10": "HANDWRITTEN_V10", "handwritten_v11": "HANDWRITTEN_V11",
-    "handwritten_v12": "HANDWRITTEN_V12", "handwritten_v13": "HANDWRITTEN_V13", "handwritten_v14": "HANDWRITTEN_V14",
-    "handwritten_v16": "HANDWRITTEN_V16"}
+    "handwritten_v12": "HANDWRITTEN_V12", "handwritten_v13": "HANDWRITTEN_V13", "handwritten_v14":
+    "HANDWRITTEN_V14", "handwritten_v15": "HANDWRITTEN_V15", "handwritten_v16": "HANDWRITTEN_V16"}
 #: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (each
 #: hand-written validation set with its no-behaviour list)
 FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",)} | {

@@ -61,6 +61,10 @@ SPLITS: dict[str, tuple[str, float | None]] = {
                         "on a map; independent of the generator and of the other hand-written sets, "
                         "`language/handwritten_v16.py`; settings were chosen on this)", None),
     "handwritten_v16_no_behaviour": ("**validation**: hand-written v16, no behaviour (must be refused)", None),
+    "handwritten_v15": ("**validation**: hand-written v15 (a thirteenth writer, German speakers in Karlsruhe giving "
+                        "directions in English; independent of the generator and of the other hand-written sets, "
+                        "`language/handwritten_v15.py`; settings were chosen on this)", None),
+    "handwritten_v15_no_behaviour": ("**validation**: hand-written v15, no behaviour (must be refused)", None),
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "
