@@ -42,7 +42,7 @@ _VARIANTS = {
     "robot": "traffic light", "robots": "traffic lights",
     "righto": "okay", "rightio": "okay", "rightyo": "okay",
     # what dictation to a phone writes for the words of a route (no route says "write", "threw" or "their")
-    "threw": "through", "their": "there",
+    "threw": "through", "their": "there", "youve": "you've", "weve": "we've",
 }
 
 
@@ -173,6 +173,52 @@ def _go_to_then_there(words: list[str]) -> list[str]:
             continue  # "go to the next junction and turn left" already reads so; a signal gone to needs saying
         out[i:e] = [*action, "at", *out[j:k]]
         break
+    return out
+
+
+_PHRASING_HINTS = frozenset({"but", "behind", "bends", "bend", "curves", "rather", "instead", "passed", "stop"})
+_BEND_VERBS = frozenset({"bends", "curves", "bend", "curve", "swings", "sweeps"})
+_PASSED_OPEN = (("once", "you've", "passed"), ("once", "you", "have", "passed"), ("when", "you've", "passed"),
+                ("after", "you've", "passed"), ("as", "soon", "as", "you've", "passed"), ("once", "you", "passed"))
+
+
+def _more_phrasings(words: list[str]) -> list[str]:
+    """More ways of saying a decision: "the next but one street" (the second), "behind the traffic light" (after
+    it), "the road bends to the right" (travel: a bend is no junction), "rather than / instead of turning right"
+    (without turning right, convention 10), "once you've passed two sets of lights, take ..." (pass them, then
+    take)."""
+    out = list(words)
+    i = 0
+    while i < len(out):
+        w = out[i]
+        if w == "next" and out[i + 1 : i + 3] == ["but", "one"]:
+            out[i : i + 3] = ["second"]  # "the next but one street right"
+        elif w == "next" and out[i + 1 : i + 2] in (["left"], ["right"]) and out[i + 2 : i + 4] == ["but", "one"]:
+            out[i : i + 4] = ["second", out[i + 1]]  # "the next left but one"
+        elif w == "behind" and out[i + 1 : i + 2] == ["the"] and set(out[i + 2 : i + 5]) & (_SIGNAL_WORDS | _RUN_ON_PLACES):
+            out[i] = "after"  # "behind the second traffic light you take the next street right"
+        elif w in _BEND_VERBS and i and out[i - 1] in ("road", "it", "street") or w == "bend" and out[i - 1 : i] == ["the"]:
+            j = i + 1
+            while j < len(out) and out[j] in ("round", "around", "off", "away", "to", "the", "a", "bit", "sharply",
+                                              "slightly", "gently"):
+                j += 1
+            if out[j : j + 1] in (["left"], ["right"]):
+                k = j + 1
+                if out[k : k + 2] == ["and", "then"]:  # "the road bends left and then (to the) right"
+                    m = k + 2
+                    while m < len(out) and out[m] in ("to", "the", "round", "around", "back"):
+                        m += 1
+                    if out[m : m + 1] in (["left"], ["right"]):
+                        k = m + 1
+                del out[i + 1 : k]  # "the road bends to the right": no side to turn to
+                continue
+        elif w in ("rather", "instead") and out[i + 1 : i + 3] in (["than", "turning"], ["of", "turning"]):
+            out[i : i + 3] = ["without", "turning"]  # "go straight on rather than turning right"
+        else:
+            opened = next((o for o in _PASSED_OPEN if tuple(out[i : i + len(o)]) == o), None)
+            if opened and (i == 0 or out[i - 1] in _CLAUSE_OPEN):
+                out[i : i + len(opened)] = ["pass"]  # "once you've passed two sets of lights, take the next left"
+        i += 1
     return out
 
 
@@ -369,6 +415,8 @@ def split_words(text: str) -> list[str]:
         out = _turn_before(out)
     if "pull" in out or "time" in out or "turning" in out:
         out = _turn_phrasings(out)
+    if _PHRASING_HINTS.intersection(out):
+        out = _more_phrasings(out)
     if "right" in out:
         out = _discourse_right(out)
     if "past" in out or "pass" in out or "left" in out:
