@@ -235,6 +235,8 @@ def arrival(piece: list[str]) -> bool:
     one too."""
     if len(piece) <= 3 and piece[:1] == ["on"] and piece[-1] in ("left", "right"):
         return True
+    if piece[:3] == ["stop", "at", "the"] and set(piece[3:6]) & _GOALS:
+        return True  # "stop at the second house on the left"
     if len(piece) >= 4 and piece[0] in _OWNER_WORDS and piece[1] in _GOALS and piece[2] in ("is", "will", "'s", "'ll"):
         return True  # "the hotel will be the second building on the right", "my house is the one on the left"
     if piece[:2] == ["you'll", "see"] and set(piece[2:5]) & (_PLACE_NOUNS | {"lights"}) and not names_side(piece):

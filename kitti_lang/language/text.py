@@ -333,6 +333,10 @@ def _without_fillers(words: list[str]) -> list[str]:
     return out
 
 
+#: "over" after these, before a place, goes through it
+_OVER_AFTER = frozenset({"go", "drive", "straight", "then", ",", "and", "carry", "keep", "you", "just", "right", "left"})
+_OVER_PLACES = frozenset({"lights", "light", "signal", "signals", "junction", "junctions", "crossing", "crossings",
+                          "crossroads", "crossroad", "intersection", "intersections", "traffic"})
 _THAN_AFTER = frozenset({"more", "less", "fewer", "rather", "other", "better", "further", "farther", "sooner", "later",
                          "bigger", "smaller", "longer", "shorter"})
 _MOTION_BEFORE_PASSED = frozenset({"go", "drive", "carry", "keep", "continue", "went", "going", "on", "straight"})
@@ -397,7 +401,12 @@ def split_words(text: str) -> list[str]:
     if _FILLERS.intersection(out):
         out = _without_fillers(out)
     for i, w in enumerate(out):
-        if w in ("we're", "i'm") and out[i + 1 : i + 2] == ["the"]:
+        if w == "it" and out[i + 1 : i + 3] == ["is", "the"] and (not i or out[i - 1] in _CLAUSE_OPEN):
+            out[i : i + 2] = ["it's", ""]  # "it is the third house on the left": as "it's the ..."
+        elif (w == "over" and i and out[i - 1] in _OVER_AFTER and out[i + 1 : i + 2] != ["at"]
+              and set(out[i + 1 : i + 5]) & _OVER_PLACES):
+            out[i] = "through"  # "go over two traffic lights", "straight over the next crossing"
+        elif w in ("we're", "i'm") and out[i + 1 : i + 2] == ["the"]:
             out[i] = "it's"  # "then we're the second house on the right": an arrival, as "it's the ..." (the model knows it)
         elif w == "write" and (out[i + 1] if i + 1 < len(out) else "") not in _NOT_RIGHT_BEFORE:
             out[i] = "right"  # dictation: "turn write at the next junction" (not "so write it down")
@@ -405,6 +414,8 @@ def split_words(text: str) -> list[str]:
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
         elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
             out[i] = "past"  # "go passed the first left"
+    if "" in out:
+        out = [w for w in out if w]
     if "one" in out and "," in out:
         out = _spoken_list(out)
     if "last" in out:
@@ -570,7 +581,7 @@ def _place_first_at(out: list[str], i: int) -> int:
     while e < len(out) and out[e] not in _PLACE_FIRST_ACTION_END:
         e += 1
     action = out[a:e]
-    if bare and (action in (["left"], ["right"]) or action[:1] == ["straight"]):
+    if (bare or w == "at") and (action in (["left"], ["right"]) or action[:1] == ["straight"]):
         action = ["go", *action] if action[:1] == ["straight"] else ["turn", *action]  # "second crossroads, left"
     if (not {x for x in action if x in _PLACE_FIRST_VERBS} or not {"left", "right", "straight", "through"} & set(action)
             or len(action) > 5 or set(action) & _PLACE_FIRST_NOT_IN_ACTION):
