@@ -134,7 +134,8 @@ def test_its_direction_and_side_letters():
     from kitti_lang.language.text import its_direction, split_words
 
     assert its_direction(split_words("it's the second turning on the right")) == 1
-    assert its_direction(split_words("it is the next left")) == 2
+    assert its_direction("it is the next left".split()) == 2
+    assert split_words("it is the next left") == ["it's", "the", "next", "left"]  # said as "it's the ..."
     assert its_direction(split_words("it's the third house on the right")) == 0
     assert its_direction(split_words("it's on the left")) == 0
     assert split_words("L at lights, 1st R") == ["left", "at", "lights", ",", "first", "right"]
