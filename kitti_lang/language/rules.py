@@ -489,6 +489,14 @@ class _Parser:
                 self.mentions = True
                 self.last_skip, self.pending = None, None
             elif set(ws) & (STRAIGHT | SKIP | MOTION | NEG):
+                ls = self.last_skip
+                if (ls is not None and ls[1] == sig and n is not None and n == ls[2] + 1 and self.steps
+                        and self.steps[-1].kind == "straight" and "next" not in ws):
+                    # "straight at the first crossing, straight at the second crossing, ...": the count goes on
+                    prev = self.steps[-1]
+                    self.steps[-1] = Step("straight", prev.side, prev.skips + 1, prev.signal)
+                    self.last_skip, self.pending, self.mentions = (ls[0], ls[1], ls[2] + 1), None, True
+                    return
                 k = _skip_count(ws)
                 self.steps.append(Step("straight", None, k, sig))
                 self.mentions = True
