@@ -353,3 +353,40 @@ def test_v8_readings():
     assert split_words("Right, at the lights.")[:2] == ["right", "at"]
     assert split_words("at the lights turn right, and at the next one, left")[10] == "lights"
     assert split_words("ignore the first left and turn left at the next one")[-1] == "one"  # the next left
+
+
+@pytest.mark.parametrize("text,gold", [
+    # places named first, counted on (convention 3)
+    ("At the first lights, go straight. At the second lights, turn left.", "TNL TL"),
+    ("First crossroads, straight over. Second crossroads, left.", "NL L"),
+    ("Pass two red lights, and at the third, turn right.", "TNR TNR TR"),
+    ("go straight at the first crossing, go straight at the second crossing, turn right at the third crossing",
+     "NR NR R"),
+    ("Drive through the first lights without turning, then left at the second.", "TNL TL"),
+    # abbreviations of written directions, numbered lists, brackets
+    ("1) L at T-jn. 2) SO x-rds. 3) R at lights. 4) 2nd L.", "L NR TR NL L"),
+    ("Straight over x2, then L.", "NL NL L"),
+    ("R at the 2nd lights (edit: make that the 3rd), then 1st L.", "TNR TNR TR L"),
+    # spoken repairs: restatements, hesitations, corrections
+    ("Take the second left, I said the second left.", "NL L"),
+    ("Turn right at the crossroads. I'll say that again: right at the crossroads. Then left.", "R L"),
+    ("Take the third right, erm, actually no, the second right.", "NR R"),
+    ("Take the first left, no, the one after.", "NL L"),
+    # landmarks, bends, arrivals: no decision
+    ("Keep on this road past the school, past the playing fields, and then it's a left.", "L"),
+    ("The road bends to the right, just follow it round and take the first left.", "L"),
+    ("Turn left at the junction and stop at the second house on the left.", "L"),
+    ("left at the crossroads, then we're the second house on the right.", "L"),
+    # other phrasings
+    ("The next but one street right.", "NR R"),
+    ("Once you've passed two sets of lights, take the next left.", "TNL TNL L"),
+    ("At the lights, go straight on rather than turning right.", "TNR"),
+    ("Take the right just before the lights.", "R"),
+    ("Turn left at the second set of lights and then right after the next lights.", "TNL TL TNR R"),
+    ("Go through five sets and turn left at the sixth.", "TNL TNL TNL TNL TNL TL"),
+    ("There are four sets of lights; at the last one, turn left.", "TNL TNL TNL TL"),
+    ("Don’t take the first left, take the second.", "NL L"),  # a curly apostrophe
+    ("turn write at the next junction", "R"),  # dictation
+])
+def test_session10_readings(text, gold):
+    assert " ".join(parse(text).tokens) == gold

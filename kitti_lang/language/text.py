@@ -344,7 +344,7 @@ _MOTION_BEFORE_PASSED = frozenset({"go", "drive", "carry", "keep", "continue", "
 
 #: the abbreviations of written directions (rally route sheets, notes, messages): SO = straight on, x-rds =
 #: crossroads, jn / T-jn / TJ / "at the T" = junction, x2 = twice
-_ABBREV_HINT = re.compile(r"SO|[Xx]-?r|[Jj]n|[Jj]ct|TJ|T\b|[xX]\s?[2-9]")
+_ABBREV_HINT = re.compile(r"SO|[Xx]-?r|[Jj]n|[Jj]ct|TJ|T\b|[xX]\s?[2-9]")  # any of them, before the regexes
 _ABBREVIATIONS: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\bSO\b(?=\s*(?:[;,./)]|$|[xX]\s?\d))"), " straight on at the junction "),  # "SO x2; L at lights"
     (re.compile(r"\bSO\b"), " straight on "),
@@ -352,6 +352,7 @@ _ABBREVIATIONS: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\b[Tt]-?(?:jn|jct|jnc)s?\b|\bTJs?\b"), " junction "),
     (re.compile(r"\b(?:jn|jct|jnc)s?\b", re.I), " junction "),
     (re.compile(r"(\bat|@|\bthe)(\s+)T\b(?![-'\w])"), r"\1\2junction"),
+    (re.compile(r"\b(straight\s+(?:over|on))\s+(?=[xX]\s?\d)", re.I), r"\1 at the junction "),  # "straight over x2"
     (re.compile(r"\b[xX]\s?2\b"), " twice "),
 )
 _TIMES_RE = re.compile(r"\b[xX]\s?([3-9])\b")
