@@ -228,6 +228,13 @@ _GOALS = frozenset({"hotel", "house", "home", "venue", "shop", "store", "office"
                     "warehouse", "depot", "farm", "cottage", "gate", "address", "party"})
 
 
+#: what makes a piece that ends "on the right" a direction, not where the goal is ("take the first on the right")
+_NOT_A_GOAL_PIECE = frozenset({"take", "turn", "make", "go", "head", "hang", "bear", "veer", "steer", "swing", "get",
+                               "grab", "pull", "next", "first", "second", "third", "fourth", "fifth", "one", "junction",
+                               "signal", "road", "street", "turning", "exit", "side", "skip", "miss", "ignore", "pass",
+                               "don't", "not", "then", "after", "again", "<unk>"}) | PLACE_WORDS
+
+
 def arrival(piece: list[str]) -> bool:
     """Whether a piece (words between two cuts) is an arrival or goal phrase (:data:`_ARRIVAL_STARTS`), not a
     turn named after "it's" ("it's the second right", :func:`~kitti_lang.language.text.its_direction`), nor
@@ -235,6 +242,10 @@ def arrival(piece: list[str]) -> bool:
     one too."""
     if len(piece) <= 3 and piece[:1] == ["on"] and piece[-1] in ("left", "right"):
         return True
+    if (len(piece) >= 3 and piece[-1] in ("left", "right") and (piece[-2] == "on" or piece[-3:-1] in (["on", "the"],
+                                                                                            ["on", "your"]))
+            and not set(piece) & _NOT_A_GOAL_PIECE):
+        return True  # "drop is on left", "care home on right": where the goal is (no verb, place or ordinal)
     if piece[:3] == ["stop", "at", "the"] and set(piece[3:6]) & _GOALS:
         return True  # "stop at the second house on the left"
     if len(piece) >= 4 and piece[0] in _OWNER_WORDS and piece[1] in _GOALS and piece[2] in ("is", "will", "'s", "'ll"):

@@ -285,14 +285,15 @@ _PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she"})
 
 
 def _landmarks_passed(words: list[str]) -> list[str]:
-    """"past the big Tesco take the first right", "keep on this road past the school": passing a landmark is
-    travel, said "by the ..." (a landmark is no junction; "past the first left", "past the lights" stay); "the one I
-    left my umbrella in": "left" after i / we / they is the verb, no side."""
+    """"past the big Tesco take the first right", "keep on this road past the school", "(avoid the satnav!)":
+    passing or avoiding a landmark is travel, said "by the ..." (a landmark is no junction; "past the first left",
+    "past the lights", "avoid the first right" stay); "the one I left my umbrella in": "left" after i / we / they
+    is the verb, no side."""
     out = list(words)
     for i, w in enumerate(out):
         if w == "left" and i and out[i - 1] in _PAST_TENSE_SUBJECT:
             out[i] = "departed"
-        elif w in ("past", "pass") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
+        elif w in ("past", "pass", "avoid") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
             j = i + 2
             while j < len(out) and j < i + 6 and out[j] not in _LANDMARK_END:
                 j += 1
@@ -431,7 +432,7 @@ def split_words(text: str) -> list[str]:
         out = _more_phrasings(out)
     if "right" in out:
         out = _discourse_right(out)
-    if "past" in out or "pass" in out or "left" in out:
+    if "past" in out or "pass" in out or "left" in out or "avoid" in out:
         out = _landmarks_passed(out)
     if "away" in out:
         out = _straight_away(out)
