@@ -418,6 +418,11 @@ def split_words(text: str) -> list[str]:
             out[i] = "past"  # "go passed the first left"
     if "" in out:
         out = [w for w in out if w]
+    return _phrasings(out)
+
+
+def _phrasings(out: list[str]) -> list[str]:
+    """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
     if "one" in out and "," in out:
         out = _spoken_list(out)
     if "last" in out:
