@@ -281,7 +281,7 @@ _PASSABLE = frozenset({"left", "right", "lefts", "rights", "turn", "turns", "tur
                        "those", "this", *ORDINAL_WORDS, *COUNT_WORDS})
 _LANDMARK_END = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "take", "turn", "go", "make", "hang", "head",
                            "bear", "you", "keep", "carry", "continue", "on"})
-_PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she"})
+_PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she", "you've", "we've", "i've", "have", "had"})
 
 
 def _landmarks_passed(words: list[str]) -> list[str]:
@@ -293,7 +293,7 @@ def _landmarks_passed(words: list[str]) -> list[str]:
     for i, w in enumerate(out):
         if w == "left" and i and out[i - 1] in _PAST_TENSE_SUBJECT:
             out[i] = "departed"
-        elif w in ("past", "pass", "avoid") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
+        elif w in ("past", "pass", "avoid", "leave") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
             j = i + 2
             while j < len(out) and j < i + 6 and out[j] not in _LANDMARK_END:
                 j += 1
@@ -405,7 +405,7 @@ def split_words(text: str) -> list[str]:
     for i, w in enumerate(out):
         if w == "it" and out[i + 1 : i + 3] == ["is", "the"] and (not i or out[i - 1] in _CLAUSE_OPEN):
             out[i : i + 2] = ["it's", ""]  # "it is the third house on the left": as "it's the ..."
-        elif (w == "over" and i and out[i - 1] in _OVER_AFTER and out[i + 1 : i + 2] != ["at"]
+        elif (w in ("over", "across") and i and out[i - 1] in _OVER_AFTER and out[i + 1 : i + 2] != ["at"]
               and set(out[i + 1 : i + 5]) & _OVER_PLACES):
             out[i] = "through"  # "go over two traffic lights", "straight over the next crossing"
         elif w in ("we're", "i'm") and out[i + 1 : i + 2] == ["the"]:
@@ -437,7 +437,7 @@ def _phrasings(out: list[str]) -> list[str]:
         out = _more_phrasings(out)
     if "right" in out:
         out = _discourse_right(out)
-    if "past" in out or "pass" in out or "left" in out or "avoid" in out:
+    if "past" in out or "pass" in out or "left" in out or "avoid" in out or "leave" in out:
         out = _landmarks_passed(out)
     if "away" in out:
         out = _straight_away(out)
@@ -451,7 +451,7 @@ def _phrasings(out: list[str]) -> list[str]:
         out = _go_to_then_there(out)
     if "is" in out or "'s" in out or "there's" in out or "there'll" in out or "see" in out:
         out = _references(out)
-    if "at" in out or "in" in out or _ORDINAL_SET.intersection(out):
+    if _PLACE_FIRST_HINTS.intersection(out):
         out = _place_first(out)
     if "not" in out:
         out = _not_the_other(out)
@@ -527,6 +527,7 @@ def _references(words: list[str]) -> list[str]:
     return out if len(out) > 0 else words
 
 
+_PLACE_FIRST_HINTS = frozenset({"at", "in", "on", "by", *ORDINAL_WORDS})
 #: what opens a clause that may begin with its place ("at the second lights, turn left")
 _PLACE_FIRST_OPEN = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "so"})
 #: words of the place named first: an ordinal, "one", a junction or signal noun phrase
@@ -567,16 +568,21 @@ def _place_first_at(out: list[str], i: int) -> int:
     w = out[i]
     bare = (not i or out[i - 1] in _SENTENCE_OPEN) and (
         w in ORDINAL_WORDS or w == "the" and out[i + 1] in ORDINAL_WORDS)
-    if not bare and (w not in ("at", "in") or (i and out[i - 1] not in _PLACE_FIRST_OPEN)):
+    if not bare and (w not in ("at", "in", "on", "by") or (i and out[i - 1] not in _PLACE_FIRST_OPEN)):
         return 0
-    j = i + (not bare) + (out[i + (not bare)] == "the")
-    if j >= len(out) or out[j] not in ORDINAL_WORDS:
+    s0 = i + (not bare)  # where the place begins: "the second lights", "the next lights", "the crossing"
+    t = s0 + (out[s0] == "the")
+    if t >= len(out):
         return 0
-    k = j + 1
+    ordinal = out[t] in ORDINAL_WORDS
+    if not (ordinal or out[t] == "next" or w in ("on", "by") and t > s0):
+        return 0
+    k = t + (ordinal or out[t] == "next")
+    noun_at = k
     while k < len(out) and out[k] in _PLACE_FIRST_WORDS:
         k += 1
-    place = out[j - (out[j - 1] == "the") : k]
-    if "number" in place:
+    place = out[s0:k]
+    if "number" in place or not ordinal and k == noun_at:
         return 0
     after = out[k] if k < len(out) else ""
     if bare and not (set(place) & _PLACE_FIRST_NOUNS and after == ","):
@@ -588,7 +594,10 @@ def _place_first_at(out: list[str], i: int) -> int:
     while e < len(out) and out[e] not in _PLACE_FIRST_ACTION_END:
         e += 1
     action = out[a:e]
-    if (bare or w == "at") and (action in (["left"], ["right"]) or action[:1] == ["straight"]):
+    lone = action in (["left"], ["right"]) or action[:1] == ["straight"]
+    if not ordinal and not lone or w in ("on", "by") and not (lone and set(place) & _PLACE_FIRST_NOUNS):
+        return 0  # without an ordinal, and after "on" / "by", only a place followed by its side alone is moved
+    if (bare or w in ("at", "on", "by")) and lone:
         action = ["go", *action] if action[:1] == ["straight"] else ["turn", *action]  # "second crossroads, left"
     if (not {x for x in action if x in _PLACE_FIRST_VERBS} or not {"left", "right", "straight", "through"} & set(action)
             or len(action) > 5 or set(action) & _PLACE_FIRST_NOT_IN_ACTION):
