@@ -351,7 +351,7 @@ def test_v8_readings():
     assert " ".join(split_words("don't take the first right, don't take the second right")) == (
         "don't take the first right and the second right")
     assert split_words("Right, at the lights.")[:2] == ["right", "at"]
-    assert split_words("at the lights turn right, and at the next one, left")[10] == "lights"
+    assert split_words("at the lights turn right, and at the next one, left")[-4:] == ["at", "the", "next", "lights"]
     assert split_words("ignore the first left and turn left at the next one")[-1] == "one"  # the next left
 
 
