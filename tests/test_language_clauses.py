@@ -28,8 +28,7 @@ def _clauses(text: str) -> list[str]:
     ("skip the first left, then take the third left", ["skip the first left , then take the third left"]),
     ("go past the first left and the second left and then turn at the third left",
      ["go past the first left and the second left and then turn at the third left"]),
-    # "at the third" after lights named last is at the third lights (text._bare_ordinal_signal)
-    ("pass two sets of lights and turn left at the third", ["pass two sets of lights and turn left at the third lights"]),
+    ("pass two sets of lights and turn left at the third", ["pass two sets of lights and turn left at the third"]),
     # "the next one" after a turn at lights is the next lights (text._run_on), a clause of its own
     ("turn right at the lights, then left at the next one", ["turn right at the lights", "left at the next lights"]),
     ("turn right at the junction, then left at the next one", ["turn right at the junction , then left at the next one"]),

@@ -232,7 +232,8 @@ _GOALS = frozenset({"hotel", "house", "home", "venue", "shop", "store", "office"
 _NOT_A_GOAL_PIECE = frozenset({"take", "turn", "make", "go", "head", "hang", "bear", "veer", "steer", "swing", "get",
                                "grab", "pull", "next", "first", "second", "third", "fourth", "fifth", "one", "junction",
                                "signal", "road", "street", "turning", "exit", "side", "skip", "miss", "ignore", "pass",
-                               "don't", "not", "then", "after", "again", "<unk>"}) | PLACE_WORDS
+                               "don't", "not", "then", "after", "again", "<unk>", "turns", "turnings", "lefts",
+                               "rights", "past", "through", "cross", "straight", "without", *COUNT_WORDS}) | PLACE_WORDS
 
 
 def arrival(piece: list[str]) -> bool:
@@ -244,7 +245,7 @@ def arrival(piece: list[str]) -> bool:
         return True
     if (len(piece) >= 3 and piece[-1] in ("left", "right") and (piece[-2] == "on" or piece[-3:-1] in (["on", "the"],
                                                                                             ["on", "your"]))
-            and not set(piece) & _NOT_A_GOAL_PIECE):
+            and not set(piece) & (_NOT_A_GOAL_PIECE | _MOTION | _PASSING)):
         return True  # "drop is on left", "care home on right": where the goal is (no verb, place or ordinal)
     if piece[:3] == ["stop", "at", "the"] and set(piece[3:6]) & _GOALS:
         return True  # "stop at the second house on the left"

@@ -167,7 +167,7 @@ def _go_to_then_there(words: list[str]) -> list[str]:
         if there:
             action = action[:-1]
         if (len(action) < 2 or not {"left", "right"} & set(action) or not set(action) & _PLACE_FIRST_VERBS
-                or len(action) > 4 or set(action) & {"at", "the", "next", *ORDINAL_WORDS}):
+                or len(action) > 4 or set(action) & _PLACE_FIRST_NOT_IN_ACTION | {"post", "so", "like"}):
             continue
         if not there and not _SIGNAL_WORDS & set(out[j:k]):
             continue  # "go to the next junction and turn left" already reads so; a signal gone to needs saying
@@ -279,6 +279,9 @@ _PASSABLE = frozenset({"left", "right", "lefts", "rights", "turn", "turns", "tur
                        "corners", "lights", "light", "signal", "signals", "stoplight", "stoplights", "set", "sets", "road",
                        "roads", "street", "streets", "one", "ones", "exit", "exits", "side", "next", "it", "them", "that",
                        "those", "this", *ORDINAL_WORDS, *COUNT_WORDS})
+#: the nouns of :data:`_PASSABLE` a typo may hide ("pass the traffic lghts", "just past the junctoin")
+_PASSABLE_NOUNS = ("lights", "light", "signal", "signals", "junction", "junctions", "intersection", "crossroads",
+                   "crossing", "corner", "corners", "turning", "street", "road", "stoplight", "traffic")
 _LANDMARK_END = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "take", "turn", "go", "make", "hang", "head",
                            "bear", "you", "keep", "carry", "continue", "on"})
 _PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she", "you've", "we've", "i've", "have", "had"})
@@ -298,7 +301,8 @@ def _landmarks_passed(words: list[str]) -> list[str]:
             while j < len(out) and j < i + 6 and out[j] not in _LANDMARK_END:
                 j += 1
             obj = out[i + 2 : j]
-            if obj and not set(obj) & _PASSABLE and (j == len(out) or out[j] in _LANDMARK_END):
+            if obj and not set(obj) & _PASSABLE and (j == len(out) or out[j] in _LANDMARK_END) and not any(
+                    _damerau_at_most(x, p, 2) for x in obj if len(x) > 3 for p in _PASSABLE_NOUNS):
                 out[i] = "by"  # "pass the shell garage on your right": go by it (travel)
     return out
 
@@ -335,7 +339,8 @@ def _without_fillers(words: list[str]) -> list[str]:
 
 
 #: "over" after these, before a place, goes through it
-_OVER_AFTER = frozenset({"go", "drive", "straight", "then", ",", "and", "carry", "keep", "you", "just", "right", "left"})
+_OVER_AFTER = frozenset({"go", "drive", "then", ",", "and", "carry", "keep", "you", "just", "right", "left"})  # not
+# "straight over the intersection", which the generator writes and the model reads
 _OVER_PLACES = frozenset({"lights", "light", "signal", "signals", "junction", "junctions", "crossing", "crossings",
                           "crossroads", "crossroad", "intersection", "intersections", "traffic"})
 _THAN_AFTER = frozenset({"more", "less", "fewer", "rather", "other", "better", "further", "farther", "sooner", "later",
@@ -528,6 +533,7 @@ def _references(words: list[str]) -> list[str]:
 
 
 _PLACE_FIRST_HINTS = frozenset({"at", "in", "on", "by", *ORDINAL_WORDS})
+#: what may follow the place named first: a pause, a subject or the action
 #: what opens a clause that may begin with its place ("at the second lights, turn left")
 _PLACE_FIRST_OPEN = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "so"})
 #: words of the place named first: an ordinal, "one", a junction or signal noun phrase
@@ -545,6 +551,8 @@ _PLACE_FIRST_NOUNS = frozenset({"lights", "light", "signal", "signals", "stoplig
                                 "intersection", "crossroads", "crossroad", "crossing", "corner"})
 _PLACE_FIRST_VERBS = frozenset({"turn", "take", "make", "hang", "go", "head", "bear", "veer", "steer", "swing", "drive",
                                 "keep", "carry", "continue", "stay", "don't"})
+_PLACE_FIRST_NEXT = _PLACE_FIRST_VERBS | {",", "you", "we", "then", "please", "left", "right", "straight", "just", "do",
+                                          "get", "grab", "pick", "turn"}
 
 
 def _place_first(words: list[str]) -> list[str]:
@@ -585,6 +593,14 @@ def _place_first_at(out: list[str], i: int) -> int:
     if "number" in place or not ordinal and k == noun_at:
         return 0
     after = out[k] if k < len(out) else ""
+    if after not in _PLACE_FIRST_NEXT:
+        return 0  # "at the 3rd crner turn right": a word the place phrase does not know (a typo) is not moved
+    if ordinal and out[t] != "first":
+        # "at the second lights" counts on only from "the first" / "one" named before ("there are four sets of lights;
+        # at the fourth, ..." from the four counted)
+        n = ORDINAL_WORDS.index(out[t])
+        if not {ORDINAL_WORDS[n - 1], COUNT_WORDS[n - 1], COUNT_WORDS[n]} & set(out[max(0, i - 16) : i]):
+            return 0
     if bare and not (set(place) & _PLACE_FIRST_NOUNS and after == ","):
         return 0  # "first left, then right": no place
     if w == "in" and not (after == "," or after in _PLACE_FIRST_SUBJECT | _PLACE_FIRST_VERBS):
@@ -626,7 +642,10 @@ def _bare_ordinal_signal(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         out.append(w)
         if w in _SIGNAL_WORDS:
-            last_place = "signal"
+            # only signals named one by one ("the first lights"); after a count ("pass three stop lights and turn left
+            # at the fourth") the bare ordinal already reads as the signals counted
+            counted = any(x in COUNT_WORDS for x in out[-5:-1])
+            last_place = "junction" if counted else "signal"
         elif w in _NOT_SIGNAL_PLACES or w in ("left", "right") and i and words[i - 1] in _ORDINALS_NEXT:
             last_place = "junction"  # "pass the first left and the second left, go left at the third": lefts
         if (w in ORDINAL_WORDS and last_place == "signal" and out[-2:-1] == ["the"] and out[-3:-2] == ["at"]
