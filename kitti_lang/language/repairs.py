@@ -24,6 +24,9 @@ _CORRECTION_MARKS: tuple[tuple[str, ...], ...] = (
     ("sorry",))  # not "i mean" alone: a filler as often ("..., i mean, bear left at the first chance")
 _CORRECTION_FIRST = frozenset(c[0] for c in _CORRECTION_MARKS)
 _CORRECTION_MARKS_LONGEST = tuple(sorted(_CORRECTION_MARKS, key=lambda c: -len(c)))  # "no, hang on," before "no,"
+#: the marks by their first word, longest first (the loop looks only at those that can start at a word)
+_CORRECTION_MARKS_BY_FIRST: dict[str, tuple[tuple[str, ...], ...]] = {
+    w: tuple(c for c in _CORRECTION_MARKS_LONGEST if c[0] == w) for w in _CORRECTION_FIRST}
 _CLAUSE_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
 _SIDES = frozenset({"left", "right", "lefts", "rights"})
 _ORDINALS = frozenset(ORDINAL_WORDS) | {"next"}
@@ -92,7 +95,7 @@ def corrections(words: list[str]) -> list[str]:
     out = list(words)
     m = 1
     while m < len(out):
-        mark = next((c for c in _CORRECTION_MARKS_LONGEST if tuple(out[m : m + len(c)]) == c), None)
+        mark = next((c for c in _CORRECTION_MARKS_BY_FIRST.get(out[m], ()) if tuple(out[m : m + len(c)]) == c), None)
         after = out[m + len(mark)] if mark is not None and m + len(mark) < len(out) else ""
         if mark is None or out[m - 1] not in _CLAUSE_ENDS - {"then", "and"} and not (mark == ("sorry",) and after == ","):
             m += 1
@@ -221,10 +224,13 @@ def restatements(words: list[str]) -> list[str]:
     hear me?" is said once: the words from the mark (or from the start of the piece the mark ends) to the end of the
     instruction are left out where they name the same sides, ordinals, counts and places as the words just before
     them ("take the second left, i said the second left" = NL L; "turn left twice, i repeat, two times left" = L L)."""
+    present = set(words)
     for mark in _RESTATE_MARKS:
+        if mark[0] not in present:
+            continue
         k = len(mark)
         for m in range(1, len(words) - k + 1):
-            if tuple(words[m : m + k]) != mark:
+            if words[m] != mark[0] or tuple(words[m : m + k]) != mark:
                 continue
             p = m
             while p > 0 and words[p - 1] in _UNIT_ENDS:

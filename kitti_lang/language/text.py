@@ -180,6 +180,7 @@ _PHRASING_HINTS = frozenset({"but", "behind", "bends", "bend", "curves", "rather
 _BEND_VERBS = frozenset({"bends", "curves", "bend", "curve", "swings", "sweeps"})
 _PASSED_OPEN = (("once", "you've", "passed"), ("once", "you", "have", "passed"), ("when", "you've", "passed"),
                 ("after", "you've", "passed"), ("as", "soon", "as", "you've", "passed"), ("once", "you", "passed"))
+_PASSED_OPEN_FIRST = frozenset(o[0] for o in _PASSED_OPEN)
 
 
 def _more_phrasings(words: list[str]) -> list[str]:
@@ -214,7 +215,7 @@ def _more_phrasings(words: list[str]) -> list[str]:
                 continue
         elif w in ("rather", "instead") and out[i + 1 : i + 3] in (["than", "turning"], ["of", "turning"]):
             out[i : i + 3] = ["without", "turning"]  # "go straight on rather than turning right"
-        else:
+        elif w in _PASSED_OPEN_FIRST:
             opened = next((o for o in _PASSED_OPEN if tuple(out[i : i + len(o)]) == o), None)
             if opened and (i == 0 or out[i - 1] in _CLAUSE_OPEN):
                 out[i : i + len(opened)] = ["pass"]  # "once you've passed two sets of lights, take the next left"
@@ -440,9 +441,10 @@ def _phrasings(out: list[str]) -> list[str]:
         out = _turn_phrasings(out)
     if _PHRASING_HINTS.intersection(out):
         out = _more_phrasings(out)
-    if "right" in out:
+    if "right" in out and "," in out:
         out = _discourse_right(out)
-    if "past" in out or "pass" in out or "left" in out or "avoid" in out or "leave" in out:
+    if "past" in out or "pass" in out or "avoid" in out or "leave" in out or "left" in out and \
+            _PAST_TENSE_SUBJECT.intersection(out):
         out = _landmarks_passed(out)
     if "away" in out:
         out = _straight_away(out)
@@ -565,7 +567,8 @@ def _place_first(words: list[str]) -> list[str]:
     out = list(words)
     i = 0
     while i < len(out) - 3:
-        moved = _place_first_at(out, i)
+        w = out[i]
+        moved = _place_first_at(out, i) if w in _PLACE_FIRST_HINTS or w == "the" else 0
         i = moved if moved else i + 1
     return out
 
