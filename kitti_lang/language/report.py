@@ -13,6 +13,15 @@ from pathlib import Path
 
 NOTES_RE = re.compile(r"<!-- notes:start -->.*?<!-- notes:end -->", re.S)
 
+def _validation_entries(version: str, writer: str) -> dict[str, tuple[str, None]]:
+    """The :data:`SPLITS` rows of hand-written validation set ``version`` (with its no-behaviour list)."""
+    return {f"handwritten_{version}": (
+                f"**validation**: hand-written {version} ({writer}; independent of the generator and of the other "
+                f"hand-written sets, `language/handwritten_{version}.py`; settings were chosen on this)", None),
+            f"handwritten_{version}_no_behaviour": (
+                f"**validation**: hand-written {version}, no behaviour (must be refused)", None)}
+
+
 #: split -> (what it is, target exact match or None)
 SPLITS: dict[str, tuple[str, float | None]] = {
     "val": ("**validation**: generated, like test (settings were chosen on this)", None),
@@ -41,30 +50,15 @@ SPLITS: dict[str, tuple[str, float | None]] = {
     "handwritten_v9": ("**validation**: hand-written v9 (a seventh writer, text messages; independent of the generator "
                        "and of v3-val to v8, `language/handwritten_v9.py`; settings were chosen on this)", None),
     "handwritten_v9_no_behaviour": ("**validation**: hand-written v9, no behaviour (must be refused)", None),
-    "handwritten_v10": ("**validation**: hand-written v10 (an eighth writer, locals giving directions on the phone or "
-                        "at the roadside; independent of the generator and of the other hand-written sets, "
-                        "`language/handwritten_v10.py`; settings were chosen on this)", None),
-    "handwritten_v10_no_behaviour": ("**validation**: hand-written v10, no behaviour (must be refused)", None),
-    "handwritten_v11": ("**validation**: hand-written v11 (a ninth writer, written directions: e-mails, route sheets, "
-                        "forum posts; independent of the generator and of the other hand-written sets, "
-                        "`language/handwritten_v11.py`; settings were chosen on this)", None),
-    "handwritten_v11_no_behaviour": ("**validation**: hand-written v11, no behaviour (must be refused)", None),
-    "handwritten_v12": ("**validation**: hand-written v12 (a tenth writer, learners, older people and children, "
-                        "dictation to a phone; independent of the generator and of the other hand-written sets, "
-                        "`language/handwritten_v12.py`; settings were chosen on this)", None),
-    "handwritten_v12_no_behaviour": ("**validation**: hand-written v12, no behaviour (must be refused)", None),
-    "handwritten_v14": ("**validation**: hand-written v14 (an eleventh writer, experimenters writing the paper's kind "
-                        "of instruction; independent of the generator and of the other hand-written sets, "
-                        "`language/handwritten_v14.py`; settings were chosen on this)", None),
-    "handwritten_v14_no_behaviour": ("**validation**: hand-written v14, no behaviour (must be refused)", None),
-    "handwritten_v16": ("**validation**: hand-written v16 (a fourteenth writer, crowd workers describing a route seen "
-                        "on a map; independent of the generator and of the other hand-written sets, "
-                        "`language/handwritten_v16.py`; settings were chosen on this)", None),
-    "handwritten_v16_no_behaviour": ("**validation**: hand-written v16, no behaviour (must be refused)", None),
-    "handwritten_v15": ("**validation**: hand-written v15 (a thirteenth writer, German speakers in Karlsruhe giving "
-                        "directions in English; independent of the generator and of the other hand-written sets, "
-                        "`language/handwritten_v15.py`; settings were chosen on this)", None),
-    "handwritten_v15_no_behaviour": ("**validation**: hand-written v15, no behaviour (must be refused)", None),
+    **{name: entry for version, writer in {
+        "v10": "an eighth writer, locals giving directions on the phone or at the roadside",
+        "v11": "a ninth writer, written directions: e-mails, route sheets, forum posts",
+        "v12": "a tenth writer, learners, older people and children, dictation to a phone",
+        "v13": "a twelfth writer, people talking to a self-driving taxi or a voice assistant, in many Englishes",
+        "v14": "an eleventh writer, experimenters writing the paper's kind of instruction",
+        "v15": "a thirteenth writer, German speakers in Karlsruhe giving directions in English",
+        "v16": "a fourteenth writer, crowd workers describing a route seen on a map",
+    }.items() for name, entry in _validation_entries(version, writer).items()},
     "test": ("generated, templates and constructions seen in training", 0.997),
     "heldout_templates": ("generated, one step template per instruction never used in training", None),
     "heldout_constructions": ("generated, one construction per instruction never used in training "

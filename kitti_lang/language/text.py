@@ -96,7 +96,8 @@ _SENTENCE_OPEN = frozenset({".", "!", "?", ":", ";"})
 
 
 _OPENERS = frozenset({"oh", "ok", "okay", "well", "so", "now"})
-_ITEM_OPEN = frozenset({".", ",", ";", ":", "!", "?"})
+#: the marks that pause a sentence (an item of a list, a clause, a sentence ends at them)
+_PAUSES = frozenset({".", ",", ";", ":", "!", "?"})
 
 
 def _spoken_list(words: list[str]) -> list[str]:
@@ -106,7 +107,7 @@ def _spoken_list(words: list[str]) -> list[str]:
     want, at = 0, []
     for i, w in enumerate(out):
         if (want < len(COUNT_WORDS) and w == COUNT_WORDS[want] and out[i + 1 : i + 2] == [","]
-                and (i == 0 or out[i - 1] in _ITEM_OPEN)):
+                and (i == 0 or out[i - 1] in _PAUSES)):
             at.append(i)
             want += 1
     if want < 2:
@@ -274,6 +275,8 @@ def _not_until(words: list[str]) -> list[str]:
                 out[i : j + 1] = ["take"]
                 break
     return out
+
+
 #: what "past the ..." may pass that is a junction decision (a place, a turn, a count of them), not a landmark
 _PASSABLE = frozenset({"left", "right", "lefts", "rights", "turn", "turns", "turning", "turnings", "junction", "junctions",
                        "intersection", "intersections", "crossroads", "crossroad", "crossing", "crossings", "corner",
@@ -352,9 +355,12 @@ _MOTION_BEFORE_PASSED = frozenset({"go", "drive", "carry", "keep", "continue", "
 #: the abbreviations of written directions (rally route sheets, notes, messages): SO = straight on, x-rds =
 #: crossroads, jn / T-jn / TJ / "at the T" = junction, x2 = twice
 _ABBREV_HINT = re.compile(r"SO|[Xx]-?r|[Jj]n|[Jj]ct|TJ|T\b|[xX]\s?[2-9]")  # any of them, before the regexes
-_ABBREVIATIONS: tuple[tuple[re.Pattern, str], ...] = (
+#: SO in a text with small letters (in capitals, "SO" is the word "so")
+_SO_ABBREVIATIONS: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\bSO\b(?=\s*(?:[;,./)]|$|[xX]\s?\d))"), " straight on at the junction "),  # "SO x2; L at lights"
     (re.compile(r"\bSO\b"), " straight on "),
+)
+_ABBREVIATIONS: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\b[Xx]-?(?:rds|roads|road|rd)\b"), " crossroads "),
     (re.compile(r"\b[Tt]-?(?:jn|jct|jnc)s?\b|\bTJs?\b"), " junction "),
     (re.compile(r"\b(?:jn|jct|jnc)s?\b", re.I), " junction "),
@@ -367,7 +373,7 @@ _TIMES_RE = re.compile(r"\b[xX]\s?([3-9])\b")
 
 def _abbreviations(text: str) -> str:
     shouted = not any(c.islower() for c in text)  # "RIGHT, SO PASS ONE TRAFFIC SIGNAL": capitals say nothing
-    for pat, rep in _ABBREVIATIONS[2:] if shouted else _ABBREVIATIONS:
+    for pat, rep in _ABBREVIATIONS if shouted else _SO_ABBREVIATIONS + _ABBREVIATIONS:
         text = pat.sub(rep, text)
     return _TIMES_RE.sub(lambda m: f" {COUNT_WORDS[int(m.group(1)) - 1]} times ", text)
 
@@ -535,7 +541,6 @@ def _references(words: list[str]) -> list[str]:
 
 
 _PLACE_FIRST_HINTS = frozenset({"at", "in", "on", "by", *ORDINAL_WORDS})
-#: what may follow the place named first: a pause, a subject or the action
 #: what opens a clause that may begin with its place ("at the second lights, turn left")
 _PLACE_FIRST_OPEN = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "so"})
 #: words of the place named first: an ordinal, "one", a junction or signal noun phrase
@@ -543,7 +548,6 @@ _PLACE_FIRST_WORDS = frozenset({"one", "set", "sets", "of", "traffic", "lights",
                                 "red", "stoplight", "stoplights", "junction", "junctions", "intersection",
                                 "intersections", "crossroads", "crossroad", "crossing", "corner", "cross", "street",
                                 "four", "way", "t", "number"})
-_PLACE_FIRST_ACTION_END = frozenset({".", ";", "!", "?", ":", ","})
 _PLACE_FIRST_SUBJECT = frozenset({"you", "we", "then", "please"})
 #: an action that goes on past its own place (a connective, another place or an ordinal) is not moved
 _PLACE_FIRST_NOT_IN_ACTION = frozenset({"at", "in", "then", "and", "after", "afterwards", "followed", "post", "once",
@@ -553,6 +557,7 @@ _PLACE_FIRST_NOUNS = frozenset({"lights", "light", "signal", "signals", "stoplig
                                 "intersection", "crossroads", "crossroad", "crossing", "corner"})
 _PLACE_FIRST_VERBS = frozenset({"turn", "take", "make", "hang", "go", "head", "bear", "veer", "steer", "swing", "drive",
                                 "keep", "carry", "continue", "stay", "don't"})
+#: what may follow the place named first: a pause, a subject or the action
 _PLACE_FIRST_NEXT = _PLACE_FIRST_VERBS | {",", "you", "we", "then", "please", "left", "right", "straight", "just", "do",
                                           "get", "grab", "pick", "turn"}
 
@@ -610,7 +615,7 @@ def _place_first_at(out: list[str], i: int) -> int:
         return 0  # "in the second street": not a place named first
     a = k + (after == ",")
     e = a
-    while e < len(out) and out[e] not in _PLACE_FIRST_ACTION_END:
+    while e < len(out) and out[e] not in _PAUSES:
         e += 1
     action = out[a:e]
     lone = action in (["left"], ["right"]) or action[:1] == ["straight"]
@@ -625,10 +630,6 @@ def _place_first_at(out: list[str], i: int) -> int:
     return i + len(action) + 1 + len(place)
 
 
-_NOT_OTHER_ENDS = frozenset({".", ",", ";", "!", "?", ":", "then", "and"})
-
-
-_BARE_ORDINAL_ENDS = frozenset({",", ".", ";", "!", "?", ":", "then", "and"})
 _ORDINALS_NEXT = frozenset(ORDINAL_WORDS) | {"next"}
 _NOT_SIGNAL_PLACES = frozenset({"junction", "junctions", "intersection", "intersections", "crossroads", "crossroad",
                                 "crossing", "crossings", "corner", "corners", "way", "ways", "street", "streets", "road",
@@ -652,7 +653,7 @@ def _bare_ordinal_signal(words: list[str]) -> list[str]:
         elif w in _NOT_SIGNAL_PLACES or w in ("left", "right") and i and words[i - 1] in _ORDINALS_NEXT:
             last_place = "junction"  # "pass the first left and the second left, go left at the third": lefts
         if (w in ORDINAL_WORDS and last_place == "signal" and out[-2:-1] == ["the"] and out[-3:-2] == ["at"]
-                and (i + 1 == n or words[i + 1] in _BARE_ORDINAL_ENDS)):
+                and (i + 1 == n or words[i + 1] in _CLAUSE_OPEN)):
             out.append("lights")
     return out
 
@@ -675,11 +676,11 @@ def _not_the_other(words: list[str]) -> list[str]:
         if k < len(out) and out[k] in ("left", "right", "one"):
             side = out[k] if out[k] != "one" else None
             k += 1
-        if k < len(out) and out[k] not in _NOT_OTHER_ENDS:
+        if k < len(out) and out[k] not in _CLAUSE_OPEN:
             i += 1
             continue
         c = i - 1
-        while c > 0 and out[c - 1] not in _NOT_OTHER_ENDS:
+        while c > 0 and out[c - 1] not in _CLAUSE_OPEN:
             c -= 1
         clause = out[c : i - 1]
         sides = [w for w in clause if w in ("left", "right")]
@@ -699,10 +700,9 @@ def _sets(words: list[str]) -> list[str]:
     out: list[str] = []
     for i, w in enumerate(words):
         out.append(w)
-        if w == "set" and i and words[i - 1] in _SET_AFTER and words[i + 1 : i + 2] != ["of"]:
-            out += ["of", "lights"]
-        elif w == "sets" and i and words[i - 1] in COUNT_WORDS and words[i + 1 : i + 2] != ["of"]:
-            out += ["of", "lights"]  # "go through five sets and turn left at the sixth"
+        if i and words[i + 1 : i + 2] != ["of"] and (w == "set" and words[i - 1] in _SET_AFTER
+                                                     or w == "sets" and words[i - 1] in COUNT_WORDS):
+            out += ["of", "lights"]  # "left at the fourth set", "go through five sets and turn left at the sixth"
     return out
 
 
