@@ -304,3 +304,21 @@ def test_road_iou_diagnostics_bound_the_single_scan_road_iou(clean, kitti_like):
         rp = dg["road_plane"]  # the road plane under the sensor, real and twin, and the twin moved onto the real one
         assert -1.9 < rp["real"][0] < -1.6 and -1.9 < rp["twin"][0] < -1.6
         assert 0.2 < rp["road_iou_direct"] < 0.6 and 0.2 < rp["road_iou_twin_ground_on_real_plane"] < 0.6
+
+
+def test_scenery_draws_spread_the_semantic_measures(real, kitti_like):
+    """Twins of other world seeds at the labelled frames: seed 0's draw is the twin itself (a scan depends only on
+    the world and the frame), other seeds give other values, and the page shows the spread and the targets."""
+    from kitti_lang.eval.realism import DRAW_MEASURES, TARGETS, scenery_draws
+    from kitti_lang.eval.realism_report import _scenery_draws
+
+    dr = scenery_draws(real, "00", FRAMES, "kitti", [0, 1])
+    assert dr["seeds"] == [0, 1] and set(dr["distances"]) == set(DRAW_MEASURES) and set(dr["targets"]) == set(TARGETS)
+    for name in DRAW_MEASURES:
+        assert dr["distances"][name][0] == pytest.approx(kitti_like["distances"][name], abs=1e-4), name
+    assert dr["targets"]["single_scan_road_iou"][0] == pytest.approx(kitti_like["targets"]["single_scan_road_iou"]["value"], abs=1e-4)
+    assert any(a != b for a, b in (dr["distances"][n] for n in DRAW_MEASURES))  # another street, other cells
+    lines = _scenery_draws({"kitti": {**kitti_like, "draws": dr}}, ["kitti"])
+    text = "\n".join(lines)
+    assert "world seeds 0-1 (2 draws" in text and "| distance: single_scan_road_iou | " in text
+    assert "kitti: single scan class l1 <= 0.15 in " in text and " of 2 draws" in text

@@ -24,6 +24,9 @@ def realism(
                               "BEVs on the labelled frames, no occupancy databases (seconds)."),
     out: Path = typer.Option(Path("reports"), "--out", help="Folder for realism.md, realism.csv, realism.png."),
     seed: int = typer.Option(0, "--seed", help="Seed of the twin's world (the default twin's is 0)."),
+    draws: int = typer.Option(8, "--draws", min=0, help="Scenery draws: the semantic measures also on twins of world "
+                              "seeds --seed .. --seed+N-1 built at the labelled frames (a few seconds each), to show "
+                              "how much of each distance is one street's random scenery; 0: none (--fast: none)."),
 ) -> None:
     """Compare real KITTI scans with the twin's simulated scans at the same frames and poses: per scan
     (returns, range, rings, share < 3 m, reflectance, class shares), per BEV (single-scan and map BEVs:
@@ -34,7 +37,7 @@ def realism(
     Example: kitti-lang realism --root ../shared/kitti/drive00 --profile clean
     """
     from kitti_lang.data.kitti import KittiSequence
-    from kitti_lang.eval.realism import realism_summary, twin_for_frames
+    from kitti_lang.eval.realism import realism_summary, scenery_draws, twin_for_frames
     from kitti_lang.eval.realism_report import write_report
 
     profiles = _profiles(profile, twin_root)
@@ -55,9 +58,12 @@ def realism(
             twins[p] = str(troot)
             twin = KittiSequence(troot, seq)
             results[p] = realism_summary(real, twin, sel, fast=fast, keep_bevs=True, progress=prog)
+            lab = results[p]["frames"]["labelled"]
+            if draws and not fast and lab and twin_root is None:
+                results[p]["draws"] = scenery_draws(real, seq, lab, p, range(seed, seed + draws), progress=prog)
     info = {"command": command_line(), "seq": seq,
             "real": {"root": str(root), "kind": "kitti"}, "twins": twins,
-            "settings": {"frames": f"{int(sel[0])}..{int(sel[-1])} ({len(sel)})", "fast": fast, "seed": seed,
+            "settings": {"frames": f"{int(sel[0])}..{int(sel[-1])} ({len(sel)})", "fast": fast, "seed": seed, "draws": draws,
                          "profiles": profiles, "poses": "gt", "map": "MapDBSettings() defaults", "bev": "BevSpec() defaults"}}
     paths = write_report(results, out, info)
     _print_results(results)

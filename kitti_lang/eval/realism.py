@@ -517,6 +517,44 @@ def realism_summary(real_seq, twin_seq, frames: Sequence[int] | None = None, *, 
     return out
 
 
+#: the semantic measures whose spread over scenery draws :func:`scenery_draws` reports
+DRAW_MEASURES = ("single_scan_road_iou", "single_scan_class_l1", "single_scan_iou_vegetation", "single_scan_iou_building",
+                 "single_scan_iou_vehicle", "map_bev_road_iou", "map_bev_class_l1", "map_bev_iou_vegetation")
+
+
+def scenery_draws(real_seq, seq: str, lab: Sequence[int], profile: str, seeds: Sequence[int],
+                  headings_deg: Sequence[float] = HEADINGS_DEG, spec: BevSpec | None = None,
+                  progress: Progress | None = None) -> dict:
+    """The semantic measures (single-scan and map BEVs at the labelled frames ``lab``) of twins of ``seq`` built
+    with other world ``seeds``: how much of each distance is the random draw of one street's scenery rather
+    than the profile. Each seed's twin is built at the labelled frames only (``cache_dir()/twins``).
+
+    Returns ``{"seeds": [...], "distances": {measure: [one distance per seed]}, "targets": {target: [values]}}``
+    for the measures of :data:`DRAW_MEASURES` and the targets of :data:`TARGETS`."""
+    from kitti_lang.data.kitti import KittiSequence
+
+    spec = spec or BevSpec()
+    lab = sorted(int(f) for f in lab)
+    if not lab:
+        raise KittiLangError("scenery draws need labelled frames (the semantic measures)")
+    frames = list(range(lab[0], lab[-1] + 1))
+    dist: dict[str, list[float]] = {m: [] for m in DRAW_MEASURES}
+    tgt: dict[str, list[float]] = {t: [] for t in TARGETS}
+    for k, sd in enumerate(seeds):
+        twin = KittiSequence(twin_for_frames(seq, frames, profile, int(sd)), seq)
+        with tempfile.TemporaryDirectory(prefix="kitti-lang-draws-") as d:
+            b = _bev_pairs(real_seq, twin, np.asarray(frames), lab, headings_deg, spec, False, Path(d), None)
+        ms = {m.name: m for m in semantic_measures(b["single_scan"], "single_scan", "")
+              + semantic_measures(b["map_bev"], "map_bev", "")}
+        for name in DRAW_MEASURES:
+            dist[name].append(_r(ms[name].distance) if name in ms else float("nan"))
+        for name, (kind, _, _) in TARGETS.items():
+            tgt[name].append(_r(ms[name].extra[kind]) if name in ms else float("nan"))
+        if progress:
+            progress(k + 1, len(seeds), f"realism: scenery draws of profile {profile}")
+    return {"seeds": [int(s) for s in seeds], "frames": lab, "distances": dist, "targets": tgt}
+
+
 def _ground_rays_moved(points: np.ndarray, height_gain: float = 0.0, pitch_deg: float = 0.0,
                        h: float = 1.73, ground_z: float = -1.3) -> np.ndarray:
     """``points`` with every ground return (z < ``ground_z``) moved to where its ray meets a flat road seen by a

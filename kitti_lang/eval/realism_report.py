@@ -46,6 +46,7 @@ def markdown(results: dict[str, dict], info: dict) -> str:
     profiles = list(results)
     lines = _intro(results, info, profiles)
     lines += _targets(results, profiles)
+    lines += _scenery_draws(results, profiles)
     lines += _road_iou_diagnostics(results, profiles)
     lines += _distances(results, profiles)
     lines += _method(results, info, profiles)
@@ -96,6 +97,47 @@ def _targets(results: dict[str, dict], profiles: list[str]) -> list[str]:
             tp = results[p]["targets"].get(name)
             cells.append("–" if tp is None else f"{tp['value']:.3f} ({'met' if tp['met'] else 'not met'})")
         lines.append(f"| {name.replace('_', ' ')} {t['target']} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _scenery_draws(results: dict[str, dict], profiles: list[str]) -> list[str]:
+    """The spread of the semantic measures over twins of other world seeds (``results[p]["draws"]``)."""
+    draws = {p: results[p].get("draws") for p in profiles if results[p].get("draws")}
+    if not draws:
+        return []
+    any_d = next(iter(draws.values()))
+    seeds, lab = any_d["seeds"], any_d["frames"]
+    lines = ["", "### How much of it is one street's scenery draw", "",
+             f"The twin is one random draw of its profile's street (world seed {seeds[0]}). The same measures on twins "
+             f"of world seeds {seeds[0]}-{seeds[-1]} ({len(seeds)} draws, built at the labelled frames {_frames(lab)} "
+             "only; same poses, profile and settings): the first value is the twin's, then the mean and the range "
+             "over the draws. A distance whose range spans both profiles' values says little about the profile on "
+             "three scans.", "",
+             "| measure | " + " | ".join(f"{p}: twin / mean [min, max]" for p in draws) + " |",
+             "|---|" + "---|" * len(draws)]
+
+    def cell(vals) -> str:
+        v = np.asarray(vals, float)
+        if not len(v) or np.all(np.isnan(v)):
+            return "–"
+        return f"{v[0]:.3f} / {np.nanmean(v):.3f} [{np.nanmin(v):.3f}, {np.nanmax(v):.3f}]"
+
+    for name in any_d["targets"]:
+        lines.append(f"| target value: {name.replace('_', ' ')} | "
+                     + " | ".join(cell(d["targets"].get(name, [])) for d in draws.values()) + " |")
+    for name in any_d["distances"]:
+        lines.append(f"| distance: {name} | " + " | ".join(cell(d["distances"].get(name, [])) for d in draws.values()) + " |")
+    from kitti_lang.eval.realism import TARGETS
+
+    met = []
+    for p, d in draws.items():
+        for name, (_, op, bound) in TARGETS.items():
+            v = np.asarray(d["targets"].get(name, []), float)
+            if len(v):
+                ok = int(np.sum(v >= bound if op == ">=" else v <= bound))
+                met.append(f"{p}: {name.replace('_', ' ')} {op} {bound} in {ok} of {len(v)} draws")
+    if met:
+        lines += ["", "Targets over the draws: " + "; ".join(met) + "."]
     return lines
 
 
