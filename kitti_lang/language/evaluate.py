@@ -57,7 +57,9 @@ HANDWRITTEN_VALIDATION: dict[str, str] = {
     "handwritten_v6": "HANDWRITTEN_V6", "handwritten_v7": "HANDWRITTEN_V7", "handwritten_v8": "HANDWRITTEN_V8",
     "handwritten_v9": "HANDWRITTEN_V9", "handwritten_v10": "HANDWRITTEN_V10", "handwritten_v11": "HANDWRITTEN_V11",
     "handwritten_v12": "HANDWRITTEN_V12", "handwritten_v13": "HANDWRITTEN_V13", "handwritten_v14":
-    "HANDWRITTEN_V14", "handwritten_v15": "HANDWRITTEN_V15", "handwritten_v16": "HANDWRITTEN_V16"}
+    "HANDWRITTEN_V14", "handwritten_v15": "HANDWRITTEN_V15", "handwritten_v16": "HANDWRITTEN_V16",
+    "handwritten_v17": "HANDWRITTEN_V17", "handwritten_v18": "HANDWRITTEN_V18", "handwritten_v19":
+    "HANDWRITTEN_V19", "handwritten_v20": "HANDWRITTEN_V20"}
 #: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (each
 #: hand-written validation set with its no-behaviour list)
 FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",)} | {

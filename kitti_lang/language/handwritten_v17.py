@@ -1,0 +1,541 @@
+"""Hand-written validation set v17: 356 route instructions with gold Table I encodings, and 22 that name no
+junction decision (must be refused).
+
+A **validation split**, like v3-val and the other hand-written validation sets: the encoder's settings may be chosen on it and its errors may guide
+the reading; the hand-written test set v2 stays a test split.
+
+It was written by a helper engineer in session 11 from the conventions of :mod:`kitti_lang.language.tokens` and the
+paper alone, without seeing any other hand-written set or project file, as driving instructors and examiners brief
+learners during lessons and tests (and learners repeat the route back). It was measured once, with the gold as
+written, before anything was changed for it: 344/356 (96.63 %) at 5b455fd (notes of session 11).
+
+The writer's own notes follow.
+
+Hand-written validation set v17 (draft).
+
+Author: a helper session of kitti-lang, 2026-12-22
+
+Style
+-----
+Driving instructors and driving examiners talking during lessons and practical tests, and their
+learners repeating the directions back: "At the end of the road, turn left please", "take the second
+road on the right", "I'd like you to go straight ahead at the crossroads", "at the traffic lights,
+turn right", "next road on the left"; examiner politeness ("please", "thank you", "I'd like you
+to", "when it's safe", "in your own time"); mirror-signal remarks as filler ("mirrors and signal",
+"mirrors, signal, and ..."); learner read-backs ("So that's second left, then first right?");
+independent-driving route briefings given in one go at the start of a drive (the 10-15 token
+items). Some items carry the typos, capitals and loose punctuation of a quick transcription.
+
+Sources used (and nothing else)
+-------------------------------
+- the module docstring of kitti_lang/language/tokens.py (tokens L R NL NR TL TR TNL TNR and its
+  conventions 1-10);
+- the paper "Talk to the Vehicle" (IROS 2019): Table I, Table II and Section III.A.
+No other file of the project was opened, and no encoder, parser or model of the project was run on
+these sentences. Python was used only to check token spelling, the 1-15 length range and duplicate
+texts.
+
+Rules written under
+-------------------
+- Every gold was worked out by hand, one junction decision at a time, under conventions 1-10.
+- Only items whose encoding a careful reader could not dispute under the conventions; no
+  roundabouts, U-turns, forks, lanes, "bear left/right", exits or hypotheticals ("if ...").
+- Landmarks (church, school, pub, bridge, bus stop, zebra crossing, petrol station ...) are never
+  junctions; distances, times, "follow the road", bends and sign-following are travel and emit
+  nothing. Arrival remarks ("pull up on the left", "stop behind the van") emit nothing although
+  they name a side.
+- Counting restarts after every turn ("take the second right and then the third left" =
+  NR R NL NL L).
+- After a pass of one kind, what follows is phrased with "next" / "the one after" or with an
+  ordinal of the same kind counting from the start ("straight over the first crossroads and left
+  at the second" = NL L); no item needs counting across a pass of the other kind (no "go through
+  the lights and take the second left").
+- 1 to 15 tokens per gold; no two texts identical after lowercasing and stripping punctuation.
+
+Convention choices where the docstring leaves room (applied throughout)
+-----------------------------------------------------------------------
+C1  Junction words. "road / turning / turn / side road on the left", "the left", "a left",
+    "next available left", "left number two" all count lefts as in convention 1. "Junction",
+    "crossroads", "T-junction" and "the end of the road" are junctions. "Turn left at the end
+    (of the road)" / "at the T-junction turn left" = L (the next decision, no count), also after
+    a pass ("straight over the crossroads, then left at the end of the road" = NL L).
+C2  Lights. "lights", "traffic lights", "set of lights", "traffic signals" are the traffic
+    signal. "Left at the lights" / "at the lights turn left" = TL; "left at the Nth set of
+    lights" = (N-1) x TNL, TL; "straight on / straight through / straight across at the lights"
+    is a pass TN? with the side chosen by convention 4; "the next lights" / "the following
+    lights" after a turn = the first lights after that turn.
+C3  "Turn left after the lights" = TNL L (convention 2), and its junction analogue "take the left
+    after the crossroads / junction" = NL L: the named junction is passed, then the next left is
+    taken. When an item both says "go straight on at the lights" and names the following turn,
+    the following turn is phrased "then the next right" (never "after them"), so the pass is
+    counted once.
+C4  Plain "go straight ahead / carry straight on" with no junction or lights named, inside an
+    instruction that also turns, is travel (convention 5). The bare exception of convention 5
+    (instruction that is only "go straight") is not used. A pass with no side named anywhere in
+    the instruction takes the default side left (convention 4): "I'd like you to go straight
+    ahead at the crossroads" = NL, "go straight on at the traffic lights" = TNL; only three such
+    items are included.
+C5  Sequencing. "then", "and", "followed by", "after that", commas and full stops order the
+    decisions as written. "Left again", "another left", "then left twice", "the next two lefts",
+    "at the next two sets of lights turn left both times" repeat the whole decision
+    (convention 9). "Right at the next one" after a crossroads = R at the next crossroads.
+C6  Mirror-signal remarks ("mirrors and signal", "mirrors, signal") are filler; the verb "signal"
+    never stands where it could be read as a traffic signal, and it never carries a side.
+    "Right" / "all right" as a discourse marker is never used: every "right" in a text is a
+    direction. "OK", "so", "yeah?", "is that it?" are filler.
+C7  Learner read-backs (often ending in "?") encode the route they repeat; they are not
+    hypotheticals.
+C8  A skip with a correction ("you'll want the second right, not the first") adds nothing
+    (convention 3). A deictic skip ("not this first left, the next one", "don't take this
+    first left, it's the one after") = NL L. A skip of one side followed by a turn of the other
+    side is encoded in the order spoken ("go past the first left and then take the next right"
+    = NL R).
+C9  Bends with a side ("follow the road round to the left") are travel; they appear only in items
+    with no side-less pass, so they never matter for convention 4.
+"""
+
+from __future__ import annotations
+
+#: its texts (normalised, :func:`~kitti_lang.language.corpus._key`) that the shipped checkpoint's training split also holds
+IN_TRAINING_SPLIT: frozenset[str] = frozenset({
+    'at the second traffic lights turn left', 'left at the third set of lights', 'take the first left',
+    'take the next left', 'take the next two lefts', 'take two rights one after the other',
+    'turn left at the second junction',
+})
+
+HANDWRITTEN_V17: list[tuple[str, str]] = [
+    # ------------------------------------------------------------------ single decisions
+    ("At the end of the road, turn left please.", "L"),
+    ("Next road on the left.", "L"),
+    ("Take the next road on the right, please.", "R"),
+    ("At the traffic lights, turn right.", "TR"),
+    ("When it's safe, take the next left.", "L"),
+    ("At the next junction I'd like you to turn right.", "R"),
+    ("I'd like you to go straight ahead at the crossroads.", "NL"),
+    ("At the T-junction, turn right please.", "R"),
+    ("Turn left at the lights.", "TL"),
+    ("Mirrors, signal, and take the next right when it's safe to do so.", "R"),
+    ("In about a hundred yards, take the road on the left.", "L"),
+    ("Follow the road until you reach the traffic lights, and turn left there.", "TL"),
+    ("Up ahead at the crossroads, turn left please.", "L"),
+    ("Take the first left.", "L"),
+    ("Next right thank you", "R"),
+    ("Follow the signs for the town centre, and at the lights go right.", "TR"),
+    ("Carry on along this road and turn right at the end.", "R"),
+    ("So I'm turning left at the end here?", "L"),
+    ("Go past the church and take the next left.", "L"),
+    ("In your own time, move off and take the first road on the right.", "R"),
+    ("When you reach the end of the road, I'd like you to turn right.", "R"),
+    ("Carry on until you get to the traffic signals and go left.", "TL"),
+    ("Just after the bus stop, take the right turn.", "R"),
+    ("Right at the lights, please.", "TR"),
+    ("Turn left at the crossroads, thank you.", "L"),
+    ("Go straight on at the traffic lights please.", "TNL"),
+    ("TAKE THE NEXT LEFT", "L"),
+    ("Follow the road round the bend and take the first right.", "R"),
+    ("the next turning on the left please", "L"),
+    ("I'd like you to take the next available road on the right.", "R"),
+    ("Once you reach the junction at the bottom of the hill, turn left.", "L"),
+    ("Don't turn right at these lights, just carry straight through.", "TNR"),
+    ("At the lights, don't turn left, keep straight on.", "TNL"),
+    ("Don't take the left at this junction, carry straight on.", "NL"),
+    ("Don't turn right at the crossroads, go straight over.", "NR"),
+    ("In about half a mile, turn right.", "R"),
+    ("Go straight ahead for now, and turn left at the end of the road.", "L"),
+    ("Take the left turn just after the petrol station.", "L"),
+    ("Turn rigth at the lights.", "TR"),
+    ("at the end of the raod turn left", "L"),
+    ("Just here, next left.", "L"),
+    ("Left at the next junction please.", "L"),
+    ("At the end of the road, it's a right turn.", "R"),
+    ("Could you take the next road on the left, please, when it's safe.", "L"),
+    ("Take the road on the right just past the postbox.", "R"),
+    ("Next left please, mirrors and signal.", "L"),
+    ("Follow the road ahead, then at the T-junction turn left.", "L"),
+    ("In a couple of hundred metres, turn right at the junction.", "R"),
+    ("After the zebra crossing, take the next left.", "L"),
+    ("Turn left, please, at the traffic lights.", "TL"),
+    ("I'd like you to turn right at the junction at the end of this road.", "R"),
+    ("Carry on straight ahead until the lights, then turn left.", "TL"),
+    ("Keep going straight until you reach the junction and then turn right.", "R"),
+    ("Follow the road round to the left and take the next right.", "R"),
+    ("The road bends to the right; follow it, and then take the first left.", "L"),
+    ("After the railway bridge, turn left at the crossroads.", "L"),
+    ("Turn right at the crossroads after the school.", "R"),
+    ("take teh next right", "R"),
+    ("Could you turn left at these traffic lights for me, please?", "TL"),
+    ("At the lights I'd like you to take a right.", "TR"),
+    # ------------------------------------------------------------------ two decisions
+    ("Take the second road on the right.", "NR R"),
+    ("Second left, please.", "NL L"),
+    ("Take the next left, then the next right.", "L R"),
+    ("At the end of the road turn right, then take the first left.", "R L"),
+    ("It's the second turning on the left.", "NL L"),
+    ("Can you take the 2nd right for me?", "NR R"),
+    ("Turn left at the second junction.", "NL L"),
+    ("Go straight on at the lights, then take the next left.", "TNL L"),
+    ("Take the first road on the left after the traffic lights.", "TNL L"),
+    ("Turn right just after the lights.", "TNR R"),
+    ("At the second set of lights, turn right.", "TNR TR"),
+    ("Don't take this first left, it's the one after.", "NL L"),
+    ("Ignore the first road on the right, I want the second one.", "NR R"),
+    ("Take the next left, and then left again.", "L L"),
+    ("Turn right, then right again at the end of the road.", "R R"),
+    ("Take the next two lefts.", "L L"),
+    ("At the lights go straight ahead, then turn right at the end of the road.", "TNR R"),
+    ("Go straight over the crossroads and take the next right.", "NR R"),
+    ("Carry straight on at the next junction and turn left at the one after.", "NL L"),
+    ("Turn left at the lights, then right at the next set of lights.", "TL TR"),
+    ("At the end of the road turn left, then right at the traffic lights.", "L TR"),
+    ("Left at the lights, then left again at the end of the road.", "TL L"),
+    ("You'll want the second right, not the first.", "NR R"),
+    ("Take the right after the crossroads.", "NR R"),
+    ("Go past the first road on the left and then take the next right.", "NL R"),
+    ("Turn right at the end, then take the left after the church.", "R L"),
+    ("At the junction, turn right, and at the lights turn left.", "R TL"),
+    ("Follow the road ahead, and at the second crossroads turn left.", "NL L"),
+    ("Straight over at the next crossroads, then the next left.", "NL L"),
+    ("Take the left at the lights and then the next right.", "TL R"),
+    ("Go through the traffic lights and take the next road on the right.", "TNR R"),
+    ("Go straight on at the next two junctions.", "NL NL"),
+    ("At the next two sets of traffic lights, turn left both times.", "TL TL"),
+    ("Take two rights, one after the other.", "R R"),
+    ("Next left, then right at the T-junction.", "L R"),
+    ("Turn right at the end of the road, and then it's the next right.", "R R"),
+    ("At the lights, turn left, then go straight on at the next set of lights.", "TL TNL"),
+    ("Turn left just after the traffic lights.", "TNL L"),
+    ("At the second traffic lights turn left.", "TNL TL"),
+    ("Go straight through the first lights and turn left at the next ones.", "TNL TL"),
+    ("Take the second on the left.", "NL L"),
+    ("Turn right at the end and then left at the lights.", "R TL"),
+    ("At the lights turn right and then take the first left.", "TR L"),
+    ("Take the next right, then turn left at the end of the road.", "R L"),
+    ("Turn left here at the junction, then right at the next junction.", "L R"),
+    ("Not this first road on the right, the next one.", "NR R"),
+    ("Go past this left and take the next one.", "NL L"),
+    ("So second right?", "NR R"),
+    ("So it's next left, then next left again?", "L L"),
+    ("At the traffic lights, turn left, then go straight ahead at the crossroads.", "TL NL"),
+    ("Take the next right then go straight over the crossroads.", "R NR"),
+    ("Keep straight on at the next crossroads and then turn right at the lights.", "NR TR"),
+    ("Go straight ahead at the lights and then turn left at the next lights.", "TNL TL"),
+    ("Follow the road past the park, and take the second right.", "NR R"),
+    ("Please turn left at the end of the road and then right at the crossroads.", "L R"),
+    ("Turn right at junction number two.", "NR R"),
+    ("At the end of the road turn left please, then next right please.", "L R"),
+    ("At the t junction turn left then at the lights turn left again", "L TL"),
+    ("Take the next turning on the left, then the next on the right.", "L R"),
+    ("At the lights, right; at the end, left.", "TR L"),
+    ("Go straight ahead for about half a mile, then take the second left.", "NL L"),
+    ("Go past the first crossroads and turn left at the second.", "NL L"),
+    ("Don't turn at the crossroads, take the left after it.", "NL L"),
+    ("Straight over at the crossroads, and it's the first right after that.", "NR R"),
+    ("Second set of lights, turn right please.", "TNR TR"),
+    ("Turn right at the lights, then first left after that.", "TR L"),
+    ("I'd like you to take the secound left please.", "NL L"),
+    ("Mirrors and signal, then turn left at the crossroads and right at the lights.", "L TR"),
+    ("Turn left at the end, and then it's the left after the pub.", "L L"),
+    # ------------------------------------------------------------------ three or four decisions
+    ("I'd like you to take the third road on the left, please.", "NL NL L"),
+    ("It's the third turning on the right.", "NR NR R"),
+    ("Take the first right and then the second left.", "R NL L"),
+    ("So that's second left, then first right?", "NL L R"),
+    ("At the third crossroads, turn right.", "NR NR R"),
+    ("Miss the first two lefts and take the third.", "NL NL L"),
+    ("Left at the lights, then second right.", "TL NR R"),
+    ("At the third set of lights I'd like you to turn left.", "TNL TNL TL"),
+    ("You'll go through two sets of traffic lights, and at the third set turn right.", "TNR TNR TR"),
+    ("Take the next left, then the next right, then left at the end of the road.", "L R L"),
+    ("Next right, next left, next right.", "R L R"),
+    ("Turn right at the lights, then take the second left.", "TR NL L"),
+    ("Take left number three.", "NL NL L"),
+    ("At the end of the road turn left, then go straight over the crossroads and take the next right.", "L NR R"),
+    ("Go straight through the lights, take the next left, then right at the end.", "TNL L R"),
+    ("Take the second left and then right at the T-junction.", "NL L R"),
+    ("Turn right, then first left, then first right.", "R L R"),
+    ("Pass the first two junctions and turn left at the third.", "NL NL L"),
+    ("Straight on at the first crossroads, left at the second, then right at the end of the road.", "NL L R"),
+    ("Take the next right, and at the lights turn left, then the next left.", "R TL L"),
+    ("Keep going through the first two sets of lights and turn left at the third.", "TNL TNL TL"),
+    ("Don't take the first right, or the second, take the third.", "NR NR R"),
+    ("Please go right at the lights, then left, then left again.", "TR L L"),
+    ("Third on the left, please.", "NL NL L"),
+    ("At the traffic lights turn right, then it's the first left and the first right.", "TR L R"),
+    ("Left at the third set of lights.", "TNL TNL TL"),
+    ("Take the third right please.", "NR NR R"),
+    ("The next left, then the second right.", "L NR R"),
+    ("Left at the end, then second left.", "L NL L"),
+    ("Take the next right, and the second right after that.", "R NR R"),
+    ("Drive past the first two roads on the right, then take the third.", "NR NR R"),
+    ("Turn right at the third junction.", "NR NR R"),
+    ("Turn left at the lights, then right at the lights, then left at the lights.", "TL TR TL"),
+    ("Turn right at the lights, go straight on at the next lights, and then take the next left.", "TR TNL L"),
+    ("Go straight on at the lights, then straight on at the next crossroads, then take the next left.", "TNL NL L"),
+    ("Go through the lights, take the next right, then turn left twice.", "TNR R L L"),
+    ("Go straight over at the next three crossroads, then turn left.", "NL NL NL L"),
+    ("Take a right at the end, then a left, then another left, then a right at the traffic lights.", "R L L TR"),
+    ("I'd like you to take the left at the end, then go straight on at the next two junctions and turn right at the third.", "L NR NR R"),
+    ("Drive past the first and second roads on the left, turn into the third, and then go right at the end.", "NL NL L R"),
+    ("Take the second left and then go straight on at the lights, and then turn right at the next lights.", "NL L TNR TR"),
+    # ------------------------------------------------------------------ four decisions
+    ("Fourth road on the right, please.", "NR NR NR R"),
+    ("Take the second left and then the second right.", "NL L NR R"),
+    ("So second right, then second left, is that it?", "NR R NL L"),
+    ("At the end of the road turn left, then take the third road on the right.", "L NR NR R"),
+    ("So it's left, right, left and then right?", "L R L R"),
+    ("Take a left at the end and then the third right.", "L NR NR R"),
+    ("At the fourth crossroads, turn left.", "NL NL NL L"),
+    ("Turn left at the T-junction and then take the third left.", "L NL NL L"),
+    ("Go past the first two lefts, take the third, then right at the end.", "NL NL L R"),
+    ("When it's safe, take the second road on the left, then the second road on the left again.", "NL L NL L"),
+    ("Go straight through two sets of lights and turn right at the third, then take the next left.", "TNR TNR TR L"),
+    ("Go straight over at the first crossroads, and turn right at the second. Then second left.", "NR R NL L"),
+    ("Take the first left, and at the second set of lights turn right, then the next left.", "L TNR TR L"),
+    ("At the end of the road turn right, go straight over at the crossroads, and take the next left, then right at the lights.", "R NL L TR"),
+    ("Don't take the first right, take the second, and then it's left at the lights and left again.", "NR R TL L"),
+    ("Turn right at the crossroads, then take the next two lefts, and then right at the lights.", "R L L TR"),
+    ("At the lights, turn right, then take the first left, then go straight over at the crossroads and take the next right.", "TR L NR R"),
+    ("Straight on at the crossroads, left at the next crossroads, right at the end, right again at the lights.", "NL L R TR"),
+    ("Turn left at the next crossroads, then straight over at the next two, then right at the end of the road.", "L NR NR R"),
+    ("Turn right at the next junction, left at the next, right at the next, and left at the lights.", "R L R TL"),
+    ("Take the next right, then the next left, and at the lights, go straight on, and take the next left.", "R L TNL L"),
+    ("Go straight over three sets of lights and turn left at the fourth.", "TNL TNL TNL TL"),
+    ("Right at the second set of lights, then the second left.", "TNR TR NL L"),
+    ("Take the second right, then left at the end, then right at the lights.", "NR R L TR"),
+    # ------------------------------------------------------------------ mostly five to nine decisions
+    ("Take the second right and then the third left.", "NR R NL NL L"),
+    ("Take the second left, then the second right, then left at the end of the road.", "NL L NR R L"),
+    ("So it's third right, then first left, then right at the lights?", "NR NR R L TR"),
+    ("Take the next right, then the third left, and at the lights turn right.", "R NL NL L TR"),
+    ("At the lights turn left, take the second right, then the second left.", "TL NR R NL L"),
+    ("Turn left at the end of the road, take the third right, and then turn left at the crossroads.", "L NR NR R L"),
+    ("I'd like you to take the fourth left, then right at the end of the road.", "NL NL NL L R"),
+    ("Second left at the crossroads please, then the third right.", "NL L NR NR R"),
+    ("First right, then second left, then first right, then left at the lights.", "R NL L R TL"),
+    ("Right at the T-junction, left at the crossroads, then the second right and the second left.", "R L NR R NL L"),
+    ("Take the third left, and then at the end of the road, turn right, and then right again.", "NL NL L R R"),
+    ("So that's right, right, then second left, and left at the lights?", "R R NL L TL"),
+    ("Take the next left and then the fourth right.", "L NR NR NR R"),
+    ("At the traffic lights go straight on, take the next right, then the third left.", "TNR R NL NL L"),
+    ("After the bridge, take the first right, then left at the lights, then the third left.", "R TL NL NL L"),
+    ("Second right, third left, first right.", "NR R NL NL L R"),
+    ("Mirrors, signal, take the second left. Then at the T-junction turn right, and the third left after that.", "NL L R NL NL L"),
+    ("Take the second right. At the end turn left. Then it's the second right again.", "NR R L NR R"),
+    ("I'd like you to turn right at the third set of traffic lights, and then take the second left.", "TNR TNR TR NL L"),
+    ("Take the next left, next right, next left, and then the second right.", "L R L NR R"),
+    ("OK so I go past the school, take the second left, then right at the end, then the third right?", "NL L R NR NR R"),
+    ("Follow the road ahead and take the third on the right, then left at the junction, then the second right.", "NR NR R L NR R"),
+    ("Go straight over the first two crossroads and turn right at the third, then the second left.", "NR NR R NL L"),
+    ("Take the 3rd left, then the 2nd right, then the 1st left.", "NL NL L NR R L"),
+    ("Left at the end, right at the lights, then the fourth left.", "L TR NL NL NL L"),
+    ("Take the next right and at the second set of lights turn left, then the third right.", "R TNL TL NR NR R"),
+    ("We're taking the second left, then the first right, then going straight on at two sets of lights and turning left at the third.", "NL L R TNL TNL TL"),
+    ("take the secound rigth then the thrid left", "NR R NL NL L"),
+    ("At the crossroads go straight ahead, then take the next left, then second right, then left at the end of the road.", "NL L NR R L"),
+    ("At the end of the road turn left, and then take the next right after the church, and then the third left, and then right at the lights.", "L R NL NL L TR"),
+    ("Third right, then left at the T junction, then second right, then right at the lights.", "NR NR R L NR R TR"),
+    ("So it's second left, second right, second left again, and then right at the end?", "NL L NR R NL L R"),
+    ("Please turn right at the second crossroads, then left at the third set of lights.", "NR R TNL TNL TL"),
+    ("Take the first right after the lights, then the second left, then right at the end of the road.", "TNR R NL L R"),
+    ("Move off when you're ready and take the third left. At the end turn right, then the second left, and then the next right.", "NL NL L R NL L R"),
+    ("Follow this road until the lights, turn right, take the second left, then the third right, and pull up on the left.", "TR NL L NR NR R"),
+    ("At the junction turn left, at the lights turn right, at the crossroads turn left, then it's the second right.", "L TR L NR R"),
+    ("Ignore the first two roads on the right, take the third, then left at the lights, then the second left.", "NR NR R TL NL L"),
+    ("Go straight across at the lights, then next left, then second right, then third left.", "TNL L NR R NL NL L"),
+    ("The second road on the right, then the fourth on the left, please.", "NR R NL NL NL L"),
+    ("Turn left at the second set of lights, and then left again at the next set of lights, then the second right.", "TNL TL TL NR R"),
+    ("So I take the second left, then third right, then at the lights go straight, then next left, then left at the end?", "NL L NR NR R TNL L L"),
+    ("Take the next left, and at the crossroads turn right, and then go through the lights and take the next right, then second left.", "L R TNR R NL L"),
+    ("Fourth left, then third right, then second left.", "NL NL NL L NR NR R NL L"),
+    ("At the end of the road, left. At the next junction, right. At the lights, left. Then third right.", "L R TL NR NR R"),
+    ("Turn right at the lights, then the second left, then left at the next lights, then the first right, then right at the end.", "TR NL L TL R R"),
+    ("Please take the third right, and at the crossroads go straight ahead, and take the next right after that, and then the second left.", "NR NR R NR R NL L"),
+    ("Go through two sets of lights and at the third turn right, then second right, then left at the end of the road.", "TNR TNR TR NR R L"),
+    ("Left, then right, then second left, then second right, yeah?", "L R NL L NR R"),
+    ("At the T-junction turn right, take the third left, then turn right at the lights, then take the second right.", "R NL NL L TR NR R"),
+    ("OK, take the next left, then at the lights turn right, go straight over the next crossroads, and turn left at the end of the road, then take the second right.", "L TR NL L NR R"),
+    ("next left then second right then third left then first right", "L NR R NL NL L R"),
+    ("i want you to take the next left, then the second right, then left again, and right at the lights", "L NR R L TR"),
+    ("Turn left at the third junction and then right at the second junction.", "NL NL L NR R"),
+    ("I'd like you to take the first road on the right, then at the end of the road turn left, then take the second left, then right at the lights, please.", "R L NL L TR"),
+    ("Right turn at the end, then the third left, then left at the lights, then the next right, and pull up on the left.", "R NL NL L TL R"),
+    ("Miss the first right, take the second, then left at the end, then straight through the lights and next right.", "NR R L TNR R"),
+    ("AT THE END OF THE ROAD TURN RIGHT, THEN THE SECOND LEFT, THEN THE SECOND RIGHT.", "R NL L NR R"),
+    ("Take the next right and follow the road round the bend, then at the crossroads turn left, and then the third right.", "R L NR NR R"),
+    ("Go past the pub and take the second left, then the third left.", "NL L NL NL L"),
+    ("Through the lights, first right, second left, then right at the T-junction.", "TNR R NL L R"),
+    ("Take the fifth road on the left.", "NL NL NL NL L"),
+    ("After the lights take the first left, then the second left, then the third right.", "TNL L NL L NR NR R"),
+    ("So I'm going right at the end, third left, straight on at the crossroads, and right at the next one?", "R NL NL L NR R"),
+    ("Please take the second left, then turn right at the second set of traffic lights, then left at the end.", "NL L TNR TR L"),
+    ("Keep following the road until the junction and turn left, then the next right, then left at the lights, then the fourth right.", "L R TL NR NR NR R"),
+    ("Take the third left, the third right and then the third left again.", "NL NL L NR NR R NL NL L"),
+    ("At the lights turn right, next left, next right, second left, next right.", "TR L R NL L R"),
+    ("Left at the T junction, then straight on at three sets of lights, then right at the fourth, then second left.", "L TNR TNR TNR TR NL L"),
+    ("Take the first left, then the second right, then the first left, then the second right.", "L NR R L NR R"),
+    ("Second left please, and at the end of the road right, and then right at the lights, then the second right.", "NL L R TR NR R"),
+    ("Turn right at the crossroads, and then take the next left, and at the second set of lights turn left, then right at the end.", "R L TNL TL R"),
+    ("So, third right, left at the lights, second left, and then right?", "NR NR R TL NL L R"),
+    ("At the crossroads turn left, and then go straight on at the next two crossroads, and then take the next left, then the second right.", "L NL NL L NR R"),
+    ("I'd like you to take the third road on the right, and at the end of that road, turn left, and then take the fourth left.", "NR NR R L NL NL NL L"),
+    ("You're going to take the second left, then right at the lights, straight on at the next lights, then left at the end, then second right.", "NL L TR TNL L NR R"),
+    ("Turn left at the second crossroads, then right at the third crossroads.", "NL L NR NR R"),
+    ("Right at the lights, left at the lights, then the third right, then the third left.", "TR TL NR NR R NL NL L"),
+    ("OK, so, second right, third right, fourth left?", "NR R NR NR R NL NL NL L"),
+    ("Take the next left, straight over at the crossroads, then right at the end, then the third left, then first right.", "L NR R NL NL L R"),
+    ("Turn right at the end, take the second left, go straight through the lights and take the next right, then left at the T-junction.", "R NL L TNR R L"),
+    ("At the bottom of the hill turn left, then go past the garage and take the second right, then at the lights turn left, then the next left.", "L NR R TL L"),
+    ("Take the left at the lights, then the next two rights, then the second left.", "TL R R NL L"),
+    ("Could you take the second right, please, and then the second left, and then right at the end, thank you.", "NR R NL L R"),
+    ("When it's safe, turn left at the T-junction, then right at the next junction, then second left, then left at the traffic lights.", "L R NL L TL"),
+    ("So I'm doing straight over the first crossroads, left at the second, then the third right?", "NL L NR NR R"),
+    ("Turn right at the lights, then the next left, then straight over at the next two crossroads and left at the third.", "TR L NL NL L"),
+    ("Go past the first road on the right and take the second, then at the end turn left, then left again at the lights.", "NR R L TL"),
+    ("Take the next left and drive past the shops, then take the third right, then the next left.", "L NR NR R L"),
+    ("After the roadworks, turn left at the crossroads, then right at the second set of lights, then the second left.", "L TNR TR NL L"),
+    ("Take the secnd left, then rihgt at the end, then third right.", "NL L R NR NR R"),
+    ("turn left at the end of the road then take the 2nd left then the 2nd right then left at the lights", "L NL L NR R TL"),
+    ("Straight on at the lights, then the next right, then second right, then left at the end.", "TNR R NR R L"),
+    ("Take the fourth right, then go left at the T-junction, then right at the lights.", "NR NR NR R L TR"),
+    ("First road on the left, then the third road on the left, then the first road on the right.", "L NL NL L R"),
+    ("Go straight over the next crossroads, take the left after the garage, then the second right, then right at the lights.", "NL L NR R TR"),
+    ("At the third set of lights turn right, then take the second left, then left at the end of the road, then the next right.", "TNR TNR TR NL L L R"),
+    ("Let's take the third left, then the second right, then it's left at the lights and right at the end of the road.", "NL NL L NR R TL R"),
+    ("so thats left at the lights, second right, third left, yeah", "TL NR R NL NL L"),
+    ("Take the second right, and at the T-junction turn left, then go through two sets of lights and turn left at the third.", "NR R L TNL TNL TL"),
+    ("Please go straight ahead at the crossroads, then turn right at the end of the road, then take the second left.", "NR R NL L"),
+    ("So it's third left, right at the end, then the fourth right?", "NL NL L R NR NR NR R"),
+    ("Take the second right, then straight over at the lights, then the next right, then the third left, please.", "NR R TNR R NL NL L"),
+    ("At the fourth set of traffic lights turn left, then it's the third right.", "TNL TNL TNL TL NR NR R"),
+    ("Take the next left, then at the crossroads go straight over, then take the next left again, then right at the lights, then the third right, and stop on the left.", "L NL L TR NR NR R"),
+    ("Left at the end of the road, then the second right, then the second left, then left at the lights, then second right.", "L NR R NL L TL NR R"),
+    ("Second right, then the fourth left, then right at the second set of lights.", "NR R NL NL NL L TNR TR"),
+    ("Take the third left, then right at the T-junction, then go straight on at the crossroads and take the next right, then left at the lights, then the second left.", "NL NL L R NR R TL NL L"),
+    ("First left, first right, second left, second right, then right at the lights.", "L R NL L NR R TR"),
+    ("Go past the first two roads on the right, take the third, then the third left, then right at the lights, and left at the end.", "NR NR R NL NL L TR L"),
+    ("At the crossroads turn right, go straight on at the next two sets of lights and turn right at the third, then the third left.", "R TNR TNR TR NL NL L"),
+    ("ok, next right, second left, then left at the lights and third right after that", "R NL L TL NR NR R"),
+    ("Take the second road on the left, then at the end of the road turn right, then take the second road on the right, then the second road on the left.", "NL L R NR R NL L"),
+    ("So left at the lights, straight on at the next lights, right at the lights after that, then the fourth left, yeah?", "TL TNR TR NL NL NL L"),
+    ("We'll go left at the end of the road, then right at the crossroads, then through two sets of lights, left at the third, then second right, then third left.", "L R TNL TNL TL NR R NL NL L"),
+    # ------------------------------------------------------------------ route briefings, ten to fifteen decisions
+    ("Ok, here's the route for the independent drive. Take the second left, then the first right. At the traffic lights turn left, and then it's the third road on the right. At the end of that road turn left, go straight over the crossroads, take the next right, and pull up on the left when it's safe.",
+     "NL L R TL NR NR R L NR R"),
+    ("For the independent part of your test I'd like you to take the next right, then the second left. Go straight over at the crossroads and take the next right, and at the lights turn left. After that it's the third left and then right at the end of the road.",
+     "R NL L NR R TL NL NL L R"),
+    ("So, second left, first right, left at the lights, straight on at the next lights, third right, left at the end of the road, and then the next left after that?",
+     "NL L R TL TNR NR NR R L L"),
+    ("I'll give you the whole route now, so listen carefully. At the end of the road, turn right. Take the second road on the left. At the traffic lights go straight ahead, and take the next right. Then the first left, then the third right, and at the T-junction turn left.",
+     "R NL L TNR R L NR NR R L"),
+    ("Mirrors and signal, move off, and take the first left. At the second crossroads turn right. Then go through two sets of lights and turn left at the third set. Take the second right after that, then the next left, and at the end of the road turn right.",
+     "L NR R TNL TNL TL NR R L R"),
+    ("OK, let's try some independent driving. Follow the road ahead and take the third left. Go straight on at the lights, and then take the next right. At the end of the road turn left, then second right, then left at the next traffic lights, and then first left.",
+     "NL NL L TNR R L NR R TL L"),
+    ("I'd like you to drive independently for about ten minutes. Turn left at the end of the road, then take the second right. At the crossroads, go straight ahead, and then take the next left. At the traffic lights turn right, then take the third left, and then the second right.",
+     "L NR R NL L TR NL NL L NR R"),
+    ("Let me check I've got this: next right, then left at the lights, second left, straight over the next crossroads, then right, right again at the end, and then the third left?",
+     "R TL NL L NR R R NL NL L"),
+    ("take the next left then the next right then at the lights go left then second right then left at the end of the road then right at the lights then first left then third right",
+     "L R TL NR R L TR L NR NR R"),
+    ("At the end of the road turn left. Take the first right, and then at the crossroads go straight over and take the next left. Go through the next two sets of traffic lights and turn right at the third. Then it's the next left, then the second right, and pull in on the left by the shops.",
+     "L R NL L TNR TNR TR L NR R"),
+    ("Take the second left at the crossroads, then right at the junction after that, and then a left. After that, straight on at the lights, take the next right, and then the third left. Finish by turning right at the end of the road.",
+     "NL L R L TNR R NL NL L R"),
+    ("Independent driving now please. Take the next right, then at the end of the road turn left. Take the third road on the right, and at the lights turn right. Go straight over the next two crossroads and turn left at the third. Then the first right and the second left.",
+     "R L NR NR R TR NL NL L R NL L"),
+    ("ok so, first left, then second right, then right at the lights, then straight through the next lights, then the next left, then third right and left at the end?",
+     "L NR R TR TNL L NR NR R L"),
+    ("Here's your route. At the end of this road turn left. Take the second right. Turn left at the traffic lights. Go straight ahead at the next set of lights, then take the first left. Take the third right, then turn right at the T-junction. Then the next left, and the next right, and you can pull up on the left.",
+     "L NR R TL TNL L NR NR R R L R"),
+    ("Listen carefully, it's a long one. Take the second left, and at the end of the road turn right. At the lights, turn left. Take the third right. Go straight across the crossroads and take the next left. At the second set of lights turn right, and then it's the first left, and the second right after that.",
+     "NL L R TL NR NR R NL L TNR TR L NR R"),
+    ("Ok, I'll read you the full route and you can repeat it back. First right, second left, left at the lights, third right, straight over the crossroads, next left, right at the end of the road, second left, right at the next lights, then first left and first right.",
+     "R NL L TL NR NR R NL L R NL L TR L R"),
+    ("When you're ready, move off and follow the road ahead. At the traffic lights turn right, then take the second left. At the end of the road turn left, and then take the second road on the right. Go straight on at the next two junctions, then turn left, then first right, and pull up behind the parked cars.",
+     "TR NL L L NR R NL NL L R"),
+    ("In a moment I'd like you to drive independently. Follow the road to the end and turn left. Take the third right, go straight through the lights and take the next left. At the crossroads turn right, then second left, then right at the lights, then left again at the end of the road.",
+     "L NR NR R TNL L R NL L TR L"),
+    ("take the secound left, then the frist right, at the traffic ligths turn left, then thrid right, then left at the end of the raod, then right at the next juntion, and then the next left",
+     "NL L R TL NR NR R L R L"),
+    ("I'll give you the directions in one go. Next left. Then right at the end of the road. Straight over the crossroads, then the next right. Straight on at the first two sets of lights and left at the third. Take the second right, then the first left, then the third right, and pull in on the left.",
+     "L R NR R TNL TNL TL NR R L NR NR R"),
+    ("Ok so I'm going left at the end, second right, straight through two sets of lights, right at the third, then left, then the next left, and right at the T-junction, then second right?",
+     "L NR R TNR TNR TR L L R NR R"),
+    ("Follow the road round the bend and at the end turn right. Take the second left, then the third right. At the lights turn left. Go past the school and take the next right, then left at the crossroads, and right at the next crossroads.",
+     "R NL L NR NR R TL R L R"),
+    ("i'd like you to take the next right, then the next left, then second right, then go straight on at the lights, then the next left, then right at the end, then left at the lights, then the second left",
+     "R L NR R TNL L R TL NL L"),
+    ("At the end of the road, turn left please. Take the second right. At the crossroads go straight on, and at the next crossroads turn right. Then take the first left, and at the traffic lights turn right. Take the third left and then left again at the end of the road.",
+     "L NR R NR R L TR NL NL L L"),
+    ("So just to confirm: next right, left at the T junction, third left, straight over at the lights, right after that, second left, right at the next lights, and then first right?",
+     "R L NL NL L TNR R NL L TR R"),
+    ("Ok, long route this time. Take the third road on the left, then the second on the right. At the end of the road turn left. Go straight on through the lights and then take the next right. Turn left at the following lights, then take the second left and the third right.",
+     "NL NL L NR R L TNR R TL NL L NR NR R"),
+    ("I'll give you the whole route now. Take the first left, second right, and first left again. At the lights go right. Go straight over the next two crossroads and turn left at the third one. At the end of the road turn right, then it's the third left, then right at the lights, and the second left after that.",
+     "L NR R L TR NL NL L R NL NL L TR NL L"),
+    ("Move off when you're ready, and at the end of the road turn left. Then take the second right, then the second left, and at the traffic lights turn right. Take the next right and then the second right, and left at the end of the road.",
+     "L NR R NL L TR R NR R L"),
+    ("Could you please take the second road on the left, thank you. Then at the end of the road I'd like you to turn right, please. At the traffic lights, go straight ahead, please, and take the next road on the left. Then the third right, please, and at the lights turn left, and the first right after that.",
+     "NL L R TNL L NR NR R TL R"),
+    ("Let's do some independent driving. Keep going until the traffic lights and turn right. Second left. Then go straight at the crossroads and turn left at the next junction. Then take the third road on the right, and at the end turn left, then right, and pull over.",
+     "TR NL L NL L NR NR R L R"),
+    ("OK, I'd like you to take the next left, and then go straight over three sets of lights, and turn right at the fourth. Then take the second left, then straight on at the crossroads, then left at the end of the road, then first right.",
+     "L TNR TNR TNR TR NL L NL L R"),
+    ("Can I just say it back? Right at the end, left at the lights, second right, third left, right at the next lights, then straight over the crossroads and first left?",
+     "R TL NR R NL NL L TR NL L"),
+    ("This is a longer route, so take your time. At the T-junction turn left. Go straight ahead at the first set of lights and turn left at the second. Take the second right, then the first left, and at the crossroads turn right. After that it's the third left, then right at the end of the road, and then the next right.",
+     "L TNL TL NR R L R NL NL L R R"),
+    ("when its safe move off and take the 2nd right. at the end of the road turn left. then the 3rd left. straight on at the lights then next right. then left at the lights and 2nd left after that",
+     "NR R L NL NL L TNR R TL NL L"),
+    ("Here's a long one. First left. First right. At the end of the road, left. Second right. Straight over two crossroads, and left at the third. Right at the lights. Straight through the next lights and then right at the T-junction. Third left. Next right.",
+     "L R L NR R NL NL L TR TNR R NL NL L R"),
+    ("Ok, we'll do the independent drive following my directions rather than signs. Take the next road on the left, then right at the end of the road. Go straight through the first set of traffic lights and turn left at the second set. Then the second right, right at the T-junction, and then take the third left, and pull up when it's safe.",
+     "L R TNL TL NR R R NL NL L"),
+    ("In about a quarter of a mile, take the right turn. Then left at the crossroads, then second right, then straight on at the lights, then left after the church, then the third right, then left at the end of the road, and stop on the left.",
+     "R L NR R TNL L NR NR R L"),
+    ("So, to sum up the route: left at the end, right at the lights, then second left, go straight at the crossroads, right at the next one, then left at the lights, then the third right, and left at the end?",
+     "L TR NL L NR R TL NR NR R L"),
+    ("At the lights turn right. Second left. At the end, right. Third left. Then straight ahead at the lights, and the next left after that. Then right at the T-junction. Pull in behind the white van.",
+     "TR NL L R NL NL L TNL L R"),
+    ("Take the next left please, and then at the end of the road turn right. Take the fourth road on the left. At the traffic lights, turn right, and go straight on at the next set, then turn left at the T-junction. Then take the second right, and left at the lights.",
+     "L R NL NL NL L TR TNL L NR R TL"),
+    ("For this drive I'd like you to follow my directions. At the end of the road turn right, and take the second left. Go straight on at the crossroads and take the next left. Then right at the lights, and the fourth right. At the end of the road turn left, then the first right and the second left.",
+     "R NL L NL L TR NR NR NR R L R NL L"),
+    ("Okay, I'm going to give you a few directions to remember. Turn left at the third junction. Then right at the lights. Take the second left, and at the end of the road turn right. Go through the next two sets of lights and turn left at the third set, then the next right.",
+     "NL NL L TR NL L R TNL TNL TL R"),
+    ("So from here, it's the next left, straight over two crossroads, right at the third, left at the end, right at the lights, straight on at the next lights and then the next left, and the second right after that?",
+     "L NR NR R L TR TNL L NR R"),
+    ("Please move off when it's safe. Take the first road on the right, then the first on the left. At the crossroads, turn right. At the T-junction, turn left. Then take the third right, and at the second set of lights, turn left. Then it's the first left, and we'll stop just past it on the right.",
+     "R L R L NR NR R TNL TL L"),
+    ("Mirrors, signal, and take the second right. Then the third left. At the lights, turn right. Then the second right, and at the end of the road, left. Then the next right, thank you.",
+     "NR R NL NL L TR NR R L R"),
+    ("TAKE THE FIRST LEFT, THEN THE SECOND RIGHT, THEN LEFT AT THE LIGHTS, THEN THE THIRD LEFT, THEN RIGHT AT THE END OF THE ROAD, THEN THE NEXT LEFT.",
+     "L NR R TL NL NL L R L"),
+    ("This part of the drive is a bit longer. Take the second left. At the end of the road turn right, then go straight on at the next two crossroads and turn left at the third. Turn right at the traffic lights, then the fourth left, then the first right.",
+     "NL L R NL NL L TR NL NL NL L R"),
+]
+
+HANDWRITTEN_V17_NO_BEHAVIOUR: list[str] = [
+    "When it's safe, follow the road ahead.",
+    "Follow the road for about half a mile, please.",
+    "In your own time, move off when you're ready.",
+    "Check your mirrors and pull up on the left when it's safe.",
+    "Follow the signs for the town centre until I tell you otherwise.",
+    "Just follow the road round the bend, thank you.",
+    "Could you pull up behind the blue car, please.",
+    "We'll be finishing just along here on the right, by the test centre.",
+    "Keep to the speed limit and follow the road.",
+    "I'd like you to pull in on the left at a safe, convenient place.",
+    "Follow the road as it bends to the left.",
+    "Thank you, that's the end of the test, you can switch the engine off.",
+    "Drive on for about two hundred yards and then stop when it's safe.",
+    "Mirrors, signal, and move off when you're ready.",
+    "For the next ten minutes, follow the signs for Reading.",
+    "Keep following this road for now, I'll tell you when to turn.",
+    "Take it steady along here, there are lots of parked cars.",
+    "Please park on the right behind the van.",
+    "Follow the road over the bridge and up the hill.",
+    "The road bends sharply to the right up here, just follow it round.",
+    "OK, pull over on the left here please, and put the handbrake on.",
+    "Stay at thirty along this stretch and follow the road ahead.",
+]
