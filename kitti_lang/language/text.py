@@ -43,6 +43,8 @@ _VARIANTS = {
     "righto": "okay", "rightio": "okay", "rightyo": "okay",
     # what dictation to a phone writes for the words of a route (no route says "write", "threw" or "their")
     "threw": "through", "their": "there", "youve": "you've", "weve": "we've",
+    # American spellings and slang: "stoplite", "the lite", "hang a louie" (a left)
+    "stoplite": "stoplight", "stoplites": "stoplights", "lite": "light", "lites": "lights", "louie": "left",
 }
 
 
@@ -433,8 +435,53 @@ def split_words(text: str) -> list[str]:
     return _phrasings(out)
 
 
+_BLOCK_VERBS = frozenset({"go", "drive", "head", "continue", "carry", "keep", "proceed", "walk", "travel"})
+_BLOCK_FILL = frozenset({"down", "up", "on", "over", "along", "straight", "ahead", "forward", "another", "about",
+                         "just", "for"})
+_BLOCK_AFTER = frozenset({"down", "up", "on", "further", "farther", "ahead", "along", "more", "over", "straight"})
+
+
+def _blocks(words: list[str]) -> list[str]:
+    """American directions count blocks: "go two blocks and turn left" turns at the second intersection, so the
+    car goes straight through one first ("go 3 blocks, hang a right" = NR NR R; "in two blocks turn right";
+    "then a block and a left" = L). The blocks are read as the junctions passed before the next decision."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    while i < n:
+        w = words[i]
+        if w in ("block", "blocks") and out and i + 1 < n and words[i + 1] != "of":
+            j = len(out) - 1
+            if out[j] == "more" and j:  # "two more blocks"
+                j -= 1
+            count = 1 if out[j] in ("a", "one", "another") else (COUNT_WORDS.index(out[j]) + 1 if out[j] in COUNT_WORDS
+                                                                 else 0)
+            if count:
+                k = j
+                while k > 0 and out[k - 1] in _BLOCK_FILL:
+                    k -= 1
+                if k > 0 and out[k - 1] in _BLOCK_VERBS | {"in"}:
+                    k -= 1
+                i += 1
+                while i < n and words[i] in _BLOCK_AFTER:
+                    i += 1
+                del out[k:]
+                if count > 1:
+                    out += ["go", "straight", "through", COUNT_WORDS[count - 2],
+                            "junction" if count == 2 else "junctions"]
+                    if i < n and words[i] not in _PAUSES and words[i] not in ("and", "then"):
+                        out.append(",")
+                elif i < n and words[i] in (",", "and") and (not out or out[-1] in _PAUSES | {"and", "then"}):
+                    i += 1  # "go a block and hang a left": the left
+                continue
+        out.append(w)
+        i += 1
+    return out
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
+    if "blocks" in out or "block" in out:
+        out = _blocks(out)
     if "one" in out and "," in out:
         out = _spoken_list(out)
     if "last" in out:
