@@ -87,8 +87,9 @@ def _side_letter(m: re.Match) -> str:
 
 
 #: after these, an ordinal before a street noun names the street ("turn left onto 5th street"), not a junction
-_NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to"})
+_NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to", "toward", "towards"})
 _STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
+_COMPASS = frozenset({"w", "e", "s", "west", "east", "north", "south"})  # "onto W 4th St": a name
 
 
 #: hesitations, which say nothing ("take the third right, erm, actually no, the second right")
@@ -387,6 +388,8 @@ def split_words(text: str) -> list[str]:
         text = _abbreviations(text)
     if "l" in text or "r" in text or "L" in text or "R" in text:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
+    if "\n" in text or ">" in text or "\u2192" in text:
+        text = _STEP_BREAK_RE.sub(" . ", text)  # map-app steps: "Turn left > 2nd right", one step a line
     text = _DASH_RE.sub(" , ", text.replace("@", " at "))
     if "." in text or ")" in text:
         text = _numbered_list(text) if _LIST_ONE_RE.search(text) else _LIST_MARK_RE.sub(_list_mark, text)
@@ -408,7 +411,7 @@ def split_words(text: str) -> list[str]:
         else:
             out.append(w)
     for i in range(1, len(out) - 1):
-        if out[i] in _ORDINAL_SET and (out[i - 1] in _NAME_BEFORE and out[i + 1] in _STREET_NOUNS and not any(
+        if out[i] in _ORDINAL_SET and ((out[i - 1] in _NAME_BEFORE or out[i - 1] in _COMPASS) and out[i + 1] in _STREET_NOUNS and not any(
                 w in ("left", "right") and out[k - 2] in ("to", "on") for k, w in enumerate(out[i + 2 : i + 6], i + 2))
                 or out[i - 1] == "of" and out[i - 2 : i - 1] == ["corner"]):
             # "onto 5th street", "the corner of fifth and main": a name (not "into second street to your right": the
@@ -989,6 +992,8 @@ def _list_mark(m: re.Match) -> str:
 
 
 #: a dash between words is a pause, as a comma ("the first right - wait, no, the first left")
+#: a break between the steps of pasted turn-by-turn directions: "->", ">", "»", "→", or a new line that starts a step
+_STEP_BREAK_RE = re.compile(r"\s*(?:-+>|>+|\u00bb|\u2192)\s*|\s*\n\s*(?=[A-Z0-9(\u2022*-])")
 _DASH_RE = re.compile(r"\s[-\u2013\u2014]+\s|\s?[\u2013\u2014]\s?")
 #: what "after next" may follow: "the left after next" is the second left
 _AFTER_NEXT_OF = frozenset({"left", "right", "one", "turn", "turning", "junction", "light", "lights", "signal"})
@@ -1113,8 +1118,8 @@ def _durations(words: list[str]) -> list[str]:
     for i, w in enumerate(out):
         if i == 0 or w not in _TIME_UNITS and w not in _DISTANCE_UNITS:
             continue
-        if w in _TIME_UNITS and (out[i - 1] in COUNT_WORDS or out[i - 1] == NUM):
-            out[i - 1] = NUM
+        if out[i - 1] in COUNT_WORDS or out[i - 1] == NUM:
+            out[i - 1] = NUM  # "in two km turn right", "two minutes": a distance or a time, not a count of turns
         if i + 1 < len(out) and out[i + 1] == "left" and (w in _TIME_UNITS or i + 2 == len(out)
                                                          or out[i + 2] in _AFTER_REMAINING):
             out[i + 1] = "remaining"
