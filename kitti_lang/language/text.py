@@ -481,10 +481,66 @@ def _blocks(words: list[str]) -> list[str]:
     return out
 
 
+#: words of a clause that say a landmark is seen or passed, or where the car starts ("with the lake to your left")
+_POSITION_CUES = frozenset({"with", "see", "pass", "passing", "past", "by", "orient", "facing", "face", "begin", "start",
+                            "notice", "spot", "running", "lined", "behind", "opposite", "is", "are", "be", "sits",
+                            "stands"})
+#: words before a side that make it part of a decision ("take the road on your left", "the second one on the right")
+_POSITION_BLOCKS = frozenset({"turn", "turns", "turning", "turnings", "take", "hang", "bear", "veer", "swing", "junction",
+                              "junctions", "intersection", "intersections", "crossroads", "crossroad", "crossing",
+                              "crossings", "corner", "corners", "lights", "light", "signal", "signals", "stoplight",
+                              "stoplights", "set", "sets", "exit", "exits", "one", "ones", "it", "them", "that",
+                              "those", "this", "next", "lefts", "rights", "road", "roads", "street", "streets",
+                              "left", "right", "side", "first", "last", "once", "after", "before", "then", "don't",
+                              "not", "skip", "miss", "ignore", "avoid", "way", "ways", "followed", "available",
+                              "turnoff", "turnoffs", "opening", *ORDINAL_WORDS, *COUNT_WORDS})
+_CLAUSE_BREAKS = frozenset({".", ";", "!", "?", ":", ","})
+_ORDINALS_AND_PLACES = (*ORDINAL_WORDS, *_PASSABLE_NOUNS)
+
+
+def _landmark_sides(words: list[str]) -> list[str]:
+    """"Begin with the lake to your left", "you'll see a dry cleaner and a nail salon on the left", "proceed with
+    the tracks running along your left side": where a clause places a landmark beside the car and names no
+    turn or junction before the side, the side is the landmark's position, not a decision (convention 7): the
+    position phrase is dropped. "Take the road on your left" and "the second one on the right" stay."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    start = 0  # where the current clause starts in out
+    while i < n:
+        w = words[i]
+        if w in _CLAUSE_BREAKS:
+            out.append(w)
+            start = len(out)
+            i += 1
+            continue
+        if w in ("to", "on", "along", "at") and i + 2 < n and words[i + 1] in ("your", "the") and \
+                words[i + 2] in ("left", "right"):
+            before = out[start:]
+            verbs = {x for k, x in enumerate(before) if x != "make" or before[k + 1 : k + 2] != ["your"]}
+            if _POSITION_CUES.intersection(before) and not _POSITION_BLOCKS.intersection(verbs) and not any(
+                    _damerau_at_most(x, o, 1) for x in before if len(x) > 3 for o in _ORDINALS_AND_PLACES):
+                # (nor a typo of one: "followed by the teird on the right")
+                j = i + 3
+                if words[j : j + 1] == ["hand"]:
+                    j += 1
+                if words[j : j + 1] == ["side"]:
+                    j += 1
+                    if words[j : j + 1] == ["of"] and words[j + 1 : j + 2] == ["the"] and \
+                            words[j + 2 : j + 3] in (["street"], ["road"]):
+                        j += 3
+                i = j
+                continue
+        out.append(w)
+        i += 1
+    return out
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
     if "blocks" in out or "block" in out:
         out = _blocks(out)
+    if ("left" in out or "right" in out) and _POSITION_CUES.intersection(out):
+        out = _landmark_sides(out)
     if "one" in out and "," in out:
         out = _spoken_list(out)
     if "last" in out:
