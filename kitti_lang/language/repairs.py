@@ -40,7 +40,8 @@ _TURN_OR_PLACE = frozenset({"turn", "take", "go", "make", "hang", "head", "bear"
 
 
 #: "take the second right?": the turn asked for, not a question tag ("..., right?")
-_RIGHT_AS_NOUN_AFTER = frozenset(ORDINAL_WORDS) | {"the", "a", "next", "your", "take", "turn", "go", "make", "hang"}
+_RIGHT_AS_NOUN_AFTER = frozenset(ORDINAL_WORDS) | {"the", "a", "next", "your", "take", "turn", "go", "make", "hang",
+                                                   "then"}  # "so it's left, right and then right?": a read-back
 
 
 def _questions(words: list[str]) -> list[str]:
@@ -72,6 +73,8 @@ def question_tags(words: list[str]) -> list[str]:
     words = _questions(words)
     out = [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?"
                                                   and not (i and words[i - 1] in _RIGHT_AS_NOUN_AFTER))]
+    # a side kept before the question mark is a turn asked about ("... and then right?"): the mark ends the clause
+    out = ["." if w == "?" and i and out[i - 1] in ("left", "right") else w for i, w in enumerate(out)]
     i = 1
     while i < len(out):
         if out[i] == "or" and out[i - 1] in (".", ",", ";", "!", "?") and "?" in out[i:]:

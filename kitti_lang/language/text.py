@@ -285,12 +285,13 @@ _PASSABLE = frozenset({"left", "right", "lefts", "rights", "turn", "turns", "tur
                        "intersection", "intersections", "crossroads", "crossroad", "crossing", "crossings", "corner",
                        "corners", "lights", "light", "signal", "signals", "stoplight", "stoplights", "set", "sets", "road",
                        "roads", "street", "streets", "one", "ones", "exit", "exits", "side", "next", "it", "them", "that",
-                       "those", "this", *ORDINAL_WORDS, *COUNT_WORDS})
+                       "those", "this", "way", "ways", *ORDINAL_WORDS, *COUNT_WORDS})
 #: the nouns of :data:`_PASSABLE` a typo may hide ("pass the traffic lghts", "just past the junctoin")
 _PASSABLE_NOUNS = ("lights", "light", "signal", "signals", "junction", "junctions", "intersection", "crossroads",
                    "crossing", "corner", "corners", "turning", "street", "road", "stoplight", "traffic")
 _LANDMARK_END = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "take", "turn", "go", "make", "hang", "head",
                            "bear", "you", "keep", "carry", "continue", "on"})
+_COUNTS_AND_ORDINALS = (*ORDINAL_WORDS, *COUNT_WORDS)
 _PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she", "you've", "we've", "i've", "have", "had"})
 
 
@@ -303,13 +304,15 @@ def _landmarks_passed(words: list[str]) -> list[str]:
     for i, w in enumerate(out):
         if w == "left" and i and out[i - 1] in _PAST_TENSE_SUBJECT:
             out[i] = "departed"
-        elif w in ("past", "pass", "avoid", "leave") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
+        elif w in ("past", "pass", "avoid", "leave", "cross") and out[i + 1 : i + 2] in (["the"], ["a"], ["an"]):
             j = i + 2
             while j < len(out) and j < i + 6 and out[j] not in _LANDMARK_END:
                 j += 1
             obj = out[i + 2 : j]
             if obj and not set(obj) & _PASSABLE and (j == len(out) or out[j] in _LANDMARK_END) and not any(
-                    _damerau_at_most(x, p, 2) for x in obj if len(x) > 3 for p in _PASSABLE_NOUNS):
+                    _damerau_at_most(x, p, 2) for x in obj if len(x) > 3 for p in _PASSABLE_NOUNS) and not any(
+                    _damerau_at_most(x, p, 1) for x in obj if len(x) > 3 for p in _COUNTS_AND_ORDINALS):
+                # (nor a typo of a count: "cross the fiast and the second crossroads", "cross the foour way")
                 out[i] = "by"  # "pass the shell garage on your right": go by it (travel)
     return out
 
@@ -388,6 +391,8 @@ def split_words(text: str) -> list[str]:
         text = _abbreviations(text)
     if "l" in text or "r" in text or "L" in text or "R" in text:
         text = _SIDE_LETTER_RE.sub(_side_letter, text)
+    if _ROAD_NUMBER_HINT.search(text):
+        text = _ROAD_NUMBER_RE.sub(" route ", text)  # "onto A4", "the B3", "take I-95": a road's name, no count
     if "\n" in text or ">" in text or "\u2192" in text:
         text = _STEP_BREAK_RE.sub(" . ", text)  # map-app steps: "Turn left > 2nd right", one step a line
     text = _DASH_RE.sub(" , ", text.replace("@", " at "))
@@ -425,6 +430,8 @@ def split_words(text: str) -> list[str]:
         elif (w in ("over", "across") and i and out[i - 1] in _OVER_AFTER and out[i + 1 : i + 2] != ["at"]
               and set(out[i + 1 : i + 5]) & _OVER_PLACES):
             out[i] = "through"  # "go over two traffic lights", "straight over the next crossing"
+        elif w in ("it'll", "itll") and out[i + 1 : i + 3] == ["be", "the"]:
+            out[i : i + 2] = ["it's", ""]  # "and it'll be the third house on the right": an arrival
         elif w in ("we're", "i'm") and out[i + 1 : i + 2] == ["the"]:
             out[i] = "it's"  # "then we're the second house on the right": an arrival, as "it's the ..." (the model knows it)
         elif w == "write" and (out[i + 1] if i + 1 < len(out) else "") not in _NOT_RIGHT_BEFORE:
@@ -535,10 +542,65 @@ def _landmark_sides(words: list[str]) -> list[str]:
     return out
 
 
+_MIRROR_WORDS = frozenset({"mirror", "mirrors", "signal", "manoeuvre", "maneuver", "and", ","})
+
+
+def _mirror_signal(words: list[str]) -> list[str]:
+    """"Mirrors, signal, and take the next right": the driving lesson's mirror-signal-manoeuvre routine; its
+    "signal" is the verb (indicate), not a traffic signal. The routine is dropped, a pause kept."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    while i < n:
+        if words[i] in ("mirror", "mirrors"):
+            j = i + 1
+            while j < n and words[j] in _MIRROR_WORDS:
+                j += 1
+            if "signal" in words[i:j]:
+                out.append(",")
+                i = j
+                continue
+        out.append(words[i])
+        i += 1
+    return out
+
+
+_TURN_NUMBERS = frozenset(ORDINAL_WORDS) | {"next", "last", "final", "1st"}
+
+
+def _enumerated_turns(words: list[str]) -> list[str]:
+    """"Your first turn is a right at the lights. Your second turn is ...", "The first turn is at the third
+    traffic light, where you turn left": the ordinal numbers the route's turns, it counts no junction; the words
+    that number the turn are dropped ("a right at the lights", "at the third traffic light, where ...")."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    while i < n:
+        opens = not out or out[-1] in _PAUSES or out[-1] in ("and", "then")
+        if opens and words[i] in ("your", "the", "my") and i + 3 < n and words[i + 1] in _TURN_NUMBERS and \
+                words[i + 2] == "turn":
+            j = i + 3
+            if words[j : j + 2] == ["will", "be"]:
+                j += 2
+            elif words[j] in ("is", "comes"):
+                j += 1
+            else:
+                out.append(words[i])
+                i += 1
+                continue
+            i = j
+            continue
+        out.append(words[i])
+        i += 1
+    return out
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
+    if "signal" in out and ("mirrors" in out or "mirror" in out):
+        out = _mirror_signal(out)
     if "blocks" in out or "block" in out:
         out = _blocks(out)
+    if "turn" in out and ("is" in out or "comes" in out or "will" in out):
+        out = _enumerated_turns(out)
     if ("left" in out or "right" in out) and _POSITION_CUES.intersection(out):
         out = _landmark_sides(out)
     if "one" in out and "," in out:
@@ -555,7 +617,7 @@ def _phrasings(out: list[str]) -> list[str]:
         out = _more_phrasings(out)
     if "right" in out and "," in out:
         out = _discourse_right(out)
-    if "past" in out or "pass" in out or "avoid" in out or "leave" in out or "left" in out and \
+    if "past" in out or "pass" in out or "avoid" in out or "leave" in out or "cross" in out or "left" in out and \
             _PAST_TENSE_SUBJECT.intersection(out):
         out = _landmarks_passed(out)
     if "away" in out:
@@ -1048,6 +1110,9 @@ def _list_mark(m: re.Match) -> str:
 
 
 #: a dash between words is a pause, as a comma ("the first right - wait, no, the first left")
+#: road numbers ("A4", "B14", "M25", "I-95", "US-101", "L560"), not a lone side letter with a count ("L2", "R3")
+_ROAD_NUMBER_HINT = re.compile(r"[A-Z]-?\d")
+_ROAD_NUMBER_RE = re.compile(r"(?<![\w-])(?:[A-KM-QS-Z]|[A-Z]{2,3})-?\d{1,4}[a-z]?(?![\w-])")
 #: a break between the steps of pasted turn-by-turn directions: "->", ">", "»", "→", or a new line that starts a step
 _STEP_BREAK_RE = re.compile(r"\s*(?:-+>|>+|\u00bb|\u2192)\s*|\s*\n\s*(?=[A-Z0-9(\u2022*-])")
 _DASH_RE = re.compile(r"\s[-\u2013\u2014]+\s|\s?[\u2013\u2014]\s?")
