@@ -388,7 +388,16 @@ class _Parser:
         signal = c.sig or (self.pending is not None and self.pending["signal"])
         k = _skip_count(ws)
         self.steps.append(Step("straight", side, k, signal))
-        self.last_skip, self.pending = (side, signal, k), None
+        self.last_skip, self.pending = self._skipped(side, signal, k), None
+
+    def _skipped(self, side: str | None, signal: bool, k: int) -> tuple[str | None, bool, int]:
+        """The skip record after passing ``k`` more junctions: counted on from the skip before it when nothing but
+        skips of the same kind came between ("skip the first left. skip the next left too. turn at the third
+        left" = NL NL L: ordinals after skips count from the start, convention 3)."""
+        ls = self.last_skip
+        if ls is not None and ls[1] == signal and ls[0] == side:  # the same side named (or none, both times)
+            return (side, signal, ls[2] + k)
+        return (side, signal, k)
 
     def continues_pass_list(self, c: "_Clause") -> bool:
         """"go past the first left, the second left, and turn at the third": a verbless "the second left"
@@ -415,7 +424,7 @@ class _Parser:
         k = _skip_count(ws)
         signal = c.sig or (self.pending is not None and self.pending["signal"])
         self.steps.append(Step("straight", side, k, signal))
-        self.last_skip, self.pending = (side, signal, k), None
+        self.last_skip, self.pending = self._skipped(side, signal, k), None
         # "don't take the first left, take the second" said without a comma
         sp = c.sides[0][0]
         pos = [i for i, w in enumerate(ws) if w in _TAKE_AFTER_SKIP and i > sp and not (i == sp + 1 and w == "turn")]
@@ -476,7 +485,7 @@ class _Parser:
             # "go straight through the next two", "cross two more": junctions of the kind named just before
             k = _skip_count(ws)
             self.steps.append(Step("straight", None, k, self.last_signal()))
-            self.last_skip, self.pending = (None, self.last_signal(), k), None
+            self.last_skip, self.pending = self._skipped(None, self.last_signal(), k), None
             return
         if not place and ("not" in ws or "don't" in ws):
             return  # "..., not the first one" / "don't turn"
@@ -500,7 +509,7 @@ class _Parser:
                 k = _skip_count(ws)
                 self.steps.append(Step("straight", None, k, sig))
                 self.mentions = True
-                self.last_skip, self.pending = (None, sig, k), None
+                self.last_skip, self.pending = self._skipped(None, sig, k), None
             else:  # "at the second junction, ..." / "when you get to the lights, ..." / "at the next two lights, ..."
                 self.pending, self.last_skip = {"signal": sig, "n": n, "reps": _repeat_count(ws)}, None
             return
@@ -536,11 +545,11 @@ class _Parser:
     def straight_on(self, ws: list[str]) -> None:
         if self.pending is not None and set(ws) & MOTION and not _is_travel(ws) and not set(ws) & {"for", "a"}:
             self.steps.append(Step("straight", None, 1, self.pending["signal"]))  # "at the lights, keep going"
-            self.pending = None
+            self.last_skip, self.pending = self._skipped(None, self.pending["signal"], 1), None
         elif "straight" in ws and not _is_travel(ws) and not set(ws) & {"for", "meters", "a"}:
             if self.pending is not None:
                 self.steps.append(Step("straight", None, 1, self.pending["signal"]))
-                self.pending = None
+                self.last_skip, self.pending = self._skipped(None, self.pending["signal"], 1), None
             else:
                 self.bare_straight = True
 
