@@ -265,7 +265,7 @@ def test_list_marks_sets_distances_and_questions():
     assert split_words("firstly turn left, secondly the second right")[:4] == [",", "turn", "left", ","]
     assert split_words("left at the third set, then right") == [
         "left", "at", "the", "third", "set", "of", "lights", ",", "then", "right"]
-    assert split_words("only two miles left to go") == ["only", "two", "miles", "remaining", "to", "go"]
+    assert split_words("only two miles left to go") == ["only", "<num>", "miles", "remaining", "to", "go"]  # a distance
     assert split_words("drive two miles, left at the lights")[3:5] == [",", "left"]  # a turn after a distance
     assert "right" not in question_tags(split_words("is this the right street?"))
     assert "left" in question_tags(split_words("is it the second left?"))  # names an ordinal: kept

@@ -73,8 +73,9 @@ def question_tags(words: list[str]) -> list[str]:
     words = _questions(words)
     out = [w for i, w in enumerate(words) if not (w == "right" and i + 1 < len(words) and words[i + 1] == "?"
                                                   and not (i and words[i - 1] in _RIGHT_AS_NOUN_AFTER))]
-    # a side kept before the question mark is a turn asked about ("... and then right?"): the mark ends the clause
-    out = ["." if w == "?" and i and out[i - 1] in ("left", "right") else w for i, w in enumerate(out)]
+    # a read-back's last turn before the question mark ("... and then right?"): the mark ends the clause
+    out = ["." if w == "?" and i > 1 and out[i - 1] in ("left", "right") and out[i - 2] in ("then", "and") else w
+           for i, w in enumerate(out)]
     i = 1
     while i < len(out):
         if out[i] == "or" and out[i - 1] in (".", ",", ";", "!", "?") and "?" in out[i:]:

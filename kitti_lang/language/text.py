@@ -292,6 +292,8 @@ _PASSABLE_NOUNS = ("lights", "light", "signal", "signals", "junction", "junction
 _LANDMARK_END = frozenset({",", ".", ";", "!", "?", ":", "and", "then", "take", "turn", "go", "make", "hang", "head",
                            "bear", "you", "keep", "carry", "continue", "on"})
 _COUNTS_AND_ORDINALS = (*ORDINAL_WORDS, *COUNT_WORDS)
+#: words a letter or two from a junction noun that are no typo of one ("just past the sign")
+_NEAR_PLACES = frozenset({"sign", "signs", "design", "lighting"})
 _PAST_TENSE_SUBJECT = frozenset({"i", "we", "they", "he", "she", "you've", "we've", "i've", "have", "had"})
 
 
@@ -310,7 +312,8 @@ def _landmarks_passed(words: list[str]) -> list[str]:
                 j += 1
             obj = out[i + 2 : j]
             if obj and not set(obj) & _PASSABLE and (j == len(out) or out[j] in _LANDMARK_END) and not any(
-                    _damerau_at_most(x, p, 2) for x in obj if len(x) > 3 for p in _PASSABLE_NOUNS) and not any(
+                    _damerau_at_most(x, p, 2) for x in obj if len(x) > 3 and x not in _NEAR_PLACES
+                    for p in _PASSABLE_NOUNS) and not any(
                     _damerau_at_most(x, p, 1) for x in obj if len(x) > 3 for p in _COUNTS_AND_ORDINALS):
                 # (nor a typo of a count: "cross the fiast and the second crossroads", "cross the foour way")
                 out[i] = "by"  # "pass the shell garage on your right": go by it (travel)
@@ -490,6 +493,7 @@ def _blocks(words: list[str]) -> list[str]:
 
 #: words of a clause that say a landmark is seen or passed, or where the car starts ("with the lake to your left")
 _POSITION_CUES = frozenset({"with", "see", "pass", "passing", "past", "by", "orient", "facing", "face", "begin", "start",
+                            "starts", "begins", "starting",
                             "notice", "spot", "running", "lined", "behind", "opposite", "is", "are", "be", "sits",
                             "stands"})
 #: words before a side that make it part of a decision ("take the road on your left", "the second one on the right")
@@ -500,9 +504,21 @@ _POSITION_BLOCKS = frozenset({"turn", "turns", "turning", "turnings", "take", "h
                               "those", "this", "next", "lefts", "rights", "road", "roads", "street", "streets",
                               "left", "right", "side", "first", "last", "once", "after", "before", "then", "don't",
                               "not", "skip", "miss", "ignore", "avoid", "way", "ways", "followed", "available",
-                              "turnoff", "turnoffs", "opening", *ORDINAL_WORDS, *COUNT_WORDS})
+                              "turnoff", "turnoffs", "opening", *ORDINAL_WORDS, *COUNT_WORDS,
+                              # arrivals keep their words ("your destination is on the right")
+                              "destination", "arrive", "arrived", "stop", "pull", "house", "home", "door",
+                              "address", "number"})
 _CLAUSE_BREAKS = frozenset({".", ";", "!", "?", ":", ","})
 _ORDINALS_AND_PLACES = (*ORDINAL_WORDS, *_PASSABLE_NOUNS)
+
+
+def _position_filler(before: list[str], k: int) -> bool:
+    """Whether ``before[k]`` is travel or a start, not part of a decision: "make your way", "down the road",
+    "next to", "so that", "a bus stop"."""
+    x, prev = before[k], before[k - 1] if k else ""
+    return (x == "make" and before[k + 1 : k + 2] == ["your"] or x == "way" and prev == "your"
+            or x in ("road", "street") and before[k - 2 : k - 1] in (["along"], ["down"], ["up"])
+            or x == "next" and before[k + 1 : k + 2] == ["to"] or x == "that" and prev == "so" or x == "stop" and prev == "bus")
 
 
 def _landmark_sides(words: list[str]) -> list[str]:
@@ -523,9 +539,9 @@ def _landmark_sides(words: list[str]) -> list[str]:
         if w in ("to", "on", "along", "at") and i + 2 < n and words[i + 1] in ("your", "the") and \
                 words[i + 2] in ("left", "right"):
             before = out[start:]
-            verbs = {x for k, x in enumerate(before) if x != "make" or before[k + 1 : k + 2] != ["your"]}
+            verbs = {x for k, x in enumerate(before) if not _position_filler(before, k)}
             if _POSITION_CUES.intersection(before) and not _POSITION_BLOCKS.intersection(verbs) and not any(
-                    _damerau_at_most(x, o, 1) for x in before if len(x) > 3 for o in _ORDINALS_AND_PLACES):
+                    _damerau_at_most(x, o, 1) for x in verbs if len(x) > 3 for o in _ORDINALS_AND_PLACES):
                 # (nor a typo of one: "followed by the teird on the right")
                 j = i + 3
                 if words[j : j + 1] == ["hand"]:
