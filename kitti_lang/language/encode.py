@@ -61,6 +61,9 @@ Engine = Literal["model", "rules"]
 #: (:func:`~kitti_lang.language.evaluate.fallback_sweep`, :func:`~kitti_lang.language.evaluate.choose_fallback`: the
 #: highest mean exact match over val, val_long_plans and the hand-written v3-val; reports/nle.md shows the sweep)
 RULES_FALLBACK_BELOW = 0.995
+#: counts the model's vocabulary holds but its training corpus rarely says (the shipped checkpoint's, 15,000 training
+#: instructions: "five" 39 times, against "four" 1,004 and "three" 1,126): read like an unknown count
+RARE_COUNTS = frozenset({"five"})
 
 #: longest instruction the NLE reads, in words and punctuation marks (:func:`~kitti_lang.language.text.split_words`)
 MAX_INSTRUCTION_WORDS = 200
@@ -238,7 +241,7 @@ class NaturalLanguageEncoder:
         reads as the number it is."""
         if self._known is None:
             self._known = {w for w in rules.ORDINAL | rules.COUNT if self.vocab.words_of_split([w]) == [w]}
-        return any(w in rules.ORDINAL or w in rules.COUNT for w in words if w not in self._known)
+        return any(w in rules.ORDINAL or w in rules.COUNT for w in words if w not in self._known or w in RARE_COUNTS)
 
     @staticmethod
     def _check(i: int, text: str, parsed: dict, split: dict | None = None) -> EncodeResult | None:
