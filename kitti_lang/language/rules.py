@@ -478,7 +478,7 @@ class _Parser:
             self.steps.append(Step("turn", prev.side, 0, sig if place else prev.signal))
             self.last_skip, self.pending = None, None
             return
-        if self.turn_after_skip(c) or self.repeats_last_turn(ws):
+        if self.extends_skip(c) or self.turn_after_skip(c) or self.repeats_last_turn(ws):
             return
         if not place and self.steps and set(ws) & (STRAIGHT | SKIP) and set(ws) & {"next", "more"} \
                 and any(w in COUNT for w in ws) and not set(ws) & NEG:
@@ -518,6 +518,21 @@ class _Parser:
             return
         self.straight_on(ws)
 
+    def extends_skip(self, c: "_Clause") -> bool:
+        """"don't take the first left, and don't take the second either, take the third" / "don't turn right at the
+        first set of lights, or the second, but at the third": a sideless skip of the next ordinal right after a
+        skip extends it (what follows counts from the start, convention 3)."""
+        ws, n, ls = c.ws, c.n, self.last_skip
+        if ls is None or n is None or n != ls[2] + 1 or not self.steps or self.steps[-1].kind != "straight":
+            return False
+        negated = bool(set(ws) & {"not", "don't", "nor", "neither"})
+        if not (negated or set(ws) <= _SKIP_LIST_WORDS | set(ORDINAL)) or set(ws) & (STRAIGHT | MOTION) - {"turn"}:
+            return False
+        prev = self.steps[-1]
+        self.steps[-1] = Step("straight", prev.side, prev.skips + 1, prev.signal)
+        self.last_skip = (ls[0], ls[1], ls[2] + 1)
+        return True
+
     def repeats_last_turn(self, ws: list[str]) -> bool:
         """"..., two times" / ", twice": the previous turn is made again."""
         reps = _repeat_count(ws)
@@ -531,7 +546,9 @@ class _Parser:
         """"... and take the next one" / "take the second" after a skip."""
         ws, n, ls = c.ws, c.n, self.last_skip
         refers_one = "one" in ws and not c.place
-        if ls is None or ls[0] is None or "not" in ws or not (c.refers_back or refers_one or (n is not None and not c.place)):
+        bare_ordinal = n is not None and set(ws) <= _BARE_ORDINAL_WORDS | set(ORDINAL)  # "..., but at the third"
+        if ls is None or ls[0] is None or "not" in ws or not (c.refers_back or refers_one or bare_ordinal
+                                                              or (n is not None and not c.place)):
             return False
         side, s_sig, k = ls
         side = side or next((s.side for s in reversed(self.steps) if s.kind == "turn"), None)
@@ -565,6 +582,11 @@ class _Parser:
 _LIST_FILLER = frozenset({"a", "turn", "take", "go", "then", "it's", "like", "just", "so", "um", "uh", "ok", "okay"})
 #: a clause of only these is a discourse word between directions ("..., next so, pass one signal")
 _DISCOURSE = frozenset({"next", "so", "now", "ok", "okay", "um", "uh", "erm", "hmm", "then", "well", "yeah", "alright"})
+#: the words of a piece that names only an ordinal ("but at the third", "then the fourth one")
+_BARE_ORDINAL_WORDS = frozenset({"but", "at", "the", "one", "and", "then", "instead", "rather", "lights", "set", "of", "signal"})
+#: a verbless piece that lists the next junction skipped ("..., or the second, but ...")
+_SKIP_LIST_WORDS = frozenset({"or", "nor", "the", "one", "either", "neither", "and", "set", "of", "lights", "light",
+                              "junction", "ones"})
 _REPEAT_WORDS = {"twice", "times", "in", "a", "row", "please", "over", "again", "that's", "it", "do", "more", "that"}
 _TAKE_AFTER_SKIP = {"take", "turn", "pick", "grab", "make", "but", "get", "do", "hang", "veer", "swing", "bear", "steer"}
 

@@ -1234,9 +1234,15 @@ def _after_next(words: list[str]) -> list[str]:
         elif out[i] == "after" and out[i - 1] == "one" and i > 1 and out[i - 2] == "the":
             end = i + 2 if out[i + 1] in ("that", "this", "it") else i + 1
             out[i - 1 : end] = ["next", "one"]
+        elif out[i] == "after" and out[i - 1] == "ones" and i > 1 and out[i - 2] == "the" and \
+                _last_place_noun(out[: i - 2]) in _SIGNAL_WORDS:
+            end = i + 2 if out[i + 1] in ("that", "this", "it", "them", "those") else i + 1
+            out[i - 1 : end] = ["next", "lights"]  # "not the first lights, it's the ones after": the next lights
         i += 1
     if out[-2:] == ["one", "after"] and len(out) > 2 and out[-3] == "the":  # "... left at the one after"
         out[-2:] = ["next", "one"]
+    if out[-2:] == ["ones", "after"] and len(out) > 2 and out[-3] == "the" and _last_place_noun(out[:-3]) in _SIGNAL_WORDS:
+        out[-2:] = ["next", "lights"]
     return out
 
 
