@@ -180,7 +180,8 @@ def _go_to_then_there(words: list[str]) -> list[str]:
     return out
 
 
-_PHRASING_HINTS = frozenset({"but", "behind", "bends", "bend", "curves", "rather", "instead", "passed", "stop"})
+_PHRASING_HINTS = frozenset({"but", "behind", "bends", "bend", "curves", "curve", "rather", "instead", "passed", "stop",
+                             "round", "around"})
 _BEND_VERBS = frozenset({"bends", "curves", "bend", "curve", "swings", "sweeps"})
 _PASSED_OPEN = (("once", "you've", "passed"), ("once", "you", "have", "passed"), ("when", "you've", "passed"),
                 ("after", "you've", "passed"), ("as", "soon", "as", "you've", "passed"), ("once", "you", "passed"))
@@ -202,7 +203,13 @@ def _more_phrasings(words: list[str]) -> list[str]:
             out[i : i + 4] = ["second", out[i + 1]]  # "the next left but one"
         elif w == "behind" and out[i + 1 : i + 2] == ["the"] and set(out[i + 2 : i + 5]) & (_SIGNAL_WORDS | _RUN_ON_PLACES):
             out[i] = "after"  # "behind the second traffic light you take the next street right"
-        elif w in _BEND_VERBS and i and out[i - 1] in ("road", "it", "street") or w == "bend" and out[i - 1 : i] == ["the"]:
+        elif (w in _BEND_VERBS and i and (out[i - 1] in ("road", "it", "street", "and", "which", "that") or out[i - 1] == "will"
+                                          and out[i - 2 : i - 1] in (["road"], ["it"], ["street"]))
+              or w in ("bend", "curve") and out[i - 1 : i] in (["the"], ["another"], ["a"])
+              or w in ("round", "around") and out[i - 2 : i] in (["the", "road"], ["the", "street"])
+              and out[i - 3 : i - 2] in (["follow"], ["following"], ["go"], ["keep"])):
+            # "the road will bend to the right", "... and bends to the left", "around another bend to the right",
+            # "follow the road round to the left": a bend is no junction
             j = i + 1
             while j < len(out) and out[j] in ("round", "around", "off", "away", "to", "the", "a", "bit", "sharply",
                                               "slightly", "gently"):
