@@ -448,6 +448,9 @@ def split_words(text: str) -> list[str]:
             out[i] = "right"  # dictation: "turn write at the next junction" (not "so write it down")
         elif w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
+        elif w == "please" and i and out[i - 1] == "," and out[i + 1 : i + 2] == [","] and out[i + 2 : i + 3] in (
+                ["at"], ["into"], ["onto"], ["when"]):
+            out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
         elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
             out[i] = "past"  # "go passed the first left"
     if "" in out:
@@ -929,6 +932,8 @@ def _turned(out: list[str]) -> bool:
 _ADVERB_AFTER = frozenset({"after", "before", "away", "now", "there", "here", "behind", "ahead", "next", "in", "at",
                            "by", "opposite"})
 _SIGNAL_WORDS = frozenset({"light", "lights", "signal", "signals", "stoplight", "stoplights"})
+#: "it's right after / across from / opposite / next to ...": "right" says where, exactly
+_RIGHT_ADVERB_OF = frozenset({"after", "before", "across", "opposite", "next", "by", "beside", "behind", "past"})
 _SKIP_VERBS = frozenset({"skip", "ignore", "miss", "pass", "don't"})
 
 
@@ -1035,6 +1040,10 @@ def _run_on(words: list[str]) -> list[str]:
                 continue
             if out and out[-1] in _ADVERB_PLACE and nxt == "in" and words[i + 2 : i + 3] == ["front"]:
                 out.append("just")
+                continue
+            if w == "right" and out and out[-1] in ("it's", "is", "it'll", "that's") and nxt in _RIGHT_ADVERB_OF and (
+                    "left" in out or "right" in out):  # (a turn named before: "it's right after the lights" alone turns)
+                out.append("just")  # "the second left, it's right after the gas station": just after, no side
                 continue
             if w == "right" and out and out[-1] in ("left", "right") and nxt in ("after", "before"):
                 out.append("just")  # "turn left right after the bridge": just after
