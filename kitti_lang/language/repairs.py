@@ -87,6 +87,10 @@ def question_tags(words: list[str]) -> list[str]:
     return out
 
 
+#: words that make a piece a direction (not an aside)
+_DIRECTION_WORDS = frozenset({"left", "right", "straight", "through", "next", "lights", "light", "junction", *ORDINAL_WORDS})
+
+
 def corrections(words: list[str]) -> list[str]:
     """A direction the speaker corrects, replaced by the correction: "turn left at the lights. sorry, i mean right
     at the lights" -> "turn left at the lights" gone, "right at the lights" kept; "take the first left, no wait,
@@ -105,8 +109,8 @@ def corrections(words: list[str]) -> list[str]:
             m += 1
             continue
         pe = m
-        while pe > 0 and out[pe - 1] in _CLAUSE_ENDS:  # the corrected clause ends before the marks
-            pe -= 1
+        while pe > 0 and (out[pe - 1] in _CLAUSE_ENDS or out[pe - 1] == "or"):  # the corrected clause ends before the
+            pe -= 1  # marks ("go right at the next junction, or, no, sorry, left")
         if set(out[pe:m]) & {"then", "and"}:  # "turn left then, i mean, take the second right": on to the next
             m += 1
             continue
@@ -119,6 +123,18 @@ def corrections(words: list[str]) -> list[str]:
         re_ = rs
         while re_ < len(out) and out[re_] not in _CLAUSE_ENDS:
             re_ += 1
+        for _ in range(2):  # an aside between the marks and the correction: "sorry, i always mix them up, left at ..."
+            if set(out[rs:re_]) & _DIRECTION_WORDS or re_ >= len(out) or out[re_] != ",":
+                break
+            nxt = re_
+            while nxt < len(out) and out[nxt] == ",":
+                nxt += 1
+            end = nxt
+            while end < len(out) and out[end] not in _CLAUSE_ENDS:
+                end += 1
+            if not set(out[nxt:end]) & (_SIDES | {"straight", "through"}):
+                break
+            rs, re_ = nxt, end
         before, repl = out[ps:pe], out[rs:re_]
         if mark == ("no", ",") and set(repl) & {"not", "don't", "never"}:  # "the second right, no, not the first"
             m += 1
