@@ -511,7 +511,9 @@ class _Parser:
                 self.mentions = True
                 self.last_skip, self.pending = self._skipped(None, sig, k), None
             else:  # "at the second junction, ..." / "when you get to the lights, ..." / "at the next two lights, ..."
-                self.pending, self.last_skip = {"signal": sig, "n": n, "reps": _repeat_count(ws)}, None
+                # (a pass just before stays on record: "at intersection 1: straight. at intersection 2: turn left")
+                keep = self.last_skip if n is not None and n > 1 and "next" not in ws else None
+                self.pending, self.last_skip = {"signal": sig, "n": n, "reps": _repeat_count(ws)}, keep
             return
         if place:  # travel: "drive to the second signal and ..."
             self.pending, self.last_skip = {"signal": sig, "n": n if n and n > 1 else None}, None

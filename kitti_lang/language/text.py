@@ -45,6 +45,10 @@ _VARIANTS = {
     "threw": "through", "their": "there", "youve": "you've", "weve": "we've",
     # American spellings and slang: "stoplite", "the lite", "hang a louie" (a left)
     "stoplite": "stoplight", "stoplites": "stoplights", "lite": "light", "lites": "lights", "louie": "left",
+    # other languages' words in English directions: "semaphore" (a traffic light), "go direct" (straight on)
+    "semaphore": "traffic light", "semaphores": "traffic lights", "semafore": "traffic light",
+    "semafores": "traffic lights", "semaforo": "traffic light", "direct": "straight",
+    "lt": "left", "traverse": "go through",
 }
 
 
@@ -89,6 +93,12 @@ def _side_letter(m: re.Match) -> str:
 #: after these, an ordinal before a street noun names the street ("turn left onto 5th street"), not a junction
 _NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to", "toward", "towards"})
 _STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
+#: places a number after the noun names ("intersection 2", "signal 3", "junction 1 -> straight")
+_NUMBERED_PLACES = frozenset({"intersection", "junction", "crossroad", "crossroads", "crossing", "signal", "light",
+                              "lights", "stoplight"})
+_AFTER_PLACE_NUMBER = frozenset({":", ",", ".", ";", "-", "turn", "go", "straight", "left", "right", "take", "proceed"})
+_JUNCTION_NOUNS = frozenset({"intersection", "intersections", "junction", "junctions", "crossing", "crossings",
+                             "crossroad", "crossroads"})
 _COMPASS = frozenset({"w", "e", "s", "west", "east", "north", "south"})  # "onto W 4th St": a name
 
 
@@ -394,6 +404,22 @@ def _abbreviations(text: str) -> str:
     return _TIMES_RE.sub(lambda m: f" {COUNT_WORDS[int(m.group(1)) - 1]} times ", text)
 
 
+#: what "in the ..." names when it places a decision ("in the semaphore", "in the second crossing", "in the third")
+_IN_THE_PLACES = frozenset({"traffic", "light", "lights", "signal", "signals", "crossing", "crossroad", "crossroads",
+                            "intersection", "junction", "corner", "street"})
+
+
+def _in_the_place(out: list[str], k: int) -> bool:
+    """Whether ``out[k:]`` names a junction or traffic light, with or without an ordinal."""
+    if k < len(out) and out[k] == "next":
+        k += 1
+    elif k < len(out) and out[k] in _ORDINAL_SET:
+        k += 1
+        if k >= len(out) or out[k] in _PAUSES or out[k] in ("turn", "to", "go", "take", "enter"):
+            return True  # "in the third turn to the right"
+    return k < len(out) and out[k] in _IN_THE_PLACES
+
+
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
@@ -448,6 +474,39 @@ def split_words(text: str) -> list[str]:
             out[i] = "right"  # dictation: "turn write at the next junction" (not "so write it down")
         elif w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
+        elif w in _NUMBERED_PLACES and out[i + 1 : i + 2] and out[i + 1] in COUNT_WORDS and (
+                i + 2 == len(out) or out[i + 2] in _AFTER_PLACE_NUMBER):
+            ordinal = ORDINAL_WORDS[COUNT_WORDS.index(out[i + 1])]  # "at intersection 2: turn left": the second one
+            out[i : i + 2] = [ordinal, w] if i and out[i - 1] == "the" else ["the", ordinal, w]
+        elif w == "no" and out[i + 1 : i + 2] == ["."] and out[i + 2 : i + 3] and out[i + 2] in COUNT_WORDS and i and \
+                out[i - 1] in _NUMBERED_PLACES | {"left", "right"}:
+            out[i : i + 2] = ["number", ""]  # "traffic light no. 2", "take left no. 4"
+        elif w in ("signalized", "signalled", "signaled") and out[i + 1 : i + 2] and out[i + 1] in _JUNCTION_NOUNS:
+            out[i : i + 2] = ["traffic", "light"]  # "at the next signalised junction": at the next traffic light
+        elif w in ("unsignalized", "unsignalised") and out[i + 1 : i + 2] and out[i + 1] in _JUNCTION_NOUNS:
+            out[i] = ""
+        elif w == "in" and out[i + 1 : i + 2] == ["the"] and _in_the_place(out, i + 2):
+            out[i] = "at"  # "in the semaphore turn to the right", "in the second crossing": at
+        elif w in ("turn", "go", "enter") and out[i + 1 : i + 2] in (["on"], ["at"], ["to"], ["in"]) and (
+                out[i + 2 : i + 3] in (["left"], ["right"]) or out[i + 2 : i + 3] == ["the"]
+                and out[i + 3 : i + 4] in (["left"], ["right"])):
+            out[i + 1 : i + (3 if out[i + 2] == "the" else 2)] = [""] * (2 if out[i + 2] == "the" else 1)
+            if w == "enter":
+                out[i] = "turn"  # "turn on the left", "go on the right at the traffic light", "enter at the right"
+        elif w == "at" and out[i + 1 : i + 2] in (["left"], ["right"]) and i and (out[i - 1] in _ORDINAL_SET or out[i - 1]
+                                                                                in ("one", "street", "crossing")):
+            out[i] = ""  # "take the third at left": the third left
+        elif w == "no" and out[i + 1 : i + 2] in (["take"], ["turn"]) and (not i or out[i - 1] in _CLAUSE_OPEN | {
+                "crossroad", "crossing", "junction", "intersection", "light", "lights"}):
+            out[i] = "don't"  # "at crossroad no turn left", "no take the first to the left"
+        elif w == "time" and i and out[i - 1] in COUNT_WORDS[1:]:
+            out[i] = "times"  # "turn right two time"
+        elif w == "passed" and (not i or out[i - 1] in _CLAUSE_OPEN | {"once"}) and out[i + 1 : i + 2] in (
+                ["the"], *([c] for c in COUNT_WORDS)):
+            out[i] = "pass"  # "Passed the semaphore, turn on the left": once past it
+        elif w == "with" and out[i + 1 : i + 2] == ["no"] and out[i + 2 : i + 3] in (["left"], ["right"]) and \
+                out[i + 3 : i + 4] == ["turn"]:
+            out[i : i + 4] = ["without", "turning", out[i + 2], ""]  # "with no right turn"
         elif w == "please" and i and out[i - 1] == "," and out[i + 1 : i + 2] == [","] and out[i + 2 : i + 3] in (
                 ["at"], ["into"], ["onto"], ["when"]):
             out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
@@ -1141,12 +1200,12 @@ def _list_mark(m: re.Match) -> str:
     return m.group(0)
 
 
-#: a dash between words is a pause, as a comma ("the first right - wait, no, the first left")
 #: road numbers ("A4", "B14", "M25", "I-95", "US-101", "L560"), not a lone side letter with a count ("L2", "R3")
 _ROAD_NUMBER_HINT = re.compile(r"[A-Z]-?\d")
 _ROAD_NUMBER_RE = re.compile(r"(?<![\w-])(?:[A-KM-QS-Z]|[A-Z]{2,3})-?\d{1,4}[a-z]?(?![\w-])")
 #: a break between the steps of pasted turn-by-turn directions: "->", ">", "»", "→", or a new line that starts a step
 _STEP_BREAK_RE = re.compile(r"\s*(?:-+>|>+|\u00bb|\u2192)\s*|\s*\n\s*(?=[A-Z0-9(\u2022*-])")
+#: a dash between words is a pause, as a comma ("the first right - wait, no, the first left")
 _DASH_RE = re.compile(r"\s[-\u2013\u2014]+\s|\s?[\u2013\u2014]\s?")
 #: what "after next" may follow: "the left after next" is the second left
 _AFTER_NEXT_OF = frozenset({"left", "right", "one", "turn", "turning", "junction", "light", "lights", "signal"})
