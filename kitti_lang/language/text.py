@@ -48,7 +48,7 @@ _VARIANTS = {
     # other languages' words in English directions: "semaphore" (a traffic light), "go direct" (straight on)
     "semaphore": "traffic light", "semaphores": "traffic lights", "semafore": "traffic light",
     "semafores": "traffic lights", "semaforo": "traffic light", "direct": "straight",
-    "lt": "left", "traverse": "go through",
+    "lt": "left", "traverse": "go through", "thrice": "three times",
 }
 
 
@@ -605,7 +605,8 @@ def _landmark_sides(words: list[str]) -> list[str]:
             start = len(out)
             i += 1
             continue
-        if w in ("to", "on", "along", "at") and i + 2 < n and words[i + 1] in ("your", "the") and \
+        if (w in ("to", "on", "along", "at") or w == "by" and words[i + 1 : i + 2] == ["your"]) and i + 2 < n and \
+                words[i + 1] in ("your", "the") and \
                 words[i + 2] in ("left", "right"):
             before = out[start:]
             verbs = {x for k, x in enumerate(before) if not _position_filler(before, k)}
@@ -678,12 +679,61 @@ def _enumerated_turns(words: list[str]) -> list[str]:
     return out
 
 
+_CROSS_VERBS = frozenset({"crossing", "passing", "leaving", "clearing"})
+_CROSS_PLACES = {"signal": "signals", "signals": "signals", "light": "lights", "lights": "lights", "junction": "junctions",
+                 "junctions": "junctions", "intersection": "intersections", "intersections": "intersections",
+                 "crossing": "crossings", "crossings": "crossings", "crossroad": "crossroads", "crossroads": "crossroads",
+                 "stoplight": "stoplights", "stoplights": "stoplights"}
+
+
+def _after_crossing(words: list[str]) -> list[str]:
+    """"after crossing two signals take right", "after crossing the second signal take left", "after passing
+    one more junction turn left": the places are passed first, then the turn (the Nth one passed is N of them):
+    read as "go through two signals , then take right"."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    while i < n:
+        if words[i] == "after" and i + 1 < n and words[i + 1] in _CROSS_VERBS and (not out or out[-1] in _CLAUSE_OPEN):
+            j = i + 2
+            if j < n and words[j] == "the":
+                j += 1
+            count = "one"
+            if j < n and words[j] in _ORDINAL_SET:
+                count, j = COUNT_WORDS[ORDINAL_WORDS.index(words[j])], j + 1
+            elif j < n and words[j] in COUNT_WORDS:
+                count, j = words[j], j + 1
+                if j < n and words[j] == "more":
+                    j += 1
+            if j < n and words[j] == "traffic":
+                j += 1
+            if j < n and words[j] in _CROSS_PLACES:
+                noun = _CROSS_PLACES[words[j]] if count != "one" else words[j].rstrip("s") if words[j] != "crossroads" \
+                    else "crossroad"
+                out += ["go", "through", count, noun, ","]
+                j += 1
+                if j < n and words[j] == ",":
+                    j += 1
+                if j < n and words[j] != "then":
+                    out.append("then")
+                i = j
+                continue
+            if words[i + 2 : i + 3] == ["the"]:  # "after crossing the railway bridge take right": after the landmark
+                out.append("after")
+                i += 2
+                continue
+        out.append(words[i])
+        i += 1
+    return out
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
     if "signal" in out and ("mirrors" in out or "mirror" in out):
         out = _mirror_signal(out)
     if "blocks" in out or "block" in out:
         out = _blocks(out)
+    if "after" in out and _CROSS_VERBS.intersection(out):
+        out = _after_crossing(out)
     if "turn" in out and ("is" in out or "comes" in out or "will" in out):
         out = _enumerated_turns(out)
     if ("left" in out or "right" in out) and _POSITION_CUES.intersection(out):
