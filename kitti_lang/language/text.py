@@ -434,6 +434,8 @@ def split_words(text: str) -> list[str]:
     text = _DASH_RE.sub(" , ", text.replace("@", " at "))
     if "." in text or ")" in text:
         text = _numbered_list(text) if _LIST_ONE_RE.search(text) else _LIST_MARK_RE.sub(_list_mark, text)
+    if "{" in text or "=" in text or "_" in text or '"' in text:
+        text = text.replace("_", " ").replace('"', " ").replace("{", " ; ").replace("}", " ; ").replace("=", " : ")
     if "(" in text or ")" in text or "[" in text or "/" in text:
         text = _BRACKETS_RE.sub(" , ", text)  # "(sorry, i mean the second set)", "R @ T / 2nd L": pauses
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
@@ -726,6 +728,59 @@ def _after_crossing(words: list[str]) -> list[str]:
     return out
 
 
+#: keys of written-out plans ("Action: turn right. Location: second traffic signal.", {"turn": "left", "at": ...})
+_ACTION_KEYS = frozenset({"action", "manoeuvre", "maneuver", "direction", "dir", "do", "cmd", "move", "turn"})
+_LOCATION_KEYS = frozenset({"location", "where", "position", "at", "node", "place", "loc"})
+_FIELD_ENDS = frozenset({".", ";", ",", ":"})
+
+
+def _key_values(words: list[str]) -> list[str]:
+    """A plan written as fields: "action: turn right. location: second traffic signal." / "location: first
+    crossroads. action: go straight." / "turn: right, at: next traffic light": each action is said at its
+    location ("turn right at the second traffic signal"); other keys ("note:", "remarks:") are dropped."""
+    fields: list[tuple[str, list[str]]] = []  # (kind, value words) in order; kind: action, location, other, text
+    i, n = 0, len(words)
+    cur: tuple[str, list[str]] | None = None
+    while i < n:
+        w = words[i]
+        if i + 1 < n and words[i + 1] == ":" and w.isalpha() and (i == 0 or words[i - 1] in _FIELD_ENDS | {"leg", "step"}
+                                                                  or words[i - 1] in COUNT_WORDS):
+            kind = "action" if w in _ACTION_KEYS else "location" if w in _LOCATION_KEYS else "other"
+            cur = (kind, [])
+            fields.append(cur)
+            i += 2
+            continue
+        if w in (".", ";") and cur is not None:
+            cur = None
+            i += 1
+            continue
+        if cur is None:
+            cur = ("text", [])
+            fields.append(cur)
+        cur[1].append(w)
+        i += 1
+    if not any(k == "action" for k, _ in fields) or not any(k == "location" for k, _ in fields):
+        return words
+    out: list[str] = []
+    used = [False] * len(fields)
+    loc_first = next(k for k, _ in fields if k in ("action", "location")) == "location"
+    for a, (kind, val) in enumerate(fields):
+        if kind != "action" or used[a]:
+            continue
+        act = [w for w in val if w != ","]
+        loc = None
+        for b in ((a - 1, a + 1) if loc_first else (a + 1, a - 1)):  # its location: as the plan pairs them
+            if 0 <= b < len(fields) and fields[b][0] == "location" and not used[b]:
+                loc, used[b] = [w for w in fields[b][1] if w != ","], True
+                break
+        used[a] = True
+        if loc:
+            out += act + ["at"] + ([] if loc[0] in ("the", "a") else ["the"]) + loc + ["."]
+        else:
+            out += act + ["."]
+    return out  # a location with no action, and words outside the fields, say no decision of their own
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
     if "signal" in out and ("mirrors" in out or "mirror" in out):
@@ -734,6 +789,8 @@ def _phrasings(out: list[str]) -> list[str]:
         out = _blocks(out)
     if "after" in out and _CROSS_VERBS.intersection(out):
         out = _after_crossing(out)
+    if ":" in out and _ACTION_KEYS.intersection(out):
+        out = _key_values(out)
     if "turn" in out and ("is" in out or "comes" in out or "will" in out):
         out = _enumerated_turns(out)
     if ("left" in out or "right" in out) and _POSITION_CUES.intersection(out):
