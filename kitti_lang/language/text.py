@@ -420,9 +420,48 @@ def _in_the_place(out: list[str], k: int) -> bool:
     return k < len(out) and out[k] in _IN_THE_PLACES
 
 
+_CSV_ACTION = frozenset({"action", "turn", "dir", "direction", "manoeuvre", "maneuver", "do", "cmd", "move"})
+_CSV_PLACE = frozenset({"location", "where", "at", "place", "node", "loc"})
+_CSV_ORDINAL = frozenset({"ordinal", "nth", "n", "count", "number"})
+_CSV_TYPE = frozenset({"type", "kind"})
+_CSV_KEYS = _CSV_ACTION | _CSV_PLACE | _CSV_ORDINAL | _CSV_TYPE | {"step", "seq", "leg", "no", "id", "#"}
+_CSV_SPLIT = re.compile(r"\s*[,;\t]\s*")
+
+
+def _csv_plan(text: str) -> str | None:
+    """A plan pasted as a table ("step,action,location" then "1,left,3rd junction", ...): each row said as a
+    direction ("left at the 3rd junction."); None when the text is no such table."""
+    lines = [ln.strip() for ln in text.strip().splitlines() if ln.strip()]
+    if len(lines) < 2:
+        return None
+    head = [h.lower() for h in _CSV_SPLIT.split(lines[0])]
+    if len(head) < 2 or not set(head) <= _CSV_KEYS or not set(head) & _CSV_ACTION:
+        return None
+    table = [_CSV_SPLIT.split(ln) for ln in lines[1:]]
+    if any(len(cells) != len(head) for cells in table):
+        return None
+    for c, h in enumerate(head):  # a column that counts the rows (1, 2, 3, ...) numbers the steps, whatever its name
+        if h in _CSV_ORDINAL and [cells[c] for cells in table] == [str(k + 1) for k in range(len(table))]:
+            head[c] = "step"
+    rows = []
+    for cells in table:
+        row = dict(zip(head, cells))
+        act = next(row[h] for h in head if h in _CSV_ACTION)
+        place = next((row[h] for h in head if h in _CSV_PLACE), "")
+        nth = next((row[h] for h in head if h in _CSV_ORDINAL), "")
+        kind = next((row[h] for h in head if h in _CSV_TYPE), "")
+        if nth.isdigit():
+            nth = ORDINAL_WORDS[int(nth) - 1] if 0 < int(nth) <= len(ORDINAL_WORDS) else nth
+        where = " ".join(x for x in (nth, kind) if x) or place
+        rows.append(f"{act} at the {where}" if where else act)
+    return " . ".join(rows) + " ."
+
+
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
+    if "\n" in text and ("," in text or ";" in text or "\t" in text):
+        text = _csv_plan(text) or text  # "step,action,location" then its rows
     if _ABBREV_HINT.search(text):
         text = _abbreviations(text)
     if "l" in text or "r" in text or "L" in text or "R" in text:
