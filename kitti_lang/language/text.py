@@ -820,8 +820,74 @@ def _key_values(words: list[str]) -> list[str]:
     return out  # a location with no action, and words outside the fields, say no decision of their own
 
 
+_THIS_PLACES = frozenset({"one", "junction", "corner", "crossroads", "crossroad", "intersection", "crossing", "turning"})
+_LIGHT_WORDS = frozenset({"lights", "light", "signal", "signals", "stoplight", "set"})
+_ONCE_SUBJECT = frozenset({"you're", "we're", "you've", "we've", "you", "we"})
+_HERE_TURN_BEFORE = frozenset({"turn", "go", "hang", "take", "make", "bear", "a", "the", "then", "and"})
+
+
+def _deixis(words: list[str]) -> list[str]:
+    """Directions given as the car goes, pointing: "not this one, the next one, left here", "straight over this
+    junction", "go through these lights", "not these, the next ones", "left once you're past them". The junction
+    pointed at is the next one: "this one" / "this junction" / "here" (as a place) = the next junction, "this
+    left" = the next left, "these lights" / "these ones" / "these" after lights = the next lights; "left here" =
+    left; "once you're past / through" = after."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    lights_last = False
+    while i < n:
+        w = words[i]
+        nxt = words[i + 1] if i + 1 < n else ""
+        if w in _LIGHT_WORDS:
+            lights_last = True
+        elif w in _THIS_PLACES - {"one"} or w in ("left", "right") and out[-1:] in (["the"], ["next"]):
+            lights_last = False
+        after_connective = bool(out) and (out[-1] in ("after", "from", "before", "like", "do", "of")  # "after this, left"
+                                          or len(out[-1]) > 3 and _damerau_at_most(out[-1], "after", 1))  # "aftr this"
+        if w == "this" and nxt in _THIS_PLACES and not after_connective:
+            side_last = any(x in ("left", "right", "lefts", "rights") for x in out[-4:])
+            out += (["the", "next", "lights"] if lights_last else ["the", "next", "one"] if side_last
+                    else ["the", "next", "junction"]) if nxt == "one" else ["the", "next", nxt]
+            i += 2
+            continue
+        if w == "this" and nxt in ("left", "right", "light", "signal", "set") and not after_connective:
+            out += ["the", "next"] + (["lights"] if nxt in ("light", "signal") else [nxt])
+            i += 2
+            if nxt == "set" and words[i : i + 2] == ["of", "lights"]:
+                out += ["of", "lights"]
+                i += 2
+            continue
+        if w == "these" and (nxt in ("lights", "signals", "ones", "traffic") or lights_last):
+            out += ["the", "next", "lights"]
+            i += 2 if nxt in ("lights", "signals", "ones") else 3 if nxt == "traffic" else 1
+            continue
+        if w == "here" and out and out[-1] in ("left", "right") and (
+                len(out) > 1 and out[-2] in _HERE_TURN_BEFORE or nxt not in (",", "is", "please", "")):
+            i += 1  # "left here", "turn right here": the next one (not "right here, driver", "right here is fine")
+            continue
+        if w == "here" and out and out[-1] in ("not", "turn", "over", "across", "through", "straight", "on", "nope"):
+            out += (["the", "next", "junction"] if out[-1] in ("over", "across", "through")
+                    else ["at", "the", "next", "junction"])
+            i += 1
+            continue
+        if w == "once" and (nxt in ("past", "through") or nxt in _ONCE_SUBJECT and words[i + 2 : i + 3] in (
+                ["past"], ["through"], ["are"])):
+            j = i + 1
+            while j < n and words[j] in _ONCE_SUBJECT | {"are"}:
+                j += 1
+            if j < n and words[j] in ("past", "through"):
+                out.append("after")  # "left once you're past them": after them
+                i = j + 1
+                continue
+        out.append(w)
+        i += 1
+    return out
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
+    if "this" in out or "these" in out or "here" in out or "once" in out:
+        out = _deixis(out)
     if "signal" in out and ("mirrors" in out or "mirror" in out):
         out = _mirror_signal(out)
     if "blocks" in out or "block" in out:
