@@ -93,6 +93,10 @@ def _side_letter(m: re.Match) -> str:
 #: after these, an ordinal before a street noun names the street ("turn left onto 5th street"), not a junction
 _NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to", "toward", "towards"})
 _STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
+#: "at the second semaphore on the left": the place a turn is said at, with its side after it
+_PLACE_WORDS_ON = frozenset({"light", "lights", "signal", "signals", "crossing", "crossroad", "crossroads", "junction",
+                             "intersection", "corner", "stoplight"})
+_VERB_WORDS_ON = frozenset({"turn", "take", "go", "is", "are", "be", "see", "stop", "park", "it's", "destination"})
 #: places a number after the noun names ("intersection 2", "signal 3", "junction 1 -> straight")
 _NUMBERED_PLACES = frozenset({"intersection", "junction", "crossroad", "crossroads", "crossing", "signal", "light",
                               "lights", "stoplight"})
@@ -457,6 +461,26 @@ def _csv_plan(text: str) -> str | None:
     return " . ".join(rows) + " ."
 
 
+def _turn_list_before(out: list[str], k: int) -> bool:
+    """Whether the piece before ``out[k]`` (a comma, "then", "again", "after") is a turn of a list of turns ("turn on
+    the left, on the right", "turn right twice, then on the left": yes; "we're the big white house at the end, on
+    the left", "the car park is then on the right": no)."""
+    j = k + 1
+    while j > 0 and out[j - 1] in _LIST_JOINERS:
+        j -= 1
+    e = j
+    while j > 0 and out[j - 1] not in _CLAUSE_BREAKS:
+        j -= 1
+    piece = out[j:e]
+    return bool({"left", "right", "turn", "twice"} & set(piece)) and not _NOT_A_TURN_LIST.intersection(piece) and not (
+        out[k] == "then" and k and out[k - 1] in ("is", "are", "be", "it's"))
+
+
+_LIST_JOINERS = frozenset({",", "then", "after", "again", "and"})
+_NOT_A_TURN_LIST = frozenset({"is", "are", "be", "see", "stop", "park", "it's", "destination", "we're", "number",
+                              "arrive", "house"})
+
+
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
@@ -548,6 +572,13 @@ def split_words(text: str) -> list[str]:
         elif w == "with" and out[i + 1 : i + 2] == ["no"] and out[i + 2 : i + 3] in (["left"], ["right"]) and \
                 out[i + 3 : i + 4] == ["turn"]:
             out[i : i + 4] = ["without", "turning", out[i + 2], ""]  # "with no right turn"
+        elif w == "on" and out[i + 1 : i + 2] == ["the"] and out[i + 2 : i + 3] in (["left"], ["right"]) and i and (
+                out[i - 1] in (",", "then", "again", "after") and _turn_list_before(out, i - 1)
+                or out[i - 1] in _PLACE_WORDS_ON and "at" in out[max(0, i - 5) : i]
+                and not _VERB_WORDS_ON.intersection(out[max(0, i - 6) : i])) and (
+                i + 3 == len(out) or out[i + 3] in _PAUSES | {"then", "and", "twice", "again"}):
+            # "turn on the left, on the right, then on the left"; "at the next semaphore on the left": turns
+            out[i : i + 2] = ["turn", ""] if out[i - 1] in _PLACE_WORDS_ON else ["", ""]
         elif w == "please" and i and out[i - 1] == "," and out[i + 1 : i + 2] == [","] and out[i + 2 : i + 3] in (
                 ["at"], ["into"], ["onto"], ["when"]):
             out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
@@ -646,6 +677,12 @@ def _landmark_sides(words: list[str]) -> list[str]:
             start = len(out)
             i += 1
             continue
+        if w in ("at", "in") and words[i + 1 : i + 2] in (["left"], ["right"]) and i + 2 >= n or \
+                w in ("at", "in") and words[i + 1 : i + 2] in (["left"], ["right"]) and words[i + 2] in _CLAUSE_BREAKS:
+            before = out[start:]  # "you will see the stadium at right", "hotel is in left"
+            if _POSITION_CUES.intersection(before) and not _POSITION_BLOCKS.intersection(before):
+                i += 2
+                continue
         if (w in ("to", "on", "along", "at") or w == "by" and words[i + 1 : i + 2] == ["your"]) and i + 2 < n and \
                 words[i + 1] in ("your", "the") and \
                 words[i + 2] in ("left", "right"):
@@ -1551,7 +1588,8 @@ def _durations(words: list[str]) -> list[str]:
         if out[i - 1] in COUNT_WORDS or out[i - 1] == NUM:
             out[i - 1] = NUM  # "in two km turn right", "two minutes": a distance or a time, not a count of turns
         if i + 1 < len(out) and out[i + 1] == "left" and (w in _TIME_UNITS or i + 2 == len(out)
-                                                         or out[i + 2] in _AFTER_REMAINING):
+                                                         or out[i + 2] in _AFTER_REMAINING) and not (
+                i > 1 and out[i - 2] in ("after", "in")):  # "after 100 meters left": the turn, not distance remaining
             out[i + 1] = "remaining"
     return out
 
