@@ -249,7 +249,7 @@ def test_fallback_is_the_validated_setting(nle):
     assert meta["metrics"]["fallback_below"] == RULES_FALLBACK_BELOW  # the page measured the shipped setting
     sweep = meta["metrics"]["fallback_sweep"]
     assert {n for r in sweep for n in r["correct"]} == {"val", "val_long_plans"} | set(HANDWRITTEN_VALIDATION)
-    assert set(HANDWRITTEN_VALIDATION) == {"handwritten_val"} | {f"handwritten_v{k}" for k in range(4, 25)}
+    assert set(HANDWRITTEN_VALIDATION) == {"handwritten_val"} | {f"handwritten_v{k}" for k in range(4, 29)}
     assert choose_fallback(sweep) == meta["metrics"]["fallback_chosen"] == RULES_FALLBACK_BELOW
     splits = meta["metrics"]["splits"]
     for name in ("val", "val_long_plans"):  # chosen because it helps on validation

@@ -60,7 +60,9 @@ HANDWRITTEN_VALIDATION: dict[str, str] = {
     "HANDWRITTEN_V14", "handwritten_v15": "HANDWRITTEN_V15", "handwritten_v16": "HANDWRITTEN_V16",
     "handwritten_v17": "HANDWRITTEN_V17", "handwritten_v18": "HANDWRITTEN_V18", "handwritten_v19":
     "HANDWRITTEN_V19", "handwritten_v20": "HANDWRITTEN_V20", "handwritten_v21": "HANDWRITTEN_V21",
-    "handwritten_v22": "HANDWRITTEN_V22", "handwritten_v23": "HANDWRITTEN_V23", "handwritten_v24": "HANDWRITTEN_V24"}
+    "handwritten_v22": "HANDWRITTEN_V22", "handwritten_v23": "HANDWRITTEN_V23", "handwritten_v24":
+    "HANDWRITTEN_V24", "handwritten_v25": "HANDWRITTEN_V25", "handwritten_v26": "HANDWRITTEN_V26",
+    "handwritten_v27": "HANDWRITTEN_V27", "handwritten_v28": "HANDWRITTEN_V28"}
 #: the splits the fallback threshold is chosen on (validation only): name -> the evaluation sets it pools (each
 #: hand-written validation set with its no-behaviour list)
 FALLBACK_SPLITS = {"val": ("val",), "val_long_plans": ("val_long_plans",)} | {
