@@ -70,6 +70,7 @@ sure take tell than thank thanks that the their them then there these they thing
 though three through till time to today too top toward towards town traffic tunnel turn two under until
 up us use very wait walk want was water way we well went were west what when where which while white
 who why will with within without would yard yards yes yet you your
+might mind easiest easier easy suggest tend usually yesterday
 """.split())
 
 
@@ -93,6 +94,21 @@ def _side_letter(m: re.Match) -> str:
 #: after these, an ordinal before a street noun names the street ("turn left onto 5th street"), not a junction
 _NAME_BEFORE = frozenset({"onto", "into", "on", "down", "along", "up", "to", "toward", "towards"})
 _STREET_NOUNS = frozenset({"street", "avenue", "ave", "st", "boulevard", "blvd"})
+_OBJECT_START = frozenset({"the", "a", "an", "two", "three", "four", "five", "one", "first", "next", "your", "both",
+                           "left", "right", "lefts", "rights", "it", "them", "that", "this", "these", "through", "past",
+                           "straight", "at", "over", "across", "into", "onto", "off", "down", "up"})
+#: past tenses and gerunds of the verbs of a route, where what follows makes them the verb ("we took the second
+#: left", "skipping the first two rights"; not "the first turning", "at the crossing")
+_VERB_FORMS: dict[str, tuple[str, frozenset]] = {
+    w: (base, _OBJECT_START) for base, forms in {
+        "skip": ("skipped", "skipping"), "take": ("took", "taking"), "ignore": ("ignored", "ignoring"),
+        "miss": ("missed", "missing"), "pass": ("passing",), "turn": ("turned", "turning"), "go": ("went",),
+        "cross": ("crossed",), "make": ("made", "making"), "hang": ("hung", "hanging"), "avoid": ("avoided", "avoiding"),
+        "leave": ("leaving",), "drive": ("drove",), "bear": ("bore", "bearing"),
+    }.items() for w in forms}
+_NOUN_BEFORE_GERUND = frozenset({"the", "a", "first", "second", "third", "fourth", "fifth", "next", "this", "that",
+                                 "every", "each", "any", "last", "left", "right", "hand", "pedestrian", "zebra",
+                                 "without", "not", "no", "of", "than", "stop", "keep"})
 #: "at the second semaphore on the left": the place a turn is said at, with its side after it
 _PLACE_WORDS_ON = frozenset({"light", "lights", "signal", "signals", "crossing", "crossroad", "crossroads", "junction",
                              "intersection", "corner", "stoplight"})
@@ -579,6 +595,18 @@ def split_words(text: str) -> list[str]:
                 i + 3 == len(out) or out[i + 3] in _PAUSES | {"then", "and", "twice", "again"}):
             # "turn on the left, on the right, then on the left"; "at the next semaphore on the left": turns
             out[i : i + 2] = ["turn", ""] if out[i - 1] in _PLACE_WORDS_ON else ["", ""]
+        elif w in ("might", "mights") and i and out[i - 1] in ("stop", "traffic"):
+            out[i] = "light" if w == "might" else "lights"  # "at the fourth stop might": a typo (might is a word)
+        elif w == "passed" and i and out[i - 1] in ("we", "i", "they", ",", "and", "then") and out[i + 1 : i + 2] and \
+                out[i + 1] in _OBJECT_START:
+            out[i] = "pass"  # "we passed two turnings on the right and took the third"
+        elif w in ("crossing", "crossings") and i and out[i - 1] in ("zebra", "pedestrian", "pelican", "puffin", "level",
+                                                                     "railway", "rail", "school"):
+            out[i] = "crosswalk"  # "after the zebra crossing, take the next left": a landmark, no junction
+        elif w in _VERB_FORMS and out[i + 1 : i + 2] and out[i + 1] in _VERB_FORMS[w][1] and not (
+                w in ("turning", "crossing") and i and (out[i - 1] in _NOUN_BEFORE_GERUND
+                                                        or len(out[i - 1]) > 4 and _damerau_at_most(out[i - 1], "without", 2))):
+            out[i] = _VERB_FORMS[w][0]  # "we skipped the first left and took the second", "would you mind skipping ..."
         elif w == "please" and i and out[i - 1] == "," and out[i + 1 : i + 2] == [","] and out[i + 2 : i + 3] in (
                 ["at"], ["into"], ["onto"], ["when"]):
             out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
