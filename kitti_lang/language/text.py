@@ -49,6 +49,9 @@ _VARIANTS = {
     "semaphore": "traffic light", "semaphores": "traffic lights", "semafore": "traffic light",
     "semafores": "traffic lights", "semaforo": "traffic light", "direct": "straight",
     "lt": "left", "traverse": "go through", "thrice": "three times",
+    # Scots, Caribbean and other spoken forms: "on yer right", "dinnae take the first left", "tek di third left"
+    "yer": "your", "yuh": "your", "ye": "you", "dinnae": "don't", "dinna": "don't", "doh": "don't", "efter": "after",
+    "doon": "down", "tae": "to", "di": "the", "tek": "take", "mek": "make", "pon": "on", "lef": "left",
 }
 
 
@@ -500,6 +503,8 @@ _NOT_A_TURN_LIST = frozenset({"is", "are", "be", "see", "stop", "park", "it's", 
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
+    if "-" in text:
+        text = _SPOKEN_DIGITS_RE.sub(" 0 ", text)  # "unit four-one", "number one-seven": a number, no count
     if "\n" in text and ("," in text or ";" in text or "\t" in text):
         text = _csv_plan(text) or text  # "step,action,location" then its rows
     if _ABBREV_HINT.search(text):
@@ -612,6 +617,12 @@ def split_words(text: str) -> list[str]:
             out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
         elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
             out[i] = "past"  # "go passed the first left"
+        if w in ("unit", "car", "van", "truck", "cab", "taxi", "bus", "mobile") and out[i + 1 : i + 2] and \
+                out[i + 1] in COUNT_WORDS:
+            out[i + 1] = NUM  # "unit four, take the third right": a call sign
+        elif w in ("left", "right") and out[i + 1 : i + 2] and out[i + 1] in _ORDINAL_SET and i and (
+                out[i - 1] in _ORDINAL_SET):
+            out[i : i + 1] = [w, ","]  # "4th left 2nd right 3rd left": a list
     if "" in out:
         out = [w for w in out if w]
     return _phrasings(out)
@@ -664,7 +675,7 @@ def _blocks(words: list[str]) -> list[str]:
 _POSITION_CUES = frozenset({"with", "see", "pass", "passing", "past", "by", "orient", "facing", "face", "begin", "start",
                             "starts", "begins", "starting",
                             "notice", "spot", "running", "lined", "behind", "opposite", "is", "are", "be", "sits",
-                            "stands"})
+                            "stands", "drop", "dropoff", "pickup"})
 #: words before a side that make it part of a decision ("take the road on your left", "the second one on the right")
 _POSITION_BLOCKS = frozenset({"turn", "turns", "turning", "turnings", "take", "hang", "bear", "veer", "swing", "junction",
                               "junctions", "intersection", "intersections", "crossroads", "crossroad", "crossing",
@@ -949,6 +960,39 @@ def _deixis(words: list[str]) -> list[str]:
     return out
 
 
+_PASS_WORDS = frozenset({"through", "past", "over", "across"})
+
+
+def _after_same_lights(words: list[str]) -> list[str]:
+    """"go straight through the lights and right after the lights", "go through the stoplight. turn left at the next
+    intersection after the stoplight": the lights named after "after" are the ones just passed (said again), not
+    another set: "after them"."""
+    out = list(words)
+    for i in range(2, len(out) - 1):
+        if out[i] != "after" or out[i + 1] != "the":
+            continue
+        j = i + 2
+        noun = out[j] if j < len(out) else ""
+        if noun == "traffic" and j + 1 < len(out):
+            j, noun = j + 1, out[j + 1]
+        if noun not in _SIGNAL_WORDS:
+            continue
+        back = out[max(0, i - 12) : i]
+        k = max((m for m, x in enumerate(back) if x in _PASS_WORDS), default=None)
+        if k is None:
+            continue
+        named_after = noun in back[k + 1 : k + 5] or noun in ("light", "lights") and "lights" in back[k + 1 : k + 5]
+        named_before = back[k + 1 : k + 2] in ([","], ["and"], ["then"]) and noun in back[max(0, k - 6) : k]
+        if not (named_after or named_before):  # "through the lights and ...", "up to the lights, go straight through,"
+            continue
+        if sum(x in ("left", "right") for x in back[k:]) > 1:
+            continue  # a turn between: "... through the lights, left, then right after the lights"
+        out[i + 1 : j + 1] = ["them"] + [""] * (j - i - 1)
+        if out[i - 1] in ("left", "right") and out[i - 2] in ("and", ",", "then"):
+            out[i - 1] = "turn " + out[i - 1]  # "and right after them": the turn (not "just after them")
+    return [x for w in out if w for x in w.split()]
+
+
 def _phrasings(out: list[str]) -> list[str]:
     """The readings of phrasings, in order, each where its words occur (the second half of :func:`split_words`)."""
     if "this" in out or "these" in out or "here" in out or "once" in out:
@@ -959,6 +1003,8 @@ def _phrasings(out: list[str]) -> list[str]:
         out = _blocks(out)
     if "after" in out and _CROSS_VERBS.intersection(out):
         out = _after_crossing(out)
+    if "after" in out and _PASS_WORDS.intersection(out) and _SIGNAL_WORDS.intersection(out):
+        out = _after_same_lights(out)
     if ":" in out and _ACTION_KEYS.intersection(out):
         out = _key_values(out)
     if "turn" in out and ("is" in out or "comes" in out or "will" in out):
@@ -1477,6 +1523,8 @@ def _list_mark(m: re.Match) -> str:
     return m.group(0)
 
 
+_DIGIT_WORDS = "zero|oh|one|two|three|four|five|six|seven|eight|nine"
+_SPOKEN_DIGITS_RE = re.compile(rf"\b(?:{_DIGIT_WORDS})(?:-(?:{_DIGIT_WORDS}))+\b", re.I)
 #: road numbers ("A4", "B14", "M25", "I-95", "US-101", "L560"), not a lone side letter with a count ("L2", "R3")
 _ROAD_NUMBER_HINT = re.compile(r"[A-Z]-?\d")
 _ROAD_NUMBER_RE = re.compile(r"(?<![\w-])(?:[A-KM-QS-Z]|[A-Z]{2,3})-?\d{1,4}[a-z]?(?![\w-])")
