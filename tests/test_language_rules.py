@@ -390,3 +390,56 @@ def test_v8_readings():
 ])
 def test_session10_readings(text, gold):
     assert " ".join(parse(text).tokens) == gold
+
+
+@pytest.mark.parametrize("text,gold", [
+    # American blocks and slang; map-app steps; road names and numbers
+    ("Go two blocks and take a left.", "NL L"),
+    ("Hang a right, then go 2 blocks and hang another right.", "R NR R"),
+    ("hang a louie at the stoplite", "TL"),
+    ("Turn left > 2nd right > left at lights", "L NR R TL"),
+    ("Head north on Elm St toward 2nd St\nTurn right onto 3rd St\nTurn left at the 3rd cross street onto Oak Ave", "R NL NL L"),
+    ("In 1 km turn right onto A4. At the 2nd lights turn right.", "R TNR TR"),
+    # a landmark beside the car, bends, arrivals: positions, no decision
+    ("Begin with the lake to your left. Don't take the first right; take the second one.", "NR R"),
+    ("Make your way down the street, you'll see a dry cleaner and a nail salon on the left. Turn right at the second "
+     "traffic light.", "TNR TR"),
+    ("Follow the road round to the left and take the next right.", "R"),
+    ("The road will bend to the right and then to the left. After the bends, take the first left.", "L"),
+    ("Take your second left and it'll be the third house on the right.", "NL L"),
+    ("take the second left, it's right after the gas station", "NL L"),
+    # driving lessons, read-backs, numbered turns, crossings of landmarks
+    ("Mirrors, signal, and take the next right when it's safe to do so.", "R"),
+    ("So it's left, right, left and then right?", "L R L R"),
+    ("Your first turn is a right at the lights. Your second turn is a right at the next lights.", "TR TR"),
+    ("proceed forward and cross the bridge. After the bridge, take the first right.", "R"),
+    # skips counted on; skip lists
+    ("Skip the first left. Skip the next left too. Turn at the third left.", "NL NL L"),
+    ("Go to the traffic light and continue straight. Continue straight at the next traffic light. Turn right at the "
+     "third traffic light.", "TNR TNR TR"),
+    ("Don't take the first left, and don't take the second either – take the third.", "NL NL L"),
+    ("Don't turn right at the first set of lights, or the second, but at the third.", "TNR TNR TR"),
+    ("Right at the crossroads, sorry, I always mix them up, left at the crossroads.", "L"),
+    # other Englishes and other languages' habits
+    ("after crossing two signals take right, then take the third left", "TNR TNR R NL NL L"),
+    ("In the second semaphore turn to the left", "TNL TL"),
+    ("go direct in two semaphores and in the third semaphore turn to the left", "TNL TNL TL"),
+    ("at crossroad no turn left, go straight, at next crossroad turn left", "NL L"),
+    ("Turn on the right twice, then on the left", "R R L"),
+    ("Och, dinnae take the first left, it's the next one ye want.", "NL L"),
+    # plans written as fields or tables
+    ("At intersection 1: proceed straight. At intersection 2: turn left.", "NL L"),
+    ("Location: first crossroads. Action: go straight. Location: second crossroads. Action: turn left.", "NL L"),
+    ('[{"turn": "left", "at": "2nd intersection"}, {"turn": "right", "at": "next traffic light"}]', "NL L TR"),
+    ("step,action,location\n1,left,3rd junction\n2,right,2nd signal", "NL NL L TNR TR"),
+    # as the car goes; told afterwards; said politely
+    ("straight over this junction and then right", "NR R"),
+    ("go through these lights and take the next left", "TNL L"),
+    ("we passed two turnings on the right and took the third", "NR NR R"),
+    ("would you mind skipping the first two lefts and taking the third", "NL NL L"),
+    ("you might want to skip the first left and take the next one", "NL L"),
+    ("then straight through the lights and right after the lights", "TNR R"),
+    ("Unit four-one, take the third right, over.", "NR NR R"),
+])
+def test_session11_readings(text, gold):
+    assert " ".join(parse(text).tokens) == gold
