@@ -503,6 +503,35 @@ _NOT_A_TURN_LIST = frozenset({"is", "are", "be", "see", "stop", "park", "it's", 
 def split_words(text: str) -> list[str]:
     """Lower-cased words and punctuation marks, numerals canonicalised; a capital L or R standing alone is the side
     ("left" / "right") and "@" is "at"."""
+    text = _raw_text(text)
+    out: list[str] = []
+    rewrite = _REWRITE.get
+    for w in _WORD_RE.findall(text):
+        r = rewrite(w)
+        if r is not None:
+            out.extend(r)
+        elif w[0].isdigit():  # another number ("11", "25th", "1.2")
+            out.append(NUM)
+        else:
+            out.append(w)
+    for i in range(1, len(out) - 1):
+        if out[i] in _ORDINAL_SET and ((out[i - 1] in _NAME_BEFORE or out[i - 1] in _COMPASS) and out[i + 1] in _STREET_NOUNS and not any(
+                w in ("left", "right") and out[k - 2] in ("to", "on") for k, w in enumerate(out[i + 2 : i + 6], i + 2))
+                or out[i - 1] == "of" and out[i - 2 : i - 1] == ["corner"]):
+            # "onto 5th street", "the corner of fifth and main": a name (not "into second street to your right": the
+            # second one)
+            out[i] = NUM
+    if _FILLERS.intersection(out):
+        out = _without_fillers(out)
+    out = _calques(_word_readings(out))
+    if "" in out:
+        out = [w for w in out if w]
+    return _phrasings(out)
+
+
+def _raw_text(text: str) -> str:
+    """The text before it is split into words: tables, abbreviations, side letters, road numbers, step breaks,
+    dashes, list marks, brackets and fields made pauses, lower case."""
     if "-" in text:
         text = _SPOKEN_DIGITS_RE.sub(" 0 ", text)  # "unit four-one", "number one-seven": a number, no count
     if "\n" in text and ("," in text or ";" in text or "\t" in text):
@@ -527,25 +556,12 @@ def split_words(text: str) -> list[str]:
         text = _FRACTION_RE.sub(" 0.5 ", text)  # "after 1/2 mile": a distance, not the numbers one and two
     if "8" in text:
         text = _ALNUM_RE.sub(lambda m: _ALNUM_VARIANTS[m.group(0)], text)  # "str8": texting
-    out: list[str] = []
-    rewrite = _REWRITE.get
-    for w in _WORD_RE.findall(text):
-        r = rewrite(w)
-        if r is not None:
-            out.extend(r)
-        elif w[0].isdigit():  # another number ("11", "25th", "1.2")
-            out.append(NUM)
-        else:
-            out.append(w)
-    for i in range(1, len(out) - 1):
-        if out[i] in _ORDINAL_SET and ((out[i - 1] in _NAME_BEFORE or out[i - 1] in _COMPASS) and out[i + 1] in _STREET_NOUNS and not any(
-                w in ("left", "right") and out[k - 2] in ("to", "on") for k, w in enumerate(out[i + 2 : i + 6], i + 2))
-                or out[i - 1] == "of" and out[i - 2 : i - 1] == ["corner"]):
-            # "onto 5th street", "the corner of fifth and main": a name (not "into second street to your right": the
-            # second one)
-            out[i] = NUM
-    if _FILLERS.intersection(out):
-        out = _without_fillers(out)
+    return text
+
+
+def _word_readings(out: list[str]) -> list[str]:
+    """Word by word: arrivals said as "it is the ...", "over the lights", dictation's homophones, "please"."""
+    out = list(out)
     for i, w in enumerate(out):
         if w == "it" and out[i + 1 : i + 3] == ["is", "the"] and (not i or out[i - 1] in _CLAUSE_OPEN):
             out[i : i + 2] = ["it's", ""]  # "it is the third house on the left": as "it's the ..."
@@ -560,7 +576,20 @@ def split_words(text: str) -> list[str]:
             out[i] = "right"  # dictation: "turn write at the next junction" (not "so write it down")
         elif w == "than" and (not i or out[i - 1] not in _THAN_AFTER):
             out[i] = "then"  # dictation: "turn left than right" (not "more than two")
-        elif w in _NUMBERED_PLACES and out[i + 1 : i + 2] and out[i + 1] in COUNT_WORDS and (
+        elif w == "please" and i and out[i - 1] == "," and out[i + 1 : i + 2] == [","] and out[i + 2 : i + 3] in (
+                ["at"], ["into"], ["onto"], ["when"]):
+            out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
+        elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
+            out[i] = "past"  # "go passed the first left"
+    return out
+
+
+def _calques(out: list[str]) -> list[str]:
+    """Word by word: numbered and signalised places, other languages' habits ("in the semaphore", "turn on the
+    left"), past tenses and gerunds of the route's verbs, typos that are words, call signs."""
+    out = list(out)
+    for i, w in enumerate(out):
+        if w in _NUMBERED_PLACES and out[i + 1 : i + 2] and out[i + 1] in COUNT_WORDS and (
                 i + 2 == len(out) or out[i + 2] in _AFTER_PLACE_NUMBER):
             ordinal = ORDINAL_WORDS[COUNT_WORDS.index(out[i + 1])]  # "at intersection 2: turn left": the second one
             out[i : i + 2] = [ordinal, w] if i and out[i - 1] == "the" else ["the", ordinal, w]
@@ -612,20 +641,13 @@ def split_words(text: str) -> list[str]:
                 w in ("turning", "crossing") and i and (out[i - 1] in _NOUN_BEFORE_GERUND
                                                         or len(out[i - 1]) > 4 and _damerau_at_most(out[i - 1], "without", 2))):
             out[i] = _VERB_FORMS[w][0]  # "we skipped the first left and took the second", "would you mind skipping ..."
-        elif w == "please" and i and out[i - 1] == "," and out[i + 1 : i + 2] == [","] and out[i + 2 : i + 3] in (
-                ["at"], ["into"], ["onto"], ["when"]):
-            out[i - 1 : i + 2] = ["", "", ""]  # "turn left, please, at the traffic lights"
-        elif w == "passed" and i and out[i - 1] in _MOTION_BEFORE_PASSED:
-            out[i] = "past"  # "go passed the first left"
         if w in ("unit", "car", "van", "truck", "cab", "taxi", "bus", "mobile") and out[i + 1 : i + 2] and \
                 out[i + 1] in COUNT_WORDS:
             out[i + 1] = NUM  # "unit four, take the third right": a call sign
         elif w in ("left", "right") and out[i + 1 : i + 2] and out[i + 1] in _ORDINAL_SET and i and (
                 out[i - 1] in _ORDINAL_SET):
             out[i : i + 1] = [w, ","]  # "4th left 2nd right 3rd left": a list
-    if "" in out:
-        out = [w for w in out if w]
-    return _phrasings(out)
+    return out
 
 
 _BLOCK_VERBS = frozenset({"go", "drive", "head", "continue", "carry", "keep", "proceed", "walk", "travel"})
