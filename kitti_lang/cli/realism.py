@@ -60,7 +60,8 @@ def realism(
             results[p] = realism_summary(real, twin, sel, fast=fast, keep_bevs=True, progress=prog)
             lab = results[p]["frames"]["labelled"]
             if draws and not fast and lab and twin_root is None:
-                results[p]["draws"] = scenery_draws(real, seq, lab, p, range(seed, seed + draws), progress=prog)
+                results[p]["draws"] = scenery_draws(real, seq, lab, p, range(seed, seed + draws), progress=prog,
+                                                    known={seed: results[p]})  # the twin's own draw is measured
     info = {"command": command_line(), "seq": seq,
             "real": {"root": str(root), "kind": "kitti"}, "twins": twins,
             "settings": {"frames": f"{int(sel[0])}..{int(sel[-1])} ({len(sel)})", "fast": fast, "seed": seed, "draws": draws,

@@ -524,10 +524,13 @@ DRAW_MEASURES = ("single_scan_road_iou", "single_scan_class_l1", "single_scan_io
 
 def scenery_draws(real_seq, seq: str, lab: Sequence[int], profile: str, seeds: Sequence[int],
                   headings_deg: Sequence[float] = HEADINGS_DEG, spec: BevSpec | None = None,
-                  progress: Progress | None = None) -> dict:
+                  progress: Progress | None = None, known: dict[int, dict] | None = None) -> dict:
     """The semantic measures (single-scan and map BEVs at the labelled frames ``lab``) of twins of ``seq`` built
     with other world ``seeds``: how much of each distance is the random draw of one street's scenery rather
     than the profile. Each seed's twin is built at the labelled frames only (``cache_dir()/twins``).
+
+    ``known``: seed -> a :func:`realism_summary` already made with that seed's twin at these labelled frames (the
+    twin itself), whose values are taken instead of measuring them again.
 
     Returns ``{"seeds": [...], "distances": {measure: [one distance per seed]}, "targets": {target: [values]}}``
     for the measures of :data:`DRAW_MEASURES` and the targets of :data:`TARGETS`."""
@@ -541,15 +544,22 @@ def scenery_draws(real_seq, seq: str, lab: Sequence[int], profile: str, seeds: S
     dist: dict[str, list[float]] = {m: [] for m in DRAW_MEASURES}
     tgt: dict[str, list[float]] = {t: [] for t in TARGETS}
     for k, sd in enumerate(seeds):
-        twin = KittiSequence(twin_for_frames(seq, frames, profile, int(sd)), seq)
-        with tempfile.TemporaryDirectory(prefix="kitti-lang-draws-") as d:
-            b = _bev_pairs(real_seq, twin, np.asarray(frames), lab, headings_deg, spec, False, Path(d), None)
-        ms = {m.name: m for m in semantic_measures(b["single_scan"], "single_scan", "")
-              + semantic_measures(b["map_bev"], "map_bev", "")}
-        for name in DRAW_MEASURES:
-            dist[name].append(_r(ms[name].distance) if name in ms else float("nan"))
-        for name, (kind, _, _) in TARGETS.items():
-            tgt[name].append(_r(ms[name].extra[kind]) if name in ms else float("nan"))
+        if known and int(sd) in known:
+            done = known[int(sd)]
+            for name in DRAW_MEASURES:
+                dist[name].append(done["distances"].get(name, float("nan")))
+            for name in TARGETS:
+                tgt[name].append(done["targets"][name]["value"] if name in done["targets"] else float("nan"))
+        else:
+            twin = KittiSequence(twin_for_frames(seq, frames, profile, int(sd)), seq)
+            with tempfile.TemporaryDirectory(prefix="kitti-lang-draws-") as d:
+                b = _bev_pairs(real_seq, twin, np.asarray(frames), lab, headings_deg, spec, False, Path(d), None)
+            ms = {m.name: m for m in semantic_measures(b["single_scan"], "single_scan", "")
+                  + semantic_measures(b["map_bev"], "map_bev", "")}
+            for name in DRAW_MEASURES:
+                dist[name].append(_r(ms[name].distance) if name in ms else float("nan"))
+            for name, (kind, _, _) in TARGETS.items():
+                tgt[name].append(_r(ms[name].extra[kind]) if name in ms else float("nan"))
         if progress:
             progress(k + 1, len(seeds), f"realism: scenery draws of profile {profile}")
     return {"seeds": [int(s) for s in seeds], "frames": lab, "distances": dist, "targets": tgt}

@@ -102,8 +102,8 @@ _OBJECT_START = frozenset({"the", "a", "an", "two", "three", "four", "five", "on
                            "straight", "at", "over", "across", "into", "onto", "off", "down", "up"})
 #: past tenses and gerunds of the verbs of a route, where what follows makes them the verb ("we took the second
 #: left", "skipping the first two rights"; not "the first turning", "at the crossing")
-_VERB_FORMS: dict[str, tuple[str, frozenset]] = {
-    w: (base, _OBJECT_START) for base, forms in {
+_VERB_FORMS: dict[str, str] = {
+    w: base for base, forms in {
         "skip": ("skipped", "skipping"), "take": ("took", "taking"), "ignore": ("ignored", "ignoring"),
         "miss": ("missed", "missing"), "pass": ("passing",), "turn": ("turned", "turning"), "go": ("went",),
         "cross": ("crossed",), "make": ("made", "making"), "hang": ("hung", "hanging"), "avoid": ("avoided", "avoiding"),
@@ -134,6 +134,7 @@ _SENTENCE_OPEN = frozenset({".", "!", "?", ":", ";"})
 _OPENERS = frozenset({"oh", "ok", "okay", "well", "so", "now"})
 #: the marks that pause a sentence (an item of a list, a clause, a sentence ends at them)
 _PAUSES = frozenset({".", ",", ";", ":", "!", "?"})
+_SIGNAL_WORDS = frozenset({"light", "lights", "signal", "signals", "stoplight", "stoplights"})
 
 
 def _spoken_list(words: list[str]) -> list[str]:
@@ -443,8 +444,11 @@ def _in_the_place(out: list[str], k: int) -> bool:
     return k < len(out) and out[k] in _IN_THE_PLACES
 
 
-_CSV_ACTION = frozenset({"action", "turn", "dir", "direction", "manoeuvre", "maneuver", "do", "cmd", "move"})
-_CSV_PLACE = frozenset({"location", "where", "at", "place", "node", "loc"})
+#: keys of written-out plans ("Action: turn right. Location: second traffic signal.", {"turn": "left", "at": ...})
+_ACTION_KEYS = frozenset({"action", "manoeuvre", "maneuver", "direction", "dir", "do", "cmd", "move", "turn"})
+_LOCATION_KEYS = frozenset({"location", "where", "position", "at", "node", "place", "loc"})
+_CSV_ACTION = _ACTION_KEYS
+_CSV_PLACE = _LOCATION_KEYS
 _CSV_ORDINAL = frozenset({"ordinal", "nth", "n", "count", "number"})
 _CSV_TYPE = frozenset({"type", "kind"})
 _CSV_KEYS = _CSV_ACTION | _CSV_PLACE | _CSV_ORDINAL | _CSV_TYPE | {"step", "seq", "leg", "no", "id", "#"}
@@ -637,10 +641,10 @@ def _calques(out: list[str]) -> list[str]:
         elif w in ("crossing", "crossings") and i and out[i - 1] in ("zebra", "pedestrian", "pelican", "puffin", "level",
                                                                      "railway", "rail", "school"):
             out[i] = "crosswalk"  # "after the zebra crossing, take the next left": a landmark, no junction
-        elif w in _VERB_FORMS and out[i + 1 : i + 2] and out[i + 1] in _VERB_FORMS[w][1] and not (
+        elif w in _VERB_FORMS and out[i + 1 : i + 2] and out[i + 1] in _OBJECT_START and not (
                 w in ("turning", "crossing") and i and (out[i - 1] in _NOUN_BEFORE_GERUND
                                                         or len(out[i - 1]) > 4 and _damerau_at_most(out[i - 1], "without", 2))):
-            out[i] = _VERB_FORMS[w][0]  # "we skipped the first left and took the second", "would you mind skipping ..."
+            out[i] = _VERB_FORMS[w]  # "we skipped the first left and took the second", "would you mind skipping ..."
         if w in ("unit", "car", "van", "truck", "cab", "taxi", "bus", "mobile") and out[i + 1 : i + 2] and \
                 out[i + 1] in COUNT_WORDS:
             out[i + 1] = NUM  # "unit four, take the third right": a call sign
@@ -819,10 +823,8 @@ def _enumerated_turns(words: list[str]) -> list[str]:
 
 
 _CROSS_VERBS = frozenset({"crossing", "passing", "leaving", "clearing"})
-_CROSS_PLACES = {"signal": "signals", "signals": "signals", "light": "lights", "lights": "lights", "junction": "junctions",
-                 "junctions": "junctions", "intersection": "intersections", "intersections": "intersections",
-                 "crossing": "crossings", "crossings": "crossings", "crossroad": "crossroads", "crossroads": "crossroads",
-                 "stoplight": "stoplights", "stoplights": "stoplights"}
+#: the places "after crossing ..." passes (singular; :data:`_PLURAL` and :data:`_SINGULAR` give the other number)
+_CROSS_NOUNS = frozenset({"signal", "light", "junction", "intersection", "crossing", "crossroad", "stoplight"})
 
 
 def _after_crossing(words: list[str]) -> list[str]:
@@ -845,10 +847,9 @@ def _after_crossing(words: list[str]) -> list[str]:
                     j += 1
             if j < n and words[j] == "traffic":
                 j += 1
-            if j < n and words[j] in _CROSS_PLACES:
-                noun = _CROSS_PLACES[words[j]] if count != "one" else words[j].rstrip("s") if words[j] != "crossroads" \
-                    else "crossroad"
-                out += ["go", "through", count, noun, ","]
+            kind = _SINGULAR.get(words[j], words[j]) if j < n else ""
+            if kind in _CROSS_NOUNS:
+                out += ["go", "through", count, _PLURAL[kind] if count != "one" else kind, ","]
                 j += 1
                 if j < n and words[j] == ",":
                     j += 1
@@ -865,9 +866,6 @@ def _after_crossing(words: list[str]) -> list[str]:
     return out
 
 
-#: keys of written-out plans ("Action: turn right. Location: second traffic signal.", {"turn": "left", "at": ...})
-_ACTION_KEYS = frozenset({"action", "manoeuvre", "maneuver", "direction", "dir", "do", "cmd", "move", "turn"})
-_LOCATION_KEYS = frozenset({"location", "where", "position", "at", "node", "place", "loc"})
 _FIELD_ENDS = frozenset({".", ";", ",", ":"})
 
 
@@ -919,7 +917,8 @@ def _key_values(words: list[str]) -> list[str]:
 
 
 _THIS_PLACES = frozenset({"one", "junction", "corner", "crossroads", "crossroad", "intersection", "crossing", "turning"})
-_LIGHT_WORDS = frozenset({"lights", "light", "signal", "signals", "stoplight", "set"})
+_LIGHT_WORDS = _SIGNAL_WORDS | {"set"}
+_THIS_JUNCTIONS = _THIS_PLACES - {"one"}
 _ONCE_SUBJECT = frozenset({"you're", "we're", "you've", "we've", "you", "we"})
 _HERE_TURN_BEFORE = frozenset({"turn", "go", "hang", "take", "make", "bear", "a", "the", "then", "and"})
 
@@ -938,7 +937,7 @@ def _deixis(words: list[str]) -> list[str]:
         nxt = words[i + 1] if i + 1 < n else ""
         if w in _LIGHT_WORDS:
             lights_last = True
-        elif w in _THIS_PLACES - {"one"} or w in ("left", "right") and out[-1:] in (["the"], ["next"]):
+        elif w in _THIS_JUNCTIONS or w in ("left", "right") and out[-1:] in (["the"], ["next"]):
             lights_last = False
         after_connective = bool(out) and (out[-1] in ("after", "from", "before", "like", "do", "of")  # "after this, left"
                                           or len(out[-1]) > 3 and _damerau_at_most(out[-1], "after", 1))  # "aftr this"
@@ -990,6 +989,7 @@ def _after_same_lights(words: list[str]) -> list[str]:
     intersection after the stoplight": the lights named after "after" are the ones just passed (said again), not
     another set: "after them"."""
     out = list(words)
+    turns: set[int] = set()  # where a bare side before "after them" is the turn
     for i in range(2, len(out) - 1):
         if out[i] != "after" or out[i + 1] != "the":
             continue
@@ -1011,8 +1011,8 @@ def _after_same_lights(words: list[str]) -> list[str]:
             continue  # a turn between: "... through the lights, left, then right after the lights"
         out[i + 1 : j + 1] = ["them"] + [""] * (j - i - 1)
         if out[i - 1] in ("left", "right") and out[i - 2] in ("and", ",", "then"):
-            out[i - 1] = "turn " + out[i - 1]  # "and right after them": the turn (not "just after them")
-    return [x for w in out if w for x in w.split()]
+            turns.add(i - 1)  # "and right after them": the turn (not "just after them")
+    return [x for k, w in enumerate(out) if w for x in (("turn", w) if k in turns else (w,))]
 
 
 def _phrasings(out: list[str]) -> list[str]:
@@ -1335,7 +1335,6 @@ def _turned(out: list[str]) -> bool:
 
 _ADVERB_AFTER = frozenset({"after", "before", "away", "now", "there", "here", "behind", "ahead", "next", "in", "at",
                            "by", "opposite"})
-_SIGNAL_WORDS = frozenset({"light", "lights", "signal", "signals", "stoplight", "stoplights"})
 #: "it's right after / across from / opposite / next to ...": "right" says where, exactly
 _RIGHT_ADVERB_OF = frozenset({"after", "before", "across", "opposite", "next", "by", "beside", "behind", "past"})
 _SKIP_VERBS = frozenset({"skip", "ignore", "miss", "pass", "don't"})
@@ -1560,6 +1559,7 @@ _AFTER_NEXT_OF = frozenset({"left", "right", "one", "turn", "turning", "junction
 
 _PLURAL = {"light": "lights", "signal": "signals", "junction": "junctions", "intersection": "intersections",
            "crossing": "crossings", "corner": "corners", "set": "sets", "crossroad": "crossroads", "stoplight": "stoplights"}
+_SINGULAR = {v: k for k, v in _PLURAL.items()}
 _PASSED_PLACE = frozenset(_PLURAL) | frozenset(_PLURAL.values()) | {"traffic", "of"}
 _CLAUSE_OPEN = frozenset({",", ".", ";", "!", "?", ":", "then", "and"})
 
